@@ -1,0 +1,21 @@
+# torsionbench (GUI) and torsionbench-cli (QtCore only: links no GUI module).
+
+# The window and its parts live in a library so that the GUI tests drive the same code.
+add_library(torsion_app STATIC
+    gui/MainWindow.cpp
+    gui/MainWindow.h
+)
+add_library(torsion::app ALIAS torsion_app)
+target_include_directories(torsion_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/gui")
+target_link_libraries(torsion_app PUBLIC torsion::widgets torsion::core PRIVATE torsion::options)
+set_target_properties(torsion_app PROPERTIES AUTOMOC ON)
+
+add_executable(torsionbench gui/main.cpp)
+target_link_libraries(torsionbench PRIVATE torsion::app torsion::options)
+
+add_executable(torsionbench-cli
+    cli/main.cpp
+)
+target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)
+
+install(TARGETS torsionbench torsionbench-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,34 @@
+# QtTest executables under CTest. Every test runs headless: the helper sets the offscreen
+# platform, a fixed locale-independent environment, a timeout and the test-data folder.
+
+set(TORSION_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# torsion_add_test(<name> SOURCES <files...> LIBS <targets...> [GUI] [TIMEOUT <s>] [LABELS <l...>])
+function(torsion_add_test name)
+    cmake_parse_arguments(ARG "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+    if(NOT ARG_TIMEOUT)
+        set(ARG_TIMEOUT 120)
+    endif()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE Qt6::Test torsion_testsupport ${ARG_LIBS} torsion::options)
+    target_compile_definitions(${name} PRIVATE
+        TORSION_TEST_DATA_DIR="${TORSION_TEST_DATA_DIR}"
+        TORSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    add_test(NAME ${name} COMMAND ${name})
+    set(_labels ${ARG_LABELS})
+    if(ARG_GUI)
+        list(APPEND _labels gui)
+    endif()
+    set_tests_properties(${name} PROPERTIES
+        TIMEOUT ${ARG_TIMEOUT}
+        LABELS "${_labels}"
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8;QT_QPA_FONTDIR=/usr/share/fonts/truetype/dejavu;TORSION_TEST_DATA_DIR=${TORSION_TEST_DATA_DIR}")
+endfunction()
+
+add_library(torsion_testsupport INTERFACE)
+target_include_directories(torsion_testsupport INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/common")
+
+torsion_add_test(tst_buildinfo SOURCES core/tst_buildinfo.cpp LIBS torsion::core)
+torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
+torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp LIBS torsion::app GUI)

@@ -1,0 +1,17 @@
+# torsion::widgets - reusable Qt Widgets + Qwt views over core results. Never computes physics.
+add_library(torsion_widgets STATIC)
+add_library(torsion::widgets ALIAS torsion_widgets)
+
+target_sources(torsion_widgets PRIVATE
+    include/torsion/widgets/PlotView.h
+    include/torsion/widgets/SeriesAdapter.h
+    include/torsion/widgets/WidgetsInfo.h
+    src/PlotView.cpp
+    src/SeriesAdapter.cpp
+    src/WidgetsInfo.cpp
+)
+target_include_directories(torsion_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(torsion_widgets
+    PUBLIC torsion::core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent Qwt::Qwt
+    PRIVATE torsion::options)
+set_target_properties(torsion_widgets PROPERTIES AUTOMOC ON)
