@@ -15,7 +15,20 @@ target_link_libraries(torsionbench PRIVATE torsion::app torsion::options)
 
 add_executable(torsionbench-cli
     cli/main.cpp
+    cli/CliCommon.cpp
+    cli/CliCommon.h
 )
+# Sub-commands, one file per area (each registers itself with TORSION_CLI_COMMAND).
+# --- signal / damper (orders, identify, track)
+target_sources(torsionbench-cli PRIVATE
+)
+# --- crankshaft (modes, frf, predict)
+target_sources(torsionbench-cli PRIVATE
+)
+# --- campaign (demo, campaign)
+target_sources(torsionbench-cli PRIVATE
+)
+target_include_directories(torsionbench-cli PRIVATE cli)
 target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)
 
 install(TARGETS torsionbench torsionbench-cli RUNTIME DESTINATION bin)

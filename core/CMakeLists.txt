@@ -6,7 +6,29 @@ configure_file(src/BuildConfig.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/Build
 
 target_sources(torsion_core PRIVATE
     include/torsion/core/BuildInfo.h
+    include/torsion/core/Error.h
     src/BuildInfo.cpp
+    src/Error.cpp
+)
+
+# --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
+target_sources(torsion_core PRIVATE
+)
+
+# --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
+target_sources(torsion_core PRIVATE
+)
+
+# --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------
+target_sources(torsion_core PRIVATE
+)
+
+# --- crankshaft: model file, free vibration, transfer-matrix forced response, excitation ---------
+target_sources(torsion_core PRIVATE
+)
+
+# --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------
+target_sources(torsion_core PRIVATE
 )
 
 target_include_directories(torsion_core

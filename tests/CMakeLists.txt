@@ -30,5 +30,20 @@ add_library(torsion_testsupport INTERFACE)
 target_include_directories(torsion_testsupport INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/common")
 
 torsion_add_test(tst_buildinfo SOURCES core/tst_buildinfo.cpp LIBS torsion::core)
+torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
+
+# --- io ---------------------------------------------------------------------------------------
+
+# --- signal -----------------------------------------------------------------------------------
+
+# --- damper -----------------------------------------------------------------------------------
+
+# --- crankshaft -------------------------------------------------------------------------------
+
+# --- campaign ---------------------------------------------------------------------------------
+
+# --- cli --------------------------------------------------------------------------------------
+
+# --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
 torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp LIBS torsion::app GUI)
