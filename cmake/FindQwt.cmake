@@ -16,26 +16,34 @@
 
 include(FindPackageHandleStandardArgs)
 
+# An explicit QWT_ROOT is searched exclusively, so header and library come from the same build.
 set(_qwt_hints "")
+set(_qwt_exclusive "")
 foreach(_root IN ITEMS "${QWT_ROOT}" "$ENV{QWT_ROOT}")
     if(_root)
         list(APPEND _qwt_hints "${_root}")
+        set(_qwt_exclusive NO_DEFAULT_PATH)
     endif()
 endforeach()
-file(GLOB _qwt_default_prefixes LIST_DIRECTORIES true
-    "/opt/qwt-*-qt6" "$ENV{HOME}/.local/opt/qwt-*-qt6")
-list(APPEND _qwt_hints ${_qwt_default_prefixes})
+if(NOT _qwt_exclusive)
+    file(GLOB _qwt_default_prefixes LIST_DIRECTORIES true
+        "/opt/qwt-*-qt6" "$ENV{HOME}/.local/opt/qwt-*-qt6")
+    list(APPEND _qwt_hints ${_qwt_default_prefixes})
+endif()
 
 find_path(Qwt_INCLUDE_DIR
     NAMES qwt_global.h
     HINTS ${_qwt_hints}
     PATH_SUFFIXES include include/qwt-qt6 include/qt6/qwt include/qwt6 include/qwt qwt-qt6 qt6/qwt qwt
+    ${_qwt_exclusive}
     DOC "Directory holding qwt_global.h of a Qt 6 build of Qwt")
 
 find_library(Qwt_LIBRARY
     NAMES qwt-qt6 qwt6-qt6 qwt
+    NAMES_PER_DIR
     HINTS ${_qwt_hints}
     PATH_SUFFIXES lib lib64
+    ${_qwt_exclusive}
     DOC "The Qwt library built against Qt 6")
 
 set(Qwt_VERSION "")
@@ -59,9 +67,11 @@ endif()
 
 set(_qwt_reason "")
 if(_qwt_qt_major STREQUAL "5")
-    set(_qwt_reason "${Qwt_LIBRARY} is built against Qt 5; TorsionBench needs a Qt 6 build of Qwt "
-        "(run scripts/setup, or point QWT_ROOT at a Qt 6 build)")
-    set(Qwt_LIBRARY "Qwt_LIBRARY-NOTFOUND" CACHE FILEPATH "The Qwt library built against Qt 6" FORCE)
+    string(CONCAT _qwt_reason "${Qwt_LIBRARY} is built against Qt 5, but TorsionBench needs a Qt 6 "
+        "build of Qwt (loading Qt 5 and Qt 6 into one process crashes).")
+    # Forget the cached hit so that a corrected QWT_ROOT is searched afresh next time.
+    unset(Qwt_LIBRARY CACHE)
+    set(Qwt_LIBRARY "Qwt_LIBRARY-NOTFOUND")
 endif()
 
 find_package_handle_standard_args(Qwt
