@@ -1,0 +1,71 @@
+#pragma once
+// Weighted least-squares fit of a generalised Maxwell fluid to identified damper points (k, c)
+// over frequency, for one fluid in one damper (one K_g). Levenberg-Marquardt on the logarithms of
+// the parameters (keeps them positive, balances their scales); the start comes from the exact
+// single-point inversion (one mode) or a log-spaced relaxation-time grid with linear least squares
+// for the viscosities (several modes).
+
+#include <torsion/core/damper/MaxwellFluid.h>
+
+#include <span>
+#include <vector>
+
+namespace torsion::core {
+
+/// One identified point (typically a DamperIdentification of one order / speed).
+struct DamperObservation
+{
+    double omega_rad_s = 0.0;
+    double stiffness_Nm_per_rad = 0.0;
+    double damping_Nms_per_rad = 0.0;
+    double stiffness_stderr_Nm_per_rad = 0.0; ///< > 0 for FromStandardErrors weighting
+    double damping_stderr_Nms_per_rad = 0.0;  ///< > 0 for FromStandardErrors weighting
+};
+
+enum class FitWeighting {
+    /// Residuals divided by the observations' standard errors (chi-square fit); parameter
+    /// covariance (J^T W J)^-1 taken as is. Every stderr must be > 0.
+    FromStandardErrors,
+    /// All k residuals divided by the RMS of the observed k, all c residuals by the RMS of the
+    /// observed c (scale-free, equal emphasis); covariance scaled by the reduced chi-square,
+    /// so at least one degree of freedom is needed.
+    Uniform,
+    /// FromStandardErrors when every observation carries positive stderrs, else Uniform.
+    Automatic,
+};
+
+struct MaxwellFitOptions
+{
+    int modes = 1; ///< number of Maxwell elements (1..6)
+    FitWeighting weighting = FitWeighting::Automatic;
+    int max_iterations = 200;
+    double tolerance = 1e-12;               ///< relative change of chi-square / step to stop
+    std::vector<MaxwellMode> initial_guess; ///< optional start (size == modes), else automatic
+};
+
+struct MaxwellFitResult
+{
+    MaxwellFluid fluid{std::vector<MaxwellMode>{{1.0, 0.0}}}; ///< fitted fluid
+    std::vector<double> viscosity_stderr_Pa_s;                ///< per mode, first order
+    std::vector<double> relaxation_time_stderr_s;             ///< per mode, first order
+    double chi_square = 0.0;                                  ///< sum of squared weighted residuals
+    int degrees_of_freedom = 0;                               ///< 2 * points - 2 * modes
+    double reduced_chi_square = 0.0;                          ///< chi_square / dof (0 when dof = 0)
+    double rms_relative_residual = 0.0; ///< RMS over k and c of (model - observed) / |observed|
+    std::vector<DamperCoefficients> residuals; ///< model - observed per observation
+    int iterations = 0;
+    bool converged = false;
+    FitWeighting weighting_used = FitWeighting::FromStandardErrors;
+};
+
+/// Fits `options.modes` Maxwell elements to `observations` in a damper of constant K_g [m^3]
+/// (pass K_g = 1 to fit "damper" viscosities K_g mu_i directly).
+/// Throws InputError for invalid observations (field "/observations/<i>/<name>"), and
+/// ComputationError when the problem is under-determined (fewer distinct frequencies than modes,
+/// fewer equations than parameters, Uniform weighting with zero degrees of freedom), when the
+/// normal matrix is singular, or when the fit does not produce finite parameters.
+[[nodiscard]] MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
+                                          double damper_constant_m3,
+                                          const MaxwellFitOptions &options = {});
+
+} // namespace torsion::core
