@@ -21,7 +21,24 @@ target_sources(torsion_core PRIVATE
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/damper/DamperCatalogue.h
+    include/torsion/core/damper/DamperGeometry.h
+    include/torsion/core/damper/DamperIdentification.h
+    include/torsion/core/damper/MaxwellFit.h
+    include/torsion/core/damper/MaxwellFluid.h
+    src/damper/DamperCatalogue.cpp
+    src/damper/DamperGeometry.cpp
+    src/damper/DamperIdentification.cpp
+    src/damper/DamperValidation.h
+    src/damper/MaxwellFit.cpp
+    src/damper/MaxwellFluid.cpp
 )
+# The ring/fluid catalogue (data, not code) as a Qt resource: QtCore only, resource path
+# ":/torsion/catalogue/damper_catalogue.json".
+qt_add_resources(torsion_core torsion_damper_catalogue
+    PREFIX "/torsion"
+    BASE "${PROJECT_SOURCE_DIR}/resources"
+    FILES "${PROJECT_SOURCE_DIR}/resources/catalogue/damper_catalogue.json")
 
 # --- crankshaft: model file, free vibration, transfer-matrix forced response, excitation ---------
 target_sources(torsion_core PRIVATE

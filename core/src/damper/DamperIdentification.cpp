@@ -1,0 +1,322 @@
+#include <torsion/core/damper/DamperIdentification.h>
+
+#include "damper/DamperValidation.h"
+
+#include <torsion/core/Error.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace torsion::core {
+
+using damper_detail::fail;
+using damper_detail::number;
+using damper_detail::requireFinite;
+using damper_detail::requireNonNegative;
+using damper_detail::requirePositive;
+
+namespace {
+
+void requireFinite(std::complex<double> value, const char *field)
+{
+    if (!std::isfinite(value.real()) || !std::isfinite(value.imag()))
+        fail(field, "expected a finite complex amplitude, found (" + number(value.real()) + ", " +
+                        number(value.imag()) + ")");
+}
+
+// theta = -arg(r), mapped to (-pi, pi] (std::arg gives (-pi, pi], so its negative can hit -pi).
+double lagOf(std::complex<double> ratio)
+{
+    const double theta = -std::arg(ratio);
+    return theta <= -std::numbers::pi ? std::numbers::pi : theta;
+}
+
+// 2x2 symmetric covariance [a b; b d].
+struct Cov2
+{
+    double a = 0.0, b = 0.0, d = 0.0;
+};
+
+// Mahalanobis length of v under `cov`. A singular covariance (e.g. only one of the two errors
+// known) falls back to |v| / sqrt(trace), i.e. the known variance spread isotropically.
+double mahalanobis(double vx, double vy, const Cov2 &cov)
+{
+    const double trace = cov.a + cov.d;
+    if (!(trace > 0.0))
+        return std::numeric_limits<double>::infinity();
+    const double det = cov.a * cov.d - cov.b * cov.b;
+    if (det <= 1e-12 * trace * trace)
+        return std::hypot(vx, vy) / std::sqrt(trace);
+    const double q = (cov.d * vx * vx - 2.0 * cov.b * vx * vy + cov.a * vy * vy) / det;
+    return std::sqrt(std::max(q, 0.0));
+}
+
+void appendNote(std::string &note, const std::string &text)
+{
+    if (!note.empty())
+        note += "; ";
+    note += text;
+}
+
+} // namespace
+
+PhasorEstimate PhasorEstimate::fromComponentStderr(std::complex<double> phasor_rad,
+                                                   double component_stderr_rad)
+{
+    requireFinite(phasor_rad, "phasor_rad");
+    requireNonNegative(component_stderr_rad, "component_stderr_rad");
+    PhasorEstimate e;
+    e.phasor_rad = phasor_rad;
+    e.magnitude_stderr_rad = component_stderr_rad;
+    const double magnitude = std::abs(phasor_rad);
+    // A zero phasor has an undefined phase; ratioEstimate refuses it, so any value does here.
+    e.phase_stderr_rad = magnitude > 0.0 ? component_stderr_rad / magnitude : 0.0;
+    return e;
+}
+
+RatioEstimate ratioEstimate(const PhasorEstimate &casing, const PhasorEstimate &ring)
+{
+    requireFinite(casing.phasor_rad, "casing.phasor_rad");
+    requireFinite(ring.phasor_rad, "ring.phasor_rad");
+    requireNonNegative(casing.magnitude_stderr_rad, "casing.magnitude_stderr_rad");
+    requireNonNegative(casing.phase_stderr_rad, "casing.phase_stderr_rad");
+    requireNonNegative(ring.magnitude_stderr_rad, "ring.magnitude_stderr_rad");
+    requireNonNegative(ring.phase_stderr_rad, "ring.phase_stderr_rad");
+    const double ap = std::abs(casing.phasor_rad);
+    const double ad = std::abs(ring.phasor_rad);
+    if (!(ap > 0.0))
+        throw ComputationError("damper identification: the casing amplitude is zero, so the "
+                               "ring-to-casing ratio is undefined");
+    if (!(ad > 0.0))
+        throw ComputationError("damper identification: the ring amplitude is zero, so the "
+                               "ring-to-casing ratio (and its phase) is undefined");
+    RatioEstimate r;
+    const std::complex<double> ratio = ring.phasor_rad / casing.phasor_rad;
+    r.amplitude_ratio = ad / ap;
+    r.phase_lag_rad = lagOf(ratio);
+    // ln r = ln|Phi_d| - ln|Phi_p| + j(arg Phi_d - arg Phi_p): independent channels add variances.
+    r.amplitude_ratio_stderr = r.amplitude_ratio * std::hypot(ring.magnitude_stderr_rad / ad,
+                                                              casing.magnitude_stderr_rad / ap);
+    r.phase_lag_stderr_rad = std::hypot(ring.phase_stderr_rad, casing.phase_stderr_rad);
+    r.ratio_lag_covariance_rad = 0.0;
+    return r;
+}
+
+RatioEstimate ratioEstimateFromBlocks(std::span<const std::complex<double>> casing,
+                                      std::span<const std::complex<double>> ring)
+{
+    if (casing.size() != ring.size())
+        fail("ring", "expected as many ring blocks as casing blocks (" +
+                         std::to_string(casing.size()) + "), found " + std::to_string(ring.size()));
+    if (casing.size() < 3)
+        fail("casing", "expected at least 3 blocks to estimate a scatter, found " +
+                           std::to_string(casing.size()));
+    const auto n = static_cast<double>(casing.size());
+    std::vector<std::complex<double>> ratios;
+    ratios.reserve(casing.size());
+    std::complex<double> mean = 0.0;
+    for (std::size_t i = 0; i < casing.size(); ++i) {
+        requireFinite(casing[i], "casing");
+        requireFinite(ring[i], "ring");
+        if (!(std::abs(casing[i]) > 0.0))
+            throw ComputationError("damper identification: casing amplitude of block " +
+                                   std::to_string(i) + " is zero");
+        ratios.push_back(ring[i] / casing[i]);
+        mean += ratios.back();
+    }
+    mean /= n;
+    Cov2 s; // sample covariance of (Re r_i, Im r_i)
+    for (const auto &ri : ratios) {
+        const std::complex<double> dv = ri - mean;
+        s.a += dv.real() * dv.real();
+        s.b += dv.real() * dv.imag();
+        s.d += dv.imag() * dv.imag();
+    }
+    const double scale = 1.0 / ((n - 1.0) * n); // sample covariance / n = covariance of the mean
+    s.a *= scale;
+    s.b *= scale;
+    s.d *= scale;
+
+    const double m = std::abs(mean);
+    if (!(m > 0.0))
+        throw ComputationError("damper identification: the mean ring-to-casing ratio is zero");
+    const double x = mean.real();
+    const double y = mean.imag();
+    // G = d(M, theta)/d(x, y) with M = |r|, theta = -atan2(y, x).
+    const double g11 = x / m, g12 = y / m;
+    const double g21 = y / (m * m), g22 = -x / (m * m);
+    const double varM = g11 * g11 * s.a + 2.0 * g11 * g12 * s.b + g12 * g12 * s.d;
+    const double varT = g21 * g21 * s.a + 2.0 * g21 * g22 * s.b + g22 * g22 * s.d;
+    const double covMT = g11 * g21 * s.a + (g11 * g22 + g12 * g21) * s.b + g12 * g22 * s.d;
+
+    RatioEstimate r;
+    r.amplitude_ratio = m;
+    r.phase_lag_rad = lagOf(mean);
+    r.amplitude_ratio_stderr = std::sqrt(std::max(varM, 0.0));
+    r.phase_lag_stderr_rad = std::sqrt(std::max(varT, 0.0));
+    r.ratio_lag_covariance_rad = covMT;
+    return r;
+}
+
+DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad_s,
+                                    double ring_inertia_kg_m2, const IdentificationOptions &options)
+{
+    requirePositive(omega_rad_s, "omega_rad_s");
+    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
+    requirePositive(ratio.amplitude_ratio, "amplitude_ratio");
+    requireFinite(ratio.phase_lag_rad, "phase_lag_rad");
+    requireNonNegative(ratio.amplitude_ratio_stderr, "amplitude_ratio_stderr");
+    requireNonNegative(ratio.phase_lag_stderr_rad, "phase_lag_stderr_rad");
+    requireFinite(ratio.ratio_lag_covariance_rad, "ratio_lag_covariance_rad");
+    requireNonNegative(options.ring_inertia_rel_stderr, "ring_inertia_rel_stderr");
+    requirePositive(options.max_relative_uncertainty, "max_relative_uncertainty");
+    requireNonNegative(options.min_relative_motion, "min_relative_motion");
+    requireNonNegative(options.significance_sigmas, "significance_sigmas");
+    requirePositive(options.min_snr, "min_snr");
+
+    const double m = ratio.amplitude_ratio;
+    const double theta = ratio.phase_lag_rad;
+    const double cs = std::cos(theta);
+    const double sn = std::sin(theta);
+    const double aK = ring_inertia_kg_m2 * omega_rad_s * omega_rad_s; // I omega^2
+    const double aC = ring_inertia_kg_m2 * omega_rad_s;               // I omega
+
+    // D = |r - 1|^2 from the components of r - 1: near lock (M -> 1, theta -> 0) this keeps a
+    // relative rounding error of order eps / sqrt(D) instead of eps / D for 1 - 2 M cos + M^2.
+    const double ux = m * cs - 1.0;
+    const double uy = -m * sn;
+    const double d = ux * ux + uy * uy;
+    if (!(d > 0.0) || !std::isfinite(aK / d))
+        throw ComputationError("damper identification: the ring moves exactly with the casing "
+                               "(D = |r - 1|^2 = " +
+                               number(d) + "), so k and c cannot be identified");
+
+    const double nk = m * m - m * cs;
+    const double nc = m * sn;
+    const double dD_dM = 2.0 * (m - cs);
+    const double dD_dT = 2.0 * m * sn;
+
+    DamperIdentification out;
+    out.omega_rad_s = omega_rad_s;
+    out.ring_inertia_kg_m2 = ring_inertia_kg_m2;
+    out.ratio = ratio;
+    out.denominator = d;
+    out.relative_motion = std::sqrt(d);
+    out.stiffness_Nm_per_rad = aK * nk / d;
+    out.damping_Nms_per_rad = aC * nc / d;
+    out.dk_dM = aK * ((2.0 * m - cs) * d - nk * dD_dM) / (d * d);
+    out.dk_dtheta = aK * (m * sn * d - nk * dD_dT) / (d * d);
+    out.dc_dM = aC * (sn * d - nc * dD_dM) / (d * d);
+    out.dc_dtheta = aC * (m * cs * d - nc * dD_dT) / (d * d);
+
+    const double sM = ratio.amplitude_ratio_stderr;
+    const double sT = ratio.phase_lag_stderr_rad;
+    const double cMT = ratio.ratio_lag_covariance_rad;
+    const double u = options.ring_inertia_rel_stderr;
+    const double k = out.stiffness_Nm_per_rad;
+    const double c = out.damping_Nms_per_rad;
+    auto quad = [&](double gM, double gT, double hM, double hT) {
+        return gM * hM * sM * sM + (gM * hT + gT * hM) * cMT + gT * hT * sT * sT;
+    };
+    const double varK = quad(out.dk_dM, out.dk_dtheta, out.dk_dM, out.dk_dtheta) + k * k * u * u;
+    const double varC = quad(out.dc_dM, out.dc_dtheta, out.dc_dM, out.dc_dtheta) + c * c * u * u;
+    out.stiffness_stderr_Nm_per_rad = std::sqrt(std::max(varK, 0.0));
+    out.damping_stderr_Nms_per_rad = std::sqrt(std::max(varC, 0.0));
+    out.stiffness_damping_covariance =
+        quad(out.dk_dM, out.dk_dtheta, out.dc_dM, out.dc_dtheta) + k * c * u * u;
+
+    for (double v : {out.stiffness_Nm_per_rad, out.damping_Nms_per_rad, out.dk_dM, out.dk_dtheta,
+                     out.dc_dM, out.dc_dtheta, out.stiffness_stderr_Nm_per_rad,
+                     out.damping_stderr_Nms_per_rad, out.stiffness_damping_covariance}) {
+        if (!std::isfinite(v))
+            throw ComputationError("damper identification: k, c or their sensitivities overflow "
+                                   "(D = " +
+                                   number(d) + "); the ring is effectively locked");
+    }
+
+    out.uncertainty_supplied = sM > 0.0 || sT > 0.0;
+    std::string &note = out.conditioning_note;
+    const double thr = options.max_relative_uncertainty;
+    if (out.stiffness_stderr_Nm_per_rad > thr * std::abs(k) ||
+        out.damping_stderr_Nms_per_rad > thr * std::abs(c)) {
+        out.flags.uncertainty_exceeded = true;
+        appendNote(note, "relative uncertainty of k " +
+                             number(out.stiffness_stderr_Nm_per_rad / std::abs(k)) + " or c " +
+                             number(out.damping_stderr_Nms_per_rad / std::abs(c)) + " exceeds " +
+                             number(thr));
+    }
+    if (out.relative_motion < options.min_relative_motion) {
+        out.flags.relative_motion_too_small = true;
+        appendNote(note,
+                   "ring nearly locked: relative motion |r - 1| = " + number(out.relative_motion) +
+                       " below " + number(options.min_relative_motion));
+    }
+    if (out.uncertainty_supplied) {
+        // Covariance of (Re r, Im r) from that of (M, theta): r = M (cos theta - j sin theta).
+        const double j11 = cs, j12 = -m * sn;  // d Re r / d(M, theta)
+        const double j21 = -sn, j22 = -m * cs; // d Im r / d(M, theta)
+        Cov2 cr;
+        cr.a = j11 * j11 * sM * sM + 2.0 * j11 * j12 * cMT + j12 * j12 * sT * sT;
+        cr.b = j11 * j21 * sM * sM + (j11 * j22 + j12 * j21) * cMT + j12 * j22 * sT * sT;
+        cr.d = j21 * j21 * sM * sM + 2.0 * j21 * j22 * cMT + j22 * j22 * sT * sT;
+        const double distance = mahalanobis(ux, uy, cr);
+        if (distance < options.significance_sigmas) {
+            out.flags.relative_motion_not_significant = true;
+            appendNote(note, "relative motion of ring and casing only " + number(distance) +
+                                 " standard deviations from zero");
+        }
+        if (sM > m / options.min_snr || sT > 1.0 / options.min_snr) {
+            out.flags.ratio_not_significant = true;
+            appendNote(note, "amplitude ratio or phase lag dominated by noise (sigma_M/M = " +
+                                 number(sM / m) + ", sigma_theta = " + number(sT) + " rad)");
+        }
+    }
+    out.ill_conditioned = out.flags.uncertainty_exceeded || out.flags.relative_motion_too_small ||
+                          out.flags.relative_motion_not_significant ||
+                          out.flags.ratio_not_significant;
+    return out;
+}
+
+DamperIdentification identifyDamper(const PhasorEstimate &casing, const PhasorEstimate &ring,
+                                    double omega_rad_s, double ring_inertia_kg_m2,
+                                    const IdentificationOptions &options)
+{
+    return identifyDamper(ratioEstimate(casing, ring), omega_rad_s, ring_inertia_kg_m2, options);
+}
+
+std::complex<double> ringToCasingRatio(double stiffness_Nm_per_rad, double damping_Nms_per_rad,
+                                       double omega_rad_s, double ring_inertia_kg_m2)
+{
+    requireFinite(stiffness_Nm_per_rad, "stiffness_Nm_per_rad");
+    requireFinite(damping_Nms_per_rad, "damping_Nms_per_rad");
+    requirePositive(omega_rad_s, "omega_rad_s");
+    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
+    const std::complex<double> z(stiffness_Nm_per_rad, omega_rad_s * damping_Nms_per_rad);
+    const std::complex<double> den = z - ring_inertia_kg_m2 * omega_rad_s * omega_rad_s;
+    if (den == 0.0)
+        throw ComputationError("ring-to-casing ratio: undamped ring resonance (c = 0 and "
+                               "k = I omega^2), the ratio is infinite");
+    return z / den;
+}
+
+std::complex<double> complexStiffnessFromRatio(std::complex<double> ratio, double omega_rad_s,
+                                               double ring_inertia_kg_m2)
+{
+    requireFinite(ratio, "ratio");
+    requirePositive(omega_rad_s, "omega_rad_s");
+    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
+    if (ratio == 1.0)
+        throw ComputationError(
+            "complex stiffness: r = 1 (ring locked to the casing), k + j omega c "
+            "is unbounded");
+    const std::complex<double> z =
+        ring_inertia_kg_m2 * omega_rad_s * omega_rad_s * ratio / (ratio - 1.0);
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
+        throw ComputationError("complex stiffness: overflow, the ring is effectively locked");
+    return z;
+}
+
+} // namespace torsion::core

@@ -1,0 +1,369 @@
+#include <torsion/core/damper/MaxwellFit.h>
+
+#include "damper/DamperValidation.h"
+
+#include <torsion/core/Error.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace torsion::core {
+
+using damper_detail::fail;
+using damper_detail::number;
+
+namespace {
+
+constexpr int kMaxModes = 6;
+
+struct Problem
+{
+    std::span<const DamperObservation> obs;
+    double kg = 1.0;
+    std::vector<double> sigmaK; // per observation
+    std::vector<double> sigmaC;
+    int modes = 1;
+};
+
+// Parameters p = [ln mu_0, ln lambda_0, ln mu_1, ln lambda_1, ...].
+// Residuals (model - observed) / sigma: rows 2n (k) and 2n + 1 (c).
+void evaluate(const Problem &pb, const Eigen::VectorXd &p, Eigen::VectorXd &res,
+              Eigen::MatrixXd *jac)
+{
+    const auto n = static_cast<Eigen::Index>(pb.obs.size());
+    res.resize(2 * n);
+    if (jac)
+        jac->resize(2 * n, 2 * pb.modes);
+    for (Eigen::Index row = 0; row < n; ++row) {
+        const auto &o = pb.obs[static_cast<std::size_t>(row)];
+        const double w = o.omega_rad_s;
+        double k = 0.0;
+        double c = 0.0;
+        for (int i = 0; i < pb.modes; ++i) {
+            const double mu = std::exp(p[2 * i]);
+            const double lambda = std::exp(p[2 * i + 1]);
+            const double x = w * lambda;
+            const double q = 1.0 + x * x;
+            const double ci = pb.kg * mu / q;
+            const double ki = pb.kg * mu * w * x / q;
+            c += ci;
+            k += ki;
+            if (jac) {
+                (*jac)(2 * row, 2 * i) = ki;
+                (*jac)(2 * row + 1, 2 * i) = ci;
+                (*jac)(2 * row, 2 * i + 1) = pb.kg * mu * w * x * (1.0 - x * x) / (q * q);
+                (*jac)(2 * row + 1, 2 * i + 1) = -2.0 * x * x * pb.kg * mu / (q * q);
+            }
+        }
+        const auto s = static_cast<std::size_t>(row);
+        res[2 * row] = (k - o.stiffness_Nm_per_rad) / pb.sigmaK[s];
+        res[2 * row + 1] = (c - o.damping_Nms_per_rad) / pb.sigmaC[s];
+        if (jac) {
+            jac->row(2 * row) /= pb.sigmaK[s];
+            jac->row(2 * row + 1) /= pb.sigmaC[s];
+        }
+    }
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options)
+{
+    Eigen::VectorXd p(2 * pb.modes);
+    if (!options.initial_guess.empty()) {
+        for (int i = 0; i < pb.modes; ++i) {
+            const auto &g = options.initial_guess[static_cast<std::size_t>(i)];
+            const std::string base = "/initial_guess/" + std::to_string(i) + "/";
+            damper_detail::requirePositive(g.viscosity_Pa_s, (base + "viscosity_Pa_s").c_str());
+            damper_detail::requirePositive(g.relaxation_time_s,
+                                           (base + "relaxation_time_s").c_str());
+            p[2 * i] = std::log(g.viscosity_Pa_s);
+            p[2 * i + 1] = std::log(g.relaxation_time_s);
+        }
+        return p;
+    }
+    double wMin = pb.obs.front().omega_rad_s;
+    double wMax = wMin;
+    std::vector<double> logMu, logLambda, cs;
+    for (const auto &o : pb.obs) {
+        wMin = std::min(wMin, o.omega_rad_s);
+        wMax = std::max(wMax, o.omega_rad_s);
+        cs.push_back(std::abs(o.damping_Nms_per_rad));
+        if (o.stiffness_Nm_per_rad > 0.0 && o.damping_Nms_per_rad > 0.0) {
+            const MaxwellMode m = maxwellModeFromPoint(
+                {o.stiffness_Nm_per_rad, o.damping_Nms_per_rad}, o.omega_rad_s, pb.kg);
+            logMu.push_back(std::log(m.viscosity_Pa_s));
+            logLambda.push_back(std::log(m.relaxation_time_s));
+        }
+    }
+    if (pb.modes == 1) {
+        // Exact single-point inversions, combined robustly (median of the logarithms).
+        if (!logMu.empty()) {
+            p[0] = median(logMu);
+            p[1] = median(logLambda);
+        } else {
+            p[0] = std::log(std::max(median(cs), 1e-300) / pb.kg);
+            p[1] = -std::log(std::sqrt(wMin * wMax));
+        }
+        return p;
+    }
+    // Several modes: relaxation times log-spaced over the measured band (one decade beyond
+    // each end), viscosities by weighted linear least squares at those fixed times.
+    const double lo = std::log(0.1 / wMax);
+    const double hi = std::log(10.0 / wMin);
+    const auto n = static_cast<Eigen::Index>(pb.obs.size());
+    Eigen::MatrixXd a(2 * n, pb.modes);
+    Eigen::VectorXd b(2 * n);
+    std::vector<double> lambdas(static_cast<std::size_t>(pb.modes));
+    for (int i = 0; i < pb.modes; ++i)
+        lambdas[static_cast<std::size_t>(i)] = std::exp(lo + (hi - lo) * i / (pb.modes - 1));
+    for (Eigen::Index row = 0; row < n; ++row) {
+        const auto s = static_cast<std::size_t>(row);
+        const auto &o = pb.obs[s];
+        for (int i = 0; i < pb.modes; ++i) {
+            const double x = o.omega_rad_s * lambdas[static_cast<std::size_t>(i)];
+            const double q = 1.0 + x * x;
+            a(2 * row, i) = pb.kg * o.omega_rad_s * x / q / pb.sigmaK[s];
+            a(2 * row + 1, i) = pb.kg / q / pb.sigmaC[s];
+        }
+        b[2 * row] = o.stiffness_Nm_per_rad / pb.sigmaK[s];
+        b[2 * row + 1] = o.damping_Nms_per_rad / pb.sigmaC[s];
+    }
+    Eigen::VectorXd mu = a.colPivHouseholderQr().solve(b);
+    const double muTotal = std::max(median(cs) / pb.kg, 1e-300);
+    for (int i = 0; i < pb.modes; ++i) {
+        // Negative or zero linear solutions are floored: LM on ln mu then moves them properly.
+        const double v = std::isfinite(mu[i]) && mu[i] > 0.0 ? mu[i] : 1e-3 * muTotal / pb.modes;
+        p[2 * i] = std::log(std::max(v, 1e-6 * muTotal));
+        p[2 * i + 1] = std::log(lambdas[static_cast<std::size_t>(i)]);
+    }
+    return p;
+}
+
+} // namespace
+
+MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
+                            double damper_constant_m3, const MaxwellFitOptions &options)
+{
+    damper_detail::requirePositive(damper_constant_m3, "damper_constant_m3");
+    if (options.modes < 1 || options.modes > kMaxModes)
+        fail("modes", "expected 1 to " + std::to_string(kMaxModes) + " Maxwell modes, found " +
+                          std::to_string(options.modes));
+    if (options.max_iterations < 1)
+        fail("max_iterations", "expected at least 1 iteration");
+    damper_detail::requirePositive(options.tolerance, "tolerance");
+    if (!options.initial_guess.empty() &&
+        options.initial_guess.size() != static_cast<std::size_t>(options.modes))
+        fail("initial_guess", "expected " + std::to_string(options.modes) +
+                                  " modes in the initial guess, found " +
+                                  std::to_string(options.initial_guess.size()));
+    if (observations.empty())
+        throw ComputationError("Maxwell fit: no observations");
+
+    bool allSigmas = true;
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+        const auto &o = observations[i];
+        const std::string base = "/observations/" + std::to_string(i) + "/";
+        damper_detail::requirePositive(o.omega_rad_s, (base + "omega_rad_s").c_str());
+        damper_detail::requireFinite(o.stiffness_Nm_per_rad,
+                                     (base + "stiffness_Nm_per_rad").c_str());
+        damper_detail::requireFinite(o.damping_Nms_per_rad, (base + "damping_Nms_per_rad").c_str());
+        damper_detail::requireNonNegative(o.stiffness_stderr_Nm_per_rad,
+                                          (base + "stiffness_stderr_Nm_per_rad").c_str());
+        damper_detail::requireNonNegative(o.damping_stderr_Nms_per_rad,
+                                          (base + "damping_stderr_Nms_per_rad").c_str());
+        const bool has = o.stiffness_stderr_Nm_per_rad > 0.0 && o.damping_stderr_Nms_per_rad > 0.0;
+        if (!has && options.weighting == FitWeighting::FromStandardErrors)
+            fail(base + "stiffness_stderr_Nm_per_rad",
+                 "weighting from standard errors needs stderrs > 0 for k and c");
+        allSigmas = allSigmas && has;
+    }
+
+    // Distinct frequencies: each gives two equations (k and c), each mode two unknowns.
+    std::vector<double> ws;
+    for (const auto &o : observations)
+        ws.push_back(o.omega_rad_s);
+    std::sort(ws.begin(), ws.end());
+    int distinct = 1;
+    for (std::size_t i = 1; i < ws.size(); ++i)
+        distinct += ws[i] > ws[i - 1] * (1.0 + 1e-9) ? 1 : 0;
+    if (distinct < options.modes)
+        throw ComputationError("Maxwell fit under-determined: " + std::to_string(options.modes) +
+                               " modes need at least as many distinct frequencies, found " +
+                               std::to_string(distinct));
+
+    MaxwellFitResult result;
+    result.weighting_used =
+        options.weighting == FitWeighting::Automatic
+            ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Uniform)
+            : options.weighting;
+    const auto nObs = static_cast<int>(observations.size());
+    result.degrees_of_freedom = 2 * nObs - 2 * options.modes;
+    if (result.weighting_used == FitWeighting::Uniform && result.degrees_of_freedom < 1)
+        throw ComputationError("Maxwell fit under-determined: uniform weighting estimates the "
+                               "scatter from the residuals and needs more points than " +
+                               std::to_string(options.modes) + " per mode");
+
+    Problem pb;
+    pb.obs = observations;
+    pb.kg = damper_constant_m3;
+    pb.modes = options.modes;
+    if (result.weighting_used == FitWeighting::Uniform) {
+        double sk = 0.0, sc = 0.0;
+        for (const auto &o : observations) {
+            sk += o.stiffness_Nm_per_rad * o.stiffness_Nm_per_rad;
+            sc += o.damping_Nms_per_rad * o.damping_Nms_per_rad;
+        }
+        sk = std::sqrt(sk / nObs);
+        sc = std::sqrt(sc / nObs);
+        if (!(sk > 0.0) || !(sc > 0.0))
+            throw ComputationError("Maxwell fit: all observed k or all observed c are zero");
+        pb.sigmaK.assign(observations.size(), sk);
+        pb.sigmaC.assign(observations.size(), sc);
+    } else {
+        for (const auto &o : observations) {
+            pb.sigmaK.push_back(o.stiffness_stderr_Nm_per_rad);
+            pb.sigmaC.push_back(o.damping_stderr_Nms_per_rad);
+        }
+    }
+
+    // Levenberg-Marquardt with Marquardt's diagonal scaling.
+    Eigen::VectorXd p = initialGuess(pb, options);
+    Eigen::VectorXd res;
+    Eigen::MatrixXd jac;
+    evaluate(pb, p, res, &jac);
+    double chi2 = res.squaredNorm();
+    double damping = 1e-3;
+    const int np = 2 * options.modes;
+    for (int iter = 1; iter <= options.max_iterations; ++iter) {
+        result.iterations = iter;
+        const Eigen::MatrixXd a = jac.transpose() * jac;
+        const Eigen::VectorXd g = jac.transpose() * res;
+        // Scale-free gradient test (cosine between residual and each Jacobian column).
+        const double rNorm = std::sqrt(chi2);
+        double cosMax = 0.0;
+        for (int j = 0; j < np; ++j) {
+            const double colNorm = std::sqrt(a(j, j));
+            if (colNorm > 0.0 && rNorm > 0.0)
+                cosMax = std::max(cosMax, std::abs(g[j]) / (colNorm * rNorm));
+        }
+        if (chi2 <= 1e-28 * res.size() || cosMax <= 1e-10) {
+            result.converged = true;
+            break;
+        }
+        bool accepted = false;
+        while (damping < 1e16) {
+            Eigen::MatrixXd lhs = a;
+            for (int j = 0; j < np; ++j)
+                lhs(j, j) += damping * std::max(a(j, j), 1e-300);
+            Eigen::VectorXd step = lhs.ldlt().solve(-g);
+            if (!step.allFinite()) {
+                damping *= 10.0;
+                continue;
+            }
+            const double maxStep = step.cwiseAbs().maxCoeff();
+            if (maxStep > 5.0) // at most a factor e^5 per parameter per iteration
+                step *= 5.0 / maxStep;
+            Eigen::VectorXd trial = p + step;
+            Eigen::VectorXd trialRes;
+            evaluate(pb, trial, trialRes, nullptr);
+            const double trialChi2 = trialRes.squaredNorm();
+            if (std::isfinite(trialChi2) && trialChi2 < chi2) {
+                const double decrease = chi2 - trialChi2;
+                p = trial;
+                evaluate(pb, p, res, &jac);
+                chi2 = res.squaredNorm();
+                damping = std::max(damping / 10.0, 1e-12);
+                accepted = true;
+                if (decrease <= options.tolerance * chi2 && maxStep <= 1e-6)
+                    result.converged = true;
+                break;
+            }
+            damping *= 10.0;
+        }
+        if (!accepted) {
+            // No step reduces chi-square any more: a minimum to working precision.
+            result.converged = true;
+            break;
+        }
+        if (result.converged)
+            break;
+    }
+    if (!p.allFinite() || !std::isfinite(chi2))
+        throw ComputationError("Maxwell fit did not produce finite parameters");
+
+    // Parameter covariance in log space; singular normal matrix = parameters not determined.
+    const Eigen::MatrixXd a = jac.transpose() * jac;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
+    const double eMax = eig.eigenvalues().maxCoeff();
+    const double eMin = eig.eigenvalues().minCoeff();
+    if (!(eMax > 0.0) || !(eMin > 1e-13 * eMax))
+        throw ComputationError("Maxwell fit: the data do not determine all parameters (normal "
+                               "matrix singular, eigenvalue ratio " +
+                               number(eMin / eMax) +
+                               "); use fewer modes or a wider frequency range");
+    Eigen::MatrixXd cov = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+                          eig.eigenvectors().transpose();
+
+    result.chi_square = chi2;
+    result.reduced_chi_square =
+        result.degrees_of_freedom > 0 ? chi2 / result.degrees_of_freedom : 0.0;
+    if (result.weighting_used == FitWeighting::Uniform)
+        cov *= result.reduced_chi_square;
+
+    std::vector<MaxwellMode> modes;
+    for (int i = 0; i < options.modes; ++i) {
+        MaxwellMode m{std::exp(p[2 * i]), std::exp(p[2 * i + 1])};
+        modes.push_back(m);
+        result.viscosity_stderr_Pa_s.push_back(m.viscosity_Pa_s *
+                                               std::sqrt(std::max(cov(2 * i, 2 * i), 0.0)));
+        result.relaxation_time_stderr_s.push_back(
+            m.relaxation_time_s * std::sqrt(std::max(cov(2 * i + 1, 2 * i + 1), 0.0)));
+    }
+    // Longest relaxation time first, for a stable presentation.
+    std::vector<std::size_t> order(modes.size());
+    for (std::size_t i = 0; i < order.size(); ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
+        return modes[l].relaxation_time_s > modes[r].relaxation_time_s;
+    });
+    std::vector<MaxwellMode> sorted;
+    std::vector<double> sMu, sLambda;
+    for (std::size_t i : order) {
+        sorted.push_back(modes[i]);
+        sMu.push_back(result.viscosity_stderr_Pa_s[i]);
+        sLambda.push_back(result.relaxation_time_stderr_s[i]);
+    }
+    result.fluid = MaxwellFluid(std::move(sorted));
+    result.viscosity_stderr_Pa_s = std::move(sMu);
+    result.relaxation_time_stderr_s = std::move(sLambda);
+
+    double sumRel = 0.0;
+    int terms = 0;
+    for (const auto &o : observations) {
+        const DamperCoefficients m = damperCoefficients(result.fluid, pb.kg, o.omega_rad_s);
+        DamperCoefficients r{m.stiffness_Nm_per_rad - o.stiffness_Nm_per_rad,
+                             m.damping_Nms_per_rad - o.damping_Nms_per_rad};
+        result.residuals.push_back(r);
+        if (o.stiffness_Nm_per_rad != 0.0) {
+            sumRel += std::pow(r.stiffness_Nm_per_rad / o.stiffness_Nm_per_rad, 2);
+            ++terms;
+        }
+        if (o.damping_Nms_per_rad != 0.0) {
+            sumRel += std::pow(r.damping_Nms_per_rad / o.damping_Nms_per_rad, 2);
+            ++terms;
+        }
+    }
+    result.rms_relative_residual = terms > 0 ? std::sqrt(sumRel / terms) : 0.0;
+    return result;
+}
+
+} // namespace torsion::core
