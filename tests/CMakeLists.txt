@@ -37,6 +37,10 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- signal -----------------------------------------------------------------------------------
 
 # --- damper -----------------------------------------------------------------------------------
+foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
+        tst_dampercatalogue)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp core/DamperTestSupport.h LIBS torsion::core)
+endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
 

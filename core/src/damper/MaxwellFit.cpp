@@ -75,6 +75,45 @@ double median(std::vector<double> v)
     return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+// Several modes: relaxation times log-spaced between spread / omega_max and 1 / (spread *
+// omega_min), viscosities by weighted linear least squares at those fixed times (negative ones
+// floored: LM on ln mu then moves them properly).
+Eigen::VectorXd gridGuess(const Problem &pb, double wMin, double wMax, double spread)
+{
+    Eigen::VectorXd p(2 * pb.modes);
+    const double lo = std::log(spread / wMax);
+    const double hi = std::log(1.0 / (spread * wMin));
+    const auto n = static_cast<Eigen::Index>(pb.obs.size());
+    Eigen::MatrixXd a(2 * n, pb.modes);
+    Eigen::VectorXd b(2 * n);
+    std::vector<double> lambdas(static_cast<std::size_t>(pb.modes));
+    for (int i = 0; i < pb.modes; ++i)
+        lambdas[static_cast<std::size_t>(i)] =
+            std::exp(pb.modes == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * i / (pb.modes - 1));
+    double cMax = 0.0;
+    for (Eigen::Index row = 0; row < n; ++row) {
+        const auto s = static_cast<std::size_t>(row);
+        const auto &o = pb.obs[s];
+        cMax = std::max(cMax, std::abs(o.damping_Nms_per_rad));
+        for (int i = 0; i < pb.modes; ++i) {
+            const double x = o.omega_rad_s * lambdas[static_cast<std::size_t>(i)];
+            const double q = 1.0 + x * x;
+            a(2 * row, i) = pb.kg * o.omega_rad_s * x / q / pb.sigmaK[s];
+            a(2 * row + 1, i) = pb.kg / q / pb.sigmaC[s];
+        }
+        b[2 * row] = o.stiffness_Nm_per_rad / pb.sigmaK[s];
+        b[2 * row + 1] = o.damping_Nms_per_rad / pb.sigmaC[s];
+    }
+    const Eigen::VectorXd mu = a.colPivHouseholderQr().solve(b);
+    const double muScale = std::max(cMax / pb.kg, 1e-300);
+    for (int i = 0; i < pb.modes; ++i) {
+        const double v = std::isfinite(mu[i]) && mu[i] > 0.0 ? mu[i] : 1e-3 * muScale / pb.modes;
+        p[2 * i] = std::log(std::max(v, 1e-6 * muScale));
+        p[2 * i + 1] = std::log(lambdas[static_cast<std::size_t>(i)]);
+    }
+    return p;
+}
+
 Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options)
 {
     Eigen::VectorXd p(2 * pb.modes);
@@ -115,37 +154,86 @@ Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options
         }
         return p;
     }
-    // Several modes: relaxation times log-spaced over the measured band (one decade beyond
-    // each end), viscosities by weighted linear least squares at those fixed times.
-    const double lo = std::log(0.1 / wMax);
-    const double hi = std::log(10.0 / wMin);
-    const auto n = static_cast<Eigen::Index>(pb.obs.size());
-    Eigen::MatrixXd a(2 * n, pb.modes);
-    Eigen::VectorXd b(2 * n);
-    std::vector<double> lambdas(static_cast<std::size_t>(pb.modes));
-    for (int i = 0; i < pb.modes; ++i)
-        lambdas[static_cast<std::size_t>(i)] = std::exp(lo + (hi - lo) * i / (pb.modes - 1));
-    for (Eigen::Index row = 0; row < n; ++row) {
-        const auto s = static_cast<std::size_t>(row);
-        const auto &o = pb.obs[s];
-        for (int i = 0; i < pb.modes; ++i) {
-            const double x = o.omega_rad_s * lambdas[static_cast<std::size_t>(i)];
-            const double q = 1.0 + x * x;
-            a(2 * row, i) = pb.kg * o.omega_rad_s * x / q / pb.sigmaK[s];
-            a(2 * row + 1, i) = pb.kg / q / pb.sigmaC[s];
+    return gridGuess(pb, wMin, wMax, 1.0);
+}
+
+struct LmState
+{
+    Eigen::VectorXd p;
+    Eigen::VectorXd res;
+    Eigen::MatrixXd jac;
+    double chi2 = 0.0;
+    int iterations = 0;
+    bool converged = false;
+};
+
+// Levenberg-Marquardt with Marquardt's diagonal scaling, from p0.
+LmState levenbergMarquardt(const Problem &pb, Eigen::VectorXd p0, const MaxwellFitOptions &options)
+{
+    LmState st;
+    st.p = std::move(p0);
+    evaluate(pb, st.p, st.res, &st.jac);
+    st.chi2 = st.res.squaredNorm();
+    double damping = 1e-3;
+    const int np = 2 * pb.modes;
+    for (int iter = 1; iter <= options.max_iterations; ++iter) {
+        st.iterations = iter;
+        const Eigen::MatrixXd a = st.jac.transpose() * st.jac;
+        const Eigen::VectorXd g = st.jac.transpose() * st.res;
+        // Scale-free gradient test (cosine between residual and each Jacobian column).
+        const double rNorm = std::sqrt(st.chi2);
+        double cosMax = 0.0;
+        for (int j = 0; j < np; ++j) {
+            const double colNorm = std::sqrt(a(j, j));
+            if (colNorm > 0.0 && rNorm > 0.0)
+                cosMax = std::max(cosMax, std::abs(g[j]) / (colNorm * rNorm));
         }
-        b[2 * row] = o.stiffness_Nm_per_rad / pb.sigmaK[s];
-        b[2 * row + 1] = o.damping_Nms_per_rad / pb.sigmaC[s];
+        if (st.chi2 <= 1e-28 * static_cast<double>(st.res.size()) || cosMax <= 1e-10) {
+            st.converged = true;
+            return st;
+        }
+        bool accepted = false;
+        while (damping < 1e16) {
+            Eigen::MatrixXd lhs = a;
+            for (int j = 0; j < np; ++j)
+                lhs(j, j) += damping * std::max(a(j, j), 1e-300);
+            Eigen::VectorXd step = lhs.ldlt().solve(-g);
+            if (!step.allFinite()) {
+                damping *= 10.0;
+                continue;
+            }
+            const double maxStep = step.cwiseAbs().maxCoeff();
+            if (maxStep > 5.0) // at most a factor e^5 per parameter per iteration
+                step *= 5.0 / maxStep;
+            const Eigen::VectorXd trial = st.p + step;
+            Eigen::VectorXd trialRes;
+            evaluate(pb, trial, trialRes, nullptr);
+            const double trialChi2 = trialRes.squaredNorm();
+            if (std::isfinite(trialChi2) && trialChi2 < st.chi2) {
+                const double decrease = st.chi2 - trialChi2;
+                st.p = trial;
+                evaluate(pb, st.p, st.res, &st.jac);
+                st.chi2 = st.res.squaredNorm();
+                damping = std::max(damping / 10.0, 1e-12);
+                accepted = true;
+                if (decrease <= options.tolerance * st.chi2 && maxStep <= 1e-6) {
+                    st.converged = true;
+                    return st;
+                }
+                break;
+            }
+            damping *= 10.0;
+        }
+        if (!accepted) {
+            // No step reduces chi-square any more. A minimum to working precision when the
+            // undamped Gauss-Newton step is negligible (the cosine test is meaningless once the
+            // residuals are rounding noise); otherwise LM is stuck.
+            const Eigen::VectorXd gn = a.ldlt().solve(-g);
+            st.converged = gn.allFinite() && gn.cwiseAbs().maxCoeff() <= 1e-6;
+            return st;
+        }
     }
-    Eigen::VectorXd mu = a.colPivHouseholderQr().solve(b);
-    const double muTotal = std::max(median(cs) / pb.kg, 1e-300);
-    for (int i = 0; i < pb.modes; ++i) {
-        // Negative or zero linear solutions are floored: LM on ln mu then moves them properly.
-        const double v = std::isfinite(mu[i]) && mu[i] > 0.0 ? mu[i] : 1e-3 * muTotal / pb.modes;
-        p[2 * i] = std::log(std::max(v, 1e-6 * muTotal));
-        p[2 * i + 1] = std::log(lambdas[static_cast<std::size_t>(i)]);
-    }
-    return p;
+    return st;
 }
 
 } // namespace
@@ -182,7 +270,8 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                                           (base + "damping_stderr_Nms_per_rad").c_str());
         const bool has = o.stiffness_stderr_Nm_per_rad > 0.0 && o.damping_stderr_Nms_per_rad > 0.0;
         if (!has && options.weighting == FitWeighting::FromStandardErrors)
-            fail(base + "stiffness_stderr_Nm_per_rad",
+            fail(base + (o.stiffness_stderr_Nm_per_rad > 0.0 ? "damping_stderr_Nms_per_rad"
+                                                             : "stiffness_stderr_Nm_per_rad"),
                  "weighting from standard errors needs stderrs > 0 for k and c");
         allSigmas = allSigmas && has;
     }
@@ -203,20 +292,21 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     MaxwellFitResult result;
     result.weighting_used =
         options.weighting == FitWeighting::Automatic
-            ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Uniform)
+            ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Relative)
             : options.weighting;
     const auto nObs = static_cast<int>(observations.size());
     result.degrees_of_freedom = 2 * nObs - 2 * options.modes;
-    if (result.weighting_used == FitWeighting::Uniform && result.degrees_of_freedom < 1)
-        throw ComputationError("Maxwell fit under-determined: uniform weighting estimates the "
-                               "scatter from the residuals and needs more points than " +
-                               std::to_string(options.modes) + " per mode");
+    const bool scaleByChi2 = result.weighting_used != FitWeighting::FromStandardErrors;
+    if (scaleByChi2 && result.degrees_of_freedom < 1)
+        throw ComputationError("Maxwell fit under-determined: without standard errors the scatter "
+                               "is estimated from the residuals, which needs more than " +
+                               std::to_string(options.modes) + " distinct frequencies");
 
     Problem pb;
     pb.obs = observations;
     pb.kg = damper_constant_m3;
     pb.modes = options.modes;
-    if (result.weighting_used == FitWeighting::Uniform) {
+    if (scaleByChi2) {
         double sk = 0.0, sc = 0.0;
         for (const auto &o : observations) {
             sk += o.stiffness_Nm_per_rad * o.stiffness_Nm_per_rad;
@@ -226,8 +316,15 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         sc = std::sqrt(sc / nObs);
         if (!(sk > 0.0) || !(sc > 0.0))
             throw ComputationError("Maxwell fit: all observed k or all observed c are zero");
-        pb.sigmaK.assign(observations.size(), sk);
-        pb.sigmaC.assign(observations.size(), sc);
+        if (result.weighting_used == FitWeighting::Uniform) {
+            pb.sigmaK.assign(observations.size(), sk);
+            pb.sigmaC.assign(observations.size(), sc);
+        } else {
+            for (const auto &o : observations) {
+                pb.sigmaK.push_back(std::max(std::abs(o.stiffness_Nm_per_rad), 1e-9 * sk));
+                pb.sigmaC.push_back(std::max(std::abs(o.damping_Nms_per_rad), 1e-9 * sc));
+            }
+        }
     } else {
         for (const auto &o : observations) {
             pb.sigmaK.push_back(o.stiffness_stderr_Nm_per_rad);
@@ -235,68 +332,25 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         }
     }
 
-    // Levenberg-Marquardt with Marquardt's diagonal scaling.
-    Eigen::VectorXd p = initialGuess(pb, options);
-    Eigen::VectorXd res;
-    Eigen::MatrixXd jac;
-    evaluate(pb, p, res, &jac);
-    double chi2 = res.squaredNorm();
-    double damping = 1e-3;
-    const int np = 2 * options.modes;
-    for (int iter = 1; iter <= options.max_iterations; ++iter) {
-        result.iterations = iter;
-        const Eigen::MatrixXd a = jac.transpose() * jac;
-        const Eigen::VectorXd g = jac.transpose() * res;
-        // Scale-free gradient test (cosine between residual and each Jacobian column).
-        const double rNorm = std::sqrt(chi2);
-        double cosMax = 0.0;
-        for (int j = 0; j < np; ++j) {
-            const double colNorm = std::sqrt(a(j, j));
-            if (colNorm > 0.0 && rNorm > 0.0)
-                cosMax = std::max(cosMax, std::abs(g[j]) / (colNorm * rNorm));
+    LmState best = levenbergMarquardt(pb, initialGuess(pb, options), options);
+    if (pb.modes > 1 && options.initial_guess.empty()) {
+        // Several modes have local minima: restart from narrower and wider grids.
+        double wMin = observations.front().omega_rad_s, wMax = wMin;
+        for (const auto &o : observations) {
+            wMin = std::min(wMin, o.omega_rad_s);
+            wMax = std::max(wMax, o.omega_rad_s);
         }
-        if (chi2 <= 1e-28 * res.size() || cosMax <= 1e-10) {
-            result.converged = true;
-            break;
+        for (double spread : {3.0, 0.3, 10.0}) {
+            LmState trial = levenbergMarquardt(pb, gridGuess(pb, wMin, wMax, spread), options);
+            if (trial.p.allFinite() && std::isfinite(trial.chi2) && trial.chi2 < best.chi2)
+                best = std::move(trial);
         }
-        bool accepted = false;
-        while (damping < 1e16) {
-            Eigen::MatrixXd lhs = a;
-            for (int j = 0; j < np; ++j)
-                lhs(j, j) += damping * std::max(a(j, j), 1e-300);
-            Eigen::VectorXd step = lhs.ldlt().solve(-g);
-            if (!step.allFinite()) {
-                damping *= 10.0;
-                continue;
-            }
-            const double maxStep = step.cwiseAbs().maxCoeff();
-            if (maxStep > 5.0) // at most a factor e^5 per parameter per iteration
-                step *= 5.0 / maxStep;
-            Eigen::VectorXd trial = p + step;
-            Eigen::VectorXd trialRes;
-            evaluate(pb, trial, trialRes, nullptr);
-            const double trialChi2 = trialRes.squaredNorm();
-            if (std::isfinite(trialChi2) && trialChi2 < chi2) {
-                const double decrease = chi2 - trialChi2;
-                p = trial;
-                evaluate(pb, p, res, &jac);
-                chi2 = res.squaredNorm();
-                damping = std::max(damping / 10.0, 1e-12);
-                accepted = true;
-                if (decrease <= options.tolerance * chi2 && maxStep <= 1e-6)
-                    result.converged = true;
-                break;
-            }
-            damping *= 10.0;
-        }
-        if (!accepted) {
-            // No step reduces chi-square any more: a minimum to working precision.
-            result.converged = true;
-            break;
-        }
-        if (result.converged)
-            break;
     }
+    const Eigen::VectorXd &p = best.p;
+    const Eigen::MatrixXd &jac = best.jac;
+    const double chi2 = best.chi2;
+    result.iterations = best.iterations;
+    result.converged = best.converged;
     if (!p.allFinite() || !std::isfinite(chi2))
         throw ComputationError("Maxwell fit did not produce finite parameters");
 
@@ -316,7 +370,7 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     result.chi_square = chi2;
     result.reduced_chi_square =
         result.degrees_of_freedom > 0 ? chi2 / result.degrees_of_freedom : 0.0;
-    if (result.weighting_used == FitWeighting::Uniform)
+    if (scaleByChi2)
         cov *= result.reduced_chi_square;
 
     std::vector<MaxwellMode> modes;

@@ -2,8 +2,9 @@
 // Weighted least-squares fit of a generalised Maxwell fluid to identified damper points (k, c)
 // over frequency, for one fluid in one damper (one K_g). Levenberg-Marquardt on the logarithms of
 // the parameters (keeps them positive, balances their scales); the start comes from the exact
-// single-point inversion (one mode) or a log-spaced relaxation-time grid with linear least squares
-// for the viscosities (several modes).
+// single-point inversions (one mode: median of their logarithms) or, for several modes, from a few
+// log-spaced relaxation-time grids over the measured band with linear least squares for the
+// viscosities (multi-start; the lowest chi-square wins).
 
 #include <torsion/core/damper/MaxwellFluid.h>
 
@@ -27,10 +28,14 @@ enum class FitWeighting {
     /// covariance (J^T W J)^-1 taken as is. Every stderr must be > 0.
     FromStandardErrors,
     /// All k residuals divided by the RMS of the observed k, all c residuals by the RMS of the
-    /// observed c (scale-free, equal emphasis); covariance scaled by the reduced chi-square,
-    /// so at least one degree of freedom is needed.
+    /// observed c (scale-free, equal emphasis on every point in absolute terms); covariance
+    /// scaled by the reduced chi-square, so at least one degree of freedom is needed.
     Uniform,
-    /// FromStandardErrors when every observation carries positive stderrs, else Uniform.
+    /// Each residual divided by its own |observed value| (constant relative error, the natural
+    /// choice over a wide frequency band); covariance scaled by the reduced chi-square, so at
+    /// least one degree of freedom is needed. Observed values of 0 are floored at 1e-9 x RMS.
+    Relative,
+    /// FromStandardErrors when every observation carries positive stderrs, else Relative.
     Automatic,
 };
 
@@ -62,8 +67,8 @@ struct MaxwellFitResult
 /// (pass K_g = 1 to fit "damper" viscosities K_g mu_i directly).
 /// Throws InputError for invalid observations (field "/observations/<i>/<name>"), and
 /// ComputationError when the problem is under-determined (fewer distinct frequencies than modes,
-/// fewer equations than parameters, Uniform weighting with zero degrees of freedom), when the
-/// normal matrix is singular, or when the fit does not produce finite parameters.
+/// fewer equations than parameters, Uniform/Relative weighting with zero degrees of freedom), when
+/// the normal matrix is singular, or when the fit does not produce finite parameters.
 [[nodiscard]] MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                                           double damper_constant_m3,
                                           const MaxwellFitOptions &options = {});
