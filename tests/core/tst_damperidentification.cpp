@@ -184,6 +184,8 @@ private slots:
         QVERIFY(id.uncertainty_supplied);
         QVERIFY(id.ill_conditioned);
         QVERIFY(id.flags.uncertainty_exceeded);
+        QVERIFY(id.flags.stiffness_uncertainty_exceeded);
+        QVERIFY(!id.flags.damping_uncertainty_exceeded);
         // k is hopeless (its relative error >> 1) while c is still determined to a few percent:
         // near lock, k rests on the tiny excess of M over cos(theta).
         QVERIFY(id.stiffness_stderr_Nm_per_rad > 1.0 * id.stiffness_Nm_per_rad);

@@ -240,13 +240,18 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
     out.uncertainty_supplied = sM > 0.0 || sT > 0.0;
     std::string &note = out.conditioning_note;
     const double thr = options.max_relative_uncertainty;
-    if (out.stiffness_stderr_Nm_per_rad > thr * std::abs(k) ||
-        out.damping_stderr_Nms_per_rad > thr * std::abs(c)) {
+    out.flags.stiffness_uncertainty_exceeded = out.stiffness_stderr_Nm_per_rad > thr * std::abs(k);
+    out.flags.damping_uncertainty_exceeded = out.damping_stderr_Nms_per_rad > thr * std::abs(c);
+    if (out.flags.stiffness_uncertainty_exceeded || out.flags.damping_uncertainty_exceeded) {
         out.flags.uncertainty_exceeded = true;
-        appendNote(note, "relative uncertainty of k " +
-                             number(out.stiffness_stderr_Nm_per_rad / std::abs(k)) + " or c " +
-                             number(out.damping_stderr_Nms_per_rad / std::abs(c)) + " exceeds " +
-                             number(thr));
+        const std::string which = out.flags.stiffness_uncertainty_exceeded
+                                      ? (out.flags.damping_uncertainty_exceeded ? "k and c" : "k")
+                                      : "c";
+        appendNote(note,
+                   "uncertainty of " + which + " too large: sigma_k/|k| = " +
+                       number(out.stiffness_stderr_Nm_per_rad / std::abs(k)) +
+                       ", sigma_c/|c| = " + number(out.damping_stderr_Nms_per_rad / std::abs(c)) +
+                       " (threshold " + number(thr) + ")");
     }
     if (out.relative_motion < options.min_relative_motion) {
         out.flags.relative_motion_too_small = true;

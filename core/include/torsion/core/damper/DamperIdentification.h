@@ -83,7 +83,13 @@ struct IdentificationOptions
 /// Which of the criteria of IdentificationOptions fired.
 struct ConditioningFlags
 {
-    bool uncertainty_exceeded = false;            ///< sigma_k/|k| or sigma_c/|c| too large
+    bool uncertainty_exceeded = false; ///< sigma_k/|k| or sigma_c/|c| too large
+    /// Which of the two exceeded max_relative_uncertainty. Near lock k typically goes first
+    /// (it rests on the tiny excess of M over cos theta) while c may still be usable: a caller
+    /// may show c with its error bar and k as undetermined. The overall ill_conditioned flag
+    /// still applies to the point.
+    bool stiffness_uncertainty_exceeded = false;
+    bool damping_uncertainty_exceeded = false;
     bool relative_motion_too_small = false;       ///< |r - 1| < min_relative_motion
     bool relative_motion_not_significant = false; ///< |r - 1| within significance_sigmas
     bool ratio_not_significant = false;           ///< M or theta dominated by noise
@@ -122,7 +128,10 @@ struct DamperIdentification
 };
 
 /// M, theta and their first-order errors from two phasor estimates (casing Phi_p, ring Phi_d),
-/// assumed statistically independent (separate sensors):
+/// assumed statistically independent (separate sensors). When the errors are dominated by
+/// common-mode cycle-to-cycle variation (both channels scale together), independence overstates
+/// the ratio's error (conservative); ratioEstimateFromBlocks then gives the honest, smaller one.
+///
 ///   sigma_M = M sqrt((s|Phi_d|/|Phi_d|)^2 + (s|Phi_p|/|Phi_p|)^2), sigma_theta^2 = s_arg_d^2 +
 ///   s_arg_p^2, cov = 0.
 /// Throws InputError for non-finite input or negative errors, ComputationError when a phasor is
