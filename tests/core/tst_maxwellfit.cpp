@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -165,6 +166,33 @@ private slots:
             TORSION_COMPARE_NEAR(fit.fluid.modes()[i].relaxation_time_s, truth[i].relaxation_time_s,
                                  0.0, 1e-6);
         }
+    }
+
+    void fitsIdentifiedPoints()
+    {
+        // End to end: synthesise casing/ring phasors of a damper filled with a Maxwell fluid at
+        // orders 3..12 of 2000 r/min, identify each order with noise-level errors, fit.
+        const double mu0 = 97.0, lambda = 2e-4, inertia = 0.03;
+        const double sigma = 1e-4 * 1e-3; // SNR 1e4 on a 1 mrad casing amplitude
+        std::vector<DamperObservation> obs;
+        for (double order : {3.0, 4.5, 6.0, 7.5, 9.0, 10.5, 12.0}) {
+            const double w = order * 2000.0 / 60.0 * 2.0 * std::numbers::pi;
+            const double x = w * lambda;
+            const double c = kKg * mu0 / (1.0 + x * x);
+            const double k = kKg * mu0 * w * x / (1.0 + x * x);
+            const std::complex<double> casing = std::polar(1e-3, 0.3);
+            const std::complex<double> ring = ringToCasingRatio(k, c, w, inertia) * casing;
+            const auto id =
+                identifyDamper(PhasorEstimate::fromComponentStderr(casing, sigma),
+                               PhasorEstimate::fromComponentStderr(ring, sigma), w, inertia);
+            obs.push_back(toObservation(id));
+            QCOMPARE(obs.back().omega_rad_s, w);
+            QVERIFY(obs.back().stiffness_stderr_Nm_per_rad > 0.0);
+        }
+        const auto fit = fitMaxwell(obs, kKg);
+        QCOMPARE(fit.weighting_used, FitWeighting::FromStandardErrors);
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].viscosity_Pa_s, mu0, 0.0, 1e-6);
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxation_time_s, lambda, 0.0, 1e-6);
     }
 
     void singlePointWithErrorsIsExact()

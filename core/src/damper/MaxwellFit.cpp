@@ -238,6 +238,17 @@ LmState levenbergMarquardt(const Problem &pb, Eigen::VectorXd p0, const MaxwellF
 
 } // namespace
 
+DamperObservation toObservation(const DamperIdentification &identified) noexcept
+{
+    DamperObservation o;
+    o.omega_rad_s = identified.omega_rad_s;
+    o.stiffness_Nm_per_rad = identified.stiffness_Nm_per_rad;
+    o.damping_Nms_per_rad = identified.damping_Nms_per_rad;
+    o.stiffness_stderr_Nm_per_rad = identified.stiffness_stderr_Nm_per_rad;
+    o.damping_stderr_Nms_per_rad = identified.damping_stderr_Nms_per_rad;
+    return o;
+}
+
 MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                             double damper_constant_m3, const MaxwellFitOptions &options)
 {

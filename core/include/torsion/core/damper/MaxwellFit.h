@@ -6,6 +6,7 @@
 // log-spaced relaxation-time grids over the measured band with linear least squares for the
 // viscosities (multi-start; the lowest chi-square wins).
 
+#include <torsion/core/damper/DamperIdentification.h>
 #include <torsion/core/damper/MaxwellFluid.h>
 
 #include <span>
@@ -62,6 +63,11 @@ struct MaxwellFitResult
     bool converged = false;
     FitWeighting weighting_used = FitWeighting::FromStandardErrors;
 };
+
+/// The observation of one identified point: omega, k, c and their propagated standard errors.
+/// Ill-conditioned points keep their (large) error bars, so a FromStandardErrors fit weights them
+/// down by itself; callers who prefer to drop them test DamperIdentification::ill_conditioned.
+[[nodiscard]] DamperObservation toObservation(const DamperIdentification &identified) noexcept;
 
 /// Fits `options.modes` Maxwell elements to `observations` in a damper of constant K_g [m^3]
 /// (pass K_g = 1 to fit "damper" viscosities K_g mu_i directly).
