@@ -17,6 +17,13 @@ target_sources(torsion_core PRIVATE
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
 target_sources(torsion_core PRIVATE
+    include/torsion/core/signal/AngleTrack.h
+    include/torsion/core/signal/PulseDecoder.h
+    include/torsion/core/signal/SyntheticPulses.h
+    include/torsion/core/signal/TorsionalDisplacement.h
+    include/torsion/core/signal/AngleResampler.h
+    include/torsion/core/signal/RealFft.h
+    include/torsion/core/signal/OrderAnalysis.h
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------

@@ -1,0 +1,99 @@
+#pragma once
+// Pulses -> angle: decodes the edge time stamps of an N-stripe zebra tape into an AngleTrack,
+// with stripe-geometry correction and repair of missing / extra edges (DOMAIN.md section 2).
+//
+// Model: the tape has N stripes (N edges, i.e. N intervals, per revolution; "pulses per rev").
+// Stripe s spans the angle [A_s, A_s + w_s) with sum w_s = 2 pi. Stripe 0 is the butt-joint
+// stripe (the one of odd width); A_0 = 0 is the angle origin. Edge k of the record is at the
+// time the part reaches A_{s(k)} + 2 pi r(k).
+//
+// Algorithm (all O(number of edges)):
+//  1. Local expectation of every interval: median of the 8 intervals either side (robust to the
+//     joint and to one bad edge). q_i = dt_i / expectation.
+//  2. Butt joint: the intervals with |q - 1| > oddIntervalThreshold that recur every N intervals
+//     (majority vote over revolutions) are the joint; its relative width q_joint is their median.
+//     The joint also fixes the revolution phase (which edge is stripe 0), so the phase does not
+//     depend on where the record starts and survives a repaired edge.
+//  3. Every other odd interval is explained, in time order, as
+//       - a missing edge (q ~ 2, or q ~ 1 + q_joint next to the joint): an edge is inserted at
+//         the time that splits the interval in the ratio of the two stripe widths (a warning);
+//       - an extra edge (two consecutive short intervals whose sum is ~ one stripe): the spurious
+//         edge is removed (a warning);
+//       - otherwise the train cannot be repaired: ComputationError naming the edge index and time.
+//     Repairs are refused (ComputationError) when more than maxRepairFraction of the edges would
+//     need one: such a signal is not a tape signal with a few glitches.
+//  4. Stripe widths (StripeCorrection::Local): each interval is compared with a local quadratic
+//     (Savitzky-Golay, 2 * halfWindow + 1 intervals) fit of its neighbours' geometry-corrected
+//     intervals; the per-stripe ratio is averaged over all revolutions (iterated to a fixed
+//     point). This separates what a single tape CAN separate: the joint and the stripe-to-stripe
+//     (high-order) width errors. Torsional vibration is smooth over a few stripes and passes the
+//     local fit, so it is NOT absorbed into the geometry, even in a steady run where an integer
+//     order repeats every revolution. What no single-tape method can separate - the slowly
+//     varying (low-order) part of random stripe errors, which looks exactly like an integer-order
+//     vibration synchronous with the shaft - is left uncorrected; it only affects integer orders
+//     (half orders are immune since they do not repeat every revolution).
+//     StripeCorrection::PerRevolution averages each stripe's share of its revolution time over
+//     all revolutions: it corrects the low-order stripe errors too but ALSO removes the
+//     revolution-synchronous (integer-order) vibration averaged over the record; use it only on a
+//     calibration record (motored / coast-down) and pass the result as `geometry` to decode the
+//     measurement. StripeCorrection::None assumes equal stripes (joint still used for the phase).
+//  5. theta at every edge = cumulated stripe widths.
+// Thread-safety: pure functions.
+
+#include <torsion/core/signal/AngleTrack.h>
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace torsion::core {
+
+/// How stripe widths are estimated.
+enum class StripeCorrection { None, Local, PerRevolution };
+
+/// The angular geometry of a tape: width of each stripe, stripe 0 = butt joint.
+struct StripeGeometry
+{
+    std::vector<double> width_rad; ///< N widths [rad], sum = 2 pi
+};
+
+struct PulseDecoderOptions
+{
+    int stripesPerRevolution = 0; ///< N (metadata pulses_per_rev_<channel>); required, >= 4
+    StripeCorrection correction = StripeCorrection::Local;
+    /// Use this geometry instead of estimating one (e.g. from a calibration record). Its size
+    /// must equal stripesPerRevolution; the joint is still used to find stripe 0.
+    std::optional<StripeGeometry> geometry;
+    /// An interval whose ratio to the local expectation differs from 1 by more than this is
+    /// "odd" (joint, missing or extra edge). Stripe-width errors must stay well below it.
+    double oddIntervalThreshold = 0.25;
+    /// Half width (in intervals) of the local quadratic fit of StripeCorrection::Local.
+    int halfWindow = 4;
+    /// Refuse to repair when more than this fraction of the edges would need a repair.
+    double maxRepairFraction = 0.001;
+    /// Minimum number of complete revolutions for geometry estimation (fewer: ComputationError
+    /// unless correction == None or geometry is given).
+    int minRevolutions = 8;
+};
+
+/// What was found in the pulse train.
+struct PulseDecodeResult
+{
+    AngleTrack track;        ///< one sample per (repaired) edge; warnings collected here
+    StripeGeometry geometry; ///< estimated (or given) widths, stripe 0 = joint
+    bool jointFound = false; ///< false: stripe 0 is the first edge's stripe (warning issued)
+    double jointRelativeWidth = 1.0; ///< width of the joint stripe / nominal width
+    int missingEdgesInserted = 0;
+    int extraEdgesRemoved = 0;
+    int revolutions = 0; ///< complete revolutions in the record
+};
+
+/// Decodes edge time stamps [s] (strictly increasing) into a rotation angle history.
+/// Throws InputError (field "edges_s", the offending index) for non-finite or non-increasing
+/// times or too few edges (< 3 revolutions), and ComputationError (edge index and time in the
+/// message) when an anomaly cannot be repaired. Every repair and assumption is a SignalWarning
+/// in result.track.warnings.
+[[nodiscard]] PulseDecodeResult decodePulses(std::span<const double> edges_s,
+                                             const PulseDecoderOptions &options);
+
+} // namespace torsion::core
