@@ -24,6 +24,14 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/signal/AngleResampler.h
     include/torsion/core/signal/RealFft.h
     include/torsion/core/signal/OrderAnalysis.h
+    src/signal/SignalDetail.h
+    src/signal/AngleTrack.cpp
+    src/signal/PulseDecoder.cpp
+    src/signal/SyntheticPulses.cpp
+    src/signal/TorsionalDisplacement.cpp
+    src/signal/AngleResampler.cpp
+    src/signal/RealFft.cpp
+    src/signal/OrderAnalysis.cpp
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------

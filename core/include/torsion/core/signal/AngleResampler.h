@@ -5,9 +5,9 @@
 // theta_m = firstBoundary + j * cycleAngle / samplesPerCycle (see MeanRotation), for the whole
 // cycles only (a record that is not a whole number of cycles loses its partial cycles at both
 // ends). Each channel's displacement at those instants is phi(t_j) = theta(t_j) - theta_m(t_j),
-// theta(t_j) by cubic Hermite interpolation of the channel's own angle track. Over K whole cycles
-// order n (per revolution) completes exactly n * K * cycleAngle / (2 pi) periods, so every half
-// order of a 4-stroke engine (cycleAngle = 4 pi) lands on the exact DFT bin 2 n K.
+// theta(t_j) by four-point Lagrange (cubic) interpolation of the channel's own angle track. Over K
+// whole cycles order n (per revolution) completes exactly n * K * cycleAngle / (2 pi) periods, so
+// every half order of a 4-stroke engine (cycleAngle = 4 pi) lands on the exact DFT bin 2 n K.
 //
 // Two-point method: casing and ring are resampled at the SAME instants t_j, both relative to the
 // SAME mean rotation (the reference, normally the casing), so arg(Phi_ring) - arg(Phi_casing) is
@@ -38,6 +38,7 @@ struct AngleDomainSignal
     double cycleAngle_rad = 4.0 * std::numbers::pi;
     int samplesPerCycle = 0;
     double startAngle_rad = 0.0;          ///< theta_m of sample 0 (a multiple of cycleAngle)
+    double endTime_s = 0.0;               ///< instant the last cycle ends (next boundary) [s]
     std::vector<double> time_s;           ///< t_j, sample instants [s]
     std::vector<double> displacement_rad; ///< phi(t_j) [rad], relative to the reference
     std::vector<SignalWarning> warnings;

@@ -53,7 +53,7 @@ struct SyntheticPulseTrain
                                                    double t1_s,
                                                    const SyntheticTapeOptions &options);
 
-/// The same for a sampled rotation history (interpolated by monotone piecewise cubic Hermite
+/// The same for a sampled rotation history (interpolated by four-point Lagrange (cubic)
 /// between samples; edges only inside [track.time_s.front(), track.time_s.back()]).
 [[nodiscard]] SyntheticPulseTrain synthesizePulses(const AngleTrack &track,
                                                    const SyntheticTapeOptions &options);

@@ -5,11 +5,11 @@
 // the cycle boundaries theta = k * cycleAngle (whole engine cycles, 4 pi for a 4-stroke engine;
 // found by cubic interpolation of the track). theta_m is the smooth curve through the points
 // (T_k, k * cycleAngle): the inverse t_m(theta) is a piecewise cubic Hermite in theta with
-// slopes from three-point differences of the knots (exact for constant speed and for constant
-// acceleration), so a run-up's changing speed is removed cycle by cycle and never leaks a
-// parabola into the orders. Because the knots are one whole cycle apart, every half order has
-// the same phase at each knot: the displacement at the knots is a constant (DC), i.e. forcing
-// phi(T_k) to the knot value only removes the order-0 term.
+// slopes from five-point differences of the knots (exact for constant speed, fourth-order
+// accurate for a smoothly changing one), so a run-up's changing speed is removed cycle by cycle
+// and never leaks a parabola into the orders. Because the knots are one whole cycle apart, every
+// half order has the same phase at each knot: the displacement at the knots is a constant (DC),
+// i.e. forcing phi(T_k) to the knot value only removes the order-0 term.
 //
 // phi(t) = theta(t) - theta_m(t) (the drift-free torsional displacement of Eq. step 3).
 // Thread-safety: immutable after construction, all members const: safe to share.
@@ -75,8 +75,8 @@ torsionalDisplacement(const AngleTrack &track, double cycleAngle_rad = 4.0 * std
 [[nodiscard]] DisplacementTrack torsionalDisplacement(const AngleTrack &track,
                                                       const MeanRotation &reference);
 
-/// Value of a monotonic angle track at time t by piecewise cubic Hermite interpolation
-/// (slopes from three-point non-uniform differences; fourth-order accurate). `hint` is an index
+/// Value of a monotonic angle track at time t by four-point Lagrange (cubic) interpolation
+/// (points i-1 .. i+2 around the interval; fourth-order accurate). `hint` is an index
 /// to start the search from (returns the interval used, for sequential calls). t must lie in
 /// [time_s.front(), time_s.back()].
 [[nodiscard]] double interpolateAngle(const AngleTrack &track, double time_s, std::size_t &hint);

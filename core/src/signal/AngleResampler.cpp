@@ -1,0 +1,173 @@
+#include <torsion/core/signal/AngleResampler.h>
+
+#include "SignalDetail.h"
+
+#include <torsion/core/Error.h>
+
+#include <bit>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace torsion::core {
+
+int chooseSamplesPerCycle(double maxOrder, double cycleAngle_rad)
+{
+    if (!std::isfinite(maxOrder) || !(maxOrder > 0.0))
+        throw InputError(InputLocation{{}, 0, 0, "maxOrder"}, "expected a positive highest order");
+    const double revsPerCycle = cycleAngle_rad / (2.0 * std::numbers::pi);
+    const double needed = 8.0 * maxOrder * revsPerCycle;
+    if (needed > 1 << 20)
+        throw InputError(InputLocation{{}, 0, 0, "maxOrder"},
+                         "highest order " + std::to_string(maxOrder) + " is unreasonably high");
+    const auto n = std::bit_ceil(static_cast<unsigned>(std::ceil(needed)));
+    return static_cast<int>(std::max(16u, n));
+}
+
+namespace {
+
+int resolveSamplesPerCycle(const ResampleOptions &options)
+{
+    if (!std::isfinite(options.cycleAngle_rad) || !(options.cycleAngle_rad > 0.0))
+        throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
+                         "expected a positive cycle angle (4 pi for a 4-stroke engine)");
+    if (options.samplesPerCycle == 0)
+        return chooseSamplesPerCycle(options.maxOrder, options.cycleAngle_rad);
+    if (options.samplesPerCycle < 4 ||
+        !std::has_single_bit(static_cast<unsigned>(options.samplesPerCycle)))
+        throw InputError(InputLocation{{}, 0, 0, "samplesPerCycle"},
+                         "expected a power of two >= 4 samples per cycle, found " +
+                             std::to_string(options.samplesPerCycle));
+    const double revsPerCycle = options.cycleAngle_rad / (2.0 * std::numbers::pi);
+    const double nyquistOrder = 0.5 * options.samplesPerCycle / revsPerCycle;
+    if (!(options.maxOrder < nyquistOrder))
+        throw InputError(InputLocation{{}, 0, 0, "samplesPerCycle"},
+                         std::to_string(options.samplesPerCycle) +
+                             " samples per cycle put the Nyquist limit at order " +
+                             std::to_string(nyquistOrder) + ", not above the highest order " +
+                             std::to_string(options.maxOrder));
+    return options.samplesPerCycle;
+}
+
+// Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`.
+void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd, int perCycle,
+                  AngleDomainSignal &out)
+{
+    const double step = ref.cycleAngle_rad() / perCycle;
+    const std::size_t n = (kEnd - kBegin) * static_cast<std::size_t>(perCycle);
+    out.time_s.resize(n);
+    const double a0 = ref.firstBoundary_rad() + static_cast<double>(kBegin) * ref.cycleAngle_rad();
+    out.startAngle_rad = a0;
+    out.endTime_s = ref.boundaryTimes_s()[kEnd];
+    for (std::size_t j = 0; j < n; ++j)
+        out.time_s[j] = ref.timeAt(a0 + static_cast<double>(j) * step);
+}
+
+void fillDisplacement(const AngleTrack &track, AngleDomainSignal &out)
+{
+    const std::span<const double> t(track.time_s), y(track.angle_rad);
+    const double step = out.cycleAngle_rad / out.samplesPerCycle;
+    out.displacement_rad.resize(out.time_s.size());
+    std::size_t hint = 0;
+    for (std::size_t j = 0; j < out.time_s.size(); ++j) {
+        const double tj = out.time_s[j];
+        hint = detail::locate(t, tj, hint);
+        out.displacement_rad[j] = detail::lagrange4(t, y, hint, tj) -
+                                  (out.startAngle_rad + static_cast<double>(j) * step);
+    }
+}
+
+// Whole reference cycles [kBegin, kEnd) whose boundary times lie inside [tFront, tBack].
+std::pair<std::size_t, std::size_t> cyclesInside(const MeanRotation &ref, double tFront,
+                                                 double tBack)
+{
+    const std::vector<double> &T = ref.boundaryTimes_s();
+    std::size_t kBegin = 0;
+    while (kBegin < T.size() && T[kBegin] < tFront)
+        ++kBegin;
+    std::size_t kEnd = T.size();
+    while (kEnd > kBegin && T[kEnd - 1] > tBack)
+        --kEnd;
+    // kEnd is one past the last usable boundary: cycles are [kBegin, kEnd - 1).
+    if (kEnd <= kBegin + 1)
+        throw ComputationError("angle resampling: the channels have no whole engine cycle in "
+                               "common (from t = " +
+                               std::to_string(tFront) + " s to " + std::to_string(tBack) + " s)");
+    return {kBegin, kEnd - 1};
+}
+
+void noteTruncation(const AngleTrack &track, const MeanRotation &ref, std::size_t kEnd,
+                    AngleDomainSignal &out)
+{
+    const double tStart = out.time_s.front();
+    const double tEnd = ref.boundaryTimes_s()[kEnd];
+    const double unused = (tStart - track.time_s.front()) + (track.time_s.back() - tEnd);
+    if (unused > 1e-9 * (tEnd - tStart)) {
+        out.warnings.push_back(SignalWarning{
+            -1, tStart,
+            "only whole engine cycles are analysed: " + std::to_string(out.cycleCount()) +
+                " cycles from t = " + std::to_string(tStart) + " s to " + std::to_string(tEnd) +
+                " s; " + std::to_string(unused) +
+                " s of partial cycles at the ends of the record are not used"});
+    }
+}
+
+} // namespace
+
+AngleDomainSignal resampleToAngle(const AngleTrack &track, const MeanRotation &reference,
+                                  const ResampleOptions &options)
+{
+    detail::requireValidTrack(track);
+    const int perCycle = resolveSamplesPerCycle(options);
+    if (std::abs(options.cycleAngle_rad - reference.cycleAngle_rad()) >
+        1e-12 * reference.cycleAngle_rad())
+        throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
+                         "the options' cycle angle differs from the reference's");
+    AngleDomainSignal out;
+    out.cycleAngle_rad = reference.cycleAngle_rad();
+    out.samplesPerCycle = perCycle;
+    const auto [kBegin, kEnd] = cyclesInside(reference, track.time_s.front(), track.time_s.back());
+    fillInstants(reference, kBegin, kEnd, perCycle, out);
+    fillDisplacement(track, out);
+    noteTruncation(track, reference, kEnd, out);
+    out.warnings.insert(out.warnings.begin(), track.warnings.begin(), track.warnings.end());
+    return out;
+}
+
+AngleDomainSignal resampleToAngle(const AngleTrack &track, const ResampleOptions &options)
+{
+    resolveSamplesPerCycle(options); // validate before the heavier work
+    const MeanRotation reference(track, options.cycleAngle_rad);
+    return resampleToAngle(track, reference, options);
+}
+
+TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTrack &ring,
+                                         const ResampleOptions &options)
+{
+    detail::requireValidTrack(ring);
+    const int perCycle = resolveSamplesPerCycle(options);
+    const MeanRotation reference(casing, options.cycleAngle_rad);
+    const double tFront = std::max(casing.time_s.front(), ring.time_s.front());
+    const double tBack = std::min(casing.time_s.back(), ring.time_s.back());
+    const auto [kBegin, kEnd] = cyclesInside(reference, tFront, tBack);
+
+    TwoChannelAngleSignal out;
+    out.casing.cycleAngle_rad = reference.cycleAngle_rad();
+    out.casing.samplesPerCycle = perCycle;
+    fillInstants(reference, kBegin, kEnd, perCycle, out.casing);
+    out.ring.cycleAngle_rad = out.casing.cycleAngle_rad;
+    out.ring.samplesPerCycle = perCycle;
+    out.ring.startAngle_rad = out.casing.startAngle_rad;
+    out.ring.time_s = out.casing.time_s;
+    out.ring.endTime_s = out.casing.endTime_s;
+    fillDisplacement(casing, out.casing);
+    fillDisplacement(ring, out.ring);
+    noteTruncation(casing, reference, kEnd, out.casing);
+    noteTruncation(ring, reference, kEnd, out.ring);
+    out.casing.warnings.insert(out.casing.warnings.begin(), casing.warnings.begin(),
+                               casing.warnings.end());
+    out.ring.warnings.insert(out.ring.warnings.begin(), ring.warnings.begin(), ring.warnings.end());
+    return out;
+}
+
+} // namespace torsion::core

@@ -1,0 +1,403 @@
+#include <torsion/core/signal/PulseDecoder.h>
+
+#include "SignalDetail.h"
+
+#include <torsion/core/Error.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace torsion::core {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+std::string fmt(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+std::string where(std::size_t edge, double t)
+{
+    return "edge " + std::to_string(edge) + " (t = " + fmt(t) + " s)";
+}
+
+// Ratio of every interval to its local expectation. Fast path: mean of the two intervals either
+// side; where that is not clearly normal, or next to an odd interval, the median of the three
+// either side (robust to one or two anomalies in the neighbourhood).
+std::vector<double> localRatios(const std::vector<double> &d, double threshold)
+{
+    const std::size_t n = d.size();
+    std::vector<double> q(n);
+    auto median = [&](std::size_t i) {
+        std::array<double, 6> v{};
+        std::size_t m = 0;
+        for (std::size_t k = 1; k <= 3; ++k) {
+            if (i >= k)
+                v[m++] = d[i - k];
+            if (i + k < n)
+                v[m++] = d[i + k];
+        }
+        std::sort(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m));
+        return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        double e;
+        if (i >= 2 && i + 2 < n)
+            e = 0.25 * (d[i - 2] + d[i - 1] + d[i + 1] + d[i + 2]);
+        else
+            e = median(i);
+        double r = d[i] / e;
+        if (std::abs(r - 1.0) > 0.5 * threshold)
+            r = d[i] / median(i);
+        q[i] = r;
+    }
+    // Next to an odd interval the fast path may have been fooled: redo with the median.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (std::abs(q[i] - 1.0) <= threshold)
+            continue;
+        const std::size_t lo = i >= 3 ? i - 3 : 0, hi = std::min(n - 1, i + 3);
+        for (std::size_t k = lo; k <= hi; ++k)
+            if (k != i && std::abs(q[k] - 1.0) <= threshold)
+                q[k] = d[k] / median(k);
+    }
+    return q;
+}
+
+struct JointEstimate
+{
+    bool detected = false;
+    std::size_t residue = 0; ///< interval index mod N of the joint
+    double ratio = 1.0;      ///< q of the joint interval
+};
+
+// Residue class (mod N) whose median ratio deviates most from 1, over up to `maxRevs`
+// revolutions spread across the record; a joint when it stands out of the other residues.
+JointEstimate findJoint(const std::vector<double> &q, std::size_t firstInterval,
+                        std::size_t intervals, int N, std::size_t maxRevs)
+{
+    JointEstimate j;
+    const std::size_t revs = intervals / static_cast<std::size_t>(N);
+    if (revs < 2)
+        return j;
+    const std::size_t use = std::min(revs, maxRevs);
+    std::vector<double> med(static_cast<std::size_t>(N));
+    std::vector<double> vals(use);
+    for (int r = 0; r < N; ++r) {
+        for (std::size_t k = 0; k < use; ++k) {
+            const std::size_t rev = use == revs ? k : k * revs / use;
+            vals[k] =
+                q[firstInterval + rev * static_cast<std::size_t>(N) + static_cast<std::size_t>(r)];
+        }
+        std::nth_element(vals.begin(), vals.begin() + static_cast<std::ptrdiff_t>(use / 2),
+                         vals.end());
+        med[static_cast<std::size_t>(r)] = vals[use / 2];
+    }
+    std::size_t best = 0;
+    for (std::size_t r = 1; r < med.size(); ++r)
+        if (std::abs(med[r] - 1.0) > std::abs(med[best] - 1.0))
+            best = r;
+    std::vector<double> dev;
+    for (std::size_t r = 0; r < med.size(); ++r)
+        if (r != best)
+            dev.push_back(std::abs(med[r] - 1.0));
+    std::nth_element(dev.begin(), dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2),
+                     dev.end());
+    const double typical = dev[dev.size() / 2];
+    const double jump = std::abs(med[best] - 1.0);
+    j.detected = jump > 0.03 && jump > 8.0 * typical;
+    j.residue = (best + firstInterval) % static_cast<std::size_t>(N);
+    j.ratio = med[best];
+    return j;
+}
+
+// Quadratic Savitzky-Golay smoothing weights, half width m.
+std::vector<double> savitzkyGolay(int m)
+{
+    std::vector<double> w(static_cast<std::size_t>(2 * m + 1));
+    const double md = m;
+    const double den = (2 * md + 1) * (4 * md * md + 4 * md - 3);
+    for (int k = -m; k <= m; ++k)
+        w[static_cast<std::size_t>(k + m)] =
+            (3.0 * (3 * md * md + 3 * md - 1) - 15.0 * k * k) / den;
+    return w;
+}
+
+} // namespace
+
+PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
+{
+    const int N = o.stripesPerRevolution;
+    if (N < 4)
+        throw InputError(InputLocation{{}, 0, 0, "pulses_per_rev"},
+                         "expected at least 4 stripes per revolution, found " + std::to_string(N));
+    if (!(o.oddIntervalThreshold > 0.05 && o.oddIntervalThreshold < 0.45))
+        throw InputError(InputLocation{{}, 0, 0, "oddIntervalThreshold"},
+                         "expected a threshold between 0.05 and 0.45");
+    if (o.halfWindow < 2 || 2 * o.halfWindow + 1 > N)
+        throw InputError(InputLocation{{}, 0, 0, "halfWindow"},
+                         "expected 2 <= halfWindow and 2 * halfWindow + 1 <= stripes");
+    if (o.geometry && o.geometry->width_rad.size() != static_cast<std::size_t>(N))
+        throw InputError(InputLocation{{}, 0, 0, "geometry"},
+                         "the given stripe geometry has " +
+                             std::to_string(o.geometry->width_rad.size()) + " stripes, expected " +
+                             std::to_string(N));
+    detail::requireIncreasing(edges_s, "edges_s");
+    const std::size_t nStripes = static_cast<std::size_t>(N);
+    if (edges_s.size() < 3 * nStripes + 1)
+        throw InputError(InputLocation{{}, 0, 0, "edges_s"},
+                         std::to_string(edges_s.size()) +
+                             " edges are fewer than 3 revolutions of " + std::to_string(N) +
+                             " stripes");
+    const double thr = o.oddIntervalThreshold;
+
+    PulseDecodeResult result;
+    std::vector<SignalWarning> &warnings = result.track.warnings;
+
+    // --- 1. ratios to the local expectation on the raw train ---------------------------------
+    std::vector<double> d(edges_s.size() - 1);
+    for (std::size_t i = 0; i < d.size(); ++i)
+        d[i] = edges_s[i + 1] - edges_s[i];
+    std::vector<double> q = localRatios(d, thr);
+
+    // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
+    const JointEstimate rawJoint =
+        findJoint(q, 0, std::min<std::size_t>(d.size(), 64 * nStripes), N, 64);
+    const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
+    const double qj = rawJoint.ratio;
+
+    // --- 3. repair walk ---------------------------------------------------------------------
+    std::vector<double> t;
+    t.reserve(edges_s.size() + 16);
+    t.push_back(edges_s[0]);
+    std::size_t repairs = 0;
+    const std::size_t maxRepairs =
+        static_cast<std::size_t>(o.maxRepairFraction * static_cast<double>(edges_s.size())) + 2;
+    auto countRepair = [&](std::size_t edge) {
+        if (++repairs > maxRepairs)
+            throw ComputationError(
+                "pulse train: more than " + std::to_string(maxRepairs) +
+                " edges need repair (the last at " + where(edge, edges_s[edge]) +
+                "); this is not a tape signal with a few glitches: check the sensor, the "
+                "trigger level and pulses_per_rev");
+    };
+    auto isOdd = [&](std::size_t i) { return std::abs(q[i] - 1.0) > thr; };
+    auto jointLike = [&](double r) { return jointBig && std::abs(r - qj) < 0.5 * thr; };
+    // Raw index of the next joint-like odd interval after i (or npos).
+    auto nextJointRaw = [&](std::size_t i) {
+        for (std::size_t k = i + 1; k < q.size() && k < i + 2 * nStripes + 2; ++k)
+            if (isOdd(k) && jointLike(q[k]))
+                return k;
+        return std::string::npos;
+    };
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        if (!isOdd(i) || jointLike(q[i])) {
+            t.push_back(edges_s[i + 1]);
+            continue;
+        }
+        const double r = q[i];
+        const double m = std::round(r);
+        if (m >= 2.0 && m <= 4.0 && std::abs(r - m) < thr) {
+            // (m - 1) missing edges of normal stripes: equal splits.
+            const auto missing = static_cast<int>(m) - 1;
+            for (int k = 1; k <= missing; ++k)
+                t.push_back(edges_s[i] + d[i] * k / m);
+            t.push_back(edges_s[i + 1]);
+            for (int k = 0; k < missing; ++k)
+                countRepair(i + 1);
+            result.missingEdgesInserted += missing;
+            warnings.push_back(SignalWarning{
+                static_cast<std::int64_t>(i + 1), edges_s[i],
+                "pulse train: " + std::to_string(missing) + " missing edge(s) inserted after " +
+                    where(i, edges_s[i]) + " (interval " + fmt(r) + " x the local one)"});
+            continue;
+        }
+        if (jointBig && std::abs(r - (1.0 + qj)) < thr) {
+            // A missing edge next to the joint: which part comes first follows from the next
+            // joint's distance (N - 1 raw intervals if the joint is the first part, N if second).
+            const std::size_t nj = nextJointRaw(i);
+            double frac;
+            if (nj != std::string::npos && nj - i == nStripes - 1)
+                frac = qj / (1.0 + qj);
+            else if (nj != std::string::npos && nj - i == nStripes)
+                frac = 1.0 / (1.0 + qj);
+            else
+                throw ComputationError("pulse train: interval after " + where(i, edges_s[i]) +
+                                       " looks like the butt joint merged with a neighbour, but "
+                                       "the next joint is not where the tape says it must be");
+            t.push_back(edges_s[i] + frac * d[i]);
+            t.push_back(edges_s[i + 1]);
+            countRepair(i + 1);
+            ++result.missingEdgesInserted;
+            warnings.push_back(
+                SignalWarning{static_cast<std::int64_t>(i + 1), edges_s[i],
+                              "pulse train: missing edge next to the butt joint inserted after " +
+                                  where(i, edges_s[i])});
+            continue;
+        }
+        if (i + 1 < d.size() && isOdd(i + 1)) {
+            const double sum = r + q[i + 1];
+            if (std::abs(sum - 1.0) < thr || jointLike(sum)) {
+                // Spurious edge i + 1 splitting one stripe: drop it.
+                t.push_back(edges_s[i + 2]);
+                countRepair(i + 1);
+                ++result.extraEdgesRemoved;
+                warnings.push_back(SignalWarning{
+                    static_cast<std::int64_t>(i + 1), edges_s[i + 1],
+                    "pulse train: extra edge removed at " + where(i + 1, edges_s[i + 1]) +
+                        " (it split one stripe into " + fmt(r) + " + " + fmt(q[i + 1]) + ")"});
+                ++i;
+                continue;
+            }
+        }
+        throw ComputationError("pulse train: the interval after " + where(i, edges_s[i]) + " is " +
+                               fmt(r) +
+                               " x the local interval and cannot be explained by the butt joint, "
+                               "a missing edge or an extra edge");
+    }
+    if (t.size() < 3 * nStripes + 1)
+        throw ComputationError("pulse train: fewer than 3 revolutions left after repairs");
+
+    // --- 4. the joint (stripe 0) on the repaired train --------------------------------------
+    const std::size_t nInt = t.size() - 1;
+    d.resize(nInt);
+    for (std::size_t i = 0; i < nInt; ++i)
+        d[i] = t[i + 1] - t[i];
+    q = localRatios(d, thr);
+    const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
+    std::size_t j0 = 0;
+    if (joint.detected) {
+        j0 = joint.residue;
+        result.jointFound = true;
+        result.jointRelativeWidth = joint.ratio;
+        if (jointBig) {
+            // Consistency: every joint occurrence must sit on the schedule.
+            for (std::size_t i = j0; i < nInt; i += nStripes)
+                if (!(std::abs(q[i] - qj) < thr))
+                    throw ComputationError(
+                        "pulse train: the butt joint is missing from its place at " +
+                        where(i, t[i]) +
+                        " (repaired numbering); the edge count between joints is wrong");
+        }
+    } else {
+        warnings.push_back(SignalWarning{
+            -1, t[0],
+            "pulse train: no butt joint recurring every " + std::to_string(N) +
+                " intervals was found; stripe 0 is the first edge's stripe, so the angle origin "
+                "(and order phases) refer to the first edge. If the tape has a joint, check "
+                "pulses_per_rev"});
+    }
+    auto stripeOf = [&](std::size_t i) {
+        const std::size_t k = (i + nStripes - j0 % nStripes) % nStripes;
+        return k;
+    };
+    result.revolutions = static_cast<int>((nInt - j0) / nStripes);
+
+    // --- 5. stripe geometry -------------------------------------------------------------------
+    std::vector<double> g(nStripes, 1.0);
+    if (o.geometry) {
+        for (std::size_t s = 0; s < nStripes; ++s) {
+            const double w = o.geometry->width_rad[s];
+            if (!std::isfinite(w) || !(w > 0.0))
+                throw InputError(InputLocation{{}, 0, 0, "geometry"},
+                                 "stripe width " + std::to_string(s) + " is not positive");
+            g[s] = w;
+        }
+    } else if (o.correction != StripeCorrection::None) {
+        if (result.revolutions < o.minRevolutions)
+            throw ComputationError("stripe geometry: " + std::to_string(result.revolutions) +
+                                   " complete revolutions, at least " +
+                                   std::to_string(o.minRevolutions) + " are needed to average");
+        if (o.correction == StripeCorrection::PerRevolution) {
+            std::vector<double> sum(nStripes, 0.0);
+            std::size_t revs = 0;
+            for (std::size_t start = j0; start + nStripes <= nInt; start += nStripes, ++revs) {
+                const double T = t[start + nStripes] - t[start];
+                for (std::size_t s = 0; s < nStripes; ++s)
+                    sum[s] += d[start + s] / T;
+            }
+            for (std::size_t s = 0; s < nStripes; ++s)
+                g[s] = sum[s] * static_cast<double>(N) / static_cast<double>(revs);
+            warnings.push_back(SignalWarning{
+                -1, t[0],
+                "stripe geometry averaged per revolution: this also removes the "
+                "revolution-synchronous (integer-order) part of the vibration averaged over "
+                "the record; use it on a calibration record"});
+        } else {
+            if (joint.detected)
+                g[0] = joint.ratio;
+            const std::vector<double> w = savitzkyGolay(o.halfWindow);
+            const auto hw = static_cast<std::size_t>(o.halfWindow);
+            const double w0 = w[hw];
+            std::vector<double> c(nInt), sum(nStripes), inv(nStripes);
+            std::vector<std::size_t> count(nStripes);
+            for (int iteration = 0; iteration < 4; ++iteration) {
+                for (std::size_t s = 0; s < nStripes; ++s)
+                    inv[s] = 1.0 / g[s];
+                std::size_t s = stripeOf(0);
+                for (std::size_t i = 0; i < nInt; ++i) {
+                    c[i] = d[i] * inv[s];
+                    if (++s == nStripes)
+                        s = 0;
+                }
+                std::fill(sum.begin(), sum.end(), 0.0);
+                std::fill(count.begin(), count.end(), 0);
+                s = stripeOf(hw);
+                for (std::size_t i = hw; i + hw < nInt; ++i) {
+                    double smooth = 0.0;
+                    const double *ci = c.data() + (i - hw);
+                    for (std::size_t k = 0; k < w.size(); ++k)
+                        smooth += w[k] * ci[k];
+                    sum[s] += c[i] / smooth;
+                    ++count[s];
+                    if (++s == nStripes)
+                        s = 0;
+                }
+                double mean = 0.0;
+                for (std::size_t k = 0; k < nStripes; ++k) {
+                    const double ratio = sum[k] / static_cast<double>(count[k]);
+                    g[k] *= 1.0 + (ratio - 1.0) / (1.0 - w0);
+                    mean += g[k];
+                }
+                mean /= static_cast<double>(N);
+                for (double &gk : g)
+                    gk /= mean;
+            }
+        }
+    } else if (joint.detected) {
+        g[0] = joint.ratio; // correction None: equal stripes, but the joint is too obvious
+    }
+    double total = 0.0;
+    for (double gk : g)
+        total += gk;
+    result.geometry.width_rad.resize(nStripes);
+    std::vector<double> startAngle(nStripes);
+    double acc = 0.0;
+    for (std::size_t s = 0; s < nStripes; ++s) {
+        result.geometry.width_rad[s] = kTwoPi * g[s] / total;
+        startAngle[s] = acc;
+        acc += result.geometry.width_rad[s];
+    }
+
+    // --- 6. angle at every edge -------------------------------------------------------------
+    result.track.time_s = std::move(t);
+    result.track.angle_rad.resize(result.track.time_s.size());
+    // Revolution of edge e: floor((e - j0) / N) + 1 when edges precede the first joint, so that
+    // the first edge's angle lies in [0, 2 pi).
+    const std::size_t shift = j0 % nStripes == 0 ? 0 : nStripes - j0 % nStripes;
+    for (std::size_t e = 0; e < result.track.time_s.size(); ++e) {
+        const std::size_t k = e + shift;
+        const std::size_t rev = k / nStripes;
+        result.track.angle_rad[e] = kTwoPi * static_cast<double>(rev) + startAngle[k % nStripes];
+    }
+    return result;
+}
+
+} // namespace torsion::core

@@ -1,0 +1,179 @@
+#include <torsion/core/signal/TorsionalDisplacement.h>
+
+#include "SignalDetail.h"
+
+#include <torsion/core/Error.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace torsion::core {
+
+double interpolateAngle(const AngleTrack &track, double time_s, std::size_t &hint)
+{
+    const std::span<const double> t(track.time_s), y(track.angle_rad);
+    hint = detail::locate(t, time_s, hint);
+    return detail::lagrange4(t, y, hint, time_s);
+}
+
+namespace {
+
+// Time at which the track reaches angle a (the track is strictly increasing in both): locate
+// the edge interval by bisection on the angles, then Newton on the Lagrange interpolant.
+double timeOfAngle(const AngleTrack &track, double a)
+{
+    const std::span<const double> t(track.time_s), y(track.angle_rad);
+    const std::size_t i = detail::locate(y, a, 0);
+    // Initial guess linear, then secant/Newton on the four-point interpolant; bracketed.
+    double lo = t[i], hi = t[i + 1];
+    double x = t[i] + (a - y[i]) / (y[i + 1] - y[i]) * (t[i + 1] - t[i]);
+    x = std::clamp(x, lo, hi);
+    std::size_t hint = i;
+    for (int it = 0; it < 30; ++it) {
+        const double f = detail::lagrange4(t, y, i, x) - a;
+        if (f > 0.0)
+            hi = x;
+        else
+            lo = x;
+        const double eps = 1e-7 * (t[i + 1] - t[i]);
+        const double fp =
+            (detail::lagrange4(t, y, i, x + eps) - detail::lagrange4(t, y, i, x - eps)) /
+            (2.0 * eps);
+        double next = fp > 0.0 ? x - f / fp : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        if (std::abs(next - x) <= 1e-15 * std::max(1.0, std::abs(x)) + 1e-18) {
+            x = next;
+            break;
+        }
+        x = next;
+    }
+    (void)hint;
+    return x;
+}
+
+} // namespace
+
+MeanRotation::MeanRotation(const AngleTrack &track, double cycleAngle_rad)
+    : m_cycleAngle(cycleAngle_rad)
+{
+    if (!std::isfinite(cycleAngle_rad) || !(cycleAngle_rad > 0.0))
+        throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
+                         "expected a positive cycle angle (4 pi for a 4-stroke engine)");
+    detail::requireValidTrack(track);
+    const double a0 = track.angle_rad.front(), a1 = track.angle_rad.back();
+    const double kFirst = std::ceil(a0 / cycleAngle_rad - 1e-12);
+    const double kLast = std::floor(a1 / cycleAngle_rad + 1e-12);
+    if (kLast - kFirst < 2.0)
+        throw ComputationError(
+            "mean rotation: the record covers " + std::to_string((a1 - a0) / cycleAngle_rad) +
+            " engine cycles from t = " + std::to_string(track.time_s.front()) + " s to " +
+            std::to_string(track.time_s.back()) + " s; at least 2 whole cycles are needed");
+    m_firstBoundary = kFirst * cycleAngle_rad;
+    const auto count = static_cast<std::size_t>(kLast - kFirst) + 1;
+    m_knots_s.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double a =
+            std::clamp(m_firstBoundary + static_cast<double>(k) * cycleAngle_rad, a0, a1);
+        m_knots_s[k] = timeOfAngle(track, a);
+    }
+    // dt/dtheta at the knots: five-point centred differences (fourth order) inside, three-point
+    // one-sided / centred near the ends. The knots are equally spaced in angle.
+    m_slope.resize(count);
+    const double h = cycleAngle_rad;
+    const std::vector<double> &T = m_knots_s;
+    for (std::size_t k = 0; k < count; ++k) {
+        if (count == 2) {
+            m_slope[k] = (T[1] - T[0]) / h;
+        } else if (k >= 2 && k + 2 < count) {
+            m_slope[k] = (T[k - 2] - 8.0 * T[k - 1] + 8.0 * T[k + 1] - T[k + 2]) / (12.0 * h);
+        } else if (k == 0) {
+            m_slope[k] = (-3.0 * T[0] + 4.0 * T[1] - T[2]) / (2.0 * h);
+        } else if (k == count - 1) {
+            m_slope[k] = (3.0 * T[k] - 4.0 * T[k - 1] + T[k - 2]) / (2.0 * h);
+        } else {
+            m_slope[k] = (T[k + 1] - T[k - 1]) / (2.0 * h);
+        }
+        if (!(m_slope[k] > 0.0))
+            throw ComputationError(
+                "mean rotation: the speed is not positive near t = " + std::to_string(T[k]) + " s");
+    }
+}
+
+double MeanRotation::timeAt(double meanAngle_rad) const
+{
+    const double u = (meanAngle_rad - m_firstBoundary) / m_cycleAngle;
+    const double last = static_cast<double>(m_knots_s.size() - 1);
+    if (!(u >= -1e-9 && u <= last + 1e-9))
+        throw InputError(InputLocation{{}, 0, 0, "meanAngle_rad"},
+                         "mean angle " + std::to_string(meanAngle_rad) +
+                             " rad lies outside the whole cycles of the record");
+    auto k = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, last - 1.0));
+    const double s = u - static_cast<double>(k);
+    const double h = m_cycleAngle;
+    const double s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+                 h11 = s3 - s2;
+    return h00 * m_knots_s[k] + h10 * h * m_slope[k] + h01 * m_knots_s[k + 1] +
+           h11 * h * m_slope[k + 1];
+}
+
+double MeanRotation::angleAt(double time_s) const
+{
+    const std::vector<double> &T = m_knots_s;
+    if (!(time_s >= T.front() - 1e-12 && time_s <= T.back() + 1e-12))
+        throw InputError(InputLocation{{}, 0, 0, "time_s"},
+                         "time " + std::to_string(time_s) +
+                             " s lies outside the whole cycles of the reference");
+    const std::size_t k = detail::locate(T, time_s, 0);
+    const double a0 = m_firstBoundary + static_cast<double>(k) * m_cycleAngle;
+    // Newton on t_m(a) = time_s, starting from linear interpolation; t_m is monotonic.
+    double a = a0 + (time_s - T[k]) / (T[k + 1] - T[k]) * m_cycleAngle;
+    for (int it = 0; it < 20; ++it) {
+        const double s = std::clamp((a - a0) / m_cycleAngle, 0.0, 1.0);
+        const double s2 = s * s;
+        const double f = timeAt(a0 + s * m_cycleAngle) - time_s;
+        // d t / d a of the Hermite cubic.
+        const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s,
+                     d11 = 3 * s2 - 2 * s;
+        const double dt =
+            (d00 * T[k] + d01 * T[k + 1]) / m_cycleAngle + d10 * m_slope[k] + d11 * m_slope[k + 1];
+        const double step = f / dt;
+        a -= step;
+        if (std::abs(step) < 1e-14 * m_cycleAngle)
+            break;
+    }
+    return a;
+}
+
+double MeanRotation::meanSpeed_rad_s(std::size_t firstCycle, std::size_t lastCycle) const
+{
+    if (!(lastCycle > firstCycle) || lastCycle >= m_knots_s.size())
+        throw InputError(InputLocation{{}, 0, 0, "cycle"}, "invalid cycle range");
+    return m_cycleAngle * static_cast<double>(lastCycle - firstCycle) /
+           (m_knots_s[lastCycle] - m_knots_s[firstCycle]);
+}
+
+DisplacementTrack torsionalDisplacement(const AngleTrack &track, const MeanRotation &reference)
+{
+    detail::requireValidTrack(track);
+    DisplacementTrack out;
+    const std::vector<double> &T = reference.boundaryTimes_s();
+    out.meanSpeed_rad_s = reference.meanSpeed_rad_s(0, T.size() - 1);
+    for (std::size_t i = 0; i < track.size(); ++i) {
+        const double t = track.time_s[i];
+        if (t < T.front() || t > T.back())
+            continue;
+        out.time_s.push_back(t);
+        out.displacement_rad.push_back(track.angle_rad[i] - reference.angleAt(t));
+    }
+    return out;
+}
+
+DisplacementTrack torsionalDisplacement(const AngleTrack &track, double cycleAngle_rad)
+{
+    return torsionalDisplacement(track, MeanRotation(track, cycleAngle_rad));
+}
+
+} // namespace torsion::core
