@@ -30,13 +30,14 @@ struct Harmonic
     return phi;
 }
 
-/// Time T0 near 0 at which theta(t) = Omega t + phi(t) passes 0 (bisection).
-[[nodiscard]] inline double steadyZeroCrossing(const std::vector<Harmonic> &h, double omega)
+/// Time T0 near level/Omega at which theta(t) = Omega t + phi(t) passes `level` (bisection).
+[[nodiscard]] inline double steadyZeroCrossing(const std::vector<Harmonic> &h, double omega,
+                                               double level = 0.0)
 {
-    double lo = -0.5 / omega, hi = 0.5 / omega; // |phi| < 0.5 rad assumed
+    double lo = (level - 0.5) / omega, hi = (level + 0.5) / omega; // |phi| < 0.5 rad assumed
     for (int i = 0; i < 200; ++i) {
         const double mid = 0.5 * (lo + hi);
-        (omega * mid + steadyPhi(h, omega, mid) > 0.0 ? hi : lo) = mid;
+        (omega * mid + steadyPhi(h, omega, mid) > level ? hi : lo) = mid;
     }
     return 0.5 * (lo + hi);
 }
@@ -52,8 +53,7 @@ struct Harmonic
 /// samples per revolution over [0, duration].
 [[nodiscard]] inline core::AngleTrack steadyTrack(const std::vector<Harmonic> &h, double omega,
                                                   double duration_s, int samplesPerRev,
-                                                  double noise_rad = 0.0,
-                                                  std::uint64_t seed = 1)
+                                                  double noise_rad = 0.0, std::uint64_t seed = 1)
 {
     core::AngleTrack track;
     const double dt = 2.0 * std::numbers::pi / omega / samplesPerRev;

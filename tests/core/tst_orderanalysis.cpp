@@ -20,7 +20,7 @@ using torsion::test::Harmonic;
 namespace {
 
 const std::vector<Harmonic> kHarmonics{
-    {0.5, 5e-4, 1.0}, {3.0, 1e-3, 0.4}, {4.5, 4e-4, -1.2},
+    {0.5, 5e-4, 1.0}, {3.0, 1e-3, 0.4},   {4.5, 4e-4, -1.2},
     {6.0, 2e-4, 2.5}, {12.0, 1e-4, -2.9}, {24.0, 5e-5, 0.3},
 };
 
@@ -88,8 +88,8 @@ private slots:
         const AngleDomainSignal s = resampleToAngle(track, ro);
         // Whole cycles only, and the warning says so.
         const double c = 4.0 * std::numbers::pi;
-        const double expectedCycles = std::floor(track.angle_rad.back() / c) -
-                                      std::ceil(track.angle_rad.front() / c);
+        const double expectedCycles =
+            std::floor(track.angle_rad.back() / c) - std::ceil(track.angle_rad.front() / c);
         QCOMPARE(static_cast<double>(s.cycleCount()), expectedCycles);
         QVERIFY(!s.warnings.empty());
         const OrderSpectrum r = analyseOrders(s);
@@ -100,8 +100,8 @@ private slots:
             QVERIFY(k < r.orders.size());
             const std::complex<double> truth = torsion::test::steadyTruth(h, omega, t0);
             // Four-point interpolation error scales as (order * sample step)^4.
-            const double tol = 1e-9 + 2e-3 * h.amplitude_rad *
-                                          std::pow(h.order / 24.0 * 360.0 / samplesPerRev, 4);
+            const double tol =
+                1e-9 + 2e-3 * h.amplitude_rad * std::pow(h.order / 24.0 * 360.0 / samplesPerRev, 4);
             TORSION_COMPARE_NEAR(std::abs(r.orders[k].phasor_rad - truth), 0.0, tol, 0.0);
         }
         // Orders that are not in the signal stay at the interpolation-error level.
@@ -172,7 +172,8 @@ private slots:
             sumZ2Scatter += std::norm(err) / (2.0 * std::pow(rb.orders[0].componentStdErr_rad, 2));
             ++count;
             // Both estimate the same thing: within a factor of 2 of each other.
-            const double ratio = rb.orders[0].componentStdErr_rad / ra.orders[0].componentStdErr_rad;
+            const double ratio =
+                rb.orders[0].componentStdErr_rad / ra.orders[0].componentStdErr_rad;
             QVERIFY2(ratio > 0.4 && ratio < 2.5, qPrintable(QString::number(ratio)));
         }
         TORSION_COMPARE_NEAR(std::sqrt(sumZ2Scatter / count), 1.0, 0.3, 0.0);

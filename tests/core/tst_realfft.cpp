@@ -41,8 +41,8 @@ private slots:
         const auto un = static_cast<std::size_t>(n);
         std::vector<double> x(un);
         for (std::size_t j = 0; j < un; ++j)
-            x[j] = amplitude * std::cos(2.0 * std::numbers::pi * bin * static_cast<double>(j) / n +
-                                        phase);
+            x[j] = amplitude *
+                   std::cos(2.0 * std::numbers::pi * bin * static_cast<double>(j) / n + phase);
         RealFft fft(un);
         std::vector<std::complex<double>> out(fft.outputSize());
         fft.forward(x, out);
@@ -152,7 +152,8 @@ private slots:
         auto signal = [](std::size_t n) {
             std::vector<double> x(n);
             for (std::size_t j = 0; j < n; ++j)
-                x[j] = std::cos(0.01 * static_cast<double>(j * j)) + 0.1 * static_cast<double>(j % 7);
+                x[j] =
+                    std::cos(0.01 * static_cast<double>(j * j)) + 0.1 * static_cast<double>(j % 7);
             return x;
         };
         const std::size_t before = RealFft::cachedPlanCount();

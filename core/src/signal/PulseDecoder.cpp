@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -131,6 +132,14 @@ std::vector<double> savitzkyGolay(int m)
 }
 
 } // namespace
+
+double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
+{
+    const auto n = static_cast<double>(geometry.width_rad.size());
+    if (!(order > 0.0) || std::abs(order - std::round(order)) > 1e-9 || !(order < 0.5 * n))
+        return 0.0;
+    return std::sqrt(2.0) * stripeWidthStd / (order * std::sqrt(n));
+}
 
 PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
 {
@@ -374,6 +383,29 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     } else if (joint.detected) {
         g[0] = joint.ratio; // correction None: equal stripes, but the joint is too obvious
     }
+    if (o.geometry || o.correction == StripeCorrection::PerRevolution) {
+        result.stripeWidthStd = 0.0;
+    } else if (o.correction == StripeCorrection::None) {
+        result.stripeWidthStd = std::numeric_limits<double>::quiet_NaN();
+    } else {
+        // Differences emphasise the stripe-to-stripe part, which the local fit corrects fully;
+        // for independent width errors var(g_{s+1} - g_s) = 2 s^2. Pairs with the joint are
+        // left out (its width is not a random stripe error).
+        double ss = 0.0;
+        std::size_t n = 0;
+        const double mean = [&] {
+            double m = 0.0;
+            for (std::size_t k = 1; k < nStripes; ++k)
+                m += g[k];
+            return m / static_cast<double>(nStripes - 1);
+        }();
+        for (std::size_t k = 1; k + 1 < nStripes; ++k) {
+            const double diff = (g[k + 1] - g[k]) / mean;
+            ss += diff * diff;
+            ++n;
+        }
+        result.stripeWidthStd = std::sqrt(ss / (2.0 * static_cast<double>(n)));
+    }
     double total = 0.0;
     for (double gk : g)
         total += gk;
@@ -385,6 +417,16 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
         startAngle[s] = acc;
         acc += result.geometry.width_rad[s];
     }
+    if (result.tapeGeometryStdErr_rad(1.0) > 1e-6)
+        warnings.push_back(SignalWarning{
+            -1, t[0],
+            "stripe widths scatter by " + fmt(100.0 * result.stripeWidthStd) +
+                " %; the slowly varying part of that scatter cannot be told apart from a "
+                "vibration that repeats every revolution, so integer orders n carry a tape "
+                "uncertainty of about " +
+                fmt(result.tapeGeometryStdErr_rad(1.0)) +
+                " / n rad (per component); half orders are not affected. Calibrate the tape "
+                "(StripeCorrection::PerRevolution on a motored record) to remove it"});
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);

@@ -86,6 +86,18 @@ struct PulseDecodeResult
     int missingEdgesInserted = 0;
     int extraEdgesRemoved = 0;
     int revolutions = 0; ///< complete revolutions in the record
+    /// Estimated relative std of the stripe widths (joint excluded), from stripe-to-stripe
+    /// differences of the estimated geometry (StripeCorrection::Local); 0 when the geometry was
+    /// given or averaged per revolution (taken as exact), NaN with StripeCorrection::None.
+    double stripeWidthStd = 0.0;
+
+    /// Systematic standard error [rad, per component of the complex amplitude] that the
+    /// uncorrectable low-order part of random stripe-width errors adds to an INTEGER order n of
+    /// this channel: a random walk of N width errors of relative std s has a revolution-periodic
+    /// angle error whose order-n Fourier amplitude has rms 2 s / (n sqrt(N)), i.e.
+    /// sqrt(2) s / (n sqrt(N)) per component. 0 for non-integer orders (they do not repeat every
+    /// revolution) and for orders >= N/2.
+    [[nodiscard]] double tapeGeometryStdErr_rad(double order) const;
 };
 
 /// Decodes edge time stamps [s] (strictly increasing) into a rotation angle history.
