@@ -135,7 +135,11 @@ private slots:
         QCOMPARE(r.track.size(), train.edges_s.size());
         QCOMPARE(r.jointFound, std::abs(jointError) > 0.05);
         if (r.jointFound) {
-            TORSION_COMPARE_NEAR(r.geometry.width_rad[0], train.geometry.width_rad[0], 0.0, 2e-3);
+            // The joint's width is known to about one stripe's random error (sd ~ sqrt(2) s of
+            // a nominal stripe, estimated from the stripe orders above the protected band).
+            const double nominal = 2.0 * std::numbers::pi / 360.0;
+            TORSION_COMPARE_NEAR(r.geometry.width_rad[0], train.geometry.width_rad[0],
+                                 nominal * (2e-5 + 4.0 * std::sqrt(2.0) * stripeStd), 0.0);
             // The decoded angle equals the true one at every edge (origin at the joint, first
             // edge in [0, 2 pi)): stripe-to-stripe errors corrected, only a smooth (low-order)
             // residue of the random stripe errors may remain.

@@ -119,16 +119,110 @@ JointEstimate findJoint(const std::vector<double> &q, std::size_t firstInterval,
     return j;
 }
 
-// Quadratic Savitzky-Golay smoothing weights, half width m.
-std::vector<double> savitzkyGolay(int m)
+// Stripe order below which width patterns are left alone (vibration band), see the header.
+std::size_t protectedOrder(const PulseDecoderOptions &o)
 {
-    std::vector<double> w(static_cast<std::size_t>(2 * m + 1));
-    const double md = m;
-    const double den = (2 * md + 1) * (4 * md * md + 4 * md - 3);
-    for (int k = -m; k <= m; ++k)
-        w[static_cast<std::size_t>(k + m)] =
-            (3.0 * (3 * md * md + 3 * md - 1) - 15.0 * k * k) / den;
-    return w;
+    const auto n = static_cast<std::size_t>(o.stripesPerRevolution);
+    std::size_t p = o.protectedOrder > 0 ? static_cast<std::size_t>(o.protectedOrder)
+                                         : std::max<std::size_t>(24, n / 4);
+    return std::min(p, n / 2 - 2);
+}
+
+// Relative stripe widths (mean 1) by the spectral method of the header: per-revolution
+// averaged width ratios against a quadratic (constant-acceleration) timing model through three
+// consecutive revolution marks; the joint as a single delta estimated from the stripe orders
+// above `keep`; of everything else only the orders above `keep` are taken as tape errors.
+struct SpectralGeometry
+{
+    std::vector<double> g; ///< relative widths, mean 1
+    double sigma = 0.0;    ///< relative std of the random stripe errors (from orders > keep)
+};
+
+SpectralGeometry spectralGeometry(const std::vector<double> &t, const std::vector<double> &d,
+                                  std::size_t j0, std::size_t N, std::size_t keep)
+{
+    const std::size_t nInt = d.size();
+    std::vector<double> sum(N, 0.0);
+    // Revolutions r = 1 .. R-2 need the marks r-1, r, r+1; use an even count so that half-order
+    // vibration (alternating sign per revolution) cancels in the average.
+    const std::size_t marks = (nInt - j0) / N + 1; // revolution marks at j0 + k N
+    std::size_t revs = marks >= 3 ? marks - 2 : 0;
+    if (revs > 1 && revs % 2 == 1)
+        --revs;
+    const double invN = 1.0 / static_cast<double>(N);
+    for (std::size_t r = 1; r <= revs; ++r) {
+        const std::size_t e = j0 + r * N;
+        if (e + N > nInt)
+            break;
+        const double tm = t[e - N], t0 = t[e], tp = t[e + N];
+        const double b = 0.5 * (tp - tm), c = 0.5 * (tp - 2.0 * t0 + tm);
+        for (std::size_t s = 0; s < N; ++s) {
+            const double expected = b * invN + c * static_cast<double>(2 * s + 1) * invN * invN;
+            sum[s] += d[e + s] / expected;
+        }
+    }
+    // Work with log ratios: an interval is (stripe width) x (1 / local speed), so the joint's
+    // longer interval also carries a longer share of the vibration; in logs the two add and
+    // the vibration stays a smooth, low-order pattern even at the joint.
+    std::vector<double> delta(N);
+    double mean = 0.0;
+    for (std::size_t s = 0; s < N; ++s) {
+        delta[s] = std::log(sum[s] / static_cast<double>(revs));
+        mean += delta[s];
+    }
+    mean /= static_cast<double>(N);
+    for (double &x : delta)
+        x -= mean;
+    // Real DFT over the stripes (N is small: direct evaluation with a recurrence-free table).
+    std::vector<double> cosT(N), sinT(N);
+    for (std::size_t m = 0; m < N; ++m) {
+        const double a = 2.0 * std::numbers::pi * static_cast<double>(m) * invN;
+        cosT[m] = std::cos(a);
+        sinT[m] = std::sin(a);
+    }
+    const std::size_t half = N / 2;
+    std::vector<double> re(half + 1, 0.0), im(half + 1, 0.0);
+    for (std::size_t k = keep + 1; k <= half; ++k) {
+        double a = 0.0, bb = 0.0;
+        for (std::size_t s = 0; s < N; ++s) {
+            const std::size_t m = (k * s) % N;
+            a += delta[s] * cosT[m];
+            bb -= delta[s] * sinT[m];
+        }
+        re[k] = a;
+        im[k] = bb;
+    }
+    // The joint: a delta at stripe 0 has the flat real spectrum a; estimate a from the bins
+    // above `keep` (the Nyquist bin of an even N counts half). What remains there is taken as
+    // random stripe errors: white errors of relative std s give E|X_k|^2 = N s^2 per bin.
+    double aSum = 0.0, wSum = 0.0;
+    for (std::size_t k = keep + 1; k <= half; ++k) {
+        const double w = (N % 2 == 0 && k == half) ? 0.5 : 1.0;
+        aSum += w * re[k];
+        wSum += w;
+    }
+    const double jointExcess = aSum / wSum;
+    double power = 0.0;
+    for (std::size_t k = keep + 1; k <= half; ++k) {
+        const double w = (N % 2 == 0 && k == half) ? 0.5 : 1.0;
+        re[k] -= jointExcess;
+        power += w * (re[k] * re[k] + im[k] * im[k]);
+    }
+    SpectralGeometry out;
+    out.sigma = std::sqrt(power / (std::max(wSum - 1.0, 1.0) * static_cast<double>(N)));
+    // e = jointExcess * delta_0 + (high-pass part of delta - jointExcess * delta_0).
+    std::vector<double> &g = out.g;
+    g.assign(N, 0.0);
+    for (std::size_t s = 0; s < N; ++s) {
+        double v = 0.0;
+        for (std::size_t k = keep + 1; k <= half; ++k) {
+            const std::size_t m = (k * s) % N;
+            const double w = (N % 2 == 0 && k == half) ? 1.0 : 2.0;
+            v += w * (re[k] * cosT[m] - im[k] * sinT[m]);
+        }
+        g[s] = std::exp(v * invN + (s == 0 ? jointExcess : 0.0));
+    }
+    return out;
 }
 
 } // namespace
@@ -150,9 +244,9 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     if (!(o.oddIntervalThreshold > 0.05 && o.oddIntervalThreshold < 0.45))
         throw InputError(InputLocation{{}, 0, 0, "oddIntervalThreshold"},
                          "expected a threshold between 0.05 and 0.45");
-    if (o.halfWindow < 2 || 2 * o.halfWindow + 1 > N)
-        throw InputError(InputLocation{{}, 0, 0, "halfWindow"},
-                         "expected 2 <= halfWindow and 2 * halfWindow + 1 <= stripes");
+    if (o.protectedOrder < 0 || (o.protectedOrder > 0 && 2 * o.protectedOrder + 4 > N))
+        throw InputError(InputLocation{{}, 0, 0, "protectedOrder"},
+                         "expected 0 (automatic) or 0 < protectedOrder <= stripes / 2 - 2");
     if (o.geometry && o.geometry->width_rad.size() != static_cast<std::size_t>(N))
         throw InputError(InputLocation{{}, 0, 0, "geometry"},
                          "the given stripe geometry has " +
@@ -303,10 +397,6 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 "(and order phases) refer to the first edge. If the tape has a joint, check "
                 "pulses_per_rev"});
     }
-    auto stripeOf = [&](std::size_t i) {
-        const std::size_t k = (i + nStripes - j0 % nStripes) % nStripes;
-        return k;
-    };
     result.revolutions = static_cast<int>((nInt - j0) / nStripes);
 
     // --- 5. stripe geometry -------------------------------------------------------------------
@@ -340,45 +430,9 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 "revolution-synchronous (integer-order) part of the vibration averaged over "
                 "the record; use it on a calibration record"});
         } else {
-            if (joint.detected)
-                g[0] = joint.ratio;
-            const std::vector<double> w = savitzkyGolay(o.halfWindow);
-            const auto hw = static_cast<std::size_t>(o.halfWindow);
-            const double w0 = w[hw];
-            std::vector<double> c(nInt), sum(nStripes), inv(nStripes);
-            std::vector<std::size_t> count(nStripes);
-            for (int iteration = 0; iteration < 4; ++iteration) {
-                for (std::size_t s = 0; s < nStripes; ++s)
-                    inv[s] = 1.0 / g[s];
-                std::size_t s = stripeOf(0);
-                for (std::size_t i = 0; i < nInt; ++i) {
-                    c[i] = d[i] * inv[s];
-                    if (++s == nStripes)
-                        s = 0;
-                }
-                std::fill(sum.begin(), sum.end(), 0.0);
-                std::fill(count.begin(), count.end(), 0);
-                s = stripeOf(hw);
-                for (std::size_t i = hw; i + hw < nInt; ++i) {
-                    double smooth = 0.0;
-                    const double *ci = c.data() + (i - hw);
-                    for (std::size_t k = 0; k < w.size(); ++k)
-                        smooth += w[k] * ci[k];
-                    sum[s] += c[i] / smooth;
-                    ++count[s];
-                    if (++s == nStripes)
-                        s = 0;
-                }
-                double mean = 0.0;
-                for (std::size_t k = 0; k < nStripes; ++k) {
-                    const double ratio = sum[k] / static_cast<double>(count[k]);
-                    g[k] *= 1.0 + (ratio - 1.0) / (1.0 - w0);
-                    mean += g[k];
-                }
-                mean /= static_cast<double>(N);
-                for (double &gk : g)
-                    gk /= mean;
-            }
+            SpectralGeometry sg = spectralGeometry(t, d, j0, nStripes, protectedOrder(o));
+            g = std::move(sg.g);
+            result.stripeWidthStd = sg.sigma;
         }
     } else if (joint.detected) {
         g[0] = joint.ratio; // correction None: equal stripes, but the joint is too obvious
@@ -387,24 +441,6 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
         result.stripeWidthStd = 0.0;
     } else if (o.correction == StripeCorrection::None) {
         result.stripeWidthStd = std::numeric_limits<double>::quiet_NaN();
-    } else {
-        // Differences emphasise the stripe-to-stripe part, which the local fit corrects fully;
-        // for independent width errors var(g_{s+1} - g_s) = 2 s^2. Pairs with the joint are
-        // left out (its width is not a random stripe error).
-        double ss = 0.0;
-        std::size_t n = 0;
-        const double mean = [&] {
-            double m = 0.0;
-            for (std::size_t k = 1; k < nStripes; ++k)
-                m += g[k];
-            return m / static_cast<double>(nStripes - 1);
-        }();
-        for (std::size_t k = 1; k + 1 < nStripes; ++k) {
-            const double diff = (g[k + 1] - g[k]) / mean;
-            ss += diff * diff;
-            ++n;
-        }
-        result.stripeWidthStd = std::sqrt(ss / (2.0 * static_cast<double>(n)));
     }
     double total = 0.0;
     for (double gk : g)

@@ -86,6 +86,22 @@ MeanRotation::MeanRotation(const AngleTrack &track, double cycleAngle_rad)
     for (std::size_t k = 0; k < count; ++k) {
         if (count == 2) {
             m_slope[k] = (T[1] - T[0]) / h;
+        } else if (count >= 5 && k < 2) {
+            // Fourth-order one-sided five-point formulas at the first two knots...
+            m_slope[k] =
+                k == 0 ? (-25.0 * T[0] + 48.0 * T[1] - 36.0 * T[2] + 16.0 * T[3] - 3.0 * T[4]) /
+                             (12.0 * h)
+                       : (-3.0 * T[0] - 10.0 * T[1] + 18.0 * T[2] - 6.0 * T[3] + T[4]) / (12.0 * h);
+        } else if (count >= 5 && k + 2 >= count) {
+            // ... and their mirror images at the last two.
+            const std::size_t e = count - 1;
+            m_slope[k] =
+                k == e
+                    ? (25.0 * T[e] - 48.0 * T[e - 1] + 36.0 * T[e - 2] - 16.0 * T[e - 3] +
+                       3.0 * T[e - 4]) /
+                          (12.0 * h)
+                    : (3.0 * T[e] + 10.0 * T[e - 1] - 18.0 * T[e - 2] + 6.0 * T[e - 3] - T[e - 4]) /
+                          (12.0 * h);
         } else if (k >= 2 && k + 2 < count) {
             m_slope[k] = (T[k - 2] - 8.0 * T[k - 1] + 8.0 * T[k + 1] - T[k + 2]) / (12.0 * h);
         } else if (k == 0) {

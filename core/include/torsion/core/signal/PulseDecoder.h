@@ -22,21 +22,25 @@
 //       - otherwise the train cannot be repaired: ComputationError naming the edge index and time.
 //     Repairs are refused (ComputationError) when more than maxRepairFraction of the edges would
 //     need one: such a signal is not a tape signal with a few glitches.
-//  4. Stripe widths (StripeCorrection::Local): each interval is compared with a local quadratic
-//     (Savitzky-Golay, 2 * halfWindow + 1 intervals) fit of its neighbours' geometry-corrected
-//     intervals; the per-stripe ratio is averaged over all revolutions (iterated to a fixed
-//     point). This separates what a single tape CAN separate: the joint and the stripe-to-stripe
-//     (high-order) width errors. Torsional vibration is smooth over a few stripes and passes the
-//     local fit, so it is NOT absorbed into the geometry, even in a steady run where an integer
-//     order repeats every revolution. What no single-tape method can separate - the slowly
-//     varying (low-order) part of random stripe errors, which looks exactly like an integer-order
-//     vibration synchronous with the shaft - is left uncorrected; it only affects integer orders
-//     (half orders are immune since they do not repeat every revolution).
-//     StripeCorrection::PerRevolution averages each stripe's share of its revolution time over
-//     all revolutions: it corrects the low-order stripe errors too but ALSO removes the
-//     revolution-synchronous (integer-order) vibration averaged over the record; use it only on a
-//     calibration record (motored / coast-down) and pass the result as `geometry` to decode the
-//     measurement. StripeCorrection::None assumes equal stripes (joint still used for the phase).
+//  4. Stripe widths (StripeCorrection::Local, the default; "local" in stripe order: only the
+//     stripe-to-stripe part of the pattern is taken as tape error). Every interval is divided
+//     by the interval a constant-acceleration timing model through three consecutive
+//     revolution marks predicts, and the ratios are averaged per stripe over an even number of
+//     revolutions (half orders alternate in sign and cancel). That pattern holds the tape errors
+//     AND the revolution-synchronous (integer-order) vibration, which no single tape can tell
+//     apart. It is split over stripe orders k (DFT over the N stripes): orders k <= P (the
+//     "protected" band, default max(24, N/4), at most N/2 - 2) are left alone, so integer-order
+//     vibration up to P is never absorbed into the geometry, even in a steady run; above P only
+//     tape errors remain and are corrected. The joint is one stripe's width: a delta whose
+//     spectrum is flat, so its size is estimated from the orders above P and it is removed in
+//     full (all orders). What stays uncorrected is the part of random stripe errors in the
+//     band k <= P: it affects integer orders only; its size is estimated and reported
+//     (stripeWidthStd, tapeGeometryStdErr_rad and a warning).
+//     StripeCorrection::PerRevolution uses the averaged pattern at all orders: it corrects all
+//     stripe errors but ALSO removes the integer-order vibration averaged over the record; use
+//     it on a calibration record (motored / coast-down) and pass the result as `geometry` to
+//     decode the measurement. StripeCorrection::None assumes equal stripes (the joint still
+//     sets the phase and its width).
 //  5. theta at every edge = cumulated stripe widths.
 // Thread-safety: pure functions.
 
@@ -67,8 +71,9 @@ struct PulseDecoderOptions
     /// An interval whose ratio to the local expectation differs from 1 by more than this is
     /// "odd" (joint, missing or extra edge). Stripe-width errors must stay well below it.
     double oddIntervalThreshold = 0.25;
-    /// Half width (in intervals) of the local quadratic fit of StripeCorrection::Local.
-    int halfWindow = 4;
+    /// StripeCorrection::Local: highest stripe order left alone (vibration band); 0 = automatic
+    /// max(24, N/4), capped at N/2 - 2. Must cover the highest integer order analysed.
+    int protectedOrder = 0;
     /// Refuse to repair when more than this fraction of the edges would need a repair.
     double maxRepairFraction = 0.001;
     /// Minimum number of complete revolutions for geometry estimation (fewer: ComputationError
