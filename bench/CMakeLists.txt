@@ -1,2 +1,6 @@
 # Google Benchmark programs: built by the dev and release presets, never run as tests.
 # Run them with: ./build/release/bench/<name> (see README, "Benchmarks").
+
+# --- signal: pulses -> displacement -> order tracks -> order map of a synthetic 60 s run-up ---
+add_executable(bench_signal bench_signal.cpp)
+target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark torsion::options)

@@ -33,10 +33,10 @@ std::string where(std::size_t edge, double t)
 // Ratio of every interval to its local expectation. Fast path: mean of the two intervals either
 // side; where that is not clearly normal, or next to an odd interval, the median of the three
 // either side (robust to one or two anomalies in the neighbourhood).
-std::vector<double> localRatios(const std::vector<double> &d, double threshold)
+void localRatios(const std::vector<double> &d, double threshold, std::vector<double> &q)
 {
     const std::size_t n = d.size();
-    std::vector<double> q(n);
+    q.resize(n);
     auto median = [&](std::size_t i) {
         std::array<double, 6> v{};
         std::size_t m = 0;
@@ -46,7 +46,9 @@ std::vector<double> localRatios(const std::vector<double> &d, double threshold)
             if (i + k < n)
                 v[m++] = d[i + k];
         }
-        std::sort(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m));
+        for (std::size_t a = 1; a < m; ++a) // insertion sort of at most 6 values
+            for (std::size_t b = a; b > 0 && v[b - 1] > v[b]; --b)
+                std::swap(v[b - 1], v[b]);
         return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
     };
     for (std::size_t i = 0; i < n; ++i) {
@@ -69,7 +71,6 @@ std::vector<double> localRatios(const std::vector<double> &d, double threshold)
             if (k != i && std::abs(q[k] - 1.0) <= threshold)
                 q[k] = d[k] / median(k);
     }
-    return q;
 }
 
 struct JointEstimate
@@ -268,7 +269,8 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     std::vector<double> d(edges_s.size() - 1);
     for (std::size_t i = 0; i < d.size(); ++i)
         d[i] = edges_s[i + 1] - edges_s[i];
-    std::vector<double> q = localRatios(d, thr);
+    std::vector<double> q;
+    localRatios(d, thr, q);
 
     // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
     const JointEstimate rawJoint =
@@ -373,7 +375,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     d.resize(nInt);
     for (std::size_t i = 0; i < nInt; ++i)
         d[i] = t[i + 1] - t[i];
-    q = localRatios(d, thr);
+    localRatios(d, thr, q); // reuses the buffer
     const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
     std::size_t j0 = 0;
     if (joint.detected) {
