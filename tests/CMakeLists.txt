@@ -35,6 +35,7 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- io ---------------------------------------------------------------------------------------
 
 # --- signal -----------------------------------------------------------------------------------
+torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
 torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
