@@ -5,11 +5,13 @@
 // Convention (DOMAIN.md section 2, step 4): the displacement is
 //     phi(t) = sum_n |Phi_n| cos(n * theta_m(t) + psi_n),   Phi_n = |Phi_n| e^{j psi_n}
 // with theta_m the reference's mean rotation angle (absolute: theta_m = 0 at the reference's
-// angle origin, see AngleTrack.h); for a steady run theta_m = Omega_mean * t + const, which is
-// DOMAIN's phi = sum Phi_n cos(n Omega_mean t + psi_n). |Phi_n| [rad] is the single-sided
-// amplitude, psi_n in (-pi, pi]. Blocks always start on a cycle boundary (a multiple of the
-// cycle angle), so n * theta_m at a block start is a multiple of 2 pi for every half order and
-// the DFT phase is psi_n directly, comparable between blocks and channels.
+// angle origin, see AngleTrack.h; the mean rotation passes each cycle boundary k * cycleAngle
+// when the measured reference angle does, see MeanRotation); for a steady run
+// theta_m = Omega_mean * (t - T_0) with T_0 the instant the reference passes its angle origin,
+// which is DOMAIN's phi = sum Phi_n cos(n Omega_mean t + psi_n) with t counted from T_0. |Phi_n|
+// [rad] is the single-sided amplitude, psi_n in (-pi, pi]. Blocks always start on a cycle boundary
+// (a multiple of the cycle angle), so n * theta_m at a block start is a multiple of 2 pi for every
+// half order and the DFT phase is psi_n directly, comparable between blocks and channels.
 // Estimator: Phi_n = 2 X_b / sum_j w_j at the exact bin b = n K cycleAngle / (2 pi) of a block
 // of K cycles (w = window; rectangular or periodic Hann).
 //

@@ -8,12 +8,18 @@
 // time the part reaches A_{s(k)} + 2 pi r(k).
 //
 // Algorithm (all O(number of edges)):
-//  1. Local expectation of every interval: median of the 8 intervals either side (robust to the
-//     joint and to one bad edge). q_i = dt_i / expectation.
-//  2. Butt joint: the intervals with |q - 1| > oddIntervalThreshold that recur every N intervals
-//     (majority vote over revolutions) are the joint; its relative width q_joint is their median.
-//     The joint also fixes the revolution phase (which edge is stripe 0), so the phase does not
-//     depend on where the record starts and survives a repaired edge.
+//  1. Local expectation of every interval: the mean of the two intervals either side; where
+//     the ratio to it is not clearly normal, or next to an odd interval, the median of the three
+//     either side (robust to the joint and a bad edge nearby). q_i = dt_i / expectation; an
+//     interval is "odd" when |q - 1| > oddIntervalThreshold.
+//  2. Butt joint: per residue class (interval index mod N) the median of q over up to 64
+//     revolutions spread over the record; the class whose median deviates most from 1 is the
+//     joint if that deviation exceeds 0.03 and 8 times the typical deviation of the other
+//     classes; q_joint is that median. It is found again on the repaired train (up to 256
+//     revolutions), which fixes the revolution phase (which edge is stripe 0) independently of
+//     where the record starts; a joint wider than the odd threshold must then sit exactly every
+//     N intervals, else ComputationError (the edge count between joints is wrong). No joint
+//     found: stripe 0 is the first edge's stripe and a warning says so.
 //  3. Every other odd interval is explained, in time order, as
 //       - a missing edge (q ~ 2, or q ~ 1 + q_joint next to the joint): an edge is inserted at
 //         the time that splits the interval in the ratio of the two stripe widths (a warning);
