@@ -193,6 +193,67 @@ private slots:
         }
     }
 
+    void blockStandardErrorsAreHonest_data()
+    {
+        QTest::addColumn<int>("window");
+        QTest::newRow("Hann") << int(SpectralWindow::Hann);
+        QTest::newRow("rectangular") << int(SpectralWindow::Rectangular);
+    }
+    void blockStandardErrorsAreHonest()
+    {
+        // Steady run with white angle noise, non-overlapping blocks: the z-scores of Re and Im
+        // over all blocks must have std ~ 1.
+        QFETCH(int, window);
+        const double omega = rpmToRadPerSecond(1500.0);
+        const std::vector<torsion::test::Harmonic> h{
+            {3.0, 1e-3, 0.4}, {4.5, 4e-4, -1.2}, {9.0, 2e-4, 2.0}};
+        const double t0 = torsion::test::steadyZeroCrossing(h, omega);
+        ResampleOptions ro;
+        ro.maxOrder = 12.0;
+        TrackOptions to;
+        to.orders = {3.0, 4.5, 9.0};
+        to.overlap = 0.0;
+        to.window = static_cast<SpectralWindow>(window);
+        to.computeMap = false;
+        double sumZ2 = 0.0;
+        int count = 0;
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            const AngleTrack track = torsion::test::steadyTrack(h, omega, 4.0, 360, 2e-4, seed);
+            const OrderTracks tr = trackOrders(resampleToAngle(track, ro), to);
+            for (std::size_t b = 0; b < tr.blocks.size(); ++b) {
+                for (std::size_t k = 0; k < h.size(); ++k) {
+                    const std::complex<double> err =
+                        tr.at(b, k).phasor_rad - torsion::test::steadyTruth(h[k], omega, t0);
+                    const double sd = tr.at(b, k).componentStdErr_rad;
+                    sumZ2 += std::norm(err) / (sd * sd);
+                    count += 2;
+                }
+            }
+        }
+        const double zStd = std::sqrt(sumZ2 / count);
+        qInfo("z-score std over %d components: %.3f", count, zStd);
+        TORSION_COMPARE_NEAR(zStd, 1.0, 0.2, 0.0);
+    }
+
+    void runUpIsNotASteadyRun()
+    {
+        const RunUp ru = makeRunUp(1000.0, 2000.0, 2.0);
+        const AngleTrack track =
+            sampledTrack([&](double t) { return ru.theta(t); }, 2.0, 1.0 / 20000.0);
+        ResampleOptions ro;
+        ro.maxOrder = 12.0;
+        const OrderSpectrum sp = analyseOrders(resampleToAngle(track, ro));
+        bool warned = false;
+        for (const SignalWarning &w : sp.warnings)
+            warned = warned || w.message.find("not a steady run") != std::string::npos;
+        QVERIFY(warned);
+        // Orders above half the sampling density of the track would alias: refused.
+        const AngleTrack coarse =
+            sampledTrack([&](double t) { return ru.theta(t); }, 2.0, 1.0 / 1000.0);
+        ro.maxOrder = 24.0; // the track has about 35 samples per revolution
+        QVERIFY_THROWS_EXCEPTION(InputError, (void)resampleToAngle(coarse, ro));
+    }
+
     void badInput()
     {
         const RunUp ru = makeRunUp(1000.0, 1100.0, 1.0);

@@ -49,6 +49,21 @@ int resolveSamplesPerCycle(const ResampleOptions &options)
     return options.samplesPerCycle;
 }
 
+// A track sampled (or striped) N times per revolution carries orders below N / 2 only: asking
+// for more would alias silently.
+void requireDensity(const AngleTrack &track, double maxOrder, const char *what)
+{
+    const double revs =
+        (track.angle_rad.back() - track.angle_rad.front()) / (2.0 * std::numbers::pi);
+    const double perRev = static_cast<double>(track.size() - 1) / revs;
+    if (!(maxOrder < 0.5 * perRev))
+        throw InputError(InputLocation{{}, 0, 0, "maxOrder"},
+                         std::string(what) + " has about " + std::to_string(perRev) +
+                             " samples (stripes) per revolution: the highest usable order is " +
+                             std::to_string(0.5 * perRev) + ", below the requested " +
+                             std::to_string(maxOrder));
+}
+
 // Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`.
 void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd, int perCycle,
                   AngleDomainSignal &out)
@@ -123,6 +138,7 @@ AngleDomainSignal resampleToAngle(const AngleTrack &track, const MeanRotation &r
         1e-12 * reference.cycleAngle_rad())
         throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
                          "the options' cycle angle differs from the reference's");
+    requireDensity(track, options.maxOrder, "the angle track");
     AngleDomainSignal out;
     out.cycleAngle_rad = reference.cycleAngle_rad();
     out.samplesPerCycle = perCycle;
@@ -146,6 +162,9 @@ TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTr
 {
     detail::requireValidTrack(ring);
     const int perCycle = resolveSamplesPerCycle(options);
+    detail::requireValidTrack(casing);
+    requireDensity(casing, options.maxOrder, "the casing track");
+    requireDensity(ring, options.maxOrder, "the ring track");
     const MeanRotation reference(casing, options.cycleAngle_rad);
     const double tFront = std::max(casing.time_s.front(), ring.time_s.front());
     const double tBack = std::min(casing.time_s.back(), ring.time_s.back());

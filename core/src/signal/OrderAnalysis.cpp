@@ -210,6 +210,18 @@ SteadyResult steadyChannel(const AngleDomainSignal &s, const std::vector<double>
     SteadyResult result;
     result.speed_rad_s =
         s.cycleAngle_rad * static_cast<double>(cycles) / (s.endTime_s - s.time_s.front());
+    if (cycles >= 2) {
+        // A steady-run spectrum of a run-up smears every order over the speeds it passed.
+        const double first = s.cycleAngle_rad / (s.time_s[perCycle] - s.time_s[0]);
+        const double last = s.cycleAngle_rad / (s.endTime_s - s.time_s[(cycles - 1) * perCycle]);
+        const double change = std::abs(last - first) / result.speed_rad_s;
+        if (change > 0.02)
+            warnings.push_back(SignalWarning{
+                -1, s.time_s.front(),
+                "the mean speed changes by " + std::to_string(100.0 * change) +
+                    " % between the first and the last cycle: this is not a steady run, the "
+                    "whole-run spectrum smears the orders (use order tracks)"});
+    }
     bool scatter = options.stdErr == StdErrEstimator::BlockScatter;
     std::size_t blockCycles = 0, blocks = 0;
     if (scatter) {
