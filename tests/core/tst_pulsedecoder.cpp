@@ -182,8 +182,10 @@ private slots:
             const double tape = r.tapeGeometryStdErr_rad(h[k].order);
             qInfo("order %.1f: |error| %.3g rad (stderr %.3g, tape %.3g)", h[k].order, err,
                   spec.orders[k].componentStdErr_rad, tape);
+            // The spectrum's standard error includes the tape's share for integer orders.
+            const double u = spec.orders[k].componentStdErr_rad;
+            QVERIFY(u >= tape);
             // |error| of a complex estimate with per-component sd u has rms sqrt(2) u.
-            const double u = std::hypot(spec.orders[k].componentStdErr_rad, tape);
             const double allowed = 1e-6 + 4.5 * std::sqrt(2.0) * u;
             QVERIFY2(err < allowed, qPrintable(QStringLiteral("order %1: error %2 > %3")
                                                    .arg(h[k].order)

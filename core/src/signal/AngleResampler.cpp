@@ -80,6 +80,8 @@ void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd,
 
 void fillDisplacement(const AngleTrack &track, AngleDomainSignal &out)
 {
+    out.tapeStdErrOrder1_rad = track.tapeStdErrOrder1_rad;
+    out.tapeStripesPerRevolution = track.tapeStripesPerRevolution;
     const std::span<const double> t(track.time_s), y(track.angle_rad);
     const double step = out.cycleAngle_rad / out.samplesPerCycle;
     out.displacement_rad.resize(out.time_s.size());

@@ -169,6 +169,18 @@ private:
     std::size_t m_mapBins = 0;
 };
 
+// Adds the tape-geometry uncertainty of integer orders (pulse channels) in quadrature: a
+// systematic error of the record, not seen by the noise floor or the block scatter.
+double withTape(double noise, double order, const AngleDomainSignal &s)
+{
+    if (!(s.tapeStdErrOrder1_rad > 0.0) || !std::isfinite(noise))
+        return noise;
+    if (std::abs(order - std::round(order)) > 1e-9 ||
+        !(order < 0.5 * static_cast<double>(s.tapeStripesPerRevolution)))
+        return noise;
+    return std::hypot(noise, s.tapeStdErrOrder1_rad / order);
+}
+
 double endTimeOfSample(const AngleDomainSignal &s, std::size_t endSample)
 {
     return endSample < s.time_s.size() ? s.time_s[endSample] : s.endTime_s;
@@ -248,7 +260,7 @@ SteadyResult steadyChannel(const AngleDomainSignal &s, const std::vector<double>
         for (std::size_t k = 0; k < orders.size(); ++k)
             result.estimates.push_back(
                 OrderEstimate{orders[k], analyser.phasor(k, orders[k], s.startAngle_rad),
-                              analyser.noiseStdErr(k)});
+                              withTape(analyser.noiseStdErr(k), orders[k], s)});
         return result;
     }
     BlockAnalyser analyser(s, blockCycles, orders, options.window, options.noiseHalfBand_orders,
@@ -276,8 +288,8 @@ SteadyResult steadyChannel(const AngleDomainSignal &s, const std::vector<double>
         for (auto v : values[k])
             ss += std::norm(v - mean);
         const double m = static_cast<double>(blocks);
-        result.estimates.push_back(
-            OrderEstimate{orders[k], mean, std::sqrt(ss / (2.0 * m * (m - 1.0)))});
+        result.estimates.push_back(OrderEstimate{
+            orders[k], mean, withTape(std::sqrt(ss / (2.0 * m * (m - 1.0))), orders[k], s)});
     }
     return result;
 }
@@ -364,7 +376,7 @@ void trackChannel(const AngleDomainSignal &s, const BlockPlan &plan,
             s.startAngle_rad + static_cast<double>(block.firstSample) * s.angleStep_rad();
         for (std::size_t k = 0; k < orders.size(); ++k)
             values.push_back(OrderEstimate{orders[k], analyser.phasor(k, orders[k], a0),
-                                           analyser.noiseStdErr(k)});
+                                           withTape(analyser.noiseStdErr(k), orders[k], s)});
         if (map) {
             map->speed_rpm.push_back(block.speed_rpm);
             map->time_s.push_back(block.centreTime_s);

@@ -466,6 +466,10 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 " / n rad (per component); half orders are not affected. Calibrate the tape "
                 "(StripeCorrection::PerRevolution on a motored record) to remove it"});
 
+    result.track.tapeStripesPerRevolution = N;
+    result.track.tapeStdErrOrder1_rad =
+        std::isfinite(result.stripeWidthStd) ? result.tapeGeometryStdErr_rad(1.0) : 0.0;
+
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);
     result.track.angle_rad.resize(result.track.time_s.size());

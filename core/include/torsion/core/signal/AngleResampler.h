@@ -42,6 +42,8 @@ struct AngleDomainSignal
     std::vector<double> time_s;           ///< t_j, sample instants [s]
     std::vector<double> displacement_rad; ///< phi(t_j) [rad], relative to the reference
     std::vector<SignalWarning> warnings;
+    double tapeStdErrOrder1_rad = 0.0; ///< copied from the channel's AngleTrack
+    int tapeStripesPerRevolution = 0;  ///< copied from the channel's AngleTrack
 
     [[nodiscard]] std::size_t cycleCount() const noexcept
     {

@@ -31,6 +31,11 @@ struct AngleTrack
     std::vector<double> time_s;    ///< [s], strictly increasing
     std::vector<double> angle_rad; ///< unwrapped rotation angle theta(t) [rad]
     std::vector<SignalWarning> warnings;
+    /// Pulse channels: systematic standard error that the uncorrectable part of the tape's
+    /// random stripe errors adds to integer order n, times n [rad per component] (see
+    /// PulseDecodeResult::tapeGeometryStdErr_rad); 0 = none (sampled inputs, calibrated tape).
+    double tapeStdErrOrder1_rad = 0.0;
+    int tapeStripesPerRevolution = 0; ///< N of the tape (orders >= N/2 are not usable), 0 = none
 
     [[nodiscard]] std::size_t size() const noexcept { return time_s.size(); }
     [[nodiscard]] bool empty() const noexcept { return time_s.empty(); }

@@ -30,6 +30,10 @@
 //    scatterBlockCycles; Phi_n is the mean of the blocks' phasors, s = sqrt(sum |Phi_i - mean|^2
 //    / (2 m (m - 1))) for m >= 4 blocks. Captures non-white and non-stationary disturbances
 //    (e.g. cycle-to-cycle combustion variation) that a flat floor misses.
+//  * Pulse channels, integer orders: the tape-geometry uncertainty of the channel
+//    (AngleDomainSignal::tapeStdErrOrder1_rad / n, see PulseDecoder.h) is added in quadrature
+//    to either estimate: it is a systematic error of the record that neither the noise floor
+//    nor the block scatter can see. Half orders and sampled inputs carry none.
 // Thread-safety: pure functions; FFTs through RealFft (thread-safe plan cache).
 
 #include <torsion/core/signal/AngleResampler.h>
