@@ -80,6 +80,28 @@ private slots:
         }
     }
 
+    void syntheticFromSampledHistory()
+    {
+        // The sampled-history overload (interpolated) agrees with the exact function.
+        const double omega = rpmToRadPerSecond(1800.0);
+        const std::vector<Harmonic> h{{3.0, 1e-3, 0.4}, {6.0, 3e-4, 1.0}};
+        const RotationFunction f = steadyRotation(h, omega);
+        AngleTrack sampled;
+        for (double t = 0.0; t <= 0.3; t += 1e-5) {
+            sampled.time_s.push_back(t);
+            sampled.angle_rad.push_back(f.angle_rad(t));
+        }
+        SyntheticTapeOptions o;
+        o.stripesPerRevolution = 120;
+        o.buttJointError = 0.2;
+        const SyntheticPulseTrain a = synthesizePulses(f, 0.0, 0.3, o);
+        const SyntheticPulseTrain b = synthesizePulses(sampled, o);
+        // The sampled history may end a fraction of a step before 0.3 s: one edge less at most.
+        QVERIFY(a.edges_s.size() - b.edges_s.size() <= 1);
+        for (std::size_t i = 0; i < b.edges_s.size(); ++i)
+            TORSION_COMPARE_NEAR(b.edges_s[i], a.edges_s[i], 1e-10, 0.0);
+    }
+
     void decodesJointStripeErrorsAndRepairs_data()
     {
         QTest::addColumn<double>("jointError");
