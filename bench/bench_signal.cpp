@@ -6,7 +6,8 @@
 // Run (release build):
 //   ./build/release/bench/bench_signal --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
-// Counters: edges_per_second (both channels), peak_rss_MB (process peak resident set).
+// Counters: edges_per_second (both channels), peak_rss_MB (process peak resident set), and a
+// sanity check of the result: joints found, order-4.5 lag error, order-6 lag error in stated sd.
 
 #include <torsion/core/signal/AngleResampler.h>
 #include <torsion/core/signal/OrderAnalysis.h>
@@ -116,15 +117,35 @@ void BM_FullChain(benchmark::State &state)
     ro.maxOrder = 12.0;
     const TrackOptions to = trackOptions();
     std::size_t blocks = 0;
+    double joints = 0.0, warnings = 0.0, lagError = 0.0, lagZ = 0.0;
     for (auto _ : state) {
         const PulseDecodeResult c = decodePulses(f.casing, po);
         const PulseDecodeResult r = decodePulses(f.ring, po);
         const TwoChannelAngleSignal s = resampleTwoChannel(c.track, r.track, ro);
         const TwoChannelOrderTracks tracks = trackOrdersTwoChannel(s, to);
         blocks = tracks.blocks.size();
+        joints = (c.jointFound ? 1.0 : 0.0) + (r.jointFound ? 1.0 : 0.0);
+        warnings = static_cast<double>(tracks.warnings.size());
+        // Sanity of the result: the synthetic ring lags the casing by 0.3 rad at every order.
+        // Half order 4.5 is immune to the tape's stripe errors; integer order 6 carries the
+        // tape-geometry uncertainty, so its error is reported relative to the stated one.
+        lagError = 0.0;
+        lagZ = 0.0;
+        for (std::size_t b = 0; b < blocks; ++b) {
+            const OrderEstimate &c45 = tracks.casingAt(b, 8), &r45 = tracks.ringAt(b, 8);
+            lagError =
+                std::max(lagError, std::abs(std::arg(r45.phasor_rad / c45.phasor_rad) + 0.3));
+            const OrderEstimate &c6 = tracks.casingAt(b, 11), &r6 = tracks.ringAt(b, 11);
+            const double sd = std::hypot(c6.phaseStdErr_rad(), r6.phaseStdErr_rad());
+            lagZ = std::max(lagZ, std::abs(std::arg(r6.phasor_rad / c6.phasor_rad) + 0.3) / sd);
+        }
         benchmark::DoNotOptimize(tracks.casing.data());
         benchmark::DoNotOptimize(tracks.ringMap.amplitude_rad.data());
     }
+    state.counters["joints_found"] = joints;
+    state.counters["warnings"] = warnings;
+    state.counters["order4.5_max_lag_error_rad"] = lagError;
+    state.counters["order6_max_lag_error_in_sd"] = lagZ;
     setCounters(state, static_cast<double>(f.casing.size() + f.ring.size()));
     state.counters["blocks"] = static_cast<double>(blocks);
     state.counters["edges_per_channel"] = static_cast<double>(f.casing.size());
