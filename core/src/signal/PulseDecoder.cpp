@@ -33,18 +33,21 @@ std::string where(std::size_t edge, double t)
 // Ratio of every interval to its local expectation. Fast path: mean of the two intervals either
 // side; where that is not clearly normal, or next to an odd interval, the median of the three
 // either side (robust to one or two anomalies in the neighbourhood).
-void localRatios(const std::vector<double> &d, double threshold, std::vector<double> &q)
+// Intervals are formed on the fly from the edge times (no interval array: fewer pages to touch
+// on a 10^6-edge record).
+void localRatios(std::span<const double> edges, double threshold, std::vector<double> &q)
 {
-    const std::size_t n = d.size();
+    const std::size_t n = edges.size() - 1;
+    auto d = [&](std::size_t i) { return edges[i + 1] - edges[i]; };
     q.resize(n);
     auto median = [&](std::size_t i) {
         std::array<double, 6> v{};
         std::size_t m = 0;
         for (std::size_t k = 1; k <= 3; ++k) {
             if (i >= k)
-                v[m++] = d[i - k];
+                v[m++] = d(i - k);
             if (i + k < n)
-                v[m++] = d[i + k];
+                v[m++] = d(i + k);
         }
         for (std::size_t a = 1; a < m; ++a) // insertion sort of at most 6 values
             for (std::size_t b = a; b > 0 && v[b - 1] > v[b]; --b)
@@ -54,12 +57,12 @@ void localRatios(const std::vector<double> &d, double threshold, std::vector<dou
     for (std::size_t i = 0; i < n; ++i) {
         double e;
         if (i >= 2 && i + 2 < n)
-            e = 0.25 * (d[i - 2] + d[i - 1] + d[i + 1] + d[i + 2]);
+            e = 0.25 * (d(i - 2) + d(i - 1) + d(i + 1) + d(i + 2));
         else
             e = median(i);
-        double r = d[i] / e;
+        double r = d(i) / e;
         if (std::abs(r - 1.0) > 0.5 * threshold)
-            r = d[i] / median(i);
+            r = d(i) / median(i);
         q[i] = r;
     }
     // Next to an odd interval the fast path may have been fooled: redo with the median.
@@ -69,7 +72,7 @@ void localRatios(const std::vector<double> &d, double threshold, std::vector<dou
         const std::size_t lo = i >= 3 ? i - 3 : 0, hi = std::min(n - 1, i + 3);
         for (std::size_t k = lo; k <= hi; ++k)
             if (k != i && std::abs(q[k] - 1.0) <= threshold)
-                q[k] = d[k] / median(k);
+                q[k] = d(k) / median(k);
     }
 }
 
@@ -139,10 +142,10 @@ struct SpectralGeometry
     double sigma = 0.0;    ///< relative std of the random stripe errors (from orders > keep)
 };
 
-SpectralGeometry spectralGeometry(const std::vector<double> &t, const std::vector<double> &d,
-                                  std::size_t j0, std::size_t N, std::size_t keep)
+SpectralGeometry spectralGeometry(const std::vector<double> &t, std::size_t j0, std::size_t N,
+                                  std::size_t keep)
 {
-    const std::size_t nInt = d.size();
+    const std::size_t nInt = t.size() - 1;
     std::vector<double> sum(N, 0.0);
     // Revolutions r = 1 .. R-2 need the marks r-1, r, r+1; use an even count so that half-order
     // vibration (alternating sign per revolution) cancels in the average.
@@ -159,7 +162,7 @@ SpectralGeometry spectralGeometry(const std::vector<double> &t, const std::vecto
         const double b = 0.5 * (tp - tm), c = 0.5 * (tp - 2.0 * t0 + tm);
         for (std::size_t s = 0; s < N; ++s) {
             const double expected = b * invN + c * static_cast<double>(2 * s + 1) * invN * invN;
-            sum[s] += d[e + s] / expected;
+            sum[s] += (t[e + s + 1] - t[e + s]) / expected;
         }
     }
     // Work with log ratios: an interval is (stripe width) x (1 / local speed), so the joint's
@@ -266,15 +269,14 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     std::vector<SignalWarning> &warnings = result.track.warnings;
 
     // --- 1. ratios to the local expectation on the raw train ---------------------------------
-    std::vector<double> d(edges_s.size() - 1);
-    for (std::size_t i = 0; i < d.size(); ++i)
-        d[i] = edges_s[i + 1] - edges_s[i];
+    const std::size_t nRaw = edges_s.size() - 1; // raw intervals
+    auto d = [&](std::size_t i) { return edges_s[i + 1] - edges_s[i]; };
     std::vector<double> q;
-    localRatios(d, thr, q);
+    localRatios(edges_s, thr, q);
 
     // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
     const JointEstimate rawJoint =
-        findJoint(q, 0, std::min<std::size_t>(d.size(), 64 * nStripes), N, 64);
+        findJoint(q, 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
     const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
     const double qj = rawJoint.ratio;
 
@@ -302,7 +304,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 return k;
         return std::string::npos;
     };
-    for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t i = 0; i < nRaw; ++i) {
         if (!isOdd(i) || jointLike(q[i])) {
             t.push_back(edges_s[i + 1]);
             continue;
@@ -313,7 +315,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
             // (m - 1) missing edges of normal stripes: equal splits.
             const auto missing = static_cast<int>(m) - 1;
             for (int k = 1; k <= missing; ++k)
-                t.push_back(edges_s[i] + d[i] * k / m);
+                t.push_back(edges_s[i] + d(i) * k / m);
             t.push_back(edges_s[i + 1]);
             for (int k = 0; k < missing; ++k)
                 countRepair(i + 1);
@@ -337,7 +339,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 throw ComputationError("pulse train: interval after " + where(i, edges_s[i]) +
                                        " looks like the butt joint merged with a neighbour, but "
                                        "the next joint is not where the tape says it must be");
-            t.push_back(edges_s[i] + frac * d[i]);
+            t.push_back(edges_s[i] + frac * d(i));
             t.push_back(edges_s[i + 1]);
             countRepair(i + 1);
             ++result.missingEdgesInserted;
@@ -347,7 +349,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                                   where(i, edges_s[i])});
             continue;
         }
-        if (i + 1 < d.size() && isOdd(i + 1)) {
+        if (i + 1 < nRaw && isOdd(i + 1)) {
             const double sum = r + q[i + 1];
             if (std::abs(sum - 1.0) < thr || jointLike(sum)) {
                 // Spurious edge i + 1 splitting one stripe: drop it.
@@ -372,10 +374,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
 
     // --- 4. the joint (stripe 0) on the repaired train --------------------------------------
     const std::size_t nInt = t.size() - 1;
-    d.resize(nInt);
-    for (std::size_t i = 0; i < nInt; ++i)
-        d[i] = t[i + 1] - t[i];
-    localRatios(d, thr, q); // reuses the buffer
+    localRatios(t, thr, q); // reuses the buffer
     const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
     std::size_t j0 = 0;
     if (joint.detected) {
@@ -422,7 +421,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
             for (std::size_t start = j0; start + nStripes <= nInt; start += nStripes, ++revs) {
                 const double T = t[start + nStripes] - t[start];
                 for (std::size_t s = 0; s < nStripes; ++s)
-                    sum[s] += d[start + s] / T;
+                    sum[s] += (t[start + s + 1] - t[start + s]) / T;
             }
             for (std::size_t s = 0; s < nStripes; ++s)
                 g[s] = sum[s] * static_cast<double>(N) / static_cast<double>(revs);
@@ -432,7 +431,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                 "revolution-synchronous (integer-order) part of the vibration averaged over "
                 "the record; use it on a calibration record"});
         } else {
-            SpectralGeometry sg = spectralGeometry(t, d, j0, nStripes, protectedOrder(o));
+            SpectralGeometry sg = spectralGeometry(t, j0, nStripes, protectedOrder(o));
             g = std::move(sg.g);
             result.stripeWidthStd = sg.sigma;
         }
