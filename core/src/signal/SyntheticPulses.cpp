@@ -81,48 +81,55 @@ SyntheticPulseTrain synthesizePulses(const RotationFunction &rotation, double t0
     double tPrev = t0_s;
     double omegaPrev = (a1 - a0) / span;
     const double tolT = 1e-15 * std::max(std::abs(t0_s), std::abs(t1_s)) + 1e-16 * span;
-    const double h = 1e-7 * span;
-    auto slope = [&](double x) {
-        if (speed)
-            return speed(x);
-        return (theta(std::min(x + h, t1_s)) - theta(std::max(x - h, t0_s))) /
-               (std::min(x + h, t1_s) - std::max(x - h, t0_s));
-    };
     std::normal_distribution<double> jitter(0.0, options.timingJitter_s);
+    double thPrev = a0; // theta(tPrev)
     for (;;) {
         const double a = kTwoPi * static_cast<double>(rev) + start[s];
         if (a > a1)
             break;
-        // Bracket [lo, hi] with theta(lo) <= a <= theta(hi).
-        double lo = tPrev, hi = tPrev;
-        double step = std::max((a - theta(lo)) / std::max(omegaPrev, 1e-300), tolT);
-        for (int k = 0; k < 200; ++k) {
-            hi = std::min(t1_s, lo + 2.0 * step);
-            if (theta(hi) >= a || hi >= t1_s)
+        // Root of theta(x) = a after tPrev: Newton (analytic speed) or secant on the bracket,
+        // started from the chord slope of the previous edge; bisection when a step leaves the
+        // bracket. theta is nearly linear over one stripe, so two or three evaluations suffice.
+        double lo = tPrev, flo = thPrev - a, hi = t1_s, fhi = 0.0;
+        bool haveHi = false;
+        double x = tPrev + (a - thPrev) / omegaPrev;
+        const double tolA = 4e-16 * std::max(1.0, std::abs(a));
+        for (int it = 0; it < 200; ++it) {
+            if (haveHi ? !(x > lo && x < hi) : !(x > lo))
+                x = haveHi ? 0.5 * (lo + hi) : lo + std::max(tolT, 0.5 * (a - thPrev) / omegaPrev);
+            x = std::min(x, t1_s);
+            const double fx = theta(x) - a;
+            if (fx <= 0.0) {
+                lo = x;
+                flo = fx;
+            } else {
+                hi = x;
+                fhi = fx;
+                haveHi = true;
+            }
+            if (std::abs(fx) <= tolA || (haveHi && hi - lo <= tolT))
                 break;
-            lo = hi;
-            step *= 2.0;
-        }
-        double x = std::clamp(tPrev + (a - theta(tPrev)) / std::max(omegaPrev, 1e-300), lo, hi);
-        for (int it = 0; it < 100; ++it) {
-            const double f = theta(x) - a;
-            if (f == 0.0)
+            double slopeEst = omegaPrev;
+            if (speed)
+                slopeEst = speed(x);
+            else if (haveHi)
+                slopeEst = (fhi - flo) / (hi - lo);
+            const double next = slopeEst > 0.0 ? x - fx / slopeEst : 0.5 * (lo + hi);
+            if (std::abs(next - x) <= tolT) {
+                x = next;
                 break;
-            (f > 0.0 ? hi : lo) = x;
-            const double fp = slope(x);
-            double next = fp > 0.0 ? x - f / fp : 0.5 * (lo + hi);
-            if (!(next >= lo && next <= hi))
-                next = 0.5 * (lo + hi);
-            const bool done = std::abs(next - x) <= tolT;
+            }
             x = next;
-            if (done || hi - lo <= tolT)
-                break;
         }
-        if (x < tPrev)
+        if (!(x > tPrev) && !out.edges_s.empty())
             throw ComputationError("synthetic pulses: theta(t) is not increasing near t = " +
                                    std::to_string(x) + " s");
-        omegaPrev = std::max(slope(x), 1e-12);
+        omegaPrev = speed ? speed(x) : (x > tPrev ? (a - thPrev) / (x - tPrev) : omegaPrev);
+        if (!(omegaPrev > 0.0) || !std::isfinite(omegaPrev))
+            throw ComputationError("synthetic pulses: theta(t) is not increasing near t = " +
+                                   std::to_string(x) + " s");
         tPrev = x;
+        thPrev = a;
         out.edges_s.push_back(x);
         out.stripeIndex.push_back(static_cast<int>(s));
         if (++s == nS) {
