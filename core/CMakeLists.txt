@@ -29,6 +29,9 @@ target_sources(torsion_core PRIVATE
 
 # --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/campaign/Campaign.h
+    include/torsion/core/campaign/CampaignAnalysis.h
+    include/torsion/core/campaign/DemoCampaign.h
 )
 
 target_include_directories(torsion_core

@@ -1,0 +1,157 @@
+#pragma once
+// Campaign (project) file v1: a named set of two-point runs, the model used for predictions, the
+// analysis settings and, for synthetic campaigns, every parameter of the generator's truth.
+
+#include <QString>
+
+#include <complex>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace torsion::core {
+
+/// Ring series of the paper's test matrix (DOMAIN.md section 5): L = lateral gap changed,
+/// P = peripheral gap changed, S = designed standard damper.
+enum class RingSeries { Lateral, Peripheral, Standard };
+
+/// "L", "P", "S".
+[[nodiscard]] std::string ringSeriesName(RingSeries series);
+
+/// One run of a campaign.
+struct CampaignRun
+{
+    std::string path;  ///< run file, relative to the campaign file's folder (or absolute)
+    std::string ring;  ///< catalogue id, e.g. "No.03-L"
+    std::string fluid; ///< catalogue id, e.g. "No.02"
+    RingSeries series = RingSeries::Standard;
+    bool included = true; ///< excluded runs are listed but not analysed
+
+    /// Per-run overrides of the run file's metadata / the catalogue (unset = use the file).
+    std::optional<double> ringInertia_kg_m2;
+    std::optional<double> kinematicViscosity_m2_s;
+    std::optional<double> temperature_K;
+    std::string notes;
+};
+
+/// Order-tracking and identification settings of a campaign analysis.
+struct CampaignAnalysisSettings
+{
+    std::vector<double> orders{4.5, 6.0, 7.5, 9.0}; ///< engine orders identified per block
+    double blockRevolutions = 16.0; ///< crank revolutions per order-tracking block (even = whole
+                                    ///< 4-stroke cycles)
+    double overlap = 0.5;           ///< block overlap fraction, [0, 1)
+    std::string window = "hann";    ///< window name understood by the order tracker
+    /// Band (Hz) around the damped first natural frequency used for the Fig. 5 table and for
+    /// each run's representative k, c; 0 = use all well-conditioned points.
+    double nearNaturalBand_Hz = 0.0;
+};
+
+/// One Maxwell element of the silicone fluid's complex viscosity, at the campaign temperature:
+/// mu*(omega) contribution = G lambda / (1 + j omega lambda)  (DOMAIN.md section 3).
+struct MaxwellElement
+{
+    double modulus_Pa = 0.0;       ///< G_i
+    double relaxationTime_s = 0.0; ///< lambda_i; zero-shear viscosity contribution G_i lambda_i
+};
+
+/// Generator truth of one fluid.
+struct FluidTruth
+{
+    std::string fluid;                    ///< "No.01"
+    double kinematicViscosity_m2_s = 0.0; ///< nominal (catalogue, at reference temperature)
+    double density_kg_m3 = 970.0;
+    double referenceTemperature_K = 298.15; ///< temperature of the nominal viscosity
+    double shiftFactor = 1.0; ///< a_T: mu0(T) = a_T rho nu, lambda(T) = a_T lambda(T_ref)
+    std::vector<MaxwellElement> elements; ///< at the campaign temperature (already shifted)
+
+    /// Zero-shear viscosity at the campaign temperature [Pa s] = sum G_i lambda_i.
+    [[nodiscard]] double zeroShearViscosity_Pa_s() const;
+    /// Complex viscosity mu' - j G'/omega [Pa s] at angular frequency omega [rad/s].
+    [[nodiscard]] std::complex<double> complexViscosity(double omega_rad_s) const;
+};
+
+/// Generator truth of one ring (dimensions, assumed casing, gaps, Eq. 3 damper constant).
+struct RingTruth
+{
+    std::string ring;               ///< "No.03-L"
+    double inertia_kg_m2 = 0.0;     ///< listed (Table II)
+    double width_m = 0.0;           ///< b
+    double outerRadius_m = 0.0;     ///< R_o
+    double innerRadius_m = 0.0;     ///< R_i
+    double lateralGap_m = 0.0;      ///< h_s, each side
+    double outerGap_m = 0.0;        ///< h_o
+    double innerGap_m = 0.0;        ///< h_i
+    double damperConstant_m3 = 0.0; ///< K_g, Eq. 3 from the values above
+};
+
+/// Everything the synthetic generator used, so that an analysis can be checked against it.
+/// Truth damper: k(omega) + j omega c(omega) = j omega K_g mu*(omega), i.e.
+/// c = K_g Re(mu*), k = -omega K_g Im(mu*) (Eq. 2).
+struct GeneratorTruth
+{
+    std::uint64_t seed = 1;
+    double temperature_K = 333.0;
+    double casingInnerWidth_m = 0.020;       ///< assumption (DOMAIN.md section 5)
+    double casingInnerOuterRadius_m = 0.121; ///< assumption
+    double innerGap_m = 0.0005;              ///< assumption
+    std::vector<FluidTruth> fluids;
+    std::vector<RingTruth> rings;
+
+    // run-up and measuring chain
+    double speedStart_rpm = 1000.0;
+    double speedEnd_rpm = 3000.0;
+    double duration_s = 20.0;
+    double driftAmplitude_rpm = 3.0; ///< slow sinusoidal speed drift on top of the linear ramp
+    double driftPeriod_s = 7.0;
+    int stripesCasing = 90;
+    int stripesRing = 90;
+    double buttJointError = 0.3;         ///< butt-joint stripe width error, fraction of a stripe
+    double stripeWidthErrorRms = 0.01;   ///< random stripe-width error, fraction of a stripe (rms)
+    double edgeJitter_s = 2.0e-7;        ///< rms timing jitter of each edge
+    std::vector<double> synthesisOrders; ///< orders synthesised into the angle histories
+    double loadFraction = 1.0;           ///< full load
+
+    [[nodiscard]] const FluidTruth *findFluid(const std::string &id) const;
+    [[nodiscard]] const RingTruth *findRing(const std::string &id) const;
+    /// Truth dynamic stiffness k + j omega c [N m/rad] of ring x fluid at omega [rad/s].
+    /// Throws InputError (field = id) when ring or fluid is not in the truth.
+    [[nodiscard]] std::complex<double>
+    damperImpedance(const std::string &ring, const std::string &fluid, double omega_rad_s) const;
+};
+
+/// A campaign: what the file holds.
+struct Campaign
+{
+    std::string name;
+    bool synthetic = false;
+    std::string syntheticLabel;    ///< shown wherever synthetic data is shown
+    std::string model = "default"; ///< model file (relative to the campaign) or "default"
+    CampaignAnalysisSettings analysis;
+    std::vector<CampaignRun> runs;
+    std::optional<GeneratorTruth> truth;
+};
+
+/// Reads a campaign file (JSON, "format": "torsionbench-campaign", "version": 1).
+/// Throws InputError with file and JSON pointer (field "/runs/3/path") for every bad or missing
+/// field, an unsupported format/version, and a run whose file does not exist.
+/// Thread-safe (no shared state).
+[[nodiscard]] Campaign loadCampaign(const QString &path);
+
+/// Parses campaign JSON text. `fileForErrors` names the file in errors and resolves run paths;
+/// `checkRunFiles` = false skips the existence check of run files.
+[[nodiscard]] Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors,
+                                     bool checkRunFiles = true);
+
+/// Serialises a campaign to indented JSON (deterministic key order and number formatting).
+[[nodiscard]] QByteArray serializeCampaign(const Campaign &campaign);
+
+/// Atomically writes the campaign (QSaveFile): on any failure the previous file is left
+/// byte-identical and InputError (file = path) is thrown.
+void saveCampaign(const Campaign &campaign, const QString &path);
+
+/// Absolute path of a run file: `run.path` resolved against the campaign file's folder.
+[[nodiscard]] QString resolveRunPath(const QString &campaignPath, const CampaignRun &run);
+
+} // namespace torsion::core
