@@ -2,6 +2,10 @@
 // Campaign (project) file v1: a named set of two-point runs, the model used for predictions, the
 // analysis settings and, for synthetic campaigns, every parameter of the generator's truth.
 
+#include <torsion/core/damper/DamperCatalogue.h>
+#include <torsion/core/damper/MaxwellFluid.h>
+
+#include <QByteArray>
 #include <QString>
 
 #include <complex>
@@ -12,21 +16,14 @@
 
 namespace torsion::core {
 
-/// Ring series of the paper's test matrix (DOMAIN.md section 5): L = lateral gap changed,
-/// P = peripheral gap changed, S = designed standard damper.
-enum class RingSeries { Lateral, Peripheral, Standard };
-
-/// "L", "P", "S".
-[[nodiscard]] std::string ringSeriesName(RingSeries series);
-
 /// One run of a campaign.
 struct CampaignRun
 {
     std::string path;  ///< run file, relative to the campaign file's folder (or absolute)
     std::string ring;  ///< catalogue id, e.g. "No.03-L"
     std::string fluid; ///< catalogue id, e.g. "No.02"
-    RingSeries series = RingSeries::Standard;
-    bool included = true; ///< excluded runs are listed but not analysed
+    RingSeries series = RingSeries::Standard; ///< from DamperCatalogue.h
+    bool included = true;                     ///< excluded runs are listed but not analysed
 
     /// Per-run overrides of the run file's metadata / the catalogue (unset = use the file).
     std::optional<double> ringInertia_kg_m2;
@@ -48,28 +45,22 @@ struct CampaignAnalysisSettings
     double nearNaturalBand_Hz = 0.0;
 };
 
-/// One Maxwell element of the silicone fluid's complex viscosity, at the campaign temperature:
-/// mu*(omega) contribution = G lambda / (1 + j omega lambda)  (DOMAIN.md section 3).
-struct MaxwellElement
-{
-    double modulus_Pa = 0.0;       ///< G_i
-    double relaxationTime_s = 0.0; ///< lambda_i; zero-shear viscosity contribution G_i lambda_i
-};
-
 /// Generator truth of one fluid.
 struct FluidTruth
 {
     std::string fluid;                    ///< "No.01"
     double kinematicViscosity_m2_s = 0.0; ///< nominal (catalogue, at reference temperature)
     double density_kg_m3 = 970.0;
-    double referenceTemperature_K = 298.15; ///< temperature of the nominal viscosity
-    double shiftFactor = 1.0; ///< a_T: mu0(T) = a_T rho nu, lambda(T) = a_T lambda(T_ref)
-    std::vector<MaxwellElement> elements; ///< at the campaign temperature (already shifted)
+    double referenceTemperature_K = 298.15;     ///< temperature of the nominal viscosity
+    double activationEnergy_J_per_mol = 15.0e3; ///< Arrhenius flow activation energy (assumed)
+    double shiftFactor = 1.0;       ///< a_T: mu0(T) = a_T rho nu, lambda(T) = a_T lambda(T_ref)
+    double plateauModulus_Pa = 0.0; ///< G = mu_0 / lambda of the (single) mode, for the record
+    /// Maxwell modes at the campaign temperature (already shifted): mu*(omega) = sum mu_i / (1 + j
+    /// omega lambda_i) (DOMAIN.md section 3, MaxwellFluid).
+    std::vector<MaxwellMode> modes;
 
-    /// Zero-shear viscosity at the campaign temperature [Pa s] = sum G_i lambda_i.
+    /// Zero-shear viscosity at the campaign temperature [Pa s] = sum mu_i.
     [[nodiscard]] double zeroShearViscosity_Pa_s() const;
-    /// Complex viscosity mu' - j G'/omega [Pa s] at angular frequency omega [rad/s].
-    [[nodiscard]] std::complex<double> complexViscosity(double omega_rad_s) const;
 };
 
 /// Generator truth of one ring (dimensions, assumed casing, gaps, Eq. 3 damper constant).
@@ -105,11 +96,12 @@ struct GeneratorTruth
     double duration_s = 20.0;
     double driftAmplitude_rpm = 3.0; ///< slow sinusoidal speed drift on top of the linear ramp
     double driftPeriod_s = 7.0;
-    int stripesCasing = 90;
-    int stripesRing = 90;
-    double buttJointError = 0.3;         ///< butt-joint stripe width error, fraction of a stripe
-    double stripeWidthErrorRms = 0.01;   ///< random stripe-width error, fraction of a stripe (rms)
-    double edgeJitter_s = 2.0e-7;        ///< rms timing jitter of each edge
+    int stripesCasing = 60;
+    int stripesRing = 60;
+    double buttJointError = 0.2;         ///< butt-joint stripe width error, fraction of a stripe
+    double stripeWidthErrorRms = 0.003;  ///< random stripe-width error, fraction of a stripe (rms)
+    double edgeJitter_s = 1.0e-7;        ///< rms timing jitter of each edge
+    double counterClock_Hz = 1.0e8;      ///< edge times quantised to ticks of this counter clock
     std::vector<double> synthesisOrders; ///< orders synthesised into the angle histories
     double loadFraction = 1.0;           ///< full load
 

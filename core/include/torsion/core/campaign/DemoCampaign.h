@@ -19,7 +19,7 @@ struct DemoOptions
 {
     std::uint64_t seed = 1;
     double duration_s = 20.0; ///< run-up length 1000 -> 3000 r/min (see docs/demo-campaign.md)
-    int stripes = 90;         ///< stripes per revolution on casing and ring tapes
+    int stripes = 60;         ///< stripes per revolution on casing and ring tapes
     /// Subset of rings / fluids (catalogue ids); empty = all 11 rings / all 3 fluids.
     std::vector<std::string> rings;
     std::vector<std::string> fluids;
