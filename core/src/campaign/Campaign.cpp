@@ -1,0 +1,517 @@
+#include <torsion/core/Error.h>
+#include <torsion/core/campaign/Campaign.h>
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace torsion::core {
+
+namespace {
+
+constexpr const char *kFormat = "torsionbench-campaign";
+constexpr int kVersion = 1;
+
+/// Reads one JSON object with the JSON pointer of every value it hands out, so that each error
+/// names the exact field.
+class Reader
+{
+public:
+    Reader(const QJsonObject &object, std::string pointer, const std::string &file)
+        : m_object(object), m_pointer(std::move(pointer)), m_file(file)
+    {}
+
+    [[nodiscard]] std::string at(const char *key) const { return m_pointer + "/" + key; }
+
+    [[noreturn]] void fail(const std::string &field, const std::string &message) const
+    {
+        throw InputError(InputLocation{m_file, 0, 0, field}, message);
+    }
+
+    [[nodiscard]] bool has(const char *key) const
+    {
+        return m_object.contains(QLatin1String(key)) &&
+               !m_object.value(QLatin1String(key)).isNull();
+    }
+
+    [[nodiscard]] QJsonValue value(const char *key) const
+    {
+        const QJsonValue v = m_object.value(QLatin1String(key));
+        if (v.isUndefined() || v.isNull())
+            fail(at(key), "missing required field");
+        return v;
+    }
+
+    [[nodiscard]] std::string string(const char *key) const
+    {
+        const QJsonValue v = value(key);
+        if (!v.isString())
+            fail(at(key), "expected a string");
+        return v.toString().toStdString();
+    }
+
+    [[nodiscard]] std::string string(const char *key, const std::string &fallback) const
+    {
+        return has(key) ? string(key) : fallback;
+    }
+
+    [[nodiscard]] bool boolean(const char *key, bool fallback) const
+    {
+        if (!has(key))
+            return fallback;
+        const QJsonValue v = value(key);
+        if (!v.isBool())
+            fail(at(key), "expected true or false");
+        return v.toBool();
+    }
+
+    /// A finite number; `positive` demands > 0, `nonNegative` >= 0.
+    [[nodiscard]] double number(const char *key, bool positive = true,
+                                bool nonNegative = false) const
+    {
+        const QJsonValue v = value(key);
+        if (!v.isDouble())
+            fail(at(key), "expected a number");
+        const double d = v.toDouble();
+        if (!std::isfinite(d))
+            fail(at(key), "expected a finite number");
+        if (positive && !(d > 0.0))
+            fail(at(key), "expected a number > 0, found " + std::to_string(d));
+        if (nonNegative && d < 0.0)
+            fail(at(key), "expected a number >= 0, found " + std::to_string(d));
+        return d;
+    }
+
+    [[nodiscard]] double number(const char *key, double fallback, bool positive,
+                                bool nonNegative) const
+    {
+        return has(key) ? number(key, positive, nonNegative) : fallback;
+    }
+
+    [[nodiscard]] std::optional<double> optionalNumber(const char *key) const
+    {
+        if (!has(key))
+            return std::nullopt;
+        return number(key, true);
+    }
+
+    [[nodiscard]] int integer(const char *key, int minimum) const
+    {
+        const double d = number(key, false);
+        if (d != std::floor(d) || d < minimum || d > 1e9)
+            fail(at(key), "expected an integer >= " + std::to_string(minimum));
+        return static_cast<int>(d);
+    }
+
+    [[nodiscard]] QJsonArray array(const char *key) const
+    {
+        const QJsonValue v = value(key);
+        if (!v.isArray())
+            fail(at(key), "expected an array");
+        return v.toArray();
+    }
+
+    [[nodiscard]] Reader object(const char *key) const
+    {
+        const QJsonValue v = value(key);
+        if (!v.isObject())
+            fail(at(key), "expected an object");
+        return Reader(v.toObject(), at(key), m_file);
+    }
+
+    [[nodiscard]] Reader element(const QJsonArray &a, const char *key, qsizetype i) const
+    {
+        const std::string p = at(key) + "/" + std::to_string(i);
+        if (!a.at(i).isObject())
+            fail(p, "expected an object");
+        return Reader(a.at(i).toObject(), p, m_file);
+    }
+
+    [[nodiscard]] std::vector<double> numbers(const char *key, bool positive) const
+    {
+        const QJsonArray a = array(key);
+        std::vector<double> out;
+        out.reserve(static_cast<std::size_t>(a.size()));
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const std::string p = at(key) + "/" + std::to_string(i);
+            if (!a.at(i).isDouble() || !std::isfinite(a.at(i).toDouble()))
+                fail(p, "expected a finite number");
+            if (positive && !(a.at(i).toDouble() > 0.0))
+                fail(p, "expected a number > 0");
+            out.push_back(a.at(i).toDouble());
+        }
+        return out;
+    }
+
+private:
+    QJsonObject m_object;
+    std::string m_pointer;
+    const std::string &m_file;
+};
+
+RingSeries parseSeries(const Reader &r, const char *key)
+{
+    const std::string s = r.string(key);
+    if (s == "L")
+        return RingSeries::LateralGap;
+    if (s == "P")
+        return RingSeries::PeripheralGap;
+    if (s == "S")
+        return RingSeries::Standard;
+    r.fail(r.at(key), "expected \"L\", \"P\" or \"S\", found \"" + s + "\"");
+}
+
+CampaignAnalysisSettings parseAnalysis(const Reader &r)
+{
+    CampaignAnalysisSettings a;
+    a.orders = r.numbers("orders", true);
+    if (a.orders.empty())
+        r.fail(r.at("orders"), "expected at least one order");
+    a.blockRevolutions = r.number("block_revolutions");
+    a.overlap = r.number("overlap", false, true);
+    if (a.overlap >= 1.0)
+        r.fail(r.at("overlap"), "expected 0 <= overlap < 1");
+    a.window = r.string("window");
+    if (a.window != "hann" && a.window != "rectangular")
+        r.fail(r.at("window"), "expected \"hann\" or \"rectangular\", found \"" + a.window + "\"");
+    a.nearNaturalBand_Hz = r.number("near_natural_band_hz", 0.0, false, true);
+    return a;
+}
+
+GeneratorTruth parseTruth(const Reader &r)
+{
+    GeneratorTruth t;
+    const double seed = r.number("seed", false, true);
+    if (seed != std::floor(seed) || seed > 9007199254740992.0)
+        r.fail(r.at("seed"), "expected an integer 0 <= seed <= 2^53");
+    t.seed = static_cast<std::uint64_t>(seed);
+    t.temperature_K = r.number("temperature_K");
+
+    const Reader casing = r.object("casing");
+    t.casingInnerWidth_m = casing.number("internal_width_m");
+    t.casingInnerOuterRadius_m = casing.number("internal_outer_radius_m");
+    t.innerGap_m = casing.number("inner_peripheral_gap_m");
+
+    const QJsonArray fluids = r.array("fluids");
+    for (qsizetype i = 0; i < fluids.size(); ++i) {
+        const Reader f = r.element(fluids, "fluids", i);
+        FluidTruth ft;
+        ft.fluid = f.string("fluid");
+        ft.kinematicViscosity_m2_s = f.number("kinematic_viscosity_m2_s");
+        ft.density_kg_m3 = f.number("density_kg_m3");
+        ft.referenceTemperature_K = f.number("reference_temperature_K");
+        ft.activationEnergy_J_per_mol = f.number("activation_energy_J_per_mol", false, true);
+        ft.shiftFactor = f.number("shift_factor");
+        ft.plateauModulus_Pa = f.number("plateau_modulus_Pa", 0.0, false, true);
+        const QJsonArray modes = f.array("modes");
+        if (modes.isEmpty())
+            f.fail(f.at("modes"), "expected at least one Maxwell mode");
+        for (qsizetype m = 0; m < modes.size(); ++m) {
+            const Reader mode = f.element(modes, "modes", m);
+            ft.modes.push_back(
+                {mode.number("viscosity_Pa_s"), mode.number("relaxation_time_s", false, true)});
+        }
+        t.fluids.push_back(std::move(ft));
+    }
+    const QJsonArray rings = r.array("rings");
+    for (qsizetype i = 0; i < rings.size(); ++i) {
+        const Reader g = r.element(rings, "rings", i);
+        RingTruth rt;
+        rt.ring = g.string("ring");
+        rt.inertia_kg_m2 = g.number("inertia_kg_m2");
+        rt.width_m = g.number("width_m");
+        rt.outerRadius_m = g.number("outer_radius_m");
+        rt.innerRadius_m = g.number("inner_radius_m", false, true);
+        rt.lateralGap_m = g.number("lateral_gap_m");
+        rt.outerGap_m = g.number("outer_gap_m");
+        rt.innerGap_m = g.number("inner_gap_m");
+        rt.damperConstant_m3 = g.number("damper_constant_m3");
+        t.rings.push_back(std::move(rt));
+    }
+
+    const Reader runUp = r.object("run_up");
+    t.speedStart_rpm = runUp.number("speed_start_rpm");
+    t.speedEnd_rpm = runUp.number("speed_end_rpm");
+    t.duration_s = runUp.number("duration_s");
+    t.driftAmplitude_rpm = runUp.number("drift_amplitude_rpm", false, true);
+    t.driftPeriod_s = runUp.number("drift_period_s");
+    t.loadFraction = runUp.number("load_fraction", false, true);
+
+    const Reader chain = r.object("measuring_chain");
+    t.stripesCasing = chain.integer("stripes_casing", 2);
+    t.stripesRing = chain.integer("stripes_ring", 2);
+    t.buttJointError = chain.number("butt_joint_error", false, false);
+    t.stripeWidthErrorRms = chain.number("stripe_width_error_rms", false, true);
+    t.edgeJitter_s = chain.number("edge_jitter_s", false, true);
+    t.counterClock_Hz = chain.number("counter_clock_Hz");
+    t.synthesisOrders = r.numbers("synthesis_orders", true);
+    return t;
+}
+
+QJsonArray toArray(const std::vector<double> &v)
+{
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+
+QJsonObject truthToJson(const GeneratorTruth &t)
+{
+    QJsonObject o;
+    o.insert("seed", static_cast<double>(t.seed));
+    o.insert("temperature_K", t.temperature_K);
+    o.insert("casing", QJsonObject{{"internal_width_m", t.casingInnerWidth_m},
+                                   {"internal_outer_radius_m", t.casingInnerOuterRadius_m},
+                                   {"inner_peripheral_gap_m", t.innerGap_m}});
+    o.insert("damper_model",
+             QStringLiteral("k(w) + j w c(w) = j w K_g mu*(w), mu*(w) = sum_i mu_i / (1 + j w "
+                            "lambda_i) at temperature_K (modes already shifted by shift_factor "
+                            "= a_T, Arrhenius); K_g from Eq. 3 with the ring's gaps"));
+    QJsonArray fluids;
+    for (const FluidTruth &f : t.fluids) {
+        QJsonArray modes;
+        for (const MaxwellMode &m : f.modes)
+            modes.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
+                                     {"relaxation_time_s", m.relaxation_time_s}});
+        fluids.append(QJsonObject{{"fluid", QString::fromStdString(f.fluid)},
+                                  {"kinematic_viscosity_m2_s", f.kinematicViscosity_m2_s},
+                                  {"density_kg_m3", f.density_kg_m3},
+                                  {"reference_temperature_K", f.referenceTemperature_K},
+                                  {"activation_energy_J_per_mol", f.activationEnergy_J_per_mol},
+                                  {"shift_factor", f.shiftFactor},
+                                  {"plateau_modulus_Pa", f.plateauModulus_Pa},
+                                  {"modes", modes}});
+    }
+    o.insert("fluids", fluids);
+    QJsonArray rings;
+    for (const RingTruth &g : t.rings)
+        rings.append(QJsonObject{{"ring", QString::fromStdString(g.ring)},
+                                 {"inertia_kg_m2", g.inertia_kg_m2},
+                                 {"width_m", g.width_m},
+                                 {"outer_radius_m", g.outerRadius_m},
+                                 {"inner_radius_m", g.innerRadius_m},
+                                 {"lateral_gap_m", g.lateralGap_m},
+                                 {"outer_gap_m", g.outerGap_m},
+                                 {"inner_gap_m", g.innerGap_m},
+                                 {"damper_constant_m3", g.damperConstant_m3}});
+    o.insert("rings", rings);
+    o.insert("run_up", QJsonObject{{"speed_start_rpm", t.speedStart_rpm},
+                                   {"speed_end_rpm", t.speedEnd_rpm},
+                                   {"duration_s", t.duration_s},
+                                   {"drift_amplitude_rpm", t.driftAmplitude_rpm},
+                                   {"drift_period_s", t.driftPeriod_s},
+                                   {"load_fraction", t.loadFraction}});
+    o.insert("measuring_chain", QJsonObject{{"stripes_casing", t.stripesCasing},
+                                            {"stripes_ring", t.stripesRing},
+                                            {"butt_joint_error", t.buttJointError},
+                                            {"stripe_width_error_rms", t.stripeWidthErrorRms},
+                                            {"edge_jitter_s", t.edgeJitter_s},
+                                            {"counter_clock_Hz", t.counterClock_Hz}});
+    o.insert("synthesis_orders", toArray(t.synthesisOrders));
+    return o;
+}
+
+} // namespace
+
+double FluidTruth::zeroShearViscosity_Pa_s() const
+{
+    double mu0 = 0.0;
+    for (const MaxwellMode &m : modes)
+        mu0 += m.viscosity_Pa_s;
+    return mu0;
+}
+
+const FluidTruth *GeneratorTruth::findFluid(const std::string &id) const
+{
+    for (const FluidTruth &f : fluids)
+        if (f.fluid == id)
+            return &f;
+    return nullptr;
+}
+
+const RingTruth *GeneratorTruth::findRing(const std::string &id) const
+{
+    for (const RingTruth &r : rings)
+        if (r.ring == id)
+            return &r;
+    return nullptr;
+}
+
+std::complex<double> GeneratorTruth::damperImpedance(const std::string &ring,
+                                                     const std::string &fluid,
+                                                     double omega_rad_s) const
+{
+    const RingTruth *r = findRing(ring);
+    if (!r)
+        throw InputError(InputLocation{{}, 0, 0, "ring"},
+                         "ring '" + ring + "' is not in the generator truth");
+    const FluidTruth *f = findFluid(fluid);
+    if (!f)
+        throw InputError(InputLocation{{}, 0, 0, "fluid"},
+                         "fluid '" + fluid + "' is not in the generator truth");
+    const DamperCoefficients kc =
+        damperCoefficients(MaxwellFluid(f->modes), r->damperConstant_m3, omega_rad_s);
+    return {kc.stiffness_Nm_per_rad, omega_rad_s * kc.damping_Nms_per_rad};
+}
+
+QString resolveRunPath(const QString &campaignPath, const CampaignRun &run)
+{
+    const QString p = QString::fromStdString(run.path);
+    if (QFileInfo(p).isAbsolute())
+        return QDir::cleanPath(p);
+    return QDir::cleanPath(QFileInfo(campaignPath).absoluteDir().filePath(p));
+}
+
+Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors, bool checkRunFiles)
+{
+    const std::string file = fileForErrors.toStdString();
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
+    if (err.error != QJsonParseError::NoError) {
+        // Report the line/column of the byte offset Qt gives.
+        std::int64_t line = 1, column = 1;
+        for (int i = 0; i < err.offset && i < json.size(); ++i) {
+            if (json.at(i) == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        throw InputError(InputLocation{file, line, column, {}},
+                         "not valid JSON: " + err.errorString().toStdString());
+    }
+    if (!doc.isObject())
+        throw InputError(InputLocation{file, 0, 0, ""}, "expected a JSON object");
+    const Reader root(doc.object(), "", file);
+
+    if (root.string("format") != kFormat)
+        root.fail("/format", std::string("expected \"") + kFormat + "\"");
+    if (root.number("version", false) != kVersion)
+        root.fail("/version", "unsupported version (this build reads version 1)");
+
+    Campaign c;
+    c.name = root.string("name");
+    c.synthetic = root.boolean("synthetic", false);
+    c.syntheticLabel = root.string("synthetic_label", c.synthetic ? "SYNTHETIC" : "");
+    c.model = root.string("model", "default");
+    c.analysis = parseAnalysis(root.object("analysis"));
+
+    const QJsonArray runs = root.array("runs");
+    for (qsizetype i = 0; i < runs.size(); ++i) {
+        const Reader r = root.element(runs, "runs", i);
+        CampaignRun run;
+        run.path = r.string("path");
+        if (run.path.empty())
+            r.fail(r.at("path"), "expected a non-empty path");
+        run.ring = r.string("ring");
+        run.fluid = r.string("fluid");
+        run.series = parseSeries(r, "series");
+        run.included = r.boolean("included", true);
+        run.notes = r.string("notes", "");
+        if (r.has("overrides")) {
+            const Reader o = r.object("overrides");
+            run.ringInertia_kg_m2 = o.optionalNumber("ring_inertia_kg_m2");
+            run.kinematicViscosity_m2_s = o.optionalNumber("kinematic_viscosity_m2_s");
+            run.temperature_K = o.optionalNumber("temperature_K");
+        }
+        if (checkRunFiles) {
+            const QString resolved = resolveRunPath(fileForErrors, run);
+            if (!QFileInfo(resolved).isFile())
+                r.fail(r.at("path"), "run file '" + run.path + "' does not exist (looked for " +
+                                         resolved.toStdString() + ")");
+        }
+        c.runs.push_back(std::move(run));
+    }
+
+    if (root.has("truth"))
+        c.truth = parseTruth(root.object("truth"));
+    if (c.truth) {
+        for (std::size_t i = 0; i < c.runs.size(); ++i) {
+            const std::string p = "/runs/" + std::to_string(i);
+            if (!c.truth->findRing(c.runs[i].ring))
+                root.fail(p + "/ring", "ring '" + c.runs[i].ring + "' is not in /truth/rings");
+            if (!c.truth->findFluid(c.runs[i].fluid))
+                root.fail(p + "/fluid", "fluid '" + c.runs[i].fluid + "' is not in /truth/fluids");
+        }
+    }
+    return c;
+}
+
+Campaign loadCampaign(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
+                         "cannot open campaign file: " + f.errorString().toStdString());
+    return parseCampaign(f.readAll(), path, true);
+}
+
+QByteArray serializeCampaign(const Campaign &c)
+{
+    QJsonObject root;
+    root.insert("format", QLatin1String(kFormat));
+    root.insert("version", kVersion);
+    root.insert("name", QString::fromStdString(c.name));
+    root.insert("synthetic", c.synthetic);
+    root.insert("synthetic_label", QString::fromStdString(c.syntheticLabel));
+    root.insert("model", QString::fromStdString(c.model));
+    root.insert("analysis",
+                QJsonObject{{"orders", toArray(c.analysis.orders)},
+                            {"block_revolutions", c.analysis.blockRevolutions},
+                            {"overlap", c.analysis.overlap},
+                            {"window", QString::fromStdString(c.analysis.window)},
+                            {"near_natural_band_hz", c.analysis.nearNaturalBand_Hz}});
+    QJsonArray runs;
+    for (const CampaignRun &r : c.runs) {
+        QJsonObject o{{"path", QString::fromStdString(r.path)},
+                      {"ring", QString::fromStdString(r.ring)},
+                      {"fluid", QString::fromStdString(r.fluid)},
+                      {"series", QString::fromUtf8(seriesCode(r.series).data(),
+                                                   qsizetype(seriesCode(r.series).size()))},
+                      {"included", r.included}};
+        QJsonObject overrides;
+        if (r.ringInertia_kg_m2)
+            overrides.insert("ring_inertia_kg_m2", *r.ringInertia_kg_m2);
+        if (r.kinematicViscosity_m2_s)
+            overrides.insert("kinematic_viscosity_m2_s", *r.kinematicViscosity_m2_s);
+        if (r.temperature_K)
+            overrides.insert("temperature_K", *r.temperature_K);
+        if (!overrides.isEmpty())
+            o.insert("overrides", overrides);
+        if (!r.notes.empty())
+            o.insert("notes", QString::fromStdString(r.notes));
+        runs.append(o);
+    }
+    root.insert("runs", runs);
+    if (c.truth)
+        root.insert("truth", truthToJson(*c.truth));
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+void saveCampaign(const Campaign &campaign, const QString &path)
+{
+    const QByteArray bytes = serializeCampaign(campaign);
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
+                         "cannot write campaign file: " + f.errorString().toStdString());
+    if (f.write(bytes) != bytes.size()) {
+        f.cancelWriting();
+        throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
+                         "cannot write campaign file: " + f.errorString().toStdString());
+    }
+    if (!f.commit())
+        throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
+                         "cannot save campaign file: " + f.errorString().toStdString());
+}
+
+} // namespace torsion::core
