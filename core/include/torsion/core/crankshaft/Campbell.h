@@ -1,0 +1,46 @@
+#pragma once
+// Campbell data: natural frequencies, order lines, crossings and resonance peaks.
+
+#include <torsion/core/crankshaft/OrderSweep.h>
+
+#include <vector>
+
+namespace torsion::core {
+
+struct CampbellCrossing
+{
+    double order = 0.0;
+    int mode = 0;              ///< index into CampbellData::naturalFrequencies_hz
+    double frequency_hz = 0.0; ///< natural frequency of that mode
+    double speed_rpm = 0.0;    ///< 60 f / n
+};
+
+struct OrderPeak
+{
+    double order = 0.0;
+    double speed_rpm = 0.0;    ///< speed of the largest amplitude in the sweep (parabolic refined)
+    double amplitude_rad = 0.0; ///< |X_n| there
+};
+
+struct CampbellData
+{
+    /// Elastic natural frequencies [Hz] with the ring on k(omega), k iterated to each mode's own
+    /// frequency (naturalFrequenciesIterated); the rigid-body 0 Hz mode is left out. They do not
+    /// depend on speed in this linear model, so they are horizontal lines of the diagram.
+    std::vector<double> naturalFrequencies_hz;
+    /// Ring removed and ring locked, for the limiting lines.
+    std::vector<double> naturalFrequenciesRingRemoved_hz;
+    std::vector<double> naturalFrequenciesRingLocked_hz;
+    std::vector<double> orders;
+    std::vector<double> speeds_rpm; ///< the speed axis (order line n: f = n N / 60)
+    std::vector<CampbellCrossing> crossings; ///< every order x mode crossing inside the speeds
+    std::vector<OrderPeak> peaks;            ///< per order, at recorded station 0 of the sweep
+};
+
+/// Builds the Campbell data; peaks come from a forced sweep at `station` (-1 = damper casing).
+[[nodiscard]] CampbellData campbellData(const CrankshaftModel &model,
+                                        const EngineExcitation &excitation,
+                                        const std::vector<double> &orders,
+                                        const std::vector<double> &speeds_rpm, int station = -1);
+
+} // namespace torsion::core

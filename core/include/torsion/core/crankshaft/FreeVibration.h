@@ -1,0 +1,52 @@
+#pragma once
+// Free vibration of the undamped chain: K x = omega^2 J x (DOMAIN.md section 4).
+
+#include <torsion/core/crankshaft/CrankshaftModel.h>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace torsion::core {
+
+/// How the damper ring enters the eigenproblem.
+enum class RingCoupling {
+    Spring,  ///< ring is its own degree of freedom (last), on spring k(omega) to the casing
+    Removed, ///< ring taken away (casing alone)
+    Locked,  ///< ring rigidly fixed to the casing (its inertia added to the casing station)
+};
+
+struct ModalResult
+{
+    /// Natural frequencies [Hz], ascending; the free-free rigid-body mode (0 Hz) is included
+    /// (reported as exactly 0 when the numerical value is below 1e-6 of the highest).
+    std::vector<double> naturalFrequencies_hz;
+    /// Mode shapes, one column per frequency, rows = degrees of freedom (stations in order,
+    /// ring last for RingCoupling::Spring). Normalised to max |x_i| = 1 with the entry of
+    /// largest magnitude positive (the first such entry on ties).
+    Eigen::MatrixXd shapes;
+    /// Names of the rows ("damper ring" for the ring DOF).
+    std::vector<std::string> dofNames;
+};
+
+/// Undamped stiffness and inertia matrices of the chain (rows as ModalResult::dofNames).
+/// `ringStiffness_Nm_per_rad` is used for RingCoupling::Spring.
+void assembleUndamped(const CrankshaftModel &model, RingCoupling coupling,
+                      double ringStiffness_Nm_per_rad, Eigen::MatrixXd &stiffness,
+                      Eigen::VectorXd &inertia);
+
+/// Natural frequencies and mode shapes with Eigen::GeneralizedSelfAdjointEigenSolver.
+/// For RingCoupling::Spring the ring stiffness is k(omega) at `damperOmega_rad_s` (the constant
+/// k when the damper has no law; for a law, use naturalFrequenciesIterated to make k consistent
+/// with each mode's own frequency). Throws ComputationError when the solver fails.
+[[nodiscard]] ModalResult computeModes(const CrankshaftModel &model,
+                                       RingCoupling coupling = RingCoupling::Spring,
+                                       double damperOmega_rad_s = 0.0);
+
+/// Natural frequencies with the ring on a frequency-dependent spring: for each mode m solves
+/// f_m = f_m(k(2 pi f_m)) by fixed-point iteration (tolerance 1e-9 relative, at most 100
+/// steps; ComputationError when it does not converge). Equals computeModes for a constant k.
+[[nodiscard]] std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model);
+
+} // namespace torsion::core
