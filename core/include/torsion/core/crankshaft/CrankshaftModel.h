@@ -1,6 +1,8 @@
 #pragma once
 // Lumped torsional model of a crankshaft line with a viscous damper (DOMAIN.md section 4).
 
+#include <torsion/core/damper/MaxwellFluid.h>
+
 #include <functional>
 #include <optional>
 #include <string>
@@ -25,15 +27,9 @@ struct Shaft
     double diameter_m = 0.0;           ///< for nominal shear stress 16 T / (pi d^3); 0 = not given
 };
 
-/// Stiffness and damping of the damper's fluid film at one angular frequency (DOMAIN.md Eq. 2:
-/// complex spring k + j omega c between casing and ring).
-struct DamperCoefficients
-{
-    double stiffness_Nm_per_rad = 0.0; ///< k(omega) >= 0
-    double damping_Nms_per_rad = 0.0;  ///< c(omega) >= 0
-};
-
-/// k(omega), c(omega) as a function of the angular frequency omega [rad/s] (> 0). Must be
+/// k(omega), c(omega) of the fluid film (DamperCoefficients of damper/MaxwellFluid.h: the complex
+/// spring k + j omega c between casing and ring, DOMAIN.md Eq. 2) as a function of the angular
+/// frequency omega [rad/s] (> 0). Must be
 /// callable from several threads at once when a model is shared between threads.
 using DamperLaw = std::function<DamperCoefficients(double omega_rad_s)>;
 
@@ -43,8 +39,12 @@ struct DamperFluidReference
 {
     std::string ring;           ///< catalogue ring id, e.g. "No.02-S"
     std::string fluid;          ///< catalogue fluid id, e.g. "No.02"
-    double relaxationTime_s = 0.0; ///< Maxwell relaxation time lambda; 0 = Newtonian
-    double lateralGap_m = 0.0;     ///< h_s per side; 0 = catalogue/assumed default
+    /// Maxwell modes of the fluid. Empty = one mode with the catalogue's zero-shear viscosity
+    /// rho nu and relaxation time `relaxationTime_s` (0 = Newtonian).
+    std::vector<MaxwellMode> modes;
+    double relaxationTime_s = 0.0; ///< lambda of the single default mode [s]
+    /// Gaps; 0 = from the ring in the catalogue's assumed casing (gapsInCasing).
+    double lateralGap_m = 0.0;     ///< h_s per side
     double outerGap_m = 0.0;       ///< h_o; 0 = default
     double innerGap_m = 0.0;       ///< h_i; 0 = default
 };
