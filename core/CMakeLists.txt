@@ -12,7 +12,17 @@ target_sources(torsion_core PRIVATE
 )
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
+# (plus the `analysis` area: RunAnalysis, the glue io -> signal -> damper)
 target_sources(torsion_core PRIVATE
+    include/torsion/core/io/Run.h
+    include/torsion/core/io/RunCsv.h
+    include/torsion/core/io/RunFile.h
+    include/torsion/core/io/RunMat.h
+    src/io/NumberText.h
+    src/io/Run.cpp
+    src/io/RunCsv.cpp
+    src/io/RunFile.cpp
+    src/io/RunMat.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

@@ -1,0 +1,543 @@
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunCsv.h>
+
+#include "NumberText.h"
+
+#include <QFile>
+#include <QSaveFile>
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <limits>
+#include <queue>
+
+namespace torsion::core {
+
+namespace {
+
+using detail::trimmed;
+
+constexpr std::string_view kVersionKey = "torsionbench-run";
+
+std::string quoted(std::string_view s)
+{
+    constexpr std::size_t maxShown = 40;
+    if (s.size() > maxShown)
+        return "'" + std::string(s.substr(0, maxShown)) + "...'";
+    return "'" + std::string(s) + "'";
+}
+
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/// Streaming parser over one in-memory buffer. Keeps a line counter for messages and never
+/// allocates per cell: numbers go straight from the buffer through std::from_chars into the
+/// destination vectors.
+class CsvParser
+{
+public:
+    CsvParser(std::string_view text, const std::string &source) : m_text(text), m_source(source) {}
+
+    Run parse()
+    {
+        checkEncoding();
+        m_run.metadata.setSourceFile(m_source);
+        readPreamble();
+        if (m_header.empty())
+            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        if (m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s")
+            readPulseRows();
+        else
+            readSampledRows();
+        m_run.validate();
+        return std::move(m_run);
+    }
+
+private:
+    [[noreturn]] void fail(std::int64_t column, std::string field, const std::string &msg) const
+    {
+        throw InputError({m_source, m_line, column, std::move(field)}, msg);
+    }
+
+    void checkEncoding()
+    {
+        const auto *b = reinterpret_cast<const unsigned char *>(m_text.data());
+        const std::size_t n = m_text.size();
+        if (n >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+            throw InputError({m_source, 1, 0, {}},
+                             "UTF-16/UTF-32 encoded file (byte-order mark found); run CSV must "
+                             "be UTF-8 or ASCII");
+        if (n >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF)
+            m_pos = 3;
+        // UTF-16 without a byte-order mark has a NUL in every other byte of ASCII text.
+        const std::size_t probe = std::min<std::size_t>(n, 64);
+        if (std::memchr(m_text.data(), '\0', probe) != nullptr)
+            throw InputError({m_source, 1, 0, {}},
+                             "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
+                             "run CSV must be UTF-8 or ASCII text");
+    }
+
+    /// Next line without its terminator ('\n' or "\r\n"); false at the end of the buffer.
+    bool nextLine(std::string_view &line)
+    {
+        if (m_pos >= m_text.size())
+            return false;
+        const char *start = m_text.data() + m_pos;
+        const std::size_t remaining = m_text.size() - m_pos;
+        const void *nl = std::memchr(start, '\n', remaining);
+        const std::size_t len =
+            nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - start) : remaining;
+        m_pos += len + (nl ? 1 : 0);
+        line = std::string_view(start, len);
+        if (!line.empty() && line.back() == '\r')
+            line.remove_suffix(1);
+        ++m_line;
+        return true;
+    }
+
+    void readPreamble()
+    {
+        std::string_view line;
+        while (nextLine(line)) {
+            const std::string_view t = trimmed(line);
+            if (t.empty())
+                continue;
+            if (t.front() == '#') {
+                readMetadataLine(t.substr(1));
+                continue;
+            }
+            splitHeader(t);
+            m_headerLine = m_line;
+            return;
+        }
+    }
+
+    void readMetadataLine(std::string_view body)
+    {
+        const std::size_t colon = body.find(':');
+        if (colon == std::string_view::npos)
+            return; // a free comment line
+        const std::string_view key = trimmed(body.substr(0, colon));
+        const std::string_view value = trimmed(body.substr(colon + 1));
+        if (key == kVersionKey) {
+            if (value != "1")
+                fail(0, std::string(kVersionKey),
+                     "unsupported run CSV version " + quoted(value) + " (this reader knows 1)");
+            return;
+        }
+        if (key.empty())
+            fail(0, {}, "metadata line without a key (expected '# key: value')");
+        m_run.metadata.set(key, value, m_line);
+    }
+
+    void splitHeader(std::string_view t)
+    {
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t comma = t.find(',', start);
+            const std::string_view name =
+                trimmed(t.substr(start, comma == std::string_view::npos ? t.npos : comma - start));
+            m_header.emplace_back(name);
+            if (comma == std::string_view::npos)
+                break;
+            start = comma + 1;
+        }
+    }
+
+    /// Parses one number starting at m_pos and leaves m_pos on the character after it and any
+    /// trailing blanks. Errors name the cell.
+    double parseCell(std::int64_t column)
+    {
+        const char *const end = m_text.data() + m_text.size();
+        const char *p = m_text.data() + m_pos;
+        while (p < end && isBlank(*p))
+            ++p;
+        const char *numStart = p;
+        if (p < end && *p == '+')
+            ++p;
+        double v = 0.0;
+        const auto [ptr, ec] = std::from_chars(p, end, v, std::chars_format::general);
+        const char *q = ptr;
+        while (q < end && isBlank(*q))
+            ++q;
+        const bool atDelimiter = q == end || *q == ',' || *q == '\n' || *q == '\r';
+        if (ec != std::errc() || !atDelimiter || ptr == p)
+            cellError(column, numStart, ec == std::errc::result_out_of_range && atDelimiter);
+        // from_chars accepts nan/inf spellings: refuse them instead of storing a non-number.
+        const char lead = (*p == '-' && p + 1 < end) ? p[1] : *p;
+        if (lead == 'n' || lead == 'N' || lead == 'i' || lead == 'I')
+            fail(column, m_header[static_cast<std::size_t>(column - 1)],
+                 "expected a finite number, found " + quoted(cellText(numStart)));
+        m_pos = static_cast<std::size_t>(q - m_text.data());
+        return v;
+    }
+
+    std::string_view cellText(const char *start) const
+    {
+        const char *end = m_text.data() + m_text.size();
+        const char *q = start;
+        while (q < end && *q != ',' && *q != '\n' && *q != '\r')
+            ++q;
+        return trimmed(std::string_view(start, static_cast<std::size_t>(q - start)));
+    }
+
+    [[noreturn]] void cellError(std::int64_t column, const char *start, bool outOfRange) const
+    {
+        const std::string_view cell = cellText(start);
+        const std::string field = m_header[static_cast<std::size_t>(column - 1)];
+        if (outOfRange)
+            fail(column, field, "number out of range: " + quoted(cell));
+        if (cell.empty())
+            fail(column, field, "expected a number, found an empty cell");
+        fail(column, field, "expected a number ('.' decimal point), found " + quoted(cell));
+    }
+
+    /// After the last cell of a row: consume the line terminator, or report a ragged row.
+    void endRow(std::size_t columns)
+    {
+        const char *const end = m_text.data() + m_text.size();
+        const char *p = m_text.data() + m_pos;
+        if (p < end && *p == '\r')
+            ++p;
+        if (p < end && *p != '\n') {
+            fail(static_cast<std::int64_t>(columns + 1), {},
+                 "expected " + std::to_string(columns) + " columns as in the header (line " +
+                     std::to_string(m_headerLine) + "), found more");
+        }
+        m_pos = static_cast<std::size_t>(p - m_text.data()) + (p < end ? 1 : 0);
+    }
+
+    /// Skips blank and '#' lines before a data row; false at the end of the buffer.
+    bool startRow()
+    {
+        while (m_pos < m_text.size()) {
+            ++m_line;
+            const char *p = m_text.data() + m_pos;
+            const char *const end = m_text.data() + m_text.size();
+            const char *q = p;
+            while (q < end && isBlank(*q))
+                ++q;
+            if (q < end && *q == '#') {
+                const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
+                m_pos =
+                    nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data()) + 1
+                       : m_text.size();
+                continue;
+            }
+            if (q < end && *q == '\r')
+                ++q;
+            if (q == end) {
+                m_pos = m_text.size();
+                return false;
+            }
+            if (*q == '\n') {
+                m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
+                continue;
+            }
+            return true;
+        }
+        return false;
+    }
+
+    std::size_t estimateRows() const
+    {
+        const std::size_t rest = m_text.size() - m_pos;
+        return static_cast<std::size_t>(
+                   std::count(m_text.data() + m_pos, m_text.data() + m_text.size(), '\n')) +
+               (rest > 0 ? 1 : 0);
+    }
+
+    void readSampledRows()
+    {
+        const std::size_t columns = m_header.size();
+        std::vector<std::vector<double> *> targets(columns, nullptr);
+        std::size_t timeColumn = columns;
+        m_run.sampled.reserve(columns);
+        for (std::size_t c = 0; c < columns; ++c) {
+            const std::string &name = m_header[c];
+            const auto column = static_cast<std::int64_t>(c + 1);
+            if (name.empty())
+                fail(column, {}, "empty column name in the header");
+            if (std::count(m_header.begin(), m_header.begin() + static_cast<std::ptrdiff_t>(c),
+                           name) > 0)
+                fail(column, name, "duplicated column name");
+            if (name == "time_s") {
+                timeColumn = c;
+                continue;
+            }
+            SampledChannel channel;
+            if (!splitChannelColumn(name, channel))
+                fail(column, name,
+                     "unknown column: expected time_s or <channel>_<unit> with unit rad "
+                     "(displacement), rad_s (speed) or rpm; a pulse file has the header "
+                     "'channel,edge_s'");
+            for (const SampledChannel &other : m_run.sampled)
+                if (other.name == channel.name)
+                    fail(column, name, "channel '" + channel.name + "' appears twice");
+            m_run.sampled.push_back(std::move(channel));
+        }
+        if (timeColumn == columns)
+            fail(0, "time_s",
+                 "missing time_s column in the header (expected time_s,<channel>_<unit>,...)");
+        if (m_run.sampled.empty())
+            fail(0, {}, "no channel columns besides time_s");
+        for (std::size_t c = 0, k = 0; c < columns; ++c)
+            targets[c] = c == timeColumn ? &m_run.time_s : &m_run.sampled[k++].values;
+
+        const std::size_t rows = estimateRows();
+        for (auto *t : targets)
+            t->reserve(rows);
+
+        double lastTime = -std::numeric_limits<double>::infinity();
+        std::int64_t lastTimeLine = 0;
+        while (startRow()) {
+            for (std::size_t c = 0; c < columns; ++c) {
+                if (c > 0) {
+                    const char ch = m_pos < m_text.size() ? m_text[m_pos] : '\n';
+                    if (ch != ',')
+                        fail(static_cast<std::int64_t>(c + 1), m_header[c],
+                             "expected " + std::to_string(columns) +
+                                 " columns as in the header (line " + std::to_string(m_headerLine) +
+                                 "), found " + std::to_string(c));
+                    ++m_pos;
+                }
+                const double v = parseCell(static_cast<std::int64_t>(c + 1));
+                if (c == timeColumn) {
+                    if (!(v > lastTime)) {
+                        const auto col = static_cast<std::int64_t>(c + 1);
+                        if (v == lastTime)
+                            fail(col, "time_s",
+                                 "duplicated time stamp " + detail::formatDouble(v) +
+                                     " (also on line " + std::to_string(lastTimeLine) +
+                                     "): expected strictly increasing time");
+                        fail(col, "time_s",
+                             "time stamp " + detail::formatDouble(v) + " is before " +
+                                 detail::formatDouble(lastTime) + " on line " +
+                                 std::to_string(lastTimeLine) +
+                                 ": expected strictly increasing time");
+                    }
+                    lastTime = v;
+                    lastTimeLine = m_line;
+                }
+                targets[c]->push_back(v);
+            }
+            endRow(columns);
+        }
+        if (m_run.time_s.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+        if (m_run.time_s.size() < 2)
+            throw InputError({m_source, m_line, 0, "time_s"},
+                             "only one data row: expected at least 2 samples");
+    }
+
+    static bool splitChannelColumn(const std::string &name, SampledChannel &channel)
+    {
+        static constexpr std::pair<std::string_view, SampledQuantity> units[] = {
+            {"_rad_s", SampledQuantity::Speed_rad_s},
+            {"_rpm", SampledQuantity::Speed_rpm},
+            {"_rad", SampledQuantity::Displacement_rad},
+        };
+        for (const auto &[suffix, quantity] : units) {
+            if (name.size() > suffix.size() &&
+                std::string_view(name).substr(name.size() - suffix.size()) == suffix) {
+                channel.name = name.substr(0, name.size() - suffix.size());
+                channel.quantity = quantity;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void readPulseRows()
+    {
+        struct Last
+        {
+            double time;
+            std::int64_t line;
+        };
+        std::vector<Last> last;
+        const std::size_t rows = estimateRows();
+        PulseChannel *current = nullptr;
+        std::size_t currentIndex = 0;
+        while (startRow()) {
+            // Channel name: the text up to the first comma (no allocation when it repeats).
+            const char *const end = m_text.data() + m_text.size();
+            const char *p = m_text.data() + m_pos;
+            const char *q = p;
+            while (q < end && *q != ',' && *q != '\n' && *q != '\r')
+                ++q;
+            const std::string_view name =
+                trimmed(std::string_view(p, static_cast<std::size_t>(q - p)));
+            if (q == end || *q != ',')
+                fail(2, "edge_s", "expected 2 columns (channel,edge_s), found 1");
+            if (name.empty())
+                fail(1, "channel", "expected a channel name, found an empty cell");
+            if (!current || current->name != name) {
+                current = nullptr;
+                for (std::size_t k = 0; k < m_run.pulses.size(); ++k)
+                    if (m_run.pulses[k].name == name) {
+                        current = &m_run.pulses[k];
+                        currentIndex = k;
+                    }
+                if (!current) {
+                    double dummy = 0.0;
+                    if (detail::parseDouble(name, dummy) == detail::NumberStatus::Ok)
+                        fail(1, "channel",
+                             "expected a channel name, found the number " + quoted(name));
+                    m_run.pulses.push_back({std::string(name), {}});
+                    // casing and ring share the rows; further channels (tacho) grow on demand.
+                    if (m_run.pulses.size() <= 2)
+                        m_run.pulses.back().edges_s.reserve(rows / 2 + 1);
+                    last.push_back({-std::numeric_limits<double>::infinity(), 0});
+                    current = &m_run.pulses.back();
+                    currentIndex = m_run.pulses.size() - 1;
+                }
+            }
+            m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
+            const double t = parseCell(2);
+            Last &l = last[currentIndex];
+            if (!(t > l.time)) {
+                if (t == l.time)
+                    fail(2, "edge_s",
+                         "duplicated edge time " + detail::formatDouble(t) + " of channel '" +
+                             current->name + "' (also on line " + std::to_string(l.line) +
+                             "): expected strictly increasing edge times per channel");
+                fail(2, "edge_s",
+                     "edge time " + detail::formatDouble(t) + " of channel '" + current->name +
+                         "' is before " + detail::formatDouble(l.time) + " on line " +
+                         std::to_string(l.line) +
+                         ": expected strictly increasing edge times per channel");
+            }
+            l = {t, m_line};
+            current->edges_s.push_back(t);
+            endRow(2);
+        }
+        if (m_run.pulses.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+    }
+
+    std::string_view m_text;
+    const std::string &m_source;
+    std::size_t m_pos = 0;
+    std::int64_t m_line = 0;
+    std::int64_t m_headerLine = 0;
+    std::vector<std::string> m_header;
+    Run m_run;
+};
+
+void appendMetadata(std::string &out, const RunMetadata &meta)
+{
+    out += "# torsionbench-run: 1\n";
+    for (const RunMetadata::Entry &e : meta.entries()) {
+        if (e.key == kVersionKey)
+            continue;
+        std::string value = e.value;
+        std::replace(value.begin(), value.end(), '\n', ' ');
+        std::replace(value.begin(), value.end(), '\r', ' ');
+        out += "# " + e.key + ": " + value + "\n";
+    }
+}
+
+} // namespace
+
+Run parseRunCsv(std::string_view text, const std::string &sourceName)
+{
+    return CsvParser(text, sourceName).parse();
+}
+
+Run readRunCsv(const QString &path)
+{
+    const std::string source = path.toStdString();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        throw InputError({source, 0, 0, {}},
+                         "cannot open run file: " + file.errorString().toStdString());
+    const qint64 size = file.size();
+    if (size == 0)
+        throw InputError({source, 0, 0, {}}, "empty file (expected a run CSV v1 file)");
+    // Memory-mapping avoids copying a 10-million-row file; fall back to reading for devices
+    // that cannot be mapped.
+    if (uchar *mapped = file.map(0, size)) {
+        Run run = parseRunCsv(
+            std::string_view(reinterpret_cast<const char *>(mapped), static_cast<size_t>(size)),
+            source);
+        file.unmap(mapped);
+        return run;
+    }
+    const QByteArray bytes = file.readAll();
+    return parseRunCsv(std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
+                       source);
+}
+
+std::string formatRunCsv(const Run &run)
+{
+    run.validate();
+    if (!run.sampled.empty() && !run.pulses.empty())
+        throw InputError({run.sourceFile(), 0, 0, {}},
+                         "run CSV v1 holds either sampled or pulse channels, this run has both "
+                         "(write it as .mat)");
+    std::string out;
+    appendMetadata(out, run.metadata);
+    if (!run.sampled.empty()) {
+        out.reserve(out.size() + run.time_s.size() * (run.sampled.size() + 1) * 24);
+        out += "time_s";
+        for (const SampledChannel &c : run.sampled)
+            out += "," + c.name + "_" + std::string(unitSuffix(c.quantity));
+        out += '\n';
+        for (std::size_t i = 0; i < run.time_s.size(); ++i) {
+            detail::appendDouble(out, run.time_s[i]);
+            for (const SampledChannel &c : run.sampled) {
+                out += ',';
+                detail::appendDouble(out, c.values[i]);
+            }
+            out += '\n';
+        }
+        return out;
+    }
+    std::size_t total = 0;
+    for (const PulseChannel &c : run.pulses)
+        total += c.edges_s.size();
+    out.reserve(out.size() + total * 32);
+    out += "channel,edge_s\n";
+    // Merge the channels by time, as a counter/timer would have recorded them.
+    using Head = std::pair<double, std::size_t>;
+    std::priority_queue<Head, std::vector<Head>, std::greater<>> heads;
+    std::vector<std::size_t> next(run.pulses.size(), 0);
+    for (std::size_t k = 0; k < run.pulses.size(); ++k)
+        heads.emplace(run.pulses[k].edges_s.front(), k);
+    while (!heads.empty()) {
+        const auto [t, k] = heads.top();
+        heads.pop();
+        out += run.pulses[k].name;
+        out += ',';
+        detail::appendDouble(out, t);
+        out += '\n';
+        if (++next[k] < run.pulses[k].edges_s.size())
+            heads.emplace(run.pulses[k].edges_s[next[k]], k);
+    }
+    return out;
+}
+
+void writeRunCsv(const Run &run, const QString &path)
+{
+    const std::string text = formatRunCsv(run);
+    QSaveFile file(path);
+    const std::string source = path.toStdString();
+    if (!file.open(QIODevice::WriteOnly))
+        throw InputError({source, 0, 0, {}},
+                         "cannot create run file: " + file.errorString().toStdString());
+    if (file.write(text.data(), static_cast<qint64>(text.size())) !=
+        static_cast<qint64>(text.size()))
+        throw InputError({source, 0, 0, {}},
+                         "cannot write run file: " + file.errorString().toStdString());
+    if (!file.commit())
+        throw InputError({source, 0, 0, {}},
+                         "cannot write run file: " + file.errorString().toStdString());
+}
+
+} // namespace torsion::core
