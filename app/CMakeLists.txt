@@ -27,6 +27,7 @@ target_sources(torsionbench-cli PRIVATE
 )
 # --- campaign (demo, campaign)
 target_sources(torsionbench-cli PRIVATE
+    cli/CampaignCommands.cpp
 )
 target_include_directories(torsionbench-cli PRIVATE cli)
 target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)

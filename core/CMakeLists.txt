@@ -49,6 +49,10 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/campaign/Campaign.h
     include/torsion/core/campaign/CampaignAnalysis.h
     include/torsion/core/campaign/DemoCampaign.h
+    src/campaign/Campaign.cpp
+    src/campaign/CampaignAnalysis.cpp
+    src/campaign/DemoCampaign.cpp
+    src/campaign/ParallelFor.h
 )
 
 target_include_directories(torsion_core

@@ -41,6 +41,14 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- crankshaft -------------------------------------------------------------------------------
 
 # --- campaign ---------------------------------------------------------------------------------
+torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
+torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion::core)
+torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
+    TIMEOUT 300)
+torsion_add_test(tst_campaigncli SOURCES core/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_campaigncli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- cli --------------------------------------------------------------------------------------
 

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/campaign/Campaign.h>
+#include <torsion/core/Error.h>
 
 #include <QDir>
 #include <QFile>
@@ -464,12 +464,11 @@ QByteArray serializeCampaign(const Campaign &c)
     root.insert("synthetic", c.synthetic);
     root.insert("synthetic_label", QString::fromStdString(c.syntheticLabel));
     root.insert("model", QString::fromStdString(c.model));
-    root.insert("analysis",
-                QJsonObject{{"orders", toArray(c.analysis.orders)},
-                            {"block_revolutions", c.analysis.blockRevolutions},
-                            {"overlap", c.analysis.overlap},
-                            {"window", QString::fromStdString(c.analysis.window)},
-                            {"near_natural_band_hz", c.analysis.nearNaturalBand_Hz}});
+    root.insert("analysis", QJsonObject{{"orders", toArray(c.analysis.orders)},
+                                        {"block_revolutions", c.analysis.blockRevolutions},
+                                        {"overlap", c.analysis.overlap},
+                                        {"window", QString::fromStdString(c.analysis.window)},
+                                        {"near_natural_band_hz", c.analysis.nearNaturalBand_Hz}});
     QJsonArray runs;
     for (const CampaignRun &r : c.runs) {
         QJsonObject o{{"path", QString::fromStdString(r.path)},

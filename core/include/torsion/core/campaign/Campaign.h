@@ -40,8 +40,9 @@ struct CampaignAnalysisSettings
                                     ///< 4-stroke cycles)
     double overlap = 0.5;           ///< block overlap fraction, [0, 1)
     std::string window = "hann";    ///< window name understood by the order tracker
-    /// Band (Hz) around the damped first natural frequency used for the Fig. 5 table and for
-    /// each run's representative k, c; 0 = use all well-conditioned points.
+    /// Which points give a run's representative k, c and the Fig. 5 table ("near the natural
+    /// frequency"): 0 = the half-power points of each order (casing amplitude >= peak / sqrt 2);
+    /// > 0 = points within +-band/2 [Hz] of the frequency of each order's casing peak.
     double nearNaturalBand_Hz = 0.0;
 };
 

@@ -1,0 +1,123 @@
+// torsionbench-cli demo / campaign, run as a user would: same seed -> byte-identical files,
+// campaign --json end to end, bad input -> exit code 2.
+
+#include "TestCompare.h"
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Result
+{
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Result cli(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(TORSION_CLI_PATH), args);
+    if (!p.waitForFinished(120000))
+        return {};
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+QStringList demoArgs(const QString &dir, const QString &seed)
+{
+    return {"demo",    "--out",           dir,        "--seed", seed, "--duration", "6",
+            "--rings", "No.02-S,No.05-P", "--fluids", "No.02"};
+}
+
+QMap<QString, QByteArray> filesUnder(const QString &dir)
+{
+    QMap<QString, QByteArray> m;
+    QDirIterator it(dir, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString f = it.next();
+        QFile file(f);
+        if (file.open(QIODevice::ReadOnly))
+            m.insert(QDir(dir).relativeFilePath(f), file.readAll());
+    }
+    return m;
+}
+
+} // namespace
+
+class TestCampaignCli : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void sameSeedSameBytes()
+    {
+        QTemporaryDir a, b, c;
+        const Result ra = cli(demoArgs(a.path(), "1"));
+        QVERIFY2(ra.exitCode == 0, ra.err.constData());
+        const Result rb = cli(demoArgs(b.path(), "1"));
+        QCOMPARE(rb.exitCode, 0);
+        const auto fa = filesUnder(a.path()), fb = filesUnder(b.path());
+        QCOMPARE(fa.size(), 3);
+        QCOMPARE(fa.keys(), fb.keys());
+        for (const QString &k : fa.keys())
+            QVERIFY2(fa.value(k) == fb.value(k), qPrintable(k));
+        QCOMPARE(cli(demoArgs(c.path(), "2")).exitCode, 0);
+        QVERIFY(filesUnder(c.path()).value("runs/No.02-S_No.02.csv") !=
+                fa.value("runs/No.02-S_No.02.csv"));
+    }
+
+    void campaignJsonEndToEnd()
+    {
+        QTemporaryDir dir;
+        const Result demo = cli(demoArgs(dir.path(), "1"));
+        QCOMPARE(demo.exitCode, 0);
+        const QString campaign = QString::fromUtf8(demo.out).trimmed();
+        QVERIFY(QFile::exists(campaign));
+        const Result r = cli({"campaign", campaign, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(j.value("synthetic").toBool());
+        const QJsonArray runs = j.value("runs").toArray();
+        QCOMPARE(runs.size(), 2);
+        for (const QJsonValue &v : runs) {
+            const QJsonObject run = v.toObject();
+            QCOMPARE(run.value("fluid").toString(), QStringLiteral("No.02"));
+            QVERIFY(run.value("orders").toArray().size() > 10);
+            QVERIFY(run.value("orders").toArray().at(0).toObject().contains(
+                "truth_damping_Nms_per_rad"));
+        }
+        // The table output names the data as synthetic.
+        const Result table = cli({"campaign", campaign});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("SYNTHETIC"));
+    }
+
+    void badInputExitsWithTwo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("no out") << QStringList{"demo"};
+        QTest::newRow("bad seed") << QStringList{"demo", "--out", "/tmp/x", "--seed", "abc"};
+        QTest::newRow("unknown ring")
+            << QStringList{"demo", "--out", "/tmp/tb-x", "--rings", "No.99"};
+        QTest::newRow("missing campaign") << QStringList{"campaign", "/nonexistent.json"};
+        QTest::newRow("no campaign") << QStringList{"campaign"};
+    }
+
+    void badInputExitsWithTwo()
+    {
+        QFETCH(QStringList, args);
+        const Result r = cli(args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(!r.err.isEmpty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCampaignCli)
+#include "tst_campaigncli.moc"
