@@ -25,6 +25,30 @@ target_sources(torsion_core PRIVATE
 
 # --- crankshaft: model file, free vibration, transfer-matrix forced response, excitation ---------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/crankshaft/Campbell.h
+    include/torsion/core/crankshaft/CrankshaftModel.h
+    include/torsion/core/crankshaft/EngineExcitation.h
+    include/torsion/core/crankshaft/ForcedResponse.h
+    include/torsion/core/crankshaft/FreeVibration.h
+    include/torsion/core/crankshaft/ModelFile.h
+    include/torsion/core/crankshaft/OrderSweep.h
+    src/crankshaft/Campbell.cpp
+    src/crankshaft/CrankshaftModel.cpp
+    src/crankshaft/DamperFluidLaw.cpp
+    src/crankshaft/DamperFluidLaw.h
+    src/crankshaft/EngineExcitation.cpp
+    src/crankshaft/ForcedResponse.cpp
+    src/crankshaft/FreeVibration.cpp
+    src/crankshaft/ModelFile.cpp
+    src/crankshaft/OrderSweep.cpp
+)
+# Default engine model and the synthetic gas-torque harmonic table, as ":/torsion/..." resources.
+qt_add_resources(torsion_core "torsion_crankshaft_resources"
+    PREFIX "/torsion"
+    BASE "${PROJECT_SOURCE_DIR}/resources"
+    FILES
+        "${PROJECT_SOURCE_DIR}/resources/models/default_engine.json"
+        "${PROJECT_SOURCE_DIR}/resources/excitation/gas_harmonics_synthetic.csv"
 )
 
 # --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------

@@ -3,12 +3,16 @@
 
 #include <torsion/core/damper/MaxwellFluid.h>
 
+#include <complex>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace torsion::core {
+
+/// Complex amplitude X of x(t) = Re{X e^{j omega t}} (all of the crankshaft area).
+using Complex = std::complex<double>;
 
 /// One lumped inertia of the shaft line (a disc of the Holzer chain).
 struct Station
@@ -17,6 +21,7 @@ struct Station
     double inertia_kg_m2 = 0.0;     ///< polar moment of inertia, > 0
     double damping_Nms_per_rad = 0; ///< absolute (to ground) viscous damping, >= 0
     int cylinder = 0;               ///< 1-based cylinder number of a crank throw, 0 = none
+    std::string note;               ///< free text (source of the value, assumption ...)
 };
 
 /// Shaft i joins station i and i+1 (shaft torque positive when station i+1 leads station i).
@@ -24,7 +29,11 @@ struct Shaft
 {
     double stiffness_Nm_per_rad = 0.0; ///< torsional stiffness, > 0
     double damping_Nms_per_rad = 0.0;  ///< relative (internal) viscous damping, >= 0
+    /// Structural (hysteretic) loss factor eta >= 0: the shaft's complex stiffness is
+    /// k (1 + j eta) + j omega c (Mendes et al.'s 0.035 k / omega is eta = 0.035).
+    double lossFactor = 0.0;
     double diameter_m = 0.0;           ///< for nominal shear stress 16 T / (pi d^3); 0 = not given
+    std::string note;                  ///< free text
 };
 
 /// k(omega), c(omega) of the fluid film (DamperCoefficients of damper/MaxwellFluid.h: the complex
@@ -115,8 +124,10 @@ struct EngineData
     /// outside; overrides `imep_Pa` when not empty.
     std::vector<std::pair<double, double>> imepCurve;
     WiebeParameters wiebe;
-    std::string pressureTraceFile;  ///< PressureTrace route (relative to the model file)
-    std::string harmonicTableFile;  ///< HarmonicTable route; "default" = built-in synthetic table
+    /// PressureTrace route: CSV path (made absolute by the loader, relative to the model file).
+    std::string pressureTraceFile;
+    /// HarmonicTable route: CSV path (absolute after loading) or "default" = built-in table.
+    std::string harmonicTableFile;
 
     [[nodiscard]] double crankRadius_m() const { return 0.5 * stroke_m; }
     [[nodiscard]] double pistonArea_m2() const;

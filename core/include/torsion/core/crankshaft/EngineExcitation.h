@@ -90,7 +90,7 @@ class HarmonicCoefficientTable
 public:
     /// Reads the CSV; throws InputError naming line and column.
     [[nodiscard]] static HarmonicCoefficientTable load(const QString &path);
-    /// The built-in synthetic table (":/torsionbench/excitation/gas_harmonics_synthetic.csv").
+    /// The built-in synthetic table (":/torsion/excitation/gas_harmonics_synthetic.csv").
     [[nodiscard]] static HarmonicCoefficientTable builtIn();
     /// Generates a table from synthetic Wiebe traces of `engine` at the given IMEPs.
     [[nodiscard]] static HarmonicCoefficientTable fromWiebe(const EngineData &engine,

@@ -4,7 +4,8 @@
 //
 // Conventions: every quantity is the complex amplitude X of x(t) = Re{X e^{j omega t}}.
 // Station angles [rad], positive in the direction of rotation; shaft i joins station i and
-// i + 1 and carries torque T_i = (k_i + j omega c_i) (theta_{i+1} - theta_i) [N m]; external
+// i + 1 and carries torque T_i = (k_i (1 + j eta_i) + j omega c_i) (theta_{i+1} - theta_i) [N m];
+// external
 // torques act on stations in the direction of rotation. Both ends of the chain are free.
 // Station equation: (-omega^2 J + j omega c_abs + Z_ring) theta = T_right - T_left + M, with the
 // ring seen from its casing as the point impedance
@@ -17,8 +18,6 @@
 #include <vector>
 
 namespace torsion::core {
-
-using Complex = std::complex<double>;
 
 /// Response of every degree of freedom at one frequency.
 struct ForcedSolution
@@ -61,7 +60,11 @@ public:
     [[nodiscard]] Complex receptance(double omega_rad_s, int inputStation, int outputDof) const;
 
 private:
-    std::vector<double> m_inertia, m_absDamping, m_stiffness, m_relDamping;
+    template <bool Full>
+    bool run(double omega, const DamperCoefficients &damper, std::span<const Complex> torques,
+             int station, Complex *angle, Complex *ring, ForcedSolution *full) const;
+
+    std::vector<double> m_inertia, m_absDamping, m_stiffness, m_relDamping, m_lossFactor;
     int m_damperStation = -1;
     double m_ringInertia = 0.0;
     DamperModel m_damper;
@@ -80,7 +83,8 @@ private:
                                   std::span<const Complex> stationTorques_Nm);
 
 /// Mean power dissipated by absolute, relative-shaft and damper damping,
-/// 0.5 omega^2 (sum c_abs |theta|^2 + sum c_rel |dtheta|^2 + c |theta_ring - theta_casing|^2) [W].
+/// 0.5 omega^2 (sum c_abs |theta|^2 + sum (c_rel + eta k / omega) |dtheta|^2
+///              + c |theta_ring - theta_casing|^2) [W].
 [[nodiscard]] double dissipatedPower_W(const CrankshaftModel &model,
                                        const ForcedSolution &solution, double omega_rad_s,
                                        const DamperCoefficients *damper = nullptr);

@@ -5,7 +5,8 @@
 //   "format": "torsionbench-model", "version": 1, "name": "...", "description": "...",
 //   "assumptions": ["...", ...],
 //   "stations": [{"name", "inertia_kg_m2", "damping_Nms_per_rad"?, "cylinder"?, "note"?}, ...],
-//   "shafts":   [{"stiffness_Nm_per_rad", "damping_Nms_per_rad"?, "diameter_m"?, "note"?}, ...],
+//   "shafts":   [{"stiffness_Nm_per_rad", "damping_Nms_per_rad"?, "loss_factor"?, "diameter_m"?,
+//                 "note"?}, ...],
 //   "damper": {"station", "ring_inertia_kg_m2",
 //              "stiffness_Nm_per_rad", "damping_Nms_per_rad"            (constant k, c)
 //           or "fluid_model": {"ring", "fluid", "relaxation_time_s"?, "lateral_gap_m"?,
@@ -51,7 +52,7 @@ namespace torsion::core {
 void saveModelFile(const CrankshaftModel &model, const QString &path);
 
 /// The paper's engine (Kodama & Honda 2018, Table I) as the built-in default, from the Qt
-/// resource ":/torsionbench/models/default_engine.json"; its "assumptions" list every value
+/// resource ":/torsion/models/default_engine.json"; its "assumptions" list every value
 /// the paper does not give. Thread-safe (parsed once).
 [[nodiscard]] const CrankshaftModel &defaultCrankshaftModel();
 

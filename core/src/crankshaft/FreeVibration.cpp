@@ -1,0 +1,131 @@
+#include <torsion/core/Error.h>
+#include <torsion/core/crankshaft/FreeVibration.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace torsion::core {
+
+void assembleUndamped(const CrankshaftModel &model, RingCoupling coupling,
+                      double ringStiffness_Nm_per_rad, Eigen::MatrixXd &stiffness,
+                      Eigen::VectorXd &inertia)
+{
+    const Eigen::Index n = static_cast<Eigen::Index>(model.stations.size());
+    const int d = model.damperStation();
+    const bool ringDof = d >= 0 && coupling == RingCoupling::Spring;
+    const Eigen::Index dofs = n + (ringDof ? 1 : 0);
+    stiffness = Eigen::MatrixXd::Zero(dofs, dofs);
+    inertia = Eigen::VectorXd::Zero(dofs);
+    for (Eigen::Index i = 0; i < n; ++i)
+        inertia(i) = model.stations[static_cast<size_t>(i)].inertia_kg_m2;
+    for (Eigen::Index i = 0; i + 1 < n; ++i) {
+        const double k = model.shafts[static_cast<size_t>(i)].stiffness_Nm_per_rad;
+        stiffness(i, i) += k;
+        stiffness(i + 1, i + 1) += k;
+        stiffness(i, i + 1) -= k;
+        stiffness(i + 1, i) -= k;
+    }
+    if (d < 0)
+        return;
+    const double ring = model.damper->ringInertia_kg_m2;
+    if (coupling == RingCoupling::Locked) {
+        inertia(d) += ring;
+    } else if (ringDof) {
+        const double k = ringStiffness_Nm_per_rad;
+        inertia(n) = ring;
+        stiffness(d, d) += k;
+        stiffness(n, n) += k;
+        stiffness(d, n) -= k;
+        stiffness(n, d) -= k;
+    }
+}
+
+ModalResult computeModes(const CrankshaftModel &model, RingCoupling coupling,
+                         double damperOmega_rad_s)
+{
+    double ringK = 0.0;
+    if (model.damper)
+        ringK = model.damper->coefficients(damperOmega_rad_s).stiffness_Nm_per_rad;
+    Eigen::MatrixXd k;
+    Eigen::VectorXd j;
+    assembleUndamped(model, coupling, ringK, k, j);
+
+    // K x = w^2 J x with J diagonal positive: B = J is SPD, as the solver requires.
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(k, j.asDiagonal().toDenseMatrix());
+    if (solver.info() != Eigen::Success)
+        throw ComputationError("free vibration: the generalized eigensolver did not converge");
+
+    ModalResult r;
+    const Eigen::Index dofs = j.size();
+    const double highest = std::max(solver.eigenvalues().maxCoeff(), 0.0);
+    r.shapes.resize(dofs, dofs);
+    for (Eigen::Index m = 0; m < dofs; ++m) {
+        double lambda = solver.eigenvalues()(m);
+        // Rigid-body (and free ring with k = 0) modes come out as +-1e-12 of the largest.
+        if (std::abs(lambda) <= 1e-10 * highest)
+            lambda = 0.0;
+        if (lambda < 0.0)
+            throw ComputationError("free vibration: negative eigenvalue (stiffness not "
+                                   "positive semi-definite)");
+        r.naturalFrequencies_hz.push_back(std::sqrt(lambda) / (2.0 * std::numbers::pi));
+        Eigen::VectorXd x = solver.eigenvectors().col(m);
+        Eigen::Index at = 0;
+        const double peak = x.cwiseAbs().maxCoeff();
+        for (Eigen::Index i = 0; i < dofs; ++i)
+            if (std::abs(x(i)) >= peak * (1.0 - 1e-9)) {
+                at = i;
+                break;
+            }
+        x /= x(at); // largest entry becomes +1
+        r.shapes.col(m) = x;
+    }
+    for (const Station &s : model.stations)
+        r.dofNames.push_back(s.name);
+    if (model.damper && coupling == RingCoupling::Spring)
+        r.dofNames.emplace_back("damper ring");
+    return r;
+}
+
+std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model)
+{
+    ModalResult first = computeModes(model, RingCoupling::Spring, 0.0);
+    if (!model.damper || !model.damper->law)
+        return first.naturalFrequencies_hz;
+    std::vector<double> out;
+    const size_t modes = first.naturalFrequencies_hz.size();
+    for (size_t m = 0; m < modes; ++m) {
+        double f = first.naturalFrequencies_hz[m];
+        // A free ring (k(0) = 0) starts at 0 Hz: start its iteration at the locked-ring
+        // fundamental instead, where k(omega) of a viscoelastic fluid is no longer ~0.
+        if (f == 0.0 && m > 0) {
+            const ModalResult locked = computeModes(model, RingCoupling::Locked);
+            f = locked.naturalFrequencies_hz.size() > 1 ? locked.naturalFrequencies_hz[1] : 1.0;
+        }
+        if (m == 0) {
+            out.push_back(f); // free-free rigid-body mode: stays 0
+            continue;
+        }
+        bool converged = false;
+        for (int it = 0; it < 100; ++it) {
+            const double next =
+                computeModes(model, RingCoupling::Spring, 2.0 * std::numbers::pi * f)
+                    .naturalFrequencies_hz[m];
+            const double change = std::abs(next - f);
+            f = next;
+            if (change <= 1e-9 * std::max(f, 1e-12)) {
+                converged = true;
+                break;
+            }
+        }
+        if (!converged)
+            throw ComputationError("natural frequency " + std::to_string(m) +
+                                   ": k(omega) iteration did not converge in 100 steps");
+        out.push_back(f);
+    }
+    return out;
+}
+
+} // namespace torsion::core

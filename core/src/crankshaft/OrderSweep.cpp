@@ -1,0 +1,156 @@
+#include <torsion/core/Error.h>
+#include <torsion/core/crankshaft/OrderSweep.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace torsion::core {
+
+SweepResult sweepForcedResponse(const CrankshaftModel &model, const EngineExcitation &excitation,
+                                const SweepRequest &request)
+{
+    for (size_t i = 0; i < request.orders.size(); ++i)
+        if (!(request.orders[i] > 0.0) || !std::isfinite(request.orders[i]))
+            throw InputError(InputLocation{{}, 0, 0, "orders/" + std::to_string(i)},
+                             "expected an order > 0");
+    for (size_t i = 0; i < request.speeds_rpm.size(); ++i)
+        if (!(request.speeds_rpm[i] > 0.0) || !std::isfinite(request.speeds_rpm[i]))
+            throw InputError(InputLocation{{}, 0, 0, "speeds_rpm/" + std::to_string(i)},
+                             "expected a speed > 0 r/min");
+    TransferMatrixSolver solver(model);
+    if (request.damperLaw)
+        solver.setDamperLaw(request.damperLaw);
+    const int n = solver.stationCount();
+    const int casing = solver.damperStation();
+
+    SweepResult r;
+    r.orders = request.orders;
+    r.speeds_rpm = request.speeds_rpm;
+    r.stations = request.stations;
+    if (r.stations.empty())
+        r.stations.push_back(casing >= 0 ? casing : 0);
+    for (int s : r.stations)
+        if (s < 0 || s >= n)
+            throw InputError(InputLocation{{}, 0, 0, "stations"},
+                             "station index " + std::to_string(s) + " out of range");
+    const size_t no = r.orders.size(), ns = r.speeds_rpm.size(), nk = r.stations.size();
+    r.stationAngle_rad.resize(no * ns * nk);
+    r.damperPower_W.assign(no * ns, 0.0);
+    if (casing >= 0)
+        r.ringAngle_rad.resize(no * ns);
+    r.shaftCount = request.shaftTorques ? static_cast<size_t>(n - 1) : 0;
+    r.shaftTorque_Nm.resize(no * ns * r.shaftCount);
+
+    // Linearity: per order the cylinders' firing pattern is fixed; solve for the pattern with
+    // unit torque and scale by the speed-dependent harmonic afterwards.
+    std::vector<Complex> pattern(static_cast<size_t>(n));
+    const double radPerRpm = std::numbers::pi / 30.0;
+    for (size_t o = 0; o < no; ++o) {
+        const double order = r.orders[o];
+        std::fill(pattern.begin(), pattern.end(), Complex{0.0, 0.0});
+        const std::vector<int> cylinders = model.cylinderStations();
+        for (size_t c = 0; c < cylinders.size(); ++c)
+            if (cylinders[c] >= 0)
+                pattern[static_cast<size_t>(cylinders[c])] +=
+                    excitation.phaseFactor(static_cast<int>(c) + 1, order);
+        for (size_t s = 0; s < ns; ++s) {
+            const double omega = order * r.speeds_rpm[s] * radPerRpm;
+            const Complex torque = excitation.cylinderTorque(order, r.speeds_rpm[s]);
+            const DamperCoefficients dc = solver.damperCoefficients(omega);
+            const size_t idx = o * ns + s;
+            auto singular = [&] {
+                throw ComputationError("order sweep: singular chain at order " +
+                                       std::to_string(order) + ", " +
+                                       std::to_string(r.speeds_rpm[s]) + " r/min");
+            };
+            Complex casingAngle{0.0, 0.0}, ring{0.0, 0.0};
+            if (request.shaftTorques) {
+                const ForcedSolution full = solver.solve(omega, pattern);
+                for (size_t k = 0; k < nk; ++k)
+                    r.stationAngle_rad[idx * nk + k] =
+                        torque * full.stations_rad[static_cast<size_t>(r.stations[k])];
+                for (size_t i = 0; i < r.shaftCount; ++i)
+                    r.shaftTorque_Nm[idx * r.shaftCount + i] = torque * full.shaftTorques_Nm[i];
+                if (casing >= 0) {
+                    casingAngle = full.stations_rad[static_cast<size_t>(casing)];
+                    ring = full.ring_rad;
+                }
+            } else {
+                if (casing >= 0 && !solver.solveAt(omega, dc, pattern, casing, casingAngle, &ring))
+                    singular();
+                for (size_t k = 0; k < nk; ++k) {
+                    Complex a = casingAngle;
+                    if (r.stations[k] != casing &&
+                        !solver.solveAt(omega, dc, pattern, r.stations[k], a, nullptr))
+                        singular();
+                    r.stationAngle_rad[idx * nk + k] = torque * a;
+                }
+            }
+            if (casing >= 0) {
+                r.ringAngle_rad[idx] = torque * ring;
+                r.damperPower_W[idx] = damperPower_W(omega, dc.damping_Nms_per_rad, torque * ring,
+                                                     torque * casingAngle);
+            }
+        }
+    }
+    return r;
+}
+
+double synthesisedAmplitude(std::span<const double> orders, std::span<const Complex> amplitudes,
+                            int samples)
+{
+    const size_t m = std::min(orders.size(), amplitudes.size());
+    if (m == 0 || samples < 2)
+        return 0.0;
+    double lo = 0.0, hi = 0.0;
+    const double step = 4.0 * std::numbers::pi / samples;
+    // x(theta_k) = sum Re{X_n e^{j n theta_k}}, rotating phasors instead of cos() per sample.
+    std::vector<Complex> phasor(amplitudes.begin(), amplitudes.begin() + static_cast<long>(m));
+    std::vector<Complex> rotate(m);
+    for (size_t i = 0; i < m; ++i)
+        rotate[i] = std::polar(1.0, orders[i] * step);
+    for (int k = 0; k < samples; ++k) {
+        double x = 0.0;
+        for (size_t i = 0; i < m; ++i) {
+            x += phasor[i].real();
+            if (k % 256 == 255) // renormalise the recurrence against drift
+                phasor[i] = amplitudes[i] * std::polar(1.0, orders[i] * step * (k + 1));
+            else
+                phasor[i] *= rotate[i];
+        }
+        lo = k == 0 ? x : std::min(lo, x);
+        hi = k == 0 ? x : std::max(hi, x);
+    }
+    return 0.5 * (hi - lo);
+}
+
+SynthesisedTotal synthesiseTotal(const SweepResult &sweep, std::size_t k)
+{
+    SynthesisedTotal t;
+    t.speeds_rpm = sweep.speeds_rpm;
+    const size_t no = sweep.orders.size(), ns = sweep.speeds_rpm.size();
+    std::vector<Complex> amps(no);
+    for (size_t s = 0; s < ns; ++s) {
+        double sum = 0.0;
+        for (size_t o = 0; o < no; ++o) {
+            amps[o] = sweep.angle(o, s, k);
+            sum += std::abs(amps[o]);
+        }
+        t.amplitudeSum_rad.push_back(sum);
+        t.synthesisedAmplitude_rad.push_back(synthesisedAmplitude(sweep.orders, amps));
+    }
+    return t;
+}
+
+std::vector<double> totalDamperPower_W(const SweepResult &sweep)
+{
+    const size_t no = sweep.orders.size(), ns = sweep.speeds_rpm.size();
+    std::vector<double> p(ns, 0.0);
+    for (size_t o = 0; o < no; ++o)
+        for (size_t s = 0; s < ns; ++s)
+            p[s] += sweep.damperPower_W[sweep.index(o, s)];
+    return p;
+}
+
+} // namespace torsion::core
