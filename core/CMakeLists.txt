@@ -23,6 +23,8 @@ target_sources(torsion_core PRIVATE
     src/io/RunCsv.cpp
     src/io/RunFile.cpp
     src/io/RunMat.cpp
+    include/torsion/core/analysis/RunAnalysis.h
+    src/analysis/RunAnalysis.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

@@ -11,7 +11,10 @@
 // Lives in its own area folder `analysis` because it depends on io, signal and damper (it is the
 // only place that knows all three); its sources are listed in the io block of core/CMakeLists.txt.
 
+#include <torsion/core/damper/DamperIdentification.h>
 #include <torsion/core/io/Run.h>
+#include <torsion/core/signal/OrderAnalysis.h>
+#include <torsion/core/signal/PulseDecoder.h>
 
 #include <functional>
 #include <optional>
@@ -52,6 +55,15 @@ struct RunAnalysisSettings
     /// A run whose mean speed changes by more than this fraction between its first and last
     /// engine cycles is a run-up: analyseHarmonics()/identifyRun() refuse it (use trackRun()).
     double steadySpeedTolerance = 0.05;
+    /// Stripe-geometry correction of pulse channels (signal area, PulseDecoder.h).
+    StripeCorrection stripeCorrection = StripeCorrection::Local;
+    /// Standard errors of steady-run harmonics: residual noise floor or block-to-block scatter
+    /// (signal area, OrderAnalysis.h).
+    StdErrEstimator stdErrEstimator = StdErrEstimator::NoiseFloor;
+    /// Conditioning thresholds and ring-inertia uncertainty of the identification (damper area).
+    IdentificationOptions identification;
+    /// trackRun(): also compute the order map (order x speed amplitude grid) of every channel.
+    bool computeOrderMap = true;
 };
 
 /// The orders analysed when RunAnalysisSettings::orders is empty: 0.5, 1.0, ..., 12.0.
@@ -76,8 +88,10 @@ public:
 
 /// One order of one channel. Phase convention: the channel's torsional displacement is
 /// `phi(t) = sum amplitude_rad * cos(order * theta_ref(t) + phase_rad)` where theta_ref is the
-/// mean rotation angle of the common reference (tacho if present, else the casing channel), so
-/// phases of different channels of one run are directly comparable.
+/// mean rotation angle of the common reference (the casing channel when the run has one, else
+/// the first analysable channel), so phases of different channels of one run are directly
+/// comparable. A 1-pulse/rev `tacho` channel is not analysed (it carries no orders).
+/// Standard errors are NaN when the data gives no estimate (too few noise bins / blocks).
 struct OrderHarmonic
 {
     double order = 0.0;
@@ -116,11 +130,13 @@ struct OrderIdentification
     double phaseLag_rad = 0.0;                    ///< theta, Phi_d / Phi_p = M exp(-j theta)
     double stiffness_Nm_per_rad = 0.0;            ///< k
     double damping_Nms_per_rad = 0.0;             ///< c
-    double stiffnessUncertainty_Nm_per_rad = 0.0; ///< 1-sigma, first-order propagation
-    double dampingUncertainty_Nms_per_rad = 0.0;  ///< 1-sigma, first-order propagation
+    double stiffnessUncertainty_Nm_per_rad = 0.0; ///< 1-sigma, first-order; NaN = unknown
+    double dampingUncertainty_Nms_per_rad = 0.0;  ///< 1-sigma, first-order; NaN = unknown
     /// True when D = 1 - 2 M cos(theta) + M^2 is so small that the relative uncertainty of k or
     /// c exceeds the damper area's documented threshold: do not report k, c as confident values.
+    /// Also true when k, c could not be formed at all (ring exactly locked: then k, c are NaN).
     bool illConditioned = false;
+    std::string conditioningNote; ///< why it is ill-conditioned ("" otherwise)
 };
 
 /// Identification of a steady run.
@@ -147,12 +163,28 @@ struct ChannelTracks
 {
     std::string channel;
     std::vector<OrderTrack> tracks; ///< in the order of the requested orders
+    OrderMap map;                   ///< empty unless settings.computeOrderMap
 };
 
 /// Order tracks of a run-up (also works on a steady run: all blocks at about one speed).
 struct RunTracks
 {
     std::vector<ChannelTracks> channels;
+    std::vector<std::string> warnings;
+};
+
+/// Identification along the tracks of a run-up: per order, one point per block.
+struct IdentifiedTrack
+{
+    double order = 0.0;
+    std::vector<OrderIdentification> points; ///< per block, increasing time
+};
+
+struct RunTrackIdentification
+{
+    ResolvedRingInertia ringInertia;
+    RunTracks tracks;
+    std::vector<IdentifiedTrack> orders; ///< in the order of the requested orders
     std::vector<std::string> warnings;
 };
 
@@ -172,6 +204,12 @@ struct RunTracks
 /// settings.overlap and settings.window). Pure and thread-safe.
 [[nodiscard]] RunTracks trackRun(const Run &run, const RunAnalysisSettings &settings,
                                  const AnalysisControl &control = {});
+
+/// Identification per block and order of a run-up (casing and ring tracks on the common
+/// reference; uncertainties from each block's noise floor). Pure and thread-safe.
+[[nodiscard]] RunTrackIdentification identifyTracks(const Run &run,
+                                                    const RunAnalysisSettings &settings,
+                                                    const AnalysisControl &control = {});
 
 /// Ring inertia for identification, in this order of precedence: the run's
 /// `ring_inertia_kg_m2` metadata, then `override_kg_m2`, then the built-in catalogue entry of
