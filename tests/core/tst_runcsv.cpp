@@ -1,0 +1,384 @@
+// Run CSV v1 reader/writer: both layouts, metadata, BOM, CRLF, locale independence, and every
+// kind of bad input with the location and expectation in the message.
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunCsv.h>
+#include <torsion/core/io/RunFile.h>
+
+#include "TestCompare.h"
+
+#include <QFile>
+#include <QLocale>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <clocale>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+using namespace torsion::core;
+
+namespace {
+
+std::string errorOf(const std::string &text, const std::string &name = "run.csv")
+{
+    try {
+        (void)parseRunCsv(text, name);
+    } catch (const InputError &e) {
+        return e.what();
+    } catch (const std::exception &e) {
+        return std::string("unexpected exception type: ") + e.what();
+    }
+    return "no error";
+}
+
+const std::string kSampled = "# torsionbench-run: 1\n"
+                             "# ring: No.03-L\n"
+                             "# speed_rpm: 1500\n"
+                             "# ring_inertia_kg_m2: 3.029e-2\n"
+                             "# lab_operator: K. Honda\n"
+                             "time_s,casing_rad,ring_rad_s,tacho_rpm\n"
+                             "0.0,1.5e-3,157.0,1500\n"
+                             "0.001,-2.25e-3,157.25,1500.5\n"
+                             "0.002,+0.5,-1,1499\n";
+
+} // namespace
+
+class TestRunCsv : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void sampledLayout_data();
+    void sampledLayout();
+    void pulseLayout();
+    void metadataTyped();
+    void roundTripFile();
+    void germanLocale();
+    void badInput_data();
+    void badInput();
+    void missingFile();
+    void largeFile();
+};
+
+void TestRunCsv::sampledLayout_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    const QByteArray plain = QByteArray::fromStdString(kSampled);
+    QByteArray crlf = plain;
+    crlf.replace("\n", "\r\n");
+    QTest::newRow("LF") << plain;
+    QTest::newRow("CRLF") << crlf;
+    QTest::newRow("BOM") << QByteArray("\xEF\xBB\xBF") + plain;
+    QTest::newRow("BOM+CRLF") << QByteArray("\xEF\xBB\xBF") + crlf;
+    QByteArray spaced = plain;
+    spaced.replace("0.001,-2.25e-3", " 0.001 , -2.25e-3 ");
+    QTest::newRow("blanks around cells") << spaced;
+    QTest::newRow("no trailing newline") << plain.chopped(1);
+    QTest::newRow("blank and comment lines")
+        << QByteArray(plain).replace("0.001,", "\n# a comment\n\n0.001,");
+}
+
+void TestRunCsv::sampledLayout()
+{
+    QFETCH(QByteArray, text);
+    const Run run = parseRunCsv(text.toStdString(), "mem.csv");
+    QCOMPARE(run.sourceFile(), std::string("mem.csv"));
+    QCOMPARE(run.time_s.size(), std::size_t(3));
+    QCOMPARE(run.sampled.size(), std::size_t(3));
+    QVERIFY(run.pulses.empty());
+    QCOMPARE(run.sampled[0].name, std::string("casing"));
+    QVERIFY(run.sampled[0].quantity == SampledQuantity::Displacement_rad);
+    QCOMPARE(run.sampled[1].name, std::string("ring"));
+    QVERIFY(run.sampled[1].quantity == SampledQuantity::Speed_rad_s);
+    QCOMPARE(run.sampled[2].name, std::string("tacho"));
+    QVERIFY(run.sampled[2].quantity == SampledQuantity::Speed_rpm);
+    TORSION_COMPARE_NEAR(run.time_s[1], 0.001, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[0].values[0], 1.5e-3, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[0].values[1], -2.25e-3, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[0].values[2], 0.5, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[1].values[2], -1.0, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[2].values[1], 1500.5, 0.0, 0.0);
+    QCOMPARE(run.channelNames(), (std::vector<std::string>{"casing", "ring", "tacho"}));
+    QVERIFY(run.sampledChannel("ring") != nullptr);
+    QVERIFY(run.hasChannel("tacho"));
+    QVERIFY(!run.hasChannel("crank"));
+}
+
+void TestRunCsv::pulseLayout()
+{
+    const std::string text = "# pulses_per_rev_casing: 60\n"
+                             "# pulses_per_rev_ring: 60\r\n"
+                             "channel,edge_s\r\n"
+                             "casing,0.0001234\r\n"
+                             "ring,0.0001300\r\n"
+                             "casing,0.0002234\r\n"
+                             "tacho,0.0002500\r\n"
+                             "ring,0.0002300\r\n"
+                             "casing,0.0003234\r\n"
+                             "tacho,0.0402500\r\n";
+    const Run run = parseRunCsv(text, "p.csv");
+    QVERIFY(run.sampled.empty());
+    QVERIFY(run.time_s.empty());
+    QCOMPARE(run.pulses.size(), std::size_t(3));
+    const PulseChannel *casing = run.pulseChannel("casing");
+    const PulseChannel *ring = run.pulseChannel("ring");
+    QVERIFY(casing && ring && run.pulseChannel("tacho"));
+    QCOMPARE(casing->edges_s.size(), std::size_t(3));
+    QCOMPARE(ring->edges_s.size(), std::size_t(2));
+    TORSION_COMPARE_NEAR(casing->edges_s[2], 0.0003234, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(ring->edges_s[1], 0.00023, 0.0, 0.0);
+    QCOMPARE(run.metadata.pulsesPerRev("casing").value_or(0), 60);
+    QCOMPARE(run.metadata.pulsesPerRev("tacho").value_or(0), 1); // default for a tacho
+    QVERIFY(!run.metadata.pulsesPerRev("crank").has_value());
+}
+
+void TestRunCsv::metadataTyped()
+{
+    const Run run = parseRunCsv(kSampled, "m.csv");
+    const RunMetadata &m = run.metadata;
+    QCOMPARE(m.ring().value_or(""), std::string("No.03-L"));
+    TORSION_COMPARE_NEAR(m.speed_rpm().value_or(0.0), 1500.0, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(m.ringInertia_kg_m2().value_or(0.0), 3.029e-2, 0.0, 0.0);
+    QVERIFY(!m.fluid().has_value());
+    QVERIFY(!m.temperature_K().has_value());
+    // Unknown keys are kept verbatim, in file order, with their line.
+    QCOMPARE(m.text("lab_operator").value_or(""), std::string("K. Honda"));
+    QCOMPARE(m.entries().back().key, std::string("lab_operator"));
+    QCOMPARE(m.entries().back().line, std::int64_t(5));
+    QVERIFY(!m.contains("torsionbench-run"));
+    // A computation that needs a missing key names it and the file.
+    try {
+        (void)m.requireNumber("temperature_K", "the viscosity shift");
+        QFAIL("expected InputError");
+    } catch (const InputError &e) {
+        const std::string what = e.what();
+        QVERIFY2(what.find("m.csv") != std::string::npos, e.what());
+        QVERIFY2(what.find("temperature_K") != std::string::npos, e.what());
+        QVERIFY2(what.find("the viscosity shift") != std::string::npos, e.what());
+    }
+}
+
+void TestRunCsv::roundTripFile()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    Run run;
+    run.metadata.set("ring", "No.02-S");
+    run.metadata.setNumber("speed_rpm", 1234.5);
+    run.metadata.set("notes", "two\nlines");
+    run.time_s = {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
+    run.sampled.push_back({"casing",
+                           SampledQuantity::Displacement_rad,
+                           {1e-300, -std::acos(-1.0), 0.1 + 0.2, 6.02214076e23}});
+    const QString path = dir.filePath(QStringLiteral("rt.csv"));
+    writeRunCsv(run, path);
+    const Run back = loadRun(path);
+    QCOMPARE(back.time_s.size(), run.time_s.size());
+    for (std::size_t i = 0; i < run.time_s.size(); ++i) {
+        TORSION_COMPARE_NEAR(back.time_s[i], run.time_s[i], 0.0, 0.0);
+        TORSION_COMPARE_NEAR(back.sampled[0].values[i], run.sampled[0].values[i], 0.0, 0.0);
+    }
+    QCOMPARE(back.metadata.ring().value_or(""), std::string("No.02-S"));
+    QCOMPARE(back.metadata.notes().value_or(""), std::string("two lines"));
+    TORSION_COMPARE_NEAR(back.metadata.speed_rpm().value_or(0.0), 1234.5, 0.0, 0.0);
+
+    // Pulse layout: channels are merged by time and read back per channel.
+    Run pulses;
+    pulses.pulses.push_back({"casing", {0.1, 0.2, 0.3, 0.4}});
+    pulses.pulses.push_back({"ring", {0.15, 0.25, 0.35}});
+    writeRunCsv(pulses, path); // atomic replacement of the previous file
+    const Run p = readRunCsv(path);
+    QCOMPARE(p.pulses.size(), std::size_t(2));
+    QCOMPARE(p.pulseChannel("ring")->edges_s.size(), std::size_t(3));
+    TORSION_COMPARE_NEAR(p.pulseChannel("ring")->edges_s[2], 0.35, 0.0, 0.0);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    QVERIFY(bytes.startsWith("# torsionbench-run: 1\nchannel,edge_s\ncasing,0.1\nring,0.15\n"));
+
+    // Mixed layouts do not fit CSV v1.
+    Run mixed = run;
+    mixed.pulses.push_back({"ring", {0.1, 0.2}});
+    QVERIFY_THROWS_EXCEPTION(InputError, (void)formatRunCsv(mixed));
+}
+
+void TestRunCsv::germanLocale()
+{
+    // The C library locale and Qt's default locale both set to German (',' decimal point):
+    // the reader must still read '.' decimals, and refuse ',' decimals instead of mis-reading.
+    QTemporaryDir dir;
+    const char *applied = std::setlocale(LC_ALL, "de_DE.UTF-8");
+    if (!applied) {
+        // Not installed on this machine: compile one into a private folder (glibc's LOCPATH).
+        const QString localedef = QStandardPaths::findExecutable(QStringLiteral("localedef"));
+        if (localedef.isEmpty())
+            QSKIP("no de_DE locale installed and no localedef to build one");
+        const int rc = QProcess::execute(localedef, {QStringLiteral("-i"), QStringLiteral("de_DE"),
+                                                     QStringLiteral("-f"), QStringLiteral("UTF-8"),
+                                                     dir.filePath(QStringLiteral("de_DE.UTF-8"))});
+        if (rc != 0)
+            QSKIP("localedef could not build de_DE.UTF-8 (locale sources missing)");
+        qputenv("LOCPATH", dir.path().toLocal8Bit());
+        applied = std::setlocale(LC_ALL, "de_DE.UTF-8");
+    }
+    QVERIFY2(applied, "setlocale(de_DE.UTF-8) failed");
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    // Proof that the locale is active: strtod now reads a decimal comma.
+    TORSION_COMPARE_NEAR(std::strtod("1,5", nullptr), 1.5, 0.0, 0.0);
+
+    const Run run = parseRunCsv(kSampled, "de.csv");
+    TORSION_COMPARE_NEAR(run.sampled[0].values[1], -2.25e-3, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.sampled[2].values[1], 1500.5, 0.0, 0.0);
+    TORSION_COMPARE_NEAR(run.metadata.ringInertia_kg_m2().value_or(0.0), 3.029e-2, 0.0, 0.0);
+    // Writing is locale-independent too.
+    const std::string text = formatRunCsv(run);
+    QVERIFY(text.find("1500.5") != std::string::npos);
+    QVERIFY(text.find("1500,5") == std::string::npos);
+    // A German-formatted number is not silently read as something else.
+    const std::string err = errorOf("time_s,casing_rad\n0,1\n0.1,\"1,5\"\n");
+    QVERIFY2(err.find("run.csv:3") != std::string::npos, err.c_str());
+
+    std::setlocale(LC_ALL, "C");
+    QLocale::setDefault(QLocale::c());
+    qunsetenv("LOCPATH");
+}
+
+void TestRunCsv::badInput_data()
+{
+    QTest::addColumn<QByteArray>("text");
+    QTest::addColumn<QStringList>("fragments");
+    const auto row = [](const char *name, const QByteArray &text, const QStringList &frags) {
+        QTest::newRow(name) << text << frags;
+    };
+    row("empty", "", {"run.csv", "empty file"});
+    row("only blanks", "\n  \n", {"run.csv", "empty file"});
+    row("only metadata", "# ring: No.01-L\n", {"empty file"});
+    row("header only", "time_s,casing_rad\n", {"run.csv:1", "header only"});
+    row("header only pulses", "# a: b\nchannel,edge_s\r\n", {"run.csv:2", "header only"});
+    row("text in number", "time_s,casing_rad\n0,1\n0.1,abc\n",
+        {"run.csv:3:2 (casing_rad)", "expected a number", "'abc'"});
+    row("text in time", "time_s,casing_rad\n0,1\nzero,1\n",
+        {"run.csv:3:1 (time_s)", "expected a number"});
+    row("number with unit", "time_s,casing_rad\n0,1\n0.1,2rad\n",
+        {"run.csv:3:2 (casing_rad)", "'2rad'"});
+    row("decimal comma", "time_s,casing_rad\n0,1\n0,5;1\n", {"run.csv:3:1 (time_s)"});
+    row("empty cell", "time_s,casing_rad\n0,1\n0.1,\n", {"run.csv:3:2 (casing_rad)", "empty cell"});
+    row("NaN", "time_s,casing_rad\n0,1\n0.1,NaN\n",
+        {"run.csv:3:2 (casing_rad)", "finite number", "'NaN'"});
+    row("nan lower", "time_s,casing_rad\n0,nan\n0.1,1\n", {"run.csv:2:2", "finite"});
+    row("Inf", "time_s,casing_rad\n0,1\n0.1,-inf\n", {"run.csv:3:2", "finite", "'-inf'"});
+    row("Infinity time", "time_s,casing_rad\n0,1\ninfinity,1\n", {"run.csv:3:1", "finite"});
+    row("overflow", "time_s,casing_rad\n0,1\n0.1,1e999\n", {"run.csv:3:2", "out of range"});
+    row("ragged short", "time_s,casing_rad,ring_rad\n0,1,2\n0.1,1\n",
+        {"run.csv:3:3 (ring_rad)", "expected 3 columns", "found 2"});
+    row("ragged long", "time_s,casing_rad\n0,1\n0.1,1,7\n",
+        {"run.csv:3:3", "expected 2 columns", "found more"});
+    row("time backwards", "time_s,casing_rad\n0,1\n0.2,1\n0.1,1\n",
+        {"run.csv:4:1 (time_s)", "before 0.2 on line 3", "strictly increasing"});
+    row("time duplicated", "time_s,casing_rad\r\n0,1\r\n0.1,1\r\n0.1,2\r\n",
+        {"run.csv:4:1 (time_s)", "duplicated time stamp 0.1", "line 3"});
+    row("edge backwards", "channel,edge_s\ncasing,0.1\nring,0.05\ncasing,0.09\n",
+        {"run.csv:4:2 (edge_s)", "'casing'", "before 0.1 on line 2"});
+    row("edge duplicated", "channel,edge_s\ncasing,0.1\ncasing,0.1\n",
+        {"run.csv:3:2 (edge_s)", "duplicated edge time"});
+    row("edge text", "channel,edge_s\ncasing,0.1\ncasing,x\n",
+        {"run.csv:3:2 (edge_s)", "expected a number", "'x'"});
+    row("edge missing column", "channel,edge_s\ncasing,0.1\ncasing\n",
+        {"run.csv:3:2", "expected 2 columns"});
+    row("edge numeric channel", "channel,edge_s\n0.1,0.2\n",
+        {"run.csv:2:1 (channel)", "expected a channel name"});
+    row("edge extra column", "channel,edge_s\ncasing,0.1,3\n", {"run.csv:2:3", "found more"});
+    row("unknown unit", "time_s,casing_deg\n0,1\n0.1,1\n",
+        {"run.csv:1:2 (casing_deg)", "unit rad", "rad_s", "rpm"});
+    row("missing time_s", "t,casing_rad\n0,1\n", {"run.csv:1:1 (t)", "unknown column"});
+    row("missing time_s column", "casing_rad,ring_rad\n0,1\n",
+        {"run.csv:1 (time_s)", "missing time_s"});
+    row("duplicate column", "time_s,casing_rad,casing_rad\n0,1,1\n0.1,1,1\n",
+        {"run.csv:1:3 (casing_rad)", "duplicated column"});
+    row("channel twice", "time_s,casing_rad,casing_rpm\n0,1,1\n0.1,1,1\n",
+        {"run.csv:1:3 (casing_rpm)", "appears twice"});
+    row("empty column name", "time_s,,casing_rad\n0,1,1\n", {"run.csv:1:2", "empty column name"});
+    row("one row", "time_s,casing_rad\n0,1\n", {"run.csv:2", "at least 2 samples"});
+    row("UTF-16 LE BOM", QByteArray("\xFF\xFEt\0i\0", 6), {"run.csv", "UTF-16"});
+    row("UTF-16 BE BOM", QByteArray("\xFE\xFF\0t\0i", 6), {"run.csv", "UTF-16"});
+    row("UTF-16 no BOM", QByteArray("t\0i\0m\0e\0", 8), {"run.csv", "UTF-16"});
+    row("bad version", "# torsionbench-run: 2\ntime_s,casing_rad\n0,1\n",
+        {"run.csv:1 (torsionbench-run)", "unsupported run CSV version"});
+    row("bad metadata number", "# speed_rpm: fast\ntime_s,casing_rad\n0,1\n0.1,1\n",
+        {"run.csv:1 (speed_rpm)", "expected a number", "'fast'"});
+    row("metadata NaN", "# ring_inertia_kg_m2: nan\ntime_s,casing_rad\n0,1\n",
+        {"run.csv:1 (ring_inertia_kg_m2)", "finite"});
+    row("metadata negative", "\n# density_kg_m3: -970\ntime_s,casing_rad\n0,1\n",
+        {"run.csv:2 (density_kg_m3)", "positive"});
+    row("pulses per rev fraction", "# pulses_per_rev_ring: 60.5\nchannel,edge_s\nring,1\n",
+        {"run.csv:1 (pulses_per_rev_ring)", "whole number"});
+}
+
+void TestRunCsv::badInput()
+{
+    QFETCH(QByteArray, text);
+    QFETCH(QStringList, fragments);
+    const std::string message = errorOf(text.toStdString());
+    for (const QString &f : fragments)
+        QVERIFY2(
+            message.find(f.toStdString()) != std::string::npos,
+            qPrintable(QStringLiteral("'%1' not in: %2").arg(f, QString::fromStdString(message))));
+}
+
+void TestRunCsv::missingFile()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("nope.csv"));
+    try {
+        (void)readRunCsv(path);
+        QFAIL("expected InputError");
+    } catch (const InputError &e) {
+        QVERIFY2(std::string(e.what()).find("nope.csv") != std::string::npos, e.what());
+    }
+    QFile empty(dir.filePath(QStringLiteral("empty.csv")));
+    QVERIFY(empty.open(QIODevice::WriteOnly));
+    empty.close();
+    try {
+        (void)loadRun(empty.fileName());
+        QFAIL("expected InputError");
+    } catch (const InputError &e) {
+        QVERIFY2(std::string(e.what()).find("empty file") != std::string::npos, e.what());
+    }
+}
+
+void TestRunCsv::largeFile()
+{
+    // One million pulse rows through the file path (memory-mapped); the content is known in
+    // closed form, so every value is checked. (The 28 MB / 10 M row timings are in bench/.)
+    constexpr std::size_t edges = 500000;
+    Run run;
+    run.metadata.set("pulses_per_rev_casing", "360");
+    run.pulses.push_back({"casing", {}});
+    run.pulses.push_back({"ring", {}});
+    for (std::size_t i = 0; i < edges; ++i) {
+        run.pulses[0].edges_s.push_back(1e-4 * static_cast<double>(i) + 1e-9);
+        run.pulses[1].edges_s.push_back(1e-4 * static_cast<double>(i) + 5e-5);
+    }
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("large.csv"));
+    writeRunCsv(run, path);
+    QElapsedTimer timer;
+    timer.start();
+    const Run back = readRunCsv(path);
+    qInfo("read %zu edges in %lld ms (debug build)", 2 * edges,
+          static_cast<long long>(timer.elapsed()));
+    QCOMPARE(back.pulses.size(), std::size_t(2));
+    for (std::size_t k = 0; k < 2; ++k) {
+        const auto &got = back.pulseChannel(run.pulses[k].name)->edges_s;
+        QCOMPARE(got.size(), edges);
+        for (std::size_t i = 0; i < edges; ++i)
+            if (!torsion::test::closeTo(got[i], run.pulses[k].edges_s[i], 0.0, 0.0))
+                QFAIL(qPrintable(QStringLiteral("edge %1 of %2 differs").arg(i).arg(k)));
+    }
+}
+
+QTEST_GUILESS_MAIN(TestRunCsv)
+#include "tst_runcsv.moc"
