@@ -160,6 +160,66 @@ template <typename T> void convertTo(const void *data, std::size_t n, std::vecto
     }
 }
 
+std::uint32_t readU32(const uchar *p, bool swap)
+{
+    std::uint32_t v = 0;
+    std::memcpy(&v, p, 4);
+    if (swap)
+        v = ((v & 0xFFu) << 24) | ((v & 0xFF00u) << 8) | ((v >> 8) & 0xFF00u) | (v >> 24);
+    return v;
+}
+
+/// libmatio reads the data of a truncated uncompressed v5 file without reporting the short
+/// read (the missing tail comes back as whatever the buffer held). So walk the top-level data
+/// elements of a v5 file first and refuse one whose declared size runs past the end of the file.
+/// Returns an empty string when the structure is sound, else what is wrong.
+std::string checkMat5Structure(QFile &file)
+{
+    const qint64 size = file.size();
+    if (size < 128)
+        return {};
+    uchar *map = file.map(0, size);
+    QByteArray copy;
+    const uchar *bytes = map;
+    if (!bytes) {
+        copy = file.readAll();
+        bytes = reinterpret_cast<const uchar *>(copy.constData());
+    }
+    std::string problem;
+    const bool v5 =
+        (bytes[126] == 'I' && bytes[127] == 'M' && bytes[124] == 0x00 && bytes[125] == 0x01) ||
+        (bytes[126] == 'M' && bytes[127] == 'I' && bytes[124] == 0x01 && bytes[125] == 0x00);
+    if (v5) {
+        const bool swap = bytes[126] == 'M'; // written on a big-endian machine
+        qint64 pos = 128;
+        int element = 0;
+        while (pos < size && problem.empty()) {
+            ++element;
+            if (size - pos < 8) {
+                problem = "truncated data element " + std::to_string(element) + " at byte " +
+                          std::to_string(pos);
+                break;
+            }
+            const std::uint32_t type = readU32(bytes + pos, swap);
+            if ((type >> 16) != 0) { // small data element: 8 bytes in all
+                pos += 8;
+                continue;
+            }
+            const qint64 nbytes = readU32(bytes + pos + 4, swap);
+            const qint64 end = pos + 8 + nbytes;
+            if (end > size)
+                problem = "data element " + std::to_string(element) + " declares " +
+                          std::to_string(nbytes) + " bytes but the file ends " +
+                          std::to_string(end - size) + " bytes early (truncated file)";
+            // miMATRIX elements are padded to 8 bytes; compressed ones are not.
+            pos = type == 15 ? end : pos + 8 + ((nbytes + 7) / 8) * 8;
+        }
+    }
+    if (map)
+        file.unmap(map);
+    return problem;
+}
+
 class MatReader
 {
 public:
@@ -174,6 +234,14 @@ public:
             fail({}, "cannot open MAT file: no such file");
         if (info.size() == 0)
             fail({}, "empty file (expected a MATLAB .mat file)");
+        {
+            QFile file(m_path);
+            if (!file.open(QIODevice::ReadOnly))
+                fail({}, "cannot open MAT file: " + file.errorString().toStdString());
+            const std::string problem = checkMat5Structure(file);
+            if (!problem.empty())
+                fail({}, "corrupt MAT v5 file: " + problem);
+        }
         const QByteArray native = QFile::encodeName(m_path);
         MatPtr mat(Mat_Open(native.constData(), MAT_ACC_RDONLY));
         if (!mat)
