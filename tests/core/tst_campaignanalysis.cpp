@@ -75,15 +75,15 @@ private slots:
         }
     }
 
-    /// Well-conditioned points: the truth lies within the stated uncertainty as often as a
-    /// first-order 1-sigma error bar promises (allowing for finite samples).
+    /// Well-conditioned half-order points: the truth lies within the stated uncertainty as often as
+    /// a first-order 1-sigma error bar promises (allowing for finite samples).
     void identifiedWithinStatedUncertainty()
     {
         int n = 0, k1 = 0, c1 = 0, k3 = 0, c3 = 0;
         for (const CampaignRunResult &r : m_result.runs) {
             for (const CampaignOrderPoint &p : r.orders) {
                 QVERIFY(std::isfinite(p.truthStiffness_Nm_per_rad));
-                if (p.illConditioned)
+                if (p.illConditioned || p.tapeLimited)
                     continue;
                 ++n;
                 const double zk = std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) /
@@ -126,9 +126,27 @@ private slots:
         for (const CampaignRunResult &r : m_result.runs) {
             QVERIFY(std::isfinite(r.recoveryStiffnessMedianRelError));
             QVERIFY(std::isfinite(r.recoveryDampingMedianRelError));
-            QVERIFY(r.recoveryStiffnessMedianRelError < 0.25);
-            QVERIFY(r.recoveryDampingMedianRelError < 0.25);
+            QVERIFY(r.recoveryStiffnessMedianRelError < 0.05);
+            QVERIFY(r.recoveryDampingMedianRelError < 0.05);
+            QVERIFY(r.recoveryWithin2Sigma > 0.8);
+            // Integer orders: the tapes' low-order stripe error is not in the stated sigma; the
+            // recovery check shows its size (documented in docs/demo-campaign.md).
+            QVERIFY(std::isfinite(r.recoveryTapeLimitedStiffnessMedianRelError));
+            qInfo("%s %s: half orders k %.3f c %.3f, integer orders k %.3f c %.3f",
+                  r.run.ring.c_str(), r.run.fluid.c_str(), r.recoveryStiffnessMedianRelError,
+                  r.recoveryDampingMedianRelError, r.recoveryTapeLimitedStiffnessMedianRelError,
+                  r.recoveryTapeLimitedDampingMedianRelError);
+            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.3);
+            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.3);
         }
+    }
+
+    /// Exactly the integer orders of the tapes are marked tape-limited.
+    void integerOrdersAreTapeLimited()
+    {
+        for (const CampaignRunResult &r : m_result.runs)
+            for (const CampaignOrderPoint &p : r.orders)
+                QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
     }
 
     /// The model with the run's identified k, c reproduces the measured casing amplitude near
@@ -201,7 +219,8 @@ private slots:
              {"order", "speed_rpm", "frequency_hz", "casing_amplitude_rad", "ring_amplitude_rad",
               "amplitude_ratio", "phase_lag_rad", "stiffness_Nm_per_rad", "damping_Nms_per_rad",
               "stiffness_uncertainty_Nm_per_rad", "damping_uncertainty_Nms_per_rad",
-              "ill_conditioned", "truth_stiffness_Nm_per_rad", "truth_damping_Nms_per_rad"})
+              "ill_conditioned", "tape_limited", "truth_stiffness_Nm_per_rad",
+              "truth_damping_Nms_per_rad"})
             QVERIFY2(point.contains(key), key);
         const QJsonObject figures = j.value("figures").toObject();
         QCOMPARE(figures.size(), 6);
@@ -259,11 +278,13 @@ private slots:
         int flagged = 0, total = 0;
         for (const CampaignOrderPoint &p : r.runs[0].orders) {
             ++total;
-            QVERIFY(p.phaseLag_rad < 0.1); // a few degrees at most: nearly locked
             if (p.illConditioned) {
                 ++flagged;
                 continue;
             }
+            if (p.tapeLimited)
+                continue;
+            QVERIFY(std::abs(p.phaseLag_rad) < 0.1); // a few degrees at most: nearly locked
             QVERIFY(std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
                     4.0 * p.dampingUncertainty_Nms_per_rad);
         }

@@ -116,6 +116,9 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
         stopSource.request_stop();
     const RunTracks tracks = trackRun(data, runSettings(campaign.analysis), control);
 
+    // Integer orders of tape (pulse) channels carry the uncorrectable low-order stripe error.
+    const bool tapes = data.pulseChannel("casing") || data.pulseChannel("ring");
+
     // Per order and block: Eqs. 5-6 with first-order uncertainty (damper area).
     for (double order : campaign.analysis.orders) {
         const OrderTrack *c = findTrack(tracks, "casing", order);
@@ -134,6 +137,7 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
             const PhasorEstimate ring = PhasorEstimate::fromComponentStderr(
                 std::polar(g->amplitude_rad[b], g->phase_rad[b]), g->amplitudeStdError_rad[b]);
             p.casingAmplitude_rad = c->amplitude_rad[b];
+            p.tapeLimited = tapes && std::abs(order - std::round(order)) < 1e-9;
             p.ringAmplitude_rad = g->amplitude_rad[b];
             try {
                 const DamperIdentification id =
@@ -168,16 +172,20 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
         }
     std::vector<std::pair<double, double>> ks, cs;
     const double band = campaign.analysis.nearNaturalBand_Hz;
-    for (const CampaignOrderPoint &p : r.orders) {
-        if (p.illConditioned)
-            continue;
-        const bool near = band > 0.0
-                              ? std::abs(p.frequency_hz - peakFrequency[p.order]) <= 0.5 * band
-                              : p.casingAmplitude_rad >= kHalfPower * peak[p.order];
-        if (near) {
-            ks.emplace_back(p.stiffness_Nm_per_rad, p.stiffnessUncertainty_Nm_per_rad);
-            cs.emplace_back(p.damping_Nms_per_rad, p.dampingUncertainty_Nms_per_rad);
+    for (const bool allowTapeLimited : {false, true}) {
+        for (const CampaignOrderPoint &p : r.orders) {
+            if (p.illConditioned || (p.tapeLimited && !allowTapeLimited))
+                continue;
+            const bool near = band > 0.0
+                                  ? std::abs(p.frequency_hz - peakFrequency[p.order]) <= 0.5 * band
+                                  : p.casingAmplitude_rad >= kHalfPower * peak[p.order];
+            if (near) {
+                ks.emplace_back(p.stiffness_Nm_per_rad, p.stiffnessUncertainty_Nm_per_rad);
+                cs.emplace_back(p.damping_Nms_per_rad, p.dampingUncertainty_Nms_per_rad);
+            }
         }
+        if (!ks.empty())
+            break;
     }
     r.wellConditionedPoints = int(ks.size());
     std::tie(r.stiffness_Nm_per_rad, r.stiffnessUncertainty_Nm_per_rad) = weightedMean(ks);
@@ -215,25 +223,30 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
 
     // Recovery check against the generator truth.
     if (campaign.truth) {
-        std::vector<double> ek, ec;
+        std::vector<double> ek, ec, tk, tc;
         int within = 0, counted = 0;
         for (const CampaignOrderPoint &p : r.orders) {
             if (p.illConditioned)
                 continue;
-            ek.push_back(std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) /
-                         std::abs(p.truthStiffness_Nm_per_rad));
-            ec.push_back(std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) /
-                         std::abs(p.truthDamping_Nms_per_rad));
+            const double dk = std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad);
+            const double dc = std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad);
+            if (p.tapeLimited) {
+                tk.push_back(dk / std::abs(p.truthStiffness_Nm_per_rad));
+                tc.push_back(dc / std::abs(p.truthDamping_Nms_per_rad));
+                continue;
+            }
+            ek.push_back(dk / std::abs(p.truthStiffness_Nm_per_rad));
+            ec.push_back(dc / std::abs(p.truthDamping_Nms_per_rad));
             ++counted;
-            if (std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) <=
-                    2.0 * p.stiffnessUncertainty_Nm_per_rad &&
-                std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
-                    2.0 * p.dampingUncertainty_Nms_per_rad)
+            if (dk <= 2.0 * p.stiffnessUncertainty_Nm_per_rad &&
+                dc <= 2.0 * p.dampingUncertainty_Nms_per_rad)
                 ++within;
         }
         r.recoveryStiffnessMedianRelError = median(ek);
         r.recoveryDampingMedianRelError = median(ec);
         r.recoveryWithin2Sigma = counted > 0 ? double(within) / counted : CampaignOrderPoint::nan;
+        r.recoveryTapeLimitedStiffnessMedianRelError = median(tk);
+        r.recoveryTapeLimitedDampingMedianRelError = median(tc);
     }
     r.ok = true;
     return r;
@@ -436,6 +449,7 @@ QJsonObject campaignResultToJson(const CampaignResult &result)
                           {"stiffness_uncertainty_Nm_per_rad", p.stiffnessUncertainty_Nm_per_rad},
                           {"damping_uncertainty_Nms_per_rad", p.dampingUncertainty_Nms_per_rad},
                           {"ill_conditioned", p.illConditioned},
+                          {"tape_limited", p.tapeLimited},
                           {"computed_casing_amplitude_rad", number(p.computedCasingAmplitude_rad)}};
             if (std::isfinite(p.truthStiffness_Nm_per_rad)) {
                 o.insert("truth_stiffness_Nm_per_rad", p.truthStiffness_Nm_per_rad);

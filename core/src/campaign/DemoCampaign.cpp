@@ -235,7 +235,7 @@ GeneratorTruth makeDemoTruth(const DemoOptions &options)
     t.stripesCasing = options.stripes;
     t.stripesRing = options.stripes;
     t.buttJointError = 0.2;
-    t.stripeWidthErrorRms = 0.003;
+    t.stripeWidthErrorRms = 0.001;
     t.edgeJitter_s = 1.0e-7;
     t.counterClock_Hz = 1.0e8;
     t.loadFraction = 1.0;
@@ -255,7 +255,7 @@ Campaign makeDemoCampaign(const DemoOptions &options)
                        "not measured (see docs/demo-campaign.md)";
     c.model = "default";
     c.analysis.orders = {4.5, 6.0, 7.5, 9.0};
-    c.analysis.blockRevolutions = 16.0;
+    c.analysis.blockRevolutions = 8.0;
     c.analysis.overlap = 0.5;
     c.analysis.window = "hann";
     c.truth = makeDemoTruth(options);

@@ -32,6 +32,11 @@ struct CampaignOrderPoint
     double stiffnessUncertainty_Nm_per_rad = 0.0; ///< 1 sigma
     double dampingUncertainty_Nms_per_rad = 0.0;  ///< 1 sigma
     bool illConditioned = false;
+    /// An integer order measured with striped tapes: it carries the tapes' uncorrectable
+    /// low-order stripe-width error (revolution-synchronous, see signal/PulseDecoder.h), which
+    /// is NOT in the stated uncertainty. Half orders are immune. Such points are reported but
+    /// left out of the run's representative k, c when half-order points exist.
+    bool tapeLimited = false;
     double truthStiffness_Nm_per_rad = nan; ///< NaN when the campaign has no truth
     double truthDamping_Nms_per_rad = nan;
     double computedCasingAmplitude_rad = nan; ///< model with the run's representative k, c
@@ -50,8 +55,10 @@ struct CampaignRunResult
     double temperature_K = 0.0;
     std::vector<CampaignOrderPoint> orders; ///< one per order and speed block
 
-    /// Representative k, c of the run: inverse-variance weighted mean over well-conditioned
-    /// points (in the near-natural band when set), with its 1-sigma uncertainty.
+    /// Representative k, c of the run: inverse-variance weighted mean over the well-conditioned,
+    /// not tape-limited points near the natural frequency (CampaignAnalysisSettings::
+    /// nearNaturalBand_Hz), with its 1-sigma uncertainty; tape-limited points are used only
+    /// when no other point qualifies.
     double stiffness_Nm_per_rad = 0.0;
     double stiffnessUncertainty_Nm_per_rad = 0.0;
     double damping_Nms_per_rad = 0.0;
@@ -63,12 +70,15 @@ struct CampaignRunResult
     double fitRms_rad = 0.0;
     double fitRmsRelative = 0.0;
 
-    /// Recovery check (synthetic campaigns): over well-conditioned points, the median of
-    /// |identified - truth| / truth for k and c, and the fraction of points whose truth lies
-    /// within 2 stated sigma. NaN without truth.
+    /// Recovery check (synthetic campaigns): over well-conditioned, not tape-limited points, the
+    /// median of |identified - truth| / truth for k and c, and the fraction of points whose
+    /// truth lies within 2 stated sigma (both k and c); the same medians over the tape-limited
+    /// (integer-order) points separately. NaN without truth or without such points.
     double recoveryStiffnessMedianRelError = CampaignOrderPoint::nan;
     double recoveryDampingMedianRelError = CampaignOrderPoint::nan;
     double recoveryWithin2Sigma = CampaignOrderPoint::nan;
+    double recoveryTapeLimitedStiffnessMedianRelError = CampaignOrderPoint::nan;
+    double recoveryTapeLimitedDampingMedianRelError = CampaignOrderPoint::nan;
 };
 
 /// One curve of Fig. 3 / 4: casing amplitude vs. speed for one run and order.

@@ -18,8 +18,8 @@ namespace torsion::core {
 struct DemoOptions
 {
     std::uint64_t seed = 1;
-    double duration_s = 20.0; ///< run-up length 1000 -> 3000 r/min (see docs/demo-campaign.md)
-    int stripes = 60;         ///< stripes per revolution on casing and ring tapes
+    double duration_s = 12.0; ///< run-up length 1000 -> 3000 r/min (see docs/demo-campaign.md)
+    int stripes = 120;        ///< stripes per revolution on casing and ring tapes
     /// Subset of rings / fluids (catalogue ids); empty = all 11 rings / all 3 fluids.
     std::vector<std::string> rings;
     std::vector<std::string> fluids;
