@@ -1,2 +1,6 @@
 # Google Benchmark programs: built by the dev and release presets, never run as tests.
 # Run them with: ./build/release/bench/<name> (see README, "Benchmarks").
+
+# --- campaign: demo generation and whole demo campaign analysis --------------------------------
+add_executable(bench_campaign bench_campaign.cpp)
+target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)

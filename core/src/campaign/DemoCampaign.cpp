@@ -18,8 +18,10 @@
 #include <QSaveFile>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 namespace torsion::core {
 
@@ -139,22 +141,28 @@ public:
         }
     }
 
+    /// theta(t) and dtheta/dt for the tape synthesis. The root finder asks for angle and speed
+    /// at the same instant, so the last evaluation is cached (one PartRotation per thread).
     [[nodiscard]] RotationFunction function() const
     {
-        return RotationFunction{[this](double t) {
-                                    double phi, dphi;
-                                    vibration(t, phi, dphi);
-                                    return meanAngle(t) + m_offset + phi;
-                                },
-                                [this](double t) {
-                                    double phi, dphi;
-                                    vibration(t, phi, dphi);
-                                    return meanSpeed(t) + dphi;
-                                }};
+        return RotationFunction{[this](double t) { return evaluate(t).first; },
+                                [this](double t) { return evaluate(t).second; }};
     }
 
 private:
     static double rpmToRad(double rpm) { return rpm * 2.0 * std::numbers::pi / 60.0; }
+    std::pair<double, double> evaluate(double t) const
+    {
+        if (t != m_cachedTime) {
+            double phi, dphi;
+            vibration(t, phi, dphi);
+            m_cachedTime = t;
+            m_cached = {meanAngle(t) + m_offset + phi, meanSpeed(t) + dphi};
+        }
+        return m_cached;
+    }
+    mutable double m_cachedTime = std::numeric_limits<double>::quiet_NaN();
+    mutable std::pair<double, double> m_cached{0.0, 0.0};
     const OrderTable &m_table;
     double m_offset;
     double m_w0 = 0, m_w1 = 0, m_T = 1, m_wd = 0, m_Td = 1;

@@ -1,0 +1,77 @@
+// The built-in demo campaign: generation (first GUI start) and the whole campaign analysis
+// (target < 5 s on the 2-core machine). Run: ./build/release/bench/bench_campaign
+//   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <torsion/core/campaign/Campaign.h>
+#include <torsion/core/campaign/CampaignAnalysis.h>
+#include <torsion/core/campaign/DemoCampaign.h>
+
+#include <benchmark/benchmark.h>
+
+#include <QTemporaryDir>
+
+#include <memory>
+
+namespace {
+
+using namespace torsion::core;
+
+/// One demo campaign on disk for the analysis benchmarks (generated once).
+struct DemoOnDisk
+{
+    QTemporaryDir dir;
+    QString path;
+    Campaign campaign;
+    DemoOnDisk()
+    {
+        path = writeDemoCampaign(dir.path());
+        campaign = loadCampaign(path);
+    }
+};
+
+DemoOnDisk &demo()
+{
+    static DemoOnDisk d;
+    return d;
+}
+
+void BM_GenerateDemoCampaign(benchmark::State &state)
+{
+    for (auto _ : state) {
+        QTemporaryDir dir;
+        benchmark::DoNotOptimize(writeDemoCampaign(dir.path()));
+    }
+    state.counters["runs"] = 33;
+}
+BENCHMARK(BM_GenerateDemoCampaign)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+void BM_GenerateOneRun(benchmark::State &state)
+{
+    const Campaign c = makeDemoCampaign();
+    for (auto _ : state)
+        benchmark::DoNotOptimize(generateSyntheticRun(c, c.runs[7]));
+}
+BENCHMARK(BM_GenerateOneRun)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_AnalyseDemoCampaign(benchmark::State &state)
+{
+    DemoOnDisk &d = demo();
+    CampaignAnalysisControl control;
+    control.threads = int(state.range(0));
+    for (auto _ : state) {
+        const CampaignResult r = analyseCampaign(d.campaign, d.path, control);
+        benchmark::DoNotOptimize(r.runs.data());
+        if (r.runs.size() != 33)
+            state.SkipWithError("not every run was analysed");
+    }
+}
+BENCHMARK(BM_AnalyseDemoCampaign)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+} // namespace
+
+BENCHMARK_MAIN();
