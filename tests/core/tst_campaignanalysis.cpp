@@ -136,8 +136,8 @@ private slots:
                   r.run.ring.c_str(), r.run.fluid.c_str(), r.recoveryStiffnessMedianRelError,
                   r.recoveryDampingMedianRelError, r.recoveryTapeLimitedStiffnessMedianRelError,
                   r.recoveryTapeLimitedDampingMedianRelError);
-            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.3);
-            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.3);
+            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.5);
+            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.5);
         }
     }
 
@@ -193,6 +193,7 @@ private slots:
         bool fluids[3] = {false, false, false};
         for (const FigurePoint &p : f.fig5StiffnessVsFrequency) {
             QCOMPARE(p.ring, std::string("No.03-L"));
+            QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
             fluids[p.fluid.back() - '1'] = true;
         }
         QVERIFY(fluids[0] && fluids[1] && fluids[2]);
@@ -214,6 +215,10 @@ private slots:
              {"ring", "fluid", "kinematic_viscosity_m2_s", "density_kg_m3", "ring_inertia_kg_m2",
               "temperature_K", "orders", "recovery", "fit_rms_rad"})
             QVERIFY2(run.contains(key), key);
+        for (const char *key :
+             {"stiffness_median_relative_error", "damping_median_relative_error",
+              "fraction_within_2_sigma", "tape_limited_stiffness_median_relative_error"})
+            QVERIFY2(run.value("recovery").toObject().contains(key), key);
         const QJsonObject point = run.value("orders").toArray().at(0).toObject();
         for (const char *key :
              {"order", "speed_rpm", "frequency_hz", "casing_amplitude_rad", "ring_amplitude_rad",

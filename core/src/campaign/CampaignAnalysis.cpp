@@ -287,7 +287,8 @@ CampaignFigures buildFigures(const std::vector<CampaignRunResult> &runs)
                 if (p.casingAmplitude_rad >= kHalfPower * peak[p.order])
                     f.fig5StiffnessVsFrequency.push_back(
                         {r.run.ring, r.run.fluid, p.frequency_hz, p.stiffness_Nm_per_rad,
-                         p.stiffnessUncertainty_Nm_per_rad, p.order, p.illConditioned});
+                         p.stiffnessUncertainty_Nm_per_rad, p.order, p.illConditioned,
+                         p.tapeLimited});
         }
         const bool noValue = r.wellConditionedPoints == 0;
         const FigurePoint k{r.run.ring,
@@ -341,8 +342,10 @@ QJsonArray pointsToJson(const std::vector<FigurePoint> &points, const char *xKey
                       {QLatin1String(valueKey), number(p.value)},
                       {QLatin1String(uncertaintyKey), number(p.uncertainty)},
                       {"ill_conditioned", p.illConditioned}};
-        if (withOrder)
+        if (withOrder) {
             o.insert("order", p.order);
+            o.insert("tape_limited", p.tapeLimited);
+        }
         a.append(o);
     }
     return a;
@@ -483,7 +486,11 @@ QJsonObject campaignResultToJson(const CampaignResult &result)
                 QJsonObject{
                     {"stiffness_median_relative_error", number(r.recoveryStiffnessMedianRelError)},
                     {"damping_median_relative_error", number(r.recoveryDampingMedianRelError)},
-                    {"fraction_within_2_sigma", number(r.recoveryWithin2Sigma)}});
+                    {"fraction_within_2_sigma", number(r.recoveryWithin2Sigma)},
+                    {"tape_limited_stiffness_median_relative_error",
+                     number(r.recoveryTapeLimitedStiffnessMedianRelError)},
+                    {"tape_limited_damping_median_relative_error",
+                     number(r.recoveryTapeLimitedDampingMedianRelError)}});
         runs.append(o);
     }
     const CampaignFigures &f = result.figures;

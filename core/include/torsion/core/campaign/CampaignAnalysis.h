@@ -98,8 +98,9 @@ struct FigurePoint
     double x = 0.0;
     double value = 0.0;
     double uncertainty = 0.0;
-    double order = 0.0; ///< Fig. 5 only
-    bool illConditioned = false;
+    double order = 0.0;          ///< Fig. 5 only
+    bool illConditioned = false; ///< Figs. 6-8: the run had no well-conditioned point
+    bool tapeLimited = false;    ///< Fig. 5 only: integer order (see CampaignOrderPoint)
 };
 
 /// The data behind the paper's figures.
