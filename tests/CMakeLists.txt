@@ -39,6 +39,10 @@ torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgCo
 # --- signal -----------------------------------------------------------------------------------
 
 # --- damper -----------------------------------------------------------------------------------
+foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
+        tst_dampercatalogue)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp core/DamperTestSupport.h LIBS torsion::core)
+endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
 
