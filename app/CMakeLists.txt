@@ -24,6 +24,7 @@ target_sources(torsionbench-cli PRIVATE
 )
 # --- crankshaft (modes, frf, predict)
 target_sources(torsionbench-cli PRIVATE
+    cli/CrankshaftCommands.cpp
 )
 # --- campaign (demo, campaign)
 target_sources(torsionbench-cli PRIVATE

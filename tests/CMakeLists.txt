@@ -39,6 +39,7 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- damper -----------------------------------------------------------------------------------
 
 # --- crankshaft -------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
 

@@ -56,7 +56,8 @@ CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &
         // Parabola through the three points around an interior maximum (equal spacing assumed
         // only locally: the general three-point vertex formula).
         if (best > 0 && best + 1 < speeds_rpm.size()) {
-            const double x0 = speeds_rpm[best - 1], x1 = speeds_rpm[best], x2 = speeds_rpm[best + 1];
+            const double x0 = speeds_rpm[best - 1], x1 = speeds_rpm[best],
+                         x2 = speeds_rpm[best + 1];
             const double y0 = std::abs(sweep.angle(o, best - 1)), y1 = p.amplitude_rad,
                          y2 = std::abs(sweep.angle(o, best + 1));
             const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/Error.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +24,7 @@ std::string numberText(double v)
     return s.str();
 }
 
-void requirePositive(double v, const std::string &file, const std::string &field,
-                     const char *what)
+void requirePositive(double v, const std::string &file, const std::string &field, const char *what)
 {
     if (!std::isfinite(v) || v <= 0.0)
         fail(file, field, std::string("expected ") + what + " > 0, found " + numberText(v));
@@ -133,8 +132,8 @@ double CrankshaftModel::totalInertia_kg_m2() const
 void validateModel(const CrankshaftModel &model, const std::string &file)
 {
     if (model.stations.size() < 2)
-        fail(file, "/stations", "expected at least 2 stations, found " +
-                                    std::to_string(model.stations.size()));
+        fail(file, "/stations",
+             "expected at least 2 stations, found " + std::to_string(model.stations.size()));
     std::set<std::string> names;
     std::set<int> cylinders;
     for (size_t i = 0; i < model.stations.size(); ++i) {
@@ -162,8 +161,7 @@ void validateModel(const CrankshaftModel &model, const std::string &file)
     if (model.shafts.size() + 1 != model.stations.size())
         fail(file, "/shafts",
              "expected " + std::to_string(model.stations.size() - 1) +
-                 " shafts (one fewer than stations), found " +
-                 std::to_string(model.shafts.size()));
+                 " shafts (one fewer than stations), found " + std::to_string(model.shafts.size()));
     for (size_t i = 0; i < model.shafts.size(); ++i) {
         const Shaft &s = model.shafts[i];
         const std::string p = "/shafts/" + std::to_string(i);
@@ -183,8 +181,8 @@ void validateModel(const CrankshaftModel &model, const std::string &file)
         if (!d.law) {
             requireNonNegative(d.constant.stiffness_Nm_per_rad, file,
                                "/damper/stiffness_Nm_per_rad", "a stiffness [N m/rad]");
-            requireNonNegative(d.constant.damping_Nms_per_rad, file,
-                               "/damper/damping_Nms_per_rad", "a damping [N m s/rad]");
+            requireNonNegative(d.constant.damping_Nms_per_rad, file, "/damper/damping_Nms_per_rad",
+                               "a damping [N m s/rad]");
         }
         requireNonNegative(d.ringOuterRadius_m, file, "/damper/ring_outer_radius_m",
                            "a radius [m]");
@@ -204,12 +202,11 @@ void validateModel(const CrankshaftModel &model, const std::string &file)
             fail(file, "/engine/strokes", "expected 2 or 4, found " + std::to_string(e.strokes));
         requirePositive(e.bore_m, file, "/engine/bore_m", "a bore [m]");
         requirePositive(e.stroke_m, file, "/engine/stroke_m", "a stroke [m]");
-        requirePositive(e.conrodLength_m, file, "/engine/conrod_length_m",
-                        "a conrod length [m]");
+        requirePositive(e.conrodLength_m, file, "/engine/conrod_length_m", "a conrod length [m]");
         if (e.conrodLength_m <= e.crankRadius_m())
             fail(file, "/engine/conrod_length_m",
-                 "expected a conrod longer than the crank radius " +
-                     numberText(e.crankRadius_m()) + " m");
+                 "expected a conrod longer than the crank radius " + numberText(e.crankRadius_m()) +
+                     " m");
         requireNonNegative(e.reciprocatingMass_kg, file, "/engine/reciprocating_mass_kg",
                            "a mass [kg]");
         requireNonNegative(e.crankcasePressure_Pa, file, "/engine/crankcase_pressure_Pa",

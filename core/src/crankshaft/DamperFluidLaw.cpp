@@ -1,9 +1,9 @@
 #include "crankshaft/DamperFluidLaw.h"
 
-#include <torsion/core/Error.h>
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/damper/DamperGeometry.h>
 #include <torsion/core/damper/MaxwellFluid.h>
+#include <torsion/core/Error.h>
 
 #include <memory>
 

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
+#include <torsion/core/Error.h>
 
 #include <QFile>
 #include <QFileInfo>
@@ -41,9 +41,8 @@ TorqueHarmonics harmonicsOf(std::vector<double> samples, double orderStep)
     {
         // std::complex<double> is layout-compatible with fftw_complex (FFTW manual, 4.1.1).
         const std::lock_guard lock(fftwPlannerMutex());
-        plan = fftw_plan_dft_r2c_1d(n, samples.data(),
-                                    reinterpret_cast<fftw_complex *>(spectrum.data()),
-                                    FFTW_ESTIMATE);
+        plan = fftw_plan_dft_r2c_1d(
+            n, samples.data(), reinterpret_cast<fftw_complex *>(spectrum.data()), FFTW_ESTIMATE);
     }
     if (!plan)
         throw ComputationError("excitation: FFTW could not plan a transform of size " +
@@ -183,9 +182,8 @@ double SliderCrank::travelAcceleration(double theta) const
     const double lambda = crankRadius_m / conrodLength_m;
     const double s = std::sin(theta), c = std::cos(theta);
     const double root = std::sqrt(1.0 - lambda * lambda * s * s);
-    return crankRadius_m *
-           (c + lambda * (std::cos(2.0 * theta) / root +
-                          lambda * lambda * s * s * c * c / (root * root * root)));
+    return crankRadius_m * (c + lambda * (std::cos(2.0 * theta) / root +
+                                          lambda * lambda * s * s * c * c / (root * root * root)));
 }
 
 // --- pressure traces ------------------------------------------------------------------------
@@ -210,8 +208,9 @@ PressureTrace loadPressureTrace(const QString &path, int strokes)
         points.emplace_back(wrapped, p);
     }
     if (points.size() < 16)
-        csvFail(path, 0, 0, {}, "expected at least 16 points over one cycle, found " +
-                                     std::to_string(points.size()));
+        csvFail(path, 0, 0, {},
+                "expected at least 16 points over one cycle, found " +
+                    std::to_string(points.size()));
     std::sort(points.begin(), points.end());
     PressureTrace t;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -240,8 +239,9 @@ PressureTrace syntheticPressureTrace(const EngineData &e, double imep_Pa, int po
                          "synthetic trace: expected a multiple of 4, >= 64 points");
     if (!(e.compressionRatio > 1.0) || !(e.bore_m > 0.0) || !(e.stroke_m > 0.0) ||
         !(e.conrodLength_m > e.crankRadius_m()))
-        throw InputError(InputLocation{{}, 0, 0, "/engine"},
-                         "synthetic trace: needs bore, stroke, conrod length and compression ratio");
+        throw InputError(
+            InputLocation{{}, 0, 0, "/engine"},
+            "synthetic trace: needs bore, stroke, conrod length and compression ratio");
     const WiebeParameters &w = e.wiebe;
     const SliderCrank sc = sliderCrankOf(e);
     const double cycle = cycleDeg(e.strokes);
@@ -335,9 +335,8 @@ TorqueHarmonics gasTorqueHarmonics(const PressureTrace &trace, const EngineData 
     const double area = e.pistonArea_m2();
     std::vector<double> torque(static_cast<size_t>(samples));
     for (int k = 0; k < samples; ++k)
-        torque[static_cast<size_t>(k)] =
-            (p[static_cast<size_t>(k)] - e.crankcasePressure_Pa) * area *
-            sc.travelRate(cycle * k / samples * kDeg);
+        torque[static_cast<size_t>(k)] = (p[static_cast<size_t>(k)] - e.crankcasePressure_Pa) *
+                                         area * sc.travelRate(cycle * k / samples * kDeg);
     return harmonicsOf(std::move(torque), 360.0 / cycle);
 }
 
@@ -445,8 +444,7 @@ HarmonicCoefficientTable HarmonicCoefficientTable::fromWiebe(const EngineData &e
         t.m_orders.push_back(n);
     const double ar = engine.pistonArea_m2() * engine.crankRadius_m();
     for (double imep : t.m_imeps) {
-        const TorqueHarmonics h =
-            gasTorqueHarmonics(syntheticPressureTrace(engine, imep), engine);
+        const TorqueHarmonics h = gasTorqueHarmonics(syntheticPressureTrace(engine, imep), engine);
         for (double n : t.m_orders)
             t.m_values.push_back(h.at(n) / ar);
     }
@@ -538,7 +536,8 @@ EngineExcitation::EngineExcitation(const CrankshaftModel &model, const QString &
                     throw InputError(InputLocation{e.harmonicTableFile, 0, 0, "order"},
                                      "order " + std::to_string(n) +
                                          " is not a multiple of the engine's order step");
-                h.coefficients[static_cast<size_t>(std::lround(k))] = ar * table.coefficient(n, imep);
+                h.coefficients[static_cast<size_t>(std::lround(k))] =
+                    ar * table.coefficient(n, imep);
             }
             m_gasImeps.push_back(imep);
             m_gas.push_back(std::move(h));
@@ -548,8 +547,8 @@ EngineExcitation::EngineExcitation(const CrankshaftModel &model, const QString &
     }
     m_maxOrder = (static_cast<double>(m_inertia.coefficients.size()) - 1.0) * m_inertia.orderStep;
     for (const TorqueHarmonics &h : m_gas)
-        m_maxOrder = std::min(m_maxOrder,
-                              (static_cast<double>(h.coefficients.size()) - 1.0) * h.orderStep);
+        m_maxOrder =
+            std::min(m_maxOrder, (static_cast<double>(h.coefficients.size()) - 1.0) * h.orderStep);
 }
 
 Complex EngineExcitation::gasTorque(double order, double speed_rpm) const

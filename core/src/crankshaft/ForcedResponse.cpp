@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/ForcedResponse.h>
+#include <torsion/core/Error.h>
 
 #include <Eigen/Dense>
 
@@ -15,9 +15,9 @@ constexpr Complex kJ{0.0, 1.0};
 void checkTorques(std::span<const Complex> torques, size_t stations)
 {
     if (torques.size() != stations)
-        throw InputError(InputLocation{},
-                         "forced response: expected " + std::to_string(stations) +
-                             " station torques, found " + std::to_string(torques.size()));
+        throw InputError(InputLocation{}, "forced response: expected " + std::to_string(stations) +
+                                              " station torques, found " +
+                                              std::to_string(torques.size()));
 }
 
 void checkOmega(double omega)
@@ -92,9 +92,8 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
         hT += z * hTheta;
         pT += z * pTheta - torques[i];
         if (i + 1 < n) {
-            const Complex flex = 1.0 / Complex{m_stiffness[i],
-                                               m_stiffness[i] * m_lossFactor[i] +
-                                                   omega * m_relDamping[i]};
+            const Complex flex = 1.0 / Complex{m_stiffness[i], m_stiffness[i] * m_lossFactor[i] +
+                                                                   omega * m_relDamping[i]};
             hTheta += hT * flex;
             pTheta += pT * flex;
         }
@@ -128,9 +127,9 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
                                      m_stiffness[i] * m_lossFactor[i] + omega * m_relDamping[i]};
             }
         }
-        full->ring_rad =
-            m_damperStation >= 0 ? ringFactor * full->stations_rad[static_cast<size_t>(m_damperStation)]
-                                 : Complex{};
+        full->ring_rad = m_damperStation >= 0
+                             ? ringFactor * full->stations_rad[static_cast<size_t>(m_damperStation)]
+                             : Complex{};
         return true;
     }
 }
@@ -237,12 +236,13 @@ double dissipatedPower_W(const CrankshaftModel &model, const ForcedSolution &sol
     const double w = omega_rad_s;
     double p = 0.0;
     for (size_t i = 0; i < model.stations.size(); ++i)
-        p += 0.5 * w * w * model.stations[i].damping_Nms_per_rad * std::norm(solution.stations_rad[i]);
+        p += 0.5 * w * w * model.stations[i].damping_Nms_per_rad *
+             std::norm(solution.stations_rad[i]);
     for (size_t i = 0; i + 1 < model.stations.size(); ++i) {
         const Shaft &s = model.shafts[i];
         const double cEff = s.damping_Nms_per_rad + s.lossFactor * s.stiffness_Nm_per_rad / w;
-        p += 0.5 * w * w * cEff *
-             std::norm(solution.stations_rad[i + 1] - solution.stations_rad[i]);
+        p +=
+            0.5 * w * w * cEff * std::norm(solution.stations_rad[i + 1] - solution.stations_rad[i]);
     }
     const int d = model.damperStation();
     if (d >= 0) {

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/FreeVibration.h>
+#include <torsion/core/Error.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -54,7 +54,8 @@ ModalResult computeModes(const CrankshaftModel &model, RingCoupling coupling,
     assembleUndamped(model, coupling, ringK, k, j);
 
     // K x = w^2 J x with J diagonal positive: B = J is SPD, as the solver requires.
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(k, j.asDiagonal().toDenseMatrix());
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(
+        k, j.asDiagonal().toDenseMatrix());
     if (solver.info() != Eigen::Success)
         throw ComputationError("free vibration: the generalized eigensolver did not converge");
 

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/ModelFile.h>
+#include <torsion/core/Error.h>
 
 #include "crankshaft/DamperFluidLaw.h"
 
@@ -409,9 +409,9 @@ QByteArray modelToJson(const CrankshaftModel &m)
             if (!r.modes.empty()) {
                 QJsonArray modes;
                 for (const MaxwellMode &mm : r.modes)
-                    modes.append(QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
-                                             {QStringLiteral("relaxation_time_s"),
-                                              mm.relaxation_time_s}});
+                    modes.append(
+                        QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
+                                    {QStringLiteral("relaxation_time_s"), mm.relaxation_time_s}});
                 f[QStringLiteral("modes")] = modes;
             }
             o[QStringLiteral("fluid_model")] = f;

@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
+#include <torsion/core/Error.h>
 
 #include <algorithm>
 #include <cmath>

@@ -18,7 +18,7 @@ struct CampbellCrossing
 struct OrderPeak
 {
     double order = 0.0;
-    double speed_rpm = 0.0;    ///< speed of the largest amplitude in the sweep (parabolic refined)
+    double speed_rpm = 0.0;     ///< speed of the largest amplitude in the sweep (parabolic refined)
     double amplitude_rad = 0.0; ///< |X_n| there
 };
 
@@ -32,7 +32,7 @@ struct CampbellData
     std::vector<double> naturalFrequenciesRingRemoved_hz;
     std::vector<double> naturalFrequenciesRingLocked_hz;
     std::vector<double> orders;
-    std::vector<double> speeds_rpm; ///< the speed axis (order line n: f = n N / 60)
+    std::vector<double> speeds_rpm;          ///< the speed axis (order line n: f = n N / 60)
     std::vector<CampbellCrossing> crossings; ///< every order x mode crossing inside the speeds
     std::vector<OrderPeak> peaks;            ///< per order, at recorded station 0 of the sweep
 };

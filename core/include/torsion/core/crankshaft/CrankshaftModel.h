@@ -32,8 +32,8 @@ struct Shaft
     /// Structural (hysteretic) loss factor eta >= 0: the shaft's complex stiffness is
     /// k (1 + j eta) + j omega c (Mendes et al.'s 0.035 k / omega is eta = 0.035).
     double lossFactor = 0.0;
-    double diameter_m = 0.0;           ///< for nominal shear stress 16 T / (pi d^3); 0 = not given
-    std::string note;                  ///< free text
+    double diameter_m = 0.0; ///< for nominal shear stress 16 T / (pi d^3); 0 = not given
+    std::string note;        ///< free text
 };
 
 /// k(omega), c(omega) of the fluid film (DamperCoefficients of damper/MaxwellFluid.h: the complex
@@ -46,22 +46,22 @@ using DamperLaw = std::function<DamperCoefficients(double omega_rad_s)>;
 /// (DOMAIN.md section 3, Maxwell). Kept so that a loaded model saves back unchanged.
 struct DamperFluidReference
 {
-    std::string ring;           ///< catalogue ring id, e.g. "No.02-S"
-    std::string fluid;          ///< catalogue fluid id, e.g. "No.02"
+    std::string ring;  ///< catalogue ring id, e.g. "No.02-S"
+    std::string fluid; ///< catalogue fluid id, e.g. "No.02"
     /// Maxwell modes of the fluid. Empty = one mode with the catalogue's zero-shear viscosity
     /// rho nu and relaxation time `relaxationTime_s` (0 = Newtonian).
     std::vector<MaxwellMode> modes;
     double relaxationTime_s = 0.0; ///< lambda of the single default mode [s]
     /// Gaps; 0 = from the ring in the catalogue's assumed casing (gapsInCasing).
-    double lateralGap_m = 0.0;     ///< h_s per side
-    double outerGap_m = 0.0;       ///< h_o; 0 = default
-    double innerGap_m = 0.0;       ///< h_i; 0 = default
+    double lateralGap_m = 0.0; ///< h_s per side
+    double outerGap_m = 0.0;   ///< h_o; 0 = default
+    double innerGap_m = 0.0;   ///< h_i; 0 = default
 };
 
 /// The viscous damper: a free inertia ring coupled to the casing station by k(omega), c(omega).
 struct DamperModel
 {
-    std::string station;           ///< name of the casing station
+    std::string station;            ///< name of the casing station
     double ringInertia_kg_m2 = 0.0; ///< ring polar moment of inertia I, > 0
     /// Constant k, c used when `law` is empty.
     DamperCoefficients constant;
@@ -86,10 +86,10 @@ struct DamperModel
 
 /// Where the gas-torque harmonics come from (DOMAIN.md section 4).
 enum class ExcitationSource {
-    None,           ///< no gas torque (only inertia torque)
-    Wiebe,          ///< built-in synthetic pressure trace (Wiebe heat release, polytropic)
-    PressureTrace,  ///< measured/computed cylinder pressure CSV (crank angle deg, pressure Pa)
-    HarmonicTable,  ///< table of harmonic coefficients vs. mean indicated pressure
+    None,          ///< no gas torque (only inertia torque)
+    Wiebe,         ///< built-in synthetic pressure trace (Wiebe heat release, polytropic)
+    PressureTrace, ///< measured/computed cylinder pressure CSV (crank angle deg, pressure Pa)
+    HarmonicTable, ///< table of harmonic coefficients vs. mean indicated pressure
 };
 
 /// Parameters of the synthetic single-zone pressure trace (see EngineExcitation.h).
@@ -108,18 +108,18 @@ struct EngineData
 {
     int cylinders = 0;
     double bore_m = 0.0;
-    double stroke_m = 0.0;          ///< crank radius = stroke / 2
-    double conrodLength_m = 0.0;    ///< centre-to-centre
+    double stroke_m = 0.0;       ///< crank radius = stroke / 2
+    double conrodLength_m = 0.0; ///< centre-to-centre
     double compressionRatio = 0.0;
     double reciprocatingMass_kg = 0.0; ///< piston, pin, rings and the oscillating conrod share
     double crankcasePressure_Pa = 1.0e5;
-    int strokes = 4;                    ///< 4-stroke: cycle = 720 deg, half orders
-    std::vector<int> firingOrder;       ///< cylinder numbers, e.g. 1 5 3 6 2 4
+    int strokes = 4;              ///< 4-stroke: cycle = 720 deg, half orders
+    std::vector<int> firingOrder; ///< cylinder numbers, e.g. 1 5 3 6 2 4
     /// Firing angle of each cylinder (index = cylinder number - 1) in crank degrees after
     /// cylinder 1's firing TDC. Empty = even intervals 720/z along `firingOrder`.
     std::vector<double> firingAngles_deg;
     ExcitationSource source = ExcitationSource::None;
-    double imep_Pa = 0.0;               ///< mean indicated pressure (Wiebe and table routes)
+    double imep_Pa = 0.0; ///< mean indicated pressure (Wiebe and table routes)
     /// Optional full-load curve (speed r/min, IMEP Pa), linear interpolation, held constant
     /// outside; overrides `imep_Pa` when not empty.
     std::vector<std::pair<double, double>> imepCurve;
@@ -146,7 +146,7 @@ struct CrankshaftModel
     std::string description;
     std::vector<std::string> assumptions; ///< free-text list of assumed values (documentation)
     std::vector<Station> stations;
-    std::vector<Shaft> shafts;          ///< stations.size() - 1
+    std::vector<Shaft> shafts; ///< stations.size() - 1
     std::optional<DamperModel> damper;
     std::optional<EngineData> engine;
 

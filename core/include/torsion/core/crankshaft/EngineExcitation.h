@@ -104,9 +104,9 @@ public:
     [[nodiscard]] QByteArray toCsv() const;
 
 private:
-    std::vector<double> m_imeps;               ///< ascending
-    std::vector<double> m_orders;              ///< ascending
-    std::vector<Complex> m_values;             ///< [imep * orders + order]
+    std::vector<double> m_imeps;   ///< ascending
+    std::vector<double> m_orders;  ///< ascending
+    std::vector<Complex> m_values; ///< [imep * orders + order]
 };
 
 /// The excitation of a whole engine per order and speed. Built once from the model's engine
@@ -135,11 +135,11 @@ public:
 
 private:
     EngineData m_engine;
-    std::vector<int> m_cylinderStation;   ///< per cylinder number - 1
-    std::vector<double> m_firing_rad;     ///< per cylinder number - 1
-    std::vector<double> m_gasImeps;       ///< IMEP knots of m_gas
-    std::vector<TorqueHarmonics> m_gas;   ///< gas harmonics at each IMEP knot
-    TorqueHarmonics m_inertia;            ///< per Omega^2
+    std::vector<int> m_cylinderStation; ///< per cylinder number - 1
+    std::vector<double> m_firing_rad;   ///< per cylinder number - 1
+    std::vector<double> m_gasImeps;     ///< IMEP knots of m_gas
+    std::vector<TorqueHarmonics> m_gas; ///< gas harmonics at each IMEP knot
+    TorqueHarmonics m_inertia;          ///< per Omega^2
     double m_maxOrder = 0.0;
     int m_stations = 0;
 };

@@ -22,8 +22,8 @@ namespace torsion::core {
 /// Response of every degree of freedom at one frequency.
 struct ForcedSolution
 {
-    std::vector<Complex> stations_rad;   ///< one per station
-    Complex ring_rad{0.0, 0.0};          ///< damper ring (0 without damper)
+    std::vector<Complex> stations_rad;    ///< one per station
+    Complex ring_rad{0.0, 0.0};           ///< damper ring (0 without damper)
     std::vector<Complex> shaftTorques_Nm; ///< one per shaft, T_i as above
 };
 
@@ -73,8 +73,7 @@ private:
 /// Independent check: assembles K + j omega C - omega^2 J with the ring as its own DOF (last)
 /// and solves with Eigen's complex partial-pivot LU. Same conventions as the transfer matrix.
 /// `damper` overrides the model's k, c at omega when given.
-[[nodiscard]] ForcedSolution solveDynamicStiffness(const CrankshaftModel &model,
-                                                   double omega_rad_s,
+[[nodiscard]] ForcedSolution solveDynamicStiffness(const CrankshaftModel &model, double omega_rad_s,
                                                    std::span<const Complex> stationTorques_Nm,
                                                    const DamperCoefficients *damper = nullptr);
 
@@ -85,8 +84,8 @@ private:
 /// Mean power dissipated by absolute, relative-shaft and damper damping,
 /// 0.5 omega^2 (sum c_abs |theta|^2 + sum (c_rel + eta k / omega) |dtheta|^2
 ///              + c |theta_ring - theta_casing|^2) [W].
-[[nodiscard]] double dissipatedPower_W(const CrankshaftModel &model,
-                                       const ForcedSolution &solution, double omega_rad_s,
+[[nodiscard]] double dissipatedPower_W(const CrankshaftModel &model, const ForcedSolution &solution,
+                                       double omega_rad_s,
                                        const DamperCoefficients *damper = nullptr);
 
 /// Damper power of one harmonic, P = 0.5 omega^2 c |theta_ring - theta_casing|^2 [W].

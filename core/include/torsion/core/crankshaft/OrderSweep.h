@@ -31,7 +31,7 @@ struct SweepResult
 {
     std::vector<double> orders;
     std::vector<double> speeds_rpm;
-    std::vector<int> stations;        ///< recorded stations
+    std::vector<int> stations;             ///< recorded stations
     std::vector<Complex> stationAngle_rad; ///< [(o * speeds + s) * stations.size() + k]
     std::vector<Complex> ringAngle_rad;    ///< [o * speeds + s]; empty without damper
     std::vector<Complex> shaftTorque_Nm;   ///< [(o * speeds + s) * shafts + i] when requested
@@ -78,8 +78,7 @@ struct SynthesisedTotal
 
 /// Half peak-to-peak of sum_n Re{X_n e^{j n theta}} over theta in [0, 4 pi), `samples` steps.
 [[nodiscard]] double synthesisedAmplitude(std::span<const double> orders,
-                                          std::span<const Complex> amplitudes,
-                                          int samples = 1440);
+                                          std::span<const Complex> amplitudes, int samples = 1440);
 
 /// Damper dissipated power summed over the sweep's orders per speed [W]; divide by
 /// DamperModel::wettedArea_m2() for the heat load per wetted area [W/m^2].

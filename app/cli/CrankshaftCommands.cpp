@@ -1,0 +1,426 @@
+// torsionbench-cli sub-commands of the crankshaft area: modes, frf, predict, excitation.
+#include "CliCommon.h"
+
+#include <torsion/core/crankshaft/Campbell.h>
+#include <torsion/core/crankshaft/EngineExcitation.h>
+#include <torsion/core/crankshaft/ForcedResponse.h>
+#include <torsion/core/crankshaft/FreeVibration.h>
+#include <torsion/core/crankshaft/ModelFile.h>
+#include <torsion/core/crankshaft/OrderSweep.h>
+#include <torsion/core/Error.h>
+
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QSaveFile>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace torsion::cli {
+
+namespace {
+
+using core::Complex;
+using core::CrankshaftModel;
+
+QJsonArray toArray(const std::vector<double> &v)
+{
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
+}
+
+QString modelDir(const QString &model)
+{
+    return model == QLatin1String("default") ? QString() : QFileInfo(model).absolutePath();
+}
+
+/// Station by name; "ring" / "damper ring" is the ring DOF (index = stations) when allowed.
+int dofIndex(const CrankshaftModel &m, const QString &name, const char *option, bool allowRing)
+{
+    const int i = m.stationIndex(name.toStdString());
+    if (i >= 0)
+        return i;
+    if (allowRing && m.damper &&
+        (name == QLatin1String("ring") || name == QLatin1String("damper ring")))
+        return static_cast<int>(m.stations.size());
+    QStringList known;
+    for (const core::Station &s : m.stations)
+        known << QString::fromStdString(s.name);
+    if (allowRing && m.damper)
+        known << QStringLiteral("damper ring");
+    throw UsageError(QStringLiteral("%1: unknown station '%2' (stations: %3)")
+                         .arg(QLatin1String(option), name, known.join(QStringLiteral(", ")))
+                         .toStdString());
+}
+
+std::vector<double> defaultOrders()
+{
+    std::vector<double> o;
+    for (int k = 1; k <= 24; ++k)
+        o.push_back(0.5 * k);
+    return o;
+}
+
+int runModes(const QStringList &args)
+{
+    const Arguments a(args, {}, {QStringLiteral("--json")});
+    a.expectPositionals(1);
+    const QString path = a.positional(0, "MODEL");
+    const CrankshaftModel model = core::loadModel(path);
+    core::ModalResult modes = core::computeModes(model, core::RingCoupling::Spring, 0.0);
+    if (model.damper && model.damper->law) {
+        // k(omega): each mode with k at its own (iterated) frequency.
+        const std::vector<double> f = core::naturalFrequenciesIterated(model);
+        for (size_t m = 0; m < f.size(); ++m) {
+            const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
+                                                            2.0 * std::numbers::pi * f[m]);
+            modes.naturalFrequencies_hz[m] = f[m];
+            modes.shapes.col(static_cast<Eigen::Index>(m)) =
+                at.shapes.col(static_cast<Eigen::Index>(m));
+        }
+    }
+    const core::ModalResult removed = core::computeModes(model, core::RingCoupling::Removed);
+    const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
+    if (a.flag(QStringLiteral("--json"))) {
+        QJsonObject o;
+        o[QStringLiteral("model")] = path;
+        o[QStringLiteral("natural_frequencies_hz")] = toArray(modes.naturalFrequencies_hz);
+        QJsonArray shapes;
+        for (Eigen::Index m = 0; m < modes.shapes.cols(); ++m) {
+            QJsonArray col;
+            for (Eigen::Index i = 0; i < modes.shapes.rows(); ++i)
+                col.append(modes.shapes(i, m));
+            shapes.append(col);
+        }
+        o[QStringLiteral("modes")] = shapes;
+        QJsonArray names;
+        for (const std::string &n : modes.dofNames)
+            names.append(QString::fromStdString(n));
+        o[QStringLiteral("dof_names")] = names;
+        o[QStringLiteral("normalisation")] = QStringLiteral("max |x| = 1, largest entry positive");
+        if (model.damper) {
+            o[QStringLiteral("ring_removed_natural_frequencies_hz")] =
+                toArray(removed.naturalFrequencies_hz);
+            o[QStringLiteral("ring_locked_natural_frequencies_hz")] =
+                toArray(locked.naturalFrequencies_hz);
+        }
+        printJson(o);
+        return 0;
+    }
+    QStringList headers{QStringLiteral("mode"), QStringLiteral("f_Hz")};
+    if (model.damper)
+        headers << QStringLiteral("ring_removed_Hz") << QStringLiteral("ring_locked_Hz");
+    for (const std::string &n : modes.dofNames)
+        headers << QString::fromStdString(n).replace(QLatin1Char(' '), QLatin1Char('_'));
+    TextTable t(headers);
+    for (Eigen::Index m = 0; m < modes.shapes.cols(); ++m) {
+        const auto mi = static_cast<size_t>(m);
+        QStringList row{QString::number(m), num(modes.naturalFrequencies_hz[mi], 6)};
+        if (model.damper) {
+            row << (mi < removed.naturalFrequencies_hz.size()
+                        ? num(removed.naturalFrequencies_hz[mi], 6)
+                        : QStringLiteral("-"));
+            row << (mi < locked.naturalFrequencies_hz.size()
+                        ? num(locked.naturalFrequencies_hz[mi], 6)
+                        : QStringLiteral("-"));
+        }
+        for (Eigen::Index i = 0; i < modes.shapes.rows(); ++i)
+            row << QString::number(modes.shapes(i, m), 'f', 4);
+        t.addRow(row);
+    }
+    t.print();
+    std::puts("Mode shapes normalised to max |x| = 1 (largest entry positive); ring last.");
+    return 0;
+}
+
+int runFrf(const QStringList &args)
+{
+    const Arguments a(
+        args, {QStringLiteral("--input"), QStringLiteral("--output"), QStringLiteral("--freqs")},
+        {QStringLiteral("--json")});
+    a.expectPositionals(1);
+    const QString path = a.positional(0, "MODEL");
+    for (const char *required : {"--input", "--output", "--freqs"})
+        if (!a.has(QLatin1String(required)))
+            throw UsageError(std::string(required) + " is required");
+    const CrankshaftModel model = core::loadModel(path);
+    const int input = dofIndex(model, a.value(QStringLiteral("--input")), "--input", false);
+    const int output = dofIndex(model, a.value(QStringLiteral("--output")), "--output", true);
+    const std::vector<double> freqs =
+        parseRange(a.value(QStringLiteral("--freqs")), QStringLiteral("--freqs"));
+    if (freqs.front() <= 0.0)
+        throw UsageError("--freqs: frequencies must be > 0 Hz (the free-free chain has a "
+                         "rigid-body mode at 0 Hz)");
+    const core::TransferMatrixSolver solver(model);
+    std::vector<double> mag, phase;
+    for (double f : freqs) {
+        const Complex h = solver.receptance(2.0 * std::numbers::pi * f, input, output);
+        mag.push_back(std::abs(h));
+        phase.push_back(std::arg(h));
+    }
+    if (a.flag(QStringLiteral("--json"))) {
+        QJsonObject o;
+        o[QStringLiteral("model")] = path;
+        o[QStringLiteral("input")] = a.value(QStringLiteral("--input"));
+        o[QStringLiteral("output")] = a.value(QStringLiteral("--output"));
+        o[QStringLiteral("frequency_hz")] = toArray(freqs);
+        o[QStringLiteral("magnitude_rad_per_Nm")] = toArray(mag);
+        o[QStringLiteral("phase_rad")] = toArray(phase);
+        printJson(o);
+        return 0;
+    }
+    TextTable t({QStringLiteral("frequency_hz"), QStringLiteral("magnitude_rad_per_Nm"),
+                 QStringLiteral("phase_rad")});
+    for (size_t i = 0; i < freqs.size(); ++i)
+        t.addRow({num(freqs[i], 8), num(mag[i], 6), num(phase[i], 6)});
+    t.print();
+    return 0;
+}
+
+int runPredict(const QStringList &args)
+{
+    const Arguments a(
+        args, {QStringLiteral("--orders"), QStringLiteral("--speeds"), QStringLiteral("--station")},
+        {QStringLiteral("--json")});
+    a.expectPositionals(1);
+    const QString path = a.positional(0, "MODEL");
+    const CrankshaftModel model = core::loadModel(path);
+    if (!model.engine)
+        throw core::InputError(core::InputLocation{path.toStdString(), 0, 0, "/engine"},
+                               "predict needs the \"engine\" section (excitation)");
+    const std::vector<double> orders =
+        a.has(QStringLiteral("--orders"))
+            ? parseNumberList(a.value(QStringLiteral("--orders")), QStringLiteral("--orders"))
+            : defaultOrders();
+    for (double o : orders)
+        if (!(o > 0.0))
+            throw UsageError("--orders: orders must be > 0");
+    const std::vector<double> speeds =
+        parseRange(a.value(QStringLiteral("--speeds"), QStringLiteral("1000:3000:10")),
+                   QStringLiteral("--speeds"));
+    if (speeds.front() <= 0.0)
+        throw UsageError("--speeds: speeds must be > 0 r/min");
+    int station = model.damperStation() >= 0 ? model.damperStation() : 0;
+    if (a.has(QStringLiteral("--station")))
+        station = dofIndex(model, a.value(QStringLiteral("--station")), "--station", false);
+    const core::EngineExcitation excitation(model, modelDir(path));
+
+    core::SweepRequest request;
+    request.orders = orders;
+    request.speeds_rpm = speeds;
+    request.stations = {station};
+    request.shaftTorques = true;
+    const core::SweepResult sweep = core::sweepForcedResponse(model, excitation, request);
+    const core::SynthesisedTotal total = core::synthesiseTotal(sweep, 0);
+    const std::vector<double> power = core::totalDamperPower_W(sweep);
+    const core::CampbellData campbell =
+        core::campbellData(model, excitation, orders, speeds, station);
+    const double area = model.damper ? model.damper->wettedArea_m2() : 0.0;
+
+    // Shaft vibratory torque: phase-correct synthesis over the orders per shaft and speed.
+    const size_t ns = speeds.size(), no = orders.size();
+    std::vector<std::vector<double>> shaftTorque(sweep.shaftCount, std::vector<double>(ns));
+    std::vector<Complex> amps(no);
+    for (size_t i = 0; i < sweep.shaftCount; ++i)
+        for (size_t s = 0; s < ns; ++s) {
+            for (size_t o = 0; o < no; ++o)
+                amps[o] = sweep.shaftTorque(o, s, i);
+            shaftTorque[i][s] = core::synthesisedAmplitude(orders, amps);
+        }
+    auto shaftName = [&](size_t i) {
+        return QString::fromStdString(model.stations[i].name + " - " + model.stations[i + 1].name);
+    };
+
+    if (a.flag(QStringLiteral("--json"))) {
+        QJsonObject o;
+        o[QStringLiteral("model")] = path;
+        o[QStringLiteral("station")] =
+            QString::fromStdString(model.stations[static_cast<size_t>(station)].name);
+        QJsonArray perOrder;
+        for (size_t k = 0; k < no; ++k) {
+            std::vector<double> amp, ph, ring, ringPh;
+            for (size_t s = 0; s < ns; ++s) {
+                amp.push_back(std::abs(sweep.angle(k, s)));
+                ph.push_back(std::arg(sweep.angle(k, s)));
+                if (!sweep.ringAngle_rad.empty()) {
+                    ring.push_back(std::abs(sweep.ring(k, s)));
+                    ringPh.push_back(std::arg(sweep.ring(k, s)));
+                }
+            }
+            QJsonObject oo;
+            oo[QStringLiteral("order")] = orders[k];
+            oo[QStringLiteral("speed_rpm")] = toArray(speeds);
+            oo[QStringLiteral("amplitude_rad")] = toArray(amp);
+            oo[QStringLiteral("phase_rad")] = toArray(ph);
+            if (!ring.empty()) {
+                oo[QStringLiteral("ring_amplitude_rad")] = toArray(ring);
+                oo[QStringLiteral("ring_phase_rad")] = toArray(ringPh);
+            }
+            const core::OrderPeak &p = campbell.peaks[k];
+            oo[QStringLiteral("peak")] =
+                QJsonObject{{QStringLiteral("speed_rpm"), p.speed_rpm},
+                            {QStringLiteral("amplitude_rad"), p.amplitude_rad}};
+            perOrder.append(oo);
+        }
+        o[QStringLiteral("orders")] = perOrder;
+        o[QStringLiteral("total")] = QJsonObject{
+            {QStringLiteral("speed_rpm"), toArray(speeds)},
+            {QStringLiteral("amplitude_sum_rad"), toArray(total.amplitudeSum_rad)},
+            {QStringLiteral("synthesised_amplitude_rad"), toArray(total.synthesisedAmplitude_rad)},
+            {QStringLiteral("note"),
+             QStringLiteral("amplitude_sum_rad = sum over orders of |X_n| (worst case); "
+                            "synthesised_amplitude_rad = half peak-to-peak of the phase-correct "
+                            "time synthesis over one engine cycle")}};
+        if (model.damper) {
+            std::vector<double> heat;
+            for (double p : power)
+                heat.push_back(area > 0.0 ? p / area : 0.0);
+            QJsonObject d{{QStringLiteral("speed_rpm"), toArray(speeds)},
+                          {QStringLiteral("dissipated_power_W"), toArray(power)},
+                          {QStringLiteral("wetted_area_m2"), area}};
+            if (area > 0.0)
+                d[QStringLiteral("heat_load_W_per_m2")] = toArray(heat);
+            o[QStringLiteral("damper")] = d;
+        }
+        QJsonArray shafts;
+        for (size_t i = 0; i < sweep.shaftCount; ++i) {
+            QJsonObject so{{QStringLiteral("name"), shaftName(i)},
+                           {QStringLiteral("vibratory_torque_Nm"), toArray(shaftTorque[i])}};
+            const double d = model.shafts[i].diameter_m;
+            if (d > 0.0) {
+                std::vector<double> tau;
+                for (double t : shaftTorque[i])
+                    tau.push_back(core::nominalShearStress_Pa(t, d));
+                so[QStringLiteral("diameter_m")] = d;
+                so[QStringLiteral("shear_stress_Pa")] = toArray(tau);
+            }
+            shafts.append(so);
+        }
+        o[QStringLiteral("shafts")] = shafts;
+        QJsonArray crossings;
+        for (const core::CampbellCrossing &c : campbell.crossings)
+            crossings.append(QJsonObject{{QStringLiteral("order"), c.order},
+                                         {QStringLiteral("mode"), c.mode},
+                                         {QStringLiteral("frequency_hz"), c.frequency_hz},
+                                         {QStringLiteral("speed_rpm"), c.speed_rpm}});
+        o[QStringLiteral("campbell")] = QJsonObject{
+            {QStringLiteral("natural_frequencies_hz"), toArray(campbell.naturalFrequencies_hz)},
+            {QStringLiteral("ring_removed_natural_frequencies_hz"),
+             toArray(campbell.naturalFrequenciesRingRemoved_hz)},
+            {QStringLiteral("ring_locked_natural_frequencies_hz"),
+             toArray(campbell.naturalFrequenciesRingLocked_hz)},
+            {QStringLiteral("crossings"), crossings}};
+        printJson(o);
+        return 0;
+    }
+
+    std::printf("station: %s\n", model.stations[static_cast<size_t>(station)].name.c_str());
+    std::puts("order peaks (amplitude at the station):");
+    for (const core::OrderPeak &p : campbell.peaks)
+        std::printf("  order %5.1f: %.4g mrad at %.0f r/min\n", p.order, 1e3 * p.amplitude_rad,
+                    p.speed_rpm);
+    QStringList headers{QStringLiteral("speed_rpm"), QStringLiteral("sum_mrad"),
+                        QStringLiteral("synth_mrad")};
+    if (model.damper)
+        headers << QStringLiteral("damper_W");
+    for (double o : orders)
+        headers << QStringLiteral("n%1_mrad").arg(o);
+    TextTable t(headers);
+    for (size_t s = 0; s < ns; ++s) {
+        QStringList row{num(speeds[s], 6), num(1e3 * total.amplitudeSum_rad[s], 4),
+                        num(1e3 * total.synthesisedAmplitude_rad[s], 4)};
+        if (model.damper)
+            row << num(power[s], 4);
+        for (size_t k = 0; k < no; ++k)
+            row << num(1e3 * std::abs(sweep.angle(k, s)), 4);
+        t.addRow(row);
+    }
+    t.print();
+    return 0;
+}
+
+int runExcitation(const QStringList &args)
+{
+    const Arguments a(args, {QStringLiteral("--speed"), QStringLiteral("--write-table")},
+                      {QStringLiteral("--json")});
+    a.expectPositionals(1);
+    const QString path = a.positional(0, "MODEL");
+    const CrankshaftModel model = core::loadModel(path);
+    if (!model.engine)
+        throw core::InputError(core::InputLocation{path.toStdString(), 0, 0, "/engine"},
+                               "the model has no \"engine\" section");
+    if (a.has(QStringLiteral("--write-table"))) {
+        // Regenerates the synthetic harmonic table from this engine's Wiebe model.
+        std::vector<double> imeps;
+        for (int bar = 0; bar <= 24; bar += 4)
+            imeps.push_back(bar * 1e5);
+        const auto table = core::HarmonicCoefficientTable::fromWiebe(*model.engine, imeps);
+        QSaveFile f(a.value(QStringLiteral("--write-table")));
+        if (!f.open(QIODevice::WriteOnly))
+            throw core::InputError(core::InputLocation{f.fileName().toStdString(), 0, 0, {}},
+                                   "cannot write: " + f.errorString().toStdString());
+        const QByteArray header =
+            "# SYNTHETIC gas-torque harmonic coefficients T_n / (A r) [Pa] vs. IMEP [Pa].\n"
+            "# Not published data: generated by `torsionbench-cli excitation " +
+            path.toUtf8() +
+            " --write-table FILE` from the single-zone Wiebe model of the default engine\n"
+            "# (EngineExcitation.h, resources/models/default_engine.json), exact slider-crank\n"
+            "# with its conrod ratio, crankcase pressure subtracted.\n"
+            "# T(theta)/(A r) = sum cos_Pa cos(n theta) + sin_Pa sin(n theta), theta from "
+            "firing TDC.\n";
+        f.write(header + table.toCsv());
+        if (!f.commit())
+            throw core::InputError(core::InputLocation{f.fileName().toStdString(), 0, 0, {}},
+                                   "cannot write: " + f.errorString().toStdString());
+        return 0;
+    }
+    const double speed = a.value(QStringLiteral("--speed"), QStringLiteral("2000")).toDouble();
+    const core::EngineExcitation ex(model, modelDir(path));
+    const core::EngineData &e = *model.engine;
+    std::vector<double> orders = defaultOrders(), gas, inertia, total, factor;
+    for (double n : orders) {
+        gas.push_back(std::abs(ex.gasTorque(n, speed)));
+        inertia.push_back(std::abs(ex.inertiaTorque(n, speed)));
+        total.push_back(std::abs(ex.cylinderTorque(n, speed)));
+        factor.push_back(ex.phaseSumFactor(n));
+    }
+    double imep = e.imepAt(speed);
+    if (e.source == core::ExcitationSource::Wiebe)
+        imep = core::indicatedMeanPressure_Pa(core::syntheticPressureTrace(e, imep), e);
+    if (a.flag(QStringLiteral("--json"))) {
+        printJson(QJsonObject{{QStringLiteral("model"), path},
+                              {QStringLiteral("speed_rpm"), speed},
+                              {QStringLiteral("imep_Pa"), imep},
+                              {QStringLiteral("order"), toArray(orders)},
+                              {QStringLiteral("gas_torque_Nm"), toArray(gas)},
+                              {QStringLiteral("inertia_torque_Nm"), toArray(inertia)},
+                              {QStringLiteral("cylinder_torque_Nm"), toArray(total)},
+                              {QStringLiteral("phase_sum_factor"), toArray(factor)}});
+        return 0;
+    }
+    std::printf("speed %.0f r/min, IMEP %.4g bar\n", speed, imep / 1e5);
+    TextTable t({QStringLiteral("order"), QStringLiteral("gas_Nm"), QStringLiteral("inertia_Nm"),
+                 QStringLiteral("cylinder_Nm"), QStringLiteral("phase_sum")});
+    for (size_t i = 0; i < orders.size(); ++i)
+        t.addRow({num(orders[i], 3), num(gas[i], 5), num(inertia[i], 5), num(total[i], 5),
+                  num(factor[i], 4)});
+    t.print();
+    return 0;
+}
+
+} // namespace
+
+TORSION_CLI_COMMAND("modes", "modes MODEL [--json]", &runModes);
+TORSION_CLI_COMMAND("frf", "frf MODEL --input STATION --output STATION --freqs F0:F1:STEP [--json]",
+                    &runFrf);
+TORSION_CLI_COMMAND("predict",
+                    "predict MODEL [--orders 4.5,6,7.5,9] [--speeds 1000:3000:10] "
+                    "[--station NAME] [--json]",
+                    &runPredict);
+TORSION_CLI_COMMAND("excitation", "excitation MODEL [--speed RPM] [--json] [--write-table FILE]",
+                    &runExcitation);
+
+} // namespace torsion::cli
