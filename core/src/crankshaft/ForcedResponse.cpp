@@ -57,17 +57,43 @@ DamperCoefficients TransferMatrixSolver::damperCoefficients(double omega_rad_s) 
     return m_damperStation >= 0 ? m_damper.coefficients(omega_rad_s) : DamperCoefficients{};
 }
 
-// One forward sweep of the Holzer chain with two state vectors at once: the homogeneous one
-// (theta_0 = 1, no external torque) and the particular one (theta_0 = 0, all torques). Free ends
-// give T_left(0) = 0 and T_right(n-1) = a theta_0 + b = 0, so theta_0 = -b / a. The station
-// angles are then theta_i = h_i theta_0 + p_i; for the fast path only the wanted station's
-// h, p are kept (no storage), the full solution runs a second pass with the true theta_0.
+// Transfer matrices in Riccati form. With the state [theta, T] the point matrix of station i
+// is T_right = T_left + Z_i theta - M_i and the field matrix of shaft i is
+// theta_{i+1} = theta_i + T / K_i (K_i complex stiffness). Multiplying these 2x2 matrices out
+// from one free end and superposing a homogeneous and a particular solution (classical Holzer)
+// loses all digits above the natural frequencies, where the homogeneous solution grows by orders
+// of magnitude along the chain and theta_i = h_i theta_0 + p_i cancels. The same matrices applied
+// to the impedance relation T = S theta + e (Riccati transfer matrix, Horner & Pilkey 1978) stay
+// well conditioned:
+//   point:  S <- S + Z_i,          e <- e - M_i
+//   field:  S <- S K / (K + S),    e <- e K / (K + S)
+// Sweeping from the left end (T_left = 0) and from the right end (T_right = 0) to station s
+// gives T_left(s) = A theta_s + a and T_right(s) = B theta_s + b; the station's point equation
+// then yields theta_s = (a - b - M_s) / (B - A - Z_s) without storing anything. The full solution
+// stores the left sweep and back-substitutes theta_i = (K_i theta_{i+1} - e_i) / (K_i + S_i).
+namespace {
+
+struct Impedance
+{
+    Complex s{0.0, 0.0};
+    Complex e{0.0, 0.0};
+};
+
+inline void throughField(Impedance &x, Complex k)
+{
+    const Complex f = k / (k + x.s);
+    x.s *= f;
+    x.e *= f;
+}
+
+} // namespace
+
 template <bool Full>
 bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
                                std::span<const Complex> torques, int station, Complex *angle,
                                Complex *ring, ForcedSolution *full) const
 {
-    const size_t n = m_inertia.size();
+    const int n = static_cast<int>(m_inertia.size());
     const double w2 = omega * omega;
     Complex ringFactor{0.0, 0.0}; // theta_ring / theta_casing
     Complex zRing{0.0, 0.0};
@@ -79,54 +105,93 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
         ringFactor = kd / den;
         zRing = -w2 * m_ringInertia * ringFactor;
     }
-    Complex hTheta{1.0, 0.0}, hT{0.0, 0.0}, pTheta{0.0, 0.0}, pT{0.0, 0.0};
-    Complex hAt{0.0, 0.0}, pAt{0.0, 0.0};
-    for (size_t i = 0; i < n; ++i) {
-        if (static_cast<int>(i) == station) {
-            hAt = hTheta;
-            pAt = pTheta;
-        }
-        Complex z{-w2 * m_inertia[i], omega * m_absDamping[i]};
-        if (static_cast<int>(i) == m_damperStation)
+    auto pointZ = [&](int i) {
+        Complex z{-w2 * m_inertia[static_cast<size_t>(i)],
+                  omega * m_absDamping[static_cast<size_t>(i)]};
+        if (i == m_damperStation)
             z += zRing;
-        hT += z * hTheta;
-        pT += z * pTheta - torques[i];
-        if (i + 1 < n) {
-            const Complex flex = 1.0 / Complex{m_stiffness[i], m_stiffness[i] * m_lossFactor[i] +
-                                                                   omega * m_relDamping[i]};
-            hTheta += hT * flex;
-            pTheta += pT * flex;
-        }
-    }
-    if (hT == Complex{0.0, 0.0})
-        return false;
-    const Complex theta0 = -pT / hT;
-    if (!std::isfinite(theta0.real()) || !std::isfinite(theta0.imag()))
-        return false;
+        return z;
+    };
+    auto shaftK = [&](int i) {
+        const auto u = static_cast<size_t>(i);
+        return Complex{m_stiffness[u], m_stiffness[u] * m_lossFactor[u] + omega * m_relDamping[u]};
+    };
+    auto finite = [](Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
+
     if constexpr (!Full) {
-        *angle = hAt * theta0 + pAt;
-        if (ring)
-            *ring = m_damperStation >= 0 ? ringFactor * (*angle) : Complex{};
         (void)full;
+        const auto solveStation = [&](int st, Complex &out) {
+            Impedance left; // T_left(st) = A theta + a
+            for (int i = 0; i < st; ++i) {
+                left.s += pointZ(i);
+                left.e -= torques[static_cast<size_t>(i)];
+                throughField(left, shaftK(i));
+            }
+            // From the right: T_right = -(S theta + e) in the mirrored sign convention.
+            Impedance right;
+            for (int i = n - 1; i > st; --i) {
+                right.s += pointZ(i);
+                right.e -= torques[static_cast<size_t>(i)];
+                throughField(right, shaftK(i - 1));
+            }
+            // T_right(st) = -(right.s theta + right.e), T_left(st) = left.s theta + left.e;
+            // T_right - T_left = Z theta - M.
+            const Complex den = pointZ(st) + left.s + right.s;
+            if (den == Complex{0.0, 0.0})
+                return false;
+            out = (torques[static_cast<size_t>(st)] - left.e - right.e) / den;
+            return finite(out);
+        };
+        if (!solveStation(station, *angle))
+            return false;
+        if (ring) {
+            if (m_damperStation < 0) {
+                *ring = Complex{};
+            } else {
+                Complex casing = *angle;
+                if (station != m_damperStation && !solveStation(m_damperStation, casing))
+                    return false;
+                *ring = ringFactor * casing;
+            }
+        }
         return true;
     } else {
         (void)angle;
         (void)ring;
-        full->stations_rad.assign(n, Complex{});
-        full->shaftTorques_Nm.assign(n - 1, Complex{});
-        Complex theta = theta0, t{0.0, 0.0};
-        for (size_t i = 0; i < n; ++i) {
-            full->stations_rad[i] = theta;
-            Complex z{-w2 * m_inertia[i], omega * m_absDamping[i]};
-            if (static_cast<int>(i) == m_damperStation)
-                z += zRing;
-            t += z * theta - torques[i];
-            if (i + 1 < n) {
-                full->shaftTorques_Nm[i] = t;
-                theta += t / Complex{m_stiffness[i],
-                                     m_stiffness[i] * m_lossFactor[i] + omega * m_relDamping[i]};
-            }
+        (void)station;
+        full->stations_rad.assign(static_cast<size_t>(n), Complex{});
+        full->shaftTorques_Nm.assign(static_cast<size_t>(n - 1), Complex{});
+        // Left sweep: keep S_i, e_i of T_right(i) = S_i theta_i + e_i (S in stations_rad,
+        // e in shaftTorques_Nm until back-substitution overwrites them).
+        Impedance x;
+        std::vector<Complex> e(static_cast<size_t>(n));
+        for (int i = 0; i < n; ++i) {
+            x.s += pointZ(i);
+            x.e -= torques[static_cast<size_t>(i)];
+            full->stations_rad[static_cast<size_t>(i)] = x.s;
+            e[static_cast<size_t>(i)] = x.e;
+            if (i + 1 < n)
+                throughField(x, shaftK(i));
         }
+        if (x.s == Complex{0.0, 0.0})
+            return false;
+        Complex theta = -x.e / x.s; // free right end: T_right(n-1) = 0
+        full->stations_rad[static_cast<size_t>(n - 1)] = theta;
+        for (int i = n - 2; i >= 0; --i) {
+            const auto u = static_cast<size_t>(i);
+            const Complex si = full->stations_rad[u];
+            const Complex k = shaftK(i);
+            const Complex den = k + si;
+            if (den == Complex{0.0, 0.0})
+                return false;
+            const Complex thetaI = (k * theta - e[u]) / den;
+            full->shaftTorques_Nm[u] = si * thetaI + e[u];
+            full->stations_rad[u] = thetaI;
+            theta = thetaI;
+        }
+        for (const Complex &v : full->stations_rad)
+            if (!finite(v))
+                return false;
         full->ring_rad = m_damperStation >= 0
                              ? ringFactor * full->stations_rad[static_cast<size_t>(m_damperStation)]
                              : Complex{};

@@ -27,9 +27,12 @@ struct ForcedSolution
     std::vector<Complex> shaftTorques_Nm; ///< one per shaft, T_i as above
 };
 
-/// Transfer-matrix solver of one model. Construction copies the chain; solving allocates
-/// nothing except the returned ForcedSolution. Const member functions are thread-safe
-/// (the damper law must be too).
+/// Transfer-matrix solver of one model: the field (shaft) and point (station, ring impedance)
+/// matrices applied in Riccati form T = S theta + e from both free ends (see the .cpp for why
+/// not the classical Holzer superposition: it loses digits above the natural frequencies).
+/// Agrees with solveDynamicStiffness to ~1e-12 relative. Construction copies the chain;
+/// solveAt allocates nothing, solve only the returned ForcedSolution. Const member functions are
+/// thread-safe (the damper law must be too).
 class TransferMatrixSolver
 {
 public:

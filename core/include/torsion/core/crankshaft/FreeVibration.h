@@ -24,7 +24,7 @@ struct ModalResult
     std::vector<double> naturalFrequencies_hz;
     /// Mode shapes, one column per frequency, rows = degrees of freedom (stations in order,
     /// ring last for RingCoupling::Spring). Normalised to max |x_i| = 1 with the entry of
-    /// largest magnitude positive (the first such entry on ties).
+    /// largest magnitude positive (on ties within 1e-9 relative, the first such entry).
     Eigen::MatrixXd shapes;
     /// Names of the rows ("damper ring" for the ring DOF).
     std::vector<std::string> dofNames;
