@@ -1,2 +1,6 @@
 # Google Benchmark programs: built by the dev and release presets, never run as tests.
 # Run them with: ./build/release/bench/<name> (see README, "Benchmarks").
+
+# --- crankshaft: 2001-speed x 24-order forced-response sweep of the default engine (< 20 ms)
+add_executable(bench_crankshaft bench_crankshaft.cpp)
+target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmark torsion::options)

@@ -79,11 +79,26 @@ struct Impedance
     Complex e{0.0, 0.0};
 };
 
+// Plain complex product and quotient: std::complex's operators follow C Annex G (NaN/Inf
+// recovery through __muldc3/__divdc3 library calls), which costs several times the arithmetic
+// in the sweep's inner loop. The values here are finite and far from over/underflow.
+inline Complex mul(Complex a, Complex b)
+{
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+inline Complex div(Complex a, Complex b)
+{
+    const double inv = 1.0 / (b.real() * b.real() + b.imag() * b.imag());
+    return {(a.real() * b.real() + a.imag() * b.imag()) * inv,
+            (a.imag() * b.real() - a.real() * b.imag()) * inv};
+}
+
 inline void throughField(Impedance &x, Complex k)
 {
-    const Complex f = k / (k + x.s);
-    x.s *= f;
-    x.e *= f;
+    const Complex f = div(k, k + x.s);
+    x.s = mul(x.s, f);
+    x.e = mul(x.e, f);
 }
 
 } // namespace
@@ -102,7 +117,7 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
         const Complex den = kd - w2 * m_ringInertia;
         if (den == Complex{0.0, 0.0})
             return false;
-        ringFactor = kd / den;
+        ringFactor = div(kd, den);
         zRing = -w2 * m_ringInertia * ringFactor;
     }
     auto pointZ = [&](int i) {
@@ -139,7 +154,7 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
             const Complex den = pointZ(st) + left.s + right.s;
             if (den == Complex{0.0, 0.0})
                 return false;
-            out = (torques[static_cast<size_t>(st)] - left.e - right.e) / den;
+            out = div(torques[static_cast<size_t>(st)] - left.e - right.e, den);
             return finite(out);
         };
         if (!solveStation(station, *angle))
@@ -151,7 +166,7 @@ bool TransferMatrixSolver::run(double omega, const DamperCoefficients &damper,
                 Complex casing = *angle;
                 if (station != m_damperStation && !solveStation(m_damperStation, casing))
                     return false;
-                *ring = ringFactor * casing;
+                *ring = mul(ringFactor, casing);
             }
         }
         return true;
