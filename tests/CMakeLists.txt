@@ -43,6 +43,7 @@ torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS t
 torsion_add_test(tst_freevibration SOURCES core/tst_freevibration.cpp LIBS torsion::core)
 torsion_add_test(tst_forcedresponse SOURCES core/tst_forcedresponse.cpp LIBS torsion::core)
 torsion_add_test(tst_engineexcitation SOURCES core/tst_engineexcitation.cpp LIBS torsion::core)
+torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
 

@@ -103,13 +103,14 @@ double synthesisedAmplitude(std::span<const double> orders, std::span<const Comp
     const size_t m = std::min(orders.size(), amplitudes.size());
     if (m == 0 || samples < 2)
         return 0.0;
-    double lo = 0.0, hi = 0.0;
     const double step = 4.0 * std::numbers::pi / samples;
     // x(theta_k) = sum Re{X_n e^{j n theta_k}}, rotating phasors instead of cos() per sample.
     std::vector<Complex> phasor(amplitudes.begin(), amplitudes.begin() + static_cast<long>(m));
     std::vector<Complex> rotate(m);
     for (size_t i = 0; i < m; ++i)
         rotate[i] = std::polar(1.0, orders[i] * step);
+    double lo = 0.0, hi = 0.0;
+    int kLo = 0, kHi = 0;
     for (int k = 0; k < samples; ++k) {
         double x = 0.0;
         for (size_t i = 0; i < m; ++i) {
@@ -119,9 +120,41 @@ double synthesisedAmplitude(std::span<const double> orders, std::span<const Comp
             else
                 phasor[i] *= rotate[i];
         }
-        lo = k == 0 ? x : std::min(lo, x);
-        hi = k == 0 ? x : std::max(hi, x);
+        if (k == 0 || x < lo) {
+            lo = x;
+            kLo = k;
+        }
+        if (k == 0 || x > hi) {
+            hi = x;
+            kHi = k;
+        }
     }
+    // The samples miss the true extremes by up to (step/2)^2 x''/2: polish each with Newton
+    // steps on x'(theta) = 0, staying within one step of the sample.
+    auto polish = [&](int k, double value, bool maximum) {
+        const double start = k * step;
+        double th = start;
+        for (int it = 0; it < 8; ++it) {
+            double d1 = 0.0, d2 = 0.0;
+            for (size_t i = 0; i < m; ++i) {
+                const Complex z = amplitudes[i] * std::polar(1.0, orders[i] * th);
+                d1 -= orders[i] * z.imag();
+                d2 -= orders[i] * orders[i] * z.real();
+            }
+            if ((maximum && d2 >= 0.0) || (!maximum && d2 <= 0.0))
+                break;
+            const double next = th - d1 / d2;
+            if (std::abs(next - start) > step)
+                break;
+            th = next;
+        }
+        double x = 0.0;
+        for (size_t i = 0; i < m; ++i)
+            x += (amplitudes[i] * std::polar(1.0, orders[i] * th)).real();
+        return maximum ? std::max(value, x) : std::min(value, x);
+    };
+    hi = polish(kHi, hi, true);
+    lo = polish(kLo, lo, false);
     return 0.5 * (hi - lo);
 }
 

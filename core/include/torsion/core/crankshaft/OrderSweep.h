@@ -70,13 +70,15 @@ struct SynthesisedTotal
     /// Worst case: sum over orders of |X_n| [rad] (all harmonics peaking together).
     std::vector<double> amplitudeSum_rad;
     /// Phase-correct time synthesis x(theta) = sum Re{X_n e^{j n theta}} over one engine cycle
-    /// (720 samples per revolution-pair), half of (max - min) [rad]: the "synthesised
-    /// amplitude" an order-summed measurement would show.
+    /// (720 deg), half of (max - min) [rad] (synthesisedAmplitude): the "synthesised amplitude"
+    /// a measurement of the total vibration would show.
     std::vector<double> synthesisedAmplitude_rad;
 };
 [[nodiscard]] SynthesisedTotal synthesiseTotal(const SweepResult &sweep, std::size_t k = 0);
 
-/// Half peak-to-peak of sum_n Re{X_n e^{j n theta}} over theta in [0, 4 pi), `samples` steps.
+/// Half peak-to-peak of sum_n Re{X_n e^{j n theta}} over theta in [0, 4 pi): sampled on
+/// `samples` steps, the extremes then polished by Newton on x'(theta) = 0 (exact to rounding
+/// unless two extremes lie within one step).
 [[nodiscard]] double synthesisedAmplitude(std::span<const double> orders,
                                           std::span<const Complex> amplitudes, int samples = 1440);
 
