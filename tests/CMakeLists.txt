@@ -48,6 +48,10 @@ torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::co
 # --- campaign ---------------------------------------------------------------------------------
 
 # --- cli --------------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
+target_compile_definitions(tst_crankshaftcli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_crankshaftcli torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
