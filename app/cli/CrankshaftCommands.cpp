@@ -13,6 +13,7 @@
 #include <QJsonArray>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -84,6 +85,18 @@ int runModes(const QStringList &args)
     }
     const core::ModalResult removed = core::computeModes(model, core::RingCoupling::Removed);
     const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
+    // Damped modes with k, c (and the loss factors' equivalent viscous damping) taken at the
+    // first crankshaft mode with the ring locked: the first elastic mode in which the free end
+    // moves at least half as much as the largest station.
+    double evalHz = 0.0;
+    for (size_t m = 1; m < locked.naturalFrequencies_hz.size() && evalHz == 0.0; ++m)
+        if (locked.naturalFrequencies_hz[m] > 0.0 &&
+            std::abs(locked.shapes(0, static_cast<Eigen::Index>(m))) >= 0.5)
+            evalHz = locked.naturalFrequencies_hz[m];
+    if (evalHz == 0.0 && locked.naturalFrequencies_hz.size() > 1)
+        evalHz = locked.naturalFrequencies_hz[1];
+    const core::DampedModalResult damped =
+        core::computeDampedModes(model, 2.0 * std::numbers::pi * std::max(evalHz, 1.0));
     if (a.flag(QStringLiteral("--json"))) {
         QJsonObject o;
         o[QStringLiteral("model")] = path;
@@ -101,6 +114,17 @@ int runModes(const QStringList &args)
             names.append(QString::fromStdString(n));
         o[QStringLiteral("dof_names")] = names;
         o[QStringLiteral("normalisation")] = QStringLiteral("max |x| = 1, largest entry positive");
+        std::vector<double> df, dz;
+        for (const core::DampedMode &d : damped.modes) {
+            df.push_back(d.frequency_hz);
+            dz.push_back(d.dampingRatio);
+        }
+        o[QStringLiteral("damped_modes")] = QJsonObject{
+            {QStringLiteral("evaluated_at_hz"),
+             damped.damperOmega_rad_s / (2.0 * std::numbers::pi)},
+            {QStringLiteral("frequency_hz"), toArray(df)},
+            {QStringLiteral("damping_ratio"), toArray(dz)},
+            {QStringLiteral("overdamped_rates_per_s"), toArray(damped.overdampedRates_per_s)}};
         if (model.damper) {
             o[QStringLiteral("ring_removed_natural_frequencies_hz")] =
                 toArray(removed.naturalFrequencies_hz);
@@ -133,6 +157,15 @@ int runModes(const QStringList &args)
     }
     t.print();
     std::puts("Mode shapes normalised to max |x| = 1 (largest entry positive); ring last.");
+    std::printf("\nDamped modes (k, c and the loss factors' viscous equivalent taken at %.4g Hz;\n"
+                "damping ratios far from that frequency are indicative only):\n",
+                damped.damperOmega_rad_s / (2.0 * std::numbers::pi));
+    TextTable dt({QStringLiteral("f_damped_Hz"), QStringLiteral("damping_ratio")});
+    for (const core::DampedMode &d : damped.modes)
+        dt.addRow({num(d.frequency_hz, 6), num(d.dampingRatio, 4)});
+    dt.print();
+    for (double rate : damped.overdampedRates_per_s)
+        std::printf("over-damped decay rate %.4g 1/s\n", rate);
     return 0;
 }
 

@@ -170,6 +170,50 @@ private slots:
             TORSION_COMPARE_NEAR(at.naturalFrequencies_hz[i], f[i], 0, 1e-8);
         }
     }
+
+    void dampedTwoDiscs()
+    {
+        // Two discs on a shaft with relative damping c: the relative coordinate is a 1-DOF
+        // oscillator of inertia mu = J1 J2 / (J1 + J2): w_n = sqrt(k / mu), zeta = c / (2 sqrt(k
+        // mu)).
+        const double j1 = 0.03, j2 = 0.5, k = 1.0e6, c = 25.0;
+        CrankshaftModel m = chain({j1, j2}, {k});
+        m.shafts[0].damping_Nms_per_rad = c;
+        const DampedModalResult r = computeDampedModes(m, 0.0);
+        QCOMPARE(r.modes.size(), size_t(1));
+        const double mu = j1 * j2 / (j1 + j2);
+        const double wn = std::sqrt(k / mu), zeta = c / (2 * std::sqrt(k * mu));
+        TORSION_COMPARE_NEAR(r.modes[0].undampedFrequency_hz, wn / (2 * std::numbers::pi), 0,
+                             1e-10);
+        TORSION_COMPARE_NEAR(r.modes[0].dampingRatio, zeta, 0, 1e-9);
+        TORSION_COMPARE_NEAR(r.modes[0].frequency_hz,
+                             wn * std::sqrt(1 - zeta * zeta) / (2 * std::numbers::pi), 0, 1e-10);
+    }
+
+    void dampedModesReachTheLimits()
+    {
+        const CrankshaftModel base =
+            chain({0.025, 0.009, 0.05, 0.05, 1.5}, {1.1e6, 1.6e6, 1.25e6, 2e6});
+        // Tiny damping: the undamped ring-on-spring frequencies.
+        CrankshaftModel m = base;
+        addDamper(m, 0, 0.032, 3.0e4, 1e-6);
+        const DampedModalResult light = computeDampedModes(m, 1.0);
+        const ModalResult spring = computeModes(m, RingCoupling::Spring);
+        QCOMPARE(light.modes.size(), spring.naturalFrequencies_hz.size() - 1);
+        for (size_t i = 0; i < light.modes.size(); ++i)
+            TORSION_COMPARE_NEAR(light.modes[i].frequency_hz, spring.naturalFrequencies_hz[i + 1],
+                                 0, 1e-7); // non-symmetric QR: a few digits below machine precision
+        // Very large c: the ring locks; the oscillatory modes are those of the locked chain and
+        // the ring's relative motion is one fast over-damped decay.
+        addDamper(m, 0, 0.032, 3.0e4, 1e7);
+        const DampedModalResult heavy = computeDampedModes(m, 1.0);
+        const ModalResult locked = computeModes(m, RingCoupling::Locked);
+        QCOMPARE(heavy.modes.size(), locked.naturalFrequencies_hz.size() - 1);
+        for (size_t i = 0; i < heavy.modes.size(); ++i)
+            TORSION_COMPARE_NEAR(heavy.modes[i].frequency_hz, locked.naturalFrequencies_hz[i + 1],
+                                 0, 1e-4);
+        QVERIFY(!heavy.overdampedRates_per_s.empty());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestFreeVibration)

@@ -2,6 +2,7 @@
 #include <torsion/core/Error.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -127,6 +128,71 @@ std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model)
         out.push_back(f);
     }
     return out;
+}
+
+DampedModalResult computeDampedModes(const CrankshaftModel &model, double damperOmega_rad_s)
+{
+    const double w = damperOmega_rad_s;
+    DamperCoefficients dc;
+    if (model.damper)
+        dc = model.damper->coefficients(w);
+    Eigen::MatrixXd k;
+    Eigen::VectorXd j;
+    assembleUndamped(model, RingCoupling::Spring, dc.stiffness_Nm_per_rad, k, j);
+    const Eigen::Index n = j.size();
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+    auto couple = [&](Eigen::Index a, Eigen::Index b, double value) {
+        c(a, a) += value;
+        c(b, b) += value;
+        c(a, b) -= value;
+        c(b, a) -= value;
+    };
+    for (size_t i = 0; i < model.stations.size(); ++i)
+        c(Eigen::Index(i), Eigen::Index(i)) += model.stations[i].damping_Nms_per_rad;
+    for (size_t i = 0; i + 1 < model.stations.size(); ++i) {
+        const Shaft &s = model.shafts[i];
+        double value = s.damping_Nms_per_rad;
+        if (s.lossFactor > 0.0) {
+            if (!(w > 0.0))
+                throw ComputationError("damped modes: shaft loss factors need the frequency "
+                                       "(damperOmega_rad_s > 0) for their equivalent damping");
+            value += s.lossFactor * s.stiffness_Nm_per_rad / w;
+        }
+        couple(Eigen::Index(i), Eigen::Index(i + 1), value);
+    }
+    const int d = model.damperStation();
+    if (d >= 0)
+        couple(d, n - 1, dc.damping_Nms_per_rad);
+
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    const Eigen::VectorXd jinv = j.cwiseInverse();
+    a.topRightCorner(n, n).setIdentity();
+    a.bottomLeftCorner(n, n) = -(jinv.asDiagonal() * k);
+    a.bottomRightCorner(n, n) = -(jinv.asDiagonal() * c);
+    const Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+    if (solver.info() != Eigen::Success)
+        throw ComputationError("damped modes: the eigensolver did not converge");
+    DampedModalResult r;
+    r.damperOmega_rad_s = w;
+    const Eigen::VectorXcd lambda = solver.eigenvalues();
+    const double scale = lambda.cwiseAbs().maxCoeff();
+    for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+        const std::complex<double> l = lambda(i);
+        const double mag = std::abs(l);
+        if (mag <= 1e-9 * scale)
+            continue; // rigid body (and a free ring without stiffness and damping)
+        if (std::abs(l.imag()) <= 1e-9 * mag) {
+            r.overdampedRates_per_s.push_back(-l.real());
+        } else if (l.imag() > 0.0) {
+            r.modes.push_back({l.imag() / (2.0 * std::numbers::pi), mag / (2.0 * std::numbers::pi),
+                               -l.real() / mag});
+        }
+    }
+    std::sort(r.modes.begin(), r.modes.end(), [](const DampedMode &x, const DampedMode &y) {
+        return x.frequency_hz < y.frequency_hz;
+    });
+    std::sort(r.overdampedRates_per_s.begin(), r.overdampedRates_per_s.end());
+    return r;
 }
 
 } // namespace torsion::core

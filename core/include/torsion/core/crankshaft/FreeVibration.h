@@ -49,4 +49,30 @@ void assembleUndamped(const CrankshaftModel &model, RingCoupling coupling,
 /// steps; ComputationError when it does not converge). Equals computeModes for a constant k.
 [[nodiscard]] std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model);
 
+/// One oscillatory mode of the damped chain, from an eigenvalue lambda = -zeta w_n + j w_d.
+struct DampedMode
+{
+    double frequency_hz = 0.0;         ///< damped natural frequency w_d / 2 pi
+    double undampedFrequency_hz = 0.0; ///< |lambda| / 2 pi
+    double dampingRatio = 0.0;         ///< zeta = -Re(lambda) / |lambda|
+};
+
+struct DampedModalResult
+{
+    std::vector<DampedMode> modes; ///< oscillatory modes, ascending frequency_hz
+    /// Decay rates -lambda [1/s] of the real (over-damped) eigenvalues, e.g. an inertia ring
+    /// on a very stiff fluid film; the rigid-body zero eigenvalues are left out.
+    std::vector<double> overdampedRates_per_s;
+    double damperOmega_rad_s = 0.0; ///< where k(omega), c(omega) and loss factors were taken
+};
+
+/// Damped (complex) modes: eigenvalues of the first-order system
+/// [0 I; -J^-1 K, -J^-1 C] with the ring as its own DOF on k + c (both at `damperOmega_rad_s`),
+/// absolute and relative viscous damping, and shaft loss factors eta as the equivalent viscous
+/// damping eta k / omega at `damperOmega_rad_s` (> 0 required when any loss factor is set).
+/// Unlike the undamped modes this shows whether the damper's ring moves (a damped ring mode)
+/// or is practically locked. Eigen::EigenSolver; ComputationError when it fails.
+[[nodiscard]] DampedModalResult computeDampedModes(const CrankshaftModel &model,
+                                                   double damperOmega_rad_s);
+
 } // namespace torsion::core
