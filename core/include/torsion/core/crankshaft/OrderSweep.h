@@ -31,7 +31,7 @@ struct SweepResult
 {
     std::vector<double> orders;
     std::vector<double> speeds_rpm;
-    std::vector<int> stations;        ///< recorded stations
+    std::vector<int> stations;             ///< recorded stations
     std::vector<Complex> stationAngle_rad; ///< [(o * speeds + s) * stations.size() + k]
     std::vector<Complex> ringAngle_rad;    ///< [o * speeds + s]; empty without damper
     std::vector<Complex> shaftTorque_Nm;   ///< [(o * speeds + s) * shafts + i] when requested
@@ -70,16 +70,17 @@ struct SynthesisedTotal
     /// Worst case: sum over orders of |X_n| [rad] (all harmonics peaking together).
     std::vector<double> amplitudeSum_rad;
     /// Phase-correct time synthesis x(theta) = sum Re{X_n e^{j n theta}} over one engine cycle
-    /// (720 samples per revolution-pair), half of (max - min) [rad]: the "synthesised
-    /// amplitude" an order-summed measurement would show.
+    /// (720 deg), half of (max - min) [rad] (synthesisedAmplitude): the "synthesised amplitude"
+    /// a measurement of the total vibration would show.
     std::vector<double> synthesisedAmplitude_rad;
 };
 [[nodiscard]] SynthesisedTotal synthesiseTotal(const SweepResult &sweep, std::size_t k = 0);
 
-/// Half peak-to-peak of sum_n Re{X_n e^{j n theta}} over theta in [0, 4 pi), `samples` steps.
+/// Half peak-to-peak of sum_n Re{X_n e^{j n theta}} over theta in [0, 4 pi): sampled on
+/// `samples` steps, the extremes then polished by Newton on x'(theta) = 0 (exact to rounding
+/// unless two extremes lie within one step).
 [[nodiscard]] double synthesisedAmplitude(std::span<const double> orders,
-                                          std::span<const Complex> amplitudes,
-                                          int samples = 1440);
+                                          std::span<const Complex> amplitudes, int samples = 1440);
 
 /// Damper dissipated power summed over the sweep's orders per speed [W]; divide by
 /// DamperModel::wettedArea_m2() for the heat load per wetted area [W/m^2].
