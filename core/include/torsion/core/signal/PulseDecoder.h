@@ -8,12 +8,18 @@
 // time the part reaches A_{s(k)} + 2 pi r(k).
 //
 // Algorithm (all O(number of edges)):
-//  1. Local expectation of every interval: median of the 8 intervals either side (robust to the
-//     joint and to one bad edge). q_i = dt_i / expectation.
-//  2. Butt joint: the intervals with |q - 1| > oddIntervalThreshold that recur every N intervals
-//     (majority vote over revolutions) are the joint; its relative width q_joint is their median.
-//     The joint also fixes the revolution phase (which edge is stripe 0), so the phase does not
-//     depend on where the record starts and survives a repaired edge.
+//  1. Local expectation of every interval: the mean of the two intervals either side; where
+//     the ratio to it is not clearly normal, or next to an odd interval, the median of the three
+//     either side (robust to the joint and a bad edge nearby). q_i = dt_i / expectation; an
+//     interval is "odd" when |q - 1| > oddIntervalThreshold.
+//  2. Butt joint: per residue class (interval index mod N) the median of q over up to 64
+//     revolutions spread over the record; the class whose median deviates most from 1 is the
+//     joint if that deviation exceeds 0.03 and 8 times the typical deviation of the other
+//     classes; q_joint is that median. It is found again on the repaired train (up to 256
+//     revolutions), which fixes the revolution phase (which edge is stripe 0) independently of
+//     where the record starts; a joint wider than the odd threshold must then sit exactly every
+//     N intervals, else ComputationError (the edge count between joints is wrong). No joint
+//     found: stripe 0 is the first edge's stripe and a warning says so.
 //  3. Every other odd interval is explained, in time order, as
 //       - a missing edge (q ~ 2, or q ~ 1 + q_joint next to the joint): an edge is inserted at
 //         the time that splits the interval in the ratio of the two stripe widths (a warning);
@@ -22,21 +28,25 @@
 //       - otherwise the train cannot be repaired: ComputationError naming the edge index and time.
 //     Repairs are refused (ComputationError) when more than maxRepairFraction of the edges would
 //     need one: such a signal is not a tape signal with a few glitches.
-//  4. Stripe widths (StripeCorrection::Local): each interval is compared with a local quadratic
-//     (Savitzky-Golay, 2 * halfWindow + 1 intervals) fit of its neighbours' geometry-corrected
-//     intervals; the per-stripe ratio is averaged over all revolutions (iterated to a fixed
-//     point). This separates what a single tape CAN separate: the joint and the stripe-to-stripe
-//     (high-order) width errors. Torsional vibration is smooth over a few stripes and passes the
-//     local fit, so it is NOT absorbed into the geometry, even in a steady run where an integer
-//     order repeats every revolution. What no single-tape method can separate - the slowly
-//     varying (low-order) part of random stripe errors, which looks exactly like an integer-order
-//     vibration synchronous with the shaft - is left uncorrected; it only affects integer orders
-//     (half orders are immune since they do not repeat every revolution).
-//     StripeCorrection::PerRevolution averages each stripe's share of its revolution time over
-//     all revolutions: it corrects the low-order stripe errors too but ALSO removes the
-//     revolution-synchronous (integer-order) vibration averaged over the record; use it only on a
-//     calibration record (motored / coast-down) and pass the result as `geometry` to decode the
-//     measurement. StripeCorrection::None assumes equal stripes (joint still used for the phase).
+//  4. Stripe widths (StripeCorrection::Local, the default; "local" in stripe order: only the
+//     stripe-to-stripe part of the pattern is taken as tape error). Every interval is divided
+//     by the interval a constant-acceleration timing model through three consecutive
+//     revolution marks predicts, and the ratios are averaged per stripe over an even number of
+//     revolutions (half orders alternate in sign and cancel). That pattern holds the tape errors
+//     AND the revolution-synchronous (integer-order) vibration, which no single tape can tell
+//     apart. It is split over stripe orders k (DFT over the N stripes): orders k <= P (the
+//     "protected" band, default max(24, N/4), at most N/2 - 2) are left alone, so integer-order
+//     vibration up to P is never absorbed into the geometry, even in a steady run; above P only
+//     tape errors remain and are corrected. The joint is one stripe's width: a delta whose
+//     spectrum is flat, so its size is estimated from the orders above P and it is removed in
+//     full (all orders). What stays uncorrected is the part of random stripe errors in the
+//     band k <= P: it affects integer orders only; its size is estimated and reported
+//     (stripeWidthStd, tapeGeometryStdErr_rad and a warning).
+//     StripeCorrection::PerRevolution uses the averaged pattern at all orders: it corrects all
+//     stripe errors but ALSO removes the integer-order vibration averaged over the record; use
+//     it on a calibration record (motored / coast-down) and pass the result as `geometry` to
+//     decode the measurement. StripeCorrection::None assumes equal stripes (the joint still
+//     sets the phase and its width).
 //  5. theta at every edge = cumulated stripe widths.
 // Thread-safety: pure functions.
 
@@ -67,8 +77,9 @@ struct PulseDecoderOptions
     /// An interval whose ratio to the local expectation differs from 1 by more than this is
     /// "odd" (joint, missing or extra edge). Stripe-width errors must stay well below it.
     double oddIntervalThreshold = 0.25;
-    /// Half width (in intervals) of the local quadratic fit of StripeCorrection::Local.
-    int halfWindow = 4;
+    /// StripeCorrection::Local: highest stripe order left alone (vibration band); 0 = automatic
+    /// max(24, N/4), capped at N/2 - 2. Must cover the highest integer order analysed.
+    int protectedOrder = 0;
     /// Refuse to repair when more than this fraction of the edges would need a repair.
     double maxRepairFraction = 0.001;
     /// Minimum number of complete revolutions for geometry estimation (fewer: ComputationError
@@ -86,6 +97,18 @@ struct PulseDecodeResult
     int missingEdgesInserted = 0;
     int extraEdgesRemoved = 0;
     int revolutions = 0; ///< complete revolutions in the record
+    /// Estimated relative std of the stripe widths (joint excluded), from stripe-to-stripe
+    /// differences of the estimated geometry (StripeCorrection::Local); 0 when the geometry was
+    /// given or averaged per revolution (taken as exact), NaN with StripeCorrection::None.
+    double stripeWidthStd = 0.0;
+
+    /// Systematic standard error [rad, per component of the complex amplitude] that the
+    /// uncorrectable low-order part of random stripe-width errors adds to an INTEGER order n of
+    /// this channel: a random walk of N width errors of relative std s has a revolution-periodic
+    /// angle error whose order-n Fourier amplitude has rms 2 s / (n sqrt(N)), i.e.
+    /// sqrt(2) s / (n sqrt(N)) per component. 0 for non-integer orders (they do not repeat every
+    /// revolution) and for orders >= N/2.
+    [[nodiscard]] double tapeGeometryStdErr_rad(double order) const;
 };
 
 /// Decodes edge time stamps [s] (strictly increasing) into a rotation angle history.
