@@ -1,2 +1,6 @@
 # Google Benchmark programs: built by the dev and release presets, never run as tests.
 # Run them with: ./build/release/bench/<name> (see README, "Benchmarks").
+
+# --- io: run CSV v1 load time
+add_executable(bench_runcsv bench_runcsv.cpp)
+target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark torsion::options)

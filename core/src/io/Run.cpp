@@ -21,7 +21,10 @@ bool isPulsesKey(std::string_view key)
 
 std::string quoted(std::string_view s)
 {
-    return "'" + std::string(s) + "'";
+    std::string out(1, '\'');
+    out.append(s);
+    out.push_back('\'');
+    return out;
 }
 
 } // namespace

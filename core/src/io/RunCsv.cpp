@@ -23,9 +23,10 @@ constexpr std::string_view kVersionKey = "torsionbench-run";
 std::string quoted(std::string_view s)
 {
     constexpr std::size_t maxShown = 40;
-    if (s.size() > maxShown)
-        return "'" + std::string(s.substr(0, maxShown)) + "...'";
-    return "'" + std::string(s) + "'";
+    std::string out(1, '\'');
+    out.append(s.substr(0, maxShown));
+    out.append(s.size() > maxShown ? "...'" : "'");
+    return out;
 }
 
 bool isBlank(char c)
@@ -242,12 +243,25 @@ private:
         return false;
     }
 
+    /// Rows left, estimated from the mean length of the next (up to) 1000 lines plus 10 %: a
+    /// full counting pass would cost as much as a fifth of the parse.
     std::size_t estimateRows() const
     {
-        const std::size_t rest = m_text.size() - m_pos;
-        return static_cast<std::size_t>(
-                   std::count(m_text.data() + m_pos, m_text.data() + m_text.size(), '\n')) +
-               (rest > 0 ? 1 : 0);
+        const char *p = m_text.data() + m_pos;
+        const char *const end = m_text.data() + m_text.size();
+        std::size_t lines = 0;
+        const char *q = p;
+        while (lines < 1000 && q < end) {
+            const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
+            if (!nl)
+                break;
+            q = static_cast<const char *>(nl) + 1;
+            ++lines;
+        }
+        if (q >= end || lines == 0)
+            return lines + 1;
+        const double perLine = static_cast<double>(q - p) / static_cast<double>(lines);
+        return static_cast<std::size_t>(1.1 * static_cast<double>(end - p) / perLine) + 16;
     }
 
     void readSampledRows()
@@ -352,54 +366,71 @@ private:
         return false;
     }
 
+    struct LastEdge
+    {
+        double time;
+        std::int64_t line;
+    };
+
+    /// Slow path of a pulse row: reads the channel name cell up to its comma, finds the
+    /// channel or adds a new one. Returns the position of the comma.
+    const char *newChannelRow(const char *p, const char *end, std::size_t rows,
+                              std::vector<LastEdge> &last, std::size_t &index)
+    {
+        const char *q = p;
+        while (q < end && *q != ',' && *q != '\n' && *q != '\r')
+            ++q;
+        const std::string_view name = trimmed(std::string_view(p, static_cast<std::size_t>(q - p)));
+        if (q == end || *q != ',')
+            fail(2, "edge_s", "expected 2 columns (channel,edge_s), found 1");
+        if (name.empty())
+            fail(1, "channel", "expected a channel name, found an empty cell");
+        for (std::size_t k = 0; k < m_run.pulses.size(); ++k) {
+            if (m_run.pulses[k].name == name) { // known name with blanks around it
+                index = k;
+                return q;
+            }
+        }
+        double dummy = 0.0;
+        if (detail::parseDouble(name, dummy) == detail::NumberStatus::Ok)
+            fail(1, "channel", "expected a channel name, found the number " + quoted(name));
+        m_run.pulses.push_back({std::string(name), {}});
+        // casing and ring share the rows; further channels (tacho) grow on demand.
+        if (m_run.pulses.size() <= 2)
+            m_run.pulses.back().edges_s.reserve(rows / 2 + 1);
+        last.push_back({-std::numeric_limits<double>::infinity(), 0});
+        index = m_run.pulses.size() - 1;
+        return q;
+    }
+
     void readPulseRows()
     {
-        struct Last
-        {
-            double time;
-            std::int64_t line;
-        };
-        std::vector<Last> last;
+        std::vector<LastEdge> last;
         const std::size_t rows = estimateRows();
-        PulseChannel *current = nullptr;
         std::size_t currentIndex = 0;
         while (startRow()) {
-            // Channel name: the text up to the first comma (no allocation when it repeats).
             const char *const end = m_text.data() + m_text.size();
             const char *p = m_text.data() + m_pos;
-            const char *q = p;
-            while (q < end && *q != ',' && *q != '\n' && *q != '\r')
-                ++q;
-            const std::string_view name =
-                trimmed(std::string_view(p, static_cast<std::size_t>(q - p)));
-            if (q == end || *q != ',')
-                fail(2, "edge_s", "expected 2 columns (channel,edge_s), found 1");
-            if (name.empty())
-                fail(1, "channel", "expected a channel name, found an empty cell");
-            if (!current || current->name != name) {
-                current = nullptr;
-                for (std::size_t k = 0; k < m_run.pulses.size(); ++k)
-                    if (m_run.pulses[k].name == name) {
-                        current = &m_run.pulses[k];
-                        currentIndex = k;
-                    }
-                if (!current) {
-                    double dummy = 0.0;
-                    if (detail::parseDouble(name, dummy) == detail::NumberStatus::Ok)
-                        fail(1, "channel",
-                             "expected a channel name, found the number " + quoted(name));
-                    m_run.pulses.push_back({std::string(name), {}});
-                    // casing and ring share the rows; further channels (tacho) grow on demand.
-                    if (m_run.pulses.size() <= 2)
-                        m_run.pulses.back().edges_s.reserve(rows / 2 + 1);
-                    last.push_back({-std::numeric_limits<double>::infinity(), 0});
-                    current = &m_run.pulses.back();
-                    currentIndex = m_run.pulses.size() - 1;
+            // Fast path: the row starts with a known channel name and a comma (rows of the
+            // channels usually alternate, so try them all; there are only a few).
+            const char *q = nullptr;
+            const std::size_t channels = m_run.pulses.size();
+            for (std::size_t j = 0, k = currentIndex; j < channels && !q; ++j, ++k) {
+                if (k >= channels)
+                    k = 0;
+                const std::string &known = m_run.pulses[k].name;
+                if (static_cast<std::size_t>(end - p) > known.size() && p[known.size()] == ',' &&
+                    p[0] == known[0] && std::memcmp(p, known.data(), known.size()) == 0) {
+                    q = p + known.size();
+                    currentIndex = k;
                 }
             }
+            if (!q)
+                q = newChannelRow(p, end, rows, last, currentIndex);
+            PulseChannel *current = &m_run.pulses[currentIndex];
             m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
             const double t = parseCell(2);
-            Last &l = last[currentIndex];
+            LastEdge &l = last[currentIndex];
             if (!(t > l.time)) {
                 if (t == l.time)
                     fail(2, "edge_s",

@@ -108,8 +108,11 @@ std::string sizeText(const matvar_t &v)
     if (v.rank <= 0 || !v.dims)
         return "?";
     std::string s;
-    for (int i = 0; i < v.rank; ++i)
-        s += (i ? "x" : "") + std::to_string(v.dims[i]);
+    for (int i = 0; i < v.rank; ++i) {
+        if (i > 0)
+            s.push_back('x');
+        s.append(std::to_string(v.dims[i]));
+    }
     return s;
 }
 

@@ -1,0 +1,112 @@
+// Run CSV v1 load time: the 60 s two-channel run-up at 360 stripes (1000 -> 3000 r/min, about
+// 720 000 edges per channel, ~28 MB) and a 10-million-row file.
+// Run: ./build/release/bench/bench_runcsv --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true
+#include <torsion/core/io/RunCsv.h>
+#include <torsion/core/signal/SyntheticPulses.h>
+
+#include <QFileInfo>
+#include <QTemporaryDir>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace torsion::core;
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+/// theta(t) of a linear run-up 1000 -> 3000 r/min in 60 s, plus a small order-6 vibration.
+RotationFunction runUpRotation(double amplitude_rad, double phase_rad)
+{
+    const double w0 = 1000.0 / 60.0 * kTwoPi;
+    const double a = (3000.0 - 1000.0) / 60.0 / 60.0 * kTwoPi;
+    return {[=](double t) {
+                const double mean = w0 * t + 0.5 * a * t * t;
+                return mean + amplitude_rad * std::sin(6.0 * mean + phase_rad);
+            },
+            [=](double t) {
+                const double mean = w0 * t + 0.5 * a * t * t;
+                const double speed = w0 + a * t;
+                return speed * (1.0 + 6.0 * amplitude_rad * std::cos(6.0 * mean + phase_rad));
+            }};
+}
+
+struct Files
+{
+    QTemporaryDir dir;
+    QString runUp;
+    QString tenMillion;
+    Files()
+    {
+        SyntheticTapeOptions tape;
+        tape.stripesPerRevolution = 360;
+        tape.buttJointError = 0.3;
+        tape.stripeWidthStd = 0.002;
+        tape.timingJitter_s = 2e-8;
+        Run run;
+        run.metadata.set("pulses_per_rev_casing", "360");
+        run.metadata.set("pulses_per_rev_ring", "360");
+        run.pulses.push_back(
+            {"casing", synthesizePulses(runUpRotation(1e-3, 0.0), 0.0, 60.0, tape).edges_s});
+        tape.seed = 2;
+        run.pulses.push_back(
+            {"ring", synthesizePulses(runUpRotation(1.1e-3, -0.1), 0.0, 60.0, tape).edges_s});
+        runUp = dir.filePath(QStringLiteral("runup.csv"));
+        writeRunCsv(run, runUp);
+
+        Run big;
+        constexpr std::size_t rows = 10'000'000;
+        big.time_s.resize(rows);
+        big.sampled.push_back({"casing", SampledQuantity::Displacement_rad, {}});
+        big.sampled[0].values.resize(rows);
+        for (std::size_t i = 0; i < rows; ++i) {
+            big.time_s[i] = static_cast<double>(i) / 51200.0;
+            big.sampled[0].values[i] = 1e-3 * std::sin(0.001 * static_cast<double>(i));
+        }
+        tenMillion = dir.filePath(QStringLiteral("10M.csv"));
+        writeRunCsv(big, tenMillion);
+    }
+};
+
+Files &files()
+{
+    static Files f;
+    return f;
+}
+
+void BM_ReadRunUpCsv(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    std::size_t edges = 0;
+    for (auto _ : state) {
+        const Run run = readRunCsv(path);
+        edges = run.pulses[0].edges_s.size() + run.pulses[1].edges_s.size();
+        benchmark::DoNotOptimize(run.pulses.data());
+    }
+    const double bytes = static_cast<double>(QFileInfo(path).size());
+    state.counters["MB"] = bytes / 1e6;
+    state.counters["edges"] = static_cast<double>(edges);
+    state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
+}
+BENCHMARK(BM_ReadRunUpCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReadTenMillionRows(benchmark::State &state)
+{
+    const QString path = files().tenMillion;
+    for (auto _ : state) {
+        const Run run = readRunCsv(path);
+        benchmark::DoNotOptimize(run.time_s.data());
+    }
+    const double bytes = static_cast<double>(QFileInfo(path).size());
+    state.counters["MB"] = bytes / 1e6;
+    state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
+}
+BENCHMARK(BM_ReadTenMillionRows)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+} // namespace
+
+BENCHMARK_MAIN();
