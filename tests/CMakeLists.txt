@@ -38,6 +38,11 @@ torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgCo
 torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 
 # --- signal -----------------------------------------------------------------------------------
+torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
+torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
+torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
+torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
+torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
 
