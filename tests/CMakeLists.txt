@@ -45,6 +45,10 @@ torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
+foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
+        tst_dampercatalogue)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp core/DamperTestSupport.h LIBS torsion::core)
+endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
 
