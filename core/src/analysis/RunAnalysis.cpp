@@ -77,33 +77,62 @@ struct ChannelAngle
 {
     std::string name;
     AngleTrack track;
+    /// What the pulse decoder found (track moved out); empty for sampled channels.
+    std::optional<PulseDecodeResult> pulses;
 };
 
 /// Rotation angle history of one channel, whatever the sensor recorded.
-AngleTrack angleTrackOf(const Run &run, const std::string &name,
-                        const RunAnalysisSettings &settings)
+ChannelAngle angleTrackOf(const Run &run, const std::string &name,
+                          const RunAnalysisSettings &settings)
 {
     return inChannel(run, name, [&] {
+        ChannelAngle c{name, {}, std::nullopt};
         if (const PulseChannel *p = run.pulseChannel(name)) {
             PulseDecoderOptions options;
             options.stripesPerRevolution =
                 run.metadata.requirePulsesPerRev(name, "decoding the pulse channel '" + name + "'");
             options.correction = settings.stripeCorrection;
-            return decodePulses(p->edges_s, options).track;
+            PulseDecodeResult decoded = decodePulses(p->edges_s, options);
+            c.track = std::move(decoded.track);
+            decoded.track = {};
+            c.pulses = std::move(decoded);
+            return c;
         }
         const SampledChannel *s = run.sampledChannel(name);
         switch (s->quantity) {
         case SampledQuantity::Speed_rad_s:
-            return angleFromSpeed(run.time_s, s->values, SpeedUnit::RadPerSecond);
+            c.track = angleFromSpeed(run.time_s, s->values, SpeedUnit::RadPerSecond);
+            return c;
         case SampledQuantity::Speed_rpm:
-            return angleFromSpeed(run.time_s, s->values, SpeedUnit::Rpm);
+            c.track = angleFromSpeed(run.time_s, s->values, SpeedUnit::Rpm);
+            return c;
         case SampledQuantity::Displacement_rad:
             break;
         }
         const double speed_rpm = run.metadata.requireNumber(
             "speed_rpm", "turning the displacement channel '" + name + "' into a rotation angle");
-        return angleFromDisplacement(run.time_s, s->values, rpmToRadPerSecond(speed_rpm));
+        c.track = angleFromDisplacement(run.time_s, s->values, rpmToRadPerSecond(speed_rpm));
+        return c;
     });
+}
+
+/// The estimate with the tape's systematic error added in quadrature: the low-order part of
+/// random stripe-width errors that no single tape can separate from integer-order vibration
+/// (PulseDecodeResult::tapeGeometryStdErr_rad; 0 for half orders and sampled channels).
+OrderEstimate withTapeError(OrderEstimate e, const ChannelAngle &channel)
+{
+    if (channel.pulses && std::isfinite(e.componentStdErr_rad))
+        e.componentStdErr_rad =
+            std::hypot(e.componentStdErr_rad, channel.pulses->tapeGeometryStdErr_rad(e.order));
+    return e;
+}
+
+std::vector<OrderEstimate> withTapeError(std::vector<OrderEstimate> estimates,
+                                         const ChannelAngle &channel)
+{
+    for (OrderEstimate &e : estimates)
+        e = withTapeError(e, channel);
+    return estimates;
 }
 
 /// The analysable channels: casing and ring first (their errors are fatal), then the others
@@ -117,14 +146,14 @@ std::vector<ChannelAngle> angleTracks(const Run &run, const RunAnalysisSettings 
     for (const std::string &name : {settings.casingChannel, settings.ringChannel}) {
         checkStop(control);
         if (run.hasChannel(name))
-            out.push_back({name, angleTrackOf(run, name, settings)});
+            out.push_back(angleTrackOf(run, name, settings));
     }
     for (const std::string &name : run.channelNames()) {
         if (name == settings.casingChannel || name == settings.ringChannel || name == "tacho")
             continue;
         checkStop(control);
         try {
-            out.push_back({name, angleTrackOf(run, name, settings)});
+            out.push_back(angleTrackOf(run, name, settings));
         } catch (const std::exception &e) {
             warnings.push_back("channel '" + name + "' not analysed: " + e.what());
         }
@@ -354,8 +383,10 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
         result.cycles = static_cast<int>(two.cycles);
         result.analysed_s =
             static_cast<double>(two.cycles) * ro.cycleAngle_rad / two.meanSpeed_rad_s;
-        result.channels.push_back(toChannel(casing->name, two.casing, two.meanSpeed_rad_s));
-        result.channels.push_back(toChannel(ring->name, two.ring, two.meanSpeed_rad_s));
+        result.channels.push_back(
+            toChannel(casing->name, withTapeError(two.casing, *casing), two.meanSpeed_rad_s));
+        result.channels.push_back(
+            toChannel(ring->name, withTapeError(two.ring, *ring), two.meanSpeed_rad_s));
         appendWarnings(result.warnings, "casing+ring", two.warnings);
         speedSet = true;
     }
@@ -374,7 +405,7 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
             result.analysed_s = s.endTime_s - s.startTime_s;
             speedSet = true;
         }
-        result.channels.push_back(toChannel(c.name, s.orders, s.meanSpeed_rad_s));
+        result.channels.push_back(toChannel(c.name, withTapeError(s.orders, c), s.meanSpeed_rad_s));
         appendWarnings(result.warnings, c.name, s.warnings);
     }
     report(control, 1.0);
@@ -442,6 +473,8 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
         TwoChannelOrderTracks two = inChannel(run, casing->name + "+" + ring->name, [&] {
             return trackOrdersTwoChannel(resampleTwoChannel(casing->track, ring->track, ro), to);
         });
+        two.casing = withTapeError(std::move(two.casing), *casing);
+        two.ring = withTapeError(std::move(two.ring), *ring);
         result.channels.push_back(
             toChannelTracks(casing->name, two.orders, two.blocks, two.casing, two.casingMap));
         result.channels.push_back(
@@ -462,8 +495,8 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
                                           : resampleToAngle(c.track, reference, ro),
                                to);
         });
-        result.channels.push_back(
-            toChannelTracks(c.name, t.orders, t.blocks, t.values, std::move(t.map)));
+        result.channels.push_back(toChannelTracks(
+            c.name, t.orders, t.blocks, withTapeError(std::move(t.values), c), std::move(t.map)));
         appendWarnings(result.warnings, c.name, t.warnings);
         done += share;
         report(control, done);
