@@ -12,3 +12,7 @@ target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmar
 # --- signal: pulses -> displacement -> order tracks -> order map of a synthetic 60 s run-up ---
 add_executable(bench_signal bench_signal.cpp)
 target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- io: run CSV v1 load time
+add_executable(bench_runcsv bench_runcsv.cpp)
+target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark torsion::options)
