@@ -24,7 +24,7 @@ namespace {
 DemoOptions reduced()
 {
     DemoOptions o;
-    o.duration_s = 10.0;
+    o.duration_s = 8.0;
     o.rings = {"No.02-S", "No.03-L", "No.04-P"};
     o.fluids = {"No.01", "No.02", "No.03"};
     return o;
@@ -259,7 +259,7 @@ private slots:
     void nearlyLockedRingIsFlagged()
     {
         DemoOptions o;
-        o.duration_s = 10.0;
+        o.duration_s = 8.0;
         o.rings = {"No.02-S"};
         o.fluids = {"No.02"};
         Campaign c = makeDemoCampaign(o);

@@ -52,8 +52,9 @@ double eq3(const PaperRing &r)
 
 DemoOptions small()
 {
-    DemoOptions o;
-    o.duration_s = 4.0;
+    DemoOptions o; // small and quick: the file-level properties do not need long records
+    o.duration_s = 3.0;
+    o.stripes = 60;
     o.rings = {"No.03-L", "No.04-P"};
     o.fluids = {"No.01", "No.03"};
     return o;
