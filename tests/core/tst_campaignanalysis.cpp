@@ -108,6 +108,27 @@ private slots:
         QVERIFY2(k3 >= 0.95 * n && c3 >= 0.95 * n, qPrintable(counts));
     }
 
+    /// Integer orders: the analysis adds the tapes' estimated systematic stripe error to their
+    /// standard errors, so their error bars must hold too (more loosely: the systematic part is
+    /// an estimate from the stripe-geometry scatter, not a known quantity).
+    void integerOrdersWithinWidenedUncertainty()
+    {
+        int n = 0, k3 = 0, c3 = 0;
+        for (const CampaignRunResult &r : m_result.runs)
+            for (const CampaignOrderPoint &p : r.orders) {
+                if (p.illConditioned || !p.tapeLimited)
+                    continue;
+                ++n;
+                k3 += std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) <=
+                      3.0 * p.stiffnessUncertainty_Nm_per_rad;
+                c3 += std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
+                      3.0 * p.dampingUncertainty_Nms_per_rad;
+            }
+        qInfo("integer orders: n %d, within 3 sigma k %d c %d", n, k3, c3);
+        QVERIFY(n > 50);
+        QVERIFY(k3 >= 0.9 * n && c3 >= 0.9 * n);
+    }
+
     /// A point that is not flagged must have a usable error bar (the damper area's threshold).
     void flaggedPointsAreTheUncertainOnes()
     {
