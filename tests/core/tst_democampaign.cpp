@@ -261,7 +261,8 @@ private slots:
         QVERIFY(!QFileInfo::exists(QDir(other.path()).filePath(demoCampaignFileName())));
     }
 
-    /// The GUI's first start: an existing complete demo is reused, not regenerated.
+    /// The GUI's first start: an existing complete demo is reused, not regenerated; one of a
+    /// different definition is replaced.
     void ensureReusesCompleteDemo()
     {
         QTemporaryDir dir;
@@ -269,9 +270,17 @@ private slots:
         const QByteArray before = readAll(path);
         const QString runFile = dir.filePath("runs/No.03-L_No.01.csv");
         const QDateTime stamp = QFileInfo(runFile).lastModified();
-        QCOMPARE(ensureDemoCampaign(dir.path()), path);
+        QCOMPARE(ensureDemoCampaign(dir.path(), small()), path);
         QCOMPARE(readAll(path), before);
         QCOMPARE(QFileInfo(runFile).lastModified(), stamp);
+
+        DemoOptions otherSeed = small();
+        otherSeed.seed = 2;
+        const QByteArray staleRun = readAll(runFile);
+        QCOMPARE(ensureDemoCampaign(dir.path(), otherSeed), path);
+        QVERIFY(readAll(path) != before);
+        QVERIFY(readAll(runFile) != staleRun);
+        QCOMPARE(loadCampaign(path).truth->seed, std::uint64_t(2));
     }
 };
 

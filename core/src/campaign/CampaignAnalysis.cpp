@@ -114,6 +114,11 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
     control.stop = stopSource.get_token();
     if (cancel && cancel->load())
         stopSource.request_stop();
+    // The run analysis polls its stop token between blocks; forward the campaign's flag to it.
+    control.progress = [cancel, &stopSource](double) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            stopSource.request_stop();
+    };
     const RunTracks tracks = trackRun(data, runSettings(campaign.analysis), control);
 
     // Integer orders of tape (pulse) channels carry the uncorrectable low-order stripe error.

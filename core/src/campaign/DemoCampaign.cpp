@@ -425,17 +425,25 @@ QString writeDemoCampaign(const QString &dir, const DemoOptions &options,
 QString ensureDemoCampaign(const QString &dir, const ProgressCallback &progress,
                            const std::atomic<bool> *cancel)
 {
+    return ensureDemoCampaign(dir, DemoOptions{}, progress, cancel);
+}
+
+QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
+                           const ProgressCallback &progress, const std::atomic<bool> *cancel)
+{
     const QString path = QDir(dir).filePath(demoCampaignFileName());
     if (QFileInfo::exists(path)) {
         try {
-            const Campaign existing = loadCampaign(path); // checks that every run file exists
-            if (existing.synthetic && existing.truth)
+            // loadCampaign checks that every run file exists; a demo written by another version
+            // of the generator (different definition) is replaced.
+            const Campaign existing = loadCampaign(path);
+            if (serializeCampaign(existing) == serializeCampaign(makeDemoCampaign(options)))
                 return path;
         } catch (const InputError &) {
             // incomplete or damaged demo: generate it again below
         }
     }
-    return writeDemoCampaign(dir, DemoOptions{}, progress, cancel);
+    return writeDemoCampaign(dir, options, progress, cancel);
 }
 
 } // namespace torsion::core

@@ -52,8 +52,15 @@ QString writeDemoCampaign(const QString &dir, const DemoOptions &options = {},
                           const std::atomic<bool> *cancel = nullptr);
 
 /// First-start helper for the GUI: returns the path of dir/demo-campaign.json, generating the
-/// demo (default options) first when it is missing or incomplete (any run file missing).
+/// demo (default options) first when it is missing, incomplete (any run file missing) or was
+/// written by a different demo definition. Blocking (about 1-3 s of CPU on 2 cores): call it from
+/// a worker thread and show `progress`. Returns an empty string when cancelled.
 QString ensureDemoCampaign(const QString &dir, const ProgressCallback &progress = {},
+                           const std::atomic<bool> *cancel = nullptr);
+
+/// The same for a demo of the given options (tests, reduced demos).
+QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
+                           const ProgressCallback &progress = {},
                            const std::atomic<bool> *cancel = nullptr);
 
 /// File name of the demo campaign inside its folder.
