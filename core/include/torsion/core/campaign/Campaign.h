@@ -94,13 +94,13 @@ struct GeneratorTruth
     // run-up and measuring chain
     double speedStart_rpm = 1000.0;
     double speedEnd_rpm = 3000.0;
-    double duration_s = 20.0;
+    double duration_s = 12.0;
     double driftAmplitude_rpm = 3.0; ///< slow sinusoidal speed drift on top of the linear ramp
     double driftPeriod_s = 7.0;
-    int stripesCasing = 60;
-    int stripesRing = 60;
+    int stripesCasing = 120;
+    int stripesRing = 120;
     double buttJointError = 0.2;         ///< butt-joint stripe width error, fraction of a stripe
-    double stripeWidthErrorRms = 0.003;  ///< random stripe-width error, fraction of a stripe (rms)
+    double stripeWidthErrorRms = 0.001;  ///< random stripe-width error, fraction of a stripe (rms)
     double edgeJitter_s = 1.0e-7;        ///< rms timing jitter of each edge
     double counterClock_Hz = 1.0e8;      ///< edge times quantised to ticks of this counter clock
     std::vector<double> synthesisOrders; ///< orders synthesised into the angle histories
