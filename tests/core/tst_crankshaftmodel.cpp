@@ -6,6 +6,8 @@
 
 #include "TestCompare.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -222,6 +224,35 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(InputError, saveModelFile(bad, path));
         QCOMPARE(loadModelFile(path).stations[2].inertia_kg_m2,
                  defaultCrankshaftModel().stations[2].inertia_kg_m2);
+    }
+
+    void pressureTraceFileIsRelativeToTheModel()
+    {
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkpath("traces"));
+        QFile trace(dir.filePath("traces/p.csv"));
+        QVERIFY(trace.open(QIODevice::WriteOnly));
+        for (int a = 0; a < 720; a += 2)
+            trace.write(QByteArray::number(a) + "," + QByteArray::number(1e5 + 1e3 * a) + "\n");
+        trace.close();
+        QJsonObject root = minimalModel();
+        QJsonObject engine = root["engine"].toObject();
+        engine["excitation"] = QJsonObject{{"source", "pressure_trace"}, {"file", "traces/p.csv"}};
+        root["engine"] = engine;
+        QFile f(dir.filePath("m.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(root).toJson());
+        f.close();
+        const CrankshaftModel m = loadModelFile(f.fileName());
+        QCOMPARE(QString::fromStdString(m.engine->pressureTraceFile),
+                 QFileInfo(dir.filePath("traces/p.csv")).absoluteFilePath());
+        // Saved next to the trace folder, the file keeps the relative name and reloads.
+        saveModelFile(m, dir.filePath("copy.json"));
+        QFile c(dir.filePath("copy.json"));
+        QVERIFY(c.open(QIODevice::ReadOnly));
+        QVERIFY(c.readAll().contains("\"traces/p.csv\""));
+        QCOMPARE(loadModelFile(dir.filePath("copy.json")).engine->pressureTraceFile,
+                 m.engine->pressureTraceFile);
     }
 
     void missingFileIsInputError()

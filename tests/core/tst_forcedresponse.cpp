@@ -220,6 +220,29 @@ private slots:
         }
     }
 
+    void batchMatchesSingleSolves()
+    {
+        const CrankshaftModel m = randomChain(31, 10, true);
+        const TransferMatrixSolver s(m);
+        const std::vector<Complex> t = randomTorques(31, 10);
+        std::vector<double> w;
+        std::vector<DamperCoefficients> d;
+        for (int i = 0; i < 11; ++i) { // not a multiple of the 4 lanes
+            w.push_back(2 * std::numbers::pi * (20.0 + 137.0 * i));
+            d.push_back({2e4 + 1e3 * i, 50.0 * i});
+        }
+        for (int station : {0, 4, 9}) {
+            std::vector<Complex> a(w.size()), r(w.size());
+            QVERIFY(s.solveAtBatch(w, d, t, station, a, r));
+            for (size_t i = 0; i < w.size(); ++i) {
+                Complex a1, r1;
+                QVERIFY(s.solveAt(w[i], d[i], t, station, a1, &r1));
+                TORSION_COMPARE_NEAR(std::abs(a[i] - a1), 0.0, 1e-13 * std::abs(a1), 0);
+                TORSION_COMPARE_NEAR(std::abs(r[i] - r1), 0.0, 1e-13 * std::abs(r1), 0);
+            }
+        }
+    }
+
     void receptanceIsReciprocal()
     {
         const CrankshaftModel m = randomChain(77, 9, true);

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -233,6 +234,109 @@ bool TransferMatrixSolver::solveAt(double omega_rad_s, const DamperCoefficients 
                                    Complex &angle, Complex *ring) const
 {
     return run<false>(omega_rad_s, damper, stationTorques_Nm, station, &angle, ring, nullptr);
+}
+
+bool TransferMatrixSolver::solveAtBatch(std::span<const double> omegas,
+                                        std::span<const DamperCoefficients> dampers,
+                                        std::span<const Complex> torques, int station,
+                                        std::span<Complex> angles, std::span<Complex> rings) const
+{
+    constexpr int L = 4; // lanes: independent frequencies interleaved (AVX width for doubles)
+    const size_t count = omegas.size();
+    if (dampers.size() != count || angles.size() != count ||
+        (!rings.empty() && rings.size() != count) || torques.size() != m_inertia.size() ||
+        station < 0 || station >= stationCount())
+        throw InputError(InputLocation{}, "solveAtBatch: inconsistent sizes or station");
+    const int n = stationCount();
+    const bool wantRing = !rings.empty() && m_damperStation >= 0;
+    for (size_t b0 = 0; b0 < count; b0 += L) {
+        double w[L], w2[L], zrr[L], zri[L], frr[L], fri[L];
+        for (int l = 0; l < L; ++l) {
+            const size_t k = std::min(b0 + static_cast<size_t>(l), count - 1); // pad the tail
+            w[l] = omegas[k];
+            w2[l] = w[l] * w[l];
+            zrr[l] = zri[l] = frr[l] = fri[l] = 0.0;
+            if (m_damperStation >= 0) {
+                const Complex kd{dampers[k].stiffness_Nm_per_rad,
+                                 w[l] * dampers[k].damping_Nms_per_rad};
+                const Complex den = kd - w2[l] * m_ringInertia;
+                if (den == Complex{0.0, 0.0})
+                    return false;
+                const Complex f = div(kd, den);
+                frr[l] = f.real();
+                fri[l] = f.imag();
+                zrr[l] = -w2[l] * m_ringInertia * f.real();
+                zri[l] = -w2[l] * m_ringInertia * f.imag();
+            }
+        }
+        // Sweeps towards `target` from both ends; result theta at target per lane.
+        auto solveStation = [&](int target, double *outR, double *outI) {
+            double sr[L] = {}, si[L] = {}, er[L] = {}, ei[L] = {};
+            double tr[L] = {}, ti[L] = {}, ur[L] = {}, ui[L] = {}; // right sweep S, e
+            auto step = [&](int i, int shaft, double *pr, double *pi, double *qr, double *qi) {
+                const auto u = static_cast<size_t>(i);
+                const auto v = static_cast<size_t>(shaft);
+                const double mr = torques[u].real(), mi = torques[u].imag();
+                const bool ringHere = i == m_damperStation;
+                for (int l = 0; l < L; ++l) {
+                    pr[l] += -w2[l] * m_inertia[u] + (ringHere ? zrr[l] : 0.0);
+                    pi[l] += w[l] * m_absDamping[u] + (ringHere ? zri[l] : 0.0);
+                    qr[l] -= mr;
+                    qi[l] -= mi;
+                    // f = K / (K + S)
+                    const double kr = m_stiffness[v];
+                    const double ki = m_stiffness[v] * m_lossFactor[v] + w[l] * m_relDamping[v];
+                    const double dr = kr + pr[l], di = ki + pi[l];
+                    const double inv = 1.0 / (dr * dr + di * di);
+                    const double fr = (kr * dr + ki * di) * inv, fi = (ki * dr - kr * di) * inv;
+                    const double nsr = pr[l] * fr - pi[l] * fi, nsi = pr[l] * fi + pi[l] * fr;
+                    const double ner = qr[l] * fr - qi[l] * fi, nei = qr[l] * fi + qi[l] * fr;
+                    pr[l] = nsr;
+                    pi[l] = nsi;
+                    qr[l] = ner;
+                    qi[l] = nei;
+                }
+            };
+            for (int i = 0; i < target; ++i)
+                step(i, i, sr, si, er, ei);
+            for (int i = n - 1; i > target; --i)
+                step(i, i - 1, tr, ti, ur, ui);
+            const auto u = static_cast<size_t>(target);
+            const bool ringHere = target == m_damperStation;
+            for (int l = 0; l < L; ++l) {
+                const double dr = -w2[l] * m_inertia[u] + (ringHere ? zrr[l] : 0.0) + sr[l] + tr[l];
+                const double di =
+                    w[l] * m_absDamping[u] + (ringHere ? zri[l] : 0.0) + si[l] + ti[l];
+                const double nr = torques[u].real() - er[l] - ur[l];
+                const double ni = torques[u].imag() - ei[l] - ui[l];
+                const double inv = 1.0 / (dr * dr + di * di);
+                outR[l] = (nr * dr + ni * di) * inv;
+                outI[l] = (ni * dr - nr * di) * inv;
+            }
+        };
+        double ar[L], ai[L], cr[L], ci[L];
+        solveStation(station, ar, ai);
+        if (wantRing) {
+            if (station == m_damperStation) {
+                std::copy(ar, ar + L, cr);
+                std::copy(ai, ai + L, ci);
+            } else {
+                solveStation(m_damperStation, cr, ci);
+            }
+        }
+        for (int l = 0; l < L && b0 + static_cast<size_t>(l) < count; ++l) {
+            const size_t k = b0 + static_cast<size_t>(l);
+            angles[k] = Complex{ar[l], ai[l]};
+            if (!std::isfinite(ar[l]) || !std::isfinite(ai[l]))
+                return false;
+            if (wantRing)
+                rings[k] =
+                    Complex{frr[l] * cr[l] - fri[l] * ci[l], frr[l] * ci[l] + fri[l] * cr[l]};
+        }
+    }
+    if (!rings.empty() && m_damperStation < 0)
+        std::fill(rings.begin(), rings.end(), Complex{});
+    return true;
 }
 
 Complex TransferMatrixSolver::receptance(double omega_rad_s, int inputStation, int outputDof) const

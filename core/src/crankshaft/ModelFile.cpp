@@ -483,11 +483,22 @@ QByteArray modelToJson(const CrankshaftModel &m)
 void saveModelFile(const CrankshaftModel &model, const QString &path)
 {
     validateModel(model, path.toStdString());
+    // Excitation files are stored relative to the model file, as the loader resolves them.
+    CrankshaftModel copy = model;
+    if (copy.engine) {
+        const QDir dir = QFileInfo(path).absoluteDir();
+        for (std::string *name :
+             {&copy.engine->pressureTraceFile, &copy.engine->harmonicTableFile}) {
+            const QString n = QString::fromStdString(*name);
+            if (!n.isEmpty() && QDir::isAbsolutePath(n) && !n.startsWith(QLatin1Char(':')))
+                *name = dir.relativeFilePath(n).toStdString();
+        }
+    }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
                          "cannot write the model file: " + f.errorString().toStdString());
-    const QByteArray bytes = modelToJson(model);
+    const QByteArray bytes = modelToJson(copy);
     if (f.write(bytes) != bytes.size() || !f.commit())
         throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
                          "cannot write the model file: " + f.errorString().toStdString());

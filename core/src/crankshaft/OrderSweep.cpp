@@ -7,6 +7,16 @@
 
 namespace torsion::core {
 
+namespace {
+
+/// Plain complex product (no Annex G NaN recovery: the values are finite), as in the solver.
+inline Complex mul(Complex a, Complex b)
+{
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+} // namespace
+
 SweepResult sweepForcedResponse(const CrankshaftModel &model, const EngineExcitation &excitation,
                                 const SweepRequest &request)
 {
@@ -46,53 +56,61 @@ SweepResult sweepForcedResponse(const CrankshaftModel &model, const EngineExcita
     // unit torque and scale by the speed-dependent harmonic afterwards.
     std::vector<Complex> pattern(static_cast<size_t>(n));
     const double radPerRpm = std::numbers::pi / 30.0;
+    std::vector<double> omegas(ns);
+    std::vector<DamperCoefficients> dampers(ns);
+    std::vector<Complex> torque(ns), casingAngle(ns), ringAngle(ns), angle(ns);
+    const std::vector<int> cylinders = model.cylinderStations();
     for (size_t o = 0; o < no; ++o) {
         const double order = r.orders[o];
         std::fill(pattern.begin(), pattern.end(), Complex{0.0, 0.0});
-        const std::vector<int> cylinders = model.cylinderStations();
         for (size_t c = 0; c < cylinders.size(); ++c)
             if (cylinders[c] >= 0)
                 pattern[static_cast<size_t>(cylinders[c])] +=
                     excitation.phaseFactor(static_cast<int>(c) + 1, order);
         for (size_t s = 0; s < ns; ++s) {
-            const double omega = order * r.speeds_rpm[s] * radPerRpm;
-            const Complex torque = excitation.cylinderTorque(order, r.speeds_rpm[s]);
-            const DamperCoefficients dc = solver.damperCoefficients(omega);
-            const size_t idx = o * ns + s;
-            auto singular = [&] {
-                throw ComputationError("order sweep: singular chain at order " +
-                                       std::to_string(order) + ", " +
-                                       std::to_string(r.speeds_rpm[s]) + " r/min");
-            };
-            Complex casingAngle{0.0, 0.0}, ring{0.0, 0.0};
-            if (request.shaftTorques) {
-                const ForcedSolution full = solver.solve(omega, pattern);
+            omegas[s] = order * r.speeds_rpm[s] * radPerRpm;
+            torque[s] = excitation.cylinderTorque(order, r.speeds_rpm[s]);
+            dampers[s] = solver.damperCoefficients(omegas[s]);
+        }
+        auto singular = [&] {
+            throw ComputationError("order sweep: singular chain at order " + std::to_string(order));
+        };
+        if (request.shaftTorques) {
+            for (size_t s = 0; s < ns; ++s) {
+                const size_t idx = o * ns + s;
+                const ForcedSolution full = solver.solve(omegas[s], pattern);
                 for (size_t k = 0; k < nk; ++k)
                     r.stationAngle_rad[idx * nk + k] =
-                        torque * full.stations_rad[static_cast<size_t>(r.stations[k])];
+                        torque[s] * full.stations_rad[static_cast<size_t>(r.stations[k])];
                 for (size_t i = 0; i < r.shaftCount; ++i)
-                    r.shaftTorque_Nm[idx * r.shaftCount + i] = torque * full.shaftTorques_Nm[i];
+                    r.shaftTorque_Nm[idx * r.shaftCount + i] = torque[s] * full.shaftTorques_Nm[i];
                 if (casing >= 0) {
-                    casingAngle = full.stations_rad[static_cast<size_t>(casing)];
-                    ring = full.ring_rad;
-                }
-            } else {
-                if (casing >= 0 && !solver.solveAt(omega, dc, pattern, casing, casingAngle, &ring))
-                    singular();
-                for (size_t k = 0; k < nk; ++k) {
-                    Complex a = casingAngle;
-                    if (r.stations[k] != casing &&
-                        !solver.solveAt(omega, dc, pattern, r.stations[k], a, nullptr))
-                        singular();
-                    r.stationAngle_rad[idx * nk + k] = torque * a;
+                    casingAngle[s] = full.stations_rad[static_cast<size_t>(casing)];
+                    ringAngle[s] = full.ring_rad;
                 }
             }
-            if (casing >= 0) {
-                r.ringAngle_rad[idx] = torque * ring;
-                r.damperPower_W[idx] = damperPower_W(omega, dc.damping_Nms_per_rad, torque * ring,
-                                                     torque * casingAngle);
+        } else {
+            if (casing >= 0 &&
+                !solver.solveAtBatch(omegas, dampers, pattern, casing, casingAngle, ringAngle))
+                singular();
+            for (size_t k = 0; k < nk; ++k) {
+                const bool isCasing = r.stations[k] == casing;
+                if (!isCasing &&
+                    !solver.solveAtBatch(omegas, dampers, pattern, r.stations[k], angle, {}))
+                    singular();
+                const std::vector<Complex> &src = isCasing ? casingAngle : angle;
+                for (size_t s = 0; s < ns; ++s)
+                    r.stationAngle_rad[(o * ns + s) * nk + k] = mul(torque[s], src[s]);
             }
         }
+        if (casing >= 0)
+            for (size_t s = 0; s < ns; ++s) {
+                const size_t idx = o * ns + s;
+                const Complex ring = mul(torque[s], ringAngle[s]);
+                r.ringAngle_rad[idx] = ring;
+                r.damperPower_W[idx] = damperPower_W(omegas[s], dampers[s].damping_Nms_per_rad,
+                                                     ring, torque[s] * casingAngle[s]);
+            }
     }
     return r;
 }

@@ -59,6 +59,14 @@ public:
                  std::span<const Complex> stationTorques_Nm, int station, Complex &angle,
                  Complex *ring) const;
 
+    /// Batched fast path: solveAt for several frequencies with the same torques (e.g. one order
+    /// at many speeds, torque scaled afterwards), four at a time so that the independent
+    /// recursions overlap. All spans have the size of `omegas` (`rings` may be empty).
+    /// Returns false when any of them is singular.
+    bool solveAtBatch(std::span<const double> omegas, std::span<const DamperCoefficients> dampers,
+                      std::span<const Complex> stationTorques_Nm, int station,
+                      std::span<Complex> angles, std::span<Complex> rings) const;
+
     /// Receptance theta_output / M_input [rad/(N m)] at omega (ring: output = stationCount()).
     [[nodiscard]] Complex receptance(double omega_rad_s, int inputStation, int outputDof) const;
 
