@@ -4,3 +4,7 @@
 # --- crankshaft: 2001-speed x 24-order forced-response sweep of the default engine (< 20 ms)
 add_executable(bench_crankshaft bench_crankshaft.cpp)
 target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- signal: pulses -> displacement -> order tracks -> order map of a synthetic 60 s run-up ---
+add_executable(bench_signal bench_signal.cpp)
+target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark torsion::options)
