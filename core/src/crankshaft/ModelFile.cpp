@@ -416,7 +416,7 @@ QByteArray modelToJson(const CrankshaftModel &m)
             }
             o[QStringLiteral("fluid_model")] = f;
         } else {
-            const DamperCoefficients c = d.law ? d.law(1.0) : d.constant;
+            const DamperCoefficients c = d.constant; // a bare law cannot be stored
             o[QStringLiteral("stiffness_Nm_per_rad")] = c.stiffness_Nm_per_rad;
             o[QStringLiteral("damping_Nms_per_rad")] = c.damping_Nms_per_rad;
         }
