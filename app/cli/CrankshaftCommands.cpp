@@ -420,13 +420,22 @@ int runExcitation(const QStringList &args)
         total.push_back(std::abs(ex.cylinderTorque(n, speed)));
         factor.push_back(ex.phaseSumFactor(n));
     }
-    double imep = e.imepAt(speed);
-    if (e.source == core::ExcitationSource::Wiebe)
-        imep = core::indicatedMeanPressure_Pa(core::syntheticPressureTrace(e, imep), e);
+    double imep = e.imepAt(speed), peak = 0.0, peakAngle = 0.0;
+    if (e.source == core::ExcitationSource::Wiebe) {
+        const core::PressureTrace trace = core::syntheticPressureTrace(e, imep);
+        imep = core::indicatedMeanPressure_Pa(trace, e);
+        for (size_t i = 0; i < trace.pressure_Pa.size(); ++i)
+            if (trace.pressure_Pa[i] > peak) {
+                peak = trace.pressure_Pa[i];
+                peakAngle = trace.crankAngle_deg[i];
+            }
+    }
     if (a.flag(QStringLiteral("--json"))) {
         printJson(QJsonObject{{QStringLiteral("model"), path},
                               {QStringLiteral("speed_rpm"), speed},
                               {QStringLiteral("imep_Pa"), imep},
+                              {QStringLiteral("peak_pressure_Pa"), peak},
+                              {QStringLiteral("peak_pressure_angle_deg"), peakAngle},
                               {QStringLiteral("order"), toArray(orders)},
                               {QStringLiteral("gas_torque_Nm"), toArray(gas)},
                               {QStringLiteral("inertia_torque_Nm"), toArray(inertia)},
@@ -434,7 +443,10 @@ int runExcitation(const QStringList &args)
                               {QStringLiteral("phase_sum_factor"), toArray(factor)}});
         return 0;
     }
-    std::printf("speed %.0f r/min, IMEP %.4g bar\n", speed, imep / 1e5);
+    std::printf("speed %.0f r/min, IMEP %.4g bar", speed, imep / 1e5);
+    if (peak > 0.0)
+        std::printf(", synthetic trace peak %.4g bar at %.1f deg after TDC", peak / 1e5, peakAngle);
+    std::printf("\n");
     TextTable t({QStringLiteral("order"), QStringLiteral("gas_Nm"), QStringLiteral("inertia_Nm"),
                  QStringLiteral("cylinder_Nm"), QStringLiteral("phase_sum")});
     for (size_t i = 0; i < orders.size(); ++i)
