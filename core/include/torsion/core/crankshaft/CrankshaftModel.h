@@ -63,7 +63,8 @@ struct DamperModel
 {
     std::string station;            ///< name of the casing station
     double ringInertia_kg_m2 = 0.0; ///< ring polar moment of inertia I, > 0
-    /// Constant k, c used when `law` is empty.
+    /// Constant k, c used when `law` is empty (a fluid-model law sets it to its omega -> 0
+    /// limit, for display only).
     DamperCoefficients constant;
     /// Frequency-dependent k(omega), c(omega); takes precedence over `constant` when set.
     DamperLaw law;
