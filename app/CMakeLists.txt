@@ -21,6 +21,7 @@ add_executable(torsionbench-cli
 # Sub-commands, one file per area (each registers itself with TORSION_CLI_COMMAND).
 # --- signal / damper (orders, identify, track)
 target_sources(torsionbench-cli PRIVATE
+    cli/RunCommands.cpp
 )
 # --- crankshaft (modes, frf, predict)
 target_sources(torsionbench-cli PRIVATE

@@ -55,6 +55,9 @@ endforeach()
 # --- campaign ---------------------------------------------------------------------------------
 
 # --- cli --------------------------------------------------------------------------------------
+torsion_add_test(tst_cli_run SOURCES app/tst_cli_run.cpp LIBS torsion::core TIMEOUT 300)
+target_compile_definitions(tst_cli_run PRIVATE TORSIONBENCH_CLI="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_cli_run torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)

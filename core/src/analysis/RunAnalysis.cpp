@@ -66,11 +66,23 @@ template <typename F> auto inChannel(const Run &run, const std::string &channel,
     }
 }
 
+/// Adds "<channel>: <message>" for each warning not already listed. The signal area passes a
+/// channel's decoding warnings on through resampling and analysis (and prefixes the ring's in
+/// two-channel results with "ring: "), so the same message arrives more than once.
 void appendWarnings(std::vector<std::string> &out, const std::string &channel,
-                    const std::vector<SignalWarning> &warnings)
+                    const std::vector<SignalWarning> &warnings,
+                    const std::vector<std::string> &channelNames = {})
 {
-    for (const SignalWarning &w : warnings)
-        out.push_back(channel + ": " + w.message);
+    for (const SignalWarning &w : warnings) {
+        std::string text = channel + ": " + w.message;
+        for (const std::string &name : channelNames) {
+            const std::string prefix = name + ": ";
+            if (w.message.compare(0, prefix.size(), prefix) == 0)
+                text = w.message;
+        }
+        if (std::find(out.begin(), out.end(), text) == out.end())
+            out.push_back(std::move(text));
+    }
 }
 
 struct ChannelAngle
@@ -387,7 +399,7 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
             toChannel(casing->name, withTapeError(two.casing, *casing), two.meanSpeed_rad_s));
         result.channels.push_back(
             toChannel(ring->name, withTapeError(two.ring, *ring), two.meanSpeed_rad_s));
-        appendWarnings(result.warnings, "casing+ring", two.warnings);
+        appendWarnings(result.warnings, casing->name, two.warnings, {casing->name, ring->name});
         speedSet = true;
     }
     for (const ChannelAngle &c : tracks) {
@@ -479,7 +491,7 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
             toChannelTracks(casing->name, two.orders, two.blocks, two.casing, two.casingMap));
         result.channels.push_back(
             toChannelTracks(ring->name, two.orders, two.blocks, two.ring, two.ringMap));
-        appendWarnings(result.warnings, "casing+ring", two.warnings);
+        appendWarnings(result.warnings, casing->name, two.warnings, {casing->name, ring->name});
         if (twoChannel)
             *twoChannel = std::move(two);
     }
