@@ -16,6 +16,7 @@
 #include <clocale>
 #include <cmath>
 #include <cstdlib>
+#include <random>
 #include <string>
 
 using namespace torsion::core;
@@ -60,6 +61,7 @@ private slots:
     void badInput_data();
     void badInput();
     void missingFile();
+    void mutatedInputNeverCrashes();
     void largeFile();
 };
 
@@ -347,6 +349,51 @@ void TestRunCsv::missingFile()
     } catch (const InputError &e) {
         QVERIFY2(std::string(e.what()).find("empty file") != std::string::npos, e.what());
     }
+}
+
+void TestRunCsv::mutatedInputNeverCrashes()
+{
+    // Deterministic mutation fuzzing: random byte edits, insertions and truncations of valid
+    // files either parse into a run that satisfies the run invariants or throw InputError.
+    const std::string pulses = "# pulses_per_rev_casing: 60\nchannel,edge_s\ncasing,0.001\n"
+                               "ring,0.0015\ncasing,0.002\nring,0.0025\ncasing,0.003\n";
+    const std::string bases[] = {kSampled, pulses};
+    const char alphabet[] = "0123456789.,-+eE#:\r\n \tnaifx\xEF\xBB\xBF\xFF\0";
+    std::mt19937_64 rng(12345);
+    int parsed = 0;
+    int refused = 0;
+    for (int i = 0; i < 4000; ++i) {
+        std::string text = bases[i % 2];
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits && !text.empty(); ++e) {
+            const std::size_t at = rng() % text.size();
+            const char c = alphabet[rng() % (sizeof alphabet - 1)];
+            switch (rng() % 4) {
+            case 0:
+                text[at] = c;
+                break;
+            case 1:
+                text.insert(at, 1, c);
+                break;
+            case 2:
+                text.erase(at, 1);
+                break;
+            default:
+                text.resize(at);
+                break;
+            }
+        }
+        try {
+            const Run run = parseRunCsv(text, "fuzz.csv");
+            run.validate(); // whatever was accepted is a valid run
+            ++parsed;
+        } catch (const InputError &e) {
+            QVERIFY2(std::string(e.what()).rfind("fuzz.csv", 0) == 0, e.what());
+            ++refused;
+        }
+    }
+    QVERIFY(parsed > 100);
+    QVERIFY(refused > 100);
 }
 
 void TestRunCsv::largeFile()

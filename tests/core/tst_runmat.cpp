@@ -17,6 +17,7 @@
 #include <complex>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,8 @@ private slots:
     void truncated_data();
     void truncated();
     void corrupt();
+    void mutatedFilesNeverCrash_data();
+    void mutatedFilesNeverCrash();
 
 private:
     QTemporaryDir m_dir;
@@ -430,6 +433,51 @@ void TestRunMat::corrupt()
     QVERIFY2(errorOf(m_dir.filePath(QStringLiteral("none.mat"))).find("no such file") !=
                  std::string::npos,
              "missing file");
+}
+
+void TestRunMat::mutatedFilesNeverCrash_data()
+{
+    QTest::addColumn<int>("version");
+    QTest::newRow("v5") << int(MatVersion::V5);
+    QTest::newRow("v7.3") << int(MatVersion::V73);
+}
+
+void TestRunMat::mutatedFilesNeverCrash()
+{
+    // Deterministic byte flips in a valid file: a readable run or an InputError, nothing else.
+    QFETCH(int, version);
+    if (version == int(MatVersion::V73) && !v73Available())
+        QSKIP("this libmatio was built without HDF5: no MAT v7.3 support");
+    Run run;
+    run.metadata.set("ring", "No.03-L");
+    run.time_s = ramp(64, 1e-3);
+    run.sampled.push_back({"casing", SampledQuantity::Displacement_rad, ramp(64, 1e-6)});
+    const QString clean = m_dir.filePath(QStringLiteral("clean.mat"));
+    writeRunMat(run, clean, MatVersion(version));
+    QFile f(clean);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray original = f.readAll();
+    f.close();
+    const QString path = m_dir.filePath(QStringLiteral("mutated.mat"));
+    std::mt19937_64 rng(777);
+    for (int i = 0; i < 150; ++i) {
+        QByteArray bytes = original;
+        for (int e = 0; e < 3; ++e) {
+            // Mostly in the data elements / HDF5 structures after the 128-byte text header.
+            const auto at = static_cast<qsizetype>(
+                128 + rng() % static_cast<std::uint64_t>(bytes.size() - 128));
+            bytes[at] = static_cast<char>(rng() & 0xFF);
+        }
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        out.write(bytes);
+        out.close();
+        try {
+            const Run r = readRunMat(path);
+            r.validate();
+        } catch (const InputError &) {
+        }
+    }
 }
 
 QTEST_GUILESS_MAIN(TestRunMat)

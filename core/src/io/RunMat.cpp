@@ -172,9 +172,97 @@ std::uint32_t readU32(const uchar *p, bool swap)
     return v;
 }
 
+constexpr std::uint32_t kMiMatrix = 14;
+constexpr std::uint32_t kMiCompressed = 15;
+
+std::string checkMat5Elements(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth,
+                              std::int64_t *classId, double *elementCount);
+
+/// Content of one miMATRIX element: its sub-elements must fit, and its dimensions must not claim
+/// more elements than the bytes that hold them (every class but sparse stores at least one byte
+/// per element).
+std::string checkMat5Matrix(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth)
+{
+    if (begin == end)
+        return {}; // an empty placeholder matrix
+    std::int64_t cls = -1;
+    double count = -1.0;
+    std::string problem = checkMat5Elements(bytes, begin, end, swap, depth, &cls, &count);
+    constexpr std::int64_t sparse = 5, object = 3, function = 16, opaque = 17;
+    if (problem.empty() && cls != sparse && cls != object && cls != function && cls != opaque &&
+        count > static_cast<double>(end - begin))
+        problem = "an array claims " + std::to_string(static_cast<long long>(count)) +
+                  " elements in " + std::to_string(end - begin) + " bytes";
+    return problem;
+}
+
+/// Walks the data elements in [begin, end): every declared size must fit in its parent. At the
+/// first level of a matrix, `classId` and `elementCount` receive the array flags' class and the
+/// product of the dimensions.
+std::string checkMat5Elements(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth,
+                              std::int64_t *classId, double *elementCount)
+{
+    if (depth > 32)
+        return "data elements nested too deeply";
+    qint64 pos = begin;
+    int index = 0;
+    while (pos < end) {
+        ++index;
+        if (end - pos < 8) {
+            // Only zero padding may trail the last element.
+            for (qint64 k = pos; k < end; ++k)
+                if (bytes[k] != 0)
+                    return "truncated data element at byte " + std::to_string(pos);
+            return {};
+        }
+        const std::uint32_t tag = readU32(bytes + pos, swap);
+        qint64 dataStart = pos + 8;
+        qint64 nbytes = 0;
+        std::uint32_t type = tag;
+        if ((tag >> 16) != 0) { // small data element: type and size in one word, data in 4
+            type = tag & 0xFFFFu;
+            nbytes = tag >> 16;
+            dataStart = pos + 4;
+            if (nbytes > 4)
+                return "invalid small data element at byte " + std::to_string(pos);
+        } else {
+            nbytes = readU32(bytes + pos + 4, swap);
+        }
+        const qint64 dataEnd = dataStart + nbytes;
+        if (dataEnd > end)
+            return "data element at byte " + std::to_string(pos) + " declares " +
+                   std::to_string(nbytes) + " bytes but only " + std::to_string(end - dataStart) +
+                   " remain (truncated or corrupt file)";
+        if (classId && index == 1 && nbytes >= 4)
+            *classId = readU32(bytes + dataStart, swap) & 0xFFu;
+        if (elementCount && index == 2) {
+            double product = 1.0;
+            for (qint64 k = dataStart; k + 4 <= dataEnd; k += 4) {
+                const auto d = static_cast<std::int32_t>(readU32(bytes + k, swap));
+                if (d < 0)
+                    return "negative array dimension at byte " + std::to_string(k);
+                product *= d;
+            }
+            *elementCount = product;
+        }
+        if (type == kMiMatrix) {
+            std::string problem = checkMat5Matrix(bytes, dataStart, dataEnd, swap, depth + 1);
+            if (!problem.empty())
+                return problem;
+        }
+        // Elements are padded to 8 bytes, small ones to 4 + 4; compressed ones are not padded.
+        if ((tag >> 16) != 0)
+            pos += 8;
+        else
+            pos = type == kMiCompressed ? dataEnd : dataStart + ((nbytes + 7) / 8) * 8;
+    }
+    return {};
+}
+
 /// libmatio reads the data of a truncated uncompressed v5 file without reporting the short
-/// read (the missing tail comes back as whatever the buffer held). So walk the top-level data
-/// elements of a v5 file first and refuse one whose declared size runs past the end of the file.
+/// read (the missing tail comes back as whatever the buffer held), and a corrupt size field
+/// makes it allocate gigabytes. So walk the data elements of a v5 file first (recursively
+/// through uncompressed matrices) and refuse one whose declared size runs past its parent.
 /// Returns an empty string when the structure is sound, else what is wrong.
 std::string checkMat5Structure(QFile &file)
 {
@@ -194,29 +282,7 @@ std::string checkMat5Structure(QFile &file)
         (bytes[126] == 'M' && bytes[127] == 'I' && bytes[124] == 0x01 && bytes[125] == 0x00);
     if (v5) {
         const bool swap = bytes[126] == 'M'; // written on a big-endian machine
-        qint64 pos = 128;
-        int element = 0;
-        while (pos < size && problem.empty()) {
-            ++element;
-            if (size - pos < 8) {
-                problem = "truncated data element " + std::to_string(element) + " at byte " +
-                          std::to_string(pos);
-                break;
-            }
-            const std::uint32_t type = readU32(bytes + pos, swap);
-            if ((type >> 16) != 0) { // small data element: 8 bytes in all
-                pos += 8;
-                continue;
-            }
-            const qint64 nbytes = readU32(bytes + pos + 4, swap);
-            const qint64 end = pos + 8 + nbytes;
-            if (end > size)
-                problem = "data element " + std::to_string(element) + " declares " +
-                          std::to_string(nbytes) + " bytes but the file ends " +
-                          std::to_string(end - size) + " bytes early (truncated file)";
-            // miMATRIX elements are padded to 8 bytes; compressed ones are not.
-            pos = type == 15 ? end : pos + 8 + ((nbytes + 7) / 8) * 8;
-        }
+        problem = checkMat5Elements(bytes, 128, size, swap, 0, nullptr, nullptr);
     }
     if (map)
         file.unmap(map);
