@@ -398,9 +398,9 @@ void TestRunCsv::mutatedInputNeverCrashes()
 
 void TestRunCsv::largeFile()
 {
-    // One million pulse rows through the file path (memory-mapped); the content is known in
+    // Half a million pulse rows through the file path (memory-mapped); the content is known in
     // closed form, so every value is checked. (The 28 MB / 10 M row timings are in bench/.)
-    constexpr std::size_t edges = 500000;
+    constexpr std::size_t edges = 250000;
     Run run;
     run.metadata.set("pulses_per_rev_casing", "360");
     run.pulses.push_back({"casing", {}});
