@@ -89,8 +89,6 @@ struct ChannelAngle
 {
     std::string name;
     AngleTrack track;
-    /// What the pulse decoder found (track moved out); empty for sampled channels.
-    std::optional<PulseDecodeResult> pulses;
 };
 
 /// Rotation angle history of one channel, whatever the sensor recorded.
@@ -98,16 +96,15 @@ ChannelAngle angleTrackOf(const Run &run, const std::string &name,
                           const RunAnalysisSettings &settings)
 {
     return inChannel(run, name, [&] {
-        ChannelAngle c{name, {}, std::nullopt};
+        ChannelAngle c{name, {}};
         if (const PulseChannel *p = run.pulseChannel(name)) {
             PulseDecoderOptions options;
             options.stripesPerRevolution =
                 run.metadata.requirePulsesPerRev(name, "decoding the pulse channel '" + name + "'");
             options.correction = settings.stripeCorrection;
-            PulseDecodeResult decoded = decodePulses(p->edges_s, options);
-            c.track = std::move(decoded.track);
-            decoded.track = {};
-            c.pulses = std::move(decoded);
+            // The decoder's track carries the tape's integer-order uncertainty on to the
+            // harmonic analysis (signal area), so the standard errors include it.
+            c.track = decodePulses(p->edges_s, options).track;
             return c;
         }
         const SampledChannel *s = run.sampledChannel(name);
@@ -126,25 +123,6 @@ ChannelAngle angleTrackOf(const Run &run, const std::string &name,
         c.track = angleFromDisplacement(run.time_s, s->values, rpmToRadPerSecond(speed_rpm));
         return c;
     });
-}
-
-/// The estimate with the tape's systematic error added in quadrature: the low-order part of
-/// random stripe-width errors that no single tape can separate from integer-order vibration
-/// (PulseDecodeResult::tapeGeometryStdErr_rad; 0 for half orders and sampled channels).
-OrderEstimate withTapeError(OrderEstimate e, const ChannelAngle &channel)
-{
-    if (channel.pulses && std::isfinite(e.componentStdErr_rad))
-        e.componentStdErr_rad =
-            std::hypot(e.componentStdErr_rad, channel.pulses->tapeGeometryStdErr_rad(e.order));
-    return e;
-}
-
-std::vector<OrderEstimate> withTapeError(std::vector<OrderEstimate> estimates,
-                                         const ChannelAngle &channel)
-{
-    for (OrderEstimate &e : estimates)
-        e = withTapeError(e, channel);
-    return estimates;
 }
 
 /// The analysable channels: casing and ring first (their errors are fatal), then the others
@@ -395,10 +373,8 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
         result.cycles = static_cast<int>(two.cycles);
         result.analysed_s =
             static_cast<double>(two.cycles) * ro.cycleAngle_rad / two.meanSpeed_rad_s;
-        result.channels.push_back(
-            toChannel(casing->name, withTapeError(two.casing, *casing), two.meanSpeed_rad_s));
-        result.channels.push_back(
-            toChannel(ring->name, withTapeError(two.ring, *ring), two.meanSpeed_rad_s));
+        result.channels.push_back(toChannel(casing->name, two.casing, two.meanSpeed_rad_s));
+        result.channels.push_back(toChannel(ring->name, two.ring, two.meanSpeed_rad_s));
         appendWarnings(result.warnings, casing->name, two.warnings, {casing->name, ring->name});
         speedSet = true;
     }
@@ -417,7 +393,7 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
             result.analysed_s = s.endTime_s - s.startTime_s;
             speedSet = true;
         }
-        result.channels.push_back(toChannel(c.name, withTapeError(s.orders, c), s.meanSpeed_rad_s));
+        result.channels.push_back(toChannel(c.name, s.orders, s.meanSpeed_rad_s));
         appendWarnings(result.warnings, c.name, s.warnings);
     }
     report(control, 1.0);
@@ -485,8 +461,6 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
         TwoChannelOrderTracks two = inChannel(run, casing->name + "+" + ring->name, [&] {
             return trackOrdersTwoChannel(resampleTwoChannel(casing->track, ring->track, ro), to);
         });
-        two.casing = withTapeError(std::move(two.casing), *casing);
-        two.ring = withTapeError(std::move(two.ring), *ring);
         result.channels.push_back(
             toChannelTracks(casing->name, two.orders, two.blocks, two.casing, two.casingMap));
         result.channels.push_back(
@@ -507,8 +481,8 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
                                           : resampleToAngle(c.track, reference, ro),
                                to);
         });
-        result.channels.push_back(toChannelTracks(
-            c.name, t.orders, t.blocks, withTapeError(std::move(t.values), c), std::move(t.map)));
+        result.channels.push_back(
+            toChannelTracks(c.name, t.orders, t.blocks, std::move(t.values), std::move(t.map)));
         appendWarnings(result.warnings, c.name, t.warnings);
         done += share;
         report(control, done);
