@@ -141,7 +141,9 @@ TORSION_CLI_COMMAND("demo",
                     "demo --out DIR [--seed N] [--duration S] [--stripes N] [--rings LIST] "
                     "[--fluids LIST]   write the synthetic demo campaign",
                     &runDemo);
-TORSION_CLI_COMMAND("campaign", "campaign CAMPAIGN [--json] [--threads N]   analyse a campaign",
+TORSION_CLI_COMMAND("campaign",
+                    "campaign CAMPAIGN [--json] [--threads N]   analyse a campaign (exit 1 when a "
+                    "run could not be analysed)",
                     &runCampaign);
 
 } // namespace torsion::cli
