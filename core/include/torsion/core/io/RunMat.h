@@ -6,7 +6,12 @@
 // from a struct `meta` (field = key, char or numeric scalar value) and/or from top-level char
 // variables (variable name = key); `meta` wins on conflicts. Numeric classes are converted to
 // double; complex, sparse, cell, empty (0x0) and non-vector data are refused with an InputError
-// naming the variable. Truncated or corrupt files give InputError, never a crash.
+// naming the variable. Truncated or corrupt files give InputError, never a crash: v5 files are
+// structure-checked (every element size and array dimension against its container) before
+// libmatio reads them, because libmatio trusts those fields. v7.3 (HDF5) files rely on libhdf5's
+// own checks: truncation is detected, but deliberately corrupted HDF5 internals can hit memory
+// errors inside libhdf5 1.10 (found with AddressSanitizer); treat v7.3 files from untrusted
+// sources with that in mind.
 
 #include <torsion/core/io/Run.h>
 
