@@ -12,7 +12,19 @@ target_sources(torsion_core PRIVATE
 )
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
+# (plus the `analysis` area: RunAnalysis, the glue io -> signal -> damper)
 target_sources(torsion_core PRIVATE
+    include/torsion/core/io/Run.h
+    include/torsion/core/io/RunCsv.h
+    include/torsion/core/io/RunFile.h
+    include/torsion/core/io/RunMat.h
+    src/io/NumberText.h
+    src/io/Run.cpp
+    src/io/RunCsv.cpp
+    src/io/RunFile.cpp
+    src/io/RunMat.cpp
+    include/torsion/core/analysis/RunAnalysis.h
+    src/analysis/RunAnalysis.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
@@ -57,10 +69,41 @@ qt_add_resources(torsion_core torsion_damper_catalogue
 
 # --- crankshaft: model file, free vibration, transfer-matrix forced response, excitation ---------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/crankshaft/Campbell.h
+    include/torsion/core/crankshaft/CrankshaftModel.h
+    include/torsion/core/crankshaft/EngineExcitation.h
+    include/torsion/core/crankshaft/ForcedResponse.h
+    include/torsion/core/crankshaft/FreeVibration.h
+    include/torsion/core/crankshaft/ModelFile.h
+    include/torsion/core/crankshaft/OrderSweep.h
+    src/crankshaft/Campbell.cpp
+    src/crankshaft/CrankshaftModel.cpp
+    src/crankshaft/DamperFluidLaw.cpp
+    src/crankshaft/DamperFluidLaw.h
+    src/crankshaft/EngineExcitation.cpp
+    src/crankshaft/ForcedResponse.cpp
+    src/crankshaft/FreeVibration.cpp
+    src/crankshaft/ModelFile.cpp
+    src/crankshaft/OrderSweep.cpp
+)
+# Default engine model and the synthetic gas-torque harmonic table, as ":/torsion/..." resources.
+qt_add_resources(torsion_core "torsion_crankshaft_resources"
+    PREFIX "/torsion"
+    BASE "${PROJECT_SOURCE_DIR}/resources"
+    FILES
+        "${PROJECT_SOURCE_DIR}/resources/models/default_engine.json"
+        "${PROJECT_SOURCE_DIR}/resources/excitation/gas_harmonics_synthetic.csv"
 )
 
 # --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/campaign/Campaign.h
+    include/torsion/core/campaign/CampaignAnalysis.h
+    include/torsion/core/campaign/DemoCampaign.h
+    src/campaign/Campaign.cpp
+    src/campaign/CampaignAnalysis.cpp
+    src/campaign/DemoCampaign.cpp
+    src/campaign/ParallelFor.h
 )
 
 target_include_directories(torsion_core

@@ -33,6 +33,9 @@ torsion_add_test(tst_buildinfo SOURCES core/tst_buildinfo.cpp LIBS torsion::core
 torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- io ---------------------------------------------------------------------------------------
+torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
+torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
+torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 
 # --- signal -----------------------------------------------------------------------------------
 torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
@@ -48,10 +51,30 @@ foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid
 endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS torsion::core)
+torsion_add_test(tst_freevibration SOURCES core/tst_freevibration.cpp LIBS torsion::core)
+torsion_add_test(tst_forcedresponse SOURCES core/tst_forcedresponse.cpp LIBS torsion::core)
+torsion_add_test(tst_engineexcitation SOURCES core/tst_engineexcitation.cpp LIBS torsion::core)
+torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
+torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
+torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion::core)
+torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
+    TIMEOUT 300)
+torsion_add_test(tst_campaigncli SOURCES core/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_campaigncli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- cli --------------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
+target_compile_definitions(tst_crankshaftcli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_crankshaftcli torsionbench-cli)
+torsion_add_test(tst_cli_run SOURCES app/tst_cli_run.cpp LIBS torsion::core TIMEOUT 300)
+target_compile_definitions(tst_cli_run PRIVATE TORSIONBENCH_CLI="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_cli_run torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
