@@ -1,7 +1,8 @@
 // Run CSV v1 load time: the 60 s two-channel run-up at 360 stripes (1000 -> 3000 r/min, about
-// 720 000 edges per channel, ~28 MB) and a 10-million-row file.
+// 720 000 edges per channel, ~35 MB) and a 10-million-row file; and file -> order tracks.
 // Run: ./build/release/bench/bench_runcsv --benchmark_repetitions=5
 //      --benchmark_report_aggregates_only=true
+#include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
@@ -93,6 +94,23 @@ void BM_ReadRunUpCsv(benchmark::State &state)
     state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
 }
 BENCHMARK(BM_ReadRunUpCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// File to results, as `torsionbench-cli track RUN` does it: load the run-up, decode both tapes,
+/// resample on the common reference and track all half orders 0.5-12 (no order map).
+void BM_TrackRunUpFromFile(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    RunAnalysisSettings settings;
+    settings.computeOrderMap = false;
+    std::size_t blocks = 0;
+    for (auto _ : state) {
+        const RunTracks tracks = trackRun(readRunCsv(path), settings);
+        blocks = tracks.channels.front().tracks.front().speed_rpm.size();
+        benchmark::DoNotOptimize(tracks.channels.data());
+    }
+    state.counters["blocks"] = static_cast<double>(blocks);
+}
+BENCHMARK(BM_TrackRunUpFromFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ReadTenMillionRows(benchmark::State &state)
 {
