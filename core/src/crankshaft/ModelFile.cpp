@@ -12,7 +12,6 @@
 #include <QSaveFile>
 
 #include <cmath>
-#include <mutex>
 
 namespace torsion::core {
 
