@@ -3,11 +3,24 @@ add_library(torsion_widgets STATIC)
 add_library(torsion::widgets ALIAS torsion_widgets)
 
 target_sources(torsion_widgets PRIVATE
+    include/torsion/widgets/Figure.h
+    include/torsion/widgets/FigureExporter.h
+    include/torsion/widgets/GridRasterData.h
+    include/torsion/widgets/OrderMapView.h
+    include/torsion/widgets/OrderSpectrumView.h
     include/torsion/widgets/PlotView.h
     include/torsion/widgets/SeriesAdapter.h
+    include/torsion/widgets/ViewData.h
+    include/torsion/widgets/ViewStyle.h
+    include/torsion/widgets/WaveformView.h
     include/torsion/widgets/WidgetsInfo.h
+    src/GridRasterData.cpp
+    src/OrderMapView.cpp
+    src/OrderSpectrumView.cpp
     src/PlotView.cpp
     src/SeriesAdapter.cpp
+    src/ViewStyle.cpp
+    src/WaveformView.cpp
     src/WidgetsInfo.cpp
 )
 target_include_directories(torsion_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

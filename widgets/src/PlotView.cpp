@@ -8,6 +8,7 @@
 #include <QwtPlotPanner>
 #include <QwtPlotPicker>
 #include <QwtPlotZoomer>
+#include <QwtScaleDiv>
 #include <QwtText>
 
 #include <QPen>
@@ -69,6 +70,14 @@ void PlotView::setAxisTitles(const QString &xTitle, const QString &yTitle)
 void PlotView::resetZoomBase()
 {
     m_zoomer->setZoomBase(true);
+}
+
+void PlotView::copyScalesFrom(const QwtPlot &other)
+{
+    for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
+        const QwtScaleDiv &div = other.axisScaleDiv(axis);
+        setAxisScale(axis, div.lowerBound(), div.upperBound());
+    }
 }
 
 QString PlotView::formatPosition(const QPointF &pos) const

@@ -28,6 +28,9 @@ public:
     /// Makes the current axis scales the zoomer's base (call after new data arrived).
     void resetZoomBase();
 
+    /// Sets the bottom, left and right axis ranges to those of `other` (for print copies).
+    void copyScalesFrom(const QwtPlot &other);
+
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
     [[nodiscard]] QwtPlotPicker *picker() const { return m_picker; }
 

@@ -1,0 +1,148 @@
+#pragma once
+// View-side data: what each view draws, as plain vectors with units in the names. Core results
+// map onto these one to one (app/gui/CoreAdapters does it); the views never compute physics.
+
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace torsion::widgets {
+
+/// An immutable vector shared between the document, the live view and print copies.
+using SharedVector = std::shared_ptr<const std::vector<double>>;
+
+/// Torsional displacement of casing and ring of one run (DOMAIN.md section 2, step 3). All
+/// vectors have the same length and hold finite values only (Qwt slows down badly on NaN).
+struct WaveformData
+{
+    QString runName;
+    SharedVector time_s;         ///< sample times [s]
+    SharedVector crankAngle_deg; ///< crank angle of each sample [deg]; may be null
+    SharedVector casing_rad;     ///< casing torsional displacement [rad]
+    SharedVector ring_rad;       ///< inertia-ring torsional displacement [rad]
+};
+
+/// Amplitude (and phase) per engine order of both channels at one mean speed.
+struct OrderSpectrumData
+{
+    QString runName;
+    double meanSpeed_rpm = 0.0;
+    std::vector<double> order;               ///< engine orders (0.5, 1, 1.5 ...)
+    std::vector<double> casingAmplitude_rad; ///< |Phi_p| per order [rad]
+    std::vector<double> ringAmplitude_rad;   ///< |Phi_d| per order [rad]
+    std::vector<double> casingPhase_rad;     ///< psi_p per order [rad]; may be empty
+    std::vector<double> ringPhase_rad;       ///< psi_d per order [rad]; may be empty
+};
+
+/// A resonance marked on an order map / Campbell diagram: where an order crosses a mode.
+struct ResonanceMarker
+{
+    double speed_rpm = 0.0;
+    double frequency_Hz = 0.0;
+    double order = 0.0;
+    QString label;
+};
+
+/// A regular grid of amplitude over speed (x) and frequency or order (y), row-major:
+/// value(ix, iy) = amplitude[iy * speed_rpm.size() + ix]. Speeds and y values are equally
+/// spaced cell centres. Non-finite cells are drawn transparent.
+struct OrderMapData
+{
+    enum class YKind { Frequency_Hz, Order };
+    QString runName;
+    YKind yKind = YKind::Frequency_Hz;
+    double speedMin_rpm = 0.0, speedMax_rpm = 0.0; ///< centres of the first/last column
+    double yMin = 0.0, yMax = 0.0;                 ///< centres of the first/last row
+    size_t columns = 0, rows = 0;
+    SharedVector amplitude; ///< rows * columns values [amplitudeUnit]
+    QString amplitudeUnit = QStringLiteral("rad");
+    std::vector<double> orders;                ///< order lines to draw (f = n * speed / 60)
+    std::vector<double> naturalFrequencies_Hz; ///< the model's natural frequencies
+    std::vector<ResonanceMarker> resonances;
+};
+
+/// Amplitude of chosen orders against mean speed (run-up or stepped speeds).
+struct OrderTrackData
+{
+    struct Track
+    {
+        double order = 0.0;
+        std::vector<double> speed_rpm;
+        std::vector<double> casingAmplitude_rad;
+        std::vector<double> ringAmplitude_rad; ///< may be empty
+    };
+    QString runName;
+    std::vector<Track> tracks;
+};
+
+/// One ring/fluid combination of the amplitude-curve figures (paper Figs. 3/4).
+struct AmplitudeCurve
+{
+    QString ring;   ///< e.g. "No.03-L"
+    QString series; ///< "P", "L" or "S"
+    double viscosity_m2_per_s = 0.0;
+    std::vector<double> measuredSpeed_rpm;
+    std::vector<double> measuredAmplitude_rad; ///< casing amplitude, measured
+    std::vector<double> computedSpeed_rpm;
+    std::vector<double> computedAmplitude_rad; ///< casing amplitude, transfer-matrix prediction
+};
+
+struct AmplitudeCurveData
+{
+    double order = 0.0; ///< the order whose casing amplitude is plotted (0 = synthesised total)
+    std::vector<AmplitudeCurve> curves;
+};
+
+/// One identified dynamic characteristic (DOMAIN.md Eqs. 5-6) with its uncertainty.
+struct DynamicPoint
+{
+    QString ring;
+    QString series; ///< "P", "L" or "S"
+    double viscosity_m2_per_s = 0.0;
+    double order = 0.0;
+    double frequency_Hz = 0.0;
+    double speed_rpm = 0.0;
+    double k_Nm_per_rad = 0.0;
+    double kSigma_Nm_per_rad = 0.0; ///< one standard uncertainty of k
+    double c_Nms_per_rad = 0.0;
+    double cSigma_Nms_per_rad = 0.0;
+    bool illConditioned = false;
+    QString reason; ///< why the point is ill-conditioned (shown in the tooltip)
+};
+
+struct DynamicCharacteristicsData
+{
+    std::vector<DynamicPoint> points;
+};
+
+/// The shaft line for the model editor: stations joined by shafts, the damper on station 0.
+struct ShaftModelData
+{
+    struct Station
+    {
+        QString name;
+        double inertia_kg_m2 = 0.0;
+        double absoluteDamping_Nms_per_rad = 0.0;
+    };
+    struct Shaft ///< between station i and i + 1
+    {
+        double stiffness_Nm_per_rad = 0.0;
+        double relativeDamping_Nms_per_rad = 0.0;
+    };
+    struct Mode
+    {
+        double frequency_Hz = 0.0;
+        std::vector<double> shape; ///< relative amplitude per station (max |.| = 1)
+    };
+    std::vector<Station> stations;
+    std::vector<Shaft> shafts; ///< stations.size() - 1 entries
+    double ringInertia_kg_m2 = 0.0;
+    double damperStiffness_Nm_per_rad = 0.0;
+    double damperDamping_Nms_per_rad = 0.0;
+    std::vector<Mode> modes;
+    std::vector<double> frfFrequency_Hz;
+    std::vector<double> frfAmplitude_rad_per_Nm; ///< receptance at the pulley, |X/T|
+};
+
+} // namespace torsion::widgets

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <torsion/widgets/Figure.h>
+#include <torsion/widgets/ViewData.h>
+
+#include <QWidget>
+
+class QwtPlotCurve;
+
+namespace torsion::widgets {
+
+class PlotView;
+
+/// Casing and ring torsional displacement of one run, in two stacked plots whose x-axes are
+/// linked (zooming or panning one moves the other). Draws up to tens of millions of samples
+/// smoothly through QwtPlotCurve::FilterPointsAggressive (per pixel column first/min/max/last).
+class WaveformView final : public QWidget, public Figure
+{
+    Q_OBJECT
+
+public:
+    enum class XAxis { Time, CrankAngle };
+
+    explicit WaveformView(QWidget *parent = nullptr);
+    ~WaveformView() override;
+
+    /// Shows `data` (shared, not copied). Vectors must have equal length and finite values.
+    void setData(const WaveformData &data);
+    [[nodiscard]] const WaveformData &data() const { return m_data; }
+
+    /// Time [s] or crank angle [deg] on the x-axes (crank angle falls back to time if absent).
+    void setXAxis(XAxis axis);
+    [[nodiscard]] XAxis xAxis() const { return m_xAxis; }
+
+    [[nodiscard]] PlotView *casingPlot() const { return m_casingPlot; }
+    [[nodiscard]] PlotView *ringPlot() const { return m_ringPlot; }
+    [[nodiscard]] QwtPlotCurve *casingCurve() const { return m_casingCurve; }
+    [[nodiscard]] QwtPlotCurve *ringCurve() const { return m_ringCurve; }
+
+    [[nodiscard]] QList<QwtPlot *> figurePlots() override;
+    [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
+    [[nodiscard]] QString dataCsv() const override;
+
+signals:
+    void pointerTextChanged(const QString &text);
+
+private:
+    void rebuild();
+    void linkXAxis(PlotView *from, PlotView *to);
+
+    WaveformData m_data;
+    XAxis m_xAxis = XAxis::Time;
+    PlotView *m_casingPlot = nullptr;
+    PlotView *m_ringPlot = nullptr;
+    QwtPlotCurve *m_casingCurve = nullptr;
+    QwtPlotCurve *m_ringCurve = nullptr;
+    bool m_syncing = false;
+};
+
+} // namespace torsion::widgets

@@ -1,0 +1,268 @@
+#include <torsion/widgets/OrderMapView.h>
+
+#include <torsion/widgets/GridRasterData.h>
+
+#include <QwtAbstractLegend>
+#include <QwtColorMap>
+#include <QwtLinearScaleEngine>
+#include <QwtLogScaleEngine>
+#include <QwtPlotCurve>
+#include <QwtPlotMarker>
+#include <QwtPlotSpectrogram>
+#include <QwtScaleWidget>
+#include <QwtSymbol>
+#include <QwtText>
+
+#include <cmath>
+
+namespace torsion::widgets {
+
+namespace {
+
+/// Perceptually ordered dark-blue -> teal -> yellow map; `log` maps log10 of the value.
+class AmplitudeColourMap final : public QwtLinearColorMap
+{
+public:
+    explicit AmplitudeColourMap(bool log)
+        : QwtLinearColorMap(QColor(15, 15, 70), QColor(255, 250, 210)), m_log(log)
+    {
+        addColorStop(0.25, QColor(40, 70, 190));
+        addColorStop(0.5, QColor(20, 165, 150));
+        addColorStop(0.75, QColor(240, 200, 30));
+    }
+
+    QRgb rgb(const QwtInterval &interval, double value) const override
+    {
+        if (!std::isfinite(value))
+            return 0u; // transparent
+        if (!m_log)
+            return QwtLinearColorMap::rgb(interval, value);
+        if (!(value > 0.0) || !(interval.minValue() > 0.0))
+            return 0u;
+        return QwtLinearColorMap::rgb(
+            QwtInterval(std::log10(interval.minValue()), std::log10(interval.maxValue())),
+            std::log10(value));
+    }
+
+private:
+    bool m_log;
+};
+
+QString yTitle(OrderMapData::YKind kind)
+{
+    return kind == OrderMapData::YKind::Order ? OrderMapView::tr("Engine order [-]")
+                                              : OrderMapView::tr("Frequency [Hz]");
+}
+
+} // namespace
+
+OrderMapView::OrderMapView(QWidget *parent) : PlotView(parent)
+{
+    m_spectrogram = new QwtPlotSpectrogram(tr("Amplitude"));
+    m_spectrogram->setRenderThreadCount(0); // one tile per core
+    m_spectrogram->setCachePolicy(QwtPlotRasterItem::PaintCache);
+    m_spectrogram->setDisplayMode(QwtPlotSpectrogram::ImageMode, true);
+    m_spectrogram->setItemAttribute(QwtPlotItem::Legend, false);
+    m_spectrogram->attach(this);
+    setAxisVisible(QwtAxis::YRight, true);
+    axisWidget(QwtAxis::YRight)->setColorBarEnabled(true);
+    axisWidget(QwtAxis::YRight)->setColorBarWidth(14);
+    if (auto *legend = this->legend())
+        legend->hide();
+    rebuild();
+}
+
+OrderMapView::~OrderMapView() = default;
+
+void OrderMapView::setData(const OrderMapData &data)
+{
+    m_data = data;
+    rebuild();
+}
+
+void OrderMapView::setLogScale(bool log)
+{
+    m_log = log;
+    rebuild();
+}
+
+QwtInterval OrderMapView::colourRange() const
+{
+    return m_spectrogram->data() ? m_spectrogram->data()->interval(Qt::ZAxis) : QwtInterval();
+}
+
+QRgb OrderMapView::colourOf(double amplitude) const
+{
+    return AmplitudeColourMap(m_log).rgb(colourRange(), amplitude);
+}
+
+void OrderMapView::clearOverlays()
+{
+    for (QwtPlotItem *item : std::as_const(m_overlays)) {
+        item->detach();
+        delete item;
+    }
+    m_overlays.clear();
+}
+
+void OrderMapView::rebuild()
+{
+    clearOverlays();
+    auto *raster = new GridRasterData(m_data);
+    const QwtInterval range = raster->valueRange(m_log);
+    raster->setValueRange(range);
+    m_spectrogram->setData(raster);
+    m_spectrogram->setColorMap(new AmplitudeColourMap(m_log));
+
+    const QString unit = m_data.amplitudeUnit;
+    setAxisTitles(tr("Engine speed [r/min]"), yTitle(m_data.yKind));
+    setAxisTitle(QwtAxis::YRight, tr("Amplitude [%1]").arg(unit));
+    axisWidget(QwtAxis::YRight)->setColorMap(range, new AmplitudeColourMap(m_log));
+    if (m_log)
+        setAxisScaleEngine(QwtAxis::YRight, new QwtLogScaleEngine);
+    else
+        setAxisScaleEngine(QwtAxis::YRight, new QwtLinearScaleEngine);
+    setAxisScale(QwtAxis::YRight, range.minValue(), range.maxValue());
+
+    const QwtInterval xr = raster->interval(Qt::XAxis), yr = raster->interval(Qt::YAxis);
+    const bool haveGrid = m_data.columns > 0 && m_data.rows > 0;
+    const double x0 = haveGrid ? xr.minValue() : 0.0, x1 = haveGrid ? xr.maxValue() : 3000.0;
+    const double y0 = haveGrid ? yr.minValue() : 0.0, y1 = haveGrid ? yr.maxValue() : 500.0;
+    const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
+
+    const QPen orderPen(QColor(255, 255, 255, 200), 1.0, Qt::DashLine);
+    for (double n : m_data.orders) {
+        auto *line = new QwtPlotCurve(tr("Order %1").arg(n));
+        line->setItemAttribute(QwtPlotItem::Legend, false);
+        line->setPen(orderPen);
+        line->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        QPointF labelAt;
+        if (byOrder) {
+            line->setSamples(QVector<double>{x0, x1}, QVector<double>{n, n});
+            labelAt = {x1, n};
+        } else {
+            // f = n N / 60, clipped to the visible frequency range.
+            const double xEnd = std::min(x1, y1 * 60.0 / n);
+            line->setSamples(QVector<double>{x0, xEnd},
+                             QVector<double>{n * x0 / 60.0, n * xEnd / 60.0});
+            labelAt = {xEnd, n * xEnd / 60.0};
+        }
+        line->attach(this);
+        m_overlays.push_back(line);
+        auto *label = new QwtPlotMarker;
+        QwtText text(QString::number(n));
+        text.setColor(Qt::white);
+        label->setLabel(text);
+        label->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+        label->setValue(labelAt);
+        label->attach(this);
+        m_overlays.push_back(label);
+    }
+
+    const QPen naturalPen(QColor(255, 80, 80), 1.5, Qt::DashDotLine);
+    for (size_t i = 0; i < m_data.naturalFrequencies_Hz.size(); ++i) {
+        const double f = m_data.naturalFrequencies_Hz[i];
+        const QString title = tr("Mode %1: %2 Hz").arg(i + 1).arg(f, 0, 'f', 1);
+        if (byOrder) {
+            // n = 60 f / N, sampled densely enough to look smooth.
+            QVector<double> xs, ys;
+            const int steps = 200;
+            for (int k = 0; k <= steps; ++k) {
+                const double speed = x0 + (x1 - x0) * k / steps;
+                if (speed > 0.0 && 60.0 * f / speed <= y1) {
+                    xs.push_back(speed);
+                    ys.push_back(60.0 * f / speed);
+                }
+            }
+            auto *curve = new QwtPlotCurve(title);
+            curve->setItemAttribute(QwtPlotItem::Legend, false);
+            curve->setPen(naturalPen);
+            curve->setSamples(xs, ys);
+            curve->attach(this);
+            m_overlays.push_back(curve);
+        } else {
+            auto *marker = new QwtPlotMarker(title);
+            marker->setLineStyle(QwtPlotMarker::HLine);
+            marker->setLinePen(naturalPen);
+            marker->setYValue(f);
+            QwtText text(title);
+            text.setColor(QColor(255, 120, 120));
+            marker->setLabel(text);
+            marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+            marker->attach(this);
+            m_overlays.push_back(marker);
+        }
+    }
+
+    for (const ResonanceMarker &r : m_data.resonances) {
+        auto *marker = new QwtPlotMarker(r.label);
+        marker->setSymbol(
+            new QwtSymbol(QwtSymbol::Ellipse, Qt::NoBrush, QPen(Qt::red, 2.0), QSize(12, 12)));
+        marker->setValue(r.speed_rpm, byOrder ? r.order : r.frequency_Hz);
+        QwtText text(r.label.isEmpty() ? tr("%1 r/min").arg(r.speed_rpm, 0, 'f', 0) : r.label);
+        text.setColor(Qt::white);
+        marker->setLabel(text);
+        marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+        marker->attach(this);
+        m_overlays.push_back(marker);
+    }
+
+    setAxisScale(QwtAxis::XBottom, x0, x1);
+    setAxisScale(QwtAxis::YLeft, y0, y1);
+    replot();
+    resetZoomBase();
+}
+
+QList<QwtPlot *> OrderMapView::figurePlots()
+{
+    return {this};
+}
+
+std::unique_ptr<QWidget> OrderMapView::createPrintCopy() const
+{
+    auto copy = std::make_unique<OrderMapView>();
+    copy->setData(m_data);
+    copy->setLogScale(m_log);
+    copy->setAxisScale(QwtAxis::XBottom, axisScaleDiv(QwtAxis::XBottom).lowerBound(),
+                       axisScaleDiv(QwtAxis::XBottom).upperBound());
+    copy->setAxisScale(QwtAxis::YLeft, axisScaleDiv(QwtAxis::YLeft).lowerBound(),
+                       axisScaleDiv(QwtAxis::YLeft).upperBound());
+    return copy;
+}
+
+QString OrderMapView::dataCsv() const
+{
+    const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
+    QString out = QStringLiteral("speed [r/min],%1,amplitude [%2]\n")
+                      .arg(byOrder ? QStringLiteral("order [-]") : QStringLiteral("frequency [Hz]"),
+                           m_data.amplitudeUnit);
+    if (!m_data.amplitude || m_data.amplitude->size() < m_data.rows * m_data.columns)
+        return out;
+    const double dx = m_data.columns > 1
+                          ? (m_data.speedMax_rpm - m_data.speedMin_rpm) / double(m_data.columns - 1)
+                          : 0.0;
+    const double dy = m_data.rows > 1 ? (m_data.yMax - m_data.yMin) / double(m_data.rows - 1) : 0.0;
+    for (size_t iy = 0; iy < m_data.rows; ++iy)
+        for (size_t ix = 0; ix < m_data.columns; ++ix)
+            out += QString::number(m_data.speedMin_rpm + dx * double(ix), 'g', 8) +
+                   QLatin1Char(',') + QString::number(m_data.yMin + dy * double(iy), 'g', 8) +
+                   QLatin1Char(',') +
+                   QString::number((*m_data.amplitude)[iy * m_data.columns + ix], 'g', 8) +
+                   QLatin1Char('\n');
+    return out;
+}
+
+QString OrderMapView::formatPosition(const QPointF &pos) const
+{
+    const double a =
+        m_spectrogram->data() ? m_spectrogram->data()->value(pos.x(), pos.y()) : std::nan("");
+    const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
+    return tr("Speed %1 r/min, %2 %3, amplitude %4 %5")
+        .arg(pos.x(), 0, 'f', 0)
+        .arg(byOrder ? tr("order") : tr("frequency"))
+        .arg(byOrder ? QString::number(pos.y(), 'f', 2) : tr("%1 Hz").arg(pos.y(), 0, 'f', 1))
+        .arg(a, 0, 'g', 4)
+        .arg(m_data.amplitudeUnit);
+}
+
+} // namespace torsion::widgets

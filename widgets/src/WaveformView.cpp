@@ -1,0 +1,141 @@
+#include <torsion/widgets/WaveformView.h>
+
+#include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/SeriesAdapter.h>
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QVBoxLayout>
+#include <QwtPlotCurve>
+#include <QwtScaleDiv>
+#include <QwtScaleWidget>
+
+namespace torsion::widgets {
+
+namespace {
+
+QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView *plot)
+{
+    auto *curve = new QwtPlotCurve(title);
+    curve->setPen(colour, 0.0);
+    curve->setStyle(QwtPlotCurve::Lines);
+    // The per-pixel-column reduction keeps 10 M samples interactive; it only acts on integer
+    // (screen/raster) devices, vector export paints every sample.
+    curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+    curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+    curve->attach(plot);
+    return curve;
+}
+
+} // namespace
+
+WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    m_casingPlot = new PlotView(this);
+    m_ringPlot = new PlotView(this);
+    m_casingPlot->setObjectName(QStringLiteral("casingWaveform"));
+    m_ringPlot->setObjectName(QStringLiteral("ringWaveform"));
+    m_casingPlot->setTitle(tr("Casing"));
+    m_ringPlot->setTitle(tr("Inertia ring"));
+    layout->addWidget(m_casingPlot);
+    layout->addWidget(m_ringPlot);
+    m_casingCurve = makeWaveCurve(tr("Casing"), style::casingColour(), m_casingPlot);
+    m_ringCurve = makeWaveCurve(tr("Ring"), style::ringColour(), m_ringPlot);
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        connect(p, &PlotView::pointerTextChanged, this, &WaveformView::pointerTextChanged);
+    linkXAxis(m_casingPlot, m_ringPlot);
+    linkXAxis(m_ringPlot, m_casingPlot);
+    rebuild();
+}
+
+WaveformView::~WaveformView() = default;
+
+void WaveformView::linkXAxis(PlotView *from, PlotView *to)
+{
+    connect(from->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+            [this, from, to] {
+                if (m_syncing)
+                    return;
+                m_syncing = true;
+                const QwtScaleDiv &div = from->axisScaleDiv(QwtAxis::XBottom);
+                to->setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
+                to->replot();
+                m_syncing = false;
+            });
+}
+
+void WaveformView::setData(const WaveformData &data)
+{
+    m_data = data;
+    rebuild();
+}
+
+void WaveformView::setXAxis(XAxis axis)
+{
+    if (axis == m_xAxis)
+        return;
+    m_xAxis = axis;
+    rebuild();
+}
+
+void WaveformView::rebuild()
+{
+    const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
+    const SharedVector x = angle ? m_data.crankAngle_deg : m_data.time_s;
+    const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
+    m_casingPlot->setAxisTitles(xTitle, tr("Casing displacement [rad]"));
+    m_ringPlot->setAxisTitles(xTitle, tr("Ring displacement [rad]"));
+    m_casingCurve->setData(new SeriesAdapter(x, m_data.casing_rad));
+    m_ringCurve->setData(new SeriesAdapter(x, m_data.ring_rad));
+    m_syncing = true;
+    for (PlotView *p : {m_casingPlot, m_ringPlot}) {
+        p->setAxisAutoScale(QwtAxis::XBottom, true);
+        p->setAxisAutoScale(QwtAxis::YLeft, true);
+        p->replot();
+        p->resetZoomBase();
+    }
+    m_syncing = false;
+}
+
+QList<QwtPlot *> WaveformView::figurePlots()
+{
+    return {m_casingPlot, m_ringPlot};
+}
+
+std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
+{
+    auto copy = std::make_unique<WaveformView>();
+    copy->setData(m_data);
+    copy->setXAxis(m_xAxis);
+    copy->m_syncing = true;
+    copy->m_casingPlot->copyScalesFrom(*m_casingPlot);
+    copy->m_ringPlot->copyScalesFrom(*m_ringPlot);
+    copy->m_syncing = false;
+    return copy;
+}
+
+QString WaveformView::dataCsv() const
+{
+    QString out;
+    const bool hasAngle = m_data.crankAngle_deg != nullptr;
+    out += hasAngle ? QStringLiteral("time [s],crank angle [deg],casing [rad],ring [rad]\n")
+                    : QStringLiteral("time [s],casing [rad],ring [rad]\n");
+    if (!m_data.time_s || !m_data.casing_rad || !m_data.ring_rad)
+        return out;
+    const size_t n =
+        std::min({m_data.time_s->size(), m_data.casing_rad->size(), m_data.ring_rad->size()});
+    out.reserve(static_cast<qsizetype>(n * 48));
+    for (size_t i = 0; i < n; ++i) {
+        out += QString::number((*m_data.time_s)[i], 'g', 10) + QLatin1Char(',');
+        if (hasAngle && i < m_data.crankAngle_deg->size())
+            out += QString::number((*m_data.crankAngle_deg)[i], 'g', 8) + QLatin1Char(',');
+        out += QString::number((*m_data.casing_rad)[i], 'g', 8) + QLatin1Char(',') +
+               QString::number((*m_data.ring_rad)[i], 'g', 8) + QLatin1Char('\n');
+    }
+    return out;
+}
+
+} // namespace torsion::widgets
