@@ -3,22 +3,33 @@ add_library(torsion_widgets STATIC)
 add_library(torsion::widgets ALIAS torsion_widgets)
 
 target_sources(torsion_widgets PRIVATE
+    include/torsion/widgets/AmplitudeCurveView.h
+    include/torsion/widgets/DynamicCharacteristicsView.h
     include/torsion/widgets/Figure.h
     include/torsion/widgets/FigureExporter.h
     include/torsion/widgets/GridRasterData.h
+    include/torsion/widgets/ModelView.h
     include/torsion/widgets/OrderMapView.h
     include/torsion/widgets/OrderSpectrumView.h
+    include/torsion/widgets/OrderTrackView.h
     include/torsion/widgets/PlotView.h
     include/torsion/widgets/SeriesAdapter.h
+    include/torsion/widgets/ShaftModelTableModel.h
     include/torsion/widgets/ViewData.h
     include/torsion/widgets/ViewStyle.h
     include/torsion/widgets/WaveformView.h
     include/torsion/widgets/WidgetsInfo.h
+    src/AmplitudeCurveView.cpp
+    src/DynamicCharacteristicsView.cpp
+    src/FigureExporter.cpp
     src/GridRasterData.cpp
+    src/ModelView.cpp
     src/OrderMapView.cpp
     src/OrderSpectrumView.cpp
+    src/OrderTrackView.cpp
     src/PlotView.cpp
     src/SeriesAdapter.cpp
+    src/ShaftModelTableModel.cpp
     src/ViewStyle.cpp
     src/WaveformView.cpp
     src/WidgetsInfo.cpp

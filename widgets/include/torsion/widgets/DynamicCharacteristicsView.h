@@ -1,0 +1,60 @@
+#pragma once
+
+#include <torsion/widgets/Figure.h>
+#include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/ViewData.h>
+
+#include <QStringList>
+
+namespace torsion::widgets {
+
+/// Identified dynamic characteristics of the damper (paper Figs. 5-8): stiffness k or damping
+/// c against frequency or viscosity, one colour per ring, each point with a +/- 1 sigma error
+/// bar (QwtPlotIntervalCurve). Ill-conditioned points (ring nearly locked, DOMAIN.md section 3)
+/// are drawn as hollow red crosses and explained in the canvas tooltip.
+class DynamicCharacteristicsView final : public PlotView, public Figure
+{
+    Q_OBJECT
+
+public:
+    enum class Quantity { Stiffness, Damping };
+    enum class Abscissa { Frequency, Viscosity };
+
+    explicit DynamicCharacteristicsView(QWidget *parent = nullptr);
+    ~DynamicCharacteristicsView() override;
+
+    void setData(const DynamicCharacteristicsData &data);
+    [[nodiscard]] const DynamicCharacteristicsData &data() const { return m_data; }
+
+    void setQuantity(Quantity quantity);
+    [[nodiscard]] Quantity quantity() const { return m_quantity; }
+    void setAbscissa(Abscissa abscissa);
+    [[nodiscard]] Abscissa abscissa() const { return m_abscissa; }
+    /// Rings to draw (empty = all) and series ("P", "L", empty = all; "S" passes both).
+    void setRingFilter(const QStringList &rings);
+    void setSeriesFilter(const QString &series);
+
+    /// Plot position (x, y) of a point in the current quantity/abscissa.
+    [[nodiscard]] QPointF position(const DynamicPoint &p) const;
+    /// Tooltip text for the point nearest to canvas pixel `pos` within 8 px; empty if none.
+    [[nodiscard]] QString toolTipAt(const QPoint &canvasPos) const;
+    [[nodiscard]] std::vector<const DynamicPoint *> visiblePoints() const;
+
+    [[nodiscard]] QList<QwtPlot *> figurePlots() override;
+    [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
+    [[nodiscard]] QString dataCsv() const override;
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    void rebuild();
+
+    DynamicCharacteristicsData m_data;
+    Quantity m_quantity = Quantity::Stiffness;
+    Abscissa m_abscissa = Abscissa::Viscosity;
+    QStringList m_rings;
+    QString m_series;
+};
+
+} // namespace torsion::widgets

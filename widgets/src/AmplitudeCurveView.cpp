@@ -1,0 +1,168 @@
+#include <torsion/widgets/AmplitudeCurveView.h>
+
+#include <torsion/widgets/FigureExporter.h>
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QwtPlotCurve>
+#include <QwtSymbol>
+
+#include <algorithm>
+#include <cmath>
+
+namespace torsion::widgets {
+
+namespace {
+
+QVector<double> head(const std::vector<double> &v, size_t n)
+{
+    return QVector<double>(v.begin(),
+                           v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
+}
+
+bool sameViscosity(double a, double b)
+{
+    return std::abs(a - b) <= 1e-9 + 1e-6 * std::abs(b);
+}
+
+QwtSymbol::Style markerStyle(int i)
+{
+    static const QwtSymbol::Style styles[] = {QwtSymbol::Ellipse,   QwtSymbol::Rect,
+                                              QwtSymbol::Triangle,  QwtSymbol::Diamond,
+                                              QwtSymbol::DTriangle, QwtSymbol::Star2};
+    return styles[i % 6];
+}
+
+} // namespace
+
+AmplitudeCurveView::AmplitudeCurveView(QWidget *parent) : PlotView(parent)
+{
+    rebuild();
+}
+
+AmplitudeCurveView::~AmplitudeCurveView() = default;
+
+void AmplitudeCurveView::setData(const AmplitudeCurveData &data)
+{
+    m_data = data;
+    rebuild();
+}
+
+void AmplitudeCurveView::setSeriesFilter(const QString &series)
+{
+    m_series = series;
+    rebuild();
+}
+
+void AmplitudeCurveView::setViscosityFilter(double viscosity_m2_per_s)
+{
+    m_viscosity = viscosity_m2_per_s;
+    rebuild();
+}
+
+std::vector<double> AmplitudeCurveView::viscosities() const
+{
+    std::vector<double> out;
+    for (const AmplitudeCurve &c : m_data.curves)
+        if (std::none_of(out.begin(), out.end(),
+                         [&](double v) { return sameViscosity(v, c.viscosity_m2_per_s); }))
+            out.push_back(c.viscosity_m2_per_s);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<const AmplitudeCurve *> AmplitudeCurveView::visibleCurves() const
+{
+    std::vector<const AmplitudeCurve *> out;
+    for (const AmplitudeCurve &c : m_data.curves) {
+        const bool seriesOk =
+            m_series.isEmpty() || c.series == m_series || c.series == QLatin1String("S");
+        const bool viscosityOk =
+            m_viscosity <= 0.0 || sameViscosity(c.viscosity_m2_per_s, m_viscosity);
+        if (seriesOk && viscosityOk)
+            out.push_back(&c);
+    }
+    return out;
+}
+
+void AmplitudeCurveView::rebuild()
+{
+    const QString orderText =
+        m_data.order > 0.0 ? tr("order %1").arg(m_data.order) : tr("all orders");
+    setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude, %1 [rad]").arg(orderText));
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    const bool showViscosity = m_viscosity <= 0.0;
+    int i = 0;
+    for (const AmplitudeCurve *c : visibleCurves()) {
+        const QColor colour = style::seriesColour(i);
+        QString name = c->ring;
+        if (showViscosity)
+            name += tr(", %1 m²/s").arg(c->viscosity_m2_per_s, 0, 'g', 3);
+        if (!c->measuredSpeed_rpm.empty()) {
+            auto *measured = new QwtPlotCurve(tr("%1 measured").arg(name));
+            measured->setStyle(QwtPlotCurve::NoCurve);
+            measured->setSymbol(
+                new QwtSymbol(markerStyle(i), QBrush(colour), QPen(colour), QSize(7, 7)));
+            measured->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+            measured->setSamples(head(c->measuredSpeed_rpm, c->measuredAmplitude_rad.size()),
+                                 head(c->measuredAmplitude_rad, c->measuredSpeed_rpm.size()));
+            measured->attach(this);
+        }
+        if (!c->computedSpeed_rpm.empty()) {
+            auto *computed = new QwtPlotCurve(tr("%1 computed").arg(name));
+            computed->setPen(colour, 1.5);
+            computed->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+            computed->setSamples(head(c->computedSpeed_rpm, c->computedAmplitude_rad.size()),
+                                 head(c->computedAmplitude_rad, c->computedSpeed_rpm.size()));
+            computed->attach(this);
+        }
+        ++i;
+    }
+    const QString seriesText = m_series == QLatin1String("P")   ? tr("peripheral-gap series")
+                               : m_series == QLatin1String("L") ? tr("lateral-gap series")
+                                                                : tr("all rings");
+    setTitle(showViscosity ? seriesText
+                           : tr("%1, %2 m²/s").arg(seriesText).arg(m_viscosity, 0, 'g', 3));
+    setAxisAutoScale(QwtAxis::XBottom, true);
+    setAxisAutoScale(QwtAxis::YLeft, true);
+    replot();
+    resetZoomBase();
+}
+
+QList<QwtPlot *> AmplitudeCurveView::figurePlots()
+{
+    return {this};
+}
+
+std::unique_ptr<QWidget> AmplitudeCurveView::createPrintCopy() const
+{
+    auto copy = std::make_unique<AmplitudeCurveView>();
+    copy->m_series = m_series;
+    copy->m_viscosity = m_viscosity;
+    copy->setData(m_data);
+    copy->copyScalesFrom(*this);
+    return copy;
+}
+
+QString AmplitudeCurveView::dataCsv() const
+{
+    QString out =
+        QStringLiteral("ring,series,viscosity [m^2/s],kind,speed [r/min],casing amplitude [rad]\n");
+    for (const AmplitudeCurve *c : visibleCurves()) {
+        const QString prefix = QStringLiteral("%1,%2,%3,")
+                                   .arg(c->ring, c->series)
+                                   .arg(c->viscosity_m2_per_s, 0, 'g', 6);
+        for (size_t i = 0;
+             i < std::min(c->measuredSpeed_rpm.size(), c->measuredAmplitude_rad.size()); ++i)
+            out += prefix + QStringLiteral("measured,%1,%2\n")
+                                .arg(c->measuredSpeed_rpm[i], 0, 'g', 8)
+                                .arg(c->measuredAmplitude_rad[i], 0, 'g', 8);
+        for (size_t i = 0;
+             i < std::min(c->computedSpeed_rpm.size(), c->computedAmplitude_rad.size()); ++i)
+            out += prefix + QStringLiteral("computed,%1,%2\n")
+                                .arg(c->computedSpeed_rpm[i], 0, 'g', 8)
+                                .arg(c->computedAmplitude_rad[i], 0, 'g', 8);
+    }
+    return out;
+}
+
+} // namespace torsion::widgets

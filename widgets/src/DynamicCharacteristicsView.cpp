@@ -1,0 +1,249 @@
+#include <torsion/widgets/DynamicCharacteristicsView.h>
+
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QHelpEvent>
+#include <QToolTip>
+#include <QwtIntervalSymbol>
+#include <QwtPlotCanvas>
+#include <QwtPlotCurve>
+#include <QwtPlotIntervalCurve>
+#include <QwtScaleMap>
+#include <QwtSymbol>
+
+#include <cmath>
+#include <map>
+
+namespace torsion::widgets {
+
+DynamicCharacteristicsView::DynamicCharacteristicsView(QWidget *parent) : PlotView(parent)
+{
+    canvas()->installEventFilter(this);
+    rebuild();
+}
+
+DynamicCharacteristicsView::~DynamicCharacteristicsView() = default;
+
+void DynamicCharacteristicsView::setData(const DynamicCharacteristicsData &data)
+{
+    m_data = data;
+    rebuild();
+}
+
+void DynamicCharacteristicsView::setQuantity(Quantity quantity)
+{
+    m_quantity = quantity;
+    rebuild();
+}
+
+void DynamicCharacteristicsView::setAbscissa(Abscissa abscissa)
+{
+    m_abscissa = abscissa;
+    rebuild();
+}
+
+void DynamicCharacteristicsView::setRingFilter(const QStringList &rings)
+{
+    m_rings = rings;
+    rebuild();
+}
+
+void DynamicCharacteristicsView::setSeriesFilter(const QString &series)
+{
+    m_series = series;
+    rebuild();
+}
+
+QPointF DynamicCharacteristicsView::position(const DynamicPoint &p) const
+{
+    const double x = m_abscissa == Abscissa::Frequency ? p.frequency_Hz : p.viscosity_m2_per_s;
+    const double y = m_quantity == Quantity::Stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad;
+    return {x, y};
+}
+
+std::vector<const DynamicPoint *> DynamicCharacteristicsView::visiblePoints() const
+{
+    std::vector<const DynamicPoint *> out;
+    for (const DynamicPoint &p : m_data.points) {
+        if (!m_rings.isEmpty() && !m_rings.contains(p.ring))
+            continue;
+        if (!m_series.isEmpty() && p.series != m_series && p.series != QLatin1String("S"))
+            continue;
+        const QPointF pos = position(p);
+        if (std::isfinite(pos.x()) && std::isfinite(pos.y()))
+            out.push_back(&p);
+    }
+    return out;
+}
+
+void DynamicCharacteristicsView::rebuild()
+{
+    const bool stiffness = m_quantity == Quantity::Stiffness;
+    setAxisTitles(
+        m_abscissa == Abscissa::Frequency ? tr("Frequency [Hz]") : tr("Kinematic viscosity [m²/s]"),
+        stiffness ? tr("Torsional stiffness k [N m/rad]") : tr("Torsional damping c [N m s/rad]"));
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
+
+    // Group by ring, keeping the data's ring order.
+    std::vector<QString> rings;
+    std::map<QString, std::vector<const DynamicPoint *>> byRing;
+    QVector<QPointF> illPoints;
+    QVector<QwtIntervalSample> illBars;
+    for (const DynamicPoint *p : visiblePoints()) {
+        if (!byRing.count(p->ring))
+            rings.push_back(p->ring);
+        byRing[p->ring].push_back(p);
+    }
+    int colourIndex = 0;
+    for (const QString &ring : rings) {
+        const QColor colour = style::seriesColour(colourIndex++);
+        QVector<QPointF> good;
+        QVector<QwtIntervalSample> bars;
+        for (const DynamicPoint *p : byRing[ring]) {
+            const QPointF pos = position(*p);
+            const double sigma = stiffness ? p->kSigma_Nm_per_rad : p->cSigma_Nms_per_rad;
+            const QwtIntervalSample bar(pos.x(), pos.y() - sigma, pos.y() + sigma);
+            if (p->illConditioned) {
+                illPoints.push_back(pos);
+                illBars.push_back(bar);
+            } else {
+                good.push_back(pos);
+                bars.push_back(bar);
+            }
+        }
+        auto *errors = new QwtPlotIntervalCurve(tr("%1 ±1σ").arg(ring));
+        errors->setStyle(QwtPlotIntervalCurve::NoCurve);
+        auto *bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+        bar->setWidth(7);
+        bar->setPen(QPen(colour, 1.0));
+        errors->setSymbol(bar);
+        errors->setItemAttribute(QwtPlotItem::Legend, false);
+        errors->setSamples(bars);
+        errors->attach(this);
+
+        auto *points = new QwtPlotCurve(ring);
+        points->setStyle(QwtPlotCurve::NoCurve);
+        points->setSymbol(
+            new QwtSymbol(QwtSymbol::Ellipse, QBrush(colour), QPen(colour), QSize(7, 7)));
+        points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+        points->setSamples(good);
+        points->attach(this);
+    }
+    if (!illPoints.isEmpty()) {
+        const QColor red = style::illConditionedColour();
+        auto *errors = new QwtPlotIntervalCurve(tr("ill-conditioned ±1σ"));
+        errors->setStyle(QwtPlotIntervalCurve::NoCurve);
+        auto *bar = new QwtIntervalSymbol(QwtIntervalSymbol::Bar);
+        bar->setWidth(7);
+        bar->setPen(QPen(red, 1.0, Qt::DotLine));
+        errors->setSymbol(bar);
+        errors->setItemAttribute(QwtPlotItem::Legend, false);
+        errors->setSamples(illBars);
+        errors->attach(this);
+        auto *points = new QwtPlotCurve(tr("ill-conditioned (see tooltip)"));
+        points->setStyle(QwtPlotCurve::NoCurve);
+        points->setSymbol(
+            new QwtSymbol(QwtSymbol::XCross, Qt::NoBrush, QPen(red, 2.0), QSize(11, 11)));
+        points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+        points->setSamples(illPoints);
+        points->attach(this);
+    }
+    setAxisAutoScale(QwtAxis::XBottom, true);
+    setAxisAutoScale(QwtAxis::YLeft, true);
+    replot();
+    resetZoomBase();
+}
+
+QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
+{
+    const QwtScaleMap xMap = canvasMap(QwtAxis::XBottom), yMap = canvasMap(QwtAxis::YLeft);
+    const DynamicPoint *best = nullptr;
+    double bestDistance = 8.0;
+    for (const DynamicPoint *p : visiblePoints()) {
+        const QPointF pos = position(*p);
+        const double d = std::hypot(xMap.transform(pos.x()) - canvasPos.x(),
+                                    yMap.transform(pos.y()) - canvasPos.y());
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = p;
+        }
+    }
+    if (!best)
+        return {};
+    QString text = tr("<b>%1</b> (series %2), ν = %3 m²/s<br>order %4, f = %5 Hz, N = %6 r/min"
+                      "<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad")
+                       .arg(best->ring.toHtmlEscaped(), best->series.toHtmlEscaped())
+                       .arg(best->viscosity_m2_per_s, 0, 'g', 3)
+                       .arg(best->order)
+                       .arg(best->frequency_Hz, 0, 'f', 1)
+                       .arg(best->speed_rpm, 0, 'f', 0)
+                       .arg(best->k_Nm_per_rad, 0, 'g', 4)
+                       .arg(best->kSigma_Nm_per_rad, 0, 'g', 2)
+                       .arg(best->c_Nms_per_rad, 0, 'g', 4)
+                       .arg(best->cSigma_Nms_per_rad, 0, 'g', 2);
+    if (best->illConditioned)
+        text += tr("<br><font color='#c00000'><b>Ill-conditioned:</b> %1</font>")
+                    .arg(best->reason.isEmpty()
+                             ? tr("the ring is nearly locked to the casing, so k and c are "
+                                  "very sensitive to small amplitude and phase errors")
+                             : best->reason.toHtmlEscaped());
+    return text;
+}
+
+bool DynamicCharacteristicsView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == canvas() && event->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        const QString text = toolTipAt(help->pos());
+        if (text.isEmpty())
+            QToolTip::hideText();
+        else
+            QToolTip::showText(help->globalPos(), text, canvas());
+        return true;
+    }
+    return PlotView::eventFilter(watched, event);
+}
+
+QList<QwtPlot *> DynamicCharacteristicsView::figurePlots()
+{
+    return {this};
+}
+
+std::unique_ptr<QWidget> DynamicCharacteristicsView::createPrintCopy() const
+{
+    auto copy = std::make_unique<DynamicCharacteristicsView>();
+    copy->m_quantity = m_quantity;
+    copy->m_abscissa = m_abscissa;
+    copy->m_rings = m_rings;
+    copy->m_series = m_series;
+    copy->setData(m_data);
+    copy->copyScalesFrom(*this);
+    return copy;
+}
+
+QString DynamicCharacteristicsView::dataCsv() const
+{
+    QString out = QStringLiteral(
+        "ring,series,viscosity [m^2/s],order [-],frequency [Hz],speed [r/min],k [N m/rad],"
+        "k sigma [N m/rad],c [N m s/rad],c sigma [N m s/rad],ill-conditioned,reason\n");
+    for (const DynamicPoint *p : visiblePoints()) {
+        QString reason = p->reason;
+        reason.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+        out += QStringLiteral("%1,%2,%3,%4,%5,%6,%7,%8,%9,%10,%11,\"%12\"\n")
+                   .arg(p->ring, p->series)
+                   .arg(p->viscosity_m2_per_s, 0, 'g', 6)
+                   .arg(p->order, 0, 'g', 6)
+                   .arg(p->frequency_Hz, 0, 'g', 8)
+                   .arg(p->speed_rpm, 0, 'g', 8)
+                   .arg(p->k_Nm_per_rad, 0, 'g', 8)
+                   .arg(p->kSigma_Nm_per_rad, 0, 'g', 4)
+                   .arg(p->c_Nms_per_rad, 0, 'g', 8)
+                   .arg(p->cSigma_Nms_per_rad, 0, 'g', 4)
+                   .arg(p->illConditioned ? 1 : 0)
+                   .arg(reason);
+    }
+    return out;
+}
+
+} // namespace torsion::widgets

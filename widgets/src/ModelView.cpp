@@ -1,0 +1,167 @@
+#include <torsion/widgets/ModelView.h>
+
+#include <torsion/widgets/FigureExporter.h>
+#include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/ShaftModelTableModel.h>
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QHeaderView>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <QwtLogScaleEngine>
+#include <QwtPlotCurve>
+#include <QwtScaleDraw>
+#include <QwtSymbol>
+#include <QwtText>
+
+#include <cmath>
+
+namespace torsion::widgets {
+
+namespace {
+
+/// Labels integer ticks of the station axis with the station names.
+class StationScaleDraw final : public QwtScaleDraw
+{
+public:
+    explicit StationScaleDraw(QStringList names) : m_names(std::move(names)) {}
+
+    QwtText label(double value) const override
+    {
+        const double r = std::round(value);
+        if (std::abs(value - r) > 1e-6 || r < 0.0 || r >= double(m_names.size()))
+            return {};
+        return m_names[static_cast<qsizetype>(r)];
+    }
+
+private:
+    QStringList m_names;
+};
+
+} // namespace
+
+ModelView::ModelView(QWidget *parent) : QWidget(parent)
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *splitter = new QSplitter(Qt::Vertical, this);
+    layout->addWidget(splitter);
+
+    m_table = new ShaftModelTableModel(this);
+    m_tableView = new QTableView(splitter);
+    m_tableView->setObjectName(QStringLiteral("shaftModelTable"));
+    m_tableView->setModel(m_table);
+    m_tableView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_tableView->verticalHeader()->setVisible(false);
+    m_tableView->setAlternatingRowColors(true);
+
+    m_modePlot = new PlotView(splitter);
+    m_modePlot->setObjectName(QStringLiteral("modeShapePlot"));
+    m_modePlot->setTitle(tr("Mode shapes"));
+    m_modePlot->setAxisTitles(tr("Station"), tr("Relative amplitude [-]"));
+    m_frfPlot = new PlotView(splitter);
+    m_frfPlot->setObjectName(QStringLiteral("frfPlot"));
+    m_frfPlot->setTitle(tr("Receptance at the pulley"));
+    m_frfPlot->setAxisTitles(tr("Frequency [Hz]"), tr("|Θ/T| [rad/(N m)]"));
+    m_frfPlot->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine);
+    for (PlotView *p : {m_modePlot, m_frfPlot})
+        connect(p, &PlotView::pointerTextChanged, this, &ModelView::pointerTextChanged);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 2);
+    splitter->setStretchFactor(2, 2);
+}
+
+ModelView::~ModelView() = default;
+
+void ModelView::setShaftModel(const ShaftModelData &model)
+{
+    m_table->setShaftModel(model);
+    setResults(model);
+}
+
+void ModelView::setResults(const ShaftModelData &model)
+{
+    m_results = model;
+    rebuildPlots();
+}
+
+void ModelView::rebuildPlots()
+{
+    m_modePlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    m_frfPlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    QStringList names;
+    for (const auto &s : m_results.stations)
+        names.push_back(s.name);
+    m_modePlot->setAxisScaleDraw(QwtAxis::XBottom, new StationScaleDraw(names));
+    m_modePlot->setAxisScale(QwtAxis::XBottom, -0.25, std::max<double>(1.0, names.size() - 0.75),
+                             1.0);
+    m_modePlot->setAxisScale(QwtAxis::YLeft, -1.1, 1.1);
+    for (size_t m = 0; m < m_results.modes.size(); ++m) {
+        const auto &mode = m_results.modes[m];
+        const QColor c = style::seriesColour(static_cast<int>(m));
+        auto *curve =
+            new QwtPlotCurve(tr("Mode %1: %2 Hz").arg(m + 1).arg(mode.frequency_Hz, 0, 'f', 1));
+        curve->setPen(c, 1.5);
+        curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(c), QPen(c), QSize(6, 6)));
+        curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        QVector<double> x, y;
+        for (size_t i = 0; i < mode.shape.size(); ++i) {
+            x.push_back(double(i));
+            y.push_back(mode.shape[i]);
+        }
+        curve->setSamples(x, y);
+        curve->attach(m_modePlot);
+    }
+    QVector<double> f, a;
+    for (size_t i = 0;
+         i < std::min(m_results.frfFrequency_Hz.size(), m_results.frfAmplitude_rad_per_Nm.size());
+         ++i)
+        if (m_results.frfAmplitude_rad_per_Nm[i] > 0.0) { // log axis: positive values only
+            f.push_back(m_results.frfFrequency_Hz[i]);
+            a.push_back(m_results.frfAmplitude_rad_per_Nm[i]);
+        }
+    auto *frf = new QwtPlotCurve(tr("Pulley receptance"));
+    frf->setPen(style::casingColour(), 1.5);
+    frf->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+    frf->setSamples(f, a);
+    frf->attach(m_frfPlot);
+    m_frfPlot->setAxisAutoScale(QwtAxis::XBottom, true);
+    m_frfPlot->setAxisAutoScale(QwtAxis::YLeft, true);
+    for (PlotView *p : {m_modePlot, m_frfPlot}) {
+        p->replot();
+        p->resetZoomBase();
+    }
+}
+
+QList<QwtPlot *> ModelView::figurePlots()
+{
+    return {m_modePlot, m_frfPlot};
+}
+
+std::unique_ptr<QWidget> ModelView::createPrintCopy() const
+{
+    auto copy = std::make_unique<ModelView>();
+    copy->setResults(m_results);
+    copy->m_modePlot->copyScalesFrom(*m_modePlot);
+    copy->m_frfPlot->copyScalesFrom(*m_frfPlot);
+    return copy;
+}
+
+QString ModelView::dataCsv() const
+{
+    QString out =
+        QStringLiteral("# mode shapes\nmode,frequency [Hz],station,relative amplitude [-]\n");
+    for (size_t m = 0; m < m_results.modes.size(); ++m)
+        for (size_t i = 0; i < m_results.modes[m].shape.size(); ++i)
+            out += QStringLiteral("%1,%2,%3,%4\n")
+                       .arg(m + 1)
+                       .arg(m_results.modes[m].frequency_Hz, 0, 'g', 8)
+                       .arg(i < m_results.stations.size() ? m_results.stations[i].name
+                                                          : QString::number(i))
+                       .arg(m_results.modes[m].shape[i], 0, 'g', 8);
+    out += FigureExporter::curvesToCsv(*m_frfPlot);
+    return out;
+}
+
+} // namespace torsion::widgets

@@ -1,0 +1,104 @@
+#include <torsion/widgets/OrderTrackView.h>
+
+#include <torsion/widgets/FigureExporter.h>
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QwtPlotCurve>
+#include <QwtSymbol>
+
+#include <algorithm>
+#include <cmath>
+
+namespace torsion::widgets {
+
+namespace {
+
+QVector<double> toQVector(const std::vector<double> &v, size_t n)
+{
+    return QVector<double>(v.begin(),
+                           v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
+}
+
+} // namespace
+
+OrderTrackView::OrderTrackView(QWidget *parent) : PlotView(parent)
+{
+    setAxisTitles(tr("Engine speed [r/min]"), tr("Amplitude [rad]"));
+    rebuild();
+}
+
+OrderTrackView::~OrderTrackView() = default;
+
+void OrderTrackView::setData(const OrderTrackData &data)
+{
+    m_data = data;
+    rebuild();
+}
+
+void OrderTrackView::setVisibleOrders(const std::vector<double> &orders)
+{
+    m_visibleOrders = orders;
+    rebuild();
+}
+
+void OrderTrackView::setRingVisible(bool visible)
+{
+    m_ringVisible = visible;
+    rebuild();
+}
+
+void OrderTrackView::rebuild()
+{
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    int colour = 0;
+    for (const OrderTrackData::Track &t : m_data.tracks) {
+        const bool wanted = m_visibleOrders.empty() ||
+                            std::any_of(m_visibleOrders.begin(), m_visibleOrders.end(),
+                                        [&](double o) { return std::abs(o - t.order) < 1e-9; });
+        if (!wanted)
+            continue;
+        const QColor c = style::seriesColour(colour++);
+        const size_t n = t.speed_rpm.size();
+        auto *casing = new QwtPlotCurve(tr("Order %1 casing").arg(t.order));
+        casing->setPen(c, 1.5);
+        casing->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(c), QPen(c), QSize(5, 5)));
+        casing->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        casing->setSamples(toQVector(t.speed_rpm, t.casingAmplitude_rad.size()),
+                           toQVector(t.casingAmplitude_rad, n));
+        casing->attach(this);
+        if (m_ringVisible && !t.ringAmplitude_rad.empty()) {
+            auto *ring = new QwtPlotCurve(tr("Order %1 ring").arg(t.order));
+            ring->setPen(QPen(c, 1.5, Qt::DashLine));
+            ring->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+            ring->setSamples(toQVector(t.speed_rpm, t.ringAmplitude_rad.size()),
+                             toQVector(t.ringAmplitude_rad, n));
+            ring->attach(this);
+        }
+    }
+    setAxisAutoScale(QwtAxis::XBottom, true);
+    setAxisAutoScale(QwtAxis::YLeft, true);
+    replot();
+    resetZoomBase();
+}
+
+QList<QwtPlot *> OrderTrackView::figurePlots()
+{
+    return {this};
+}
+
+std::unique_ptr<QWidget> OrderTrackView::createPrintCopy() const
+{
+    auto copy = std::make_unique<OrderTrackView>();
+    copy->m_visibleOrders = m_visibleOrders;
+    copy->m_ringVisible = m_ringVisible;
+    copy->setData(m_data);
+    copy->copyScalesFrom(*this);
+    return copy;
+}
+
+QString OrderTrackView::dataCsv() const
+{
+    return FigureExporter::curvesToCsv(*this);
+}
+
+} // namespace torsion::widgets
