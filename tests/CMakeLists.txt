@@ -46,4 +46,9 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
+foreach(_view waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
+        modelview figureexporter)
+    torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
+        LIBS torsion::widgets GUI)
+endforeach()
 torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp LIBS torsion::app GUI)

@@ -1,20 +1,29 @@
 #include <torsion/widgets/GridRasterData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace torsion::widgets {
 
 GridRasterData::GridRasterData(const OrderMapData &data)
-    : m_values(data.amplitude), m_columns(data.columns), m_rows(data.rows)
+    : m_values(data.amplitude), m_columns(data.speed_rpm.size()), m_rows(data.rows)
 {
-    if (!m_values || m_values->size() < m_columns * m_rows)
+    if (!m_values || m_values->size() < m_columns * m_rows ||
+        !std::is_sorted(data.speed_rpm.begin(), data.speed_rpm.end()))
         m_columns = m_rows = 0;
-    m_dx = m_columns > 1 ? (data.speedMax_rpm - data.speedMin_rpm) / double(m_columns - 1) : 1.0;
     m_dy = m_rows > 1 ? (data.yMax - data.yMin) / double(m_rows - 1) : 1.0;
-    // Cell edges lie half a cell outside the first and last centres.
-    m_x0 = data.speedMin_rpm - 0.5 * m_dx;
     m_y0 = data.yMin - 0.5 * m_dy;
+    // Edges half-way between centres; the outer edges half a neighbour spacing outside.
+    if (m_columns > 0) {
+        const std::vector<double> &x = data.speed_rpm;
+        const double firstHalf = m_columns > 1 ? 0.5 * (x[1] - x[0]) : 0.5;
+        const double lastHalf = m_columns > 1 ? 0.5 * (x[m_columns - 1] - x[m_columns - 2]) : 0.5;
+        m_xEdges.push_back(x.front() - firstHalf);
+        for (size_t i = 1; i < m_columns; ++i)
+            m_xEdges.push_back(0.5 * (x[i - 1] + x[i]));
+        m_xEdges.push_back(x.back() + lastHalf);
+    }
     m_valueRange = valueRange(false);
 }
 
@@ -22,7 +31,7 @@ QwtInterval GridRasterData::interval(Qt::Axis axis) const
 {
     switch (axis) {
     case Qt::XAxis:
-        return {m_x0, m_x0 + m_dx * double(m_columns)};
+        return m_xEdges.empty() ? QwtInterval() : QwtInterval(m_xEdges.front(), m_xEdges.back());
     case Qt::YAxis:
         return {m_y0, m_y0 + m_dy * double(m_rows)};
     case Qt::ZAxis:
@@ -33,15 +42,22 @@ QwtInterval GridRasterData::interval(Qt::Axis axis) const
 
 QRectF GridRasterData::pixelHint(const QRectF &) const
 {
-    return {m_x0, m_y0, m_dx, m_dy};
+    // The finest column decides the resolution the spectrogram needs.
+    double dx = 1.0;
+    for (size_t i = 1; i < m_xEdges.size(); ++i)
+        dx = i == 1 ? m_xEdges[1] - m_xEdges[0] : std::min(dx, m_xEdges[i] - m_xEdges[i - 1]);
+    return {m_xEdges.empty() ? 0.0 : m_xEdges.front(), m_y0, dx, m_dy};
 }
 
 double GridRasterData::value(double x, double y) const
 {
-    const double fx = std::floor((x - m_x0) / m_dx), fy = std::floor((y - m_y0) / m_dy);
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < double(m_columns) && fy < double(m_rows)))
+    const double fy = std::floor((y - m_y0) / m_dy);
+    if (m_columns == 0 || !(fy >= 0.0 && fy < double(m_rows)) || !(x >= m_xEdges.front()) ||
+        !(x < m_xEdges.back()))
         return std::numeric_limits<double>::quiet_NaN();
-    return (*m_values)[size_t(fy) * m_columns + size_t(fx)];
+    const auto upper = std::upper_bound(m_xEdges.begin(), m_xEdges.end(), x);
+    const auto column = static_cast<size_t>(upper - m_xEdges.begin()) - 1;
+    return (*m_values)[size_t(fy) * m_columns + column];
 }
 
 QwtInterval GridRasterData::valueRange(bool positiveOnly) const

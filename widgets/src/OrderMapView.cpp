@@ -7,6 +7,7 @@
 #include <QwtLinearScaleEngine>
 #include <QwtLogScaleEngine>
 #include <QwtPlotCurve>
+#include <QwtPlotGrid>
 #include <QwtPlotMarker>
 #include <QwtPlotSpectrogram>
 #include <QwtScaleWidget>
@@ -69,6 +70,7 @@ OrderMapView::OrderMapView(QWidget *parent) : PlotView(parent)
     axisWidget(QwtAxis::YRight)->setColorBarWidth(14);
     if (auto *legend = this->legend())
         legend->hide();
+    grid()->hide(); // the cells are the picture; the order lines give orientation
     rebuild();
 }
 
@@ -125,12 +127,12 @@ void OrderMapView::rebuild()
     setAxisScale(QwtAxis::YRight, range.minValue(), range.maxValue());
 
     const QwtInterval xr = raster->interval(Qt::XAxis), yr = raster->interval(Qt::YAxis);
-    const bool haveGrid = m_data.columns > 0 && m_data.rows > 0;
+    const bool haveGrid = !m_data.speed_rpm.empty() && m_data.rows > 0;
     const double x0 = haveGrid ? xr.minValue() : 0.0, x1 = haveGrid ? xr.maxValue() : 3000.0;
     const double y0 = haveGrid ? yr.minValue() : 0.0, y1 = haveGrid ? yr.maxValue() : 500.0;
     const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
 
-    const QPen orderPen(QColor(255, 255, 255, 200), 1.0, Qt::DashLine);
+    const QPen orderPen(QColor(255, 255, 255, 200), 1.0);
     for (double n : m_data.orders) {
         auto *line = new QwtPlotCurve(tr("Order %1").arg(n));
         line->setItemAttribute(QwtPlotItem::Legend, false);
@@ -236,18 +238,15 @@ QString OrderMapView::dataCsv() const
     QString out = QStringLiteral("speed [r/min],%1,amplitude [%2]\n")
                       .arg(byOrder ? QStringLiteral("order [-]") : QStringLiteral("frequency [Hz]"),
                            m_data.amplitudeUnit);
-    if (!m_data.amplitude || m_data.amplitude->size() < m_data.rows * m_data.columns)
+    const size_t columns = m_data.speed_rpm.size();
+    if (!m_data.amplitude || m_data.amplitude->size() < m_data.rows * columns)
         return out;
-    const double dx = m_data.columns > 1
-                          ? (m_data.speedMax_rpm - m_data.speedMin_rpm) / double(m_data.columns - 1)
-                          : 0.0;
     const double dy = m_data.rows > 1 ? (m_data.yMax - m_data.yMin) / double(m_data.rows - 1) : 0.0;
     for (size_t iy = 0; iy < m_data.rows; ++iy)
-        for (size_t ix = 0; ix < m_data.columns; ++ix)
-            out += QString::number(m_data.speedMin_rpm + dx * double(ix), 'g', 8) +
-                   QLatin1Char(',') + QString::number(m_data.yMin + dy * double(iy), 'g', 8) +
-                   QLatin1Char(',') +
-                   QString::number((*m_data.amplitude)[iy * m_data.columns + ix], 'g', 8) +
+        for (size_t ix = 0; ix < columns; ++ix)
+            out += QString::number(m_data.speed_rpm[ix], 'g', 8) + QLatin1Char(',') +
+                   QString::number(m_data.yMin + dy * double(iy), 'g', 8) + QLatin1Char(',') +
+                   QString::number((*m_data.amplitude)[iy * columns + ix], 'g', 8) +
                    QLatin1Char('\n');
     return out;
 }

@@ -78,6 +78,7 @@ void PlotView::copyScalesFrom(const QwtPlot &other)
         const QwtScaleDiv &div = other.axisScaleDiv(axis);
         setAxisScale(axis, div.lowerBound(), div.upperBound());
     }
+    updateAxes(); // scale divisions valid at once, not only after the next replot
 }
 
 QString PlotView::formatPosition(const QPointF &pos) const

@@ -6,11 +6,14 @@
 #include <QwtInterval>
 #include <QwtRasterData>
 
+#include <vector>
+
 namespace torsion::widgets {
 
-/// Thin QwtRasterData adapter over an OrderMapData grid (shared, not copied): nearest-cell
-/// look-up, so every cell is drawn as a flat rectangle exactly where its speed and frequency
-/// (or order) are. Thread-safe for reading (QwtPlotSpectrogram renders tiles in parallel).
+/// Thin QwtRasterData adapter over an OrderMapData grid (amplitudes shared, not copied):
+/// nearest-cell look-up, so every cell is drawn as a flat rectangle exactly where its speed and
+/// frequency (or order) are; columns may be unevenly spaced (binary search on the cell edges).
+/// Thread-safe for reading (QwtPlotSpectrogram renders tiles in parallel).
 class GridRasterData final : public QwtRasterData
 {
 public:
@@ -28,8 +31,9 @@ public:
 
 private:
     SharedVector m_values;
+    std::vector<double> m_xEdges; ///< columns + 1 cell edges [r/min], ascending
     size_t m_columns = 0, m_rows = 0;
-    double m_x0 = 0.0, m_dx = 1.0, m_y0 = 0.0, m_dy = 1.0;
+    double m_y0 = 0.0, m_dy = 1.0;
     QwtInterval m_valueRange;
 };
 

@@ -31,6 +31,7 @@ public:
     /// Sets the bottom, left and right axis ranges to those of `other` (for print copies).
     void copyScalesFrom(const QwtPlot &other);
 
+    [[nodiscard]] QwtPlotGrid *grid() const { return m_grid; }
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
     [[nodiscard]] QwtPlotPicker *picker() const { return m_picker; }
 

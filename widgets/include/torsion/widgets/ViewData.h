@@ -44,17 +44,18 @@ struct ResonanceMarker
     QString label;
 };
 
-/// A regular grid of amplitude over speed (x) and frequency or order (y), row-major:
-/// value(ix, iy) = amplitude[iy * speed_rpm.size() + ix]. Speeds and y values are equally
-/// spaced cell centres. Non-finite cells are drawn transparent.
+/// A grid of amplitude over engine speed (x, one column per analysis block) and frequency or
+/// order (y, equally spaced rows), row-major: value(ix, iy) = amplitude[iy * columns + ix] with
+/// columns = speed_rpm.size(). Speeds are the column centres, ascending (a run-up's blocks);
+/// a column reaches half-way to its neighbours. Non-finite cells are drawn transparent.
 struct OrderMapData
 {
     enum class YKind { Frequency_Hz, Order };
     QString runName;
     YKind yKind = YKind::Frequency_Hz;
-    double speedMin_rpm = 0.0, speedMax_rpm = 0.0; ///< centres of the first/last column
-    double yMin = 0.0, yMax = 0.0;                 ///< centres of the first/last row
-    size_t columns = 0, rows = 0;
+    std::vector<double> speed_rpm; ///< column centres [r/min], ascending
+    double yMin = 0.0, yMax = 0.0; ///< centres of the first/last row [Hz or order]
+    size_t rows = 0;
     SharedVector amplitude; ///< rows * columns values [amplitudeUnit]
     QString amplitudeUnit = QStringLiteral("rad");
     std::vector<double> orders;                ///< order lines to draw (f = n * speed / 60)

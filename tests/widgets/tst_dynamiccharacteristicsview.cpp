@@ -1,0 +1,113 @@
+// DynamicCharacteristicsView (Figs. 5-8): points and +/- 1 sigma bars where the data says,
+// ill-conditioned points drawn distinctly and explained in the tooltip.
+#include "PlotTestSupport.h"
+
+#include <torsion/widgets/DynamicCharacteristicsView.h>
+#include <torsion/widgets/ViewStyle.h>
+
+#include <QTest>
+#include <QwtPlotIntervalCurve>
+
+using namespace torsion::widgets;
+using torsion::test::closeTo;
+using torsion::test::colourAtData;
+
+namespace {
+
+DynamicPoint point(const QString &ring, double nu, double k, double kSigma, double c,
+                   bool ill = false)
+{
+    DynamicPoint p;
+    p.ring = ring;
+    p.series = ring.endsWith(QLatin1Char('P')) ? QStringLiteral("P") : QStringLiteral("L");
+    p.viscosity_m2_per_s = nu;
+    p.order = 6.0;
+    p.frequency_Hz = 250.0;
+    p.speed_rpm = 2500.0;
+    p.k_Nm_per_rad = k;
+    p.kSigma_Nm_per_rad = kSigma;
+    p.c_Nms_per_rad = c;
+    p.cSigma_Nms_per_rad = 0.05 * c;
+    p.illConditioned = ill;
+    if (ill)
+        p.reason = QStringLiteral("phase lag 1.2 deg: D = 4e-4");
+    return p;
+}
+
+} // namespace
+
+class TestDynamicCharacteristicsView : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { torsion::test::setUpDeterministicRendering(); }
+
+    void pointsBarsAndIllConditioned()
+    {
+        DynamicCharacteristicsData d;
+        d.points = {point(QStringLiteral("No.01-P"), 0.05, 2.0e4, 1.0e3, 1.0e3),
+                    point(QStringLiteral("No.01-P"), 0.10, 2.5e4, 1.0e3, 1.5e3),
+                    point(QStringLiteral("No.01-P"), 0.30, 3.0e4, 1.5e3, 2.0e3, true),
+                    point(QStringLiteral("No.03-L"), 0.10, 2.8e4, 0.5e3, 1.2e3)};
+        DynamicCharacteristicsView view;
+        view.setData(d);
+        view.setQuantity(DynamicCharacteristicsView::Quantity::Stiffness);
+        view.setAbscissa(DynamicCharacteristicsView::Abscissa::Viscosity);
+        view.setAxisScale(QwtAxis::XBottom, 0.0, 0.35);
+        view.setAxisScale(QwtAxis::YLeft, 1.5e4, 3.5e4);
+        const QImage img = torsion::test::renderCanvas(view);
+        const QColor ringP = style::seriesColour(0), ringL = style::seriesColour(1);
+
+        QVERIFY(colourAtData(view, img, 0.05, 2.0e4, 2, closeTo(ringP)));
+        QVERIFY(colourAtData(view, img, 0.10, 2.5e4, 2, closeTo(ringP)));
+        QVERIFY(colourAtData(view, img, 0.10, 2.8e4, 2, closeTo(ringL)));
+        // Error bar: the vertical line at 0.8 sigma above and below, the cap at 1 sigma.
+        QVERIFY(colourAtData(view, img, 0.05, 2.0e4 + 0.8e3, 1, closeTo(ringP)));
+        QVERIFY(colourAtData(view, img, 0.05, 2.0e4 - 0.8e3, 1, closeTo(ringP)));
+        QVERIFY(!colourAtData(view, img, 0.05, 2.0e4 + 1.6e3, 2, closeTo(ringP)));
+        // The ill-conditioned point is a red cross, not a ring-coloured dot.
+        const QColor red = style::illConditionedColour();
+        QVERIFY(colourAtData(view, img, 0.30, 3.0e4, 2, closeTo(red)));
+        QVERIFY(!colourAtData(view, img, 0.30, 3.0e4, 2, closeTo(ringP, 20)));
+
+        // Tooltip explains the ill-conditioning at that point, plain values elsewhere.
+        const QPoint ill(int(view.canvasMap(QwtAxis::XBottom).transform(0.30)),
+                         int(view.canvasMap(QwtAxis::YLeft).transform(3.0e4)));
+        const QString tip = view.toolTipAt(ill + QPoint(2, 1));
+        QVERIFY2(tip.contains(QStringLiteral("Ill-conditioned")), qPrintable(tip));
+        QVERIFY(tip.contains(QStringLiteral("D = 4e-4")));
+        const QPoint good(int(view.canvasMap(QwtAxis::XBottom).transform(0.10)),
+                          int(view.canvasMap(QwtAxis::YLeft).transform(2.8e4)));
+        const QString goodTip = view.toolTipAt(good);
+        QVERIFY(goodTip.contains(QStringLiteral("No.03-L")));
+        QVERIFY(!goodTip.contains(QStringLiteral("Ill-conditioned")));
+        QVERIFY(view.toolTipAt(QPoint(2, 2)).isEmpty());
+    }
+
+    void dampingAgainstFrequencyAndFilters()
+    {
+        DynamicCharacteristicsData d;
+        DynamicPoint a = point(QStringLiteral("No.03-L"), 0.1, 2.0e4, 1e3, 1.4e3);
+        a.frequency_Hz = 210.0;
+        DynamicPoint b = point(QStringLiteral("No.01-P"), 0.1, 2.0e4, 1e3, 1.8e3);
+        b.frequency_Hz = 260.0;
+        d.points = {a, b};
+        DynamicCharacteristicsView view;
+        view.setData(d);
+        view.setQuantity(DynamicCharacteristicsView::Quantity::Damping);
+        view.setAbscissa(DynamicCharacteristicsView::Abscissa::Frequency);
+        QVERIFY(view.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("N m s/rad")));
+        QCOMPARE(view.position(a), QPointF(210.0, 1.4e3));
+        view.setRingFilter({QStringLiteral("No.03-L")});
+        QCOMPARE(view.visiblePoints().size(), size_t(1));
+        view.setRingFilter({});
+        view.setSeriesFilter(QStringLiteral("P"));
+        QCOMPARE(view.visiblePoints().size(), size_t(1));
+        QCOMPARE(view.visiblePoints().front()->ring, QStringLiteral("No.01-P"));
+        QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size(), 1);
+    }
+};
+
+QTEST_MAIN(TestDynamicCharacteristicsView)
+#include "tst_dynamiccharacteristicsview.moc"
