@@ -33,6 +33,8 @@ torsion_add_test(tst_buildinfo SOURCES core/tst_buildinfo.cpp LIBS torsion::core
 torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- io ---------------------------------------------------------------------------------------
+torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
+torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
 
 # --- signal -----------------------------------------------------------------------------------
 
@@ -41,6 +43,14 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- crankshaft -------------------------------------------------------------------------------
 
 # --- campaign ---------------------------------------------------------------------------------
+torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
+torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion::core)
+torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
+    TIMEOUT 300)
+torsion_add_test(tst_campaigncli SOURCES core/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_campaigncli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- cli --------------------------------------------------------------------------------------
 
