@@ -1,14 +1,54 @@
 # torsionbench (GUI) and torsionbench-cli (QtCore only: links no GUI module).
 
 # The window and its parts live in a library so that the GUI tests drive the same code.
-add_library(torsion_app STATIC
+set(TORSION_APP_SOURCES
+    gui/BackgroundTask.cpp
+    gui/BackgroundTask.h
+    gui/BrowserDock.cpp
+    gui/BrowserDock.h
+    gui/CampaignDocument.cpp
+    gui/CampaignDocument.h
+    gui/Commands.cpp
+    gui/Commands.h
+    gui/CoreAdapters.cpp
+    gui/CoreAdapters.h
+    gui/HeadlessExport.cpp
+    gui/HeadlessExport.h
+    gui/LogDock.cpp
+    gui/LogDock.h
     gui/MainWindow.cpp
     gui/MainWindow.h
+    gui/ModelDock.cpp
+    gui/ModelDock.h
+    gui/PlotArea.cpp
+    gui/PlotArea.h
+    gui/PropertiesDock.cpp
+    gui/PropertiesDock.h
+    gui/Settings.cpp
+    gui/Settings.h
+    gui/SettingsDock.cpp
+    gui/SettingsDock.h
+    gui/Translations.cpp
+    gui/Translations.h
 )
+add_library(torsion_app STATIC ${TORSION_APP_SOURCES})
 add_library(torsion::app ALIAS torsion_app)
 target_include_directories(torsion_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/gui")
 target_link_libraries(torsion_app PUBLIC torsion::widgets torsion::core PRIVATE torsion::options)
 set_target_properties(torsion_app PROPERTIES AUTOMOC ON)
+
+# Translations: the .ts files are sources (update them with the target
+# `torsion_app_lupdate`); the .qm files are build outputs embedded under ":/i18n".
+# lupdate reads the app and the widgets sources, where the user-visible strings are.
+get_target_property(_widgets_sources torsion_widgets SOURCES)
+list(TRANSFORM _widgets_sources PREPEND "${PROJECT_SOURCE_DIR}/widgets/")
+qt_add_translations(torsion_app
+    TS_FILES
+        "${PROJECT_SOURCE_DIR}/translations/torsionbench_en.ts"
+        "${PROJECT_SOURCE_DIR}/translations/torsionbench_ja.ts"
+    SOURCES ${TORSION_APP_SOURCES} gui/main.cpp ${_widgets_sources}
+    RESOURCE_PREFIX "/i18n"
+    LUPDATE_OPTIONS -no-obsolete -locations none)
 
 add_executable(torsionbench gui/main.cpp)
 target_link_libraries(torsionbench PRIVATE torsion::app torsion::options)

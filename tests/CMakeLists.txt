@@ -61,4 +61,13 @@ foreach(_view waveformview orderspectrumview ordermapview curveviews dynamicchar
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
         LIBS torsion::widgets GUI)
 endforeach()
-torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp LIBS torsion::app GUI)
+torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_commands SOURCES app/tst_commands.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI)
+torsion_add_test(tst_settings SOURCES app/tst_settings.cpp LIBS torsion::app GUI)
+torsion_add_test(tst_translations SOURCES app/tst_translations.cpp LIBS torsion::app GUI)
+torsion_add_test(tst_headlessexport SOURCES app/tst_headlessexport.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+target_compile_definitions(tst_headlessexport PRIVATE TORSION_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(tst_headlessexport torsionbench)

@@ -1,30 +1,603 @@
 #include "MainWindow.h"
 
-#include <torsion/widgets/PlotView.h>
+#include "BackgroundTask.h"
+#include "BrowserDock.h"
+#include "CampaignDocument.h"
+#include "LogDock.h"
+#include "ModelDock.h"
+#include "PlotArea.h"
+#include "PropertiesDock.h"
+#include "Settings.h"
+#include "SettingsDock.h"
 
+#include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/core/Error.h>
+#include <torsion/widgets/Figure.h>
+#include <torsion/widgets/FigureExporter.h>
+#include <torsion/widgets/ModelView.h>
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QStandardPaths>
 #include <QStatusBar>
-#include <QTabWidget>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include <atomic>
 
 namespace torsion::app {
 
-MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
-{
-    setWindowTitle(tr("TorsionBench"));
-    auto *tabs = new QTabWidget(this);
-    tabs->setObjectName(QStringLiteral("plotTabs"));
-    auto *plot = new widgets::PlotView(tabs);
-    plot->setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude [rad]"));
-    connect(plot, &widgets::PlotView::pointerTextChanged, statusBar(),
-            [this](const QString &t) { statusBar()->showMessage(t); });
-    tabs->addTab(plot, tr("Amplitude curves"));
-    setCentralWidget(tabs);
+namespace {
 
-    auto *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-    resize(1200, 800);
+/// Per-run view settings from the campaign's: every half order up to 12 for spectra and maps.
+core::RunAnalysisSettings runViewSettings(const core::CampaignAnalysisSettings &c)
+{
+    core::RunAnalysisSettings s;
+    for (int i = 1; i <= 24; ++i)
+        s.orders.push_back(0.5 * i);
+    s.blockRevolutions = c.blockRevolutions;
+    s.overlap = c.overlap;
+    s.computeOrderMap = true;
+    return s;
+}
+
+QString demoDirectory()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath(QStringLiteral("demo"));
+}
+
+} // namespace
+
+MainWindow::MainWindow(Settings &settings, QWidget *parent)
+    : QMainWindow(parent), m_settings(settings)
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+    m_document = new CampaignDocument(this);
+    m_plots = new PlotArea(this);
+    setCentralWidget(m_plots);
+
+    m_browser = new BrowserDock(m_document, this);
+    m_properties = new PropertiesDock(m_document, this);
+    m_settingsDock = new SettingsDock(this);
+    m_modelDock = new ModelDock(m_document, this);
+    m_log = new LogDock(this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_browser);
+    addDockWidget(Qt::LeftDockWidgetArea, m_properties);
+    addDockWidget(Qt::RightDockWidgetArea, m_settingsDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_modelDock);
+    addDockWidget(Qt::BottomDockWidgetArea, m_log);
+    tabifyDockWidget(m_settingsDock, m_modelDock);
+    m_settingsDock->raise();
+
+    m_demoTask = new BackgroundTask(this);
+    m_campaignTask = new BackgroundTask(this);
+    m_runTask = new BackgroundTask(this);
+
+    m_pointer = new QLabel;
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 1000);
+    m_progress->setMaximumWidth(220);
+    m_progress->setTextVisible(true);
+    m_cancel = new QToolButton;
+    m_cancel->setObjectName(QStringLiteral("cancelButton"));
+    m_cancel->setText(tr("Cancel"));
+    m_cancel->setToolTip(tr("Stop the running analysis"));
+    statusBar()->addWidget(m_pointer, 1);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancel);
+    setBusy(false);
+    connect(m_cancel, &QToolButton::clicked, this, &MainWindow::cancelAnalysis);
+    connect(m_plots, &PlotArea::pointerTextChanged, m_pointer, &QLabel::setText);
+    connect(m_modelDock->modelView(), &widgets::ModelView::pointerTextChanged, m_pointer,
+            &QLabel::setText);
+
+    createMenus();
+    m_settingsDock->setLogColourScale(m_settings.logColourScale());
+    m_plots->setLogColourScale(m_settings.logColourScale());
+    connect(m_settingsDock, &SettingsDock::logColourScaleChanged, this, [this](bool log) {
+        m_settings.setLogColourScale(log);
+        m_plots->setLogColourScale(log);
+    });
+    connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
+
+    connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
+    connect(m_document, &CampaignDocument::modelChanged, this, &MainWindow::updateOverlay);
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
+            [this](bool clean) { setWindowModified(!clean); });
+    connect(m_document, &CampaignDocument::campaignOpened, this, &MainWindow::updateTitle);
+
+    // --- background tasks report on the GUI thread
+    connect(m_demoTask, &BackgroundTask::progressChanged, this,
+            [this](double f, const QString &text) {
+                m_progress->setValue(int(1000 * f));
+                m_progress->setFormat(text);
+            });
+    connect(m_demoTask, &BackgroundTask::finished, this, [this](const std::any &result) {
+        setBusy(false);
+        const QString path = std::any_cast<QString>(result);
+        m_log->append(LogDock::Level::Info, tr("Demo campaign ready: %1").arg(path));
+        openFile(path);
+    });
+    connect(m_demoTask, &BackgroundTask::failed, this, [this](const QString &message) {
+        setBusy(false);
+        m_log->append(LogDock::Level::Error,
+                      tr("Cannot create the demo campaign: %1").arg(message));
+    });
+    connect(m_demoTask, &BackgroundTask::cancelled, this, [this] {
+        setBusy(false);
+        m_log->append(LogDock::Level::Warning, tr("Demo generation cancelled"));
+    });
+
+    connect(m_campaignTask, &BackgroundTask::progressChanged, this,
+            [this](double f, const QString &item) {
+                m_progress->setValue(int(1000 * f));
+                m_progress->setFormat(tr("Analysing %p %"));
+                if (!item.isEmpty())
+                    m_browser->setRunStatus(item, tr("analysed"));
+            });
+    connect(m_campaignTask, &BackgroundTask::finished, this, [this](const std::any &result) {
+        setBusy(false);
+        m_settingsDock->setAnalysisRunning(false);
+        auto r = std::any_cast<std::shared_ptr<const core::CampaignResult>>(result);
+        int failed = 0;
+        for (const core::CampaignRunResult &run : r->runs)
+            if (!run.ok) {
+                ++failed;
+                m_log->append(LogDock::Level::Error,
+                              tr("%1: %2").arg(QString::fromStdString(run.run.path),
+                                               QString::fromStdString(run.error)));
+            }
+        m_log->append(LogDock::Level::Info, tr("Campaign analysed: %1 runs in %2 s, %3 failed")
+                                                .arg(r->runs.size())
+                                                .arg(r->elapsed_s, 0, 'f', 1)
+                                                .arg(failed));
+        m_document->setResult(r);
+        m_plots->setCampaignResult(r);
+        emit analysisFinished(true);
+    });
+    connect(m_campaignTask, &BackgroundTask::failed, this, [this](const QString &message) {
+        setBusy(false);
+        m_settingsDock->setAnalysisRunning(false);
+        m_log->append(LogDock::Level::Error, tr("Campaign analysis failed: %1").arg(message));
+        emit analysisFinished(false);
+    });
+    connect(m_campaignTask, &BackgroundTask::cancelled, this, [this] {
+        setBusy(false);
+        m_settingsDock->setAnalysisRunning(false);
+        m_log->append(LogDock::Level::Warning, tr("Campaign analysis cancelled"));
+        emit analysisFinished(false);
+    });
+
+    connect(m_runTask, &BackgroundTask::finished, this, [this](const std::any &result) {
+        auto views = std::any_cast<std::shared_ptr<const RunViews>>(result);
+        for (const QString &w : views->warnings)
+            m_log->append(LogDock::Level::Warning, w);
+        m_plots->setRunViews(views);
+        emit runShown(m_pendingRun);
+    });
+    connect(m_runTask, &BackgroundTask::failed, this, [this](const QString &message) {
+        m_log->append(LogDock::Level::Error, message);
+        statusBar()->showMessage(message, 8000);
+    });
+
+    resize(1500, 950);
+    restoreGeometry(m_settings.windowGeometry());
+    restoreState(m_settings.windowState());
+    updateTitle();
 }
 
 MainWindow::~MainWindow() = default;
+
+void MainWindow::createMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open campaign or run..."), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open campaign or run"), QFileInfo(m_document->path()).absolutePath(),
+            tr("Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;"
+               "Run files (*.csv *.mat);;All files (*)"));
+        if (!path.isEmpty())
+            openFile(path);
+    });
+    file->addAction(tr("Open &demo campaign"), this, &MainWindow::openDemo);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    updateRecentMenu();
+    file->addAction(tr("Save campaign &as..."), QKeySequence::SaveAs, this,
+                    &MainWindow::saveCampaignAs);
+    file->addSeparator();
+    file->addAction(tr("&Export figure..."), QKeySequence(tr("Ctrl+E")), this,
+                    &MainWindow::exportCurrentFigure);
+    file->addAction(tr("Export figure &data (CSV)..."), this, &MainWindow::exportCurrentData);
+    file->addAction(tr("Export &all figures..."), this, &MainWindow::exportAllFigures);
+    file->addAction(tr("&Copy figure"), QKeySequence::Copy, this, &MainWindow::copyCurrentFigure);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    QAction *undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction *redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu *analysis = menuBar()->addMenu(tr("&Analysis"));
+    analysis->addAction(tr("&Analyse campaign"), QKeySequence(tr("F5")), this,
+                        &MainWindow::analyseCampaign);
+    analysis->addAction(tr("&Cancel"), QKeySequence(tr("Esc")), this, &MainWindow::cancelAnalysis);
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget *d :
+         {static_cast<QDockWidget *>(m_browser), static_cast<QDockWidget *>(m_properties),
+          static_cast<QDockWidget *>(m_settingsDock), static_cast<QDockWidget *>(m_modelDock),
+          static_cast<QDockWidget *>(m_log)})
+        view->addAction(d->toggleViewAction());
+
+    QMenu *settings = menuBar()->addMenu(tr("&Settings"));
+    QMenu *language = settings->addMenu(tr("&Language"));
+    auto *group = new QActionGroup(this);
+    for (const auto &[code, name] : {std::pair{QString(), tr("System default")},
+                                     std::pair{QStringLiteral("en"), QStringLiteral("English")},
+                                     std::pair{QStringLiteral("ja"), QStringLiteral("日本語")}}) {
+        QAction *a = language->addAction(name);
+        a->setCheckable(true);
+        a->setChecked(m_settings.language() == code);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, c = code] {
+            m_settings.setLanguage(c);
+            QMessageBox::information(this, tr("Language"),
+                                     tr("The language changes when TorsionBench is restarted."));
+        });
+    }
+    QMenu *exportSize = settings->addMenu(tr("Figure &size"));
+    auto *sizes = new QActionGroup(this);
+    for (const auto &[preset, name] :
+         {std::pair{widgets::ExportOptions::SizePreset::SingleColumn, tr("Single column (90 mm)")},
+          std::pair{widgets::ExportOptions::SizePreset::DoubleColumn,
+                    tr("Double column (190 mm)")}}) {
+        QAction *a = exportSize->addAction(name);
+        a->setCheckable(true);
+        const widgets::ExportOptions p =
+            widgets::ExportOptions::preset(preset, QStringLiteral("png"));
+        a->setChecked(std::abs(m_settings.lastExportOptions().size_mm.width() - p.size_mm.width()) <
+                      0.5);
+        sizes->addAction(a);
+        connect(a, &QAction::triggered, this, [this, preset] {
+            widgets::ExportOptions o = m_settings.lastExportOptions();
+            const widgets::ExportOptions sized =
+                widgets::ExportOptions::preset(preset, o.format, o.dpi);
+            o.size_mm = sized.size_mm;
+            o.fontSize_pt = sized.fontSize_pt;
+            m_settings.setLastExportOptions(o);
+        });
+    }
+    settings->addAction(tr("Figure &resolution..."), this, [this] {
+        widgets::ExportOptions o = m_settings.lastExportOptions();
+        bool ok = false;
+        const int dpi = QInputDialog::getInt(this, tr("Figure resolution"),
+                                             tr("PNG resolution [dpi]:"), o.dpi, 72, 1200, 1, &ok);
+        if (ok) {
+            o.dpi = dpi;
+            m_settings.setLastExportOptions(o);
+        }
+    });
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About TorsionBench"), this, [this] {
+        QMessageBox::about(
+            this, tr("About TorsionBench"),
+            tr("<b>TorsionBench %1</b><p>Torsional-vibration workbench for viscous crankshaft "
+               "dampers measured by the two-point method.</p><p>The demo campaign is synthetic "
+               "data generated from the paper's test matrix (Kodama &amp; Honda 2018).</p>")
+                .arg(QApplication::applicationVersion()));
+    });
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = m_settings.recentFiles();
+    for (const QString &f : files)
+        m_recentMenu->addAction(QDir::toNativeSeparators(f), this, [this, f] { openFile(f); });
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_document->isOpen() ? QString::fromStdString(m_document->campaign().name)
+                                              : tr("no campaign");
+    QString synthetic;
+    if (m_document->campaign().synthetic)
+        synthetic = tr(" (synthetic demo data)");
+    setWindowTitle(tr("%1%2[*] - TorsionBench").arg(name, synthetic));
+}
+
+void MainWindow::startUp()
+{
+    const QString last = m_settings.lastCampaign();
+    if (!last.isEmpty() && QFileInfo::exists(last) && openFile(last))
+        return;
+    openDemo();
+}
+
+void MainWindow::openDemo()
+{
+    const QString dir = demoDirectory();
+    setBusy(true, tr("Preparing the demo campaign..."));
+    m_log->append(LogDock::Level::Info, tr("Opening the demo campaign in %1").arg(dir));
+    m_demoTask->start([dir](std::stop_token stop, const BackgroundTask::Progress &progress) {
+        std::atomic<bool> cancel{false};
+        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+        const QString path = core::ensureDemoCampaign(
+            dir,
+            [&progress](int done, int total, const std::string &item) {
+                progress(
+                    total > 0 ? double(done) / total : 0.0,
+                    QCoreApplication::translate("torsion::app::MainWindow", "Generating demo %1/%2")
+                            .arg(done)
+                            .arg(total) +
+                        QStringLiteral(" ") + QString::fromStdString(item));
+            },
+            &cancel);
+        if (path.isEmpty())
+            return std::any();
+        return std::any(path);
+    });
+}
+
+bool MainWindow::openFile(const QString &path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    try {
+        if (suffix == QLatin1String("json"))
+            m_document->openCampaign(path);
+        else
+            m_document->openRun(path);
+    } catch (const std::exception &e) {
+        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
+        if (isVisible())
+            QMessageBox::warning(this, tr("Cannot open file"), QString::fromUtf8(e.what()));
+        return false;
+    }
+    m_settings.addRecentFile(QFileInfo(path).absoluteFilePath());
+    if (suffix == QLatin1String("json"))
+        m_settings.setLastCampaign(QFileInfo(path).absoluteFilePath());
+    updateRecentMenu();
+    m_settingsDock->setSettings(m_document->campaign().analysis);
+    m_plots->setCampaignResult(nullptr);
+    m_log->append(LogDock::Level::Info,
+                  tr("Opened %1 (%2 runs)").arg(path).arg(m_document->runCount()));
+    emit campaignShown();
+    if (m_document->runCount() > 0)
+        selectRun(0);
+    if (suffix == QLatin1String("json"))
+        analyseCampaign();
+    return true;
+}
+
+void MainWindow::updateOverlay()
+{
+    try {
+        const std::vector<double> orders{3.0, 4.5, 6.0, 7.5, 9.0, 12.0};
+        m_overlay = campbellOverlay(m_document->model(), orders, 1000.0, 3000.0);
+    } catch (const std::exception &e) {
+        m_overlay = {};
+        m_log->append(LogDock::Level::Warning,
+                      tr("No model lines in the Campbell diagram: %1").arg(e.what()));
+    }
+}
+
+void MainWindow::selectRun(int row)
+{
+    m_browser->selectRun(row);
+}
+
+void MainWindow::showRun(int row)
+{
+    m_properties->setRun(row);
+    if (row < 0 || row >= m_document->runCount())
+        return;
+    m_pendingRun = row;
+    const QString path = m_document->runPath(row);
+    const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
+    const CampbellOverlay overlay = m_overlay;
+    m_runTask->start([path, settings, overlay](std::stop_token stop,
+                                               const BackgroundTask::Progress &) {
+        core::AnalysisControl control;
+        control.stop = stop;
+        return std::any(
+            std::make_shared<const RunViews>(analyseRunForViews(path, settings, overlay, control)));
+    });
+}
+
+void MainWindow::analyseCampaign()
+{
+    if (!m_document->isOpen() ||
+        QFileInfo(m_document->path()).suffix().toLower() != QLatin1String("json")) {
+        statusBar()->showMessage(tr("Open a campaign to analyse it"), 5000);
+        return;
+    }
+    m_document->setAnalysisSettings(m_settingsDock->settings());
+    const core::Campaign campaign = m_document->campaign();
+    const QString path = m_document->path();
+    setBusy(true, tr("Analysing..."));
+    m_settingsDock->setAnalysisRunning(true);
+    m_campaignTask->start([campaign, path](std::stop_token stop,
+                                           const BackgroundTask::Progress &progress) {
+        std::atomic<bool> cancel{false};
+        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+        core::CampaignAnalysisControl control;
+        control.cancel = &cancel;
+        control.progress = [&progress](int done, int total, const std::string &item) {
+            progress(total > 0 ? double(done) / total : 0.0, QString::fromStdString(item));
+        };
+        auto result =
+            std::make_shared<core::CampaignResult>(core::analyseCampaign(campaign, path, control));
+        if (result->cancelled)
+            return std::any();
+        return std::any(std::shared_ptr<const core::CampaignResult>(std::move(result)));
+    });
+}
+
+void MainWindow::cancelAnalysis()
+{
+    m_campaignTask->cancel();
+    m_demoTask->cancel();
+}
+
+bool MainWindow::isAnalysing() const
+{
+    return m_campaignTask->isRunning();
+}
+
+void MainWindow::setBusy(bool busy, const QString &text)
+{
+    m_progress->setVisible(busy);
+    m_cancel->setVisible(busy);
+    m_progress->setValue(0);
+    m_progress->setFormat(text.isEmpty() ? QStringLiteral("%p %") : text);
+}
+
+void MainWindow::exportCurrentFigure()
+{
+    widgets::Figure *figure = m_plots->currentFigure();
+    if (!figure)
+        return;
+    widgets::ExportOptions options = m_settings.lastExportOptions();
+    const QString suggested =
+        QDir(m_settings.lastExportDirectory())
+            .filePath(m_plots->currentFigureName() + QLatin1Char('.') + options.format);
+    QString selected;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export figure"), suggested,
+        tr("PNG image (*.png);;SVG vector image (*.svg);;PDF document (*.pdf)"), &selected);
+    if (path.isEmpty())
+        return;
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    options.format = widgets::ExportOptions::supportedFormats().contains(suffix)
+                         ? suffix
+                         : (selected.contains(QLatin1String("svg"))   ? QStringLiteral("svg")
+                            : selected.contains(QLatin1String("pdf")) ? QStringLiteral("pdf")
+                                                                      : QStringLiteral("png"));
+    try {
+        widgets::FigureExporter::exportFigure(*figure, path, options);
+        m_settings.setLastExportOptions(options);
+        m_settings.setLastExportDirectory(QFileInfo(path).absolutePath());
+        m_log->append(LogDock::Level::Info, tr("Exported %1").arg(path));
+    } catch (const std::exception &e) {
+        QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::exportCurrentData()
+{
+    widgets::Figure *figure = m_plots->currentFigure();
+    if (!figure)
+        return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export figure data"),
+        QDir(m_settings.lastExportDirectory()).filePath(m_plots->currentFigureName() + ".csv"),
+        tr("CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    try {
+        widgets::FigureExporter::exportCsv(*figure, path);
+        m_log->append(LogDock::Level::Info, tr("Exported %1").arg(path));
+    } catch (const std::exception &e) {
+        QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::exportAllFigures()
+{
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export all figures to"),
+                                                          m_settings.lastExportDirectory());
+    if (dir.isEmpty())
+        return;
+    const widgets::ExportOptions options = m_settings.lastExportOptions();
+    int written = 0;
+    for (const PlotArea::FigureEntry &e : m_plots->figures()) {
+        try {
+            widgets::FigureExporter::exportFigure(*e.figure, QDir(dir).filePath(e.name), options);
+            ++written;
+        } catch (const std::exception &ex) {
+            m_log->append(LogDock::Level::Error, QString::fromUtf8(ex.what()));
+        }
+    }
+    m_settings.setLastExportDirectory(dir);
+    m_log->append(LogDock::Level::Info, tr("Exported %1 figures to %2").arg(written).arg(dir));
+}
+
+void MainWindow::copyCurrentFigure()
+{
+    if (widgets::Figure *figure = m_plots->currentFigure()) {
+        widgets::FigureExporter::copyToClipboard(*figure, m_settings.lastExportOptions());
+        statusBar()->showMessage(tr("Figure copied to the clipboard (image and CSV data)"), 4000);
+    }
+}
+
+void MainWindow::saveCampaignAs()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save campaign"), m_document->path(),
+                                                      tr("Campaign files (*.json)"));
+    if (path.isEmpty())
+        return;
+    try {
+        m_document->save(path);
+        m_settings.addRecentFile(path);
+        m_settings.setLastCampaign(path);
+        updateRecentMenu();
+    } catch (const std::exception &e) {
+        QMessageBox::warning(this, tr("Cannot save"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (isWindowModified() && isVisible()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved changes"), tr("The campaign has unsaved changes. Close anyway?"),
+            QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+        if (answer != QMessageBox::Discard) {
+            event->ignore();
+            return;
+        }
+    }
+    m_campaignTask->cancel();
+    m_demoTask->cancel();
+    m_settings.setWindowGeometry(saveGeometry());
+    m_settings.setWindowState(saveState());
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    for (const QUrl &url : event->mimeData()->urls())
+        if (url.isLocalFile()) {
+            openFile(url.toLocalFile());
+            break; // one document at a time
+        }
+    event->acceptProposedAction();
+}
 
 } // namespace torsion::app

@@ -1,25 +1,110 @@
-// Smoke test: the main window constructs, shows, has its plot area, and closes.
-#include "MainWindow.h"
+// MainWindow: first start opens the demo campaign, selecting a run updates the views, the
+// campaign analysis fills Figs. 3-8 and can be cancelled, files open from the recent list.
+#include "AppTestSupport.h"
 
-#include <QApplication>
-#include <QTabWidget>
+#include "BrowserDock.h"
+#include "CampaignDocument.h"
+#include "MainWindow.h"
+#include "PlotArea.h"
+#include "Settings.h"
+
+#include <torsion/widgets/AmplitudeCurveView.h>
+#include <torsion/widgets/WaveformView.h>
+
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTreeView>
+#include <QwtPlotCurve>
+
+using namespace torsion;
 
 class TestMainWindow : public QObject
 {
     Q_OBJECT
 
+private:
+    QTemporaryDir m_dir;
+    QString m_campaign;
+
 private slots:
-    void constructsShowsAndCloses()
+    void initTestCase()
     {
-        torsion::app::MainWindow window;
+        QStandardPaths::setTestModeEnabled(true);
+        QApplication::setStyle(QStringLiteral("Fusion"));
+        QVERIFY(m_dir.isValid());
+        m_campaign = test::writeSmallCampaign(m_dir.filePath(QStringLiteral("small")));
+        QVERIFY(!m_campaign.isEmpty());
+    }
+
+    void openingSelectsARunAndFillsTheViews()
+    {
+        app::Settings settings(m_dir.filePath(QStringLiteral("a.ini")));
+        app::MainWindow window(settings);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        auto *tabs = window.findChild<QTabWidget *>(QStringLiteral("plotTabs"));
-        QVERIFY(tabs);
-        QVERIFY(tabs->count() >= 1);
-        QVERIFY(window.close());
-        QVERIFY(!window.isVisible());
+        QSignalSpy shown(&window, &app::MainWindow::campaignShown);
+        QSignalSpy runShown(&window, &app::MainWindow::runShown);
+        QSignalSpy analysed(&window, &app::MainWindow::analysisFinished);
+        QVERIFY(window.openFile(m_campaign));
+        QCOMPARE(shown.count(), 1);
+        QCOMPARE(window.document()->runCount(), 2);
+        QVERIFY(runShown.wait(30000));
+        QCOMPARE(runShown.takeFirst().at(0).toInt(), 0);
+        const auto *wave = window.plotArea()->waveformView();
+        QVERIFY(wave->casingCurve()->dataSize() > 1000);
+
+        // Selecting the other run in the browser updates the views to that run.
+        QSignalSpy viewsShown(window.plotArea(), &app::PlotArea::runViewsShown);
+        window.selectRun(1);
+        QVERIFY(runShown.wait(30000));
+        QCOMPARE(runShown.takeFirst().at(0).toInt(), 1);
+        QVERIFY(!viewsShown.isEmpty());
+        QVERIFY(viewsShown.last().at(0).toString().contains(QStringLiteral("No.03-L")));
+
+        // The analysis started on opening fills the amplitude figures.
+        QVERIFY(analysed.count() > 0 || analysed.wait(120000));
+        QCOMPARE(analysed.takeFirst().at(0).toBool(), true);
+        QVERIFY(window.document()->result());
+        QVERIFY(!window.plotArea()->amplitudeView(false)->visibleCurves().empty());
+        QCOMPARE(settings.recentFiles().value(0), QFileInfo(m_campaign).absoluteFilePath());
+    }
+
+    void longAnalysisCanBeCancelled()
+    {
+        app::Settings settings(m_dir.filePath(QStringLiteral("b.ini")));
+        app::MainWindow window(settings);
+        QSignalSpy analysed(&window, &app::MainWindow::analysisFinished);
+        QVERIFY(window.openFile(m_campaign)); // starts the analysis
+        QVERIFY(window.isAnalysing());
+        window.cancelAnalysis();
+        QVERIFY(analysed.wait(60000));
+        QCOMPARE(analysed.takeFirst().at(0).toBool(), false);
+        QVERIFY(!window.isAnalysing());
+        QVERIFY(!window.document()->result());
+    }
+
+    void firstStartOpensTheDemo()
+    {
+        // The demo lives in the (test-mode) app data folder; generate it small beforehand so
+        // the test stays fast: ensureDemoCampaign keeps an existing, complete demo.
+        const QString demoDir =
+            QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                .filePath(QStringLiteral("demo"));
+        QDir(demoDir).removeRecursively();
+        QVERIFY(!test::writeSmallCampaign(demoDir).isEmpty());
+        QVERIFY(QFile::exists(QDir(demoDir).filePath(core::demoCampaignFileName())));
+        app::Settings settings(m_dir.filePath(QStringLiteral("c.ini")));
+        QVERIFY(settings.lastCampaign().isEmpty());
+        app::MainWindow window(settings);
+        QSignalSpy shown(&window, &app::MainWindow::campaignShown);
+        window.startUp();
+        QVERIFY(shown.wait(120000));
+        QVERIFY(window.document()->path().startsWith(demoDir));
+        QVERIFY(window.document()->campaign().synthetic);
+        QVERIFY(window.windowTitle().contains(QStringLiteral("synthetic")));
+        window.cancelAnalysis();
     }
 };
 

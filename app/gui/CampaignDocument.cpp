@@ -1,0 +1,170 @@
+#include "CampaignDocument.h"
+
+#include <torsion/core/crankshaft/ModelFile.h>
+#include <torsion/core/damper/DamperCatalogue.h>
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunFile.h>
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace torsion::app {
+
+CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent) {}
+
+CampaignDocument::~CampaignDocument() = default;
+
+namespace {
+
+core::CrankshaftModel modelOf(const core::Campaign &campaign, const QString &campaignPath)
+{
+    const QString model = QString::fromStdString(campaign.model);
+    if (model.isEmpty() || model == QLatin1String("default"))
+        return core::defaultCrankshaftModel();
+    return core::loadModel(QFileInfo(campaignPath).dir().absoluteFilePath(model));
+}
+
+} // namespace
+
+void CampaignDocument::openCampaign(const QString &path)
+{
+    core::Campaign campaign = core::loadCampaign(path);
+    core::CrankshaftModel model = modelOf(campaign, path);
+    m_campaign = std::move(campaign);
+    m_model = std::move(model);
+    m_path = QFileInfo(path).absoluteFilePath();
+    m_result.reset();
+    m_undo.clear();
+    emit campaignOpened();
+    emit modelChanged();
+    emit resultChanged();
+}
+
+void CampaignDocument::openRun(const QString &path)
+{
+    const core::Run run = core::loadRun(path); // validates the file before anything changes
+    core::Campaign c;
+    c.name = QFileInfo(path).fileName().toStdString();
+    core::CampaignRun r;
+    r.path = QFileInfo(path).absoluteFilePath().toStdString();
+    r.ring = run.metadata.ring().value_or(std::string());
+    r.fluid = run.metadata.fluid().value_or(std::string());
+    if (const core::RingSpec *spec = core::DamperCatalogue::builtIn().findRing(r.ring))
+        r.series = spec->series;
+    c.runs.push_back(r);
+    m_campaign = std::move(c);
+    m_model = core::defaultCrankshaftModel();
+    m_path = QFileInfo(path).absoluteFilePath();
+    m_result.reset();
+    m_undo.clear();
+    emit campaignOpened();
+    emit modelChanged();
+    emit resultChanged();
+}
+
+void CampaignDocument::save(const QString &path)
+{
+    core::saveCampaign(m_campaign, path);
+    m_path = QFileInfo(path).absoluteFilePath();
+    m_undo.setClean();
+}
+
+const core::CampaignRun &CampaignDocument::run(int row) const
+{
+    return m_campaign.runs.at(static_cast<size_t>(row));
+}
+
+QString CampaignDocument::runPath(int row) const
+{
+    return core::resolveRunPath(m_path, run(row));
+}
+
+QString CampaignDocument::runTitle(int row) const
+{
+    const core::CampaignRun &r = run(row);
+    if (r.ring.empty())
+        return QFileInfo(QString::fromStdString(r.path)).completeBaseName();
+    return QStringLiteral("%1 / %2").arg(QString::fromStdString(r.ring),
+                                         QString::fromStdString(r.fluid));
+}
+
+double CampaignDocument::runViscosity_m2_s(int row) const
+{
+    const core::CampaignRun &r = run(row);
+    if (r.kinematicViscosity_m2_s)
+        return *r.kinematicViscosity_m2_s;
+    if (const core::FluidSpec *f = core::DamperCatalogue::builtIn().findFluid(r.fluid))
+        return f->kinematic_viscosity_m2_s;
+    return 0.0;
+}
+
+QVariant CampaignDocument::runField(int row, RunField field) const
+{
+    const core::CampaignRun &r = run(row);
+    switch (field) {
+    case RunField::Included:
+        return r.included;
+    case RunField::Notes:
+        return QString::fromStdString(r.notes);
+    case RunField::ViscosityOverride:
+        return r.kinematicViscosity_m2_s ? QVariant(*r.kinematicViscosity_m2_s) : QVariant();
+    case RunField::InertiaOverride:
+        return r.ringInertia_kg_m2 ? QVariant(*r.ringInertia_kg_m2) : QVariant();
+    }
+    return {};
+}
+
+void CampaignDocument::setRunField(int row, RunField field, const QVariant &value)
+{
+    core::CampaignRun &r = m_campaign.runs.at(static_cast<size_t>(row));
+    const auto optionalNumber = [&value]() -> std::optional<double> {
+        if (!value.isValid() || value.isNull())
+            return std::nullopt;
+        return value.toDouble();
+    };
+    switch (field) {
+    case RunField::Included:
+        r.included = value.toBool();
+        break;
+    case RunField::Notes:
+        r.notes = value.toString().toStdString();
+        break;
+    case RunField::ViscosityOverride:
+        r.kinematicViscosity_m2_s = optionalNumber();
+        break;
+    case RunField::InertiaOverride:
+        r.ringInertia_kg_m2 = optionalNumber();
+        break;
+    }
+    emit runChanged(row);
+}
+
+void CampaignDocument::setAnalysisSettings(const core::CampaignAnalysisSettings &settings)
+{
+    m_campaign.analysis = settings;
+}
+
+void CampaignDocument::setModel(const core::CrankshaftModel &model)
+{
+    m_model = model;
+    emit modelChanged();
+}
+
+void CampaignDocument::setResult(std::shared_ptr<const core::CampaignResult> result)
+{
+    m_result = std::move(result);
+    emit resultChanged();
+}
+
+const core::CampaignRunResult *CampaignDocument::runResult(int row) const
+{
+    if (!m_result || row < 0 || row >= runCount())
+        return nullptr;
+    const core::CampaignRun &r = run(row);
+    for (const core::CampaignRunResult &res : m_result->runs)
+        if (res.run.path == r.path && res.ok)
+            return &res;
+    return nullptr;
+}
+
+} // namespace torsion::app

@@ -1,0 +1,417 @@
+#include "CoreAdapters.h"
+
+#include <torsion/core/crankshaft/Campbell.h>
+#include <torsion/core/crankshaft/EngineExcitation.h>
+#include <torsion/core/crankshaft/ForcedResponse.h>
+#include <torsion/core/crankshaft/FreeVibration.h>
+#include <torsion/core/damper/DamperCatalogue.h>
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunFile.h>
+#include <torsion/core/signal/AngleResampler.h>
+#include <torsion/core/signal/PulseDecoder.h>
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace torsion::app {
+
+namespace {
+
+QString qs(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+/// Rotation angle history of a casing/ring channel (pulse edges or sampled signal).
+core::AngleTrack channelTrack(const core::Run &run, const std::string &name,
+                              const core::RunAnalysisSettings &settings)
+{
+    if (const core::PulseChannel *p = run.pulseChannel(name)) {
+        core::PulseDecoderOptions options;
+        options.stripesPerRevolution =
+            run.metadata.requirePulsesPerRev(name, "drawing the waveform of '" + name + "'");
+        options.correction = settings.stripeCorrection;
+        return core::decodePulses(p->edges_s, options).track;
+    }
+    const core::SampledChannel *s = run.sampledChannel(name);
+    if (!s)
+        throw core::InputError({run.sourceFile(), 0, 0, name},
+                               "the run has no channel '" + name + "' to draw");
+    switch (s->quantity) {
+    case core::SampledQuantity::Speed_rad_s:
+        return core::angleFromSpeed(run.time_s, s->values, core::SpeedUnit::RadPerSecond);
+    case core::SampledQuantity::Speed_rpm:
+        return core::angleFromSpeed(run.time_s, s->values, core::SpeedUnit::Rpm);
+    case core::SampledQuantity::Displacement_rad:
+        break;
+    }
+    const double speed = run.metadata.requireNumber("speed_rpm", "drawing a displacement channel");
+    return core::angleFromDisplacement(run.time_s, s->values, core::rpmToRadPerSecond(speed));
+}
+
+widgets::WaveformData waveformOf(const core::Run &run, const core::RunAnalysisSettings &settings,
+                                 const QString &name)
+{
+    const core::AngleTrack casing = channelTrack(run, settings.casingChannel, settings);
+    const core::AngleTrack ring = channelTrack(run, settings.ringChannel, settings);
+    core::ResampleOptions options;
+    options.cycleAngle_rad = 2.0 * std::numbers::pi * settings.cycleRevolutions;
+    const core::TwoChannelAngleSignal two = core::resampleTwoChannel(casing, ring, options);
+    const size_t n = std::min(two.casing.time_s.size(), two.ring.displacement_rad.size());
+    auto angle = std::make_shared<std::vector<double>>(n);
+    const double step = two.casing.cycleAngle_rad / double(std::max(1, two.casing.samplesPerCycle));
+    for (size_t j = 0; j < n; ++j)
+        (*angle)[j] = (two.casing.startAngle_rad + step * double(j)) * 180.0 / std::numbers::pi;
+    widgets::WaveformData w;
+    w.runName = name;
+    w.time_s = std::make_shared<const std::vector<double>>(
+        two.casing.time_s.begin(), two.casing.time_s.begin() + std::ptrdiff_t(n));
+    w.crankAngle_deg = angle;
+    w.casing_rad = std::make_shared<const std::vector<double>>(two.casing.displacement_rad);
+    w.ring_rad = std::make_shared<const std::vector<double>>(two.ring.displacement_rad);
+    return w;
+}
+
+const core::ChannelTracks *channel(const core::RunTracks &tracks, const std::string &name)
+{
+    for (const core::ChannelTracks &c : tracks.channels)
+        if (c.channel == name)
+            return &c;
+    return nullptr;
+}
+
+widgets::OrderMapData orderMapOf(const core::OrderMap &map, const QString &name)
+{
+    widgets::OrderMapData d;
+    d.runName = name;
+    d.yKind = widgets::OrderMapData::YKind::Order;
+    d.speed_rpm = map.speed_rpm;
+    if (map.binCount() == 0 || !std::is_sorted(d.speed_rpm.begin(), d.speed_rpm.end()))
+        return d;
+    d.yMin = map.orders.front();
+    d.yMax = map.orders.back();
+    d.rows = map.binCount();
+    // core: [block * bins + bin]; view: [row(bin) * columns + column(block)].
+    auto a = std::make_shared<std::vector<double>>(d.rows * map.blockCount());
+    for (size_t b = 0; b < map.blockCount(); ++b)
+        for (size_t k = 0; k < map.binCount(); ++k)
+            (*a)[k * map.blockCount() + b] = map.at(b, k);
+    d.amplitude = a;
+    return d;
+}
+
+/// The same map on a frequency axis: cell (speed, f) shows the bin of order 60 f / speed.
+widgets::OrderMapData campbellOf(const core::OrderMap &map, const QString &name,
+                                 const CampbellOverlay &overlay)
+{
+    widgets::OrderMapData d;
+    d.runName = name;
+    d.yKind = widgets::OrderMapData::YKind::Frequency_Hz;
+    d.orders = overlay.orders;
+    d.naturalFrequencies_Hz = overlay.naturalFrequencies_Hz;
+    d.resonances = overlay.resonances;
+    d.speed_rpm = map.speed_rpm;
+    if (map.binCount() < 2 || d.speed_rpm.empty() ||
+        !std::is_sorted(d.speed_rpm.begin(), d.speed_rpm.end()))
+        return d;
+    const double binWidth = map.orders[1] - map.orders[0];
+    const double fMax = map.orders.back() * d.speed_rpm.back() / 60.0;
+    d.rows = 400;
+    d.yMin = 0.0;
+    d.yMax = fMax;
+    auto a = std::make_shared<std::vector<double>>(d.rows * map.blockCount(),
+                                                   std::numeric_limits<double>::quiet_NaN());
+    for (size_t r = 0; r < d.rows; ++r) {
+        const double f = fMax * double(r) / double(d.rows - 1);
+        for (size_t b = 0; b < map.blockCount(); ++b) {
+            const double bin = std::round((60.0 * f / map.speed_rpm[b] - map.orders[0]) / binWidth);
+            if (bin >= 0.0 && bin < double(map.binCount()))
+                (*a)[r * map.blockCount() + b] = map.at(b, size_t(bin));
+        }
+    }
+    d.amplitude = a;
+    return d;
+}
+
+} // namespace
+
+QString seriesLetter(core::RingSeries series)
+{
+    switch (series) {
+    case core::RingSeries::LateralGap:
+        return QStringLiteral("L");
+    case core::RingSeries::PeripheralGap:
+        return QStringLiteral("P");
+    case core::RingSeries::Standard:
+        break;
+    }
+    return QStringLiteral("S");
+}
+
+CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
+                                const std::vector<double> &orders, double speedMin_rpm,
+                                double speedMax_rpm)
+{
+    CampbellOverlay o;
+    o.orders = orders;
+    std::vector<double> speeds;
+    for (int i = 0; i <= 200; ++i)
+        speeds.push_back(speedMin_rpm + (speedMax_rpm - speedMin_rpm) * i / 200.0);
+    const core::EngineExcitation excitation(model);
+    const core::CampbellData c = core::campbellData(model, excitation, orders, speeds);
+    o.naturalFrequencies_Hz = c.naturalFrequencies_hz;
+    for (const core::CampbellCrossing &x : c.crossings)
+        o.resonances.push_back(
+            {x.speed_rpm, x.frequency_hz, x.order,
+             QCoreApplication::translate("torsion::app::CoreAdapters", "%1 × f%2")
+                 .arg(x.order)
+                 .arg(x.mode + 1)});
+    return o;
+}
+
+RunViews analyseRunForViews(const QString &path, const core::RunAnalysisSettings &settings,
+                            const CampbellOverlay &overlay, const core::AnalysisControl &control)
+{
+    RunViews v;
+    v.path = path;
+    const QString name = QFileInfo(path).completeBaseName();
+    const core::Run run = core::loadRun(path);
+    if (control.stop.stop_requested())
+        throw core::AnalysisCancelled();
+    v.waveform = waveformOf(run, settings, name);
+    if (control.stop.stop_requested())
+        throw core::AnalysisCancelled();
+
+    core::RunAnalysisSettings s = settings;
+    s.computeOrderMap = true;
+    const core::RunTracks tracks = core::trackRun(run, s, control);
+    for (const std::string &w : tracks.warnings)
+        v.warnings.push_back(qs(w));
+    const core::ChannelTracks *casing = channel(tracks, settings.casingChannel);
+    const core::ChannelTracks *ring = channel(tracks, settings.ringChannel);
+    if (!casing)
+        return v;
+
+    v.tracks.runName = name;
+    for (size_t k = 0; k < casing->tracks.size(); ++k) {
+        widgets::OrderTrackData::Track t;
+        t.order = casing->tracks[k].order;
+        t.speed_rpm = casing->tracks[k].speed_rpm;
+        t.casingAmplitude_rad = casing->tracks[k].amplitude_rad;
+        if (ring && k < ring->tracks.size())
+            t.ringAmplitude_rad = ring->tracks[k].amplitude_rad;
+        v.tracks.tracks.push_back(std::move(t));
+    }
+
+    // The spectrum of the block where the casing responds most (summed over the orders).
+    size_t blocks = casing->tracks.empty() ? 0 : casing->tracks.front().speed_rpm.size();
+    size_t best = 0;
+    double bestSum = -1.0;
+    for (size_t b = 0; b < blocks; ++b) {
+        double sum = 0.0;
+        for (const core::OrderTrack &t : casing->tracks)
+            sum += b < t.amplitude_rad.size() ? t.amplitude_rad[b] : 0.0;
+        if (sum > bestSum) {
+            bestSum = sum;
+            best = b;
+        }
+    }
+    v.spectrum.runName = name;
+    if (blocks > 0) {
+        v.spectrum.meanSpeed_rpm = casing->tracks.front().speed_rpm[best];
+        for (size_t k = 0; k < casing->tracks.size(); ++k) {
+            const core::OrderTrack &c = casing->tracks[k];
+            v.spectrum.order.push_back(c.order);
+            v.spectrum.casingAmplitude_rad.push_back(c.amplitude_rad[best]);
+            v.spectrum.casingPhase_rad.push_back(c.phase_rad[best]);
+            if (ring && k < ring->tracks.size()) {
+                v.spectrum.ringAmplitude_rad.push_back(ring->tracks[k].amplitude_rad[best]);
+                v.spectrum.ringPhase_rad.push_back(ring->tracks[k].phase_rad[best]);
+            }
+        }
+    }
+    v.orderMap = orderMapOf(casing->map, name);
+    v.orderMap.orders = overlay.orders;
+    v.orderMap.naturalFrequencies_Hz = overlay.naturalFrequencies_Hz;
+    v.orderMap.resonances = overlay.resonances;
+    v.campbell = campbellOf(casing->map, name, overlay);
+    return v;
+}
+
+std::vector<double> resultOrders(const core::CampaignResult &result)
+{
+    std::vector<double> out;
+    for (const core::CampaignRunResult &r : result.runs)
+        for (const core::CampaignOrderPoint &p : r.orders)
+            if (std::find(out.begin(), out.end(), p.order) == out.end())
+                out.push_back(p.order);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+widgets::AmplitudeCurveData amplitudeCurves(const core::CampaignResult &result, double order)
+{
+    widgets::AmplitudeCurveData d;
+    d.order = order;
+    for (const core::CampaignRunResult &r : result.runs) {
+        if (!r.ok)
+            continue;
+        widgets::AmplitudeCurve c;
+        c.ring = qs(r.run.ring);
+        c.series = seriesLetter(r.run.series);
+        c.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
+        std::vector<const core::CampaignOrderPoint *> points;
+        for (const core::CampaignOrderPoint &p : r.orders)
+            if (p.order == order)
+                points.push_back(&p);
+        std::sort(points.begin(), points.end(),
+                  [](auto *a, auto *b) { return a->speed_rpm < b->speed_rpm; });
+        for (const core::CampaignOrderPoint *p : points) {
+            c.measuredSpeed_rpm.push_back(p->speed_rpm);
+            c.measuredAmplitude_rad.push_back(p->casingAmplitude_rad);
+            if (std::isfinite(p->computedCasingAmplitude_rad)) {
+                c.computedSpeed_rpm.push_back(p->speed_rpm);
+                c.computedAmplitude_rad.push_back(p->computedCasingAmplitude_rad);
+            }
+        }
+        if (!c.measuredSpeed_rpm.empty())
+            d.curves.push_back(std::move(c));
+    }
+    return d;
+}
+
+widgets::DynamicCharacteristicsData figurePoints(const std::vector<core::FigurePoint> &points,
+                                                 const core::CampaignResult &result, bool stiffness,
+                                                 bool xIsFrequency)
+{
+    std::map<std::string, core::RingSeries> series;
+    for (const core::CampaignRunResult &r : result.runs)
+        series[r.run.ring] = r.run.series;
+    widgets::DynamicCharacteristicsData d;
+    for (const core::FigurePoint &f : points) {
+        widgets::DynamicPoint p;
+        p.ring = qs(f.ring);
+        p.series = series.count(f.ring) ? seriesLetter(series[f.ring]) : QStringLiteral("S");
+        p.order = f.order;
+        if (xIsFrequency) {
+            p.frequency_Hz = f.x;
+            for (const core::CampaignRunResult &r : result.runs)
+                if (r.run.ring == f.ring && r.run.fluid == f.fluid)
+                    p.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
+        } else {
+            p.viscosity_m2_per_s = f.x;
+        }
+        (stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad) = f.value;
+        (stiffness ? p.kSigma_Nm_per_rad : p.cSigma_Nms_per_rad) = f.uncertainty;
+        p.illConditioned = f.illConditioned;
+        if (f.illConditioned)
+            p.reason = QCoreApplication::translate(
+                "torsion::app::CoreAdapters",
+                "the ring is nearly locked to the casing (amplitude ratio close to 1, "
+                "small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react "
+                "strongly to small amplitude and phase errors");
+        d.points.push_back(std::move(p));
+    }
+    return d;
+}
+
+widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result)
+{
+    widgets::DynamicCharacteristicsData d;
+    for (const core::CampaignRunResult &r : result.runs)
+        for (const core::CampaignOrderPoint &o : r.orders) {
+            widgets::DynamicPoint p;
+            p.ring = qs(r.run.ring);
+            p.series = seriesLetter(r.run.series);
+            p.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
+            p.order = o.order;
+            p.frequency_Hz = o.frequency_hz;
+            p.speed_rpm = o.speed_rpm;
+            p.k_Nm_per_rad = o.stiffness_Nm_per_rad;
+            p.kSigma_Nm_per_rad = o.stiffnessUncertainty_Nm_per_rad;
+            p.c_Nms_per_rad = o.damping_Nms_per_rad;
+            p.cSigma_Nms_per_rad = o.dampingUncertainty_Nms_per_rad;
+            p.illConditioned = o.illConditioned;
+            if (o.illConditioned)
+                p.reason = QCoreApplication::translate(
+                               "torsion::app::CoreAdapters",
+                               "M = %1, θ = %2°: the ring is nearly locked to the casing, so k "
+                               "and c are very sensitive to amplitude and phase errors")
+                               .arg(o.amplitudeRatio, 0, 'f', 4)
+                               .arg(o.phaseLag_rad * 180.0 / std::numbers::pi, 0, 'f', 2);
+            d.points.push_back(std::move(p));
+        }
+    return d;
+}
+
+widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
+{
+    widgets::ShaftModelData d;
+    for (const core::Station &s : model.stations)
+        d.stations.push_back({qs(s.name), s.inertia_kg_m2, s.damping_Nms_per_rad});
+    for (const core::Shaft &s : model.shafts)
+        d.shafts.push_back({s.stiffness_Nm_per_rad, s.damping_Nms_per_rad});
+    const core::ModalResult modes = core::computeModes(model, core::RingCoupling::Locked);
+    if (model.damper) {
+        d.ringInertia_kg_m2 = model.damper->ringInertia_kg_m2;
+        // k, c at the first elastic (ring-locked) natural frequency: where the damper works.
+        const double f1 =
+            modes.naturalFrequencies_hz.size() > 1 ? modes.naturalFrequencies_hz[1] : 200.0;
+        const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
+        d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
+        d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;
+    }
+    for (Eigen::Index m = 0; m < Eigen::Index(modes.naturalFrequencies_hz.size()); ++m) {
+        if (modes.naturalFrequencies_hz[size_t(m)] <= 0.0 || d.modes.size() >= 3)
+            continue; // rigid-body mode; the first three elastic modes are enough to read
+        widgets::ShaftModelData::Mode mode;
+        mode.frequency_Hz = modes.naturalFrequencies_hz[size_t(m)];
+        for (Eigen::Index i = 0; i < Eigen::Index(model.stations.size()); ++i)
+            mode.shape.push_back(modes.shapes(i, m));
+        d.modes.push_back(std::move(mode));
+    }
+    const core::TransferMatrixSolver solver(model);
+    const int station = std::max(0, model.damperStation());
+    for (double f = 10.0; f <= 1000.0; f += 2.0) {
+        d.frfFrequency_Hz.push_back(f);
+        try {
+            d.frfAmplitude_rad_per_Nm.push_back(
+                std::abs(solver.receptance(2.0 * std::numbers::pi * f, station, station)));
+        } catch (const core::ComputationError &) {
+            d.frfAmplitude_rad_per_Nm.push_back(std::numeric_limits<double>::quiet_NaN());
+        }
+    }
+    return d;
+}
+
+void applyShaftModelData(core::CrankshaftModel &model, const widgets::ShaftModelData &data)
+{
+    for (size_t i = 0; i < std::min(model.stations.size(), data.stations.size()); ++i) {
+        model.stations[i].inertia_kg_m2 = data.stations[i].inertia_kg_m2;
+        model.stations[i].damping_Nms_per_rad = data.stations[i].absoluteDamping_Nms_per_rad;
+    }
+    for (size_t i = 0; i < std::min(model.shafts.size(), data.shafts.size()); ++i) {
+        model.shafts[i].stiffness_Nm_per_rad = data.shafts[i].stiffness_Nm_per_rad;
+        model.shafts[i].damping_Nms_per_rad = data.shafts[i].relativeDamping_Nms_per_rad;
+    }
+    if (model.damper) {
+        model.damper->ringInertia_kg_m2 = data.ringInertia_kg_m2;
+        const widgets::ShaftModelData current = shaftModelData(model);
+        const bool kcEdited =
+            current.damperStiffness_Nm_per_rad != data.damperStiffness_Nm_per_rad ||
+            current.damperDamping_Nms_per_rad != data.damperDamping_Nms_per_rad;
+        if (kcEdited) { // an edited k or c replaces the fluid law by constants
+            model.damper->law = {};
+            model.damper->fluidReference.reset();
+            model.damper->constant = {data.damperStiffness_Nm_per_rad,
+                                      data.damperDamping_Nms_per_rad};
+        }
+    }
+}
+
+} // namespace torsion::app

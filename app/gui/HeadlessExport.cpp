@@ -1,0 +1,96 @@
+#include "HeadlessExport.h"
+
+#include "CampaignDocument.h"
+#include "CoreAdapters.h"
+#include "PlotArea.h"
+
+#include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/widgets/Figure.h>
+#include <torsion/widgets/ModelView.h>
+
+#include <QDir>
+#include <QStandardPaths>
+
+#include <stdexcept>
+
+namespace torsion::app {
+
+QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
+                                  const std::function<void(const QString &)> &log)
+{
+    const auto say = [&log](const QString &s) {
+        if (log)
+            log(s);
+    };
+    for (const QString &f : request.formats)
+        if (!widgets::ExportOptions::supportedFormats().contains(f))
+            throw std::runtime_error(
+                QStringLiteral("--formats: unknown format '%1' (expected png, svg, pdf)")
+                    .arg(f)
+                    .toStdString());
+    if (!QDir().mkpath(request.outputDir))
+        throw std::runtime_error(
+            QStringLiteral("%1: cannot create the folder").arg(request.outputDir).toStdString());
+
+    QString campaignPath = request.campaignPath;
+    if (campaignPath.isEmpty()) {
+        const QString dir =
+            request.demoDir.isEmpty()
+                ? QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                      .filePath(QStringLiteral("demo"))
+                : request.demoDir;
+        say(QStringLiteral("demo campaign in %1").arg(dir));
+        campaignPath = core::ensureDemoCampaign(dir);
+    }
+    CampaignDocument document;
+    document.openCampaign(campaignPath);
+    say(QStringLiteral("analysing %1 (%2 runs)").arg(campaignPath).arg(document.runCount()));
+    auto result = std::make_shared<const core::CampaignResult>(
+        core::analyseCampaign(document.campaign(), document.path()));
+
+    PlotArea area;
+    area.resize(1200, 800);
+    area.setCampaignResult(result);
+    std::vector<double> orders{3.0, 4.5, 6.0, 7.5, 9.0, 12.0};
+    const CampbellOverlay overlay = campbellOverlay(document.model(), orders, 1000.0, 3000.0);
+    for (int row = 0; row < document.runCount(); ++row) {
+        if (!document.run(row).included)
+            continue;
+        core::RunAnalysisSettings s;
+        for (int i = 1; i <= 24; ++i)
+            s.orders.push_back(0.5 * i);
+        s.blockRevolutions = document.campaign().analysis.blockRevolutions;
+        s.overlap = document.campaign().analysis.overlap;
+        area.setRunViews(std::make_shared<const RunViews>(
+            analyseRunForViews(document.runPath(row), s, overlay)));
+        break;
+    }
+    widgets::ModelView model;
+    model.setShaftModel(shaftModelData(document.model()));
+
+    std::vector<std::pair<QString, const widgets::Figure *>> figures;
+    for (const PlotArea::FigureEntry &e : area.figures())
+        figures.emplace_back(e.name, e.figure);
+    figures.emplace_back(QStringLiteral("model_modes_frf"), &model);
+
+    QStringList written;
+    const QDir out(request.outputDir);
+    for (const auto &[name, figure] : figures) {
+        for (const QString &format : request.formats) {
+            widgets::ExportOptions o = request.options;
+            o.format = format;
+            const QString file = out.filePath(name + QLatin1Char('.') + format);
+            widgets::FigureExporter::exportFigure(*figure, file, o);
+            written.push_back(file);
+        }
+        if (request.csv) {
+            const QString file = out.filePath(name + QStringLiteral(".csv"));
+            widgets::FigureExporter::exportCsv(*figure, file);
+            written.push_back(file);
+        }
+        say(QStringLiteral("wrote %1").arg(name));
+    }
+    return written;
+}
+
+} // namespace torsion::app

@@ -1,0 +1,130 @@
+#include "Settings.h"
+
+namespace torsion::app {
+
+namespace {
+
+// Every key of the application, in one place.
+const QString keyGeometry = QStringLiteral("window/geometry");
+const QString keyState = QStringLiteral("window/state");
+const QString keyRecent = QStringLiteral("files/recent");
+const QString keyLastCampaign = QStringLiteral("files/lastCampaign");
+const QString keyExportFormat = QStringLiteral("export/format");
+const QString keyExportWidth = QStringLiteral("export/width_mm");
+const QString keyExportHeight = QStringLiteral("export/height_mm");
+const QString keyExportDpi = QStringLiteral("export/dpi");
+const QString keyExportFont = QStringLiteral("export/font_pt");
+const QString keyExportDir = QStringLiteral("export/directory");
+const QString keyLanguage = QStringLiteral("ui/language");
+const QString keyLogColour = QStringLiteral("plots/logColourScale");
+
+} // namespace
+
+Settings::Settings() = default;
+
+Settings::Settings(const QString &fileName) : m_settings(fileName, QSettings::IniFormat) {}
+
+QByteArray Settings::windowGeometry() const
+{
+    return m_settings.value(keyGeometry).toByteArray();
+}
+
+void Settings::setWindowGeometry(const QByteArray &geometry)
+{
+    m_settings.setValue(keyGeometry, geometry);
+}
+
+QByteArray Settings::windowState() const
+{
+    return m_settings.value(keyState).toByteArray();
+}
+
+void Settings::setWindowState(const QByteArray &state)
+{
+    m_settings.setValue(keyState, state);
+}
+
+QStringList Settings::recentFiles() const
+{
+    return m_settings.value(keyRecent).toStringList();
+}
+
+void Settings::addRecentFile(const QString &path)
+{
+    QStringList files = recentFiles();
+    files.removeAll(path);
+    files.prepend(path);
+    setRecentFiles(files);
+}
+
+void Settings::setRecentFiles(const QStringList &files)
+{
+    m_settings.setValue(keyRecent, files.mid(0, maxRecentFiles));
+}
+
+widgets::ExportOptions Settings::lastExportOptions() const
+{
+    const widgets::ExportOptions defaults = widgets::ExportOptions::preset(
+        widgets::ExportOptions::SizePreset::SingleColumn, QStringLiteral("png"), 300);
+    widgets::ExportOptions o = defaults;
+    o.format = m_settings.value(keyExportFormat, defaults.format).toString();
+    o.size_mm = {m_settings.value(keyExportWidth, defaults.size_mm.width()).toDouble(),
+                 m_settings.value(keyExportHeight, defaults.size_mm.height()).toDouble()};
+    o.dpi = m_settings.value(keyExportDpi, defaults.dpi).toInt();
+    o.fontSize_pt = m_settings.value(keyExportFont, defaults.fontSize_pt).toDouble();
+    if (!widgets::ExportOptions::supportedFormats().contains(o.format) || o.dpi < 30 ||
+        o.dpi > 2400 || !(o.size_mm.width() > 10.0) || !(o.size_mm.height() > 10.0))
+        return defaults; // a hand-edited or corrupt file must not break exporting
+    return o;
+}
+
+void Settings::setLastExportOptions(const widgets::ExportOptions &options)
+{
+    m_settings.setValue(keyExportFormat, options.format);
+    m_settings.setValue(keyExportWidth, options.size_mm.width());
+    m_settings.setValue(keyExportHeight, options.size_mm.height());
+    m_settings.setValue(keyExportDpi, options.dpi);
+    m_settings.setValue(keyExportFont, options.fontSize_pt);
+}
+
+QString Settings::lastExportDirectory() const
+{
+    return m_settings.value(keyExportDir).toString();
+}
+
+void Settings::setLastExportDirectory(const QString &dir)
+{
+    m_settings.setValue(keyExportDir, dir);
+}
+
+QString Settings::language() const
+{
+    return m_settings.value(keyLanguage).toString();
+}
+
+void Settings::setLanguage(const QString &language)
+{
+    m_settings.setValue(keyLanguage, language);
+}
+
+QString Settings::lastCampaign() const
+{
+    return m_settings.value(keyLastCampaign).toString();
+}
+
+void Settings::setLastCampaign(const QString &path)
+{
+    m_settings.setValue(keyLastCampaign, path);
+}
+
+bool Settings::logColourScale() const
+{
+    return m_settings.value(keyLogColour, true).toBool();
+}
+
+void Settings::setLogColourScale(bool log)
+{
+    m_settings.setValue(keyLogColour, log);
+}
+
+} // namespace torsion::app

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <torsion/widgets/FigureExporter.h>
+
+#include <QByteArray>
+#include <QSettings>
+#include <QString>
+#include <QStringList>
+
+namespace torsion::app {
+
+/// The one owner of every persistent setting: each key and its default is here, nowhere else.
+/// Backed by QSettings (organisation/application name set in main); tests point it at a
+/// temporary INI file through the `fileName` constructor. GUI thread only.
+class Settings
+{
+public:
+    /// Native settings of the application.
+    Settings();
+    /// Settings in an INI file (tests, portable installs).
+    explicit Settings(const QString &fileName);
+
+    static constexpr int maxRecentFiles = 8;
+
+    [[nodiscard]] QByteArray windowGeometry() const;
+    void setWindowGeometry(const QByteArray &geometry);
+    [[nodiscard]] QByteArray windowState() const;
+    void setWindowState(const QByteArray &state);
+
+    /// Most recent first, without duplicates, at most maxRecentFiles.
+    [[nodiscard]] QStringList recentFiles() const;
+    void addRecentFile(const QString &path);
+    void setRecentFiles(const QStringList &files);
+
+    /// The options the last export used (format, size preset, DPI); default single column PNG
+    /// at 300 dpi.
+    [[nodiscard]] widgets::ExportOptions lastExportOptions() const;
+    void setLastExportOptions(const widgets::ExportOptions &options);
+    [[nodiscard]] QString lastExportDirectory() const;
+    void setLastExportDirectory(const QString &dir);
+
+    /// UI language override: "" follows the system locale, else "en" or "ja".
+    [[nodiscard]] QString language() const;
+    void setLanguage(const QString &language);
+
+    /// Campaign opened last (reopened on start); empty = open the demo.
+    [[nodiscard]] QString lastCampaign() const;
+    void setLastCampaign(const QString &path);
+
+    /// Log colour scale of order maps and Campbell diagrams.
+    [[nodiscard]] bool logColourScale() const;
+    void setLogColourScale(bool log);
+
+private:
+    mutable QSettings m_settings;
+};
+
+} // namespace torsion::app

@@ -1,0 +1,1008 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>main</name>
+    <message>
+        <source>Torsional-vibration workbench for viscous dampers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the versions of TorsionBench and its libraries.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Render every figure into DIR and exit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign file to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the demo campaign.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure formats, comma separated (png,svg,pdf).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG resolution.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure size: single (90 mm) or double (190 mm).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign or run to open.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::BrowserDock</name>
+    <message>
+        <source>Peripheral-gap series (P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lateral-gap series (L)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Standard damper (S)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fluid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ν [m²/s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k [N m/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fluid %1 (%2 m²/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>analysed (%1 points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not analysed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::Commands</name>
+    <message>
+        <source>Set %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Include %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exclude %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit notes of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set viscosity of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set ring inertia of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::CoreAdapters</name>
+    <message>
+        <source>%1 × f%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::LogDock</name>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::MainWindow</name>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop the running analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Demo campaign ready: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot create the demo campaign: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Demo generation cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysing %p %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>analysed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign analysed: %1 runs in %2 s, %3 failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign analysis failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign analysis cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open campaign or run...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open campaign or run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;Run files (*.csv *.mat);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;demo campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save campaign &amp;as...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export figure...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export figure &amp;data (CSV)...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export &amp;all figures...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Copy figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Analyse campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language changes when TorsionBench is restarted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure &amp;size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Single column (90 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double column (190 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure &amp;resolution...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure resolution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG resolution [dpi]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;About TorsionBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>About TorsionBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;TorsionBench %1&lt;/b&gt;&lt;p&gt;Torsional-vibration workbench for viscous crankshaft dampers measured by the two-point method.&lt;/p&gt;&lt;p&gt;The demo campaign is synthetic data generated from the paper&apos;s test matrix (Kodama &amp;amp; Honda 2018).&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (synthetic demo data)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1%2[*] - TorsionBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preparing the demo campaign...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening the demo campaign in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Generating demo %1/%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opened %1 (%2 runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No model lines in the Campbell diagram: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a campaign to analyse it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analysing...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG vector image (*.svg);;PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export figure data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export all figures to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 figures to %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure copied to the clipboard (image and CSV data)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The campaign has unsaved changes. Close anyway?</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::ModelDock</name>
+    <message>
+        <source>Shaft-line model</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::PlotArea</name>
+    <message>
+        <source>x-axis:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crank angle [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Waveform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show phase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orders:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Major orders (3, 4.5, 6, 7.5, 9)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orders 4.5-9 (first mode)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All orders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order tracks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campbell diagram</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 3: amplitude, P series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 4: amplitude, L series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k vs frequency near resonance, No.03-L</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 5: k vs frequency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c vs viscosity, P series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 6: c vs viscosity (P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k vs viscosity, every ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 7: k vs viscosity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c vs viscosity, every ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fig. 8: c vs viscosity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Series:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Peripheral gap (P)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lateral gap (L)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Viscosity:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 m²/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at %2 r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order map, casing: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campbell diagram, casing: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::PropertiesDock</name>
+    <message>
+        <source>Run properties</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Included in the campaign analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from the fluid catalogue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>from the run file / ring catalogue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fluid:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Series:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Viscosity ν [m²/s]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring inertia I [kg m²]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Identified:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k = %1 ± %2 N m/rad
+c = %3 ± %4 N m s/rad
+fit RMS %5 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not analysed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SettingsDock</name>
+    <message>
+        <source>Analysis settings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine orders identified per block, e.g. 4.5, 6, 7.5, 9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> rev</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Logarithmic colour scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analyse campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Orders:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Block length:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Block overlap:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Band around f₁:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::AmplitudeCurveView</name>
+    <message>
+        <source>order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all orders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing amplitude, %1 [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, %1 m²/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>peripheral-gap series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lateral-gap series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>all rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 m²/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::DynamicCharacteristicsView</name>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kinematic viscosity [m²/s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Torsional stiffness k [N m/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Torsional damping c [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ±1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ill-conditioned ±1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ill-conditioned (see tooltip)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5 Hz, N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;Ill-conditioned:&lt;/b&gt; %1&lt;/font&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the ring is nearly locked to the casing, so k and c are very sensitive to small amplitude and phase errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::ModelView</name>
+    <message>
+        <source>Mode shapes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relative amplitude [-]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Receptance at the pulley</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|Θ/T| [rad/(N m)]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pulley receptance</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderMapView</name>
+    <message>
+        <source>Engine order [-]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frequency</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderSpectrumView</name>
+    <message>
+        <source>Engine order [-]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing phase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring phase</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderTrackView</name>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::ShaftModelTableModel</name>
+    <message>
+        <source>Damper ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inertia [kg m²]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Absolute damping [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stiffness to next [N m/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relative damping to next [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::WaveformView</name>
+    <message>
+        <source>Casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inertia ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crank angle [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing displacement [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring displacement [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1010 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja">
+<context>
+    <name>main</name>
+    <message>
+        <source>Torsional-vibration workbench for viscous dampers</source>
+        <translation>粘性ダンパのためのねじり振動ワークベンチ</translation>
+    </message>
+    <message>
+        <source>Print the versions of TorsionBench and its libraries.</source>
+        <translation>TorsionBench と使用ライブラリのバージョンを表示します。</translation>
+    </message>
+    <message>
+        <source>Render every figure into DIR and exit.</source>
+        <translation>すべての図を DIR に出力して終了します。</translation>
+    </message>
+    <message>
+        <source>Campaign file to open.</source>
+        <translation>開くキャンペーンファイル。</translation>
+    </message>
+    <message>
+        <source>Use the demo campaign.</source>
+        <translation>デモキャンペーンを使用します。</translation>
+    </message>
+    <message>
+        <source>Figure formats, comma separated (png,svg,pdf).</source>
+        <translation>図の形式（カンマ区切り: png,svg,pdf）。</translation>
+    </message>
+    <message>
+        <source>PNG resolution.</source>
+        <translation>PNG の解像度。</translation>
+    </message>
+    <message>
+        <source>Figure size: single (90 mm) or double (190 mm).</source>
+        <translation>図の大きさ: single（90 mm）または double（190 mm）。</translation>
+    </message>
+    <message>
+        <source>Campaign or run to open.</source>
+        <translation>開くキャンペーンまたは計測ラン。</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::BrowserDock</name>
+    <message>
+        <source>Peripheral-gap series (P)</source>
+        <translation>周方向すきまシリーズ（P）</translation>
+    </message>
+    <message>
+        <source>Lateral-gap series (L)</source>
+        <translation>側面すきまシリーズ（L）</translation>
+    </message>
+    <message>
+        <source>Standard damper (S)</source>
+        <translation>標準ダンパ（S）</translation>
+    </message>
+    <message>
+        <source>Campaign</source>
+        <translation>キャンペーン</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>ラン</translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation>リング</translation>
+    </message>
+    <message>
+        <source>Fluid</source>
+        <translation>封入油</translation>
+    </message>
+    <message>
+        <source>ν [m²/s]</source>
+        <translation>ν [m²/s]</translation>
+    </message>
+    <message>
+        <source>k [N m/rad]</source>
+        <translation>k [N m/rad]</translation>
+    </message>
+    <message>
+        <source>c [N m s/rad]</source>
+        <translation>c [N m s/rad]</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状態</translation>
+    </message>
+    <message>
+        <source>Fluid %1 (%2 m²/s)</source>
+        <translation>封入油 %1（%2 m²/s）</translation>
+    </message>
+    <message>
+        <source>analysed (%1 points)</source>
+        <translation>解析済み（%1 点）</translation>
+    </message>
+    <message>
+        <source>not analysed</source>
+        <translation>未解析</translation>
+    </message>
+    <message>
+        <source>excluded</source>
+        <translation>除外</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::Commands</name>
+    <message>
+        <source>Set %1 of %2</source>
+        <translation>%2 の %1 を設定</translation>
+    </message>
+    <message>
+        <source>Include %1</source>
+        <translation>%1 を含める</translation>
+    </message>
+    <message>
+        <source>Exclude %1</source>
+        <translation>%1 を除外</translation>
+    </message>
+    <message>
+        <source>Edit notes of %1</source>
+        <translation>%1 のメモを編集</translation>
+    </message>
+    <message>
+        <source>Set viscosity of %1</source>
+        <translation>%1 の粘度を設定</translation>
+    </message>
+    <message>
+        <source>Set ring inertia of %1</source>
+        <translation>%1 のリング慣性モーメントを設定</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::CoreAdapters</name>
+    <message>
+        <source>%1 × f%2</source>
+        <translation>%1 × f%2</translation>
+    </message>
+    <message>
+        <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
+        <translation>慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます</translation>
+    </message>
+    <message>
+        <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
+        <translation>M = %1, θ = %2°: 慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相の誤差に非常に敏感です</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::LogDock</name>
+    <message>
+        <source>Messages</source>
+        <translation>メッセージ</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>エラー</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>情報</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::MainWindow</name>
+    <message>
+        <source>Cancel</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <source>Stop the running analysis</source>
+        <translation>実行中の解析を中止します</translation>
+    </message>
+    <message>
+        <source>Demo campaign ready: %1</source>
+        <translation>デモキャンペーンの準備ができました: %1</translation>
+    </message>
+    <message>
+        <source>Cannot create the demo campaign: %1</source>
+        <translation>デモキャンペーンを作成できません: %1</translation>
+    </message>
+    <message>
+        <source>Demo generation cancelled</source>
+        <translation>デモの生成を中止しました</translation>
+    </message>
+    <message>
+        <source>Analysing %p %</source>
+        <translation>解析中 %p %</translation>
+    </message>
+    <message>
+        <source>analysed</source>
+        <translation>解析済み</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Campaign analysed: %1 runs in %2 s, %3 failed</source>
+        <translation>キャンペーン解析完了: %1 ラン、%2 秒、失敗 %3 件</translation>
+    </message>
+    <message>
+        <source>Campaign analysis failed: %1</source>
+        <translation>キャンペーン解析に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>Campaign analysis cancelled</source>
+        <translation>キャンペーン解析を中止しました</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Open campaign or run...</source>
+        <translation>キャンペーン／ランを開く(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>Open campaign or run</source>
+        <translation>キャンペーン／ランを開く</translation>
+    </message>
+    <message>
+        <source>Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;Run files (*.csv *.mat);;All files (*)</source>
+        <translation>キャンペーンとラン (*.json *.csv *.mat);;キャンペーンファイル (*.json);;ランファイル (*.csv *.mat);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;demo campaign</source>
+        <translation>デモキャンペーンを開く(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>最近使ったファイル(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Save campaign &amp;as...</source>
+        <translation>キャンペーンに名前を付けて保存(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>&amp;Export figure...</source>
+        <translation>図をエクスポート(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Export figure &amp;data (CSV)...</source>
+        <translation>図のデータをエクスポート（CSV）(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>Export &amp;all figures...</source>
+        <translation>すべての図をエクスポート(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>&amp;Copy figure</source>
+        <translation>図をコピー(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>やり直し(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Analysis</source>
+        <translation>解析(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Analyse campaign</source>
+        <translation>キャンペーンを解析(&amp;A)</translation>
+    </message>
+    <message>
+        <source>F5</source>
+        <translation>F5</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>中止(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Esc</source>
+        <translation>Esc</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Settings</source>
+        <translation>設定(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>言語(&amp;L)</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>システムの既定</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <source>The language changes when TorsionBench is restarted.</source>
+        <translation>言語は TorsionBench の再起動後に切り替わります。</translation>
+    </message>
+    <message>
+        <source>Figure &amp;size</source>
+        <translation>図の大きさ(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Single column (90 mm)</source>
+        <translation>1 段組（90 mm）</translation>
+    </message>
+    <message>
+        <source>Double column (190 mm)</source>
+        <translation>2 段組（190 mm）</translation>
+    </message>
+    <message>
+        <source>Figure &amp;resolution...</source>
+        <translation>図の解像度(&amp;R)...</translation>
+    </message>
+    <message>
+        <source>Figure resolution</source>
+        <translation>図の解像度</translation>
+    </message>
+    <message>
+        <source>PNG resolution [dpi]:</source>
+        <translation>PNG の解像度 [dpi]:</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About TorsionBench</source>
+        <translation>TorsionBench について(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About TorsionBench</source>
+        <translation>TorsionBench について</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;TorsionBench %1&lt;/b&gt;&lt;p&gt;Torsional-vibration workbench for viscous crankshaft dampers measured by the two-point method.&lt;/p&gt;&lt;p&gt;The demo campaign is synthetic data generated from the paper&apos;s test matrix (Kodama &amp;amp; Honda 2018).&lt;/p&gt;</source>
+        <translation>&lt;b&gt;TorsionBench %1&lt;/b&gt;&lt;p&gt;2 点同時計測法で計測したクランク軸用粘性ダンパのためのねじり振動ワークベンチ。&lt;/p&gt;&lt;p&gt;デモキャンペーンは論文の試験マトリクス（Kodama &amp;amp; Honda 2018）から生成した合成データです。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>no campaign</source>
+        <translation>キャンペーンなし</translation>
+    </message>
+    <message>
+        <source> (synthetic demo data)</source>
+        <translation>（合成デモデータ）</translation>
+    </message>
+    <message>
+        <source>%1%2[*] - TorsionBench</source>
+        <translation>%1%2[*] - TorsionBench</translation>
+    </message>
+    <message>
+        <source>Preparing the demo campaign...</source>
+        <translation>デモキャンペーンを準備しています...</translation>
+    </message>
+    <message>
+        <source>Opening the demo campaign in %1</source>
+        <translation>%1 のデモキャンペーンを開いています</translation>
+    </message>
+    <message>
+        <source>Generating demo %1/%2</source>
+        <translation>デモを生成中 %1/%2</translation>
+    </message>
+    <message>
+        <source>Cannot open file</source>
+        <translation>ファイルを開けません</translation>
+    </message>
+    <message>
+        <source>Opened %1 (%2 runs)</source>
+        <translation>%1 を開きました（%2 ラン）</translation>
+    </message>
+    <message>
+        <source>No model lines in the Campbell diagram: %1</source>
+        <translation>キャンベル線図にモデルの線を描けません: %1</translation>
+    </message>
+    <message>
+        <source>Open a campaign to analyse it</source>
+        <translation>解析するにはキャンペーンを開いてください</translation>
+    </message>
+    <message>
+        <source>Analysing...</source>
+        <translation>解析中...</translation>
+    </message>
+    <message>
+        <source>Export figure</source>
+        <translation>図をエクスポート</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG vector image (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG 画像 (*.png);;SVG ベクター画像 (*.svg);;PDF 文書 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 をエクスポートしました</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>エクスポートに失敗しました</translation>
+    </message>
+    <message>
+        <source>Export figure data</source>
+        <translation>図のデータをエクスポート</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export all figures to</source>
+        <translation>すべての図のエクスポート先</translation>
+    </message>
+    <message>
+        <source>Exported %1 figures to %2</source>
+        <translation>%1 枚の図を %2 にエクスポートしました</translation>
+    </message>
+    <message>
+        <source>Figure copied to the clipboard (image and CSV data)</source>
+        <translation>図をクリップボードにコピーしました（画像と CSV データ）</translation>
+    </message>
+    <message>
+        <source>Save campaign</source>
+        <translation>キャンペーンを保存</translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation>キャンペーンファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>保存できません</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存の変更</translation>
+    </message>
+    <message>
+        <source>The campaign has unsaved changes. Close anyway?</source>
+        <translation>キャンペーンに未保存の変更があります。閉じてもよろしいですか？</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::ModelDock</name>
+    <message>
+        <source>Shaft-line model</source>
+        <translation>軸系モデル</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::PlotArea</name>
+    <message>
+        <source>x-axis:</source>
+        <translation>横軸:</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>時間 [s]</translation>
+    </message>
+    <message>
+        <source>Crank angle [deg]</source>
+        <translation>クランク角 [deg]</translation>
+    </message>
+    <message>
+        <source>Waveform</source>
+        <translation>波形</translation>
+    </message>
+    <message>
+        <source>Show phase</source>
+        <translation>位相を表示</translation>
+    </message>
+    <message>
+        <source>Order spectrum</source>
+        <translation>次数スペクトル</translation>
+    </message>
+    <message>
+        <source>Orders:</source>
+        <translation>次数:</translation>
+    </message>
+    <message>
+        <source>Major orders (3, 4.5, 6, 7.5, 9)</source>
+        <translation>主要次数（3, 4.5, 6, 7.5, 9）</translation>
+    </message>
+    <message>
+        <source>Orders 4.5-9 (first mode)</source>
+        <translation>4.5～9 次（1 次モード）</translation>
+    </message>
+    <message>
+        <source>All orders</source>
+        <translation>全次数</translation>
+    </message>
+    <message>
+        <source>Show ring</source>
+        <translation>リングを表示</translation>
+    </message>
+    <message>
+        <source>Order tracks</source>
+        <translation>次数トラック</translation>
+    </message>
+    <message>
+        <source>Order map</source>
+        <translation>次数マップ</translation>
+    </message>
+    <message>
+        <source>Campbell diagram</source>
+        <translation>キャンベル線図</translation>
+    </message>
+    <message>
+        <source>Fig. 3: amplitude, P series</source>
+        <translation>図 3: 振幅、P シリーズ</translation>
+    </message>
+    <message>
+        <source>Fig. 4: amplitude, L series</source>
+        <translation>図 4: 振幅、L シリーズ</translation>
+    </message>
+    <message>
+        <source>k vs frequency near resonance, No.03-L</source>
+        <translation>共振付近の k と周波数、No.03-L</translation>
+    </message>
+    <message>
+        <source>Fig. 5: k vs frequency</source>
+        <translation>図 5: k と周波数</translation>
+    </message>
+    <message>
+        <source>c vs viscosity, P series</source>
+        <translation>c と粘度、P シリーズ</translation>
+    </message>
+    <message>
+        <source>Fig. 6: c vs viscosity (P)</source>
+        <translation>図 6: c と粘度（P）</translation>
+    </message>
+    <message>
+        <source>k vs viscosity, every ring</source>
+        <translation>k と粘度、全リング</translation>
+    </message>
+    <message>
+        <source>Fig. 7: k vs viscosity</source>
+        <translation>図 7: k と粘度</translation>
+    </message>
+    <message>
+        <source>c vs viscosity, every ring</source>
+        <translation>c と粘度、全リング</translation>
+    </message>
+    <message>
+        <source>Fig. 8: c vs viscosity</source>
+        <translation>図 8: c と粘度</translation>
+    </message>
+    <message>
+        <source>Series:</source>
+        <translation>シリーズ:</translation>
+    </message>
+    <message>
+        <source>Peripheral gap (P)</source>
+        <translation>周方向すきま（P）</translation>
+    </message>
+    <message>
+        <source>Lateral gap (L)</source>
+        <translation>側面すきま（L）</translation>
+    </message>
+    <message>
+        <source>All rings</source>
+        <translation>全リング</translation>
+    </message>
+    <message>
+        <source>Viscosity:</source>
+        <translation>粘度:</translation>
+    </message>
+    <message>
+        <source>Order:</source>
+        <translation>次数:</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>すべて</translation>
+    </message>
+    <message>
+        <source>%1 m²/s</source>
+        <translation>%1 m²/s</translation>
+    </message>
+    <message>
+        <source>%1 at %2 r/min</source>
+        <translation>%1（%2 r/min）</translation>
+    </message>
+    <message>
+        <source>Order map, casing: %1</source>
+        <translation>次数マップ、ケーシング: %1</translation>
+    </message>
+    <message>
+        <source>Campbell diagram, casing: %1</source>
+        <translation>キャンベル線図、ケーシング: %1</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::PropertiesDock</name>
+    <message>
+        <source>Run properties</source>
+        <translation>ランのプロパティ</translation>
+    </message>
+    <message>
+        <source>Included in the campaign analysis</source>
+        <translation>キャンペーン解析に含める</translation>
+    </message>
+    <message>
+        <source>from the fluid catalogue</source>
+        <translation>封入油カタログの値</translation>
+    </message>
+    <message>
+        <source>from the run file / ring catalogue</source>
+        <translation>ランファイル／リングカタログの値</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>ファイル:</translation>
+    </message>
+    <message>
+        <source>Ring:</source>
+        <translation>リング:</translation>
+    </message>
+    <message>
+        <source>Fluid:</source>
+        <translation>封入油:</translation>
+    </message>
+    <message>
+        <source>Series:</source>
+        <translation>シリーズ:</translation>
+    </message>
+    <message>
+        <source>Viscosity ν [m²/s]:</source>
+        <translation>動粘度 ν [m²/s]:</translation>
+    </message>
+    <message>
+        <source>Ring inertia I [kg m²]:</source>
+        <translation>リング慣性モーメント I [kg m²]:</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>メモ:</translation>
+    </message>
+    <message>
+        <source>Identified:</source>
+        <translation>同定結果:</translation>
+    </message>
+    <message>
+        <source>k = %1 ± %2 N m/rad
+c = %3 ± %4 N m s/rad
+fit RMS %5 %</source>
+        <translation>k = %1 ± %2 N m/rad
+c = %3 ± %4 N m s/rad
+適合 RMS %5 %</translation>
+    </message>
+    <message>
+        <source>not analysed</source>
+        <translation>未解析</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SettingsDock</name>
+    <message>
+        <source>Analysis settings</source>
+        <translation>解析設定</translation>
+    </message>
+    <message>
+        <source>Engine orders identified per block, e.g. 4.5, 6, 7.5, 9</source>
+        <translation>ブロックごとに同定するエンジン次数（例: 4.5, 6, 7.5, 9）</translation>
+    </message>
+    <message>
+        <source> rev</source>
+        <translation> 回転</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>all points</source>
+        <translation>全点</translation>
+    </message>
+    <message>
+        <source>Logarithmic colour scale</source>
+        <translation>対数カラースケール</translation>
+    </message>
+    <message>
+        <source>Analyse campaign</source>
+        <translation>キャンペーンを解析</translation>
+    </message>
+    <message>
+        <source>Orders:</source>
+        <translation>次数:</translation>
+    </message>
+    <message>
+        <source>Block length:</source>
+        <translation>ブロック長:</translation>
+    </message>
+    <message>
+        <source>Block overlap:</source>
+        <translation>ブロックの重なり:</translation>
+    </message>
+    <message>
+        <source>Band around f₁:</source>
+        <translation>f₁ 周辺の帯域:</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::AmplitudeCurveView</name>
+    <message>
+        <source>order %1</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <source>all orders</source>
+        <translation>全次数</translation>
+    </message>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation>エンジン回転速度 [r/min]</translation>
+    </message>
+    <message>
+        <source>Casing amplitude, %1 [rad]</source>
+        <translation>ケーシング振幅、%1 [rad]</translation>
+    </message>
+    <message>
+        <source>, %1 m²/s</source>
+        <translation>、%1 m²/s</translation>
+    </message>
+    <message>
+        <source>%1 measured</source>
+        <translation>%1 計測</translation>
+    </message>
+    <message>
+        <source>%1 computed</source>
+        <translation>%1 計算</translation>
+    </message>
+    <message>
+        <source>peripheral-gap series</source>
+        <translation>周方向すきまシリーズ</translation>
+    </message>
+    <message>
+        <source>lateral-gap series</source>
+        <translation>側面すきまシリーズ</translation>
+    </message>
+    <message>
+        <source>all rings</source>
+        <translation>全リング</translation>
+    </message>
+    <message>
+        <source>%1, %2 m²/s</source>
+        <translation>%1、%2 m²/s</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::DynamicCharacteristicsView</name>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation>周波数 [Hz]</translation>
+    </message>
+    <message>
+        <source>Kinematic viscosity [m²/s]</source>
+        <translation>動粘度 [m²/s]</translation>
+    </message>
+    <message>
+        <source>Torsional stiffness k [N m/rad]</source>
+        <translation>ねじり剛性 k [N m/rad]</translation>
+    </message>
+    <message>
+        <source>Torsional damping c [N m s/rad]</source>
+        <translation>ねじり減衰係数 c [N m s/rad]</translation>
+    </message>
+    <message>
+        <source>%1 ±1σ</source>
+        <translation>%1 ±1σ</translation>
+    </message>
+    <message>
+        <source>ill-conditioned ±1σ</source>
+        <translation>悪条件 ±1σ</translation>
+    </message>
+    <message>
+        <source>ill-conditioned (see tooltip)</source>
+        <translation>悪条件（ツールチップ参照）</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5 Hz, N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;（シリーズ %2）、ν = %3 m²/s&lt;br&gt;%4 次、f = %5 Hz、N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;Ill-conditioned:&lt;/b&gt; %1&lt;/font&gt;</source>
+        <translation>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;悪条件:&lt;/b&gt; %1&lt;/font&gt;</translation>
+    </message>
+    <message>
+        <source>the ring is nearly locked to the casing, so k and c are very sensitive to small amplitude and phase errors</source>
+        <translation>慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相のわずかな誤差に非常に敏感です</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::ModelView</name>
+    <message>
+        <source>Mode shapes</source>
+        <translation>固有モード形</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>ステーション</translation>
+    </message>
+    <message>
+        <source>Relative amplitude [-]</source>
+        <translation>相対振幅 [-]</translation>
+    </message>
+    <message>
+        <source>Receptance at the pulley</source>
+        <translation>プーリ位置のレセプタンス</translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation>周波数 [Hz]</translation>
+    </message>
+    <message>
+        <source>|Θ/T| [rad/(N m)]</source>
+        <translation>|Θ/T| [rad/(N m)]</translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 Hz</source>
+        <translation>%1 次モード: %2 Hz</translation>
+    </message>
+    <message>
+        <source>Pulley receptance</source>
+        <translation>プーリのレセプタンス</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderMapView</name>
+    <message>
+        <source>Engine order [-]</source>
+        <translation>エンジン次数 [-]</translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation>周波数 [Hz]</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>振幅</translation>
+    </message>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation>エンジン回転速度 [r/min]</translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation>振幅 [%1]</translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 Hz</source>
+        <translation>%1 次モード: %2 Hz</translation>
+    </message>
+    <message>
+        <source>%1 r/min</source>
+        <translation>%1 r/min</translation>
+    </message>
+    <message>
+        <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
+        <translation>回転速度 %1 r/min、%2 %3、振幅 %4 %5</translation>
+    </message>
+    <message>
+        <source>order</source>
+        <translation>次数</translation>
+    </message>
+    <message>
+        <source>frequency</source>
+        <translation>周波数</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderSpectrumView</name>
+    <message>
+        <source>Engine order [-]</source>
+        <translation>エンジン次数 [-]</translation>
+    </message>
+    <message>
+        <source>Amplitude [rad]</source>
+        <translation>振幅 [rad]</translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation>位相 [deg]</translation>
+    </message>
+    <message>
+        <source>Casing</source>
+        <translation>ケーシング</translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation>リング</translation>
+    </message>
+    <message>
+        <source>Casing phase</source>
+        <translation>ケーシング位相</translation>
+    </message>
+    <message>
+        <source>Ring phase</source>
+        <translation>リング位相</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::OrderTrackView</name>
+    <message>
+        <source>Engine speed [r/min]</source>
+        <translation>エンジン回転速度 [r/min]</translation>
+    </message>
+    <message>
+        <source>Amplitude [rad]</source>
+        <translation>振幅 [rad]</translation>
+    </message>
+    <message>
+        <source>Order %1 casing</source>
+        <translation>%1 次 ケーシング</translation>
+    </message>
+    <message>
+        <source>Order %1 ring</source>
+        <translation>%1 次 リング</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::ShaftModelTableModel</name>
+    <message>
+        <source>Damper ring</source>
+        <translation>ダンパリング</translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc</source>
+        <translation>リングとケーシングの間のダンパ: 複素ばね k + jωc</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>ステーション</translation>
+    </message>
+    <message>
+        <source>Inertia [kg m²]</source>
+        <translation>慣性モーメント [kg m²]</translation>
+    </message>
+    <message>
+        <source>Absolute damping [N m s/rad]</source>
+        <translation>絶対減衰 [N m s/rad]</translation>
+    </message>
+    <message>
+        <source>Stiffness to next [N m/rad]</source>
+        <translation>次ステーションへの剛性 [N m/rad]</translation>
+    </message>
+    <message>
+        <source>Relative damping to next [N m s/rad]</source>
+        <translation>次ステーションへの相対減衰 [N m s/rad]</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::widgets::WaveformView</name>
+    <message>
+        <source>Casing</source>
+        <translation>ケーシング</translation>
+    </message>
+    <message>
+        <source>Inertia ring</source>
+        <translation>慣性リング</translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation>リング</translation>
+    </message>
+    <message>
+        <source>Crank angle [deg]</source>
+        <translation>クランク角 [deg]</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>時間 [s]</translation>
+    </message>
+    <message>
+        <source>Casing displacement [rad]</source>
+        <translation>ケーシングねじれ角 [rad]</translation>
+    </message>
+    <message>
+        <source>Ring displacement [rad]</source>
+        <translation>リングねじれ角 [rad]</translation>
+    </message>
+</context>
+</TS>
