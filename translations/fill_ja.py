@@ -250,6 +250,12 @@ JA = {
     "Inertia ring": "慣性リング",
     "Casing displacement [rad]": "ケーシングねじれ角 [rad]",
     "Ring displacement [rad]": "リングねじれ角 [rad]",
+    "%1, %2 (markers measured, lines computed)": "%1、%2（記号: 計測、線: 計算）",
+    "Casing amplitude [rad]": "ケーシング振幅 [rad]",
+    "solid with markers: casing, dashed: ring": "実線と記号: ケーシング、破線: リング",
+    "φ casing [rad]": "φ ケーシング [rad]",
+    "φ ring [rad]": "φ リング [rad]",
+    "f%1 = %2 Hz": "f%1 = %2 Hz",
 }
 
 

@@ -732,15 +732,7 @@ fit RMS %5 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Casing amplitude, %1 [rad]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>, %1 m²/s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 measured</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -761,6 +753,14 @@ fit RMS %5 %</source>
     </message>
     <message>
         <source>%1, %2 m²/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing amplitude [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, %2 (markers measured, lines computed)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -811,10 +811,6 @@ fit RMS %5 %</source>
     <name>torsion::widgets::ModelView</name>
     <message>
         <source>Mode shapes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Station</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -873,10 +869,6 @@ fit RMS %5 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 r/min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
         <translation type="unfinished"></translation>
     </message>
@@ -890,6 +882,10 @@ fit RMS %5 %</source>
     </message>
     <message>
         <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f%1 = %2 Hz</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -935,11 +931,15 @@ fit RMS %5 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Order %1 casing</source>
+        <source>Order %1 ring</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Order %1 ring</source>
+        <source>Order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>solid with markers: casing, dashed: ring</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -997,11 +997,11 @@ fit RMS %5 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Casing displacement [rad]</source>
+        <source>φ casing [rad]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Ring displacement [rad]</source>
+        <source>φ ring [rad]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -734,16 +734,8 @@ c = %3 ± %4 N m s/rad
         <translation>エンジン回転速度 [r/min]</translation>
     </message>
     <message>
-        <source>Casing amplitude, %1 [rad]</source>
-        <translation>ケーシング振幅、%1 [rad]</translation>
-    </message>
-    <message>
         <source>, %1 m²/s</source>
         <translation>、%1 m²/s</translation>
-    </message>
-    <message>
-        <source>%1 measured</source>
-        <translation>%1 計測</translation>
     </message>
     <message>
         <source>%1 computed</source>
@@ -764,6 +756,14 @@ c = %3 ± %4 N m s/rad
     <message>
         <source>%1, %2 m²/s</source>
         <translation>%1、%2 m²/s</translation>
+    </message>
+    <message>
+        <source>Casing amplitude [rad]</source>
+        <translation>ケーシング振幅 [rad]</translation>
+    </message>
+    <message>
+        <source>%1, %2 (markers measured, lines computed)</source>
+        <translation>%1、%2（記号: 計測、線: 計算）</translation>
     </message>
 </context>
 <context>
@@ -814,10 +814,6 @@ c = %3 ± %4 N m s/rad
     <message>
         <source>Mode shapes</source>
         <translation>固有モード形</translation>
-    </message>
-    <message>
-        <source>Station</source>
-        <translation>ステーション</translation>
     </message>
     <message>
         <source>Relative amplitude [-]</source>
@@ -875,10 +871,6 @@ c = %3 ± %4 N m s/rad
         <translation>%1 次モード: %2 Hz</translation>
     </message>
     <message>
-        <source>%1 r/min</source>
-        <translation>%1 r/min</translation>
-    </message>
-    <message>
         <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
         <translation>回転速度 %1 r/min、%2 %3、振幅 %4 %5</translation>
     </message>
@@ -893,6 +885,10 @@ c = %3 ± %4 N m s/rad
     <message>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>f%1 = %2 Hz</source>
+        <translation>f%1 = %2 Hz</translation>
     </message>
 </context>
 <context>
@@ -937,12 +933,16 @@ c = %3 ± %4 N m s/rad
         <translation>振幅 [rad]</translation>
     </message>
     <message>
-        <source>Order %1 casing</source>
-        <translation>%1 次 ケーシング</translation>
-    </message>
-    <message>
         <source>Order %1 ring</source>
         <translation>%1 次 リング</translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <source>solid with markers: casing, dashed: ring</source>
+        <translation>実線と記号: ケーシング、破線: リング</translation>
     </message>
 </context>
 <context>
@@ -999,12 +999,12 @@ c = %3 ± %4 N m s/rad
         <translation>時間 [s]</translation>
     </message>
     <message>
-        <source>Casing displacement [rad]</source>
-        <translation>ケーシングねじれ角 [rad]</translation>
+        <source>φ casing [rad]</source>
+        <translation>φ ケーシング [rad]</translation>
     </message>
     <message>
-        <source>Ring displacement [rad]</source>
-        <translation>リングねじれ角 [rad]</translation>
+        <source>φ ring [rad]</source>
+        <translation>φ リング [rad]</translation>
     </message>
 </context>
 </TS>

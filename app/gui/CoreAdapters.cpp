@@ -72,8 +72,20 @@ widgets::WaveformData waveformOf(const core::Run &run, const core::RunAnalysisSe
     w.time_s = std::make_shared<const std::vector<double>>(
         two.casing.time_s.begin(), two.casing.time_s.begin() + std::ptrdiff_t(n));
     w.crankAngle_deg = angle;
-    w.casing_rad = std::make_shared<const std::vector<double>>(two.casing.displacement_rad);
-    w.ring_rad = std::make_shared<const std::vector<double>>(two.ring.displacement_rad);
+    // Each channel about its own mean: a displacement's constant part is only the tape's angle
+    // origin relative to the reference and carries no vibration.
+    const auto centred = [n](const std::vector<double> &v) {
+        double mean = 0.0;
+        for (size_t j = 0; j < n; ++j)
+            mean += v[j];
+        mean /= double(std::max<size_t>(1, n));
+        auto out = std::make_shared<std::vector<double>>(n);
+        for (size_t j = 0; j < n; ++j)
+            (*out)[j] = v[j] - mean;
+        return out;
+    };
+    w.casing_rad = centred(two.casing.displacement_rad);
+    w.ring_rad = centred(two.ring.displacement_rad);
     return w;
 }
 
@@ -296,6 +308,9 @@ widgets::DynamicCharacteristicsData figurePoints(const std::vector<core::FigureP
     for (const core::FigurePoint &f : points) {
         widgets::DynamicPoint p;
         p.ring = qs(f.ring);
+        // Fig. 5 has one ring and every fluid: one colour per fluid then.
+        if (xIsFrequency)
+            p.ring = QStringLiteral("%1 / %2").arg(qs(f.ring), qs(f.fluid));
         p.series = series.count(f.ring) ? seriesLetter(series[f.ring]) : QStringLiteral("S");
         p.order = f.order;
         if (xIsFrequency) {

@@ -90,7 +90,8 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     m_pointer = new QLabel;
     m_progress = new QProgressBar;
     m_progress->setRange(0, 1000);
-    m_progress->setMaximumWidth(220);
+    m_progress->setMinimumWidth(260);
+    m_progress->setMaximumWidth(360);
     m_progress->setTextVisible(true);
     m_cancel = new QToolButton;
     m_cancel->setObjectName(QStringLiteral("cancelButton"));
@@ -344,13 +345,12 @@ void MainWindow::openDemo()
         const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
         const QString path = core::ensureDemoCampaign(
             dir,
-            [&progress](int done, int total, const std::string &item) {
+            [&progress](int done, int total, const std::string &) {
                 progress(
                     total > 0 ? double(done) / total : 0.0,
                     QCoreApplication::translate("torsion::app::MainWindow", "Generating demo %1/%2")
-                            .arg(done)
-                            .arg(total) +
-                        QStringLiteral(" ") + QString::fromStdString(item));
+                        .arg(done)
+                        .arg(total));
             },
             &cancel);
         if (path.isEmpty())

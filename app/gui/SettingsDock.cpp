@@ -39,6 +39,7 @@ SettingsDock::SettingsDock(QWidget *parent) : QDockWidget(tr("Analysis settings"
     form->addRow(QString(), m_analyse);
     setWidget(w);
     connect(m_analyse, &QPushButton::clicked, this, &SettingsDock::analyseRequested);
+    setSettings(core::CampaignAnalysisSettings{});
     connect(m_log, &QCheckBox::toggled, this, &SettingsDock::logColourScaleChanged);
 }
 

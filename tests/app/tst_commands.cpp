@@ -67,13 +67,14 @@ private slots:
     {
         app::CampaignDocument doc;
         doc.openCampaign(m_campaign);
+        const QString before = doc.runField(0, Field::Notes).toString();
         for (const char *text : {"t", "ta", "tap", "tape"})
             doc.undoStack()->push(
                 new app::SetRunFieldCommand(&doc, 0, Field::Notes, QString::fromLatin1(text)));
         QCOMPARE(doc.undoStack()->count(), 1);
         QCOMPARE(doc.runField(0, Field::Notes).toString(), QStringLiteral("tape"));
         doc.undoStack()->undo();
-        QCOMPARE(doc.runField(0, Field::Notes).toString(), QString());
+        QCOMPARE(doc.runField(0, Field::Notes).toString(), before);
     }
 
     void savedEditsPersistAndMarkClean()

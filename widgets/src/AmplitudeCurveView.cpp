@@ -88,7 +88,7 @@ void AmplitudeCurveView::rebuild()
 {
     const QString orderText =
         m_data.order > 0.0 ? tr("order %1").arg(m_data.order) : tr("all orders");
-    setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude, %1 [rad]").arg(orderText));
+    setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude [rad]"));
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     const bool showViscosity = m_viscosity <= 0.0;
     int i = 0;
@@ -98,8 +98,11 @@ void AmplitudeCurveView::rebuild()
         if (showViscosity)
             name += tr(", %1 m²/s").arg(c->viscosity_m2_per_s, 0, 'g', 3);
         if (!c->measuredSpeed_rpm.empty()) {
-            auto *measured = new QwtPlotCurve(tr("%1 measured").arg(name));
+            // One legend entry per ring: marker = measured, line = computed.
+            auto *measured = new QwtPlotCurve(name);
             measured->setStyle(QwtPlotCurve::NoCurve);
+            measured->setPen(colour, 1.5);
+            measured->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
             measured->setSymbol(
                 new QwtSymbol(markerStyle(i), QBrush(colour), QPen(colour), QSize(7, 7)));
             measured->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
@@ -109,6 +112,7 @@ void AmplitudeCurveView::rebuild()
         }
         if (!c->computedSpeed_rpm.empty()) {
             auto *computed = new QwtPlotCurve(tr("%1 computed").arg(name));
+            computed->setItemAttribute(QwtPlotItem::Legend, false);
             computed->setPen(colour, 1.5);
             computed->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             computed->setSamples(head(c->computedSpeed_rpm, c->computedAmplitude_rad.size()),
@@ -120,8 +124,9 @@ void AmplitudeCurveView::rebuild()
     const QString seriesText = m_series == QLatin1String("P")   ? tr("peripheral-gap series")
                                : m_series == QLatin1String("L") ? tr("lateral-gap series")
                                                                 : tr("all rings");
-    setTitle(showViscosity ? seriesText
-                           : tr("%1, %2 m²/s").arg(seriesText).arg(m_viscosity, 0, 'g', 3));
+    const QString title =
+        showViscosity ? seriesText : tr("%1, %2 m²/s").arg(seriesText).arg(m_viscosity, 0, 'g', 3);
+    setTitle(tr("%1, %2 (markers measured, lines computed)").arg(title, orderText));
     setAxisAutoScale(QwtAxis::XBottom, true);
     setAxisAutoScale(QwtAxis::YLeft, true);
     replot();
@@ -139,7 +144,7 @@ std::unique_ptr<QWidget> AmplitudeCurveView::createPrintCopy() const
     copy->m_series = m_series;
     copy->m_viscosity = m_viscosity;
     copy->setData(m_data);
-    copy->copyScalesFrom(*this);
+    copy->copyViewStateFrom(*this);
     return copy;
 }
 

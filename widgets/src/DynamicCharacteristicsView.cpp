@@ -218,7 +218,7 @@ std::unique_ptr<QWidget> DynamicCharacteristicsView::createPrintCopy() const
     copy->m_rings = m_rings;
     copy->m_series = m_series;
     copy->setData(m_data);
-    copy->copyScalesFrom(*this);
+    copy->copyViewStateFrom(*this);
     return copy;
 }
 

@@ -19,8 +19,11 @@
 #include <QwtPlotCurve>
 #include <QwtPlotIntervalCurve>
 #include <QwtPlotRenderer>
+#include <QwtSymbol>
 #include <QwtText>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace torsion::widgets {
@@ -124,9 +127,26 @@ void FigureExporter::applyPrintStyle(QwtPlot &plot, const ExportOptions &options
     QwtText title = plot.title();
     title.setFont(titleFont);
     plot.setTitle(title);
+    QFont legendFont = tickFont;
+    legendFont.setPointSizeF(std::max(5.0, options.fontSize_pt - 1.0));
     if (auto *legend = qobject_cast<QwtLegend *>(plot.legend())) {
-        legend->setFont(tickFont);
+        legend->setFont(legendFont);
         legend->setPalette(palette);
+    }
+    // The renderer lays the plot out in points: screen-sized markers (in pixels) would become
+    // as large as the lettering, hairlines would vanish at 600 dpi.
+    for (QwtPlotItem *item : plot.itemList(QwtPlotItem::Rtti_PlotCurve)) {
+        auto *curve = static_cast<QwtPlotCurve *>(item);
+        if (const QwtSymbol *sym = curve->symbol()) {
+            const QSize size(std::max(3, int(std::lround(sym->size().width() * 0.6))),
+                             std::max(3, int(std::lround(sym->size().height() * 0.6))));
+            QPen pen = sym->pen();
+            pen.setWidthF(std::max(0.5, pen.widthF() * 0.6));
+            curve->setSymbol(new QwtSymbol(sym->style(), sym->brush(), pen, size));
+        }
+        QPen pen = curve->pen();
+        pen.setWidthF(pen.widthF() <= 0.0 ? 0.5 : pen.widthF() * 0.6);
+        curve->setPen(pen);
     }
     plot.replot();
 }

@@ -59,7 +59,7 @@ ModelView::ModelView(QWidget *parent) : QWidget(parent)
     m_modePlot = new PlotView(splitter);
     m_modePlot->setObjectName(QStringLiteral("modeShapePlot"));
     m_modePlot->setTitle(tr("Mode shapes"));
-    m_modePlot->setAxisTitles(tr("Station"), tr("Relative amplitude [-]"));
+    m_modePlot->setAxisTitles(QString(), tr("Relative amplitude [-]"));
     m_frfPlot = new PlotView(splitter);
     m_frfPlot->setObjectName(QStringLiteral("frfPlot"));
     m_frfPlot->setTitle(tr("Receptance at the pulley"));
@@ -93,7 +93,10 @@ void ModelView::rebuildPlots()
     QStringList names;
     for (const auto &s : m_results.stations)
         names.push_back(s.name);
-    m_modePlot->setAxisScaleDraw(QwtAxis::XBottom, new StationScaleDraw(names));
+    auto *stationDraw = new StationScaleDraw(names);
+    stationDraw->setLabelRotation(-35.0);
+    stationDraw->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    m_modePlot->setAxisScaleDraw(QwtAxis::XBottom, stationDraw);
     m_modePlot->setAxisScale(QwtAxis::XBottom, -0.25, std::max<double>(1.0, names.size() - 0.75),
                              1.0);
     m_modePlot->setAxisScale(QwtAxis::YLeft, -1.1, 1.1);
@@ -143,8 +146,8 @@ std::unique_ptr<QWidget> ModelView::createPrintCopy() const
 {
     auto copy = std::make_unique<ModelView>();
     copy->setResults(m_results);
-    copy->m_modePlot->copyScalesFrom(*m_modePlot);
-    copy->m_frfPlot->copyScalesFrom(*m_frfPlot);
+    copy->m_modePlot->copyViewStateFrom(*m_modePlot);
+    copy->m_frfPlot->copyViewStateFrom(*m_frfPlot);
     return copy;
 }
 

@@ -10,6 +10,7 @@
 #include <QwtPlotGrid>
 #include <QwtPlotMarker>
 #include <QwtPlotSpectrogram>
+#include <QwtScaleDiv>
 #include <QwtScaleWidget>
 #include <QwtSymbol>
 #include <QwtText>
@@ -133,7 +134,7 @@ void OrderMapView::rebuild()
     const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
 
     const QPen orderPen(QColor(255, 255, 255, 200), 1.0);
-    for (double n : m_data.orders) {
+    for (double n : byOrder ? std::vector<double>{} : m_data.orders) {
         auto *line = new QwtPlotCurve(tr("Order %1").arg(n));
         line->setItemAttribute(QwtPlotItem::Legend, false);
         line->setPen(orderPen);
@@ -187,10 +188,13 @@ void OrderMapView::rebuild()
             marker->setLineStyle(QwtPlotMarker::HLine);
             marker->setLinePen(naturalPen);
             marker->setYValue(f);
-            QwtText text(title);
-            text.setColor(QColor(255, 120, 120));
+            QwtText text(tr("f%1 = %2 Hz").arg(i + 1).arg(f, 0, 'f', 0));
+            QFont font = text.font();
+            font.setPointSizeF(font.pointSizeF() * 0.85);
+            text.setFont(font);
+            text.setColor(QColor(255, 150, 150));
             marker->setLabel(text);
-            marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+            marker->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
             marker->attach(this);
             m_overlays.push_back(marker);
         }
@@ -201,10 +205,6 @@ void OrderMapView::rebuild()
         marker->setSymbol(
             new QwtSymbol(QwtSymbol::Ellipse, Qt::NoBrush, QPen(Qt::red, 2.0), QSize(12, 12)));
         marker->setValue(r.speed_rpm, byOrder ? r.order : r.frequency_Hz);
-        QwtText text(r.label.isEmpty() ? tr("%1 r/min").arg(r.speed_rpm, 0, 'f', 0) : r.label);
-        text.setColor(Qt::white);
-        marker->setLabel(text);
-        marker->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
         marker->attach(this);
         m_overlays.push_back(marker);
     }
@@ -225,10 +225,10 @@ std::unique_ptr<QWidget> OrderMapView::createPrintCopy() const
     auto copy = std::make_unique<OrderMapView>();
     copy->setData(m_data);
     copy->setLogScale(m_log);
-    copy->setAxisScale(QwtAxis::XBottom, axisScaleDiv(QwtAxis::XBottom).lowerBound(),
-                       axisScaleDiv(QwtAxis::XBottom).upperBound());
-    copy->setAxisScale(QwtAxis::YLeft, axisScaleDiv(QwtAxis::YLeft).lowerBound(),
-                       axisScaleDiv(QwtAxis::YLeft).upperBound());
+    const QwtScaleDiv colourDiv = copy->axisScaleDiv(QwtAxis::YRight);
+    copy->copyViewStateFrom(*this);
+    copy->setAxisScale(QwtAxis::YRight, colourDiv.lowerBound(), colourDiv.upperBound());
+    copy->updateAxes();
     return copy;
 }
 

@@ -123,7 +123,7 @@ std::unique_ptr<QWidget> OrderSpectrumView::createPrintCopy() const
     auto copy = std::make_unique<OrderSpectrumView>();
     copy->setData(m_data);
     copy->setPhaseVisible(m_phaseVisible);
-    copy->copyScalesFrom(*this);
+    copy->copyViewStateFrom(*this);
     return copy;
 }
 

@@ -59,7 +59,7 @@ void OrderTrackView::rebuild()
             continue;
         const QColor c = style::seriesColour(colour++);
         const size_t n = t.speed_rpm.size();
-        auto *casing = new QwtPlotCurve(tr("Order %1 casing").arg(t.order));
+        auto *casing = new QwtPlotCurve(tr("Order %1").arg(t.order));
         casing->setPen(c, 1.5);
         casing->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(c), QPen(c), QSize(5, 5)));
         casing->setRenderHint(QwtPlotItem::RenderAntialiased, true);
@@ -68,6 +68,7 @@ void OrderTrackView::rebuild()
         casing->attach(this);
         if (m_ringVisible && !t.ringAmplitude_rad.empty()) {
             auto *ring = new QwtPlotCurve(tr("Order %1 ring").arg(t.order));
+            ring->setItemAttribute(QwtPlotItem::Legend, false); // same colour as its casing
             ring->setPen(QPen(c, 1.5, Qt::DashLine));
             ring->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             ring->setSamples(toQVector(t.speed_rpm, t.ringAmplitude_rad.size()),
@@ -75,6 +76,7 @@ void OrderTrackView::rebuild()
             ring->attach(this);
         }
     }
+    setFooter(m_ringVisible ? tr("solid with markers: casing, dashed: ring") : QString());
     setAxisAutoScale(QwtAxis::XBottom, true);
     setAxisAutoScale(QwtAxis::YLeft, true);
     replot();
@@ -92,7 +94,7 @@ std::unique_ptr<QWidget> OrderTrackView::createPrintCopy() const
     copy->m_visibleOrders = m_visibleOrders;
     copy->m_ringVisible = m_ringVisible;
     copy->setData(m_data);
-    copy->copyScalesFrom(*this);
+    copy->copyViewStateFrom(*this);
     return copy;
 }
 

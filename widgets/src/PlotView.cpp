@@ -72,8 +72,9 @@ void PlotView::resetZoomBase()
     m_zoomer->setZoomBase(true);
 }
 
-void PlotView::copyScalesFrom(const QwtPlot &other)
+void PlotView::copyViewStateFrom(const QwtPlot &other)
 {
+    setTitle(other.title());
     for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
         const QwtScaleDiv &div = other.axisScaleDiv(axis);
         setAxisScale(axis, div.lowerBound(), div.upperBound());

@@ -40,6 +40,9 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
     m_ringPlot->setObjectName(QStringLiteral("ringWaveform"));
     m_casingPlot->setTitle(tr("Casing"));
     m_ringPlot->setTitle(tr("Inertia ring"));
+    // The plot titles name the channels: no legend, more room for the signal.
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->insertLegend(nullptr);
     layout->addWidget(m_casingPlot);
     layout->addWidget(m_ringPlot);
     m_casingCurve = makeWaveCurve(tr("Casing"), style::casingColour(), m_casingPlot);
@@ -86,8 +89,8 @@ void WaveformView::rebuild()
     const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
     const SharedVector x = angle ? m_data.crankAngle_deg : m_data.time_s;
     const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
-    m_casingPlot->setAxisTitles(xTitle, tr("Casing displacement [rad]"));
-    m_ringPlot->setAxisTitles(xTitle, tr("Ring displacement [rad]"));
+    m_casingPlot->setAxisTitles(xTitle, tr("φ casing [rad]"));
+    m_ringPlot->setAxisTitles(xTitle, tr("φ ring [rad]"));
     m_casingCurve->setData(new SeriesAdapter(x, m_data.casing_rad));
     m_ringCurve->setData(new SeriesAdapter(x, m_data.ring_rad));
     m_syncing = true;
@@ -111,8 +114,8 @@ std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
     copy->setData(m_data);
     copy->setXAxis(m_xAxis);
     copy->m_syncing = true;
-    copy->m_casingPlot->copyScalesFrom(*m_casingPlot);
-    copy->m_ringPlot->copyScalesFrom(*m_ringPlot);
+    copy->m_casingPlot->copyViewStateFrom(*m_casingPlot);
+    copy->m_ringPlot->copyViewStateFrom(*m_ringPlot);
     copy->m_syncing = false;
     return copy;
 }

@@ -28,8 +28,8 @@ public:
     /// Makes the current axis scales the zoomer's base (call after new data arrived).
     void resetZoomBase();
 
-    /// Sets the bottom, left and right axis ranges to those of `other` (for print copies).
-    void copyScalesFrom(const QwtPlot &other);
+    /// Takes the title and the bottom, left and right axis ranges of `other` (print copies).
+    void copyViewStateFrom(const QwtPlot &other);
 
     [[nodiscard]] QwtPlotGrid *grid() const { return m_grid; }
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
