@@ -1,6 +1,7 @@
 // WaveformView: both channels drawn where the data says, linked x-axes, crank-angle axis,
 // 10 M samples with the aggressive point filter, CSV of the data.
 #include "PlotTestSupport.h"
+#include "TestCompare.h"
 
 #include <torsion/widgets/PlotView.h>
 #include <torsion/widgets/ViewStyle.h>
@@ -132,6 +133,31 @@ private slots:
         view.setData(noAngle);
         QVERIFY(
             view.casingPlot()->axisTitle(QwtAxis::XBottom).text().contains(QStringLiteral("[s]")));
+    }
+
+    void printCopyKeepsTheEnvelopeWithFewerPoints()
+    {
+        // 1 M samples: the print copy (for vector export) holds at most 4 per bucket, and the
+        // extremes of every bucket survive, so the drawn envelope is the same.
+        WaveformView view;
+        view.setData(makeData(1'000'000));
+        view.resize(600, 600);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        auto copy = view.createPrintCopy();
+        auto *printed = dynamic_cast<WaveformView *>(copy.get());
+        QVERIFY(printed);
+        const size_t n = printed->casingCurve()->dataSize();
+        QVERIFY2(n <= 4 * 4000 + 8, qPrintable(QString::number(n)));
+        QVERIFY(n > 4000);
+        double lo = 1.0, hi = -1.0;
+        for (size_t i = 0; i < n; ++i) {
+            lo = std::min(lo, printed->casingCurve()->sample(i).y());
+            hi = std::max(hi, printed->casingCurve()->sample(i).y());
+        }
+        TORSION_COMPARE_NEAR(hi, casingAmp, 1e-6, 0.0);
+        TORSION_COMPARE_NEAR(lo, -casingAmp, 1e-6, 0.0);
+        QCOMPARE(printed->casingCurve()->sample(0).x(), 0.0); // starts at the first sample
     }
 
     void csvHasOneRowPerSample()

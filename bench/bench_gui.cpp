@@ -1,0 +1,145 @@
+// GUI speed targets (issue 6): start to first plot of the demo campaign (< 2 s), redraw of a
+// 10-million-point waveform (< 100 ms), switching runs (< 200 ms). Offscreen platform, Fusion
+// style, fixed window size; the demo is generated once beforehand (not timed).
+//
+// Run: ./build/release/bench/bench_gui --benchmark_repetitions=5
+//          --benchmark_report_aggregates_only=true
+#include "MainWindow.h"
+#include "PlotArea.h"
+#include "Settings.h"
+
+#include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/WaveformView.h>
+
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QwtPlotCanvas>
+
+#include <cmath>
+#include <memory>
+
+namespace {
+
+QString demoCampaign()
+{
+    static const QString path = torsion::core::ensureDemoCampaign(
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+            .filePath(QStringLiteral("demo")));
+    return path;
+}
+
+/// Runs the event loop until `signal` of `sender` fires (or 60 s pass).
+template <class Sender, class Signal>
+bool waitFor(Sender *sender, Signal signal)
+{
+    QEventLoop loop;
+    bool fired = false;
+    const auto c = QObject::connect(sender, signal, &loop, [&] {
+        fired = true;
+        loop.quit();
+    });
+    QTimer::singleShot(60000, &loop, &QEventLoop::quit);
+    loop.exec();
+    QObject::disconnect(c);
+    return fired;
+}
+
+/// Window creation, opening the demo campaign and the first run drawn (the campaign analysis
+/// started on opening keeps running in the background and is cancelled afterwards).
+void BM_StartToFirstPlot(benchmark::State &state)
+{
+    const QString campaign = demoCampaign();
+    QTemporaryDir dir;
+    for (auto _ : state) {
+        torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
+        torsion::app::MainWindow window(settings);
+        window.resize(1500, 950);
+        window.show();
+        window.openFile(campaign);
+        if (!waitFor(&window, &torsion::app::MainWindow::runShown))
+            state.SkipWithError("the first run was not shown");
+        window.plotArea()->waveformView()->casingPlot()->canvas()->grab();
+        state.PauseTiming();
+        window.cancelAnalysis();
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_StartToFirstPlot)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// One full repaint of a plot holding a 10-million-sample waveform.
+void BM_Redraw10MWaveform(benchmark::State &state)
+{
+    const auto n = static_cast<size_t>(state.range(0));
+    auto t = std::make_shared<std::vector<double>>(n);
+    auto a = std::make_shared<std::vector<double>>(n);
+    auto b = std::make_shared<std::vector<double>>(n);
+    for (size_t i = 0; i < n; ++i) {
+        const double ti = 60.0 * double(i) / double(n);
+        (*t)[i] = ti;
+        (*a)[i] = 0.01 * std::sin(2.0 * 3.14159265 * 150.0 * ti) * (1.0 + 0.3 * std::sin(ti));
+        (*b)[i] = 0.012 * std::cos(2.0 * 3.14159265 * 150.0 * ti);
+    }
+    torsion::widgets::WaveformData d;
+    d.time_s = t;
+    d.casing_rad = a;
+    d.ring_rad = b;
+    torsion::widgets::WaveformView view;
+    view.setData(d);
+    view.resize(1200, 800);
+    view.show();
+    QApplication::processEvents();
+    QWidget *canvas = view.casingPlot()->canvas();
+    for (auto _ : state) {
+        view.casingPlot()->replot();
+        benchmark::DoNotOptimize(canvas->grab()); // paints the canvas now
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * int64_t(n));
+}
+BENCHMARK(BM_Redraw10MWaveform)->Arg(10'000'000)->Unit(benchmark::kMillisecond);
+
+/// Selecting another run: load + per-run analysis (core) + all per-run views redrawn.
+void BM_SwitchRuns(benchmark::State &state)
+{
+    const QString campaign = demoCampaign();
+    QTemporaryDir dir;
+    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
+    torsion::app::MainWindow window(settings);
+    window.resize(1500, 950);
+    window.show();
+    window.openFile(campaign);
+    waitFor(&window, &torsion::app::MainWindow::runShown);
+    window.cancelAnalysis();
+    int row = 0;
+    for (auto _ : state) {
+        row = (row + 1) % 4;
+        window.selectRun(row);
+        if (!waitFor(&window, &torsion::app::MainWindow::runShown))
+            state.SkipWithError("the run was not shown");
+        window.plotArea()->currentWidget()->grab();
+    }
+}
+BENCHMARK(BM_SwitchRuns)->Unit(benchmark::kMillisecond)->Iterations(8);
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("TorsionBench"));
+    QApplication::setOrganizationName(QStringLiteral("TorsionBench"));
+    QApplication::setStyle(QStringLiteral("Fusion"));
+    demoCampaign(); // generate outside the timed region
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
