@@ -181,6 +181,7 @@ JA = {
     "Ring inertia I [kg m²]:": "リング慣性モーメント I [kg m²]:",
     "Notes:": "メモ:",
     "Identified:": "同定結果:",
+    "k = %1 N m/rad\nc = %2 N m s/rad\nfit RMS %3 %": "k = %1 N m/rad\nc = %2 N m s/rad\n適合 RMS %3 %",
     "k = %1 ± %2 N m/rad\nc = %3 ± %4 N m s/rad\nfit RMS %5 %": "k = %1 ± %2 N m/rad\nc = %3 ± %4 N m s/rad\n適合 RMS %5 %",
     # settings dock
     "Analysis settings": "解析設定",

@@ -660,13 +660,13 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>k = %1 ± %2 N m/rad
-c = %3 ± %4 N m s/rad
-fit RMS %5 %</source>
+        <source>not analysed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>not analysed</source>
+        <source>k = %1 N m/rad
+c = %2 N m s/rad
+fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -660,16 +660,16 @@
         <translation>同定結果:</translation>
     </message>
     <message>
-        <source>k = %1 ± %2 N m/rad
-c = %3 ± %4 N m s/rad
-fit RMS %5 %</source>
-        <translation>k = %1 ± %2 N m/rad
-c = %3 ± %4 N m s/rad
-適合 RMS %5 %</translation>
-    </message>
-    <message>
         <source>not analysed</source>
         <translation>未解析</translation>
+    </message>
+    <message>
+        <source>k = %1 N m/rad
+c = %2 N m s/rad
+fit RMS %3 %</source>
+        <translation>k = %1 N m/rad
+c = %2 N m s/rad
+適合 RMS %3 %</translation>
     </message>
 </context>
 <context>

@@ -138,12 +138,10 @@ void BrowserDock::updateRun(int row)
     cell(FluidColumn)->setText(QString::fromStdString(run.fluid));
     cell(ViscosityColumn)->setText(QString::number(m_document->runViscosity_m2_s(row), 'g', 3));
     if (const core::CampaignRunResult *r = m_document->runResult(row)) {
-        cell(KColumn)->setText(QStringLiteral("%1 ± %2")
-                                   .arg(r->stiffness_Nm_per_rad, 0, 'f', 0)
-                                   .arg(r->stiffnessUncertainty_Nm_per_rad, 0, 'f', 0));
-        cell(CColumn)->setText(QStringLiteral("%1 ± %2")
-                                   .arg(r->damping_Nms_per_rad, 0, 'f', 0)
-                                   .arg(r->dampingUncertainty_Nms_per_rad, 0, 'f', 0));
+        cell(KColumn)->setText(
+            formatWithUncertainty(r->stiffness_Nm_per_rad, r->stiffnessUncertainty_Nm_per_rad));
+        cell(CColumn)->setText(
+            formatWithUncertainty(r->damping_Nms_per_rad, r->dampingUncertainty_Nms_per_rad));
         cell(StatusColumn)->setText(tr("analysed (%1 points)").arg(r->wellConditionedPoints));
     } else {
         cell(KColumn)->setText(QString());

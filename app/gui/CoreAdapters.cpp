@@ -152,6 +152,17 @@ widgets::OrderMapData campbellOf(const core::OrderMap &map, const QString &name,
 
 } // namespace
 
+QString formatWithUncertainty(double value, double sigma)
+{
+    if (!std::isfinite(value))
+        return QStringLiteral("-");
+    if (!(sigma > 0.0) || !std::isfinite(sigma))
+        return QString::number(value, 'g', 5);
+    // Decimals so that sigma shows two significant digits.
+    const int decimals = std::max(0, 1 - int(std::floor(std::log10(sigma))));
+    return QStringLiteral("%1 ± %2").arg(value, 0, 'f', decimals).arg(sigma, 0, 'f', decimals);
+}
+
 QString seriesLetter(core::RingSeries series)
 {
     switch (series) {

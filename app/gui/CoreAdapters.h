@@ -46,6 +46,10 @@ struct CampbellOverlay
                                           const CampbellOverlay &overlay,
                                           const core::AnalysisControl &control = {});
 
+/// "value ± sigma" with sigma to two significant digits and the value to the same decimal
+/// place (e.g. "53.2 ± 0.41", "10761 ± 19").
+[[nodiscard]] QString formatWithUncertainty(double value, double sigma);
+
 /// "P", "L" or "S".
 [[nodiscard]] QString seriesLetter(core::RingSeries series);
 

@@ -34,6 +34,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <atomic>
 
 namespace torsion::app {
@@ -198,6 +199,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     resize(1500, 950);
     restoreGeometry(m_settings.windowGeometry());
     restoreState(m_settings.windowState());
+    m_plots->setCurrentIndex(std::clamp(m_settings.plotTab(), 0, m_plots->count() - 1));
     updateTitle();
 }
 
@@ -581,6 +583,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
     m_demoTask->cancel();
     m_settings.setWindowGeometry(saveGeometry());
     m_settings.setWindowState(saveState());
+    m_settings.setPlotTab(m_plots->currentIndex());
     event->accept();
 }
 

@@ -121,11 +121,11 @@ void PropertiesDock::refresh()
     if (m_notes->text() != QString::fromStdString(r.notes))
         m_notes->setText(QString::fromStdString(r.notes));
     if (const core::CampaignRunResult *res = m_document->runResult(m_row))
-        m_result->setText(tr("k = %1 ± %2 N m/rad\nc = %3 ± %4 N m s/rad\nfit RMS %5 %")
-                              .arg(res->stiffness_Nm_per_rad, 0, 'f', 0)
-                              .arg(res->stiffnessUncertainty_Nm_per_rad, 0, 'f', 0)
-                              .arg(res->damping_Nms_per_rad, 0, 'f', 0)
-                              .arg(res->dampingUncertainty_Nms_per_rad, 0, 'f', 0)
+        m_result->setText(tr("k = %1 N m/rad\nc = %2 N m s/rad\nfit RMS %3 %")
+                              .arg(formatWithUncertainty(res->stiffness_Nm_per_rad,
+                                                         res->stiffnessUncertainty_Nm_per_rad),
+                                   formatWithUncertainty(res->damping_Nms_per_rad,
+                                                         res->dampingUncertainty_Nms_per_rad))
                               .arg(100.0 * res->fitRmsRelative, 0, 'f', 1));
     else
         m_result->setText(tr("not analysed"));

@@ -16,6 +16,7 @@ const QString keyExportDpi = QStringLiteral("export/dpi");
 const QString keyExportFont = QStringLiteral("export/font_pt");
 const QString keyExportDir = QStringLiteral("export/directory");
 const QString keyLanguage = QStringLiteral("ui/language");
+const QString keyPlotTab = QStringLiteral("ui/plotTab");
 const QString keyLogColour = QStringLiteral("plots/logColourScale");
 
 } // namespace
@@ -115,6 +116,16 @@ QString Settings::lastCampaign() const
 void Settings::setLastCampaign(const QString &path)
 {
     m_settings.setValue(keyLastCampaign, path);
+}
+
+int Settings::plotTab() const
+{
+    return m_settings.value(keyPlotTab, 0).toInt();
+}
+
+void Settings::setPlotTab(int index)
+{
+    m_settings.setValue(keyPlotTab, index);
 }
 
 bool Settings::logColourScale() const

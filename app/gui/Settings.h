@@ -47,6 +47,10 @@ public:
     [[nodiscard]] QString lastCampaign() const;
     void setLastCampaign(const QString &path);
 
+    /// Index of the plot tab shown last.
+    [[nodiscard]] int plotTab() const;
+    void setPlotTab(int index);
+
     /// Log colour scale of order maps and Campbell diagrams.
     [[nodiscard]] bool logColourScale() const;
     void setLogColourScale(bool log);

@@ -1,0 +1,141 @@
+// Core adapters: the view data holds the core's numbers, rearranged but unchanged (order map
+// transposed cell by cell, figure tables mapped to k or c, amplitude curves per run and order),
+// and the number formatting of "value ± sigma".
+#include "AppTestSupport.h"
+#include "TestCompare.h"
+
+#include "CampaignDocument.h"
+#include "CoreAdapters.h"
+
+#include <torsion/core/io/RunFile.h>
+
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+using namespace torsion;
+
+class TestCoreAdapters : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_campaign;
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_campaign = test::writeSmallCampaign(m_dir.filePath(QStringLiteral("c")));
+    }
+
+    void formatting_data()
+    {
+        QTest::addColumn<double>("value");
+        QTest::addColumn<double>("sigma");
+        QTest::addColumn<QString>("text");
+        QTest::newRow("integer sigma") << 10761.3 << 19.0 << QStringLiteral("10761 ± 19");
+        QTest::newRow("sub-unit sigma") << 53.21 << 0.41 << QStringLiteral("53.21 ± 0.41");
+        QTest::newRow("large sigma") << 25012.0 << 1234.0 << QStringLiteral("25012 ± 1234");
+        QTest::newRow("no sigma") << 3.0e4 << 0.0 << QStringLiteral("30000");
+    }
+
+    void formatting()
+    {
+        QFETCH(double, value);
+        QFETCH(double, sigma);
+        QFETCH(QString, text);
+        QCOMPARE(app::formatWithUncertainty(value, sigma), text);
+    }
+
+    void runViewsCarryTheCoreNumbers()
+    {
+        app::CampaignDocument doc;
+        doc.openCampaign(m_campaign);
+        core::RunAnalysisSettings s;
+        s.orders = {3.0, 4.5, 6.0};
+        const app::CampbellOverlay overlay =
+            app::campbellOverlay(doc.model(), {6.0}, 1000.0, 3000.0);
+        QVERIFY(!overlay.naturalFrequencies_Hz.empty());
+        const app::RunViews v = app::analyseRunForViews(doc.runPath(0), s, overlay);
+
+        // The second, independent route: the core call itself.
+        const core::RunTracks tracks = core::trackRun(core::loadRun(doc.runPath(0)), s);
+        const core::OrderMap &map = tracks.channels.front().map;
+        QCOMPARE(v.orderMap.speed_rpm, map.speed_rpm);
+        QCOMPARE(v.orderMap.rows, map.binCount());
+        for (size_t b : {size_t(0), map.blockCount() / 2, map.blockCount() - 1})
+            for (size_t k : {size_t(0), map.binCount() / 3, map.binCount() - 1})
+                QCOMPARE((*v.orderMap.amplitude)[k * map.blockCount() + b], map.at(b, k));
+        QCOMPARE(v.tracks.tracks.size(), size_t(3));
+        QCOMPARE(v.tracks.tracks[2].casingAmplitude_rad,
+                 tracks.channels.front().tracks[2].amplitude_rad);
+
+        // Campbell cell (speed N, f) shows the order-map bin of order 60 f / N.
+        const size_t b = map.blockCount() / 2;
+        const double binWidth = map.orders[1] - map.orders[0];
+        const double order = 6.0, f = order * map.speed_rpm[b] / 60.0;
+        const auto row = size_t(std::lround(f / v.campbell.yMax * double(v.campbell.rows - 1)));
+        const double fRow = v.campbell.yMax * double(row) / double(v.campbell.rows - 1);
+        const auto bin = size_t(std::lround((60.0 * fRow / map.speed_rpm[b]) / binWidth));
+        QCOMPARE((*v.campbell.amplitude)[row * map.blockCount() + b], map.at(b, bin));
+
+        // Waveform: both channels on the same instants, each about its own mean.
+        QCOMPARE(v.waveform.time_s->size(), v.waveform.casing_rad->size());
+        QCOMPARE(v.waveform.time_s->size(), v.waveform.ring_rad->size());
+        double mean = 0.0;
+        for (double x : *v.waveform.ring_rad)
+            mean += x;
+        TORSION_COMPARE_NEAR(mean / double(v.waveform.ring_rad->size()), 0.0, 1e-12, 0.0);
+    }
+
+    void campaignFiguresMapToViews()
+    {
+        app::CampaignDocument doc;
+        doc.openCampaign(m_campaign);
+        const core::CampaignResult r = core::analyseCampaign(doc.campaign(), doc.path());
+        QVERIFY(!r.figures.fig7StiffnessVsViscosity.empty());
+        const widgets::DynamicCharacteristicsData k =
+            app::figurePoints(r.figures.fig7StiffnessVsViscosity, r, true, false);
+        QCOMPARE(k.points.size(), r.figures.fig7StiffnessVsViscosity.size());
+        for (size_t i = 0; i < k.points.size(); ++i) {
+            const core::FigurePoint &f = r.figures.fig7StiffnessVsViscosity[i];
+            QCOMPARE(k.points[i].k_Nm_per_rad, f.value);
+            QCOMPARE(k.points[i].kSigma_Nm_per_rad, f.uncertainty);
+            QCOMPARE(k.points[i].viscosity_m2_per_s, f.x);
+            QCOMPARE(k.points[i].illConditioned, f.illConditioned);
+            QCOMPARE(k.points[i].ring, QString::fromStdString(f.ring));
+        }
+        const std::vector<double> orders = app::resultOrders(r);
+        QCOMPARE(orders, doc.campaign().analysis.orders);
+        const widgets::AmplitudeCurveData a = app::amplitudeCurves(r, orders.front());
+        QCOMPARE(a.curves.size(), r.runs.size());
+        size_t points = 0;
+        for (const core::CampaignOrderPoint &p : r.runs.front().orders)
+            points += p.order == orders.front();
+        QCOMPARE(a.curves.front().measuredSpeed_rpm.size(), points);
+        QVERIFY(std::is_sorted(a.curves.front().measuredSpeed_rpm.begin(),
+                               a.curves.front().measuredSpeed_rpm.end()));
+    }
+
+    void shaftModelRoundTrip()
+    {
+        app::CampaignDocument doc;
+        doc.openCampaign(m_campaign);
+        core::CrankshaftModel model = doc.model();
+        widgets::ShaftModelData d = app::shaftModelData(model);
+        QCOMPARE(d.stations.size(), model.stations.size());
+        QVERIFY(!d.modes.empty());
+        QVERIFY(d.modes.front().frequency_Hz > 0.0);
+        d.stations[1].inertia_kg_m2 *= 2.0;
+        d.shafts[0].stiffness_Nm_per_rad = 1.5e6;
+        app::applyShaftModelData(model, d);
+        QCOMPARE(model.stations[1].inertia_kg_m2, d.stations[1].inertia_kg_m2);
+        QCOMPARE(model.shafts[0].stiffness_Nm_per_rad, 1.5e6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCoreAdapters)
+#include "tst_coreadapters.moc"
