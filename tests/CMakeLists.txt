@@ -35,12 +35,27 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
+torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 
 # --- signal -----------------------------------------------------------------------------------
+torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
+torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
+torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
+torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
+torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
+foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
+        tst_dampercatalogue)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp core/DamperTestSupport.h LIBS torsion::core)
+endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS torsion::core)
+torsion_add_test(tst_freevibration SOURCES core/tst_freevibration.cpp LIBS torsion::core)
+torsion_add_test(tst_forcedresponse SOURCES core/tst_forcedresponse.cpp LIBS torsion::core)
+torsion_add_test(tst_engineexcitation SOURCES core/tst_engineexcitation.cpp LIBS torsion::core)
+torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
 torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
@@ -53,6 +68,13 @@ target_compile_definitions(tst_campaigncli PRIVATE
 add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- cli --------------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
+target_compile_definitions(tst_crankshaftcli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_crankshaftcli torsionbench-cli)
+torsion_add_test(tst_cli_run SOURCES app/tst_cli_run.cpp LIBS torsion::core TIMEOUT 300)
+target_compile_definitions(tst_cli_run PRIVATE TORSIONBENCH_CLI="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_cli_run torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)

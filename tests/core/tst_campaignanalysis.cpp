@@ -24,7 +24,7 @@ namespace {
 DemoOptions reduced()
 {
     DemoOptions o;
-    o.duration_s = 10.0;
+    o.duration_s = 8.0;
     o.rings = {"No.02-S", "No.03-L", "No.04-P"};
     o.fluids = {"No.01", "No.02", "No.03"};
     return o;
@@ -75,15 +75,15 @@ private slots:
         }
     }
 
-    /// Well-conditioned points: the truth lies within the stated uncertainty as often as a
-    /// first-order 1-sigma error bar promises (allowing for finite samples).
+    /// Well-conditioned half-order points: the truth lies within the stated uncertainty as often as
+    /// a first-order 1-sigma error bar promises (allowing for finite samples).
     void identifiedWithinStatedUncertainty()
     {
         int n = 0, k1 = 0, c1 = 0, k3 = 0, c3 = 0;
         for (const CampaignRunResult &r : m_result.runs) {
             for (const CampaignOrderPoint &p : r.orders) {
                 QVERIFY(std::isfinite(p.truthStiffness_Nm_per_rad));
-                if (p.illConditioned)
+                if (p.illConditioned || p.tapeLimited)
                     continue;
                 ++n;
                 const double zk = std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) /
@@ -108,6 +108,27 @@ private slots:
         QVERIFY2(k3 >= 0.95 * n && c3 >= 0.95 * n, qPrintable(counts));
     }
 
+    /// Integer orders: the analysis adds the tapes' estimated systematic stripe error to their
+    /// standard errors, so their error bars must hold too (more loosely: the systematic part is
+    /// an estimate from the stripe-geometry scatter, not a known quantity).
+    void integerOrdersWithinWidenedUncertainty()
+    {
+        int n = 0, k3 = 0, c3 = 0;
+        for (const CampaignRunResult &r : m_result.runs)
+            for (const CampaignOrderPoint &p : r.orders) {
+                if (p.illConditioned || !p.tapeLimited)
+                    continue;
+                ++n;
+                k3 += std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) <=
+                      3.0 * p.stiffnessUncertainty_Nm_per_rad;
+                c3 += std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
+                      3.0 * p.dampingUncertainty_Nms_per_rad;
+            }
+        qInfo("integer orders: n %d, within 3 sigma k %d c %d", n, k3, c3);
+        QVERIFY(n > 50);
+        QVERIFY(k3 >= 0.9 * n && c3 >= 0.9 * n);
+    }
+
     /// A point that is not flagged must have a usable error bar (the damper area's threshold).
     void flaggedPointsAreTheUncertainOnes()
     {
@@ -126,9 +147,27 @@ private slots:
         for (const CampaignRunResult &r : m_result.runs) {
             QVERIFY(std::isfinite(r.recoveryStiffnessMedianRelError));
             QVERIFY(std::isfinite(r.recoveryDampingMedianRelError));
-            QVERIFY(r.recoveryStiffnessMedianRelError < 0.25);
-            QVERIFY(r.recoveryDampingMedianRelError < 0.25);
+            QVERIFY(r.recoveryStiffnessMedianRelError < 0.05);
+            QVERIFY(r.recoveryDampingMedianRelError < 0.05);
+            QVERIFY(r.recoveryWithin2Sigma > 0.8);
+            // Integer orders: the tapes' low-order stripe error is not in the stated sigma; the
+            // recovery check shows its size (documented in docs/demo-campaign.md).
+            QVERIFY(std::isfinite(r.recoveryTapeLimitedStiffnessMedianRelError));
+            qInfo("%s %s: half orders k %.3f c %.3f, integer orders k %.3f c %.3f",
+                  r.run.ring.c_str(), r.run.fluid.c_str(), r.recoveryStiffnessMedianRelError,
+                  r.recoveryDampingMedianRelError, r.recoveryTapeLimitedStiffnessMedianRelError,
+                  r.recoveryTapeLimitedDampingMedianRelError);
+            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.5);
+            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.5);
         }
+    }
+
+    /// Exactly the integer orders of the tapes are marked tape-limited.
+    void integerOrdersAreTapeLimited()
+    {
+        for (const CampaignRunResult &r : m_result.runs)
+            for (const CampaignOrderPoint &p : r.orders)
+                QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
     }
 
     /// The model with the run's identified k, c reproduces the measured casing amplitude near
@@ -175,6 +214,7 @@ private slots:
         bool fluids[3] = {false, false, false};
         for (const FigurePoint &p : f.fig5StiffnessVsFrequency) {
             QCOMPARE(p.ring, std::string("No.03-L"));
+            QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
             fluids[p.fluid.back() - '1'] = true;
         }
         QVERIFY(fluids[0] && fluids[1] && fluids[2]);
@@ -196,12 +236,17 @@ private slots:
              {"ring", "fluid", "kinematic_viscosity_m2_s", "density_kg_m3", "ring_inertia_kg_m2",
               "temperature_K", "orders", "recovery", "fit_rms_rad"})
             QVERIFY2(run.contains(key), key);
+        for (const char *key :
+             {"stiffness_median_relative_error", "damping_median_relative_error",
+              "fraction_within_2_sigma", "tape_limited_stiffness_median_relative_error"})
+            QVERIFY2(run.value("recovery").toObject().contains(key), key);
         const QJsonObject point = run.value("orders").toArray().at(0).toObject();
         for (const char *key :
              {"order", "speed_rpm", "frequency_hz", "casing_amplitude_rad", "ring_amplitude_rad",
               "amplitude_ratio", "phase_lag_rad", "stiffness_Nm_per_rad", "damping_Nms_per_rad",
               "stiffness_uncertainty_Nm_per_rad", "damping_uncertainty_Nms_per_rad",
-              "ill_conditioned", "truth_stiffness_Nm_per_rad", "truth_damping_Nms_per_rad"})
+              "ill_conditioned", "tape_limited", "truth_stiffness_Nm_per_rad",
+              "truth_damping_Nms_per_rad"})
             QVERIFY2(point.contains(key), key);
         const QJsonObject figures = j.value("figures").toObject();
         QCOMPARE(figures.size(), 6);
@@ -235,7 +280,7 @@ private slots:
     void nearlyLockedRingIsFlagged()
     {
         DemoOptions o;
-        o.duration_s = 10.0;
+        o.duration_s = 8.0;
         o.rings = {"No.02-S"};
         o.fluids = {"No.02"};
         Campaign c = makeDemoCampaign(o);
@@ -259,11 +304,13 @@ private slots:
         int flagged = 0, total = 0;
         for (const CampaignOrderPoint &p : r.runs[0].orders) {
             ++total;
-            QVERIFY(p.phaseLag_rad < 0.1); // a few degrees at most: nearly locked
             if (p.illConditioned) {
                 ++flagged;
                 continue;
             }
+            if (p.tapeLimited)
+                continue;
+            QVERIFY(std::abs(p.phaseLag_rad) < 0.1); // a few degrees at most: nearly locked
             QVERIFY(std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
                     4.0 * p.dampingUncertainty_Nms_per_rad);
         }

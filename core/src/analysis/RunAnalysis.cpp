@@ -66,11 +66,23 @@ template <typename F> auto inChannel(const Run &run, const std::string &channel,
     }
 }
 
+/// Adds "<channel>: <message>" for each warning not already listed. The signal area passes a
+/// channel's decoding warnings on through resampling and analysis (and prefixes the ring's in
+/// two-channel results with "ring: "), so the same message arrives more than once.
 void appendWarnings(std::vector<std::string> &out, const std::string &channel,
-                    const std::vector<SignalWarning> &warnings)
+                    const std::vector<SignalWarning> &warnings,
+                    const std::vector<std::string> &channelNames = {})
 {
-    for (const SignalWarning &w : warnings)
-        out.push_back(channel + ": " + w.message);
+    for (const SignalWarning &w : warnings) {
+        std::string text = channel + ": " + w.message;
+        for (const std::string &name : channelNames) {
+            const std::string prefix = name + ": ";
+            if (w.message.compare(0, prefix.size(), prefix) == 0)
+                text = w.message;
+        }
+        if (std::find(out.begin(), out.end(), text) == out.end())
+            out.push_back(std::move(text));
+    }
 }
 
 struct ChannelAngle
@@ -80,29 +92,36 @@ struct ChannelAngle
 };
 
 /// Rotation angle history of one channel, whatever the sensor recorded.
-AngleTrack angleTrackOf(const Run &run, const std::string &name,
-                        const RunAnalysisSettings &settings)
+ChannelAngle angleTrackOf(const Run &run, const std::string &name,
+                          const RunAnalysisSettings &settings)
 {
     return inChannel(run, name, [&] {
+        ChannelAngle c{name, {}};
         if (const PulseChannel *p = run.pulseChannel(name)) {
             PulseDecoderOptions options;
             options.stripesPerRevolution =
                 run.metadata.requirePulsesPerRev(name, "decoding the pulse channel '" + name + "'");
             options.correction = settings.stripeCorrection;
-            return decodePulses(p->edges_s, options).track;
+            // The decoder's track carries the tape's integer-order uncertainty on to the
+            // harmonic analysis (signal area), so the standard errors include it.
+            c.track = decodePulses(p->edges_s, options).track;
+            return c;
         }
         const SampledChannel *s = run.sampledChannel(name);
         switch (s->quantity) {
         case SampledQuantity::Speed_rad_s:
-            return angleFromSpeed(run.time_s, s->values, SpeedUnit::RadPerSecond);
+            c.track = angleFromSpeed(run.time_s, s->values, SpeedUnit::RadPerSecond);
+            return c;
         case SampledQuantity::Speed_rpm:
-            return angleFromSpeed(run.time_s, s->values, SpeedUnit::Rpm);
+            c.track = angleFromSpeed(run.time_s, s->values, SpeedUnit::Rpm);
+            return c;
         case SampledQuantity::Displacement_rad:
             break;
         }
         const double speed_rpm = run.metadata.requireNumber(
             "speed_rpm", "turning the displacement channel '" + name + "' into a rotation angle");
-        return angleFromDisplacement(run.time_s, s->values, rpmToRadPerSecond(speed_rpm));
+        c.track = angleFromDisplacement(run.time_s, s->values, rpmToRadPerSecond(speed_rpm));
+        return c;
     });
 }
 
@@ -117,14 +136,14 @@ std::vector<ChannelAngle> angleTracks(const Run &run, const RunAnalysisSettings 
     for (const std::string &name : {settings.casingChannel, settings.ringChannel}) {
         checkStop(control);
         if (run.hasChannel(name))
-            out.push_back({name, angleTrackOf(run, name, settings)});
+            out.push_back(angleTrackOf(run, name, settings));
     }
     for (const std::string &name : run.channelNames()) {
         if (name == settings.casingChannel || name == settings.ringChannel || name == "tacho")
             continue;
         checkStop(control);
         try {
-            out.push_back({name, angleTrackOf(run, name, settings)});
+            out.push_back(angleTrackOf(run, name, settings));
         } catch (const std::exception &e) {
             warnings.push_back("channel '" + name + "' not analysed: " + e.what());
         }
@@ -356,7 +375,7 @@ RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &setting
             static_cast<double>(two.cycles) * ro.cycleAngle_rad / two.meanSpeed_rad_s;
         result.channels.push_back(toChannel(casing->name, two.casing, two.meanSpeed_rad_s));
         result.channels.push_back(toChannel(ring->name, two.ring, two.meanSpeed_rad_s));
-        appendWarnings(result.warnings, "casing+ring", two.warnings);
+        appendWarnings(result.warnings, casing->name, two.warnings, {casing->name, ring->name});
         speedSet = true;
     }
     for (const ChannelAngle &c : tracks) {
@@ -446,7 +465,7 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
             toChannelTracks(casing->name, two.orders, two.blocks, two.casing, two.casingMap));
         result.channels.push_back(
             toChannelTracks(ring->name, two.orders, two.blocks, two.ring, two.ringMap));
-        appendWarnings(result.warnings, "casing+ring", two.warnings);
+        appendWarnings(result.warnings, casing->name, two.warnings, {casing->name, ring->name});
         if (twoChannel)
             *twoChannel = std::move(two);
     }
@@ -463,7 +482,7 @@ RunTracks computeTracks(const Run &run, const RunAnalysisSettings &settings,
                                to);
         });
         result.channels.push_back(
-            toChannelTracks(c.name, t.orders, t.blocks, t.values, std::move(t.map)));
+            toChannelTracks(c.name, t.orders, t.blocks, std::move(t.values), std::move(t.map)));
         appendWarnings(result.warnings, c.name, t.warnings);
         done += share;
         report(control, done);

@@ -18,8 +18,10 @@
 #include <QSaveFile>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 
 namespace torsion::core {
 
@@ -139,22 +141,28 @@ public:
         }
     }
 
+    /// theta(t) and dtheta/dt for the tape synthesis. The root finder asks for angle and speed
+    /// at the same instant, so the last evaluation is cached (one PartRotation per thread).
     [[nodiscard]] RotationFunction function() const
     {
-        return RotationFunction{[this](double t) {
-                                    double phi, dphi;
-                                    vibration(t, phi, dphi);
-                                    return meanAngle(t) + m_offset + phi;
-                                },
-                                [this](double t) {
-                                    double phi, dphi;
-                                    vibration(t, phi, dphi);
-                                    return meanSpeed(t) + dphi;
-                                }};
+        return RotationFunction{[this](double t) { return evaluate(t).first; },
+                                [this](double t) { return evaluate(t).second; }};
     }
 
 private:
     static double rpmToRad(double rpm) { return rpm * 2.0 * std::numbers::pi / 60.0; }
+    std::pair<double, double> evaluate(double t) const
+    {
+        if (t != m_cachedTime) {
+            double phi, dphi;
+            vibration(t, phi, dphi);
+            m_cachedTime = t;
+            m_cached = {meanAngle(t) + m_offset + phi, meanSpeed(t) + dphi};
+        }
+        return m_cached;
+    }
+    mutable double m_cachedTime = std::numeric_limits<double>::quiet_NaN();
+    mutable std::pair<double, double> m_cached{0.0, 0.0};
     const OrderTable &m_table;
     double m_offset;
     double m_w0 = 0, m_w1 = 0, m_T = 1, m_wd = 0, m_Td = 1;
@@ -235,7 +243,7 @@ GeneratorTruth makeDemoTruth(const DemoOptions &options)
     t.stripesCasing = options.stripes;
     t.stripesRing = options.stripes;
     t.buttJointError = 0.2;
-    t.stripeWidthErrorRms = 0.003;
+    t.stripeWidthErrorRms = 0.001;
     t.edgeJitter_s = 1.0e-7;
     t.counterClock_Hz = 1.0e8;
     t.loadFraction = 1.0;
@@ -255,7 +263,7 @@ Campaign makeDemoCampaign(const DemoOptions &options)
                        "not measured (see docs/demo-campaign.md)";
     c.model = "default";
     c.analysis.orders = {4.5, 6.0, 7.5, 9.0};
-    c.analysis.blockRevolutions = 16.0;
+    c.analysis.blockRevolutions = 8.0;
     c.analysis.overlap = 0.5;
     c.analysis.window = "hann";
     c.truth = makeDemoTruth(options);
@@ -417,17 +425,25 @@ QString writeDemoCampaign(const QString &dir, const DemoOptions &options,
 QString ensureDemoCampaign(const QString &dir, const ProgressCallback &progress,
                            const std::atomic<bool> *cancel)
 {
+    return ensureDemoCampaign(dir, DemoOptions{}, progress, cancel);
+}
+
+QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
+                           const ProgressCallback &progress, const std::atomic<bool> *cancel)
+{
     const QString path = QDir(dir).filePath(demoCampaignFileName());
     if (QFileInfo::exists(path)) {
         try {
-            const Campaign existing = loadCampaign(path); // checks that every run file exists
-            if (existing.synthetic && existing.truth)
+            // loadCampaign checks that every run file exists; a demo written by another version
+            // of the generator (different definition) is replaced.
+            const Campaign existing = loadCampaign(path);
+            if (serializeCampaign(existing) == serializeCampaign(makeDemoCampaign(options)))
                 return path;
         } catch (const InputError &) {
             // incomplete or damaged demo: generate it again below
         }
     }
-    return writeDemoCampaign(dir, DemoOptions{}, progress, cancel);
+    return writeDemoCampaign(dir, options, progress, cancel);
 }
 
 } // namespace torsion::core

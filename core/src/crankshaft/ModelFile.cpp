@@ -1,5 +1,5 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/ModelFile.h>
+#include <torsion/core/Error.h>
 
 #include "crankshaft/DamperFluidLaw.h"
 
@@ -409,14 +409,14 @@ QByteArray modelToJson(const CrankshaftModel &m)
             if (!r.modes.empty()) {
                 QJsonArray modes;
                 for (const MaxwellMode &mm : r.modes)
-                    modes.append(QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
-                                             {QStringLiteral("relaxation_time_s"),
-                                              mm.relaxation_time_s}});
+                    modes.append(
+                        QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
+                                    {QStringLiteral("relaxation_time_s"), mm.relaxation_time_s}});
                 f[QStringLiteral("modes")] = modes;
             }
             o[QStringLiteral("fluid_model")] = f;
         } else {
-            const DamperCoefficients c = d.law ? d.law(1.0) : d.constant;
+            const DamperCoefficients c = d.constant; // a bare law cannot be stored
             o[QStringLiteral("stiffness_Nm_per_rad")] = c.stiffness_Nm_per_rad;
             o[QStringLiteral("damping_Nms_per_rad")] = c.damping_Nms_per_rad;
         }
@@ -483,11 +483,22 @@ QByteArray modelToJson(const CrankshaftModel &m)
 void saveModelFile(const CrankshaftModel &model, const QString &path)
 {
     validateModel(model, path.toStdString());
+    // Excitation files are stored relative to the model file, as the loader resolves them.
+    CrankshaftModel copy = model;
+    if (copy.engine) {
+        const QDir dir = QFileInfo(path).absoluteDir();
+        for (std::string *name :
+             {&copy.engine->pressureTraceFile, &copy.engine->harmonicTableFile}) {
+            const QString n = QString::fromStdString(*name);
+            if (!n.isEmpty() && QDir::isAbsolutePath(n) && !n.startsWith(QLatin1Char(':')))
+                *name = dir.relativeFilePath(n).toStdString();
+        }
+    }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
                          "cannot write the model file: " + f.errorString().toStdString());
-    const QByteArray bytes = modelToJson(model);
+    const QByteArray bytes = modelToJson(copy);
     if (f.write(bytes) != bytes.size() || !f.commit())
         throw InputError(InputLocation{path.toStdString(), 0, 0, {}},
                          "cannot write the model file: " + f.errorString().toStdString());

@@ -1,11 +1,21 @@
-#include <torsion/core/Error.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
+#include <torsion/core/Error.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace torsion::core {
+
+namespace {
+
+/// Plain complex product (no Annex G NaN recovery: the values are finite), as in the solver.
+inline Complex mul(Complex a, Complex b)
+{
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+} // namespace
 
 SweepResult sweepForcedResponse(const CrankshaftModel &model, const EngineExcitation &excitation,
                                 const SweepRequest &request)
@@ -46,53 +56,61 @@ SweepResult sweepForcedResponse(const CrankshaftModel &model, const EngineExcita
     // unit torque and scale by the speed-dependent harmonic afterwards.
     std::vector<Complex> pattern(static_cast<size_t>(n));
     const double radPerRpm = std::numbers::pi / 30.0;
+    std::vector<double> omegas(ns);
+    std::vector<DamperCoefficients> dampers(ns);
+    std::vector<Complex> torque(ns), casingAngle(ns), ringAngle(ns), angle(ns);
+    const std::vector<int> cylinders = model.cylinderStations();
     for (size_t o = 0; o < no; ++o) {
         const double order = r.orders[o];
         std::fill(pattern.begin(), pattern.end(), Complex{0.0, 0.0});
-        const std::vector<int> cylinders = model.cylinderStations();
         for (size_t c = 0; c < cylinders.size(); ++c)
             if (cylinders[c] >= 0)
                 pattern[static_cast<size_t>(cylinders[c])] +=
                     excitation.phaseFactor(static_cast<int>(c) + 1, order);
         for (size_t s = 0; s < ns; ++s) {
-            const double omega = order * r.speeds_rpm[s] * radPerRpm;
-            const Complex torque = excitation.cylinderTorque(order, r.speeds_rpm[s]);
-            const DamperCoefficients dc = solver.damperCoefficients(omega);
-            const size_t idx = o * ns + s;
-            auto singular = [&] {
-                throw ComputationError("order sweep: singular chain at order " +
-                                       std::to_string(order) + ", " +
-                                       std::to_string(r.speeds_rpm[s]) + " r/min");
-            };
-            Complex casingAngle{0.0, 0.0}, ring{0.0, 0.0};
-            if (request.shaftTorques) {
-                const ForcedSolution full = solver.solve(omega, pattern);
+            omegas[s] = order * r.speeds_rpm[s] * radPerRpm;
+            torque[s] = excitation.cylinderTorque(order, r.speeds_rpm[s]);
+            dampers[s] = solver.damperCoefficients(omegas[s]);
+        }
+        auto singular = [&] {
+            throw ComputationError("order sweep: singular chain at order " + std::to_string(order));
+        };
+        if (request.shaftTorques) {
+            for (size_t s = 0; s < ns; ++s) {
+                const size_t idx = o * ns + s;
+                const ForcedSolution full = solver.solve(omegas[s], pattern);
                 for (size_t k = 0; k < nk; ++k)
                     r.stationAngle_rad[idx * nk + k] =
-                        torque * full.stations_rad[static_cast<size_t>(r.stations[k])];
+                        torque[s] * full.stations_rad[static_cast<size_t>(r.stations[k])];
                 for (size_t i = 0; i < r.shaftCount; ++i)
-                    r.shaftTorque_Nm[idx * r.shaftCount + i] = torque * full.shaftTorques_Nm[i];
+                    r.shaftTorque_Nm[idx * r.shaftCount + i] = torque[s] * full.shaftTorques_Nm[i];
                 if (casing >= 0) {
-                    casingAngle = full.stations_rad[static_cast<size_t>(casing)];
-                    ring = full.ring_rad;
-                }
-            } else {
-                if (casing >= 0 && !solver.solveAt(omega, dc, pattern, casing, casingAngle, &ring))
-                    singular();
-                for (size_t k = 0; k < nk; ++k) {
-                    Complex a = casingAngle;
-                    if (r.stations[k] != casing &&
-                        !solver.solveAt(omega, dc, pattern, r.stations[k], a, nullptr))
-                        singular();
-                    r.stationAngle_rad[idx * nk + k] = torque * a;
+                    casingAngle[s] = full.stations_rad[static_cast<size_t>(casing)];
+                    ringAngle[s] = full.ring_rad;
                 }
             }
-            if (casing >= 0) {
-                r.ringAngle_rad[idx] = torque * ring;
-                r.damperPower_W[idx] = damperPower_W(omega, dc.damping_Nms_per_rad, torque * ring,
-                                                     torque * casingAngle);
+        } else {
+            if (casing >= 0 &&
+                !solver.solveAtBatch(omegas, dampers, pattern, casing, casingAngle, ringAngle))
+                singular();
+            for (size_t k = 0; k < nk; ++k) {
+                const bool isCasing = r.stations[k] == casing;
+                if (!isCasing &&
+                    !solver.solveAtBatch(omegas, dampers, pattern, r.stations[k], angle, {}))
+                    singular();
+                const std::vector<Complex> &src = isCasing ? casingAngle : angle;
+                for (size_t s = 0; s < ns; ++s)
+                    r.stationAngle_rad[(o * ns + s) * nk + k] = mul(torque[s], src[s]);
             }
         }
+        if (casing >= 0)
+            for (size_t s = 0; s < ns; ++s) {
+                const size_t idx = o * ns + s;
+                const Complex ring = mul(torque[s], ringAngle[s]);
+                r.ringAngle_rad[idx] = ring;
+                r.damperPower_W[idx] = damperPower_W(omegas[s], dampers[s].damping_Nms_per_rad,
+                                                     ring, torque[s] * casingAngle[s]);
+            }
     }
     return r;
 }
@@ -103,13 +121,14 @@ double synthesisedAmplitude(std::span<const double> orders, std::span<const Comp
     const size_t m = std::min(orders.size(), amplitudes.size());
     if (m == 0 || samples < 2)
         return 0.0;
-    double lo = 0.0, hi = 0.0;
     const double step = 4.0 * std::numbers::pi / samples;
     // x(theta_k) = sum Re{X_n e^{j n theta_k}}, rotating phasors instead of cos() per sample.
     std::vector<Complex> phasor(amplitudes.begin(), amplitudes.begin() + static_cast<long>(m));
     std::vector<Complex> rotate(m);
     for (size_t i = 0; i < m; ++i)
         rotate[i] = std::polar(1.0, orders[i] * step);
+    double lo = 0.0, hi = 0.0;
+    int kLo = 0, kHi = 0;
     for (int k = 0; k < samples; ++k) {
         double x = 0.0;
         for (size_t i = 0; i < m; ++i) {
@@ -119,9 +138,41 @@ double synthesisedAmplitude(std::span<const double> orders, std::span<const Comp
             else
                 phasor[i] *= rotate[i];
         }
-        lo = k == 0 ? x : std::min(lo, x);
-        hi = k == 0 ? x : std::max(hi, x);
+        if (k == 0 || x < lo) {
+            lo = x;
+            kLo = k;
+        }
+        if (k == 0 || x > hi) {
+            hi = x;
+            kHi = k;
+        }
     }
+    // The samples miss the true extremes by up to (step/2)^2 x''/2: polish each with Newton
+    // steps on x'(theta) = 0, staying within one step of the sample.
+    auto polish = [&](int k, double value, bool maximum) {
+        const double start = k * step;
+        double th = start;
+        for (int it = 0; it < 8; ++it) {
+            double d1 = 0.0, d2 = 0.0;
+            for (size_t i = 0; i < m; ++i) {
+                const Complex z = amplitudes[i] * std::polar(1.0, orders[i] * th);
+                d1 -= orders[i] * z.imag();
+                d2 -= orders[i] * orders[i] * z.real();
+            }
+            if ((maximum && d2 >= 0.0) || (!maximum && d2 <= 0.0))
+                break;
+            const double next = th - d1 / d2;
+            if (std::abs(next - start) > step)
+                break;
+            th = next;
+        }
+        double x = 0.0;
+        for (size_t i = 0; i < m; ++i)
+            x += (amplitudes[i] * std::polar(1.0, orders[i] * th)).real();
+        return maximum ? std::max(value, x) : std::min(value, x);
+    };
+    hi = polish(kHi, hi, true);
+    lo = polish(kLo, lo, false);
     return 0.5 * (hi - lo);
 }
 
