@@ -342,23 +342,25 @@ void MainWindow::openDemo()
     const QString dir = demoDirectory();
     setBusy(true, tr("Preparing the demo campaign..."));
     m_log->append(LogDock::Level::Info, tr("Opening the demo campaign in %1").arg(dir));
-    m_demoTask->start([dir](std::stop_token stop, const BackgroundTask::Progress &progress) {
-        std::atomic<bool> cancel{false};
-        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
-        const QString path = core::ensureDemoCampaign(
-            dir,
-            [&progress](int done, int total, const std::string &) {
-                progress(
-                    total > 0 ? double(done) / total : 0.0,
-                    QCoreApplication::translate("torsion::app::MainWindow", "Generating demo %1/%2")
-                        .arg(done)
-                        .arg(total));
-            },
-            &cancel);
-        if (path.isEmpty())
-            return std::any();
-        return std::any(path);
-    });
+    const core::DemoOptions options = m_demoOptions;
+    m_demoTask->start(
+        [dir, options](std::stop_token stop, const BackgroundTask::Progress &progress) {
+            std::atomic<bool> cancel{false};
+            const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+            const QString path = core::ensureDemoCampaign(
+                dir, options,
+                [&progress](int done, int total, const std::string &) {
+                    progress(total > 0 ? double(done) / total : 0.0,
+                             QCoreApplication::translate("torsion::app::MainWindow",
+                                                         "Generating demo %1/%2")
+                                 .arg(done)
+                                 .arg(total));
+                },
+                &cancel);
+            if (path.isEmpty())
+                return std::any();
+            return std::any(path);
+        });
 }
 
 bool MainWindow::openFile(const QString &path)

@@ -2,6 +2,8 @@
 
 #include "CoreAdapters.h"
 
+#include <torsion/core/campaign/DemoCampaign.h>
+
 #include <QMainWindow>
 
 #include <memory>
@@ -41,6 +43,9 @@ public:
     /// Opens a campaign (.json) or a run file (.csv, .mat); errors go to the log and a message.
     bool openFile(const QString &path);
     void openDemo();
+    /// Options of the demo opened by openDemo()/startUp() (default: the full built-in demo);
+    /// tests and slow machines use a reduced one.
+    void setDemoOptions(const core::DemoOptions &options) { m_demoOptions = options; }
     /// Starts the campaign analysis in the background (progress + cancel in the status bar).
     void analyseCampaign();
     void cancelAnalysis();
@@ -96,6 +101,7 @@ private:
     QLabel *m_pointer;
     QMenu *m_recentMenu = nullptr;
     CampbellOverlay m_overlay;
+    core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;
 };
 

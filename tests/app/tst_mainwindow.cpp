@@ -87,21 +87,20 @@ private slots:
 
     void firstStartOpensTheDemo()
     {
-        // The demo lives in the (test-mode) app data folder; generate it small beforehand so
-        // the test stays fast: ensureDemoCampaign keeps an existing, complete demo.
+        // The demo lives in the (test-mode) app data folder; a reduced demo keeps the test fast.
         const QString demoDir =
             QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
                 .filePath(QStringLiteral("demo"));
         QDir(demoDir).removeRecursively();
-        QVERIFY(!test::writeSmallCampaign(demoDir).isEmpty());
-        QVERIFY(QFile::exists(QDir(demoDir).filePath(core::demoCampaignFileName())));
         app::Settings settings(m_dir.filePath(QStringLiteral("c.ini")));
         QVERIFY(settings.lastCampaign().isEmpty());
         app::MainWindow window(settings);
+        window.setDemoOptions(test::smallDemoOptions());
         QSignalSpy shown(&window, &app::MainWindow::campaignShown);
         window.startUp();
         QVERIFY(shown.wait(120000));
         QVERIFY(window.document()->path().startsWith(demoDir));
+        QVERIFY(QFile::exists(QDir(demoDir).filePath(core::demoCampaignFileName())));
         QVERIFY(window.document()->campaign().synthetic);
         QVERIFY(window.windowTitle().contains(QStringLiteral("synthetic")));
         window.cancelAnalysis();
