@@ -16,3 +16,7 @@ target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark to
 # --- io: run CSV v1 load time
 add_executable(bench_runcsv bench_runcsv.cpp)
 target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- gui: start to first plot, 10 M-point redraw, run switching
+add_executable(bench_gui bench_gui.cpp)
+target_link_libraries(bench_gui PRIVATE torsion::app benchmark::benchmark torsion::options)

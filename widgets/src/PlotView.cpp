@@ -8,6 +8,7 @@
 #include <QwtPlotPanner>
 #include <QwtPlotPicker>
 #include <QwtPlotZoomer>
+#include <QwtScaleDiv>
 #include <QwtText>
 
 #include <QPen>
@@ -69,6 +70,16 @@ void PlotView::setAxisTitles(const QString &xTitle, const QString &yTitle)
 void PlotView::resetZoomBase()
 {
     m_zoomer->setZoomBase(true);
+}
+
+void PlotView::copyViewStateFrom(const QwtPlot &other)
+{
+    setTitle(other.title());
+    for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::YRight}) {
+        const QwtScaleDiv &div = other.axisScaleDiv(axis);
+        setAxisScale(axis, div.lowerBound(), div.upperBound());
+    }
+    updateAxes(); // scale divisions valid at once, not only after the next replot
 }
 
 QString PlotView::formatPosition(const QPointF &pos) const

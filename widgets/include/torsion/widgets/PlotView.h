@@ -28,6 +28,10 @@ public:
     /// Makes the current axis scales the zoomer's base (call after new data arrived).
     void resetZoomBase();
 
+    /// Takes the title and the bottom, left and right axis ranges of `other` (print copies).
+    void copyViewStateFrom(const QwtPlot &other);
+
+    [[nodiscard]] QwtPlotGrid *grid() const { return m_grid; }
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
     [[nodiscard]] QwtPlotPicker *picker() const { return m_picker; }
 
