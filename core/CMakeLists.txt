@@ -12,11 +12,30 @@ target_sources(torsion_core PRIVATE
 )
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
+# (plus the `analysis` area: RunAnalysis, the glue io -> signal -> damper)
 target_sources(torsion_core PRIVATE
+    include/torsion/core/io/Run.h
+    include/torsion/core/io/RunCsv.h
+    include/torsion/core/io/RunFile.h
+    include/torsion/core/io/RunMat.h
+    src/io/NumberText.h
+    src/io/Run.cpp
+    src/io/RunCsv.cpp
+    src/io/RunFile.cpp
+    src/io/RunMat.cpp
+    include/torsion/core/analysis/RunAnalysis.h
+    src/analysis/RunAnalysis.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
 target_sources(torsion_core PRIVATE
+    include/torsion/core/signal/AngleTrack.h
+    include/torsion/core/signal/PulseDecoder.h
+    include/torsion/core/signal/SyntheticPulses.h
+    include/torsion/core/signal/TorsionalDisplacement.h
+    include/torsion/core/signal/AngleResampler.h
+    include/torsion/core/signal/RealFft.h
+    include/torsion/core/signal/OrderAnalysis.h
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------
@@ -29,6 +48,9 @@ target_sources(torsion_core PRIVATE
 
 # --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/campaign/Campaign.h
+    include/torsion/core/campaign/CampaignAnalysis.h
+    include/torsion/core/campaign/DemoCampaign.h
 )
 
 target_include_directories(torsion_core
