@@ -17,7 +17,17 @@ endif()
 option(TORSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 add_library(torsion_sanitizers INTERFACE)
 add_library(torsion::sanitizers ALIAS torsion_sanitizers)
-if(TORSION_SANITIZE)
+if(TORSION_BUILD_FUZZ)
+    # libFuzzer build (clang only): coverage instrumentation for the fuzzer plus ASan + UBSan on
+    # all project code; the fuzz targets add -fsanitize=fuzzer at link time (fuzz/CMakeLists.txt).
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "TORSION_BUILD_FUZZ needs clang (use the 'fuzz' preset: clang++-14)")
+    endif()
+    set(_san -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer)
+    target_compile_options(torsion_sanitizers INTERFACE ${_san})
+    target_link_options(torsion_sanitizers INTERFACE -fsanitize=address,undefined)
+elseif(TORSION_SANITIZE)
     set(_san -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_compile_options(torsion_sanitizers INTERFACE ${_san})
     target_link_options(torsion_sanitizers INTERFACE ${_san})

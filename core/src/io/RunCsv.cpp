@@ -78,6 +78,73 @@ private:
             throw InputError({m_source, 1, 0, {}},
                              "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
                              "run CSV must be UTF-8 or ASCII text");
+        checkLineEnds();
+    }
+
+    /// A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
+    /// line) would otherwise be read as part of a cell or a metadata value.
+    void checkLineEnds() const
+    {
+        const char *const begin = m_text.data();
+        const char *const end = begin + m_text.size();
+        for (const char *p = begin + m_pos; p < end; ++p) {
+            p = static_cast<const char *>(std::memchr(p, '\r', static_cast<std::size_t>(end - p)));
+            if (!p)
+                return;
+            if (p + 1 < end && p[1] == '\n')
+                continue;
+            if (p + 1 == end)
+                return; // a final CR is harmless
+            const auto line = 1 + std::count(begin, p, '\n');
+            const char *lineStart = p;
+            while (lineStart > begin && lineStart[-1] != '\n')
+                --lineStart;
+            throw InputError({m_source, line, static_cast<std::int64_t>(p - lineStart) + 1, {}},
+                             "carriage return (CR) without a line feed: expected LF or CRLF line "
+                             "ends (a file with classic Mac CR line ends must be converted)");
+        }
+    }
+
+    /// Metadata and column names are UTF-8; a Latin-1 / Windows-1252 byte would become a
+    /// replacement character or garbage downstream.
+    void requireUtf8(std::string_view text, std::string field) const
+    {
+        const auto *b = reinterpret_cast<const unsigned char *>(text.data());
+        const std::size_t n = text.size();
+        for (std::size_t i = 0; i < n;) {
+            const unsigned char c = b[i];
+            if (c == 0)
+                fail(0, std::move(field), "NUL byte in a text line: expected UTF-8 text");
+            std::size_t len = 0;
+            if (c < 0x80)
+                len = 1;
+            else if (c >= 0xC2 && c <= 0xDF)
+                len = 2;
+            else if (c >= 0xE0 && c <= 0xEF)
+                len = 3;
+            else if (c >= 0xF0 && c <= 0xF4)
+                len = 4;
+            bool ok = len > 0 && i + len <= n;
+            for (std::size_t k = 1; ok && k < len; ++k)
+                ok = (b[i + k] & 0xC0) == 0x80;
+            // Overlong 3/4-byte forms, UTF-16 surrogates and code points above U+10FFFF.
+            if (ok && len == 3)
+                ok = !(c == 0xE0 && b[i + 1] < 0xA0) && !(c == 0xED && b[i + 1] >= 0xA0);
+            if (ok && len == 4)
+                ok = !(c == 0xF0 && b[i + 1] < 0x90) && !(c == 0xF4 && b[i + 1] >= 0x90);
+            if (!ok)
+                fail(0, std::move(field),
+                     "invalid UTF-8 byte 0x" + hexByte(c) +
+                         " (the file looks Latin-1/Windows-1252 encoded): run CSV must be UTF-8; "
+                         "re-save the file as UTF-8");
+            i += len;
+        }
+    }
+
+    static std::string hexByte(unsigned char c)
+    {
+        static constexpr char digits[] = "0123456789ABCDEF";
+        return {digits[c >> 4], digits[c & 0xF]};
     }
 
     /// Next line without its terminator ('\n' or "\r\n"); false at the end of the buffer.
@@ -109,6 +176,7 @@ private:
                 readMetadataLine(t.substr(1));
                 continue;
             }
+            requireUtf8(t, {});
             splitHeader(t);
             m_headerLine = m_line;
             return;
@@ -130,6 +198,8 @@ private:
         }
         if (key.empty())
             fail(0, {}, "metadata line without a key (expected '# key: value')");
+        requireUtf8(key, {});
+        requireUtf8(value, std::string(key));
         m_run.metadata.set(key, value, m_line);
     }
 

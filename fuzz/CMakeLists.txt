@@ -1,0 +1,19 @@
+# libFuzzer targets, one per reader of outside data (see README.md). Built by the `fuzz` preset
+# only: project code is compiled with -fsanitize=fuzzer-no-link,address,undefined through
+# torsion::options (cmake/TorsionCompilerOptions.cmake); each target links the libFuzzer main.
+
+add_custom_target(torsion_fuzzers)
+
+# torsion_add_fuzzer(<name> SOURCES <files...>)
+function(torsion_add_fuzzer name)
+    cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES} FuzzSupport.h)
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${name} PRIVATE torsion::core torsion::options)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(${name} PROPERTIES AUTOMOC OFF)
+    add_dependencies(torsion_fuzzers ${name})
+endfunction()
+
+torsion_add_fuzzer(fuzz_run_csv SOURCES fuzz_run_csv.cpp)
+torsion_add_fuzzer(fuzz_run_mat SOURCES fuzz_run_mat.cpp)
