@@ -53,6 +53,14 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/campaign/DemoCampaign.h
 )
 
+# --- project (reliability): crash-safe saves, autosave and crash recovery -------------------------
+target_sources(torsion_core PRIVATE
+    include/torsion/core/project/DocumentAutosave.h
+    include/torsion/core/project/SafeSave.h
+    src/project/DocumentAutosave.cpp
+    src/project/SafeSave.cpp
+)
+
 target_include_directories(torsion_core
     PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)

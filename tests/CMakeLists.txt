@@ -42,6 +42,16 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
 
+# --- reliability: crash-safe saves, autosave, hostile inputs ---------------------------------
+add_executable(save_helper core/save_helper.cpp)
+target_link_libraries(save_helper PRIVATE torsion::core torsion::options)
+set_target_properties(save_helper PROPERTIES AUTOMOC OFF)
+foreach(_t tst_safesave tst_documentautosave)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp LIBS torsion::core)
+    target_compile_definitions(${_t} PRIVATE TORSION_SAVE_HELPER="$<TARGET_FILE:save_helper>")
+    add_dependencies(${_t} save_helper)
+endforeach()
+
 # --- cli --------------------------------------------------------------------------------------
 
 # --- widgets and app ----------------------------------------------------------------------------

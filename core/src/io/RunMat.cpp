@@ -188,8 +188,10 @@ public:
             VarPtr v(Mat_VarReadNextInfo(mat.get()));
             if (!v)
                 break;
-            if (v->name)
+            if (v->name) {
                 names.emplace_back(v->name);
+                checkDeclaredSize(*v, static_cast<std::uint64_t>(info.size()));
+            }
         }
         if (names.empty())
             fail({}, "no variables could be read (empty, truncated or corrupt MAT file)" +
@@ -253,6 +255,28 @@ private:
     [[noreturn]] void fail(const std::string &field, const std::string &message) const
     {
         throw InputError({m_source, 0, 0, field}, message);
+    }
+
+    /// libmatio allocates a variable's data from its declared dimensions before reading it, so
+    /// a corrupt header of a few bytes could ask for terabytes. Data cannot be larger than the
+    /// file times the best zlib ratio (about 1032:1), so refuse anything beyond that up front.
+    void checkDeclaredSize(const matvar_t &v, std::uint64_t fileSize) const
+    {
+        std::size_t n = 0;
+        std::size_t elem = classElementSize(v.class_type);
+        if (v.class_type == MAT_C_CHAR)
+            elem = 1;
+        if (elem == 0)
+            return;
+        const std::string name = v.name;
+        if (!elementCount(v, n))
+            fail(name, "invalid dimensions (corrupt MAT file)");
+        constexpr std::uint64_t maxRatio = 1100;
+        const std::uint64_t limit = fileSize * maxRatio + (std::uint64_t{1} << 20);
+        if (n > limit / elem)
+            fail(name, "declares a " + sizeText(v) + " " + className(v.class_type) +
+                           " array, more data than a file of " + std::to_string(fileSize) +
+                           " bytes can hold (truncated or corrupt MAT file)");
     }
 
     VarPtr readVariable(mat_t *mat, const std::string &name) const
