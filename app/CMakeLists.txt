@@ -24,9 +24,11 @@ target_sources(torsionbench-cli PRIVATE
 )
 # --- crankshaft (modes, frf, predict)
 target_sources(torsionbench-cli PRIVATE
+    cli/CrankshaftCommands.cpp
 )
 # --- campaign (demo, campaign)
 target_sources(torsionbench-cli PRIVATE
+    cli/CampaignCommands.cpp
 )
 target_include_directories(torsionbench-cli PRIVATE cli)
 target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)
