@@ -62,6 +62,7 @@ foreach(_t tst_safesave tst_documentautosave)
     target_compile_definitions(${_t} PRIVATE TORSION_SAVE_HELPER="$<TARGET_FILE:save_helper>")
     add_dependencies(${_t} save_helper)
 endforeach()
+torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
 
 # --- cli --------------------------------------------------------------------------------------
 

@@ -115,12 +115,27 @@ std::vector<double> resample(const PressureTrace &trace, double cycle, int sampl
     throw InputError(InputLocation{path.toStdString(), line, column, field}, msg);
 }
 
+/// Reads the rows of a small numeric CSV; every data row must have exactly `columns` cells (a
+/// decimal comma would otherwise split a number silently into two cells).
 QList<QStringList> readCsvRows(const QString &path, std::vector<std::int64_t> &lines,
-                               bool &hadHeader, QStringList &header)
+                               bool &hadHeader, QStringList &header, qsizetype columns,
+                               const char *columnNames)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
         csvFail(path, 0, 0, {}, "cannot read: " + f.errorString().toStdString());
+    {
+        // UTF-16/32 text or binary data has NUL bytes; classic Mac files have CR-only line ends
+        // (read as one long line). Say so instead of reporting a strange number.
+        const QByteArray head = f.peek(4096);
+        if (head.startsWith("\xFF\xFE") || head.startsWith("\xFE\xFF") || head.contains('\0'))
+            csvFail(path, 1, 0, {},
+                    "UTF-16/UTF-32 or binary file (byte-order mark or NUL bytes): expected UTF-8 "
+                    "or ASCII text");
+        if (head.contains('\r') && !head.contains('\n') && head.size() == f.size())
+            csvFail(path, 1, 0, {},
+                    "carriage return (CR) line ends without line feeds: expected LF or CRLF");
+    }
     QList<QStringList> rows;
     std::int64_t lineNo = 0;
     hadHeader = false;
@@ -139,6 +154,13 @@ QList<QStringList> readCsvRows(const QString &path, std::vector<std::int64_t> &l
             header = cells;
             continue;
         }
+        if (cells.size() != columns)
+            csvFail(path, lineNo, std::min<qsizetype>(cells.size(), columns + 1), {},
+                    "expected " + std::to_string(columns) + " comma-separated columns (" +
+                        columnNames + "), found " + std::to_string(cells.size()) +
+                        (cells.size() > columns ? " (a decimal comma? numbers need a '.' decimal "
+                                                  "point)"
+                                                : ""));
         rows.append(cells);
         lines.push_back(lineNo);
     }
@@ -193,7 +215,8 @@ PressureTrace loadPressureTrace(const QString &path, int strokes)
     std::vector<std::int64_t> lines;
     bool header = false;
     QStringList names;
-    const QList<QStringList> rows = readCsvRows(path, lines, header, names);
+    const QList<QStringList> rows =
+        readCsvRows(path, lines, header, names, 2, "crank_angle_deg, pressure_Pa");
     const double cycle = cycleDeg(strokes);
     std::vector<std::pair<double, double>> points;
     for (qsizetype i = 0; i < rows.size(); ++i) {
@@ -205,6 +228,8 @@ PressureTrace loadPressureTrace(const QString &path, int strokes)
         double wrapped = std::fmod(angle, cycle);
         if (wrapped < 0.0)
             wrapped += cycle;
+        if (wrapped >= cycle) // -1e-17 + 720 rounds to 720: that is angle 0 of the cycle
+            wrapped = 0.0;
         points.emplace_back(wrapped, p);
     }
     if (points.size() < 16)
@@ -374,7 +399,8 @@ HarmonicCoefficientTable HarmonicCoefficientTable::load(const QString &path)
     std::vector<std::int64_t> lines;
     bool header = false;
     QStringList names;
-    const QList<QStringList> rows = readCsvRows(path, lines, header, names);
+    const QList<QStringList> rows =
+        readCsvRows(path, lines, header, names, 4, "imep_Pa, order, cos_Pa, sin_Pa");
     struct Entry
     {
         double imep, order;

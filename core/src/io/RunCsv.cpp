@@ -259,7 +259,10 @@ private:
         const std::string_view cell = cellText(start);
         const std::string field = m_header[static_cast<std::size_t>(column - 1)];
         if (outOfRange)
-            fail(column, field, "number out of range: " + quoted(cell));
+            fail(column, field,
+                 "number out of the range of a double (magnitude above 1.8e308, or non-zero "
+                 "below 4.9e-324): " +
+                     quoted(cell));
         if (cell.empty())
             fail(column, field, "expected a number, found an empty cell");
         fail(column, field, "expected a number ('.' decimal point), found " + quoted(cell));
@@ -275,9 +278,29 @@ private:
         if (p < end && *p != '\n') {
             fail(static_cast<std::int64_t>(columns + 1), {},
                  "expected " + std::to_string(columns) + " columns as in the header (line " +
-                     std::to_string(m_headerLine) + "), found more");
+                     std::to_string(m_headerLine) +
+                     "), found more (a decimal comma? numbers need a '.' decimal point)");
         }
         m_pos = static_cast<std::size_t>(p - m_text.data()) + (p < end ? 1 : 0);
+    }
+
+    /// A data row whose first cell is a spreadsheet error value ("#N/A,0.75") starts with '#'
+    /// but is not a comment: skipping it would silently drop a sample.
+    void rejectSpreadsheetError(const char *q, const char *end) const
+    {
+        static constexpr std::string_view errors[] = {"#N/A",  "#NA",    "#VALUE!", "#DIV/0!",
+                                                      "#REF!", "#NAME?", "#NUM!",   "#NULL!"};
+        const char *cellEnd = q;
+        while (cellEnd < end && *cellEnd != ',' && *cellEnd != '\n' && *cellEnd != '\r')
+            ++cellEnd;
+        if (cellEnd == end || *cellEnd != ',')
+            return; // no second cell: a comment line
+        const std::string_view cell =
+            trimmed(std::string_view(q, static_cast<std::size_t>(cellEnd - q)));
+        for (const std::string_view e : errors)
+            if (cell == e)
+                fail(1, m_header.empty() ? std::string() : m_header.front(),
+                     "expected a number, found the spreadsheet error value " + quoted(cell));
     }
 
     /// Skips blank and '#' lines before a data row; false at the end of the buffer.
@@ -291,6 +314,7 @@ private:
             while (q < end && isBlank(*q))
                 ++q;
             if (q < end && *q == '#') {
+                rejectSpreadsheetError(q, end);
                 const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
                 m_pos =
                     nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data()) + 1
@@ -342,8 +366,8 @@ private:
             if (!splitChannelColumn(name, channel))
                 fail(column, name,
                      "unknown column: expected time_s or <channel>_<unit> with unit rad "
-                     "(displacement), rad_s (speed) or rpm; a pulse file has the header "
-                     "'channel,edge_s'");
+                     "(displacement), rad_s (speed) or rpm, separated by ','; a pulse file has "
+                     "the header 'channel,edge_s'");
             for (const SampledChannel &other : m_run.sampled)
                 if (other.name == channel.name)
                     fail(column, name, "channel '" + channel.name + "' appears twice");
@@ -351,7 +375,12 @@ private:
         }
         if (timeColumn == columns)
             fail(0, "time_s",
-                 "missing time_s column in the header (expected time_s,<channel>_<unit>,...)");
+                 "missing time_s column in the header (expected time_s,<channel>_<unit>,... "
+                 "separated by ','" +
+                     std::string(columns == 1 && m_header[0].find(';') != std::string::npos
+                                     ? "; this header uses ';'"
+                                     : "") +
+                     ")");
         if (m_run.sampled.empty())
             fail(0, {}, "no channel columns besides time_s");
         for (std::size_t c = 0, k = 0; c < columns; ++c)

@@ -242,6 +242,7 @@ public:
             if (!problem.empty())
                 fail({}, "corrupt MAT v5 file: " + problem);
         }
+        checkHeader();
         const QByteArray native = QFile::encodeName(m_path);
         MatPtr mat(Mat_Open(native.constData(), MAT_ACC_RDONLY));
         if (!mat)
@@ -323,6 +324,30 @@ private:
     [[noreturn]] void fail(const std::string &field, const std::string &message) const
     {
         throw InputError({m_source, 0, 0, field}, message);
+    }
+
+    /// A v5 / v7.3 file starts with a 128-byte header ending in the version (0x0100, 0x0200 for
+    /// v7.3) and the endian indicator "IM"/"MI". Anything else would make libmatio fall back to
+    /// guessing the headerless v4 format, whose name-length field in arbitrary bytes asks for up
+    /// to gigabytes of memory: refuse it here, with a message that says what was expected.
+    void checkHeader() const
+    {
+        QFile file(m_path);
+        if (!file.open(QIODevice::ReadOnly))
+            fail({}, "cannot open MAT file: " + file.errorString().toStdString());
+        const QByteArray h = file.read(128);
+        if (h.size() < 128)
+            fail({}, "not a MATLAB v5/v7.3 file: shorter than the 128-byte MAT header (" +
+                         std::to_string(h.size()) + " bytes)");
+        const auto byte = [&](int i) { return static_cast<unsigned char>(h[i]); };
+        const bool little = h[126] == 'I' && h[127] == 'M';
+        const bool big = h[126] == 'M' && h[127] == 'I';
+        const unsigned version = little ? unsigned(byte(124)) | unsigned(byte(125)) << 8
+                                        : unsigned(byte(125)) | unsigned(byte(124)) << 8;
+        if (!(little || big) || (version != 0x0100 && version != 0x0200))
+            fail({}, "not a MATLAB v5/v7.3 file: no MAT header (expected the version and the "
+                     "'IM'/'MI' endian mark at bytes 125-128; MATLAB v4 files are not supported, "
+                     "save with -v7 or -v7.3)");
     }
 
     /// libmatio allocates a variable's data from its declared dimensions before reading it, so
