@@ -260,7 +260,7 @@ private:
         const std::string field = m_header[static_cast<std::size_t>(column - 1)];
         if (outOfRange)
             fail(column, field,
-                 "number out of the range of a double (magnitude above 1.8e308, or non-zero "
+                 "number out of range for a double (magnitude above 1.8e308, or non-zero "
                  "below 4.9e-324): " +
                      quoted(cell));
         if (cell.empty())

@@ -337,7 +337,7 @@ private:
             fail({}, "cannot open MAT file: " + file.errorString().toStdString());
         const QByteArray h = file.read(128);
         if (h.size() < 128)
-            fail({}, "not a MATLAB v5/v7.3 file: shorter than the 128-byte MAT header (" +
+            fail({}, "not a readable MATLAB v5/v7.3 file: shorter than the 128-byte MAT header (" +
                          std::to_string(h.size()) + " bytes)");
         const auto byte = [&](int i) { return static_cast<unsigned char>(h[i]); };
         const bool little = h[126] == 'I' && h[127] == 'M';
@@ -345,7 +345,7 @@ private:
         const unsigned version = little ? unsigned(byte(124)) | unsigned(byte(125)) << 8
                                         : unsigned(byte(125)) | unsigned(byte(124)) << 8;
         if (!(little || big) || (version != 0x0100 && version != 0x0200))
-            fail({}, "not a MATLAB v5/v7.3 file: no MAT header (expected the version and the "
+            fail({}, "not a readable MATLAB v5/v7.3 file: no MAT header (expected the version and "
                      "'IM'/'MI' endian mark at bytes 125-128; MATLAB v4 files are not supported, "
                      "save with -v7 or -v7.3)");
     }
