@@ -35,10 +35,20 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
+torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 
 # --- signal -----------------------------------------------------------------------------------
+torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
+torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
+torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
+torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
+torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
+foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
+        tst_dampercatalogue)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp core/DamperTestSupport.h LIBS torsion::core)
+endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS torsion::core)
