@@ -8,3 +8,7 @@ target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark to
 # --- io: run CSV v1 load time
 add_executable(bench_runcsv bench_runcsv.cpp)
 target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- crankshaft: 2001-speed x 24-order forced-response sweep of the default engine (< 20 ms)
+add_executable(bench_crankshaft bench_crankshaft.cpp)
+target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmark torsion::options)

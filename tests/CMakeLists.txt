@@ -52,6 +52,10 @@ endforeach()
 
 # --- crankshaft -------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftmodel SOURCES core/tst_crankshaftmodel.cpp LIBS torsion::core)
+torsion_add_test(tst_freevibration SOURCES core/tst_freevibration.cpp LIBS torsion::core)
+torsion_add_test(tst_forcedresponse SOURCES core/tst_forcedresponse.cpp LIBS torsion::core)
+torsion_add_test(tst_engineexcitation SOURCES core/tst_engineexcitation.cpp LIBS torsion::core)
+torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::core)
 
 # --- campaign ---------------------------------------------------------------------------------
 torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
@@ -75,6 +79,10 @@ endforeach()
 torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
 
 # --- cli --------------------------------------------------------------------------------------
+torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
+target_compile_definitions(tst_crankshaftcli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_crankshaftcli torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
