@@ -12,3 +12,7 @@ target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark to
 # --- crankshaft: 2001-speed x 24-order forced-response sweep of the default engine (< 20 ms)
 add_executable(bench_crankshaft bench_crankshaft.cpp)
 target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- campaign: demo generation and whole demo campaign analysis --------------------------------
+add_executable(bench_campaign bench_campaign.cpp)
+target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)
