@@ -11,6 +11,7 @@
 
 #include <matio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -362,6 +363,13 @@ private:
         std::size_t elem = classElementSize(v.class_type);
         if (v.class_type == MAT_C_CHAR)
             elem = 1;
+        // Each cell / struct field element is a data element of at least an 8-byte tag; matio
+        // allocates and visits elements x fields of them before it finds the file too short.
+        if (v.class_type == MAT_C_CELL || v.class_type == MAT_C_STRUCT) {
+            elem = 8;
+            if (v.class_type == MAT_C_STRUCT)
+                elem *= std::max(1u, Mat_VarGetNumberOfFields(const_cast<matvar_t *>(&v)));
+        }
         if (elem == 0)
             return;
         const std::string name = v.name;
