@@ -5,11 +5,13 @@
 // Convention (DOMAIN.md section 2, step 4): the displacement is
 //     phi(t) = sum_n |Phi_n| cos(n * theta_m(t) + psi_n),   Phi_n = |Phi_n| e^{j psi_n}
 // with theta_m the reference's mean rotation angle (absolute: theta_m = 0 at the reference's
-// angle origin, see AngleTrack.h); for a steady run theta_m = Omega_mean * t + const, which is
-// DOMAIN's phi = sum Phi_n cos(n Omega_mean t + psi_n). |Phi_n| [rad] is the single-sided
-// amplitude, psi_n in (-pi, pi]. Blocks always start on a cycle boundary (a multiple of the
-// cycle angle), so n * theta_m at a block start is a multiple of 2 pi for every half order and
-// the DFT phase is psi_n directly, comparable between blocks and channels.
+// angle origin, see AngleTrack.h; the mean rotation passes each cycle boundary k * cycleAngle
+// when the measured reference angle does, see MeanRotation); for a steady run
+// theta_m = Omega_mean * (t - T_0) with T_0 the instant the reference passes its angle origin,
+// which is DOMAIN's phi = sum Phi_n cos(n Omega_mean t + psi_n) with t counted from T_0. |Phi_n|
+// [rad] is the single-sided amplitude, psi_n in (-pi, pi]. Blocks always start on a cycle boundary
+// (a multiple of the cycle angle), so n * theta_m at a block start is a multiple of 2 pi for every
+// half order and the DFT phase is psi_n directly, comparable between blocks and channels.
 // Estimator: Phi_n = 2 X_b / sum_j w_j at the exact bin b = n K cycleAngle / (2 pi) of a block
 // of K cycles (w = window; rectangular or periodic Hann).
 //
@@ -28,6 +30,10 @@
 //    scatterBlockCycles; Phi_n is the mean of the blocks' phasors, s = sqrt(sum |Phi_i - mean|^2
 //    / (2 m (m - 1))) for m >= 4 blocks. Captures non-white and non-stationary disturbances
 //    (e.g. cycle-to-cycle combustion variation) that a flat floor misses.
+//  * Pulse channels, integer orders: the tape-geometry uncertainty of the channel
+//    (AngleDomainSignal::tapeStdErrOrder1_rad / n, see PulseDecoder.h) is added in quadrature
+//    to either estimate: it is a systematic error of the record that neither the noise floor
+//    nor the block scatter can see. Half orders and sampled inputs carry none.
 // Thread-safety: pure functions; FFTs through RealFft (thread-safe plan cache).
 
 #include <torsion/core/signal/AngleResampler.h>
