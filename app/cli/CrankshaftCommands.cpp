@@ -13,6 +13,7 @@
 #include <QJsonArray>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -84,6 +85,18 @@ int runModes(const QStringList &args)
     }
     const core::ModalResult removed = core::computeModes(model, core::RingCoupling::Removed);
     const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
+    // Damped modes with k, c (and the loss factors' equivalent viscous damping) taken at the
+    // first crankshaft mode with the ring locked: the first elastic mode in which the free end
+    // moves at least half as much as the largest station.
+    double evalHz = 0.0;
+    for (size_t m = 1; m < locked.naturalFrequencies_hz.size() && evalHz == 0.0; ++m)
+        if (locked.naturalFrequencies_hz[m] > 0.0 &&
+            std::abs(locked.shapes(0, static_cast<Eigen::Index>(m))) >= 0.5)
+            evalHz = locked.naturalFrequencies_hz[m];
+    if (evalHz == 0.0 && locked.naturalFrequencies_hz.size() > 1)
+        evalHz = locked.naturalFrequencies_hz[1];
+    const core::DampedModalResult damped =
+        core::computeDampedModes(model, 2.0 * std::numbers::pi * std::max(evalHz, 1.0));
     if (a.flag(QStringLiteral("--json"))) {
         QJsonObject o;
         o[QStringLiteral("model")] = path;
@@ -101,6 +114,17 @@ int runModes(const QStringList &args)
             names.append(QString::fromStdString(n));
         o[QStringLiteral("dof_names")] = names;
         o[QStringLiteral("normalisation")] = QStringLiteral("max |x| = 1, largest entry positive");
+        std::vector<double> df, dz;
+        for (const core::DampedMode &d : damped.modes) {
+            df.push_back(d.frequency_hz);
+            dz.push_back(d.dampingRatio);
+        }
+        o[QStringLiteral("damped_modes")] = QJsonObject{
+            {QStringLiteral("evaluated_at_hz"),
+             damped.damperOmega_rad_s / (2.0 * std::numbers::pi)},
+            {QStringLiteral("frequency_hz"), toArray(df)},
+            {QStringLiteral("damping_ratio"), toArray(dz)},
+            {QStringLiteral("overdamped_rates_per_s"), toArray(damped.overdampedRates_per_s)}};
         if (model.damper) {
             o[QStringLiteral("ring_removed_natural_frequencies_hz")] =
                 toArray(removed.naturalFrequencies_hz);
@@ -133,6 +157,15 @@ int runModes(const QStringList &args)
     }
     t.print();
     std::puts("Mode shapes normalised to max |x| = 1 (largest entry positive); ring last.");
+    std::printf("\nDamped modes (k, c and the loss factors' viscous equivalent taken at %.4g Hz;\n"
+                "damping ratios far from that frequency are indicative only):\n",
+                damped.damperOmega_rad_s / (2.0 * std::numbers::pi));
+    TextTable dt({QStringLiteral("f_damped_Hz"), QStringLiteral("damping_ratio")});
+    for (const core::DampedMode &d : damped.modes)
+        dt.addRow({num(d.frequency_hz, 6), num(d.dampingRatio, 4)});
+    dt.print();
+    for (double rate : damped.overdampedRates_per_s)
+        std::printf("over-damped decay rate %.4g 1/s\n", rate);
     return 0;
 }
 
@@ -387,13 +420,22 @@ int runExcitation(const QStringList &args)
         total.push_back(std::abs(ex.cylinderTorque(n, speed)));
         factor.push_back(ex.phaseSumFactor(n));
     }
-    double imep = e.imepAt(speed);
-    if (e.source == core::ExcitationSource::Wiebe)
-        imep = core::indicatedMeanPressure_Pa(core::syntheticPressureTrace(e, imep), e);
+    double imep = e.imepAt(speed), peak = 0.0, peakAngle = 0.0;
+    if (e.source == core::ExcitationSource::Wiebe) {
+        const core::PressureTrace trace = core::syntheticPressureTrace(e, imep);
+        imep = core::indicatedMeanPressure_Pa(trace, e);
+        for (size_t i = 0; i < trace.pressure_Pa.size(); ++i)
+            if (trace.pressure_Pa[i] > peak) {
+                peak = trace.pressure_Pa[i];
+                peakAngle = trace.crankAngle_deg[i];
+            }
+    }
     if (a.flag(QStringLiteral("--json"))) {
         printJson(QJsonObject{{QStringLiteral("model"), path},
                               {QStringLiteral("speed_rpm"), speed},
                               {QStringLiteral("imep_Pa"), imep},
+                              {QStringLiteral("peak_pressure_Pa"), peak},
+                              {QStringLiteral("peak_pressure_angle_deg"), peakAngle},
                               {QStringLiteral("order"), toArray(orders)},
                               {QStringLiteral("gas_torque_Nm"), toArray(gas)},
                               {QStringLiteral("inertia_torque_Nm"), toArray(inertia)},
@@ -401,7 +443,10 @@ int runExcitation(const QStringList &args)
                               {QStringLiteral("phase_sum_factor"), toArray(factor)}});
         return 0;
     }
-    std::printf("speed %.0f r/min, IMEP %.4g bar\n", speed, imep / 1e5);
+    std::printf("speed %.0f r/min, IMEP %.4g bar", speed, imep / 1e5);
+    if (peak > 0.0)
+        std::printf(", synthetic trace peak %.4g bar at %.1f deg after TDC", peak / 1e5, peakAngle);
+    std::printf("\n");
     TextTable t({QStringLiteral("order"), QStringLiteral("gas_Nm"), QStringLiteral("inertia_Nm"),
                  QStringLiteral("cylinder_Nm"), QStringLiteral("phase_sum")});
     for (size_t i = 0; i < orders.size(); ++i)

@@ -1,15 +1,13 @@
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/Error.h>
+#include <torsion/core/signal/RealFft.h>
 
 #include <QFile>
 #include <QFileInfo>
 #include <QStringList>
 
-#include <fftw3.h>
-
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <numbers>
 
 namespace torsion::core {
@@ -24,34 +22,15 @@ double cycleDeg(int strokes)
     return strokes == 2 ? 360.0 : 720.0;
 }
 
-/// The FFTW planner is not thread-safe: plans are made and destroyed under one lock.
-std::mutex &fftwPlannerMutex()
-{
-    static std::mutex m;
-    return m;
-}
-
 /// Harmonics of a real periodic sequence over one engine cycle: coefficient k belongs to
-/// order k * orderStep; c_0 = mean, c_k = 2 X_k / N.
-TorqueHarmonics harmonicsOf(std::vector<double> samples, double orderStep)
+/// order k * orderStep; c_0 = mean, c_k = 2 X_k / N. FFTW through the signal area's RealFft,
+/// whose process-wide plan cache holds the one lock on the (not thread-safe) FFTW planner.
+TorqueHarmonics harmonicsOf(const std::vector<double> &samples, double orderStep)
 {
     const int n = static_cast<int>(samples.size());
-    std::vector<Complex> spectrum(static_cast<size_t>(n / 2 + 1));
-    fftw_plan plan = nullptr;
-    {
-        // std::complex<double> is layout-compatible with fftw_complex (FFTW manual, 4.1.1).
-        const std::lock_guard lock(fftwPlannerMutex());
-        plan = fftw_plan_dft_r2c_1d(
-            n, samples.data(), reinterpret_cast<fftw_complex *>(spectrum.data()), FFTW_ESTIMATE);
-    }
-    if (!plan)
-        throw ComputationError("excitation: FFTW could not plan a transform of size " +
-                               std::to_string(n));
-    fftw_execute(plan);
-    {
-        const std::lock_guard lock(fftwPlannerMutex());
-        fftw_destroy_plan(plan);
-    }
+    const RealFft fft(samples.size());
+    std::vector<Complex> spectrum(fft.outputSize());
+    fft.forward(samples, spectrum);
     TorqueHarmonics h;
     h.orderStep = orderStep;
     // The Nyquist bin is ambiguous (cosine only): leave it out.
@@ -362,7 +341,7 @@ TorqueHarmonics gasTorqueHarmonics(const PressureTrace &trace, const EngineData 
     for (int k = 0; k < samples; ++k)
         torque[static_cast<size_t>(k)] = (p[static_cast<size_t>(k)] - e.crankcasePressure_Pa) *
                                          area * sc.travelRate(cycle * k / samples * kDeg);
-    return harmonicsOf(std::move(torque), 360.0 / cycle);
+    return harmonicsOf(torque, 360.0 / cycle);
 }
 
 TorqueHarmonics inertiaTorqueHarmonics(const EngineData &e, int samples)
@@ -375,7 +354,7 @@ TorqueHarmonics inertiaTorqueHarmonics(const EngineData &e, int samples)
         torque[static_cast<size_t>(k)] =
             -e.reciprocatingMass_kg * sc.travelAcceleration(theta) * sc.travelRate(theta);
     }
-    return harmonicsOf(std::move(torque), 360.0 / cycle);
+    return harmonicsOf(torque, 360.0 / cycle);
 }
 
 TorqueHarmonics inertiaTorqueSeries(const EngineData &e)
