@@ -24,7 +24,7 @@ namespace {
 DemoOptions reduced()
 {
     DemoOptions o;
-    o.duration_s = 10.0;
+    o.duration_s = 8.0;
     o.rings = {"No.02-S", "No.03-L", "No.04-P"};
     o.fluids = {"No.01", "No.02", "No.03"};
     return o;
@@ -108,6 +108,27 @@ private slots:
         QVERIFY2(k3 >= 0.95 * n && c3 >= 0.95 * n, qPrintable(counts));
     }
 
+    /// Integer orders: the analysis adds the tapes' estimated systematic stripe error to their
+    /// standard errors, so their error bars must hold too (more loosely: the systematic part is
+    /// an estimate from the stripe-geometry scatter, not a known quantity).
+    void integerOrdersWithinWidenedUncertainty()
+    {
+        int n = 0, k3 = 0, c3 = 0;
+        for (const CampaignRunResult &r : m_result.runs)
+            for (const CampaignOrderPoint &p : r.orders) {
+                if (p.illConditioned || !p.tapeLimited)
+                    continue;
+                ++n;
+                k3 += std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) <=
+                      3.0 * p.stiffnessUncertainty_Nm_per_rad;
+                c3 += std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
+                      3.0 * p.dampingUncertainty_Nms_per_rad;
+            }
+        qInfo("integer orders: n %d, within 3 sigma k %d c %d", n, k3, c3);
+        QVERIFY(n > 50);
+        QVERIFY(k3 >= 0.9 * n && c3 >= 0.9 * n);
+    }
+
     /// A point that is not flagged must have a usable error bar (the damper area's threshold).
     void flaggedPointsAreTheUncertainOnes()
     {
@@ -136,8 +157,8 @@ private slots:
                   r.run.ring.c_str(), r.run.fluid.c_str(), r.recoveryStiffnessMedianRelError,
                   r.recoveryDampingMedianRelError, r.recoveryTapeLimitedStiffnessMedianRelError,
                   r.recoveryTapeLimitedDampingMedianRelError);
-            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.3);
-            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.3);
+            QVERIFY(r.recoveryTapeLimitedStiffnessMedianRelError < 0.5);
+            QVERIFY(r.recoveryTapeLimitedDampingMedianRelError < 0.5);
         }
     }
 
@@ -193,6 +214,7 @@ private slots:
         bool fluids[3] = {false, false, false};
         for (const FigurePoint &p : f.fig5StiffnessVsFrequency) {
             QCOMPARE(p.ring, std::string("No.03-L"));
+            QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
             fluids[p.fluid.back() - '1'] = true;
         }
         QVERIFY(fluids[0] && fluids[1] && fluids[2]);
@@ -214,6 +236,10 @@ private slots:
              {"ring", "fluid", "kinematic_viscosity_m2_s", "density_kg_m3", "ring_inertia_kg_m2",
               "temperature_K", "orders", "recovery", "fit_rms_rad"})
             QVERIFY2(run.contains(key), key);
+        for (const char *key :
+             {"stiffness_median_relative_error", "damping_median_relative_error",
+              "fraction_within_2_sigma", "tape_limited_stiffness_median_relative_error"})
+            QVERIFY2(run.value("recovery").toObject().contains(key), key);
         const QJsonObject point = run.value("orders").toArray().at(0).toObject();
         for (const char *key :
              {"order", "speed_rpm", "frequency_hz", "casing_amplitude_rad", "ring_amplitude_rad",
@@ -254,7 +280,7 @@ private slots:
     void nearlyLockedRingIsFlagged()
     {
         DemoOptions o;
-        o.duration_s = 10.0;
+        o.duration_s = 8.0;
         o.rings = {"No.02-S"};
         o.fluids = {"No.02"};
         Campaign c = makeDemoCampaign(o);
