@@ -67,6 +67,18 @@ target_compile_definitions(tst_campaigncli PRIVATE
     TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
 add_dependencies(tst_campaigncli torsionbench-cli)
 
+# --- reliability: crash-safe saves, autosave, hostile inputs ---------------------------------
+add_executable(save_helper core/save_helper.cpp)
+target_link_libraries(save_helper PRIVATE torsion::core torsion::options)
+set_target_properties(save_helper PROPERTIES AUTOMOC OFF)
+foreach(_t tst_safesave tst_documentautosave)
+    torsion_add_test(${_t} SOURCES core/${_t}.cpp LIBS torsion::core)
+    target_compile_definitions(${_t} PRIVATE TORSION_SAVE_HELPER="$<TARGET_FILE:save_helper>")
+    add_dependencies(${_t} save_helper)
+endforeach()
+torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
+torsion_add_test(tst_readerproperties SOURCES core/tst_readerproperties.cpp LIBS torsion::core)
+
 # --- cli --------------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
 target_compile_definitions(tst_crankshaftcli PRIVATE

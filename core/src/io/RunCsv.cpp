@@ -79,6 +79,73 @@ private:
             throw InputError({m_source, 1, 0, {}},
                              "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
                              "run CSV must be UTF-8 or ASCII text");
+        checkLineEnds();
+    }
+
+    /// A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
+    /// line) would otherwise be read as part of a cell or a metadata value.
+    void checkLineEnds() const
+    {
+        const char *const begin = m_text.data();
+        const char *const end = begin + m_text.size();
+        for (const char *p = begin + m_pos; p < end; ++p) {
+            p = static_cast<const char *>(std::memchr(p, '\r', static_cast<std::size_t>(end - p)));
+            if (!p)
+                return;
+            if (p + 1 < end && p[1] == '\n')
+                continue;
+            if (p + 1 == end)
+                return; // a final CR is harmless
+            const auto line = 1 + std::count(begin, p, '\n');
+            const char *lineStart = p;
+            while (lineStart > begin && lineStart[-1] != '\n')
+                --lineStart;
+            throw InputError({m_source, line, static_cast<std::int64_t>(p - lineStart) + 1, {}},
+                             "carriage return (CR) without a line feed: expected LF or CRLF line "
+                             "ends (a file with classic Mac CR line ends must be converted)");
+        }
+    }
+
+    /// Metadata and column names are UTF-8; a Latin-1 / Windows-1252 byte would become a
+    /// replacement character or garbage downstream.
+    void requireUtf8(std::string_view text, std::string field) const
+    {
+        const auto *b = reinterpret_cast<const unsigned char *>(text.data());
+        const std::size_t n = text.size();
+        for (std::size_t i = 0; i < n;) {
+            const unsigned char c = b[i];
+            if (c == 0)
+                fail(0, std::move(field), "NUL byte in a text line: expected UTF-8 text");
+            std::size_t len = 0;
+            if (c < 0x80)
+                len = 1;
+            else if (c >= 0xC2 && c <= 0xDF)
+                len = 2;
+            else if (c >= 0xE0 && c <= 0xEF)
+                len = 3;
+            else if (c >= 0xF0 && c <= 0xF4)
+                len = 4;
+            bool ok = len > 0 && i + len <= n;
+            for (std::size_t k = 1; ok && k < len; ++k)
+                ok = (b[i + k] & 0xC0) == 0x80;
+            // Overlong 3/4-byte forms, UTF-16 surrogates and code points above U+10FFFF.
+            if (ok && len == 3)
+                ok = !(c == 0xE0 && b[i + 1] < 0xA0) && !(c == 0xED && b[i + 1] >= 0xA0);
+            if (ok && len == 4)
+                ok = !(c == 0xF0 && b[i + 1] < 0x90) && !(c == 0xF4 && b[i + 1] >= 0x90);
+            if (!ok)
+                fail(0, std::move(field),
+                     "invalid UTF-8 byte 0x" + hexByte(c) +
+                         " (the file looks Latin-1/Windows-1252 encoded): run CSV must be UTF-8; "
+                         "re-save the file as UTF-8");
+            i += len;
+        }
+    }
+
+    static std::string hexByte(unsigned char c)
+    {
+        static constexpr char digits[] = "0123456789ABCDEF";
+        return {digits[c >> 4], digits[c & 0xF]};
     }
 
     /// Next line without its terminator ('\n' or "\r\n"); false at the end of the buffer.
@@ -110,6 +177,7 @@ private:
                 readMetadataLine(t.substr(1));
                 continue;
             }
+            requireUtf8(t, {});
             splitHeader(t);
             m_headerLine = m_line;
             return;
@@ -131,6 +199,8 @@ private:
         }
         if (key.empty())
             fail(0, {}, "metadata line without a key (expected '# key: value')");
+        requireUtf8(key, {});
+        requireUtf8(value, std::string(key));
         m_run.metadata.set(key, value, m_line);
     }
 
@@ -190,7 +260,10 @@ private:
         const std::string_view cell = cellText(start);
         const std::string field = m_header[static_cast<std::size_t>(column - 1)];
         if (outOfRange)
-            fail(column, field, "number out of range: " + quoted(cell));
+            fail(column, field,
+                 "number out of range for a double (magnitude above 1.8e308, or non-zero "
+                 "below 4.9e-324): " +
+                     quoted(cell));
         if (cell.empty())
             fail(column, field, "expected a number, found an empty cell");
         fail(column, field, "expected a number ('.' decimal point), found " + quoted(cell));
@@ -206,9 +279,29 @@ private:
         if (p < end && *p != '\n') {
             fail(static_cast<std::int64_t>(columns + 1), {},
                  "expected " + std::to_string(columns) + " columns as in the header (line " +
-                     std::to_string(m_headerLine) + "), found more");
+                     std::to_string(m_headerLine) +
+                     "), found more (a decimal comma? numbers need a '.' decimal point)");
         }
         m_pos = static_cast<std::size_t>(p - m_text.data()) + (p < end ? 1 : 0);
+    }
+
+    /// A data row whose first cell is a spreadsheet error value ("#N/A,0.75") starts with '#'
+    /// but is not a comment: skipping it would silently drop a sample.
+    void rejectSpreadsheetError(const char *q, const char *end) const
+    {
+        static constexpr std::string_view errors[] = {"#N/A",  "#NA",    "#VALUE!", "#DIV/0!",
+                                                      "#REF!", "#NAME?", "#NUM!",   "#NULL!"};
+        const char *cellEnd = q;
+        while (cellEnd < end && *cellEnd != ',' && *cellEnd != '\n' && *cellEnd != '\r')
+            ++cellEnd;
+        if (cellEnd == end || *cellEnd != ',')
+            return; // no second cell: a comment line
+        const std::string_view cell =
+            trimmed(std::string_view(q, static_cast<std::size_t>(cellEnd - q)));
+        for (const std::string_view e : errors)
+            if (cell == e)
+                fail(1, m_header.empty() ? std::string() : m_header.front(),
+                     "expected a number, found the spreadsheet error value " + quoted(cell));
     }
 
     /// Skips blank and '#' lines before a data row; false at the end of the buffer.
@@ -222,6 +315,7 @@ private:
             while (q < end && isBlank(*q))
                 ++q;
             if (q < end && *q == '#') {
+                rejectSpreadsheetError(q, end);
                 const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
                 m_pos =
                     nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data()) + 1
@@ -286,8 +380,8 @@ private:
             if (!splitChannelColumn(name, channel))
                 fail(column, name,
                      "unknown column: expected time_s or <channel>_<unit> with unit rad "
-                     "(displacement), rad_s (speed) or rpm; a pulse file has the header "
-                     "'channel,edge_s'");
+                     "(displacement), rad_s (speed) or rpm, separated by ','; a pulse file has "
+                     "the header 'channel,edge_s'");
             for (const SampledChannel &other : m_run.sampled)
                 if (other.name == channel.name)
                     fail(column, name, "channel '" + channel.name + "' appears twice");
@@ -295,7 +389,12 @@ private:
         }
         if (timeColumn == columns)
             fail(0, "time_s",
-                 "missing time_s column in the header (expected time_s,<channel>_<unit>,...)");
+                 "missing time_s column in the header (expected time_s,<channel>_<unit>,... "
+                 "separated by ','" +
+                     std::string(columns == 1 && m_header[0].find(';') != std::string::npos
+                                     ? "; this header uses ';'"
+                                     : "") +
+                     ")");
         if (m_run.sampled.empty())
             fail(0, {}, "no channel columns besides time_s");
         for (std::size_t c = 0, k = 0; c < columns; ++c)

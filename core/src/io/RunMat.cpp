@@ -11,6 +11,7 @@
 
 #include <matio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -311,6 +312,7 @@ public:
             if (!problem.empty())
                 fail({}, "corrupt MAT v5 file: " + problem);
         }
+        checkHeader();
         const QByteArray native = QFile::encodeName(m_path);
         MatPtr mat(Mat_Open(native.constData(), MAT_ACC_RDONLY));
         if (!mat)
@@ -325,8 +327,10 @@ public:
             VarPtr v(Mat_VarReadNextInfo(mat.get()));
             if (!v)
                 break;
-            if (v->name)
+            if (v->name) {
                 names.emplace_back(v->name);
+                checkDeclaredSize(*v, static_cast<std::uint64_t>(info.size()));
+            }
         }
         if (names.empty())
             fail({}, "no variables could be read (empty, truncated or corrupt MAT file)" +
@@ -390,6 +394,59 @@ private:
     [[noreturn]] void fail(const std::string &field, const std::string &message) const
     {
         throw InputError({m_source, 0, 0, field}, message);
+    }
+
+    /// A v5 / v7.3 file starts with a 128-byte header ending in the version (0x0100, 0x0200 for
+    /// v7.3) and the endian indicator "IM"/"MI". Anything else would make libmatio fall back to
+    /// guessing the headerless v4 format, whose name-length field in arbitrary bytes asks for up
+    /// to gigabytes of memory: refuse it here, with a message that says what was expected.
+    void checkHeader() const
+    {
+        QFile file(m_path);
+        if (!file.open(QIODevice::ReadOnly))
+            fail({}, "cannot open MAT file: " + file.errorString().toStdString());
+        const QByteArray h = file.read(128);
+        if (h.size() < 128)
+            fail({}, "not a readable MATLAB v5/v7.3 file: shorter than the 128-byte MAT header (" +
+                         std::to_string(h.size()) + " bytes)");
+        const auto byte = [&](int i) { return static_cast<unsigned char>(h[i]); };
+        const bool little = h[126] == 'I' && h[127] == 'M';
+        const bool big = h[126] == 'M' && h[127] == 'I';
+        const unsigned version = little ? unsigned(byte(124)) | unsigned(byte(125)) << 8
+                                        : unsigned(byte(125)) | unsigned(byte(124)) << 8;
+        if (!(little || big) || (version != 0x0100 && version != 0x0200))
+            fail({}, "not a readable MATLAB v5/v7.3 file: no MAT header (expected the version and "
+                     "'IM'/'MI' endian mark at bytes 125-128; MATLAB v4 files are not supported, "
+                     "save with -v7 or -v7.3)");
+    }
+
+    /// libmatio allocates a variable's data from its declared dimensions before reading it, so
+    /// a corrupt header of a few bytes could ask for terabytes. Data cannot be larger than the
+    /// file times the best zlib ratio (about 1032:1), so refuse anything beyond that up front.
+    void checkDeclaredSize(const matvar_t &v, std::uint64_t fileSize) const
+    {
+        std::size_t n = 0;
+        std::size_t elem = classElementSize(v.class_type);
+        if (v.class_type == MAT_C_CHAR)
+            elem = 1;
+        // Each cell / struct field element is a data element of at least an 8-byte tag; matio
+        // allocates and visits elements x fields of them before it finds the file too short.
+        if (v.class_type == MAT_C_CELL || v.class_type == MAT_C_STRUCT) {
+            elem = 8;
+            if (v.class_type == MAT_C_STRUCT)
+                elem *= std::max(1u, Mat_VarGetNumberOfFields(const_cast<matvar_t *>(&v)));
+        }
+        if (elem == 0)
+            return;
+        const std::string name = v.name;
+        if (!elementCount(v, n))
+            fail(name, "invalid dimensions (corrupt MAT file)");
+        constexpr std::uint64_t maxRatio = 1100;
+        const std::uint64_t limit = fileSize * maxRatio + (std::uint64_t{1} << 20);
+        if (n > limit / elem)
+            fail(name, "declares a " + sizeText(v) + " " + className(v.class_type) +
+                           " array, more data than a file of " + std::to_string(fileSize) +
+                           " bytes can hold (truncated or corrupt MAT file)");
     }
 
     VarPtr readVariable(mat_t *mat, const std::string &name) const
