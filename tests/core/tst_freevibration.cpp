@@ -5,33 +5,14 @@
 
 #include <QTest>
 
+#include "CrankshaftTestSupport.h"
+
 #include <cmath>
 #include <numbers>
 
 using namespace torsion::core;
-
-namespace {
-
-CrankshaftModel chain(const std::vector<double> &inertias, const std::vector<double> &stiffness)
-{
-    CrankshaftModel m;
-    for (size_t i = 0; i < inertias.size(); ++i)
-        m.stations.push_back({"s" + std::to_string(i), inertias[i], 0.0, 0, {}});
-    for (double k : stiffness)
-        m.shafts.push_back({k, 0.0, 0.0, 0.0, {}});
-    return m;
-}
-
-void addDamper(CrankshaftModel &m, size_t station, double ring, double k, double c)
-{
-    DamperModel d;
-    d.station = m.stations[station].name;
-    d.ringInertia_kg_m2 = ring;
-    d.constant = {k, c};
-    m.damper = d;
-}
-
-} // namespace
+using torsion::test::addDamper;
+using torsion::test::chain;
 
 class TestFreeVibration : public QObject
 {
