@@ -37,8 +37,7 @@ QString demoCampaign()
 }
 
 /// Runs the event loop until `signal` of `sender` fires (or 60 s pass).
-template <class Sender, class Signal>
-bool waitFor(Sender *sender, Signal signal)
+template <class Sender, class Signal> bool waitFor(Sender *sender, Signal signal)
 {
     QEventLoop loop;
     bool fired = false;
