@@ -10,8 +10,10 @@
 #include <QwtLogScaleEngine>
 #include <QwtPlotSpectrogram>
 #include <QwtScaleWidget>
+#include <QwtTransform>
 
 #include <cmath>
+#include <memory>
 
 using namespace torsion::widgets;
 using torsion::test::closeTo;
@@ -62,7 +64,10 @@ private slots:
         view.setData(orderGrid());
         view.setLogScale(logScale);
         QVERIFY(view.axisWidget(QwtAxis::YRight)->isColorBarEnabled());
-        QCOMPARE(view.axisScaleEngine(QwtAxis::YRight)->transformation() != nullptr, logScale);
+        // QwtScaleEngine::transformation() hands out a new copy that the caller owns.
+        const std::unique_ptr<QwtTransform> transform(
+            view.axisScaleEngine(QwtAxis::YRight)->transformation());
+        QCOMPARE(transform != nullptr, logScale);
         const QImage img = torsion::test::renderCanvas(view);
         for (double speed : {1150.0, 2000.0, 2850.0}) {
             for (double amplitude : {1.0, 0.1, 0.01}) {
