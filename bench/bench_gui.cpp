@@ -73,10 +73,9 @@ void BM_StartToFirstPlot(benchmark::State &state)
 }
 BENCHMARK(BM_StartToFirstPlot)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-/// One full repaint of a plot holding a 10-million-sample waveform.
-void BM_Redraw10MWaveform(benchmark::State &state)
+/// A 60 s record of `n` samples per channel: a 150 Hz tone with a slow beat.
+torsion::widgets::WaveformData longWaveform(size_t n)
 {
-    const auto n = static_cast<size_t>(state.range(0));
     auto t = std::make_shared<std::vector<double>>(n);
     auto a = std::make_shared<std::vector<double>>(n);
     auto b = std::make_shared<std::vector<double>>(n);
@@ -90,8 +89,44 @@ void BM_Redraw10MWaveform(benchmark::State &state)
     d.time_s = t;
     d.casing_rad = a;
     d.ring_rad = b;
+    return d;
+}
+
+/// Handing a 10-million-sample run to the view: bounds and the min/max pyramid of both channels.
+void BM_SetData10MWaveform(benchmark::State &state)
+{
+    const torsion::widgets::WaveformData d = longWaveform(size_t(state.range(0)));
     torsion::widgets::WaveformView view;
-    view.setData(d);
+    for (auto _ : state)
+        view.setData(d);
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 2 * state.range(0));
+}
+BENCHMARK(BM_SetData10MWaveform)->Arg(10'000'000)->Unit(benchmark::kMillisecond);
+
+/// Panning a 10-million-sample waveform zoomed to a tenth: new x range, repaint of both plots.
+void BM_Pan10MWaveformZoomed(benchmark::State &state)
+{
+    torsion::widgets::WaveformView view;
+    view.setData(longWaveform(size_t(state.range(0))));
+    view.resize(1200, 800);
+    view.show();
+    QApplication::processEvents();
+    double x0 = 10.0;
+    for (auto _ : state) {
+        x0 = x0 > 40.0 ? 10.0 : x0 + 0.37;
+        view.casingPlot()->setAxisScale(QwtAxis::XBottom, x0, x0 + 6.0);
+        view.casingPlot()->replot(); // the linked ring plot follows
+        benchmark::DoNotOptimize(view.grab());
+    }
+}
+BENCHMARK(BM_Pan10MWaveformZoomed)->Arg(10'000'000)->Unit(benchmark::kMillisecond);
+
+/// One full repaint of a plot holding a 10-million-sample waveform.
+void BM_Redraw10MWaveform(benchmark::State &state)
+{
+    const auto n = static_cast<size_t>(state.range(0));
+    torsion::widgets::WaveformView view;
+    view.setData(longWaveform(n));
     view.resize(1200, 800);
     view.show();
     QApplication::processEvents();

@@ -90,7 +90,7 @@ add_dependencies(tst_cli_run torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
-foreach(_view waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
+foreach(_view levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
         modelview figureexporter)
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
         LIBS torsion::widgets GUI)

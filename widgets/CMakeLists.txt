@@ -8,6 +8,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/Figure.h
     include/torsion/widgets/FigureExporter.h
     include/torsion/widgets/GridRasterData.h
+    include/torsion/widgets/LevelOfDetailSeries.h
     include/torsion/widgets/ModelView.h
     include/torsion/widgets/OrderMapView.h
     include/torsion/widgets/OrderSpectrumView.h
@@ -23,6 +24,7 @@ target_sources(torsion_widgets PRIVATE
     src/DynamicCharacteristicsView.cpp
     src/FigureExporter.cpp
     src/GridRasterData.cpp
+    src/LevelOfDetailSeries.cpp
     src/ModelView.cpp
     src/OrderMapView.cpp
     src/OrderSpectrumView.cpp

@@ -137,8 +137,8 @@ private slots:
 
     void printCopyKeepsTheEnvelopeWithFewerPoints()
     {
-        // 1 M samples: the print copy (for vector export) holds at most 4 per bucket, and the
-        // extremes of every bucket survive, so the drawn envelope is the same.
+        // 1 M samples: the print copy (for vector export, where Qwt filters nothing) holds at most
+        // 4 per bucket of 4096..8192 buckets, and the extremes survive, so the envelope is kept.
         WaveformView view;
         view.setData(makeData(1'000'000));
         view.resize(600, 600);
@@ -148,8 +148,8 @@ private slots:
         auto *printed = dynamic_cast<WaveformView *>(copy.get());
         QVERIFY(printed);
         const size_t n = printed->casingCurve()->dataSize();
-        QVERIFY2(n <= 4 * 4000 + 8, qPrintable(QString::number(n)));
-        QVERIFY(n > 4000);
+        QVERIFY2(n <= 4 * (8192 + 2), qPrintable(QString::number(n)));
+        QVERIFY(n > 2 * 4096);
         double lo = 1.0, hi = -1.0;
         for (size_t i = 0; i < n; ++i) {
             lo = std::min(lo, printed->casingCurve()->sample(i).y());

@@ -1,7 +1,7 @@
 #include <torsion/widgets/WaveformView.h>
 
+#include <torsion/widgets/LevelOfDetailSeries.h>
 #include <torsion/widgets/PlotView.h>
-#include <torsion/widgets/SeriesAdapter.h>
 #include <torsion/widgets/ViewStyle.h>
 
 #include <QVBoxLayout>
@@ -10,8 +10,6 @@
 #include <QwtScaleWidget>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 
 namespace torsion::widgets {
 
@@ -19,56 +17,16 @@ namespace {
 
 QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView *plot)
 {
-    auto *curve = new QwtPlotCurve(title);
+    auto *curve = new LevelOfDetailCurve(title);
     curve->setPen(colour, 0.0);
     curve->setStyle(QwtPlotCurve::Lines);
-    // The per-pixel-column reduction keeps 10 M samples interactive; it only acts on integer
-    // (screen/raster) devices, vector export paints every sample.
+    // LevelOfDetailCurve exposes per pixel column what Qwt's aggressive filter would keep; the
+    // filter still runs (on a few thousand points) and rounds exactly as for all samples.
     curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
     curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
     curve->attach(plot);
     return curve;
-}
-
-/// Print level of detail: Qwt's FilterPointsAggressive acts only on integer (raster) devices,
-/// so a vector export would write every sample (10 M samples = hundreds of MB of SVG). The same
-/// reduction Qwt applies on screen - per x bucket the first, min, max and last sample, in their
-/// original order - keeps the drawn envelope identical at print resolution.
-std::pair<SharedVector, SharedVector> reduceForPrint(const std::vector<double> &x,
-                                                     const std::vector<double> &y, double x0,
-                                                     double x1, size_t buckets)
-{
-    auto xs = std::make_shared<std::vector<double>>();
-    auto ys = std::make_shared<std::vector<double>>();
-    const size_t n = std::min(x.size(), y.size());
-    const auto begin =
-        size_t(std::lower_bound(x.begin(), x.begin() + std::ptrdiff_t(n), x0) - x.begin());
-    const auto end =
-        size_t(std::upper_bound(x.begin(), x.begin() + std::ptrdiff_t(n), x1) - x.begin());
-    const double width = (x1 - x0) / double(buckets);
-    size_t i = begin > 0 ? begin - 1 : 0; // one sample either side keeps the edges drawn
-    const size_t last = std::min(n, end + 1);
-    while (i < last) {
-        const double bucketEnd = x0 + width * (std::floor((x[i] - x0) / width) + 1.0);
-        size_t lo = i, hi = i, j = i;
-        for (; j < last && x[j] < bucketEnd; ++j) {
-            if (y[j] < y[lo])
-                lo = j;
-            if (y[j] > y[hi])
-                hi = j;
-        }
-        const size_t end_j = j > i ? j - 1 : i;
-        std::array<size_t, 4> keep{i, lo, hi, end_j};
-        std::sort(keep.begin(), keep.end());
-        for (size_t k = 0; k < keep.size(); ++k)
-            if (k == 0 || keep[k] != keep[k - 1]) {
-                xs->push_back(x[keep[k]]);
-                ys->push_back(y[keep[k]]);
-            }
-        i = std::max(j, i + 1);
-    }
-    return {xs, ys};
 }
 
 } // namespace
@@ -135,8 +93,8 @@ void WaveformView::rebuild()
     const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
     m_casingPlot->setAxisTitles(xTitle, tr("φ casing [rad]"));
     m_ringPlot->setAxisTitles(xTitle, tr("φ ring [rad]"));
-    m_casingCurve->setData(new SeriesAdapter(x, m_data.casing_rad));
-    m_ringCurve->setData(new SeriesAdapter(x, m_data.ring_rad));
+    m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
+    m_ringCurve->setData(new LevelOfDetailSeries(x, m_data.ring_rad));
     m_syncing = true;
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setAxisAutoScale(QwtAxis::XBottom, true);
@@ -161,18 +119,6 @@ std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
     copy->m_casingPlot->copyViewStateFrom(*m_casingPlot);
     copy->m_ringPlot->copyViewStateFrom(*m_ringPlot);
     copy->m_syncing = false;
-    const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
-    const SharedVector x = angle ? m_data.crankAngle_deg : m_data.time_s;
-    constexpr size_t printBuckets = 4000; // finer than a 190 mm figure at 600 dpi needs
-    if (x && m_data.casing_rad && m_data.ring_rad && x->size() > 4 * printBuckets) {
-        const QwtScaleDiv &div = m_casingPlot->axisScaleDiv(QwtAxis::XBottom);
-        const auto [xc, yc] = reduceForPrint(*x, *m_data.casing_rad, div.lowerBound(),
-                                             div.upperBound(), printBuckets);
-        const auto [xr, yr] =
-            reduceForPrint(*x, *m_data.ring_rad, div.lowerBound(), div.upperBound(), printBuckets);
-        copy->m_casingCurve->setData(new SeriesAdapter(xc, yc));
-        copy->m_ringCurve->setData(new SeriesAdapter(xr, yr));
-    }
     return copy;
 }
 

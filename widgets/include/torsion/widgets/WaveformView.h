@@ -12,8 +12,9 @@ namespace torsion::widgets {
 class PlotView;
 
 /// Casing and ring torsional displacement of one run, in two stacked plots whose x-axes are
-/// linked (zooming or panning one moves the other). Draws up to tens of millions of samples
-/// smoothly through QwtPlotCurve::FilterPointsAggressive (per pixel column first/min/max/last).
+/// linked (zooming or panning one moves the other). Draws tens of millions of samples smoothly:
+/// a LevelOfDetailCurve shows, per pixel column, the four samples Qwt's aggressive point filter
+/// would keep, found in a min/max pyramid instead of by mapping every sample.
 class WaveformView final : public QWidget, public Figure
 {
     Q_OBJECT

@@ -1,0 +1,242 @@
+// LevelOfDetailSeries: what it exposes to Qwt is a subset of the real samples that keeps every
+// visible extreme, is bounded in size, and draws the same picture as all samples do (checked
+// against a curve fed every sample through the plain SeriesAdapter).
+#include "PlotTestSupport.h"
+
+#include <torsion/widgets/LevelOfDetailSeries.h>
+#include <torsion/widgets/SeriesAdapter.h>
+
+#include <QTest>
+#include <QwtPlot>
+#include <QwtPlotCurve>
+#include <QwtScaleMap>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+
+using torsion::widgets::LevelOfDetailCurve;
+using torsion::widgets::LevelOfDetailSeries;
+using torsion::widgets::SeriesAdapter;
+
+namespace {
+
+using Vec = std::shared_ptr<std::vector<double>>;
+
+/// Time 0..1 s and a signal that is hard for an envelope: a tone, a slow drift, white noise and
+/// a few isolated spikes a single sample wide.
+std::pair<Vec, Vec> hostileRecord(size_t n, unsigned seed)
+{
+    auto t = std::make_shared<std::vector<double>>(n);
+    auto y = std::make_shared<std::vector<double>>(n);
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.2);
+    for (size_t i = 0; i < n; ++i) {
+        const double ti = double(i) / double(n - 1);
+        (*t)[i] = ti;
+        (*y)[i] = std::sin(2.0 * M_PI * 7.0 * ti) + 0.5 * ti + noise(rng);
+    }
+    for (size_t k = 1; k <= 5; ++k)
+        (*y)[k * n / 6 + k * 7] = (k % 2 ? 4.0 : -4.0); // spikes of one sample
+    return {t, y};
+}
+
+/// Per canvas pixel column: the topmost and bottommost row holding a curve pixel (-1 if none).
+std::vector<std::pair<int, int>> columnExtents(const QImage &img)
+{
+    std::vector<std::pair<int, int>> out(size_t(img.width()), {-1, -1});
+    for (int x = 0; x < img.width(); ++x)
+        for (int y = 0; y < img.height(); ++y)
+            if (qRed(img.pixel(x, y)) > 150 && qGreen(img.pixel(x, y)) < 100) {
+                if (out[size_t(x)].first < 0)
+                    out[size_t(x)].first = y;
+                out[size_t(x)].second = y;
+            }
+    return out;
+}
+
+QImage drawCurve(QwtPlotCurve *curve, QwtSeriesData<QPointF> *series, double x0, double x1)
+{
+    QwtPlot plot;
+    plot.setAxisScale(QwtAxis::XBottom, x0, x1);
+    plot.setAxisScale(QwtAxis::YLeft, -5.0, 5.0);
+    curve->setPen(QColor(220, 0, 0), 0.0);
+    curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+    curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+    curve->setData(series);
+    curve->attach(&plot);
+    return torsion::test::renderCanvas(plot, {900, 400});
+}
+
+} // namespace
+
+class TestLevelOfDetailSeries : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { torsion::test::setUpDeterministicRendering(); }
+
+    void exposesRealSamplesAndEveryVisibleExtreme_data()
+    {
+        QTest::addColumn<double>("x0");
+        QTest::addColumn<double>("x1");
+        QTest::newRow("whole record") << -0.1 << 1.1;
+        QTest::newRow("middle third") << 0.33 << 0.66;
+        QTest::newRow("odd window") << 0.123456 << 0.7654321;
+        QTest::newRow("deep zoom (every sample)") << 0.5 << 0.50025;
+    }
+
+    void exposesRealSamplesAndEveryVisibleExtreme()
+    {
+        QFETCH(double, x0);
+        QFETCH(double, x1);
+        const size_t n = 2'000'003; // not a power of two: partial buckets at the end
+        const auto [t, y] = hostileRecord(n, 7);
+        LevelOfDetailSeries s(t, y, 1000); // 1000 equal x buckets without a paint map
+        QVERIFY(s.hasLevelOfDetail());
+        s.setRectOfInterest(QRectF(QPointF(x0, -5.0), QPointF(x1, 5.0)));
+
+        // Truth by brute force over the visible samples (one beyond either edge included).
+        const auto first = size_t(std::max<std::ptrdiff_t>(
+            0, std::lower_bound(t->begin(), t->end(), x0) - t->begin() - 1));
+        const auto last =
+            std::min(n - 1, size_t(std::upper_bound(t->begin(), t->end(), x1) - t->begin()));
+        const auto [lo, hi] = std::minmax_element(y->begin() + std::ptrdiff_t(first),
+                                                  y->begin() + std::ptrdiff_t(last) + 1);
+
+        const size_t m = s.size();
+        QVERIFY(m > 0);
+        QCOMPARE(s.sample(0).x(), (*t)[first]);
+        QCOMPARE(s.sample(m - 1).x(), (*t)[last]);
+        double seenLo = 1e9, seenHi = -1e9;
+        for (size_t i = 0; i < m; ++i) {
+            const QPointF p = s.sample(i);
+            // A real sample: x found in the record with exactly this y.
+            const auto at = size_t(std::lower_bound(t->begin(), t->end(), p.x()) - t->begin());
+            QVERIFY(at < n && (*t)[at] == p.x() && (*y)[at] == p.y());
+            if (i > 0)
+                QVERIFY2(s.sample(i - 1).x() < p.x(), "samples not in their original order");
+            seenLo = std::min(seenLo, p.y());
+            seenHi = std::max(seenHi, p.y());
+        }
+        QCOMPARE(seenLo, *lo);
+        QCOMPARE(seenHi, *hi);
+        const size_t visible = last - first + 1;
+        if (visible <= 1000)
+            QCOMPARE(m, visible); // no more samples than buckets: every sample as it is
+        else
+            QVERIFY2(m <= 4 * 1001,
+                     qPrintable(QStringLiteral("%1 points for 1000 buckets").arg(m)));
+    }
+
+    void drawsTheSamePictureAsAllSamples_data()
+    {
+        QTest::addColumn<double>("x0");
+        QTest::addColumn<double>("x1");
+        QTest::newRow("whole record") << 0.0 << 1.0;
+        QTest::newRow("zoomed") << 0.4 << 0.47;
+    }
+
+    void drawsTheSamePictureAsAllSamples()
+    {
+        QFETCH(double, x0);
+        QFETCH(double, x1);
+        const auto [t, y] = hostileRecord(3'000'000, 11);
+        const QImage all = drawCurve(new QwtPlotCurve, new SeriesAdapter(t, y), x0, x1);
+        const QImage lod = drawCurve(new LevelOfDetailCurve, new LevelOfDetailSeries(t, y), x0, x1);
+        QCOMPARE(all.size(), lod.size());
+        const auto a = columnExtents(all);
+        const auto b = columnExtents(lod);
+        int drawn = 0, exact = 0, worst = 0;
+        for (size_t c = 0; c < a.size(); ++c) {
+            QCOMPARE(b[c].first < 0, a[c].first < 0); // same columns hold the curve
+            if (a[c].first < 0)
+                continue;
+            ++drawn;
+            const int d =
+                std::max(std::abs(a[c].first - b[c].first), std::abs(a[c].second - b[c].second));
+            worst = std::max(worst, d);
+            exact += d == 0;
+        }
+        QVERIFY(drawn > 800);
+        // Every column's vertical extent within a pixel, nearly all of them exact.
+        // Each column holds the same extreme samples (paintMapGivesFourSamplesPerPixelColumn);
+        // Qwt's first filter pass (runs of equal rows) can still join a rare column's segments
+        // differently when it sees fewer samples: at most one pixel, in at most 1 % of columns.
+        QVERIFY2(worst <= 1 && exact >= drawn * 99 / 100,
+                 qPrintable(QStringLiteral("worst column off by %1 px, %2 of %3 exact")
+                                .arg(worst)
+                                .arg(exact)
+                                .arg(drawn)));
+    }
+
+    void paintMapGivesFourSamplesPerPixelColumn()
+    {
+        const auto [t, y] = hostileRecord(1'000'000, 3);
+        LevelOfDetailSeries s(t, y);
+        QwtScaleMap map;
+        map.setScaleInterval(0.25, 0.75);
+        map.setPaintInterval(0.0, 499.0); // 500 columns
+        const QRectF canvas(0.0, 0.0, 500.0, 300.0);
+        s.prepareForPaint(map, canvas, 0);
+        // Every column holds samples (1000 per column), plus the neighbour either side.
+        QVERIFY(s.size() >= 2 * 500);
+        QVERIFY(s.size() <= 4 * 502);
+        // Per column the exposed samples hold its true lowest and highest sample.
+        std::vector<double> lo(500, 1e9), hi(500, -1e9), tlo(500, 1e9), thi(500, -1e9);
+        for (size_t i = 0; i < t->size(); ++i) {
+            const int c = qRound(map.transform((*t)[i]));
+            if (c >= 0 && c < 500) {
+                tlo[size_t(c)] = std::min(tlo[size_t(c)], (*y)[i]);
+                thi[size_t(c)] = std::max(thi[size_t(c)], (*y)[i]);
+            }
+        }
+        for (size_t i = 0; i < s.size(); ++i) {
+            const QPointF p = s.sample(i);
+            const int c = qRound(map.transform(p.x()));
+            if (c >= 0 && c < 500) {
+                lo[size_t(c)] = std::min(lo[size_t(c)], p.y());
+                hi[size_t(c)] = std::max(hi[size_t(c)], p.y());
+            }
+        }
+        QVERIFY(lo == tlo);
+        QVERIFY(hi == thi);
+        // Vector devices: two buckets per unit, so about twice as many.
+        s.prepareForPaint(map, canvas, 2);
+        QVERIFY(s.size() >= 4 * 500);
+        QVERIFY(s.size() <= 4 * 1004);
+    }
+
+    void unsortedRecordsShowEverySample()
+    {
+        auto x = std::make_shared<std::vector<double>>();
+        auto y = std::make_shared<std::vector<double>>();
+        for (int i = 0; i < 10'000; ++i) {
+            x->push_back(std::sin(0.01 * i)); // goes back and forth
+            y->push_back(std::cos(0.013 * i));
+        }
+        LevelOfDetailSeries s(x, y, 100);
+        QVERIFY(!s.hasLevelOfDetail());
+        s.setRectOfInterest(QRectF(-0.1, -1.0, 0.2, 2.0));
+        QCOMPARE(s.size(), x->size());
+        QCOMPARE(s.sample(1234), QPointF((*x)[1234], (*y)[1234]));
+        QCOMPARE(s.boundingRect().left(), *std::min_element(x->begin(), x->end()));
+    }
+
+    void emptyAndTinyRecords()
+    {
+        LevelOfDetailSeries none(nullptr, nullptr);
+        QCOMPARE(none.size(), size_t(0));
+        auto x = std::make_shared<const std::vector<double>>(std::vector<double>{0.0, 1.0, 2.0});
+        auto y = std::make_shared<const std::vector<double>>(std::vector<double>{5.0, -1.0, 2.0});
+        LevelOfDetailSeries tiny(x, y);
+        tiny.setRectOfInterest(QRectF(0.5, -2.0, 0.2, 8.0));
+        QCOMPARE(tiny.size(), size_t(3));
+        QCOMPARE(tiny.sample(1), QPointF(1.0, -1.0));
+    }
+};
+
+QTEST_MAIN(TestLevelOfDetailSeries)
+#include "tst_levelofdetailseries.moc"

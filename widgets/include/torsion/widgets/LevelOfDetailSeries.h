@@ -1,0 +1,90 @@
+#pragma once
+
+#include <QwtPlotCurve>
+#include <QwtSeriesData>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+class QwtScaleMap;
+
+namespace torsion::widgets {
+
+/// A long record (x sorted ascending, e.g. time or crank angle) that exposes to Qwt only the
+/// samples that can change the picture: the visible index range and, within it, per device
+/// pixel column the first, the lowest, the highest and the last sample, in their original order.
+///
+/// QwtPlotCurve::FilterPointsAggressive keeps exactly those four per pixel column, but finds them
+/// by mapping every sample (350 ms for 10 million). Here a min/max pyramid built once answers
+/// "lowest and highest sample of index range [a, b]" in O(log n), so a frame costs a few
+/// thousand lookups whatever the record length. Columns are those Qwt rounds to (same scale map,
+/// same rounding), so every column gets the extremes it gets from all samples; the image matches
+/// the one drawn from every sample except for rare one-pixel joins (tst_levelofdetailseries).
+/// Every exposed point is a real sample.
+///
+/// LevelOfDetailCurve hands the series the scale map of each paint. Outside a paint (and for
+/// other curve classes) the series answers QwtSeriesData::setRectOfInterest with a fixed number
+/// of equal x buckets. Records whose x is not sorted expose every sample.
+class LevelOfDetailSeries final : public QwtSeriesData<QPointF>
+{
+public:
+    LevelOfDetailSeries(std::shared_ptr<const std::vector<double>> x,
+                        std::shared_ptr<const std::vector<double>> y,
+                        size_t bucketsWithoutMap = 4096);
+
+    [[nodiscard]] size_t size() const override;
+    [[nodiscard]] QPointF sample(size_t i) const override;
+    [[nodiscard]] QRectF boundingRect() const override;
+    void setRectOfInterest(const QRectF &rect) override;
+
+    /// Chooses the exposed samples for a paint through `xMap` onto `canvasRect` (device
+    /// coordinates, as QwtPlotItem::draw gets them). `bucketsPerUnit` = 0: buckets are
+    /// the integer columns Qwt rounds to (raster devices); otherwise that many equal buckets per
+    /// device unit (vector devices, where Qwt filters nothing). Const: the exposed set is a cache.
+    void prepareForPaint(const QwtScaleMap &xMap, const QRectF &canvasRect,
+                         int bucketsPerUnit) const;
+
+    [[nodiscard]] size_t sourceSize() const { return m_size; }
+    /// False when x is not sorted: then every sample is exposed.
+    [[nodiscard]] bool hasLevelOfDetail() const { return !m_levels.empty(); }
+
+private:
+    struct Level
+    {
+        size_t bucket = 0;             ///< samples per bucket
+        std::vector<std::uint32_t> lo; ///< per bucket: index of the lowest sample
+        std::vector<std::uint32_t> hi; ///< per bucket: index of the highest sample
+    };
+
+    void buildPyramid();
+    /// Index range of the samples in [x0, x1], one more either side (lines leaving the canvas).
+    [[nodiscard]] std::pair<size_t, size_t> visibleRange(double x0, double x1) const;
+    /// Groups [i0, i1] by `key` (non-decreasing in the index) and exposes per group the first,
+    /// lowest, highest and last sample.
+    void expose(size_t i0, size_t i1, const std::function<long long(double)> &key) const;
+    [[nodiscard]] std::pair<size_t, size_t> rangeMinMax(size_t first, size_t last) const;
+
+    std::shared_ptr<const std::vector<double>> m_x;
+    std::shared_ptr<const std::vector<double>> m_y;
+    size_t m_size = 0;
+    size_t m_bucketsWithoutMap = 4096;
+    QRectF m_bounds;
+    std::vector<Level> m_levels;
+    mutable std::vector<std::uint32_t> m_view; ///< exposed sample indices, ascending
+};
+
+/// A QwtPlotCurve that gives its LevelOfDetailSeries the scale map of every paint (screen, image
+/// or vector export) before drawing; with any other series it is a plain QwtPlotCurve.
+class LevelOfDetailCurve final : public QwtPlotCurve
+{
+public:
+    using QwtPlotCurve::QwtPlotCurve;
+
+protected:
+    void drawSeries(QPainter *painter, const QwtScaleMap &xMap, const QwtScaleMap &yMap,
+                    const QRectF &canvasRect, int from, int to) const override;
+};
+
+} // namespace torsion::widgets

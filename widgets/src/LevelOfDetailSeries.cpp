@@ -1,0 +1,256 @@
+#include <torsion/widgets/LevelOfDetailSeries.h>
+
+#include <QwtPainter>
+#include <QwtScaleMap>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace torsion::widgets {
+
+namespace {
+
+/// Samples per bucket of the finest level. A visible range of fewer than this many samples per
+/// target bucket is exposed sample by sample (at most 32 x target, cheap for Qwt's filter).
+constexpr size_t finestBucket = 32;
+/// The pyramid stops once a level has this few buckets.
+constexpr size_t coarsestBuckets = 64;
+
+} // namespace
+
+LevelOfDetailSeries::LevelOfDetailSeries(std::shared_ptr<const std::vector<double>> x,
+                                         std::shared_ptr<const std::vector<double>> y,
+                                         size_t bucketsWithoutMap)
+    : m_x(std::move(x)), m_y(std::move(y)),
+      m_bucketsWithoutMap(std::max<size_t>(1, bucketsWithoutMap))
+{
+    m_size = (m_x && m_y) ? std::min(m_x->size(), m_y->size()) : 0;
+    if (m_size == 0)
+        return;
+    const double *xs = m_x->data();
+    const double *ys = m_y->data();
+    const bool sorted = std::is_sorted(xs, xs + m_size);
+    if (sorted && m_size >= 2 * finestBucket &&
+        m_size <= size_t(std::numeric_limits<std::uint32_t>::max())) {
+        buildPyramid(); // its top level holds the lowest and highest sample
+        const Level &top = m_levels.back();
+        const auto lo = *std::min_element(top.lo.begin(), top.lo.end(),
+                                          [ys](auto a, auto b) { return ys[a] < ys[b]; });
+        const auto hi = *std::max_element(top.hi.begin(), top.hi.end(),
+                                          [ys](auto a, auto b) { return ys[a] < ys[b]; });
+        m_bounds = QRectF(QPointF(xs[0], ys[lo]), QPointF(xs[m_size - 1], ys[hi]));
+    } else {
+        double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+        double ymin = xmin, ymax = -xmin;
+        for (size_t i = 0; i < m_size; ++i) {
+            xmin = std::min(xmin, xs[i]);
+            xmax = std::max(xmax, xs[i]);
+            ymin = std::min(ymin, ys[i]);
+            ymax = std::max(ymax, ys[i]);
+        }
+        m_bounds = QRectF(QPointF(xmin, ymin), QPointF(xmax, ymax));
+    }
+    setRectOfInterest(m_bounds);
+}
+
+void LevelOfDetailSeries::buildPyramid()
+{
+    const double *y = m_y->data();
+    Level first;
+    first.bucket = finestBucket;
+    const size_t count0 = (m_size + finestBucket - 1) / finestBucket;
+    first.lo.resize(count0);
+    first.hi.resize(count0);
+    for (size_t b = 0; b < count0; ++b) {
+        const size_t begin = b * finestBucket;
+        const size_t end = std::min(m_size, begin + finestBucket);
+        // Values in registers, indices by conditional moves: no reload per sample.
+        double loValue = y[begin], hiValue = y[begin];
+        std::uint32_t lo = std::uint32_t(begin), hi = lo;
+        for (size_t i = begin + 1; i < end; ++i) {
+            const double v = y[i];
+            lo = v < loValue ? std::uint32_t(i) : lo;
+            loValue = v < loValue ? v : loValue;
+            hi = v > hiValue ? std::uint32_t(i) : hi;
+            hiValue = v > hiValue ? v : hiValue;
+        }
+        first.lo[b] = lo;
+        first.hi[b] = hi;
+    }
+    m_levels.push_back(std::move(first));
+    while (m_levels.back().lo.size() > coarsestBuckets) {
+        const Level &fine = m_levels.back();
+        Level coarse;
+        coarse.bucket = 2 * fine.bucket;
+        const size_t count = (fine.lo.size() + 1) / 2;
+        coarse.lo.resize(count);
+        coarse.hi.resize(count);
+        for (size_t b = 0; b < count; ++b) {
+            std::uint32_t lo = fine.lo[2 * b], hi = fine.hi[2 * b];
+            if (2 * b + 1 < fine.lo.size()) {
+                // Ties keep the earlier sample, as a scan over the samples would.
+                if (y[fine.lo[2 * b + 1]] < y[lo])
+                    lo = fine.lo[2 * b + 1];
+                if (y[fine.hi[2 * b + 1]] > y[hi])
+                    hi = fine.hi[2 * b + 1];
+            }
+            coarse.lo[b] = lo;
+            coarse.hi[b] = hi;
+        }
+        m_levels.push_back(std::move(coarse));
+    }
+}
+
+std::pair<size_t, size_t> LevelOfDetailSeries::visibleRange(double x0, double x1) const
+{
+    const double *x = m_x->data();
+    if (x1 < x0)
+        std::swap(x0, x1);
+    if (!(x1 > x0)) // empty or NaN range (before the first layout): everything
+        return {0, m_size - 1};
+    const auto begin = size_t(std::lower_bound(x, x + m_size, x0) - x);
+    const auto end = size_t(std::upper_bound(x, x + m_size, x1) - x);
+    return {begin > 0 ? begin - 1 : 0, std::min(m_size - 1, end)};
+}
+
+std::pair<size_t, size_t> LevelOfDetailSeries::rangeMinMax(size_t first, size_t last) const
+{
+    const double *y = m_y->data();
+    size_t lo = first, hi = first;
+    const auto take = [&](size_t l, size_t h) {
+        if (y[l] < y[lo] || (y[l] == y[lo] && l < lo))
+            lo = l;
+        if (y[h] > y[hi] || (y[h] == y[hi] && h < hi))
+            hi = h;
+    };
+    // Samples up to the first bucket boundary and after the last one, one by one; the aligned
+    // middle as a segment-tree walk up the pyramid (two buckets per level at most).
+    size_t i = first, end = last + 1;
+    for (; i < end && i % finestBucket != 0; ++i)
+        take(i, i);
+    for (; end > i && end % finestBucket != 0; --end)
+        take(end - 1, end - 1);
+    size_t bl = i / finestBucket, br = end / finestBucket;
+    for (size_t level = 0; bl < br; ++level) {
+        const Level &lv = m_levels[level];
+        if (level + 1 == m_levels.size()) {
+            for (size_t b = bl; b < br; ++b)
+                take(lv.lo[b], lv.hi[b]);
+            break;
+        }
+        if (bl & 1U) {
+            take(lv.lo[bl], lv.hi[bl]);
+            ++bl;
+        }
+        if (br & 1U) {
+            --br;
+            take(lv.lo[br], lv.hi[br]);
+        }
+        bl /= 2;
+        br /= 2;
+    }
+    return {lo, hi};
+}
+
+void LevelOfDetailSeries::expose(size_t i0, size_t i1,
+                                 const std::function<long long(double)> &key) const
+{
+    m_view.clear();
+    const double *x = m_x->data();
+    size_t i = i0;
+    while (i <= i1) {
+        const long long k = key(x[i]);
+        // End of the group: the first index whose key is larger (keys do not decrease).
+        size_t a = i + 1, b = i1 + 1;
+        while (a < b) {
+            const size_t mid = a + (b - a) / 2;
+            if (key(x[mid]) <= k)
+                a = mid + 1;
+            else
+                b = mid;
+        }
+        const size_t last = a - 1;
+        const auto [lo, hi] = rangeMinMax(i, last);
+        std::array<size_t, 4> keep{i, lo, hi, last};
+        std::sort(keep.begin(), keep.end());
+        for (size_t n = 0; n < keep.size(); ++n)
+            if (n == 0 || keep[n] != keep[n - 1])
+                m_view.push_back(std::uint32_t(keep[n]));
+        i = a;
+    }
+}
+
+void LevelOfDetailSeries::setRectOfInterest(const QRectF &rect)
+{
+    if (m_levels.empty())
+        return;
+    const auto [i0, i1] = visibleRange(rect.left(), rect.right());
+    const double x0 = (*m_x)[i0], x1 = (*m_x)[i1];
+    const double width = (x1 - x0) / double(m_bucketsWithoutMap);
+    if (!(width > 0.0)) {
+        expose(i0, i1, [](double) { return 0LL; });
+        return;
+    }
+    expose(i0, i1, [x0, width](double x) { return static_cast<long long>((x - x0) / width); });
+}
+
+void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF &canvasRect,
+                                          int bucketsPerUnit) const
+{
+    if (m_levels.empty())
+        return;
+    // The canvas reaches beyond the scale interval (axis border distances), and its edge columns
+    // hold the samples up to half a unit further out.
+    const double p0 = std::min({xMap.p1(), xMap.p2(), canvasRect.left()}) - 1.0;
+    const double p1 = std::max({xMap.p1(), xMap.p2(), canvasRect.right()}) + 1.0;
+    const auto [i0, i1] = visibleRange(xMap.invTransform(p0), xMap.invTransform(p1));
+    // Device positions far outside the canvas (the neighbours beyond a deep zoom) are clamped:
+    // they are single samples either way, and the clamp keeps the keys monotonic.
+    const bool increasing = xMap.transform((*m_x)[i1]) >= xMap.transform((*m_x)[i0]);
+    const double sign = increasing ? 1.0 : -1.0;
+    if (bucketsPerUnit <= 0) {
+        // The very rounding QwtPointMapper applies (qRound of QwtScaleMap::transform).
+        expose(i0, i1, [&xMap, sign](double x) {
+            return static_cast<long long>(qRound(sign * std::clamp(xMap.transform(x), -1e9, 1e9)));
+        });
+    } else {
+        const double scale = sign * double(bucketsPerUnit);
+        expose(i0, i1, [&xMap, scale](double x) {
+            return static_cast<long long>(
+                std::floor(std::clamp(scale * xMap.transform(x), -1e12, 1e12)));
+        });
+    }
+}
+
+size_t LevelOfDetailSeries::size() const
+{
+    return m_levels.empty() ? m_size : m_view.size();
+}
+
+QPointF LevelOfDetailSeries::sample(size_t i) const
+{
+    const size_t j = m_levels.empty() ? i : m_view[i];
+    return {(*m_x)[j], (*m_y)[j]};
+}
+
+QRectF LevelOfDetailSeries::boundingRect() const
+{
+    return m_bounds;
+}
+
+void LevelOfDetailCurve::drawSeries(QPainter *painter, const QwtScaleMap &xMap,
+                                    const QwtScaleMap &yMap, const QRectF &canvasRect, int from,
+                                    int to) const
+{
+    if (const auto *series = dynamic_cast<const LevelOfDetailSeries *>(data());
+        series && from == 0 && to < 0) {
+        // Raster devices: Qwt rounds to pixel columns and filters within them, so one bucket per
+        // column. Vector devices: nothing is rounded, two buckets per device unit.
+        series->prepareForPaint(xMap, canvasRect, QwtPainter::roundingAlignment(painter) ? 0 : 2);
+    }
+    QwtPlotCurve::drawSeries(painter, xMap, yMap, canvasRect, from, to);
+}
+
+} // namespace torsion::widgets
