@@ -30,6 +30,8 @@ set(TORSION_APP_SOURCES
     gui/SettingsDock.h
     gui/Translations.cpp
     gui/Translations.h
+    gui/UserPrompt.cpp
+    gui/UserPrompt.h
 )
 add_library(torsion_app STATIC ${TORSION_APP_SOURCES})
 add_library(torsion::app ALIAS torsion_app)

@@ -54,8 +54,10 @@ BrowserDock::BrowserDock(CampaignDocument *document, QWidget *parent)
         const bool included = item->checkState() == Qt::Checked;
         if (included == m_document->run(row).included)
             return;
-        m_document->undoStack()->push(new SetRunFieldCommand(
-            m_document, row, CampaignDocument::RunField::Included, included));
+        if (!m_document->push(std::make_unique<SetRunFieldCommand>(
+                m_document, row, CampaignDocument::RunField::Included, included)))
+            QMetaObject::invokeMethod(
+                this, [this, row] { updateRun(row); }, Qt::QueuedConnection); // read-only
     });
     connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex &current) {

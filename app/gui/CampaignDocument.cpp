@@ -16,19 +16,47 @@ CampaignDocument::~CampaignDocument() = default;
 
 namespace {
 
-core::CrankshaftModel modelOf(const core::Campaign &campaign, const QString &campaignPath)
+QString modelPathOf(const core::Campaign &campaign, const QString &campaignPath)
 {
     const QString model = QString::fromStdString(campaign.model);
     if (model.isEmpty() || model == QLatin1String("default"))
-        return core::defaultCrankshaftModel();
-    return core::loadModel(QFileInfo(campaignPath).dir().absoluteFilePath(model));
+        return {};
+    return QFileInfo(campaignPath).dir().absoluteFilePath(model);
+}
+
+core::CrankshaftModel modelOf(const core::Campaign &campaign, const QString &campaignPath)
+{
+    const QString model = modelPathOf(campaign, campaignPath);
+    return model.isEmpty() ? core::defaultCrankshaftModel() : core::loadModel(model);
 }
 
 } // namespace
 
+void CampaignDocument::guard(const QStringList &files) const
+{
+    if (m_loadGuard && !files.isEmpty() && !m_loadGuard(files))
+        throw LoadCancelled("loading " + files.join(QStringLiteral(", ")).toStdString() +
+                            " was cancelled");
+}
+
 void CampaignDocument::openCampaign(const QString &path)
 {
-    core::Campaign campaign = core::loadCampaign(path);
+    adopt(path, core::loadCampaign(path));
+}
+
+void CampaignDocument::openCampaign(const QString &path, const QByteArray &contents)
+{
+    adopt(path, core::parseCampaign(contents, path, true));
+}
+
+void CampaignDocument::adopt(const QString &path, core::Campaign campaign)
+{
+    QStringList referenced;
+    if (const QString model = modelPathOf(campaign, path); !model.isEmpty())
+        referenced.push_back(model);
+    for (const core::CampaignRun &run : campaign.runs)
+        referenced.push_back(core::resolveRunPath(path, run));
+    guard(referenced);
     core::CrankshaftModel model = modelOf(campaign, path);
     m_campaign = std::move(campaign);
     m_model = std::move(model);
@@ -64,9 +92,48 @@ void CampaignDocument::openRun(const QString &path)
 
 void CampaignDocument::save(const QString &path)
 {
-    core::saveCampaign(m_campaign, path);
-    m_path = QFileInfo(path).absoluteFilePath();
+    const QString target = QFileInfo(path).absoluteFilePath();
+    core::Campaign saved = m_campaign;
+    const QDir newDir = QFileInfo(target).absoluteDir();
+    if (!m_path.isEmpty() && newDir != QFileInfo(m_path).absoluteDir()) {
+        for (core::CampaignRun &run : saved.runs) {
+            if (QDir::isAbsolutePath(QString::fromStdString(run.path)))
+                continue;
+            const QString absolute = core::resolveRunPath(m_path, run);
+            const QString relative = newDir.relativeFilePath(absolute);
+            run.path = (relative.startsWith(QLatin1String("..")) ? absolute : relative).toStdString();
+        }
+    }
+    core::saveCampaign(saved, target);
+    m_campaign = std::move(saved);
+    m_path = target;
     m_undo.setClean();
+}
+
+QByteArray CampaignDocument::serialized() const
+{
+    return core::serializeCampaign(m_campaign);
+}
+
+bool CampaignDocument::isCampaignFile() const
+{
+    return QFileInfo(m_path).suffix().compare(QLatin1String("json"), Qt::CaseInsensitive) == 0;
+}
+
+void CampaignDocument::setReadOnly(bool readOnly)
+{
+    if (readOnly == m_readOnly)
+        return;
+    m_readOnly = readOnly;
+    emit readOnlyChanged(readOnly);
+}
+
+bool CampaignDocument::push(std::unique_ptr<QUndoCommand> command)
+{
+    if (m_readOnly)
+        return false;
+    m_undo.push(command.release()); // the stack owns its commands
+    return true;
 }
 
 const core::CampaignRun &CampaignDocument::run(int row) const

@@ -9,9 +9,18 @@
 #include <QUndoStack>
 #include <QVariant>
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 
 namespace torsion::app {
+
+/// Thrown by the open functions when the load guard declined a file (the user said no).
+class LoadCancelled final : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
 
 /// The open campaign: its runs and settings (core::Campaign), the shaft-line model, the last
 /// analysis result and the undo stack of every edit. Views observe it through its signals;
@@ -27,13 +36,38 @@ public:
     explicit CampaignDocument(QObject *parent = nullptr);
     ~CampaignDocument() override;
 
+    /// Called once a campaign is parsed, before it replaces the current one, with the absolute
+    /// paths of the files it refers to (model file, run files); returning false cancels the
+    /// open with LoadCancelled. The window asks about large files here (it checks the opened
+    /// file itself before calling the open functions).
+    using LoadGuard = std::function<bool(const QStringList &files)>;
+    void setLoadGuard(LoadGuard guard) { m_loadGuard = std::move(guard); }
+
     /// Loads a campaign file and its model ("default" = the built-in engine). Throws
-    /// core::InputError; on error the document is unchanged.
+    /// core::InputError or LoadCancelled; on error the document is unchanged.
     void openCampaign(const QString &path);
-    /// Opens one run file (CSV or MAT) as a one-run campaign.
+    /// Loads campaign JSON `contents` as the campaign file `path` (run paths resolved against
+    /// it), e.g. a recovered autosave of that file. Throws core::InputError (file = path); on
+    /// error the document is unchanged.
+    void openCampaign(const QString &path, const QByteArray &contents);
+    /// Opens one run file (CSV or MAT) as a one-run campaign. Throws core::InputError; on error
+    /// the document is unchanged.
     void openRun(const QString &path);
-    /// Saves the campaign (atomic) and marks the undo stack clean. Throws core::InputError.
+    /// Saves the campaign (atomic) and marks the undo stack clean. Saving into another folder
+    /// rewrites relative run paths so that they still name the same files (absolute when the
+    /// new folder is not above them). Throws core::InputError; on error nothing changes.
     void save(const QString &path);
+    /// The campaign's bytes as save() writes them (the autosave snapshot).
+    [[nodiscard]] QByteArray serialized() const;
+    /// True when path() is a campaign file (.json), false for a run file opened alone.
+    [[nodiscard]] bool isCampaignFile() const;
+
+    /// A read-only document refuses edits (push() drops them): another instance edits its file.
+    void setReadOnly(bool readOnly);
+    [[nodiscard]] bool isReadOnly() const { return m_readOnly; }
+    /// Pushes an edit onto the undo stack; false (edit dropped) when the document is read-only.
+    /// Every view edits through this.
+    bool push(std::unique_ptr<QUndoCommand> command);
 
     [[nodiscard]] const core::Campaign &campaign() const { return m_campaign; }
     [[nodiscard]] QString path() const { return m_path; }
@@ -69,13 +103,19 @@ signals:
     void runChanged(int row);
     void modelChanged();
     void resultChanged();
+    void readOnlyChanged(bool readOnly);
 
 private:
+    void adopt(const QString &path, core::Campaign campaign);
+    void guard(const QStringList &files) const;
+
     core::Campaign m_campaign;
     QString m_path;
     core::CrankshaftModel m_model;
     std::shared_ptr<const core::CampaignResult> m_result;
     QUndoStack m_undo;
+    bool m_readOnly = false;
+    LoadGuard m_loadGuard;
 };
 
 } // namespace torsion::app

@@ -1,10 +1,12 @@
 #pragma once
 
 #include "CoreAdapters.h"
+#include "UserPrompt.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
 
 #include <QMainWindow>
+#include <QTimer>
 
 #include <memory>
 
@@ -12,6 +14,10 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QToolButton;
+
+namespace torsion::core {
+class DocumentAutosave;
+}
 
 namespace torsion::app {
 
@@ -28,6 +34,13 @@ class SettingsDock;
 /// The workbench window. It only composes: the document, the docks (browser, properties,
 /// settings, model, log), the plot area and three background tasks (demo generation, campaign
 /// analysis, per-run views); menus and the status bar with progress and cancel.
+///
+/// Never losing work (docs/autosave.md): an open campaign file is locked (QLockFile beside it)
+/// and, while it has unsaved edits, autosaved every Settings::autosaveInterval_s() to
+/// ".<name>.autosave" beside it; opening a file whose autosave is newer offers to restore it;
+/// a file another running instance edits opens read-only. Replacing or closing an edited
+/// campaign asks Save / Discard / Cancel. Files above Settings::largeFileThreshold_MiB() are
+/// loaded only after the user agreed. Every question goes through setAskUser().
 class MainWindow final : public QMainWindow
 {
     Q_OBJECT
@@ -41,7 +54,28 @@ public:
     /// starts reopen the last campaign. Asynchronous: campaignShown() follows.
     void startUp();
     /// Opens a campaign (.json) or a run file (.csv, .mat); errors go to the log and a message.
+    /// The one entry of every open path (menu, recent files, drop, command line, demo). False
+    /// when it failed or the user cancelled (large file, unsaved changes); the current campaign
+    /// then stays.
     bool openFile(const QString &path);
+    /// Saves the campaign to its file; a run file, the demo (regenerated data) or a read-only
+    /// campaign asks for a new name instead. False when nothing was saved.
+    bool saveCampaign();
+    /// Saves the campaign as `path` (no dialog) and moves the lock and the autosave there.
+    /// Refused (false, message) when another running instance edits `path` or it is the demo.
+    bool saveCampaignAs(const QString &path);
+    /// Writes the autosave of the edited campaign now (the timer does it periodically). False
+    /// when there is nothing to autosave or writing failed; a failure shows lastError() in the
+    /// status bar and the log and never touches the campaign file.
+    bool autosaveNow();
+    /// Replaces the function that asks the user (default: message boxes); tests answer headless.
+    void setAskUser(AskUser ask) { m_ask = std::move(ask); }
+    /// The open campaign is edited by another running instance: edits and autosave are off.
+    [[nodiscard]] bool isReadOnly() const;
+    /// The autosave of the open campaign file, or null (a run file, nothing open).
+    [[nodiscard]] const core::DocumentAutosave *autosave() const { return m_autosave.get(); }
+    /// Timer of the periodic autosave (tests read its interval and activity).
+    [[nodiscard]] const QTimer &autosaveTimer() const { return m_autosaveTimer; }
     void openDemo();
     /// Options of the demo opened by openDemo()/startUp() (default: the full built-in demo);
     /// tests and slow machines use a reduced one.
@@ -81,7 +115,17 @@ private:
     void exportCurrentData();
     void exportAllFigures();
     void copyCurrentFigure();
-    void saveCampaignAs();
+    bool saveCampaignAsDialog();
+    bool maybeSave();
+    [[nodiscard]] bool confirmLoad(const QStringList &files);
+    [[nodiscard]] QMessageBox::StandardButton ask(UserQuestion::Topic topic, const QString &title,
+                                                  const QString &text,
+                                                  QMessageBox::StandardButtons buttons,
+                                                  QMessageBox::StandardButton defaultButton);
+    [[nodiscard]] std::unique_ptr<core::DocumentAutosave> makeAutosave(const QString &path) const;
+    void onCleanChanged(bool clean);
+    void updateAutosaveTimer();
+    [[nodiscard]] bool isDemoPath(const QString &path) const;
     void setBusy(bool busy, const QString &text = {});
     void updateTitle();
 
@@ -103,6 +147,9 @@ private:
     CampbellOverlay m_overlay;
     core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;
+    AskUser m_ask;
+    std::unique_ptr<core::DocumentAutosave> m_autosave;
+    QTimer m_autosaveTimer;
 };
 
 } // namespace torsion::app

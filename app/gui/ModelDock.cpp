@@ -17,8 +17,7 @@ ModelDock::ModelDock(CampaignDocument *document, QWidget *parent)
     setWidget(m_view);
     widgets::ShaftModelTableModel *table = m_view->tableModel();
     table->setEditHandler([this, table](int row, int column, double value) {
-        m_document->undoStack()->push(new SetModelValueCommand(table, row, column, value));
-        return true;
+        return m_document->push(std::make_unique<SetModelValueCommand>(table, row, column, value));
     });
     // The table is the edited state; push it into the core model and redraw modes and FRF.
     connect(table, &widgets::ShaftModelTableModel::modelEdited, this, [this, table] {

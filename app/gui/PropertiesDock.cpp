@@ -55,7 +55,7 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
 
     connect(m_included, &QCheckBox::toggled, this, [this](bool on) {
         if (m_row >= 0 && on != m_document->run(m_row).included)
-            m_document->undoStack()->push(new SetRunFieldCommand(
+            m_document->push(std::make_unique<SetRunFieldCommand>(
                 m_document, m_row, CampaignDocument::RunField::Included, on));
     });
     connect(m_viscosity, &QLineEdit::editingFinished, this, [this] {
@@ -65,8 +65,8 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
             [this] { pushNumber(m_inertia, int(CampaignDocument::RunField::InertiaOverride)); });
     connect(m_notes, &QLineEdit::textEdited, this, [this](const QString &text) {
         if (m_row >= 0)
-            m_document->undoStack()->push(
-                new SetRunFieldCommand(m_document, m_row, CampaignDocument::RunField::Notes, text));
+            m_document->push(std::make_unique<SetRunFieldCommand>(
+                m_document, m_row, CampaignDocument::RunField::Notes, text));
     });
     connect(m_document, &CampaignDocument::runChanged, this, [this](int row) {
         if (row == m_row)
@@ -74,6 +74,7 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
     });
     connect(m_document, &CampaignDocument::resultChanged, this, &PropertiesDock::refresh);
     connect(m_document, &CampaignDocument::campaignOpened, this, [this] { setRun(-1); });
+    connect(m_document, &CampaignDocument::readOnlyChanged, this, [this] { setRun(m_row); });
 }
 
 void PropertiesDock::pushNumber(QLineEdit *edit, int field)
@@ -88,13 +89,13 @@ void PropertiesDock::pushNumber(QLineEdit *edit, int field)
         return refresh(); // refuse; show the stored value again
     if (value == m_document->runField(m_row, f))
         return;
-    m_document->undoStack()->push(new SetRunFieldCommand(m_document, m_row, f, value));
+    m_document->push(std::make_unique<SetRunFieldCommand>(m_document, m_row, f, value));
 }
 
 void PropertiesDock::setRun(int row)
 {
     m_row = row;
-    widget()->setEnabled(row >= 0 && row < m_document->runCount());
+    widget()->setEnabled(row >= 0 && row < m_document->runCount() && !m_document->isReadOnly());
     refresh();
 }
 

@@ -1,5 +1,7 @@
 #include "Settings.h"
 
+#include <algorithm>
+
 namespace torsion::app {
 
 namespace {
@@ -18,6 +20,10 @@ const QString keyExportDir = QStringLiteral("export/directory");
 const QString keyLanguage = QStringLiteral("ui/language");
 const QString keyPlotTab = QStringLiteral("ui/plotTab");
 const QString keyLogColour = QStringLiteral("plots/logColourScale");
+const QString keyAutosaveInterval = QStringLiteral("files/autosaveInterval_s");
+const QString keyLargeFile = QStringLiteral("files/largeFileThreshold_MiB");
+constexpr int defaultAutosaveInterval_s = 60;
+constexpr qint64 defaultLargeFileThreshold_MiB = 512;
 
 } // namespace
 
@@ -136,6 +142,31 @@ bool Settings::logColourScale() const
 void Settings::setLogColourScale(bool log)
 {
     m_settings.setValue(keyLogColour, log);
+}
+
+int Settings::autosaveInterval_s() const
+{
+    bool ok = false;
+    const int s = m_settings.value(keyAutosaveInterval, defaultAutosaveInterval_s).toInt(&ok);
+    return ok && s >= 0 ? s : defaultAutosaveInterval_s;
+}
+
+void Settings::setAutosaveInterval_s(int seconds)
+{
+    m_settings.setValue(keyAutosaveInterval, std::max(0, seconds));
+}
+
+qint64 Settings::largeFileThreshold_MiB() const
+{
+    bool ok = false;
+    const qint64 m =
+        m_settings.value(keyLargeFile, defaultLargeFileThreshold_MiB).toLongLong(&ok);
+    return ok && m >= 0 ? m : defaultLargeFileThreshold_MiB;
+}
+
+void Settings::setLargeFileThreshold_MiB(qint64 mebibytes)
+{
+    m_settings.setValue(keyLargeFile, std::max<qint64>(0, mebibytes));
 }
 
 } // namespace torsion::app

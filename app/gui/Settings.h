@@ -55,6 +55,16 @@ public:
     [[nodiscard]] bool logColourScale() const;
     void setLogColourScale(bool log);
 
+    /// Seconds between autosaves of an edited campaign (default 60; 0 = no periodic autosave).
+    /// Negative stored values read as the default.
+    [[nodiscard]] int autosaveInterval_s() const;
+    void setAutosaveInterval_s(int seconds);
+
+    /// The window asks before loading a run, campaign or model file larger than this (default
+    /// 512 MiB; 0 = never ask). Negative stored values read as the default.
+    [[nodiscard]] qint64 largeFileThreshold_MiB() const;
+    void setLargeFileThreshold_MiB(qint64 mebibytes);
+
 private:
     mutable QSettings m_settings;
 };

@@ -68,6 +68,44 @@ private slots:
         QCOMPARE(s.lastExportOptions().format, QStringLiteral("png"));
         QCOMPARE(s.lastExportOptions().dpi, 300);
     }
+
+    void autosaveAndLargeFileLimits_data()
+    {
+        QTest::addColumn<QVariant>("storedInterval");
+        QTest::addColumn<QVariant>("storedLimit");
+        QTest::addColumn<int>("interval_s");
+        QTest::addColumn<qint64>("limit_MiB");
+        QTest::newRow("defaults") << QVariant() << QVariant() << 60 << qint64(512);
+        QTest::newRow("disabled") << QVariant(0) << QVariant(0) << 0 << qint64(0);
+        QTest::newRow("custom") << QVariant(15) << QVariant(2048) << 15 << qint64(2048);
+        QTest::newRow("negative") << QVariant(-3) << QVariant(-1) << 60 << qint64(512);
+        QTest::newRow("garbage") << QVariant(QStringLiteral("soon"))
+                                 << QVariant(QStringLiteral("big")) << 60 << qint64(512);
+    }
+
+    void autosaveAndLargeFileLimits()
+    {
+        QFETCH(QVariant, storedInterval);
+        QFETCH(QVariant, storedLimit);
+        QFETCH(int, interval_s);
+        QFETCH(qint64, limit_MiB);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("s.ini"));
+        {
+            QSettings raw(file, QSettings::IniFormat);
+            if (storedInterval.isValid())
+                raw.setValue(QStringLiteral("files/autosaveInterval_s"), storedInterval);
+            if (storedLimit.isValid())
+                raw.setValue(QStringLiteral("files/largeFileThreshold_MiB"), storedLimit);
+        }
+        Settings s(file);
+        QCOMPARE(s.autosaveInterval_s(), interval_s);
+        QCOMPARE(s.largeFileThreshold_MiB(), limit_MiB);
+        s.setAutosaveInterval_s(7);
+        s.setLargeFileThreshold_MiB(3);
+        QCOMPARE(Settings(file).autosaveInterval_s(), 7);
+        QCOMPARE(Settings(file).largeFileThreshold_MiB(), qint64(3));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSettings)
