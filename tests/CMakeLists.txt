@@ -105,5 +105,16 @@ torsion_add_test(tst_settings SOURCES app/tst_settings.cpp LIBS torsion::app GUI
 torsion_add_test(tst_translations SOURCES app/tst_translations.cpp LIBS torsion::app GUI)
 torsion_add_test(tst_headlessexport SOURCES app/tst_headlessexport.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
+# Autosave, recovery and the lock in the window; window_helper is the second (crashing) instance.
+add_executable(window_helper app/window_helper.cpp)
+target_link_libraries(window_helper PRIVATE torsion::app torsion::options)
+set_target_properties(window_helper PROPERTIES AUTOMOC OFF)
+torsion_add_test(tst_windowautosave SOURCES app/tst_windowautosave.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+target_compile_definitions(tst_windowautosave PRIVATE
+    TORSION_WINDOW_HELPER="$<TARGET_FILE:window_helper>")
+add_dependencies(tst_windowautosave window_helper)
+torsion_add_test(tst_largefileprompt SOURCES app/tst_largefileprompt.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
 target_compile_definitions(tst_headlessexport PRIVATE TORSION_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(tst_headlessexport torsionbench)

@@ -101,7 +101,8 @@ void CampaignDocument::save(const QString &path)
                 continue;
             const QString absolute = core::resolveRunPath(m_path, run);
             const QString relative = newDir.relativeFilePath(absolute);
-            run.path = (relative.startsWith(QLatin1String("..")) ? absolute : relative).toStdString();
+            run.path =
+                (relative.startsWith(QLatin1String("..")) ? absolute : relative).toStdString();
         }
     }
     core::saveCampaign(saved, target);

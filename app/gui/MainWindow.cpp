@@ -131,8 +131,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
 
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
     connect(m_document, &CampaignDocument::modelChanged, this, &MainWindow::updateOverlay);
-    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
-            &MainWindow::onCleanChanged);
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::onCleanChanged);
     connect(m_document, &CampaignDocument::campaignOpened, this, &MainWindow::updateTitle);
     connect(m_document, &CampaignDocument::readOnlyChanged, this, &MainWindow::updateTitle);
     m_document->setLoadGuard([this](const QStringList &files) { return confirmLoad(files); });
@@ -222,7 +221,13 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
 
 // Destroying the window without closing it (a crash, a test) keeps the autosave: only an
 // explicit decision of the user (save, discard) removes it.
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The undo stack (a grandchild) emits cleanChanged while it is cleared in its destructor,
+    // after this window's members are gone: it must not reach onCleanChanged then.
+    disconnect(m_document->undoStack(), nullptr, this, nullptr);
+    m_document->setLoadGuard({});
+}
 
 void MainWindow::createMenus()
 {
@@ -453,24 +458,25 @@ bool MainWindow::openFile(const QString &path)
             if (locked)
                 recovery = autosave->recovery();
             if (recovery) {
-                const QString when = QLocale().toString(recovery->autosaveTime.toLocalTime(),
-                                                        QLocale::LongFormat);
-                const auto answer = ask(
-                    UserQuestion::Topic::RestoreAutosave, tr("Recover unsaved changes"),
-                    tr("%1 has unsaved changes autosaved on %2 (TorsionBench was not closed "
-                       "normally). Restore them?")
-                        .arg(QDir::toNativeSeparators(absolute), when),
-                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+                const QString when =
+                    QLocale().toString(recovery->autosaveTime.toLocalTime(), QLocale::LongFormat);
+                const auto answer =
+                    ask(UserQuestion::Topic::RestoreAutosave, tr("Recover unsaved changes"),
+                        tr("%1 has unsaved changes autosaved on %2 (TorsionBench was not closed "
+                           "normally). Restore them?")
+                            .arg(QDir::toNativeSeparators(absolute), when),
+                        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
                 if (answer == QMessageBox::Yes) {
                     try {
                         m_document->openCampaign(absolute, autosave->readAutosave());
                         restored = true;
                     } catch (const core::InputError &e) {
                         // Keep the autosave: it may still be recovered by hand.
-                        m_log->append(LogDock::Level::Error,
-                                      tr("Cannot restore the autosave %1: %2. The saved file is "
-                                         "opened instead.")
-                                          .arg(autosave->autosavePath(), QString::fromUtf8(e.what())));
+                        m_log->append(
+                            LogDock::Level::Error,
+                            tr("Cannot restore the autosave %1: %2. The saved file is "
+                               "opened instead.")
+                                .arg(autosave->autosavePath(), QString::fromUtf8(e.what())));
                     }
                 } else {
                     autosave->discardAutosave();
@@ -617,10 +623,9 @@ bool MainWindow::autosaveNow()
         m_log->append(LogDock::Level::Error, message);
         return false;
     }
-    statusBar()->showMessage(
-        tr("Unsaved changes autosaved to %1")
-            .arg(QDir::toNativeSeparators(m_autosave->autosavePath())),
-        4000);
+    statusBar()->showMessage(tr("Unsaved changes autosaved to %1")
+                                 .arg(QDir::toNativeSeparators(m_autosave->autosavePath())),
+                             4000);
     return true;
 }
 
@@ -642,11 +647,11 @@ bool MainWindow::maybeSave()
             m_autosave->discardAutosave();
         return true;
     }
-    const auto answer = ask(
-        UserQuestion::Topic::UnsavedChanges, tr("Unsaved changes"),
-        tr("The campaign \"%1\" has unsaved changes. Save them before closing it?")
-            .arg(QString::fromStdString(m_document->campaign().name)),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer =
+        ask(UserQuestion::Topic::UnsavedChanges, tr("Unsaved changes"),
+            tr("The campaign \"%1\" has unsaved changes. Save them before closing it?")
+                .arg(QString::fromStdString(m_document->campaign().name)),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     switch (answer) {
     case QMessageBox::Save:
         return saveCampaign();
@@ -826,8 +831,7 @@ bool MainWindow::saveCampaign()
 {
     if (!m_document->isOpen())
         return false;
-    if (m_document->isReadOnly() || !m_document->isCampaignFile() ||
-        isDemoPath(m_document->path()))
+    if (m_document->isReadOnly() || !m_document->isCampaignFile() || isDemoPath(m_document->path()))
         return saveCampaignAsDialog();
     return saveCampaignAs(m_document->path());
 }
@@ -838,8 +842,9 @@ bool MainWindow::saveCampaignAsDialog()
         return false;
     QString suggested = m_document->path();
     if (!m_document->isCampaignFile() || isDemoPath(suggested))
-        suggested = QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                        .filePath(QFileInfo(suggested).completeBaseName() + QStringLiteral(".json"));
+        suggested =
+            QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                .filePath(QFileInfo(suggested).completeBaseName() + QStringLiteral(".json"));
     const QString path = QFileDialog::getSaveFileName(this, tr("Save campaign"), suggested,
                                                       tr("Campaign files (*.json)"));
     if (path.isEmpty())
@@ -865,8 +870,8 @@ bool MainWindow::saveCampaignAs(const QString &path)
     // Another file: take its lock BEFORE writing, so that a file another running instance edits
     // is never overwritten (the lock then moves there with the document).
     std::unique_ptr<core::DocumentAutosave> moved;
-    const bool samePath = m_autosave && m_autosave->isLocked() &&
-                          m_autosave->documentPath() == target;
+    const bool samePath =
+        m_autosave && m_autosave->isLocked() && m_autosave->documentPath() == target;
     if (!samePath) {
         moved = makeAutosave(target);
         if (!moved->lock())
@@ -911,6 +916,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
     m_settings.setWindowGeometry(saveGeometry());
     m_settings.setWindowState(saveState());
     m_settings.setPlotTab(m_plots->currentIndex());
+    // The user is done with the campaign: release its lock (the autosave, if one is left after
+    // "discard" or a clean close, was removed by maybeSave()).
+    m_autosaveTimer.stop();
+    m_autosave.reset();
     event->accept();
 }
 

@@ -159,8 +159,7 @@ void Settings::setAutosaveInterval_s(int seconds)
 qint64 Settings::largeFileThreshold_MiB() const
 {
     bool ok = false;
-    const qint64 m =
-        m_settings.value(keyLargeFile, defaultLargeFileThreshold_MiB).toLongLong(&ok);
+    const qint64 m = m_settings.value(keyLargeFile, defaultLargeFileThreshold_MiB).toLongLong(&ok);
     return ok && m >= 0 ? m : defaultLargeFileThreshold_MiB;
 }
 
