@@ -108,7 +108,7 @@ JA = {
         "<b>TorsionBench %1</b><p>2 点同時計測法で計測したクランク軸用粘性ダンパのためのねじり振動ワークベンチ。</p><p>デモキャンペーンは論文の試験マトリクス（Kodama &amp; Honda 2018）から生成した合成データです。</p>",
     "no campaign": "キャンペーンなし",
     " (synthetic demo data)": "（合成デモデータ）",
-    "%1%2[*] - TorsionBench": "%1%2[*] - TorsionBench",
+    "%1%2%3[*] - TorsionBench": "%1%2%3[*] - TorsionBench",
     "Preparing the demo campaign...": "デモキャンペーンを準備しています...",
     "Opening the demo campaign in %1": "%1 のデモキャンペーンを開いています",
     "Generating demo %1/%2": "デモを生成中 %1/%2",
@@ -130,7 +130,6 @@ JA = {
     "Campaign files (*.json)": "キャンペーンファイル (*.json)",
     "Cannot save": "保存できません",
     "Unsaved changes": "未保存の変更",
-    "The campaign has unsaved changes. Close anyway?": "キャンペーンに未保存の変更があります。閉じてもよろしいですか？",
     # model dock
     "Shaft-line model": "軸系モデル",
     # plot area
@@ -257,6 +256,42 @@ JA = {
     "φ casing [rad]": "φ ケーシング [rad]",
     "φ ring [rad]": "φ リング [rad]",
     "f%1 = %2 Hz": "f%1 = %2 Hz",
+    # saving, autosave, recovery, lock, large files
+    "&Save campaign": "キャンペーンを保存(&S)",
+    "&Autosave interval...": "自動保存の間隔(&A)...",
+    "Autosave": "自動保存",
+    "Autosave edited campaigns every [s] (0 = off):": "編集中のキャンペーンを自動保存する間隔 [s]（0 = しない）:",
+    "Ask before loading &large files...": "大きなファイルの読み込み前に確認(&L)...",
+    "Large files": "大きなファイル",
+    "Ask before loading files larger than [MiB] (0 = never):": "読み込み前に確認するファイルの大きさ [MiB]（0 = 確認しない）:",
+    " (read-only)": "（読み取り専用）",
+    "Loading %1 cancelled": "%1 の読み込みを中止しました",
+    "Opening %1 cancelled": "%1 を開くのを中止しました",
+    "Recover unsaved changes": "未保存の変更の復元",
+    "%1 has unsaved changes autosaved on %2 (TorsionBench was not closed normally). Restore them?":
+        "%1 には %2 に自動保存された未保存の変更があります（TorsionBench が正常に終了しませんでした）。復元しますか？",
+    "Cannot restore the autosave %1: %2. The saved file is opened instead.":
+        "自動保存 %1 を復元できません: %2。保存済みのファイルを開きます。",
+    "Autosaved changes of %1 discarded": "%1 の自動保存された変更を破棄しました",
+    "Unsaved changes of %1 restored from its autosave; save to keep them":
+        "%1 の未保存の変更を自動保存から復元しました。残すには保存してください",
+    "%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use \"Save campaign as\" to keep a copy under another name.":
+        "%1 は実行中の別の TorsionBench（%2）で編集中です。読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」を使ってください。",
+    "Campaign opened read-only": "キャンペーンを読み取り専用で開きました",
+    "%1 (%2 MiB)": "%1（%2 MiB）",
+    "Large file": "大きなファイル",
+    "Files larger than %1 MiB (%2 MiB in all):\n%3\n\nLoading them can take long and use much memory. Load anyway?":
+        "%1 MiB を超えるファイルがあります（合計 %2 MiB）:\n%3\n\n読み込みには時間と多くのメモリが必要になることがあります。読み込みますか？",
+    "Autosave failed: %1": "自動保存に失敗しました: %1",
+    "Unsaved changes autosaved to %1": "未保存の変更を %1 に自動保存しました",
+    "The campaign \"%1\" has unsaved changes. Save them before closing it?":
+        "キャンペーン「%1」に未保存の変更があります。閉じる前に保存しますか？",
+    "Unsaved changes of %1 discarded": "%1 の未保存の変更を破棄しました",
+    "The demo campaign is regenerated data and may be replaced when TorsionBench is updated. Save your changes under another name.":
+        "デモキャンペーンは再生成されるデータで、TorsionBench の更新時に置き換えられることがあります。変更は別の名前で保存してください。",
+    "Cannot save to %1: it is being edited by another running TorsionBench (%2).":
+        "%1 に保存できません: 実行中の別の TorsionBench（%2）で編集中です。",
+    "Saved %1": "%1 を保存しました",
 }
 
 

@@ -572,9 +572,8 @@ bool MainWindow::confirmLoad(const QStringList &files)
         return true;
     const auto answer =
         ask(UserQuestion::Topic::LargeFile, tr("Large file"),
-            tr("%n file(s) larger than %1 MiB, %2 MiB in all:\n%3\n\nLoading can take long and "
-               "use much memory. Load anyway?",
-               "", int(large.size()))
+            tr("Files larger than %1 MiB (%2 MiB in all):\n%3\n\nLoading them can take long "
+               "and use much memory. Load anyway?")
                 .arg(limit_MiB)
                 .arg(toMiB(total), 0, 'f', 1)
                 .arg(large.join(QLatin1Char('\n'))),

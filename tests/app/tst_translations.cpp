@@ -3,8 +3,10 @@
 #include "Translations.h"
 
 #include <QApplication>
+#include <QFile>
 #include <QTest>
 #include <QTranslator>
+#include <QXmlStreamReader>
 
 class TestTranslations : public QObject
 {
@@ -22,6 +24,39 @@ private slots:
         QVERIFY(ja.translate("torsion::widgets::DynamicCharacteristicsView",
                              "Torsional stiffness k [N m/rad]")
                     .contains(QStringLiteral("ねじり剛性")));
+    }
+
+    void japaneseCatalogueHasNoUnfinishedEntry()
+    {
+        // The source catalogue (translations/fill_ja.py fills it after lupdate): every message
+        // has a finished, non-empty translation.
+        QFile ts(QStringLiteral(TORSION_SOURCE_DIR "/translations/torsionbench_ja.ts"));
+        QVERIFY(ts.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&ts);
+        QString source;
+        int messages = 0;
+        QStringList unfinished;
+        while (xml.readNext() != QXmlStreamReader::Invalid && !xml.atEnd()) {
+            if (!xml.isStartElement())
+                continue;
+            if (xml.name() == QLatin1String("source")) {
+                source = xml.readElementText();
+            } else if (xml.name() == QLatin1String("translation")) {
+                ++messages;
+                const bool notDone = xml.attributes().value(QLatin1String("type")) ==
+                                     QLatin1String("unfinished");
+                if (notDone || xml.readElementText().isEmpty())
+                    unfinished.push_back(source);
+            }
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QVERIFY(messages > 200);
+        QVERIFY2(unfinished.isEmpty(), qPrintable(unfinished.join(QLatin1Char('\n'))));
+
+        QTranslator ja;
+        QVERIFY(ja.load(QStringLiteral(":/i18n/torsionbench_ja.qm")));
+        QCOMPARE(ja.translate("torsion::app::MainWindow", "Autosave failed: %1"),
+                 QStringLiteral("自動保存に失敗しました: %1"));
     }
 
     void installFollowsTheOverride()
