@@ -502,6 +502,8 @@ bool MainWindow::openFile(const QString &path)
     }
     // The previous document's lock is released here (its autosave was saved or discarded by
     // maybeSave()).
+    if (!reused)
+        m_autosaveWritten = false;
     m_autosave = std::move(autosave);
     m_document->setReadOnly(isCampaign && !locked);
     if (restored) {
@@ -622,6 +624,7 @@ bool MainWindow::autosaveNow()
         m_log->append(LogDock::Level::Error, message);
         return false;
     }
+    m_autosaveWritten = true;
     statusBar()->showMessage(tr("Unsaved changes autosaved to %1")
                                  .arg(QDir::toNativeSeparators(m_autosave->autosavePath())),
                              4000);
@@ -642,7 +645,9 @@ bool MainWindow::maybeSave()
 {
     if (!isWindowModified()) {
         // Clean again after undo: the file holds what the window shows, an autosave is obsolete.
-        if (m_autosave && m_autosave->isLocked() && m_document->undoStack()->isClean())
+        // (Only this window's own: an autosave that could not be restored stays for the user.)
+        if (m_autosaveWritten && m_autosave && m_autosave->isLocked() &&
+            m_document->undoStack()->isClean())
             m_autosave->discardAutosave();
         return true;
     }

@@ -149,6 +149,7 @@ private:
     int m_pendingRun = -1;
     AskUser m_ask;
     std::unique_ptr<core::DocumentAutosave> m_autosave;
+    bool m_autosaveWritten = false; ///< the autosave beside the file is this window's own
     QTimer m_autosaveTimer;
 };
 

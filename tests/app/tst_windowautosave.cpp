@@ -14,6 +14,7 @@
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/project/DocumentAutosave.h>
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -193,6 +194,34 @@ private slots:
                  core::serializeCampaign(core::loadCampaign(campaign)));
         QVERIFY(!window.isWindowModified());
         QCOMPARE(readFile(campaign), before);
+    }
+
+    void unreadableAutosaveIsKeptAndTheFileOpens()
+    {
+        const QString campaign = freshCampaign(QStringLiteral("damaged"));
+        const QString autosavePath = DocumentAutosave::autosavePathFor(campaign);
+        {
+            QFile f(autosavePath);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{ \"format\": \"torsionbench-campaign\", truncated");
+            QVERIFY(f.setFileTime(QDateTime::currentDateTimeUtc().addSecs(5),
+                                  QFileDevice::FileModificationTime));
+        }
+        const QByteArray damaged = readFile(autosavePath);
+        Prompter prompt;
+        prompt.answers[Topic::RestoreAutosave] = QMessageBox::Yes;
+        app::Settings settings(settingsFile());
+        app::MainWindow window(settings);
+        window.setAskUser(prompt.hook());
+        QVERIFY(window.openFile(campaign));
+        window.cancelAnalysis();
+        QCOMPARE(prompt.about(Topic::RestoreAutosave).size(), 1);
+        QCOMPARE(window.document()->serialized(),
+                 core::serializeCampaign(core::loadCampaign(campaign)));
+        QVERIFY(!window.isWindowModified());
+        QVERIFY(window.log()->text().contains(QStringLiteral("Cannot restore the autosave")));
+        QVERIFY(window.close());
+        QCOMPARE(readFile(autosavePath), damaged); // not this window's to delete
     }
 
     void modifiedFollowsUndoRedoAndTheTimerAutosaves()
