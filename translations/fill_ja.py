@@ -277,6 +277,8 @@ JA = {
         "%1 の未保存の変更を自動保存から復元しました。残すには保存してください",
     "%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use \"Save campaign as\" to keep a copy under another name.":
         "%1 は実行中の別の TorsionBench（%2）で編集中です。読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」を使ってください。",
+    "The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use \"Save campaign as\" to keep a copy elsewhere.":
+        "%1 のフォルダに書き込めません（%2）。キャンペーンを読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」で別の場所に保存してください。",
     "Campaign opened read-only": "キャンペーンを読み取り専用で開きました",
     "%1 (%2 MiB)": "%1（%2 MiB）",
     "Large file": "大きなファイル",

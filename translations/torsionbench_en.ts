@@ -565,6 +565,10 @@
 Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>

@@ -568,6 +568,10 @@ Loading them can take long and use much memory. Load anyway?</source>
 
 読み込みには時間と多くのメモリが必要になることがあります。読み込みますか？</translation>
     </message>
+    <message>
+        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
+        <translation>%1 のフォルダに書き込めません（%2）。キャンペーンを読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」で別の場所に保存してください。</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>

@@ -523,11 +523,19 @@ bool MainWindow::openFile(const QString &path)
     m_log->append(LogDock::Level::Info,
                   tr("Opened %1 (%2 runs)").arg(path).arg(m_document->runCount()));
     if (m_document->isReadOnly()) {
+        // No lock: another instance holds it, or the folder cannot hold a lock file at all (a
+        // read-only share); either way nothing may be written beside the file.
+        const bool folderWritable = QFileInfo(QFileInfo(absolute).absolutePath()).isWritable();
         const QString text =
-            tr("%1 is being edited by another running TorsionBench (%2). It is opened read-only: "
-               "edits are disabled and nothing is autosaved. Use \"Save campaign as\" to keep a "
-               "copy under another name.")
-                .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner());
+            folderWritable
+                ? tr("%1 is being edited by another running TorsionBench (%2). It is opened "
+                     "read-only: edits are disabled and nothing is autosaved. Use \"Save campaign "
+                     "as\" to keep a copy under another name.")
+                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner())
+                : tr("The folder of %1 is not writable (%2). The campaign is opened read-only: "
+                     "edits are disabled and nothing is autosaved. Use \"Save campaign as\" to "
+                     "keep a copy elsewhere.")
+                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner());
         m_log->append(LogDock::Level::Warning, text);
         (void)ask(UserQuestion::Topic::LockedElsewhere, tr("Campaign opened read-only"), text,
                   QMessageBox::Ok, QMessageBox::Ok);

@@ -89,6 +89,13 @@ private:
         QFile::remove(path);
         if (!QFile::copy(m_campaign, path))
             return {};
+        // File times tick coarsely (a few ms): date the copy back so that an autosave written
+        // right after it is strictly newer, as one written by a real session would be.
+        QFile f(path);
+        if (!f.open(QIODevice::ReadWrite) ||
+            !f.setFileTime(QDateTime::currentDateTimeUtc().addSecs(-60),
+                           QFileDevice::FileModificationTime))
+            return {};
         return path;
     }
     QString settingsFile()
@@ -204,6 +211,7 @@ private slots:
             QFile f(autosavePath);
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write("{ \"format\": \"torsionbench-campaign\", truncated");
+            QVERIFY(f.flush()); // before setting the time, which a later write would change
             QVERIFY(f.setFileTime(QDateTime::currentDateTimeUtc().addSecs(5),
                                   QFileDevice::FileModificationTime));
         }
