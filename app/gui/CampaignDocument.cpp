@@ -60,6 +60,7 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign)
     core::CrankshaftModel model = modelOf(campaign, path);
     m_campaign = std::move(campaign);
     m_model = std::move(model);
+    m_savedModel = core::modelToJson(m_model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
     m_undo.clear();
@@ -82,6 +83,7 @@ void CampaignDocument::openRun(const QString &path)
     c.runs.push_back(r);
     m_campaign = std::move(c);
     m_model = core::defaultCrankshaftModel();
+    m_savedModel = core::modelToJson(m_model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
     m_undo.clear();
@@ -90,25 +92,52 @@ void CampaignDocument::openRun(const QString &path)
     emit resultChanged();
 }
 
+namespace {
+
+/// `absolute` as seen from `dir`: relative when it lies below it, else absolute.
+std::string pathFrom(const QDir &dir, const QString &absolute)
+{
+    const QString relative = dir.relativeFilePath(absolute);
+    return (relative.startsWith(QLatin1String("..")) ? absolute : relative).toStdString();
+}
+
+} // namespace
+
 void CampaignDocument::save(const QString &path)
 {
     const QString target = QFileInfo(path).absoluteFilePath();
     core::Campaign saved = m_campaign;
     const QDir newDir = QFileInfo(target).absoluteDir();
-    if (!m_path.isEmpty() && newDir != QFileInfo(m_path).absoluteDir()) {
-        for (core::CampaignRun &run : saved.runs) {
-            if (QDir::isAbsolutePath(QString::fromStdString(run.path)))
-                continue;
-            const QString absolute = core::resolveRunPath(m_path, run);
-            const QString relative = newDir.relativeFilePath(absolute);
-            run.path =
-                (relative.startsWith(QLatin1String("..")) ? absolute : relative).toStdString();
-        }
+    const bool moved = !m_path.isEmpty() && newDir != QFileInfo(m_path).absoluteDir();
+    if (moved) {
+        for (core::CampaignRun &run : saved.runs)
+            if (!QDir::isAbsolutePath(QString::fromStdString(run.path)))
+                run.path = pathFrom(newDir, core::resolveRunPath(m_path, run));
+    }
+    const QString oldModel = modelPathOf(m_campaign, m_path);
+    if (isModelEdited()) {
+        // The edited shaft line is part of the work: it goes to the campaign's own model file
+        // (the one it refers to when saved in place, else "<campaign>.model.json" beside it),
+        // written before the campaign that names it.
+        const QString modelFile = !oldModel.isEmpty() && !moved
+                                      ? oldModel
+                                      : newDir.filePath(QFileInfo(target).completeBaseName() +
+                                                        QStringLiteral(".model.json"));
+        core::saveModelFile(m_model, modelFile);
+        saved.model = pathFrom(newDir, modelFile);
+    } else if (!oldModel.isEmpty() && moved) {
+        saved.model = pathFrom(newDir, oldModel);
     }
     core::saveCampaign(saved, target);
     m_campaign = std::move(saved);
     m_path = target;
+    m_savedModel = core::modelToJson(m_model);
     m_undo.setClean();
+}
+
+bool CampaignDocument::isModelEdited() const
+{
+    return core::modelToJson(m_model) != m_savedModel;
 }
 
 QByteArray CampaignDocument::serialized() const

@@ -54,8 +54,12 @@ public:
     /// the document is unchanged.
     void openRun(const QString &path);
     /// Saves the campaign (atomic) and marks the undo stack clean. Saving into another folder
-    /// rewrites relative run paths so that they still name the same files (absolute when the
-    /// new folder is not above them). Throws core::InputError; on error nothing changes.
+    /// rewrites relative run and model paths so that they still name the same files (absolute
+    /// when the new folder is not above them). An edited shaft-line model is saved too, first:
+    /// into the model file the campaign refers to when saved in place, else into
+    /// "<campaign name>.model.json" beside `path`, which the campaign then refers to. Throws
+    /// core::InputError; on error the document is unchanged (a model file may have been
+    /// written when only the campaign failed).
     void save(const QString &path);
     /// The campaign's bytes as save() writes them (the autosave snapshot).
     [[nodiscard]] QByteArray serialized() const;
@@ -88,6 +92,8 @@ public:
     void setAnalysisSettings(const core::CampaignAnalysisSettings &settings);
 
     [[nodiscard]] const core::CrankshaftModel &model() const { return m_model; }
+    /// The model differs from the one last loaded or saved (save() writes it).
+    [[nodiscard]] bool isModelEdited() const;
     /// Replaces the model (after an edit in the model table). Emits modelChanged.
     void setModel(const core::CrankshaftModel &model);
 
@@ -112,6 +118,7 @@ private:
     core::Campaign m_campaign;
     QString m_path;
     core::CrankshaftModel m_model;
+    QByteArray m_savedModel; ///< modelToJson of the model as last loaded or saved
     std::shared_ptr<const core::CampaignResult> m_result;
     QUndoStack m_undo;
     bool m_readOnly = false;

@@ -9,10 +9,15 @@
 #include "Commands.h"
 #include "LogDock.h"
 #include "MainWindow.h"
+#include "ModelDock.h"
 #include "Settings.h"
+#include "TestCompare.h"
 
 #include <torsion/core/campaign/Campaign.h>
+#include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/project/DocumentAutosave.h>
+#include <torsion/widgets/ModelView.h>
+#include <torsion/widgets/ShaftModelTableModel.h>
 
 #include <QDateTime>
 #include <QDir>
@@ -405,6 +410,49 @@ private slots:
         QCOMPARE(readFile(campaign), saved);
         QCOMPARE(QFileInfo(window.document()->runPath(0)).absoluteFilePath(),
                  core::resolveRunPath(campaign, core::loadCampaign(campaign).runs.at(0)));
+    }
+
+    void savingKeepsAnEditedShaftLineModel()
+    {
+        const QString campaign = freshCampaign(QStringLiteral("model"));
+        QCOMPARE(core::loadCampaign(campaign).model, std::string("default"));
+        Prompter prompt;
+        app::Settings settings(settingsFile());
+        app::MainWindow window(settings);
+        window.setAskUser(prompt.hook());
+        QVERIFY(window.openFile(campaign));
+        window.cancelAnalysis();
+        const double inertia = window.document()->model().stations.at(0).inertia_kg_m2 * 1.25;
+        widgets::ShaftModelTableModel *table = window.modelDock()->modelView()->tableModel();
+        QVERIFY(window.document()->push(std::make_unique<app::SetModelValueCommand>(
+            table, 1, widgets::ShaftModelTableModel::InertiaColumn, inertia)));
+        TORSION_COMPARE_NEAR(window.document()->model().stations.at(0).inertia_kg_m2, inertia, 0.0,
+                             1e-12);
+        QVERIFY(window.isWindowModified());
+        QVERIFY(window.document()->isModelEdited());
+
+        QVERIFY(window.saveCampaign());
+        const core::Campaign saved = core::loadCampaign(campaign);
+        QCOMPARE(saved.model, std::string("model.model.json"));
+        const QString modelFile =
+            QFileInfo(campaign).dir().filePath(QStringLiteral("model.model.json"));
+        TORSION_COMPARE_NEAR(core::loadModelFile(modelFile).stations.at(0).inertia_kg_m2, inertia,
+                             0.0, 1e-12);
+        QVERIFY(!window.document()->isModelEdited());
+        QVERIFY(!window.isWindowModified());
+
+        // Save as elsewhere without further edits: the copy still finds its model file.
+        const QString copy = m_dir.filePath(QStringLiteral("model-copy/copy.json"));
+        QVERIFY(QDir().mkpath(QFileInfo(copy).absolutePath()));
+        QVERIFY(window.saveCampaignAs(copy));
+        QVERIFY(window.close());
+        app::MainWindow reopened(settings);
+        reopened.setAskUser(prompt.hook());
+        QVERIFY(reopened.openFile(copy));
+        reopened.cancelAnalysis();
+        TORSION_COMPARE_NEAR(reopened.document()->model().stations.at(0).inertia_kg_m2, inertia,
+                             0.0, 1e-12);
+        QCOMPARE(reopened.document()->runCount(), int(saved.runs.size()));
     }
 
     void closingAnEditedCampaignAsks_data()
