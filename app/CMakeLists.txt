@@ -10,6 +10,8 @@ set(TORSION_APP_SOURCES
     gui/CampaignDocument.h
     gui/Commands.cpp
     gui/Commands.h
+    gui/DocumentSession.cpp
+    gui/DocumentSession.h
     gui/CoreAdapters.cpp
     gui/CoreAdapters.h
     gui/HeadlessExport.cpp

@@ -146,6 +146,112 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::DocumentSession</name>
+    <message>
+        <source>Loading %1 cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Opening %1 cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes autosaved on %2 (TorsionBench was not closed normally). Restore them?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot restore the autosave %1: %2. The saved file is opened instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Autosaved changes of %1 discarded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes of %1 restored from its autosave; save to keep them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy under another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign opened read-only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 MiB)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Large file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Files larger than %1 MiB (%2 MiB in all):
+%3
+
+Loading them can take long and use much memory. Load anyway?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes autosaved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The campaign &quot;%1&quot; has unsaved changes. Save them before closing it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unsaved changes of %1 discarded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save campaign</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The demo campaign is regenerated data and may be replaced when TorsionBench is updated. Save your changes under another name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save to %1: it is being edited by another running TorsionBench (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::LogDock</name>
     <message>
         <source>Messages</source>
@@ -379,10 +485,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot open file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Opened %1 (%2 runs)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -435,22 +537,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Save campaign</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Campaign files (*.json)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot save</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Save campaign</source>
         <translation type="unfinished"></translation>
     </message>
@@ -484,89 +570,6 @@
     </message>
     <message>
         <source>%1%2%3[*] - TorsionBench</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Loading %1 cancelled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Opening %1 cancelled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 has unsaved changes autosaved on %2 (TorsionBench was not closed normally). Restore them?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot restore the autosave %1: %2. The saved file is opened instead.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Autosaved changes of %1 discarded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes of %1 restored from its autosave; save to keep them</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy under another name.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Campaign opened read-only</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (%2 MiB)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Large file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes autosaved to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The campaign &quot;%1&quot; has unsaved changes. Save them before closing it?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes of %1 discarded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The demo campaign is regenerated data and may be replaced when TorsionBench is updated. Save your changes under another name.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot save to %1: it is being edited by another running TorsionBench (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Files larger than %1 MiB (%2 MiB in all):
-%3
-
-Loading them can take long and use much memory. Load anyway?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

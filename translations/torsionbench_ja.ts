@@ -146,6 +146,115 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::DocumentSession</name>
+    <message>
+        <source>Loading %1 cancelled</source>
+        <translation>%1 の読み込みを中止しました</translation>
+    </message>
+    <message>
+        <source>Opening %1 cancelled</source>
+        <translation>%1 を開くのを中止しました</translation>
+    </message>
+    <message>
+        <source>Recover unsaved changes</source>
+        <translation>未保存の変更の復元</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes autosaved on %2 (TorsionBench was not closed normally). Restore them?</source>
+        <translation>%1 には %2 に自動保存された未保存の変更があります（TorsionBench が正常に終了しませんでした）。復元しますか？</translation>
+    </message>
+    <message>
+        <source>Cannot restore the autosave %1: %2. The saved file is opened instead.</source>
+        <translation>自動保存 %1 を復元できません: %2。保存済みのファイルを開きます。</translation>
+    </message>
+    <message>
+        <source>Autosaved changes of %1 discarded</source>
+        <translation>%1 の自動保存された変更を破棄しました</translation>
+    </message>
+    <message>
+        <source>Cannot open file</source>
+        <translation>ファイルを開けません</translation>
+    </message>
+    <message>
+        <source>Unsaved changes of %1 restored from its autosave; save to keep them</source>
+        <translation>%1 の未保存の変更を自動保存から復元しました。残すには保存してください</translation>
+    </message>
+    <message>
+        <source>%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy under another name.</source>
+        <translation>%1 は実行中の別の TorsionBench（%2）で編集中です。読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」を使ってください。</translation>
+    </message>
+    <message>
+        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
+        <translation>%1 のフォルダに書き込めません（%2）。キャンペーンを読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」で別の場所に保存してください。</translation>
+    </message>
+    <message>
+        <source>Campaign opened read-only</source>
+        <translation>キャンペーンを読み取り専用で開きました</translation>
+    </message>
+    <message>
+        <source>%1 (%2 MiB)</source>
+        <translation>%1（%2 MiB）</translation>
+    </message>
+    <message>
+        <source>Large file</source>
+        <translation>大きなファイル</translation>
+    </message>
+    <message>
+        <source>Files larger than %1 MiB (%2 MiB in all):
+%3
+
+Loading them can take long and use much memory. Load anyway?</source>
+        <translation>%1 MiB を超えるファイルがあります（合計 %2 MiB）:
+%3
+
+読み込みには時間と多くのメモリが必要になることがあります。読み込みますか？</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自動保存に失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>Unsaved changes autosaved to %1</source>
+        <translation>未保存の変更を %1 に自動保存しました</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存の変更</translation>
+    </message>
+    <message>
+        <source>The campaign &quot;%1&quot; has unsaved changes. Save them before closing it?</source>
+        <translation>キャンペーン「%1」に未保存の変更があります。閉じる前に保存しますか？</translation>
+    </message>
+    <message>
+        <source>Unsaved changes of %1 discarded</source>
+        <translation>%1 の未保存の変更を破棄しました</translation>
+    </message>
+    <message>
+        <source>Save campaign</source>
+        <translation>キャンペーンを保存</translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation>キャンペーンファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>保存できません</translation>
+    </message>
+    <message>
+        <source>The demo campaign is regenerated data and may be replaced when TorsionBench is updated. Save your changes under another name.</source>
+        <translation>デモキャンペーンは再生成されるデータで、TorsionBench の更新時に置き換えられることがあります。変更は別の名前で保存してください。</translation>
+    </message>
+    <message>
+        <source>Cannot save to %1: it is being edited by another running TorsionBench (%2).</source>
+        <translation>%1 に保存できません: 実行中の別の TorsionBench（%2）で編集中です。</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::LogDock</name>
     <message>
         <source>Messages</source>
@@ -379,10 +488,6 @@
         <translation>デモを生成中 %1/%2</translation>
     </message>
     <message>
-        <source>Cannot open file</source>
-        <translation>ファイルを開けません</translation>
-    </message>
-    <message>
         <source>Opened %1 (%2 runs)</source>
         <translation>%1 を開きました（%2 ラン）</translation>
     </message>
@@ -435,22 +540,6 @@
         <translation>図をクリップボードにコピーしました（画像と CSV データ）</translation>
     </message>
     <message>
-        <source>Save campaign</source>
-        <translation>キャンペーンを保存</translation>
-    </message>
-    <message>
-        <source>Campaign files (*.json)</source>
-        <translation>キャンペーンファイル (*.json)</translation>
-    </message>
-    <message>
-        <source>Cannot save</source>
-        <translation>保存できません</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation>未保存の変更</translation>
-    </message>
-    <message>
         <source>&amp;Save campaign</source>
         <translation>キャンペーンを保存(&amp;S)</translation>
     </message>
@@ -485,92 +574,6 @@
     <message>
         <source>%1%2%3[*] - TorsionBench</source>
         <translation>%1%2%3[*] - TorsionBench</translation>
-    </message>
-    <message>
-        <source>Loading %1 cancelled</source>
-        <translation>%1 の読み込みを中止しました</translation>
-    </message>
-    <message>
-        <source>Opening %1 cancelled</source>
-        <translation>%1 を開くのを中止しました</translation>
-    </message>
-    <message>
-        <source>Recover unsaved changes</source>
-        <translation>未保存の変更の復元</translation>
-    </message>
-    <message>
-        <source>%1 has unsaved changes autosaved on %2 (TorsionBench was not closed normally). Restore them?</source>
-        <translation>%1 には %2 に自動保存された未保存の変更があります（TorsionBench が正常に終了しませんでした）。復元しますか？</translation>
-    </message>
-    <message>
-        <source>Cannot restore the autosave %1: %2. The saved file is opened instead.</source>
-        <translation>自動保存 %1 を復元できません: %2。保存済みのファイルを開きます。</translation>
-    </message>
-    <message>
-        <source>Autosaved changes of %1 discarded</source>
-        <translation>%1 の自動保存された変更を破棄しました</translation>
-    </message>
-    <message>
-        <source>Unsaved changes of %1 restored from its autosave; save to keep them</source>
-        <translation>%1 の未保存の変更を自動保存から復元しました。残すには保存してください</translation>
-    </message>
-    <message>
-        <source>%1 is being edited by another running TorsionBench (%2). It is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy under another name.</source>
-        <translation>%1 は実行中の別の TorsionBench（%2）で編集中です。読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」を使ってください。</translation>
-    </message>
-    <message>
-        <source>Campaign opened read-only</source>
-        <translation>キャンペーンを読み取り専用で開きました</translation>
-    </message>
-    <message>
-        <source>%1 (%2 MiB)</source>
-        <translation>%1（%2 MiB）</translation>
-    </message>
-    <message>
-        <source>Large file</source>
-        <translation>大きなファイル</translation>
-    </message>
-    <message>
-        <source>Autosave failed: %1</source>
-        <translation>自動保存に失敗しました: %1</translation>
-    </message>
-    <message>
-        <source>Unsaved changes autosaved to %1</source>
-        <translation>未保存の変更を %1 に自動保存しました</translation>
-    </message>
-    <message>
-        <source>The campaign &quot;%1&quot; has unsaved changes. Save them before closing it?</source>
-        <translation>キャンペーン「%1」に未保存の変更があります。閉じる前に保存しますか？</translation>
-    </message>
-    <message>
-        <source>Unsaved changes of %1 discarded</source>
-        <translation>%1 の未保存の変更を破棄しました</translation>
-    </message>
-    <message>
-        <source>The demo campaign is regenerated data and may be replaced when TorsionBench is updated. Save your changes under another name.</source>
-        <translation>デモキャンペーンは再生成されるデータで、TorsionBench の更新時に置き換えられることがあります。変更は別の名前で保存してください。</translation>
-    </message>
-    <message>
-        <source>Cannot save to %1: it is being edited by another running TorsionBench (%2).</source>
-        <translation>%1 に保存できません: 実行中の別の TorsionBench（%2）で編集中です。</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 を保存しました</translation>
-    </message>
-    <message>
-        <source>Files larger than %1 MiB (%2 MiB in all):
-%3
-
-Loading them can take long and use much memory. Load anyway?</source>
-        <translation>%1 MiB を超えるファイルがあります（合計 %2 MiB）:
-%3
-
-読み込みには時間と多くのメモリが必要になることがあります。読み込みますか？</translation>
-    </message>
-    <message>
-        <source>The folder of %1 is not writable (%2). The campaign is opened read-only: edits are disabled and nothing is autosaved. Use &quot;Save campaign as&quot; to keep a copy elsewhere.</source>
-        <translation>%1 のフォルダに書き込めません（%2）。キャンペーンを読み取り専用で開きました。編集と自動保存は無効です。コピーを残すには「キャンペーンに名前を付けて保存」で別の場所に保存してください。</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@
 #include "BackgroundTask.h"
 #include "BrowserDock.h"
 #include "CampaignDocument.h"
+#include "DocumentSession.h"
 #include "LogDock.h"
 #include "ModelDock.h"
 #include "PlotArea.h"
@@ -12,7 +13,6 @@
 
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/core/Error.h>
-#include <torsion/core/project/DocumentAutosave.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/FigureExporter.h>
 #include <torsion/widgets/ModelView.h>
@@ -37,7 +37,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 
 namespace torsion::app {
 
@@ -61,21 +60,10 @@ QString demoDirectory()
         .filePath(QStringLiteral("demo"));
 }
 
-QString demoCampaignPath()
-{
-    return QFileInfo(QDir(demoDirectory()).filePath(core::demoCampaignFileName()))
-        .absoluteFilePath();
-}
-
-double toMiB(qint64 bytes)
-{
-    return double(bytes) / (1024.0 * 1024.0);
-}
-
 } // namespace
 
 MainWindow::MainWindow(Settings &settings, QWidget *parent)
-    : QMainWindow(parent), m_settings(settings), m_ask(messageBoxAskUser(this))
+    : QMainWindow(parent), m_settings(settings)
 {
     setObjectName(QStringLiteral("mainWindow"));
     setAcceptDrops(true);
@@ -115,6 +103,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
     setBusy(false);
+    m_session = std::make_unique<DocumentSession>(m_document, m_settings, m_log, statusBar(), this);
     connect(m_cancel, &QToolButton::clicked, this, &MainWindow::cancelAnalysis);
     connect(m_plots, &PlotArea::pointerTextChanged, m_pointer, &QLabel::setText);
     connect(m_modelDock->modelView(), &widgets::ModelView::pointerTextChanged, m_pointer,
@@ -131,12 +120,14 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
 
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
     connect(m_document, &CampaignDocument::modelChanged, this, &MainWindow::updateOverlay);
-    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::onCleanChanged);
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
+            [this](bool clean) { setWindowModified(!clean); });
     connect(m_document, &CampaignDocument::campaignOpened, this, &MainWindow::updateTitle);
     connect(m_document, &CampaignDocument::readOnlyChanged, this, &MainWindow::updateTitle);
-    m_document->setLoadGuard([this](const QStringList &files) { return confirmLoad(files); });
-    m_autosaveTimer.setSingleShot(false);
-    connect(&m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    connect(m_session.get(), &DocumentSession::saved, this, [this] {
+        updateRecentMenu();
+        updateTitle();
+    });
 
     // --- background tasks report on the GUI thread
     connect(m_demoTask, &BackgroundTask::progressChanged, this,
@@ -224,9 +215,9 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
 MainWindow::~MainWindow()
 {
     // The undo stack (a grandchild) emits cleanChanged while it is cleared in its destructor,
-    // after this window's members are gone: it must not reach onCleanChanged then.
+    // after this window's members are gone; the session goes first (its autosave stays).
     disconnect(m_document->undoStack(), nullptr, this, nullptr);
-    m_document->setLoadGuard({});
+    m_session.reset();
 }
 
 void MainWindow::createMenus()
@@ -245,7 +236,7 @@ void MainWindow::createMenus()
     updateRecentMenu();
     file->addAction(tr("&Save campaign"), QKeySequence::Save, this, &MainWindow::saveCampaign);
     file->addAction(tr("Save campaign &as..."), QKeySequence::SaveAs, this,
-                    &MainWindow::saveCampaignAsDialog);
+                    [this] { m_session->saveAsDialog(); });
     file->addSeparator();
     file->addAction(tr("&Export figure..."), QKeySequence(tr("Ctrl+E")), this,
                     &MainWindow::exportCurrentFigure);
@@ -332,7 +323,7 @@ void MainWindow::createMenus()
             m_settings.autosaveInterval_s(), 0, 24 * 3600, 10, &ok);
         if (ok) {
             m_settings.setAutosaveInterval_s(seconds);
-            updateAutosaveTimer();
+            m_session->updateAutosaveTimer();
         }
     });
     settings->addAction(tr("Ask before loading &large files..."), this, [this] {
@@ -386,19 +377,12 @@ void MainWindow::startUp()
 
 void MainWindow::openDemo()
 {
-    const QString demo = demoCampaignPath();
-    if (QFileInfo::exists(demo)) {
-        // ensureDemoCampaign may rewrite the demo; never under an instance that edits it (this
-        // window or another one): open the file as it is and let openFile apply the lock rules.
-        bool editedHere = m_autosave && m_autosave->documentPath() == demo;
-        if (!editedHere) {
-            core::DocumentAutosave probe(demo, {}, std::chrono::milliseconds(0));
-            editedHere = !probe.lock();
-        }
-        if (editedHere) {
-            openFile(demo);
-            return;
-        }
+    // ensureDemoCampaign may rewrite the demo: never under an instance that edits it (this
+    // window or another one); open the file as it is and let the lock rules apply.
+    const QString demo = DocumentSession::demoCampaignPath();
+    if (QFileInfo::exists(demo) && m_session->isEditedSomewhere(demo)) {
+        openFile(demo);
+        return;
     }
     const QString dir = demoDirectory();
     setBusy(true, tr("Preparing the demo campaign..."));
@@ -426,94 +410,10 @@ void MainWindow::openDemo()
 
 bool MainWindow::openFile(const QString &path)
 {
+    if (!m_session->open(path))
+        return false;
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool isCampaign = QFileInfo(path).suffix().toLower() == QLatin1String("json");
-    // The file itself first; the campaign's model and run files are asked about through the
-    // document's load guard once the campaign is parsed.
-    if (!confirmLoad({absolute})) {
-        m_log->append(LogDock::Level::Info, tr("Loading %1 cancelled").arg(absolute));
-        return false;
-    }
-    if (!maybeSave()) {
-        m_log->append(LogDock::Level::Info, tr("Opening %1 cancelled").arg(absolute));
-        return false;
-    }
-
-    // The lock and the recovery offer come before the campaign replaces the current one; the
-    // old document keeps its lock until the new one is open. Reopening the same file reuses it.
-    std::unique_ptr<core::DocumentAutosave> autosave;
-    const bool reused = m_autosave && m_autosave->documentPath() == absolute;
-    if (isCampaign)
-        autosave = reused ? std::move(m_autosave) : makeAutosave(absolute);
-    const auto keepOld = [&] {
-        if (reused)
-            m_autosave = std::move(autosave);
-    };
-    bool locked = false;
-    bool restored = false;
-    try {
-        if (isCampaign) {
-            locked = autosave->lock();
-            std::optional<core::AutosaveRecovery> recovery;
-            if (locked)
-                recovery = autosave->recovery();
-            if (recovery) {
-                const QString when =
-                    QLocale().toString(recovery->autosaveTime.toLocalTime(), QLocale::LongFormat);
-                const auto answer =
-                    ask(UserQuestion::Topic::RestoreAutosave, tr("Recover unsaved changes"),
-                        tr("%1 has unsaved changes autosaved on %2 (TorsionBench was not closed "
-                           "normally). Restore them?")
-                            .arg(QDir::toNativeSeparators(absolute), when),
-                        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-                if (answer == QMessageBox::Yes) {
-                    try {
-                        m_document->openCampaign(absolute, autosave->readAutosave());
-                        restored = true;
-                    } catch (const core::InputError &e) {
-                        // Keep the autosave: it may still be recovered by hand.
-                        m_log->append(
-                            LogDock::Level::Error,
-                            tr("Cannot restore the autosave %1: %2. The saved file is "
-                               "opened instead.")
-                                .arg(autosave->autosavePath(), QString::fromUtf8(e.what())));
-                    }
-                } else {
-                    autosave->discardAutosave();
-                    m_log->append(LogDock::Level::Info,
-                                  tr("Autosaved changes of %1 discarded").arg(absolute));
-                }
-            }
-            if (!restored)
-                m_document->openCampaign(absolute);
-        } else {
-            m_document->openRun(absolute);
-        }
-    } catch (const LoadCancelled &) {
-        keepOld();
-        m_log->append(LogDock::Level::Info, tr("Loading %1 cancelled").arg(absolute));
-        return false;
-    } catch (const std::exception &e) {
-        keepOld();
-        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
-        (void)ask(UserQuestion::Topic::Error, tr("Cannot open file"), QString::fromUtf8(e.what()),
-                  QMessageBox::Ok, QMessageBox::Ok);
-        return false;
-    }
-    // The previous document's lock is released here (its autosave was saved or discarded by
-    // maybeSave()).
-    if (!reused)
-        m_autosaveWritten = false;
-    m_autosave = std::move(autosave);
-    m_document->setReadOnly(isCampaign && !locked);
-    if (restored) {
-        m_document->undoStack()->resetClean(); // restored edits are unsaved edits
-        m_log->append(LogDock::Level::Warning,
-                      tr("Unsaved changes of %1 restored from its autosave; save to keep them")
-                          .arg(absolute));
-    }
-    updateAutosaveTimer();
-
+    const bool isCampaign = m_document->isCampaignFile();
     m_settings.addRecentFile(absolute);
     if (isCampaign)
         m_settings.setLastCampaign(absolute);
@@ -522,24 +422,6 @@ bool MainWindow::openFile(const QString &path)
     m_plots->setCampaignResult(nullptr);
     m_log->append(LogDock::Level::Info,
                   tr("Opened %1 (%2 runs)").arg(path).arg(m_document->runCount()));
-    if (m_document->isReadOnly()) {
-        // No lock: another instance holds it, or the folder cannot hold a lock file at all (a
-        // read-only share); either way nothing may be written beside the file.
-        const bool folderWritable = QFileInfo(QFileInfo(absolute).absolutePath()).isWritable();
-        const QString text =
-            folderWritable
-                ? tr("%1 is being edited by another running TorsionBench (%2). It is opened "
-                     "read-only: edits are disabled and nothing is autosaved. Use \"Save campaign "
-                     "as\" to keep a copy under another name.")
-                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner())
-                : tr("The folder of %1 is not writable (%2). The campaign is opened read-only: "
-                     "edits are disabled and nothing is autosaved. Use \"Save campaign as\" to "
-                     "keep a copy elsewhere.")
-                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner());
-        m_log->append(LogDock::Level::Warning, text);
-        (void)ask(UserQuestion::Topic::LockedElsewhere, tr("Campaign opened read-only"), text,
-                  QMessageBox::Ok, QMessageBox::Ok);
-    }
     emit campaignShown();
     if (m_document->runCount() > 0)
         selectRun(0);
@@ -548,95 +430,24 @@ bool MainWindow::openFile(const QString &path)
     return true;
 }
 
-QMessageBox::StandardButton MainWindow::ask(UserQuestion::Topic topic, const QString &title,
-                                            const QString &text,
-                                            QMessageBox::StandardButtons buttons,
-                                            QMessageBox::StandardButton defaultButton)
+bool MainWindow::saveCampaign()
 {
-    UserQuestion q;
-    q.topic = topic;
-    q.title = title;
-    q.text = text;
-    q.buttons = buttons;
-    q.defaultButton = defaultButton;
-    return m_ask ? m_ask(q) : defaultButton;
+    return m_session->save();
 }
 
-bool MainWindow::confirmLoad(const QStringList &files)
+bool MainWindow::saveCampaignAs(const QString &path)
 {
-    const qint64 limit_MiB = m_settings.largeFileThreshold_MiB();
-    if (limit_MiB <= 0)
-        return true;
-    QStringList large;
-    qint64 total = 0;
-    for (const QString &f : files) {
-        const QFileInfo info(f);
-        if (info.isFile() && info.size() > limit_MiB * 1024 * 1024) {
-            large.push_back(tr("%1 (%2 MiB)")
-                                .arg(QDir::toNativeSeparators(info.absoluteFilePath()))
-                                .arg(toMiB(info.size()), 0, 'f', 1));
-            total += info.size();
-        }
-    }
-    if (large.isEmpty())
-        return true;
-    const auto answer =
-        ask(UserQuestion::Topic::LargeFile, tr("Large file"),
-            tr("Files larger than %1 MiB (%2 MiB in all):\n%3\n\nLoading them can take long "
-               "and use much memory. Load anyway?")
-                .arg(limit_MiB)
-                .arg(toMiB(total), 0, 'f', 1)
-                .arg(large.join(QLatin1Char('\n'))),
-            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
-    return answer == QMessageBox::Yes;
-}
-
-std::unique_ptr<core::DocumentAutosave> MainWindow::makeAutosave(const QString &path) const
-{
-    // The window owns the timer (m_autosaveTimer) so that a failed periodic autosave is shown;
-    // the core object is used with interval 0 (autosaveNow() only).
-    return std::make_unique<core::DocumentAutosave>(
-        path, [document = m_document] { return document->serialized(); },
-        std::chrono::milliseconds(0));
-}
-
-void MainWindow::onCleanChanged(bool clean)
-{
-    setWindowModified(!clean);
-    if (m_autosave && m_autosave->isLocked())
-        m_autosave->setModified(!clean);
-    updateAutosaveTimer();
-}
-
-void MainWindow::updateAutosaveTimer()
-{
-    const int interval_s = m_settings.autosaveInterval_s();
-    const bool run = interval_s > 0 && m_autosave && m_autosave->isLocked() &&
-                     !m_document->undoStack()->isClean();
-    if (!run) {
-        m_autosaveTimer.stop();
-        return;
-    }
-    const auto interval = std::chrono::milliseconds(std::chrono::seconds(interval_s));
-    if (!m_autosaveTimer.isActive() || m_autosaveTimer.intervalAsDuration() != interval)
-        m_autosaveTimer.start(interval);
+    return m_session->saveAs(path);
 }
 
 bool MainWindow::autosaveNow()
 {
-    if (!m_autosave || !m_autosave->isLocked())
-        return false;
-    if (!m_autosave->autosaveNow()) {
-        const QString message = tr("Autosave failed: %1").arg(m_autosave->lastError());
-        statusBar()->showMessage(message, 15000);
-        m_log->append(LogDock::Level::Error, message);
-        return false;
-    }
-    m_autosaveWritten = true;
-    statusBar()->showMessage(tr("Unsaved changes autosaved to %1")
-                                 .arg(QDir::toNativeSeparators(m_autosave->autosavePath())),
-                             4000);
-    return true;
+    return m_session->autosaveNow();
+}
+
+void MainWindow::setAskUser(AskUser ask)
+{
+    m_session->setAskUser(std::move(ask));
 }
 
 bool MainWindow::isReadOnly() const
@@ -644,38 +455,14 @@ bool MainWindow::isReadOnly() const
     return m_document->isReadOnly();
 }
 
-bool MainWindow::isDemoPath(const QString &path) const
+const core::DocumentAutosave *MainWindow::autosave() const
 {
-    return QFileInfo(path).absoluteFilePath() == demoCampaignPath();
+    return m_session->autosave();
 }
 
-bool MainWindow::maybeSave()
+const QTimer &MainWindow::autosaveTimer() const
 {
-    if (!isWindowModified()) {
-        // Clean again after undo: the file holds what the window shows, an autosave is obsolete.
-        // (Only this window's own: an autosave that could not be restored stays for the user.)
-        if (m_autosaveWritten && m_autosave && m_autosave->isLocked() &&
-            m_document->undoStack()->isClean())
-            m_autosave->discardAutosave();
-        return true;
-    }
-    const auto answer =
-        ask(UserQuestion::Topic::UnsavedChanges, tr("Unsaved changes"),
-            tr("The campaign \"%1\" has unsaved changes. Save them before closing it?")
-                .arg(QString::fromStdString(m_document->campaign().name)),
-            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    switch (answer) {
-    case QMessageBox::Save:
-        return saveCampaign();
-    case QMessageBox::Discard:
-        if (m_autosave && m_autosave->isLocked())
-            m_autosave->discardAutosave();
-        m_log->append(LogDock::Level::Info, tr("Unsaved changes of %1 discarded")
-                                                .arg(QDir::toNativeSeparators(m_document->path())));
-        return true;
-    default:
-        return false;
-    }
+    return m_session->autosaveTimer();
 }
 
 void MainWindow::updateOverlay()
@@ -839,87 +626,9 @@ void MainWindow::copyCurrentFigure()
     }
 }
 
-bool MainWindow::saveCampaign()
-{
-    if (!m_document->isOpen())
-        return false;
-    if (m_document->isReadOnly() || !m_document->isCampaignFile() || isDemoPath(m_document->path()))
-        return saveCampaignAsDialog();
-    return saveCampaignAs(m_document->path());
-}
-
-bool MainWindow::saveCampaignAsDialog()
-{
-    if (!m_document->isOpen())
-        return false;
-    QString suggested = m_document->path();
-    if (!m_document->isCampaignFile() || isDemoPath(suggested))
-        suggested =
-            QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
-                .filePath(QFileInfo(suggested).completeBaseName() + QStringLiteral(".json"));
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save campaign"), suggested,
-                                                      tr("Campaign files (*.json)"));
-    if (path.isEmpty())
-        return false;
-    return saveCampaignAs(path);
-}
-
-bool MainWindow::saveCampaignAs(const QString &path)
-{
-    if (!m_document->isOpen())
-        return false;
-    const QString target = QFileInfo(path).absoluteFilePath();
-    const auto refuse = [this](const QString &text) {
-        m_log->append(LogDock::Level::Error, text);
-        (void)ask(UserQuestion::Topic::Error, tr("Cannot save"), text, QMessageBox::Ok,
-                  QMessageBox::Ok);
-        return false;
-    };
-    if (isDemoPath(target))
-        return refuse(tr("The demo campaign is regenerated data and may be replaced when "
-                         "TorsionBench is updated. Save your changes under another name."));
-
-    // Another file: take its lock BEFORE writing, so that a file another running instance edits
-    // is never overwritten (the lock then moves there with the document).
-    std::unique_ptr<core::DocumentAutosave> moved;
-    const bool samePath =
-        m_autosave && m_autosave->isLocked() && m_autosave->documentPath() == target;
-    if (!samePath) {
-        moved = makeAutosave(target);
-        if (!moved->lock())
-            return refuse(tr("Cannot save to %1: it is being edited by another running "
-                             "TorsionBench (%2).")
-                              .arg(QDir::toNativeSeparators(target), moved->lockOwner()));
-    }
-    try {
-        m_document->save(target);
-    } catch (const std::exception &e) {
-        // The file on disk is unchanged (atomic save); the autosave and the edits stay.
-        return refuse(QString::fromUtf8(e.what()));
-    }
-    if (samePath) {
-        m_autosave->documentSaved();
-    } else {
-        // The old file is unchanged; its autosave held the edits that now live in `target`.
-        if (m_autosave && m_autosave->isLocked())
-            m_autosave->discardAutosave();
-        m_autosave = std::move(moved);
-        m_autosave->documentSaved();
-    }
-    m_document->setReadOnly(false);
-    updateAutosaveTimer();
-    updateTitle();
-    m_settings.addRecentFile(target);
-    m_settings.setLastCampaign(target);
-    updateRecentMenu();
-    m_log->append(LogDock::Level::Info, tr("Saved %1").arg(QDir::toNativeSeparators(target)));
-    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(target)), 4000);
-    return true;
-}
-
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    if (!maybeSave()) {
+    if (!m_session->maybeSave()) {
         event->ignore();
         return;
     }
@@ -928,10 +637,9 @@ void MainWindow::closeEvent(QCloseEvent *event)
     m_settings.setWindowGeometry(saveGeometry());
     m_settings.setWindowState(saveState());
     m_settings.setPlotTab(m_plots->currentIndex());
-    // The user is done with the campaign: release its lock (the autosave, if one is left after
-    // "discard" or a clean close, was removed by maybeSave()).
-    m_autosaveTimer.stop();
-    m_autosave.reset();
+    // The user is done with the campaign: release its lock (its autosave was saved or
+    // discarded by maybeSave()).
+    m_session->release();
     event->accept();
 }
 

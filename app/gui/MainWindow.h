@@ -6,7 +6,6 @@
 #include <torsion/core/campaign/DemoCampaign.h>
 
 #include <QMainWindow>
-#include <QTimer>
 
 #include <memory>
 
@@ -24,6 +23,7 @@ namespace torsion::app {
 class BackgroundTask;
 class BrowserDock;
 class CampaignDocument;
+class DocumentSession;
 class LogDock;
 class ModelDock;
 class PlotArea;
@@ -35,12 +35,8 @@ class SettingsDock;
 /// settings, model, log), the plot area and three background tasks (demo generation, campaign
 /// analysis, per-run views); menus and the status bar with progress and cancel.
 ///
-/// Never losing work (docs/autosave.md): an open campaign file is locked (QLockFile beside it)
-/// and, while it has unsaved edits, autosaved every Settings::autosaveInterval_s() to
-/// ".<name>.autosave" beside it; opening a file whose autosave is newer offers to restore it;
-/// a file another running instance edits opens read-only. Replacing or closing an edited
-/// campaign asks Save / Discard / Cancel. Files above Settings::largeFileThreshold_MiB() are
-/// loaded only after the user agreed. Every question goes through setAskUser().
+/// Never losing work (lock, autosave, recovery, saving, the questions before a campaign is
+/// replaced or a large file is loaded) is the DocumentSession's; the window forwards to it.
 class MainWindow final : public QMainWindow
 {
     Q_OBJECT
@@ -69,13 +65,13 @@ public:
     /// status bar and the log and never touches the campaign file.
     bool autosaveNow();
     /// Replaces the function that asks the user (default: message boxes); tests answer headless.
-    void setAskUser(AskUser ask) { m_ask = std::move(ask); }
+    void setAskUser(AskUser ask);
     /// The open campaign is edited by another running instance: edits and autosave are off.
     [[nodiscard]] bool isReadOnly() const;
     /// The autosave of the open campaign file, or null (a run file, nothing open).
-    [[nodiscard]] const core::DocumentAutosave *autosave() const { return m_autosave.get(); }
+    [[nodiscard]] const core::DocumentAutosave *autosave() const;
     /// Timer of the periodic autosave (tests read its interval and activity).
-    [[nodiscard]] const QTimer &autosaveTimer() const { return m_autosaveTimer; }
+    [[nodiscard]] const QTimer &autosaveTimer() const;
     void openDemo();
     /// Options of the demo opened by openDemo()/startUp() (default: the full built-in demo);
     /// tests and slow machines use a reduced one.
@@ -115,17 +111,6 @@ private:
     void exportCurrentData();
     void exportAllFigures();
     void copyCurrentFigure();
-    bool saveCampaignAsDialog();
-    bool maybeSave();
-    [[nodiscard]] bool confirmLoad(const QStringList &files);
-    [[nodiscard]] QMessageBox::StandardButton ask(UserQuestion::Topic topic, const QString &title,
-                                                  const QString &text,
-                                                  QMessageBox::StandardButtons buttons,
-                                                  QMessageBox::StandardButton defaultButton);
-    [[nodiscard]] std::unique_ptr<core::DocumentAutosave> makeAutosave(const QString &path) const;
-    void onCleanChanged(bool clean);
-    void updateAutosaveTimer();
-    [[nodiscard]] bool isDemoPath(const QString &path) const;
     void setBusy(bool busy, const QString &text = {});
     void updateTitle();
 
@@ -147,10 +132,7 @@ private:
     CampbellOverlay m_overlay;
     core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;
-    AskUser m_ask;
-    std::unique_ptr<core::DocumentAutosave> m_autosave;
-    bool m_autosaveWritten = false; ///< the autosave beside the file is this window's own
-    QTimer m_autosaveTimer;
+    std::unique_ptr<DocumentSession> m_session; ///< lock, autosave, recovery, saving
 };
 
 } // namespace torsion::app

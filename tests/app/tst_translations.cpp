@@ -55,7 +55,7 @@ private slots:
 
         QTranslator ja;
         QVERIFY(ja.load(QStringLiteral(":/i18n/torsionbench_ja.qm")));
-        QCOMPARE(ja.translate("torsion::app::MainWindow", "Autosave failed: %1"),
+        QCOMPARE(ja.translate("torsion::app::DocumentSession", "Autosave failed: %1"),
                  QStringLiteral("自動保存に失敗しました: %1"));
     }
 
