@@ -278,8 +278,9 @@ void MainWindow::createMenus()
         group->addAction(a);
         connect(a, &QAction::triggered, this, [this, c = code] {
             m_settings.setLanguage(c);
-            QMessageBox::information(this, tr("Language"),
-                                     tr("The language changes when TorsionBench is restarted."));
+            (void)m_session->ask(UserQuestion::Topic::Information, tr("Language"),
+                                 tr("The language changes when TorsionBench is restarted."),
+                                 QMessageBox::Ok, QMessageBox::Ok);
         });
     }
     QMenu *exportSize = settings->addMenu(tr("Figure &size"));
@@ -575,7 +576,9 @@ void MainWindow::exportCurrentFigure()
         m_settings.setLastExportDirectory(QFileInfo(path).absolutePath());
         m_log->append(LogDock::Level::Info, tr("Exported %1").arg(path));
     } catch (const std::exception &e) {
-        QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
+        (void)m_session->ask(UserQuestion::Topic::Error, tr("Export failed"),
+                             QString::fromUtf8(e.what()), QMessageBox::Ok, QMessageBox::Ok);
     }
 }
 
@@ -594,7 +597,9 @@ void MainWindow::exportCurrentData()
         widgets::FigureExporter::exportCsv(*figure, path);
         m_log->append(LogDock::Level::Info, tr("Exported %1").arg(path));
     } catch (const std::exception &e) {
-        QMessageBox::warning(this, tr("Export failed"), QString::fromUtf8(e.what()));
+        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
+        (void)m_session->ask(UserQuestion::Topic::Error, tr("Export failed"),
+                             QString::fromUtf8(e.what()), QMessageBox::Ok, QMessageBox::Ok);
     }
 }
 

@@ -14,6 +14,9 @@ AskUser messageBoxAskUser(QWidget *parent)
         case UserQuestion::Topic::LargeFile:
             icon = QMessageBox::Warning;
             break;
+        case UserQuestion::Topic::Information:
+            icon = QMessageBox::Information;
+            break;
         case UserQuestion::Topic::RestoreAutosave:
         case UserQuestion::Topic::UnsavedChanges:
             break;

@@ -21,6 +21,7 @@ struct UserQuestion
         LargeFile,       ///< Yes = load the file above the size limit, No = cancel the load
         UnsavedChanges,  ///< Save / Discard / Cancel before the campaign is closed or replaced
         Error,           ///< notice: an operation failed (Ok)
+        Information,     ///< notice (Ok)
     };
 
     Topic topic = Topic::Error;
@@ -34,7 +35,8 @@ struct UserQuestion
 using AskUser = std::function<QMessageBox::StandardButton(const UserQuestion &question)>;
 
 /// The interactive implementation: a modal QMessageBox on `parent` (warning icon for
-/// Error/LockedElsewhere/LargeFile, question icon otherwise). GUI thread only.
+/// Error/LockedElsewhere/LargeFile, information icon for Information, question icon otherwise).
+/// GUI thread only.
 [[nodiscard]] AskUser messageBoxAskUser(QWidget *parent);
 
 } // namespace torsion::app
