@@ -7,6 +7,10 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <optional>
 
 namespace torsion::app {
 
@@ -15,6 +19,9 @@ CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent) {}
 CampaignDocument::~CampaignDocument() = default;
 
 namespace {
+
+/// Key of the edited model inside an autosave snapshot (not part of the campaign format).
+const QString kAutosaveModelKey = QStringLiteral("autosave_model");
 
 QString modelPathOf(const core::Campaign &campaign, const QString &campaignPath)
 {
@@ -46,10 +53,18 @@ void CampaignDocument::openCampaign(const QString &path)
 
 void CampaignDocument::openCampaign(const QString &path, const QByteArray &contents)
 {
-    adopt(path, core::parseCampaign(contents, path, true));
+    core::Campaign campaign = core::parseCampaign(contents, path, true);
+    // An autosave of an edited model carries it (autosaveSnapshot()); parseCampaign ignores
+    // the extra key.
+    std::optional<core::CrankshaftModel> model;
+    const QJsonValue edited = QJsonDocument::fromJson(contents).object().value(kAutosaveModelKey);
+    if (edited.isObject())
+        model = core::parseModelJson(QJsonDocument(edited.toObject()).toJson(), path);
+    adopt(path, std::move(campaign), std::move(model));
 }
 
-void CampaignDocument::adopt(const QString &path, core::Campaign campaign)
+void CampaignDocument::adopt(const QString &path, core::Campaign campaign,
+                             std::optional<core::CrankshaftModel> editedModel)
 {
     QStringList referenced;
     if (const QString model = modelPathOf(campaign, path); !model.isEmpty())
@@ -59,8 +74,8 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign)
     guard(referenced);
     core::CrankshaftModel model = modelOf(campaign, path);
     m_campaign = std::move(campaign);
-    m_model = std::move(model);
-    m_savedModel = core::modelToJson(m_model);
+    m_savedModel = core::modelToJson(model); // the file's model, whatever the window shows
+    m_model = editedModel ? std::move(*editedModel) : std::move(model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
     m_undo.clear();
@@ -143,6 +158,15 @@ bool CampaignDocument::isModelEdited() const
 QByteArray CampaignDocument::serialized() const
 {
     return core::serializeCampaign(m_campaign);
+}
+
+QByteArray CampaignDocument::autosaveSnapshot() const
+{
+    if (!isModelEdited())
+        return serialized();
+    QJsonObject root = QJsonDocument::fromJson(serialized()).object();
+    root.insert(kAutosaveModelKey, QJsonDocument::fromJson(core::modelToJson(m_model)).object());
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
 bool CampaignDocument::isCampaignFile() const

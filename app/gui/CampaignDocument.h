@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace torsion::app {
@@ -47,8 +48,9 @@ public:
     /// core::InputError or LoadCancelled; on error the document is unchanged.
     void openCampaign(const QString &path);
     /// Loads campaign JSON `contents` as the campaign file `path` (run paths resolved against
-    /// it), e.g. a recovered autosave of that file. Throws core::InputError (file = path); on
-    /// error the document is unchanged.
+    /// it): a recovered autosaveSnapshot() of that file, with its edited model when it holds
+    /// one (the model then counts as edited). Throws core::InputError (file = path) or
+    /// LoadCancelled; on error the document is unchanged.
     void openCampaign(const QString &path, const QByteArray &contents);
     /// Opens one run file (CSV or MAT) as a one-run campaign. Throws core::InputError; on error
     /// the document is unchanged.
@@ -61,8 +63,12 @@ public:
     /// core::InputError; on error the document is unchanged (a model file may have been
     /// written when only the campaign failed).
     void save(const QString &path);
-    /// The campaign's bytes as save() writes them (the autosave snapshot).
+    /// The campaign's bytes as save() writes them (serializeCampaign).
     [[nodiscard]] QByteArray serialized() const;
+    /// What the autosave keeps: serialized(), plus the edited shaft-line model under the extra
+    /// key "autosave_model" when isModelEdited() (parseCampaign ignores it; the
+    /// openCampaign(path, contents) overload restores it).
+    [[nodiscard]] QByteArray autosaveSnapshot() const;
     /// True when path() is a campaign file (.json), false for a run file opened alone.
     [[nodiscard]] bool isCampaignFile() const;
 
@@ -112,7 +118,8 @@ signals:
     void readOnlyChanged(bool readOnly);
 
 private:
-    void adopt(const QString &path, core::Campaign campaign);
+    void adopt(const QString &path, core::Campaign campaign,
+               std::optional<core::CrankshaftModel> editedModel = std::nullopt);
     void guard(const QStringList &files) const;
 
     core::Campaign m_campaign;

@@ -219,7 +219,7 @@ std::unique_ptr<core::DocumentAutosave> DocumentSession::makeAutosave(const QStr
     // The session owns the timer (m_timer) so that a failed periodic autosave is shown; the
     // core object is used with interval 0 (autosaveNow() only).
     return std::make_unique<core::DocumentAutosave>(
-        path, [document = m_document] { return document->serialized(); },
+        path, [document = m_document] { return document->autosaveSnapshot(); },
         std::chrono::milliseconds(0));
 }
 

@@ -455,6 +455,56 @@ private slots:
         QCOMPARE(reopened.document()->runCount(), int(saved.runs.size()));
     }
 
+    void recoveryRestoresAnEditedModel()
+    {
+        const QString campaign = freshCampaign(QStringLiteral("model-crash"));
+        double inertia = 0.0;
+        {
+            app::Settings settings(settingsFile());
+            app::MainWindow window(settings);
+            Prompter prompt;
+            window.setAskUser(prompt.hook());
+            QVERIFY(window.openFile(campaign));
+            window.cancelAnalysis();
+            inertia = window.document()->model().stations.at(0).inertia_kg_m2 * 0.8;
+            QVERIFY(window.document()->push(std::make_unique<app::SetModelValueCommand>(
+                window.modelDock()->modelView()->tableModel(), 1,
+                widgets::ShaftModelTableModel::InertiaColumn, inertia)));
+            QVERIFY(edit(window, 0, Field::Notes, QStringLiteral("with the model")));
+            QVERIFY(window.autosaveNow());
+        } // the crash
+        const QByteArray before = readFile(campaign);
+
+        Prompter prompt;
+        prompt.answers[Topic::RestoreAutosave] = QMessageBox::Yes;
+        app::Settings settings(settingsFile());
+        app::MainWindow window(settings);
+        window.setAskUser(prompt.hook());
+        QVERIFY(window.openFile(campaign));
+        window.cancelAnalysis();
+        QCOMPARE(prompt.about(Topic::RestoreAutosave).size(), 1);
+        TORSION_COMPARE_NEAR(window.document()->model().stations.at(0).inertia_kg_m2, inertia, 0.0,
+                             1e-12);
+        TORSION_COMPARE_NEAR(window.modelDock()
+                                 ->modelView()
+                                 ->tableModel()
+                                 ->shaftModel()
+                                 .stations.at(0)
+                                 .inertia_kg_m2,
+                             inertia, 0.0, 1e-12);
+        QVERIFY(window.document()->isModelEdited());
+        QCOMPARE(window.document()->run(0).notes, std::string("with the model"));
+        QVERIFY(window.isWindowModified());
+        QCOMPARE(readFile(campaign), before);
+
+        QVERIFY(window.saveCampaign()); // the recovered model is saved with the campaign
+        const QString modelFile =
+            QFileInfo(campaign).dir().filePath(QStringLiteral("model-crash.model.json"));
+        QCOMPARE(core::loadCampaign(campaign).model, std::string("model-crash.model.json"));
+        TORSION_COMPARE_NEAR(core::loadModelFile(modelFile).stations.at(0).inertia_kg_m2, inertia,
+                             0.0, 1e-12);
+    }
+
     void closingAnEditedCampaignAsks_data()
     {
         QTest::addColumn<int>("answer");
