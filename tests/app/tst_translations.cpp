@@ -43,8 +43,8 @@ private slots:
                 source = xml.readElementText();
             } else if (xml.name() == QLatin1String("translation")) {
                 ++messages;
-                const bool notDone = xml.attributes().value(QLatin1String("type")) ==
-                                     QLatin1String("unfinished");
+                const bool notDone =
+                    xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
                 if (notDone || xml.readElementText().isEmpty())
                     unfinished.push_back(source);
             }
