@@ -39,6 +39,7 @@ torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::
 
 # --- signal -----------------------------------------------------------------------------------
 torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
+torsion_add_test(tst_cyclemean SOURCES core/tst_cyclemean.cpp LIBS torsion::core)
 torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)

@@ -255,6 +255,8 @@ JA = {
     "Casing amplitude [rad]": "ケーシング振幅 [rad]",
     "solid with markers: casing, dashed: ring": "実線と記号: ケーシング、破線: リング",
     "φ casing [rad]": "φ ケーシング [rad]",
+    "Casing (cycle mean removed)": "ケーシング（サイクル平均を除去）",
+    "Inertia ring (cycle mean removed)": "慣性リング（サイクル平均を除去）",
     "φ ring [rad]": "φ リング [rad]",
     "f%1 = %2 Hz": "f%1 = %2 Hz",
 }

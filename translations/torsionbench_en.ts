@@ -1004,5 +1004,13 @@ fit RMS %3 %</source>
         <source>φ ring [rad]</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Casing (cycle mean removed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inertia ring (cycle mean removed)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 </TS>

@@ -1006,5 +1006,13 @@ c = %2 N m s/rad
         <source>φ ring [rad]</source>
         <translation>φ リング [rad]</translation>
     </message>
+    <message>
+        <source>Casing (cycle mean removed)</source>
+        <translation>ケーシング（サイクル平均を除去）</translation>
+    </message>
+    <message>
+        <source>Inertia ring (cycle mean removed)</source>
+        <translation>慣性リング（サイクル平均を除去）</translation>
+    </message>
 </context>
 </TS>

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <span>
 
 namespace torsion::app {
 
@@ -72,20 +73,17 @@ widgets::WaveformData waveformOf(const core::Run &run, const core::RunAnalysisSe
     w.time_s = std::make_shared<const std::vector<double>>(
         two.casing.time_s.begin(), two.casing.time_s.begin() + std::ptrdiff_t(n));
     w.crankAngle_deg = angle;
-    // Each channel about its own mean: a displacement's constant part is only the tape's angle
-    // origin relative to the reference and carries no vibration.
-    const auto centred = [n](const std::vector<double> &v) {
-        double mean = 0.0;
-        for (size_t j = 0; j < n; ++j)
-            mean += v[j];
-        mean /= double(std::max<size_t>(1, n));
-        auto out = std::make_shared<std::vector<double>>(n);
-        for (size_t j = 0; j < n; ++j)
-            (*out)[j] = v[j] - mean;
-        return out;
+    // Each channel about its mean over one engine cycle: the constant part is only the tape's
+    // angle origin, and the slow drift of a run-up (speed changing within the record) would
+    // otherwise wander through the plot; every engine order passes unchanged.
+    const auto aboutCycleMean = [n, perCycle =
+                                        two.casing.samplesPerCycle](const std::vector<double> &v) {
+        return std::make_shared<const std::vector<double>>(
+            core::removeCycleMean(std::span<const double>(v.data(), n), perCycle));
     };
-    w.casing_rad = centred(two.casing.displacement_rad);
-    w.ring_rad = centred(two.ring.displacement_rad);
+    w.casing_rad = aboutCycleMean(two.casing.displacement_rad);
+    w.ring_rad = aboutCycleMean(two.ring.displacement_rad);
+    w.cycleMeanRemoved = true;
     return w;
 }
 

@@ -82,13 +82,32 @@ private slots:
         const auto bin = size_t(std::lround((60.0 * fRow / map.speed_rpm[b]) / binWidth));
         QCOMPARE((*v.campbell.amplitude)[row * map.blockCount() + b], map.at(b, bin));
 
-        // Waveform: both channels on the same instants, each about its own mean.
+        // Waveform: both channels on the same instants, each about its mean over one engine
+        // cycle (720 deg of crank angle): no cycle's mean wanders off zero (what remains is the
+        // moving average's second-order term where the amplitude changes fast; before, the
+        // drift of the run-up moved the cycle means by more than the rms).
         QCOMPARE(v.waveform.time_s->size(), v.waveform.casing_rad->size());
         QCOMPARE(v.waveform.time_s->size(), v.waveform.ring_rad->size());
-        double mean = 0.0;
-        for (double x : *v.waveform.ring_rad)
-            mean += x;
-        TORSION_COMPARE_NEAR(mean / double(v.waveform.ring_rad->size()), 0.0, 1e-12, 0.0);
+        QVERIFY(v.waveform.cycleMeanRemoved);
+        const std::vector<double> &angle = *v.waveform.crankAngle_deg;
+        const auto perCycle = size_t(std::lround(720.0 / (angle[1] - angle[0])));
+        for (const auto &channel : {v.waveform.casing_rad, v.waveform.ring_rad}) {
+            const std::vector<double> &y = *channel;
+            double squares = 0.0;
+            for (double x : y)
+                squares += x * x;
+            const double rms = std::sqrt(squares / double(y.size()));
+            QVERIFY(rms > 0.0);
+            double worst = 0.0;
+            for (size_t c = 0; (c + 1) * perCycle <= y.size(); ++c) {
+                double sum = 0.0;
+                for (size_t j = c * perCycle; j < (c + 1) * perCycle; ++j)
+                    sum += y[j];
+                worst = std::max(worst, std::abs(sum / double(perCycle)));
+            }
+            QVERIFY2(worst < 0.05 * rms,
+                     qPrintable(QStringLiteral("cycle mean %1, rms %2").arg(worst).arg(rms)));
+        }
     }
 
     void campaignFiguresMapToViews()

@@ -93,6 +93,10 @@ void WaveformView::rebuild()
     const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
     m_casingPlot->setAxisTitles(xTitle, tr("φ casing [rad]"));
     m_ringPlot->setAxisTitles(xTitle, tr("φ ring [rad]"));
+    m_casingPlot->setTitle(m_data.cycleMeanRemoved ? tr("Casing (cycle mean removed)")
+                                                   : tr("Casing"));
+    m_ringPlot->setTitle(m_data.cycleMeanRemoved ? tr("Inertia ring (cycle mean removed)")
+                                                 : tr("Inertia ring"));
     m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
     m_ringCurve->setData(new LevelOfDetailSeries(x, m_data.ring_rad));
     m_syncing = true;

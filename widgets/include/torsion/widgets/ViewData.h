@@ -21,6 +21,9 @@ struct WaveformData
     SharedVector crankAngle_deg; ///< crank angle of each sample [deg]; may be null
     SharedVector casing_rad;     ///< casing torsional displacement [rad]
     SharedVector ring_rad;       ///< inertia-ring torsional displacement [rad]
+    /// True when each channel is shown about its mean over one engine cycle (removeCycleMean:
+    /// engine orders unchanged, order 0 and slow drift removed); the axis titles say so.
+    bool cycleMeanRemoved = false;
 };
 
 /// Amplitude (and phase) per engine order of both channels at one mean speed.

@@ -18,6 +18,7 @@
 #include <torsion/core/signal/TorsionalDisplacement.h>
 
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace torsion::core {
@@ -81,5 +82,16 @@ struct TwoChannelAngleSignal
 [[nodiscard]] TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing,
                                                        const AngleTrack &ring,
                                                        const ResampleOptions &options = {});
+
+/// An angle-domain signal minus its mean over one engine cycle: a moving average of exactly
+/// `samplesPerCycle` consecutive samples, centred (the window of sample j starts at
+/// j - samplesPerCycle / 2), and near the ends the first or last whole cycle. Every harmonic of
+/// the cycle (orders k * 2 pi / cycleAngle, the half orders of a 4-stroke engine) sums to zero
+/// over one cycle and passes unchanged; order 0 and drift much slower than one cycle are removed
+/// (a drift d leaves about -(N^2 / 24) d'' for a window of N samples). For showing waveforms;
+/// the order analysis removes the mean per block itself. With fewer samples than one cycle the
+/// plain mean is removed. samplesPerCycle < 1 is an InputError.
+[[nodiscard]] std::vector<double> removeCycleMean(std::span<const double> values,
+                                                  int samplesPerCycle);
 
 } // namespace torsion::core
