@@ -98,6 +98,8 @@ foreach(_view levelofdetailseries waveformview orderspectrumview ordermapview cu
 endforeach()
 torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_dragdropclipboard SOURCES app/tst_dragdropclipboard.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_commands SOURCES app/tst_commands.cpp app/AppTestSupport.h
     LIBS torsion::app GUI)
 torsion_add_test(tst_coreadapters SOURCES app/tst_coreadapters.cpp app/AppTestSupport.h
