@@ -190,8 +190,9 @@ EngineData parseEngine(const Reader &r, const QString &file)
     for (qsizetype i = 0; i < order.size(); ++i) {
         const std::string p = r.at("firing_order") + "/" + std::to_string(i);
         const double v = r.numberValue(order.at(i), p);
-        if (v != std::floor(v))
-            r.fail(p, "expected a cylinder number");
+        if (v != std::floor(v) || v < 1.0 || v > 1000.0)
+            r.fail(p, "expected a cylinder number (a whole number from 1), found " +
+                          QString::number(v).toStdString());
         e.firingOrder.push_back(static_cast<int>(v));
     }
     e.firingAngles_deg = r.numbers("firing_angles_deg");

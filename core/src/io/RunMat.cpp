@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -182,6 +183,17 @@ std::string checkMat5Elements(const uchar *bytes, qint64 begin, qint64 end, bool
 /// Content of one miMATRIX element: its sub-elements must fit, and its dimensions must not claim
 /// more elements than the bytes that hold them (every class but sparse stores at least one byte
 /// per element).
+/// A declared element count for a message: whole digits while it fits, else "2.7e+21" (a
+/// product of header dimensions can exceed every integer type).
+std::string formatCount(double count)
+{
+    if (count < 9.0e15)
+        return std::to_string(static_cast<long long>(count));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", count);
+    return text;
+}
+
 std::string checkMat5Matrix(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth)
 {
     if (begin == end)
@@ -192,8 +204,8 @@ std::string checkMat5Matrix(const uchar *bytes, qint64 begin, qint64 end, bool s
     constexpr std::int64_t sparse = 5, object = 3, function = 16, opaque = 17;
     if (problem.empty() && cls != sparse && cls != object && cls != function && cls != opaque &&
         count > static_cast<double>(end - begin))
-        problem = "an array claims " + std::to_string(static_cast<long long>(count)) +
-                  " elements in " + std::to_string(end - begin) + " bytes";
+        problem = "an array claims " + formatCount(count) + " elements in " +
+                  std::to_string(end - begin) + " bytes";
     return problem;
 }
 
