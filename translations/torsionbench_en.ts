@@ -837,6 +837,18 @@ fit RMS %3 %</source>
         <source>Pulley receptance</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Mode %1: damper ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>damper ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>

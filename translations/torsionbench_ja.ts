@@ -839,6 +839,18 @@ c = %2 N m s/rad
         <source>Pulley receptance</source>
         <translation>プーリのレセプタンス</translation>
     </message>
+    <message>
+        <source>Mode %1: damper ring</source>
+        <translation>モード %1: ダンパ慣性リング</translation>
+    </message>
+    <message>
+        <source>damper ring</source>
+        <translation>ダンパ慣性リング</translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation>リング</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>

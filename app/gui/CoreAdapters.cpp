@@ -380,23 +380,34 @@ widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
         d.stations.push_back({qs(s.name), s.inertia_kg_m2, s.damping_Nms_per_rad});
     for (const core::Shaft &s : model.shafts)
         d.shafts.push_back({s.stiffness_Nm_per_rad, s.damping_Nms_per_rad});
-    const core::ModalResult modes = core::computeModes(model, core::RingCoupling::Locked);
+    const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
     if (model.damper) {
         d.ringInertia_kg_m2 = model.damper->ringInertia_kg_m2;
+        d.damperStation = model.damperStation();
         // k, c at the first elastic (ring-locked) natural frequency: where the damper works.
         const double f1 =
-            modes.naturalFrequencies_hz.size() > 1 ? modes.naturalFrequencies_hz[1] : 200.0;
+            locked.naturalFrequencies_hz.size() > 1 ? locked.naturalFrequencies_hz[1] : 200.0;
         const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
         d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
         d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;
     }
-    for (Eigen::Index m = 0; m < Eigen::Index(modes.naturalFrequencies_hz.size()); ++m) {
-        if (modes.naturalFrequencies_hz[size_t(m)] <= 0.0 || d.modes.size() >= 3)
-            continue; // rigid-body mode; the first three elastic modes are enough to read
+    // Mode shapes with the ring as its own degree of freedom on the fluid's spring, k taken at
+    // each mode's own frequency (naturalFrequenciesIterated), so the ring's motion relative to
+    // the casing shows. Without a damper the chain alone.
+    const std::vector<double> frequencies = core::naturalFrequenciesIterated(model);
+    const auto stations = Eigen::Index(model.stations.size());
+    for (size_t m = 0; m < frequencies.size() && d.modes.size() < 4; ++m) {
+        if (frequencies[m] <= 0.0)
+            continue; // rigid-body mode
+        const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
+                                                        2.0 * std::numbers::pi * frequencies[m]);
+        const auto column = Eigen::Index(m);
         widgets::ShaftModelData::Mode mode;
-        mode.frequency_Hz = modes.naturalFrequencies_hz[size_t(m)];
-        for (Eigen::Index i = 0; i < Eigen::Index(model.stations.size()); ++i)
-            mode.shape.push_back(modes.shapes(i, m));
+        mode.frequency_Hz = frequencies[m];
+        for (Eigen::Index i = 0; i < stations; ++i)
+            mode.shape.push_back(at.shapes(i, column));
+        if (at.shapes.rows() > stations)
+            mode.ringAmplitude = at.shapes(stations, column);
         d.modes.push_back(std::move(mode));
     }
     const core::TransferMatrixSolver solver(model);

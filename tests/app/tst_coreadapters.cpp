@@ -148,6 +148,36 @@ private slots:
         QCOMPARE(d.stations.size(), model.stations.size());
         QVERIFY(!d.modes.empty());
         QVERIFY(d.modes.front().frequency_Hz > 0.0);
+        // Each shown mode solves the free-vibration equations with the ring on the fluid's
+        // spring at that mode's own frequency: per station, the shaft torques balance the
+        // inertia torque (checked directly from the model, not through the eigensolver).
+        QCOMPARE(d.damperStation, model.damperStation());
+        for (const auto &mode : d.modes) {
+            QVERIFY(std::isfinite(mode.ringAmplitude));
+            const double w = 2.0 * M_PI * mode.frequency_Hz;
+            const double k = model.damper->coefficients(w).stiffness_Nm_per_rad;
+            const size_t n = model.stations.size();
+            double scale = 0.0;
+            for (size_t i = 0; i < n; ++i)
+                scale = std::max(scale, w * w * model.stations[i].inertia_kg_m2);
+            for (size_t i = 0; i < n; ++i) {
+                double torque = 0.0; // elastic torque on station i
+                if (i > 0)
+                    torque -= model.shafts[i - 1].stiffness_Nm_per_rad *
+                              (mode.shape[i] - mode.shape[i - 1]);
+                if (i + 1 < n)
+                    torque -=
+                        model.shafts[i].stiffness_Nm_per_rad * (mode.shape[i] - mode.shape[i + 1]);
+                if (int(i) == d.damperStation)
+                    torque -= k * (mode.shape[i] - mode.ringAmplitude);
+                const double inertia = -w * w * model.stations[i].inertia_kg_m2 * mode.shape[i];
+                TORSION_COMPARE_NEAR(torque, inertia, 1e-7 * scale, 0.0);
+            }
+            const double ring = -k * (mode.ringAmplitude - mode.shape[size_t(d.damperStation)]);
+            TORSION_COMPARE_NEAR(ring,
+                                 -w * w * model.damper->ringInertia_kg_m2 * mode.ringAmplitude,
+                                 1e-7 * scale, 0.0);
+        }
         d.stations[1].inertia_kg_m2 *= 2.0;
         d.shafts[0].stiffness_Nm_per_rad = 1.5e6;
         app::applyShaftModelData(model, d);

@@ -28,7 +28,8 @@ ShaftModelData threeStations()
     m.ringInertia_kg_m2 = 0.032;
     m.damperStiffness_Nm_per_rad = 3.0e4;
     m.damperDamping_Nms_per_rad = 2.0e3;
-    m.modes = {{217.0, {1.0, 0.4, -0.02}}, {480.0, {-0.3, 1.0, -0.001}}};
+    m.damperStation = 0;
+    m.modes = {{217.0, {1.0, 0.4, -0.02}, -0.6}, {480.0, {-0.3, 1.0, -0.001}}};
     for (double f = 10.0; f <= 1000.0; f += 10.0) {
         m.frfFrequency_Hz.push_back(f);
         m.frfAmplitude_rad_per_Nm.push_back(1e-6 /
@@ -96,6 +97,12 @@ private slots:
         QVERIFY(colourAtData(*modes, img, 0.5, 0.7, 2, closeTo(m1))); // on the line between
         QVERIFY(colourAtData(*modes, img, 1.0, 1.0, 3, closeTo(m2)));
         QVERIFY(!colourAtData(*modes, img, 2.0, 0.8, 3, closeTo(m1)));
+        // Mode 1's ring (amplitude -0.6) beside the pulley, on a dashed line from the casing;
+        // mode 2 has no ring DOF, so nothing of its colour there.
+        QVERIFY(colourAtData(*modes, img, 0.3, -0.6, 5, closeTo(m1)));
+        QVERIFY(colourAtData(*modes, img, 0.15, 0.2, 2, closeTo(m1))); // midway on the film
+        QVERIFY(!colourAtData(*modes, img, 0.3, -0.6, 5, closeTo(m2)));
+        QVERIFY(view.dataCsv().contains(QStringLiteral("1,217,damper ring,-0.6")));
 
         PlotView *frf = view.frfPlot();
         frf->replot();

@@ -11,15 +11,20 @@
 #include <QVBoxLayout>
 #include <QwtLogScaleEngine>
 #include <QwtPlotCurve>
+#include <QwtPlotMarker>
 #include <QwtScaleDraw>
 #include <QwtSymbol>
 #include <QwtText>
 
+#include <algorithm>
 #include <cmath>
 
 namespace torsion::widgets {
 
 namespace {
+
+/// Where the ring is drawn: this far right of its casing station on the station axis.
+constexpr double ringOffset = 0.3;
 
 /// Labels integer ticks of the station axis with the station names.
 class StationScaleDraw final : public QwtScaleDraw
@@ -89,6 +94,7 @@ void ModelView::setResults(const ShaftModelData &model)
 void ModelView::rebuildPlots()
 {
     m_modePlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    m_modePlot->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
     m_frfPlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     QStringList names;
     for (const auto &s : m_results.stations)
@@ -97,8 +103,9 @@ void ModelView::rebuildPlots()
     stationDraw->setLabelRotation(-35.0);
     stationDraw->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
     m_modePlot->setAxisScaleDraw(QwtAxis::XBottom, stationDraw);
-    m_modePlot->setAxisScale(QwtAxis::XBottom, -0.25, std::max<double>(1.0, names.size() - 0.75),
-                             1.0);
+    const double xMax =
+        std::max({1.0, double(names.size()) - 0.75, m_results.damperStation + ringOffset + 0.25});
+    m_modePlot->setAxisScale(QwtAxis::XBottom, -0.25, xMax, 1.0);
     m_modePlot->setAxisScale(QwtAxis::YLeft, -1.1, 1.1);
     for (size_t m = 0; m < m_results.modes.size(); ++m) {
         const auto &mode = m_results.modes[m];
@@ -115,6 +122,35 @@ void ModelView::rebuildPlots()
         }
         curve->setSamples(x, y);
         curve->attach(m_modePlot);
+        // The inertia ring: an open diamond beside its casing station, joined to it by a dashed
+        // line (the fluid film between them), so the ring's motion relative to the casing reads
+        // at a glance.
+        const int casing = m_results.damperStation;
+        if (std::isfinite(mode.ringAmplitude) && casing >= 0 &&
+            size_t(casing) < mode.shape.size()) {
+            const double xRing = casing + ringOffset;
+            auto *film = new QwtPlotCurve(tr("Mode %1: damper ring").arg(m + 1));
+            film->setPen(c, 1.0, Qt::DashLine);
+            film->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+            film->setItemAttribute(QwtPlotItem::Legend, false);
+            film->setSamples(QVector<double>{double(casing), xRing},
+                             QVector<double>{mode.shape[size_t(casing)], mode.ringAmplitude});
+            film->attach(m_modePlot);
+            auto *ring = new QwtPlotMarker(tr("Mode %1: damper ring").arg(m + 1));
+            ring->setSymbol(
+                new QwtSymbol(QwtSymbol::Diamond, QBrush(Qt::white), QPen(c, 1.5), QSize(9, 9)));
+            ring->setValue(xRing, mode.ringAmplitude);
+            ring->attach(m_modePlot);
+        }
+    }
+    if (m_results.damperStation >= 0) {
+        auto *label = new QwtPlotMarker(tr("damper ring"));
+        QwtText text(tr("ring"));
+        text.setColor(palette().color(QPalette::Text));
+        label->setLabel(text);
+        label->setLabelAlignment(Qt::AlignTop | Qt::AlignHCenter);
+        label->setValue(m_results.damperStation + ringOffset, -1.08);
+        label->attach(m_modePlot);
     }
     QVector<double> f, a;
     for (size_t i = 0;
@@ -163,6 +199,12 @@ QString ModelView::dataCsv() const
                        .arg(i < m_results.stations.size() ? m_results.stations[i].name
                                                           : QString::number(i))
                        .arg(m_results.modes[m].shape[i], 0, 'g', 8);
+    for (size_t m = 0; m < m_results.modes.size(); ++m)
+        if (std::isfinite(m_results.modes[m].ringAmplitude))
+            out += QStringLiteral("%1,%2,damper ring,%3\n")
+                       .arg(m + 1)
+                       .arg(m_results.modes[m].frequency_Hz, 0, 'g', 8)
+                       .arg(m_results.modes[m].ringAmplitude, 0, 'g', 8);
     out += FigureExporter::curvesToCsv(*m_frfPlot);
     return out;
 }

@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -137,11 +138,15 @@ struct ShaftModelData
     struct Mode
     {
         double frequency_Hz = 0.0;
-        std::vector<double> shape; ///< relative amplitude per station (max |.| = 1)
+        std::vector<double> shape; ///< relative amplitude per station (max |.| = 1 with the ring)
+        /// Relative amplitude of the damper's inertia ring (its own degree of freedom on the
+        /// fluid's spring k(f) at this mode's frequency); NaN when the ring is not a DOF.
+        double ringAmplitude = std::numeric_limits<double>::quiet_NaN();
     };
     std::vector<Station> stations;
     std::vector<Shaft> shafts; ///< stations.size() - 1 entries
     double ringInertia_kg_m2 = 0.0;
+    int damperStation = -1; ///< station index of the damper casing; -1 without a damper
     double damperStiffness_Nm_per_rad = 0.0;
     double damperDamping_Nms_per_rad = 0.0;
     std::vector<Mode> modes;
