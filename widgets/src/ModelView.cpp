@@ -106,7 +106,7 @@ void ModelView::rebuildPlots()
     const double xMax =
         std::max({1.0, double(names.size()) - 0.75, m_results.damperStation + ringOffset + 0.25});
     m_modePlot->setAxisScale(QwtAxis::XBottom, -0.25, xMax, 1.0);
-    m_modePlot->setAxisScale(QwtAxis::YLeft, -1.1, 1.1);
+    m_modePlot->setAxisScale(QwtAxis::YLeft, m_results.damperStation >= 0 ? -1.28 : -1.1, 1.1);
     for (size_t m = 0; m < m_results.modes.size(); ++m) {
         const auto &mode = m_results.modes[m];
         const QColor c = style::seriesColour(static_cast<int>(m));
@@ -149,7 +149,7 @@ void ModelView::rebuildPlots()
         text.setColor(palette().color(QPalette::Text));
         label->setLabel(text);
         label->setLabelAlignment(Qt::AlignTop | Qt::AlignHCenter);
-        label->setValue(m_results.damperStation + ringOffset, -1.08);
+        label->setValue(m_results.damperStation + ringOffset, -1.27); // below every amplitude
         label->attach(m_modePlot);
     }
     QVector<double> f, a;
