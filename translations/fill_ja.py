@@ -243,7 +243,6 @@ JA = {
     "Order %1 casing": "%1 次 ケーシング",
     "Order %1 ring": "%1 次 リング",
     "Damper ring": "ダンパリング",
-    "Damper between ring and casing: the complex spring k + jωc": "リングとケーシングの間のダンパ: 複素ばね k + jωc",
     "Inertia [kg m²]": "慣性モーメント [kg m²]",
     "Absolute damping [N m s/rad]": "絶対減衰 [N m s/rad]",
     "Stiffness to next [N m/rad]": "次ステーションへの剛性 [N m/rad]",
@@ -257,6 +256,10 @@ JA = {
     "φ casing [rad]": "φ ケーシング [rad]",
     "Casing (cycle mean removed)": "ケーシング（サイクル平均を除去）",
     "Mode %1: damper ring": "モード %1: ダンパ慣性リング",
+    "Damper between ring and casing: the complex spring k + jωc (constants)":
+        "慣性リングとケーシングの間のダンパ: 複素ばね k + jωc（定数）",
+    "Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.":
+        "慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 Hz（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。",
     "damper ring": "ダンパ慣性リング",
     "ring": "リング",
     "Inertia ring (cycle mean removed)": "慣性リング（サイクル平均を除去）",

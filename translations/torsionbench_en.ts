@@ -962,10 +962,6 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Station</source>
         <translation type="unfinished"></translation>
     </message>
@@ -983,6 +979,14 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Relative damping to next [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc (constants)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -964,10 +964,6 @@ c = %2 N m s/rad
         <translation>ダンパリング</translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc</source>
-        <translation>リングとケーシングの間のダンパ: 複素ばね k + jωc</translation>
-    </message>
-    <message>
         <source>Station</source>
         <translation>ステーション</translation>
     </message>
@@ -986,6 +982,14 @@ c = %2 N m s/rad
     <message>
         <source>Relative damping to next [N m s/rad]</source>
         <translation>次ステーションへの相対減衰 [N m s/rad]</translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc (constants)</source>
+        <translation>慣性リングとケーシングの間のダンパ: 複素ばね k + jωc（定数）</translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
+        <translation>慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 Hz（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。</translation>
     </message>
 </context>
 <context>

@@ -390,6 +390,8 @@ widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
         const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
         d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
         d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;
+        d.damperFrequency_Hz = f1;
+        d.damperFromFluidLaw = static_cast<bool>(model.damper->law);
     }
     // Mode shapes with the ring as its own degree of freedom on the fluid's spring, k taken at
     // each mode's own frequency (naturalFrequenciesIterated), so the ring's motion relative to

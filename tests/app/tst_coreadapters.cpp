@@ -152,6 +152,14 @@ private slots:
         // spring at that mode's own frequency: per station, the shaft torques balance the
         // inertia torque (checked directly from the model, not through the eigensolver).
         QCOMPARE(d.damperStation, model.damperStation());
+        // The table's k and c are the damper's values (the fluid law's, when it has one) at the
+        // frequency it names.
+        QCOMPARE(d.damperFromFluidLaw, static_cast<bool>(model.damper->law));
+        QVERIFY(d.damperFrequency_Hz > 0.0);
+        const core::DamperCoefficients atF =
+            model.damper->coefficients(2.0 * M_PI * d.damperFrequency_Hz);
+        QCOMPARE(d.damperStiffness_Nm_per_rad, atF.stiffness_Nm_per_rad);
+        QCOMPARE(d.damperDamping_Nms_per_rad, atF.damping_Nms_per_rad);
         for (const auto &mode : d.modes) {
             QVERIFY(std::isfinite(mode.ringAmplitude));
             const double w = 2.0 * M_PI * mode.frequency_Hz;

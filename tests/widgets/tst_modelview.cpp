@@ -65,6 +65,21 @@ private slots:
         QCOMPARE(t->shaftModel().stations[0].inertia_kg_m2, 0.02);
         // Negative or non-numeric input is refused.
         QVERIFY(!t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), -1.0, Qt::EditRole));
+        // The damper row says where its k and c come from and what editing them does.
+        QVERIFY(t->data(t->index(0, ShaftModelTableModel::StiffnessColumn), Qt::ToolTipRole)
+                    .toString()
+                    .contains(QStringLiteral("constants")));
+        ShaftModelData fluid = threeStations();
+        fluid.damperFromFluidLaw = true;
+        fluid.damperFrequency_Hz = 193.14;
+        ShaftModelTableModel withLaw;
+        withLaw.setShaftModel(fluid);
+        const QString tip = withLaw
+                                .data(withLaw.index(0, ShaftModelTableModel::RelativeDampingColumn),
+                                      Qt::ToolTipRole)
+                                .toString();
+        QVERIFY2(tip.contains(QStringLiteral("193.1 Hz")) && tip.contains(QStringLiteral("Undo")),
+                 qPrintable(tip));
         QVERIFY(!t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), QStringLiteral("abc"),
                             Qt::EditRole));
 

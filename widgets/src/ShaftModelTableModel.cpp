@@ -98,8 +98,15 @@ QVariant ShaftModelTableModel::data(const QModelIndex &index, int role) const
         return v;
     if (role == Qt::TextAlignmentRole)
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
-    if (role == Qt::ToolTipRole && index.row() == 0 && index.column() >= StiffnessColumn)
-        return tr("Damper between ring and casing: the complex spring k + jωc");
+    if (role == Qt::ToolTipRole && index.row() == 0 && index.column() >= StiffnessColumn) {
+        if (!m_model.damperFromFluidLaw)
+            return tr("Damper between ring and casing: the complex spring k + jωc (constants)");
+        return tr("Damper between ring and casing: the complex spring k + jωc of the fluid "
+                  "law, shown at %1 Hz (first natural frequency with the ring locked). Editing "
+                  "k or c replaces the frequency-dependent law by these constants; Undo "
+                  "restores it.")
+            .arg(m_model.damperFrequency_Hz, 0, 'f', 1);
+    }
     return {};
 }
 

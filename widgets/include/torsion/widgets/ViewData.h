@@ -149,6 +149,11 @@ struct ShaftModelData
     int damperStation = -1; ///< station index of the damper casing; -1 without a damper
     double damperStiffness_Nm_per_rad = 0.0;
     double damperDamping_Nms_per_rad = 0.0;
+    /// Where k and c above were taken [Hz] (the fluid law's values at that frequency).
+    double damperFrequency_Hz = 0.0;
+    /// True when k and c come from a frequency-dependent fluid law (editing them replaces the
+    /// law by constants); false for a damper with constant k and c.
+    bool damperFromFluidLaw = false;
     std::vector<Mode> modes;
     std::vector<double> frfFrequency_Hz;
     std::vector<double> frfAmplitude_rad_per_Nm; ///< receptance at the pulley, |X/T|
