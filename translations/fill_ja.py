@@ -29,7 +29,7 @@ JA = {
     "Set ring inertia of %1": "%1 のリング慣性モーメントを設定",
     "Set %1 of %2": "%2 の %1 を設定",
     # core adapters
-    "%1 × f%2": "%1 × f%2",
+    "order %1 peak (model)": "%1 次のピーク（モデル）",
     "the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors":
         "慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます",
     "M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors":

@@ -133,15 +133,15 @@
 <context>
     <name>torsion::app::CoreAdapters</name>
     <message>
-        <source>%1 × f%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order %1 peak (model)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

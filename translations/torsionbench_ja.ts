@@ -133,16 +133,16 @@
 <context>
     <name>torsion::app::CoreAdapters</name>
     <message>
-        <source>%1 × f%2</source>
-        <translation>%1 × f%2</translation>
-    </message>
-    <message>
         <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
         <translation>慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます</translation>
     </message>
     <message>
         <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
         <translation>M = %1, θ = %2°: 慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相の誤差に非常に敏感です</translation>
+    </message>
+    <message>
+        <source>order %1 peak (model)</source>
+        <translation>%1 次のピーク（モデル）</translation>
     </message>
 </context>
 <context>

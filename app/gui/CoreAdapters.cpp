@@ -186,12 +186,18 @@ CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
     const core::EngineExcitation excitation(model);
     const core::CampbellData c = core::campbellData(model, excitation, orders, speeds);
     o.naturalFrequencies_Hz = c.naturalFrequencies_hz;
-    for (const core::CampbellCrossing &x : c.crossings)
+    // Resonances where the model's forced response of each order peaks (not where an order line
+    // crosses an undamped natural frequency: a viscous damper's heavily damped ring mode moves
+    // the peak well away from every undamped frequency). A maximum at the end of the speed range
+    // is no resonance.
+    for (const core::OrderPeak &p : c.peaks) {
+        if (!(p.speed_rpm > speeds.front() && p.speed_rpm < speeds.back()))
+            continue;
         o.resonances.push_back(
-            {x.speed_rpm, x.frequency_hz, x.order,
-             QCoreApplication::translate("torsion::app::CoreAdapters", "%1 × f%2")
-                 .arg(x.order)
-                 .arg(x.mode + 1)});
+            {p.speed_rpm, p.order * p.speed_rpm / 60.0, p.order,
+             QCoreApplication::translate("torsion::app::CoreAdapters", "order %1 peak (model)")
+                 .arg(p.order)});
+    }
     return o;
 }
 

@@ -7,6 +7,8 @@
 #include "CampaignDocument.h"
 #include "CoreAdapters.h"
 
+#include <torsion/core/crankshaft/EngineExcitation.h>
+#include <torsion/core/crankshaft/OrderSweep.h>
 #include <torsion/core/io/RunFile.h>
 
 #include <QTemporaryDir>
@@ -59,6 +61,26 @@ private slots:
         const app::CampbellOverlay overlay =
             app::campbellOverlay(doc.model(), {6.0}, 1000.0, 3000.0);
         QVERIFY(!overlay.naturalFrequencies_Hz.empty());
+        // The resonance marker of order 6 sits where the forced response of order 6 peaks:
+        // checked with the core's sweep on a finer grid around it (an independent call).
+        QCOMPARE(overlay.resonances.size(), size_t(1));
+        const widgets::ResonanceMarker &peak = overlay.resonances.front();
+        QCOMPARE(peak.order, 6.0);
+        TORSION_COMPARE_NEAR(peak.frequency_Hz, 6.0 * peak.speed_rpm / 60.0, 0.0, 1e-12);
+        {
+            const core::EngineExcitation excitation(doc.model());
+            core::SweepRequest fine;
+            fine.orders = {6.0};
+            for (double n = peak.speed_rpm - 40.0; n <= peak.speed_rpm + 40.0; n += 1.0)
+                fine.speeds_rpm.push_back(n);
+            fine.stations = {doc.model().damperStation()};
+            const core::SweepResult r = core::sweepForcedResponse(doc.model(), excitation, fine);
+            size_t best = 0;
+            for (size_t i = 1; i < fine.speeds_rpm.size(); ++i)
+                if (std::abs(r.angle(0, i)) > std::abs(r.angle(0, best)))
+                    best = i;
+            TORSION_COMPARE_NEAR(fine.speeds_rpm[best], peak.speed_rpm, 2.0, 0.0);
+        }
         const app::RunViews v = app::analyseRunForViews(doc.runPath(0), s, overlay);
 
         // The second, independent route: the core call itself.
