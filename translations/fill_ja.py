@@ -29,7 +29,7 @@ JA = {
     "Set ring inertia of %1": "%1 のリング慣性モーメントを設定",
     "Set %1 of %2": "%2 の %1 を設定",
     # core adapters
-    "%1 × f%2": "%1 × f%2",
+    "order %1 peak (model)": "%1 次のピーク（モデル）",
     "the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors":
         "慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます",
     "M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors":
@@ -242,7 +242,6 @@ JA = {
     "Order %1 casing": "%1 次 ケーシング",
     "Order %1 ring": "%1 次 リング",
     "Damper ring": "ダンパリング",
-    "Damper between ring and casing: the complex spring k + jωc": "リングとケーシングの間のダンパ: 複素ばね k + jωc",
     "Inertia [kg m²]": "慣性モーメント [kg m²]",
     "Absolute damping [N m s/rad]": "絶対減衰 [N m s/rad]",
     "Stiffness to next [N m/rad]": "次ステーションへの剛性 [N m/rad]",
@@ -254,6 +253,15 @@ JA = {
     "Casing amplitude [rad]": "ケーシング振幅 [rad]",
     "solid with markers: casing, dashed: ring": "実線と記号: ケーシング、破線: リング",
     "φ casing [rad]": "φ ケーシング [rad]",
+    "Casing (cycle mean removed)": "ケーシング（サイクル平均を除去）",
+    "Mode %1: damper ring": "モード %1: ダンパ慣性リング",
+    "Damper between ring and casing: the complex spring k + jωc (constants)":
+        "慣性リングとケーシングの間のダンパ: 複素ばね k + jωc（定数）",
+    "Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.":
+        "慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 Hz（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。",
+    "damper ring": "ダンパ慣性リング",
+    "ring": "リング",
+    "Inertia ring (cycle mean removed)": "慣性リング（サイクル平均を除去）",
     "φ ring [rad]": "φ リング [rad]",
     "f%1 = %2 Hz": "f%1 = %2 Hz",
     # saving, autosave, recovery, lock, large files

@@ -133,15 +133,15 @@
 <context>
     <name>torsion::app::CoreAdapters</name>
     <message>
-        <source>%1 × f%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order %1 peak (model)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -951,6 +951,18 @@ fit RMS %3 %</source>
         <source>Pulley receptance</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Mode %1: damper ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>damper ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>
@@ -1064,10 +1076,6 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Station</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1085,6 +1093,14 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Relative damping to next [N m s/rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc (constants)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1116,6 +1132,14 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>φ ring [rad]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing (cycle mean removed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inertia ring (cycle mean removed)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

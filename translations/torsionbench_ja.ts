@@ -133,16 +133,16 @@
 <context>
     <name>torsion::app::CoreAdapters</name>
     <message>
-        <source>%1 × f%2</source>
-        <translation>%1 × f%2</translation>
-    </message>
-    <message>
         <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
         <translation>慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます</translation>
     </message>
     <message>
         <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
         <translation>M = %1, θ = %2°: 慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相の誤差に非常に敏感です</translation>
+    </message>
+    <message>
+        <source>order %1 peak (model)</source>
+        <translation>%1 次のピーク（モデル）</translation>
     </message>
 </context>
 <context>
@@ -956,6 +956,18 @@ c = %2 N m s/rad
         <source>Pulley receptance</source>
         <translation>プーリのレセプタンス</translation>
     </message>
+    <message>
+        <source>Mode %1: damper ring</source>
+        <translation>モード %1: ダンパ慣性リング</translation>
+    </message>
+    <message>
+        <source>damper ring</source>
+        <translation>ダンパ慣性リング</translation>
+    </message>
+    <message>
+        <source>ring</source>
+        <translation>リング</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>
@@ -1069,10 +1081,6 @@ c = %2 N m s/rad
         <translation>ダンパリング</translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc</source>
-        <translation>リングとケーシングの間のダンパ: 複素ばね k + jωc</translation>
-    </message>
-    <message>
         <source>Station</source>
         <translation>ステーション</translation>
     </message>
@@ -1091,6 +1099,14 @@ c = %2 N m s/rad
     <message>
         <source>Relative damping to next [N m s/rad]</source>
         <translation>次ステーションへの相対減衰 [N m s/rad]</translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc (constants)</source>
+        <translation>慣性リングとケーシングの間のダンパ: 複素ばね k + jωc（定数）</translation>
+    </message>
+    <message>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
+        <translation>慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 Hz（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。</translation>
     </message>
 </context>
 <context>
@@ -1122,6 +1138,14 @@ c = %2 N m s/rad
     <message>
         <source>φ ring [rad]</source>
         <translation>φ リング [rad]</translation>
+    </message>
+    <message>
+        <source>Casing (cycle mean removed)</source>
+        <translation>ケーシング（サイクル平均を除去）</translation>
+    </message>
+    <message>
+        <source>Inertia ring (cycle mean removed)</source>
+        <translation>慣性リング（サイクル平均を除去）</translation>
     </message>
 </context>
 </TS>

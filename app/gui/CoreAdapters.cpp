@@ -17,6 +17,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <span>
 
 namespace torsion::app {
 
@@ -72,20 +73,17 @@ widgets::WaveformData waveformOf(const core::Run &run, const core::RunAnalysisSe
     w.time_s = std::make_shared<const std::vector<double>>(
         two.casing.time_s.begin(), two.casing.time_s.begin() + std::ptrdiff_t(n));
     w.crankAngle_deg = angle;
-    // Each channel about its own mean: a displacement's constant part is only the tape's angle
-    // origin relative to the reference and carries no vibration.
-    const auto centred = [n](const std::vector<double> &v) {
-        double mean = 0.0;
-        for (size_t j = 0; j < n; ++j)
-            mean += v[j];
-        mean /= double(std::max<size_t>(1, n));
-        auto out = std::make_shared<std::vector<double>>(n);
-        for (size_t j = 0; j < n; ++j)
-            (*out)[j] = v[j] - mean;
-        return out;
+    // Each channel about its mean over one engine cycle: the constant part is only the tape's
+    // angle origin, and the slow drift of a run-up (speed changing within the record) would
+    // otherwise wander through the plot; every engine order passes unchanged.
+    const auto aboutCycleMean = [n, perCycle =
+                                        two.casing.samplesPerCycle](const std::vector<double> &v) {
+        return std::make_shared<const std::vector<double>>(
+            core::removeCycleMean(std::span<const double>(v.data(), n), perCycle));
     };
-    w.casing_rad = centred(two.casing.displacement_rad);
-    w.ring_rad = centred(two.ring.displacement_rad);
+    w.casing_rad = aboutCycleMean(two.casing.displacement_rad);
+    w.ring_rad = aboutCycleMean(two.ring.displacement_rad);
+    w.cycleMeanRemoved = true;
     return w;
 }
 
@@ -188,12 +186,18 @@ CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
     const core::EngineExcitation excitation(model);
     const core::CampbellData c = core::campbellData(model, excitation, orders, speeds);
     o.naturalFrequencies_Hz = c.naturalFrequencies_hz;
-    for (const core::CampbellCrossing &x : c.crossings)
+    // Resonances where the model's forced response of each order peaks (not where an order line
+    // crosses an undamped natural frequency: a viscous damper's heavily damped ring mode moves
+    // the peak well away from every undamped frequency). A maximum at the end of the speed range
+    // is no resonance.
+    for (const core::OrderPeak &p : c.peaks) {
+        if (!(p.speed_rpm > speeds.front() && p.speed_rpm < speeds.back()))
+            continue;
         o.resonances.push_back(
-            {x.speed_rpm, x.frequency_hz, x.order,
-             QCoreApplication::translate("torsion::app::CoreAdapters", "%1 × f%2")
-                 .arg(x.order)
-                 .arg(x.mode + 1)});
+            {p.speed_rpm, p.order * p.speed_rpm / 60.0, p.order,
+             QCoreApplication::translate("torsion::app::CoreAdapters", "order %1 peak (model)")
+                 .arg(p.order)});
+    }
     return o;
 }
 
@@ -382,23 +386,36 @@ widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
         d.stations.push_back({qs(s.name), s.inertia_kg_m2, s.damping_Nms_per_rad});
     for (const core::Shaft &s : model.shafts)
         d.shafts.push_back({s.stiffness_Nm_per_rad, s.damping_Nms_per_rad});
-    const core::ModalResult modes = core::computeModes(model, core::RingCoupling::Locked);
+    const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
     if (model.damper) {
         d.ringInertia_kg_m2 = model.damper->ringInertia_kg_m2;
+        d.damperStation = model.damperStation();
         // k, c at the first elastic (ring-locked) natural frequency: where the damper works.
         const double f1 =
-            modes.naturalFrequencies_hz.size() > 1 ? modes.naturalFrequencies_hz[1] : 200.0;
+            locked.naturalFrequencies_hz.size() > 1 ? locked.naturalFrequencies_hz[1] : 200.0;
         const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
         d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
         d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;
+        d.damperFrequency_Hz = f1;
+        d.damperFromFluidLaw = static_cast<bool>(model.damper->law);
     }
-    for (Eigen::Index m = 0; m < Eigen::Index(modes.naturalFrequencies_hz.size()); ++m) {
-        if (modes.naturalFrequencies_hz[size_t(m)] <= 0.0 || d.modes.size() >= 3)
-            continue; // rigid-body mode; the first three elastic modes are enough to read
+    // Mode shapes with the ring as its own degree of freedom on the fluid's spring, k taken at
+    // each mode's own frequency (naturalFrequenciesIterated), so the ring's motion relative to
+    // the casing shows. Without a damper the chain alone.
+    const std::vector<double> frequencies = core::naturalFrequenciesIterated(model);
+    const auto stations = Eigen::Index(model.stations.size());
+    for (size_t m = 0; m < frequencies.size() && d.modes.size() < 4; ++m) {
+        if (frequencies[m] <= 0.0)
+            continue; // rigid-body mode
+        const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
+                                                        2.0 * std::numbers::pi * frequencies[m]);
+        const auto column = Eigen::Index(m);
         widgets::ShaftModelData::Mode mode;
-        mode.frequency_Hz = modes.naturalFrequencies_hz[size_t(m)];
-        for (Eigen::Index i = 0; i < Eigen::Index(model.stations.size()); ++i)
-            mode.shape.push_back(modes.shapes(i, m));
+        mode.frequency_Hz = frequencies[m];
+        for (Eigen::Index i = 0; i < stations; ++i)
+            mode.shape.push_back(at.shapes(i, column));
+        if (at.shapes.rows() > stations)
+            mode.ringAmplitude = at.shapes(stations, column);
         d.modes.push_back(std::move(mode));
     }
     const core::TransferMatrixSolver solver(model);

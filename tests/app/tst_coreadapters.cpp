@@ -7,6 +7,8 @@
 #include "CampaignDocument.h"
 #include "CoreAdapters.h"
 
+#include <torsion/core/crankshaft/EngineExcitation.h>
+#include <torsion/core/crankshaft/OrderSweep.h>
 #include <torsion/core/io/RunFile.h>
 
 #include <QTemporaryDir>
@@ -59,6 +61,26 @@ private slots:
         const app::CampbellOverlay overlay =
             app::campbellOverlay(doc.model(), {6.0}, 1000.0, 3000.0);
         QVERIFY(!overlay.naturalFrequencies_Hz.empty());
+        // The resonance marker of order 6 sits where the forced response of order 6 peaks:
+        // checked with the core's sweep on a finer grid around it (an independent call).
+        QCOMPARE(overlay.resonances.size(), size_t(1));
+        const widgets::ResonanceMarker &peak = overlay.resonances.front();
+        QCOMPARE(peak.order, 6.0);
+        TORSION_COMPARE_NEAR(peak.frequency_Hz, 6.0 * peak.speed_rpm / 60.0, 0.0, 1e-12);
+        {
+            const core::EngineExcitation excitation(doc.model());
+            core::SweepRequest fine;
+            fine.orders = {6.0};
+            for (double n = peak.speed_rpm - 40.0; n <= peak.speed_rpm + 40.0; n += 1.0)
+                fine.speeds_rpm.push_back(n);
+            fine.stations = {doc.model().damperStation()};
+            const core::SweepResult r = core::sweepForcedResponse(doc.model(), excitation, fine);
+            size_t best = 0;
+            for (size_t i = 1; i < fine.speeds_rpm.size(); ++i)
+                if (std::abs(r.angle(0, i)) > std::abs(r.angle(0, best)))
+                    best = i;
+            TORSION_COMPARE_NEAR(fine.speeds_rpm[best], peak.speed_rpm, 2.0, 0.0);
+        }
         const app::RunViews v = app::analyseRunForViews(doc.runPath(0), s, overlay);
 
         // The second, independent route: the core call itself.
@@ -82,13 +104,32 @@ private slots:
         const auto bin = size_t(std::lround((60.0 * fRow / map.speed_rpm[b]) / binWidth));
         QCOMPARE((*v.campbell.amplitude)[row * map.blockCount() + b], map.at(b, bin));
 
-        // Waveform: both channels on the same instants, each about its own mean.
+        // Waveform: both channels on the same instants, each about its mean over one engine
+        // cycle (720 deg of crank angle): no cycle's mean wanders off zero (what remains is the
+        // moving average's second-order term where the amplitude changes fast; before, the
+        // drift of the run-up moved the cycle means by more than the rms).
         QCOMPARE(v.waveform.time_s->size(), v.waveform.casing_rad->size());
         QCOMPARE(v.waveform.time_s->size(), v.waveform.ring_rad->size());
-        double mean = 0.0;
-        for (double x : *v.waveform.ring_rad)
-            mean += x;
-        TORSION_COMPARE_NEAR(mean / double(v.waveform.ring_rad->size()), 0.0, 1e-12, 0.0);
+        QVERIFY(v.waveform.cycleMeanRemoved);
+        const std::vector<double> &angle = *v.waveform.crankAngle_deg;
+        const auto perCycle = size_t(std::lround(720.0 / (angle[1] - angle[0])));
+        for (const auto &channel : {v.waveform.casing_rad, v.waveform.ring_rad}) {
+            const std::vector<double> &y = *channel;
+            double squares = 0.0;
+            for (double x : y)
+                squares += x * x;
+            const double rms = std::sqrt(squares / double(y.size()));
+            QVERIFY(rms > 0.0);
+            double worst = 0.0;
+            for (size_t c = 0; (c + 1) * perCycle <= y.size(); ++c) {
+                double sum = 0.0;
+                for (size_t j = c * perCycle; j < (c + 1) * perCycle; ++j)
+                    sum += y[j];
+                worst = std::max(worst, std::abs(sum / double(perCycle)));
+            }
+            QVERIFY2(worst < 0.05 * rms,
+                     qPrintable(QStringLiteral("cycle mean %1, rms %2").arg(worst).arg(rms)));
+        }
     }
 
     void campaignFiguresMapToViews()
@@ -129,6 +170,44 @@ private slots:
         QCOMPARE(d.stations.size(), model.stations.size());
         QVERIFY(!d.modes.empty());
         QVERIFY(d.modes.front().frequency_Hz > 0.0);
+        // Each shown mode solves the free-vibration equations with the ring on the fluid's
+        // spring at that mode's own frequency: per station, the shaft torques balance the
+        // inertia torque (checked directly from the model, not through the eigensolver).
+        QCOMPARE(d.damperStation, model.damperStation());
+        // The table's k and c are the damper's values (the fluid law's, when it has one) at the
+        // frequency it names.
+        QCOMPARE(d.damperFromFluidLaw, static_cast<bool>(model.damper->law));
+        QVERIFY(d.damperFrequency_Hz > 0.0);
+        const core::DamperCoefficients atF =
+            model.damper->coefficients(2.0 * M_PI * d.damperFrequency_Hz);
+        QCOMPARE(d.damperStiffness_Nm_per_rad, atF.stiffness_Nm_per_rad);
+        QCOMPARE(d.damperDamping_Nms_per_rad, atF.damping_Nms_per_rad);
+        for (const auto &mode : d.modes) {
+            QVERIFY(std::isfinite(mode.ringAmplitude));
+            const double w = 2.0 * M_PI * mode.frequency_Hz;
+            const double k = model.damper->coefficients(w).stiffness_Nm_per_rad;
+            const size_t n = model.stations.size();
+            double scale = 0.0;
+            for (size_t i = 0; i < n; ++i)
+                scale = std::max(scale, w * w * model.stations[i].inertia_kg_m2);
+            for (size_t i = 0; i < n; ++i) {
+                double torque = 0.0; // elastic torque on station i
+                if (i > 0)
+                    torque -= model.shafts[i - 1].stiffness_Nm_per_rad *
+                              (mode.shape[i] - mode.shape[i - 1]);
+                if (i + 1 < n)
+                    torque -=
+                        model.shafts[i].stiffness_Nm_per_rad * (mode.shape[i] - mode.shape[i + 1]);
+                if (int(i) == d.damperStation)
+                    torque -= k * (mode.shape[i] - mode.ringAmplitude);
+                const double inertia = -w * w * model.stations[i].inertia_kg_m2 * mode.shape[i];
+                TORSION_COMPARE_NEAR(torque, inertia, 1e-7 * scale, 0.0);
+            }
+            const double ring = -k * (mode.ringAmplitude - mode.shape[size_t(d.damperStation)]);
+            TORSION_COMPARE_NEAR(ring,
+                                 -w * w * model.damper->ringInertia_kg_m2 * mode.ringAmplitude,
+                                 1e-7 * scale, 0.0);
+        }
         d.stations[1].inertia_kg_m2 *= 2.0;
         d.shafts[0].stiffness_Nm_per_rad = 1.5e6;
         app::applyShaftModelData(model, d);

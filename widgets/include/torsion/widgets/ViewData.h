@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct WaveformData
     SharedVector crankAngle_deg; ///< crank angle of each sample [deg]; may be null
     SharedVector casing_rad;     ///< casing torsional displacement [rad]
     SharedVector ring_rad;       ///< inertia-ring torsional displacement [rad]
+    /// True when each channel is shown about its mean over one engine cycle (removeCycleMean:
+    /// engine orders unchanged, order 0 and slow drift removed); the axis titles say so.
+    bool cycleMeanRemoved = false;
 };
 
 /// Amplitude (and phase) per engine order of both channels at one mean speed.
@@ -134,13 +138,22 @@ struct ShaftModelData
     struct Mode
     {
         double frequency_Hz = 0.0;
-        std::vector<double> shape; ///< relative amplitude per station (max |.| = 1)
+        std::vector<double> shape; ///< relative amplitude per station (max |.| = 1 with the ring)
+        /// Relative amplitude of the damper's inertia ring (its own degree of freedom on the
+        /// fluid's spring k(f) at this mode's frequency); NaN when the ring is not a DOF.
+        double ringAmplitude = std::numeric_limits<double>::quiet_NaN();
     };
     std::vector<Station> stations;
     std::vector<Shaft> shafts; ///< stations.size() - 1 entries
     double ringInertia_kg_m2 = 0.0;
+    int damperStation = -1; ///< station index of the damper casing; -1 without a damper
     double damperStiffness_Nm_per_rad = 0.0;
     double damperDamping_Nms_per_rad = 0.0;
+    /// Where k and c above were taken [Hz] (the fluid law's values at that frequency).
+    double damperFrequency_Hz = 0.0;
+    /// True when k and c come from a frequency-dependent fluid law (editing them replaces the
+    /// law by constants); false for a damper with constant k and c.
+    bool damperFromFluidLaw = false;
     std::vector<Mode> modes;
     std::vector<double> frfFrequency_Hz;
     std::vector<double> frfAmplitude_rad_per_Nm; ///< receptance at the pulley, |X/T|
