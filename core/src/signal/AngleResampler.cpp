@@ -201,22 +201,18 @@ std::vector<double> removeCycleMean(std::span<const double> values, int samplesP
     std::vector<double> out(values.begin(), values.end());
     if (n == 0)
         return out;
-    const auto window = static_cast<std::size_t>(samplesPerCycle);
-    if (n <= window) {
-        double plainMean = 0.0;
-        for (double v : values)
-            plainMean += v;
-        plainMean /= static_cast<double>(n);
-        for (double &v : out)
-            v -= plainMean;
-        return out;
-    }
-    // Window sums as differences of prefix sums, taken about the overall mean so that the
-    // prefix stays small (error of a window mean about eps * max|prefix| / window).
     double mean = 0.0;
     for (double v : values)
         mean += v;
     mean /= static_cast<double>(n);
+    const auto window = static_cast<std::size_t>(samplesPerCycle);
+    if (n <= window) {
+        for (double &v : out)
+            v -= mean;
+        return out;
+    }
+    // Window sums as differences of prefix sums, taken about the overall mean so that the
+    // prefix stays small (error of a window mean about eps * max|prefix| / window).
     std::vector<double> prefix(n + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i)
         prefix[i + 1] = prefix[i] + (values[i] - mean);
