@@ -22,6 +22,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Qwt 6.2 REQUIRED)
 
 include(TorsionCompilerOptions)

@@ -23,8 +23,21 @@ target_sources(torsion_core PRIVATE
     src/io/RunCsv.cpp
     src/io/RunFile.cpp
     src/io/RunMat.cpp
+    include/torsion/core/io/SourceChannels.h
+    include/torsion/core/io/RunReader.h
+    include/torsion/core/io/Units.h
+    include/torsion/core/io/ImportProfile.h
+    src/io/RunReader.cpp
+    src/io/Units.cpp
     include/torsion/core/analysis/RunAnalysis.h
     src/analysis/RunAnalysis.cpp
+)
+
+# --- io readers: one file per format behind RunReader (RunReader.h), registered in RunReader.cpp --
+target_sources(torsion_core PRIVATE
+    src/io/readers/NativeRunChannels.h
+    src/io/readers/NativeRunChannels.cpp
+    src/io/readers/RunCsvReader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
@@ -119,5 +132,5 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO torsion::options)
+    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE HDF5::HDF5 torsion::options)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

@@ -11,6 +11,7 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/io/RunMat.h>
+#include <torsion/core/io/RunReader.h>
 
 #include <QDir>
 #include <QFile>
@@ -19,6 +20,7 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace torsion::core;
@@ -30,12 +32,26 @@ QString badDir()
     return QStringLiteral(TORSION_TEST_DATA_DIR "/bad");
 }
 
+/// expected.json plus one expected-<format>.json per foreign-format reader, merged.
 QJsonObject manifest()
 {
-    QFile f(badDir() + "/expected.json");
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QJsonDocument::fromJson(f.readAll()).object().value("files").toObject();
+    QJsonObject all;
+    const QStringList manifests =
+        QDir(badDir()).entryList({QStringLiteral("expected*.json")}, QDir::Files, QDir::Name);
+    for (const QString &name : manifests) {
+        QFile f(badDir() + "/" + name);
+        if (!f.open(QIODevice::ReadOnly))
+            continue;
+        const QJsonObject files = QJsonDocument::fromJson(f.readAll()).object().value("files").toObject();
+        for (auto it = files.begin(); it != files.end(); ++it)
+            all.insert(it.key(), it.value());
+    }
+    return all;
+}
+
+bool isManifest(const QString &name)
+{
+    return name.startsWith(QLatin1String("expected")) && name.endsWith(QLatin1String(".json"));
 }
 
 bool allFinite(const std::vector<double> &v)
@@ -94,6 +110,31 @@ void readAndCheck(const QString &reader, const QString &path, const QJsonObject 
         const PressureTrace t = loadPressureTrace(path, 4);
         QCOMPARE(static_cast<int>(t.crankAngle_deg.size()), spec.value("points").toInt());
         QVERIFY(allFinite(t.crankAngle_deg) && allFinite(t.pressure_Pa));
+    } else if (reader.startsWith(QLatin1String("source:"))) {
+        // A foreign-format reader through the registry: list the channels, read them all.
+        const RunReader *r = ReaderRegistry::instance().find(reader.mid(7).toStdString());
+        QVERIFY2(r, qPrintable("no registered reader " + reader.mid(7)));
+        const ChannelCatalogue cat = r->listChannels(path, {});
+        if (spec.contains("channels"))
+            QCOMPARE(static_cast<int>(cat.channels.size()), spec.value("channels").toInt());
+        const std::vector<ChannelData> data = r->read(path, {}, {});
+        QCOMPARE(data.size(), cat.channels.size());
+        for (const ChannelData &d : data)
+            QVERIFY2(allFinite(d.values), qPrintable(QString::fromStdString(d.id) + " not finite"));
+        const QJsonObject values = spec.value("values").toObject();
+        for (auto it = values.begin(); it != values.end(); ++it) {
+            const auto d = std::find_if(data.begin(), data.end(), [&](const ChannelData &x) {
+                return x.id == it.key().toStdString();
+            });
+            QVERIFY2(d != data.end(), qPrintable("missing channel " + it.key()));
+            compareValues(d->values, it.value().toArray(), it.key());
+        }
+        for (const QJsonValue &w : spec.value("warnings").toArray()) {
+            const bool found = std::any_of(cat.warnings.begin(), cat.warnings.end(), [&](const std::string &x) {
+                return QString::fromStdString(x).contains(w.toString());
+            });
+            QVERIFY2(found, qPrintable("no warning containing '" + w.toString() + "'"));
+        }
     } else {
         QFAIL(qPrintable("unknown reader " + reader));
     }
@@ -117,7 +158,7 @@ void TestHostileInputs::everyFileIsInTheManifest()
     QVERIFY2(files.size() > 40, "tests/data/bad/expected.json missing or nearly empty");
     const QStringList onDisk = QDir(badDir()).entryList(QDir::Files);
     for (const QString &name : onDisk)
-        if (name != "expected.json")
+        if (!isManifest(name))
             QVERIFY2(files.contains(name), qPrintable(name + " has no entry in expected.json"));
     for (auto it = files.begin(); it != files.end(); ++it)
         QVERIFY2(onDisk.contains(it.key()), qPrintable(it.key() + " is listed but missing"));
