@@ -4,6 +4,7 @@
 
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/damper/MaxwellFluid.h>
+#include <torsion/core/io/ImportProfile.h>
 
 #include <QByteArray>
 #include <QString>
@@ -20,6 +21,12 @@ namespace torsion::core {
 struct CampaignRun
 {
     std::string path;  ///< run file, relative to the campaign file's folder (or absolute)
+    /// How a foreign run file becomes a run: an import profile file (relative to the campaign
+    /// file's folder, or absolute; JSON key "profile" as a string) or an inline profile (key
+    /// "profile" as an object; wins). Neither = a native file (run CSV v1, TorsionBench MAT) or
+    /// the suggested profile when it is complete (ImportProfile.h, loadRunFile).
+    std::string profilePath;
+    std::optional<ImportProfile> profile;
     std::string ring;  ///< catalogue id, e.g. "No.03-L"
     std::string fluid; ///< catalogue id, e.g. "No.02"
     RingSeries series = RingSeries::Standard; ///< from DamperCatalogue.h
