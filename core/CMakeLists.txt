@@ -29,6 +29,8 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/io/ImportProfile.h
     src/io/RunReader.cpp
     src/io/Units.cpp
+    src/io/ImportProfile.cpp
+    src/io/RunImport.cpp
     include/torsion/core/analysis/RunAnalysis.h
     src/analysis/RunAnalysis.cpp
 )
@@ -132,5 +134,5 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE HDF5::HDF5 torsion::options)
+    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE PkgConfig::HDF5 torsion::options)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

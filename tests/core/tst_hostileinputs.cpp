@@ -42,7 +42,8 @@ QJsonObject manifest()
         QFile f(badDir() + "/" + name);
         if (!f.open(QIODevice::ReadOnly))
             continue;
-        const QJsonObject files = QJsonDocument::fromJson(f.readAll()).object().value("files").toObject();
+        const QJsonObject files =
+            QJsonDocument::fromJson(f.readAll()).object().value("files").toObject();
         for (auto it = files.begin(); it != files.end(); ++it)
             all.insert(it.key(), it.value());
     }
@@ -130,9 +131,10 @@ void readAndCheck(const QString &reader, const QString &path, const QJsonObject 
             compareValues(d->values, it.value().toArray(), it.key());
         }
         for (const QJsonValue &w : spec.value("warnings").toArray()) {
-            const bool found = std::any_of(cat.warnings.begin(), cat.warnings.end(), [&](const std::string &x) {
-                return QString::fromStdString(x).contains(w.toString());
-            });
+            const bool found =
+                std::any_of(cat.warnings.begin(), cat.warnings.end(), [&](const std::string &x) {
+                    return QString::fromStdString(x).contains(w.toString());
+                });
             QVERIFY2(found, qPrintable("no warning containing '" + w.toString() + "'"));
         }
     } else {

@@ -70,8 +70,7 @@ Run RunReader::readNative(const QString &path) const
 
 std::vector<ChannelPreview> RunReader::preview(const QString &path,
                                                const ChannelCatalogue &catalogue,
-                                               const ReaderOptions &options,
-                                               std::size_t firstCount,
+                                               const ReaderOptions &options, std::size_t firstCount,
                                                std::int64_t fullReadLimit_bytes) const
 {
     std::vector<ChannelPreview> out;
@@ -86,8 +85,8 @@ std::vector<ChannelPreview> RunReader::preview(const QString &path,
     const std::vector<ChannelData> data = read(path, ids, options);
     for (std::size_t i = 0; i < data.size() && i < out.size(); ++i) {
         const std::vector<double> &v = data[i].values;
-        out[i].first.assign(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(
-                                                       std::min(firstCount, v.size())));
+        out[i].first.assign(
+            v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(firstCount, v.size())));
         if (!v.empty()) {
             out[i].last = v.back();
             double sum = 0.0;
@@ -104,8 +103,8 @@ namespace {
 std::string lowerExtension(std::string_view fileName)
 {
     const std::size_t slash = fileName.find_last_of("/\\");
-    const std::string_view base = slash == std::string_view::npos ? fileName
-                                                                  : fileName.substr(slash + 1);
+    const std::string_view base =
+        slash == std::string_view::npos ? fileName : fileName.substr(slash + 1);
     const std::size_t dot = base.rfind('.');
     if (dot == std::string_view::npos || dot == 0)
         return {};

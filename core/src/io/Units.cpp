@@ -73,7 +73,9 @@ constexpr std::array kUnits{
     UnitRow{"K", "K", Dimension::Temperature, 1.0, 0.0, false},
     UnitRow{"kelvin", "K", Dimension::Temperature, 1.0, 0.0, false},
     UnitRow{"degC", "degC", Dimension::Temperature, 1.0, 273.15, false},
-    UnitRow{"\xC2\xB0" "C", "degC", Dimension::Temperature, 1.0, 273.15, false},
+    UnitRow{"\xC2\xB0"
+            "C",
+            "degC", Dimension::Temperature, 1.0, 273.15, false},
     UnitRow{"C", "degC", Dimension::Temperature, 1.0, 273.15, true},
     UnitRow{"celsius", "degC", Dimension::Temperature, 1.0, 273.15, false},
     // kinematic viscosity [m^2/s]
@@ -123,9 +125,9 @@ std::string_view trimBlanks(std::string_view s)
 std::string_view stripBrackets(std::string_view s)
 {
     s = trimBlanks(s);
-    if (s.size() >= 2 && ((s.front() == '[' && s.back() == ']') ||
-                          (s.front() == '(' && s.back() == ')') ||
-                          (s.front() == '{' && s.back() == '}')))
+    if (s.size() >= 2 &&
+        ((s.front() == '[' && s.back() == ']') || (s.front() == '(' && s.back() == ')') ||
+         (s.front() == '{' && s.back() == '}')))
         s = trimBlanks(s.substr(1, s.size() - 2));
     return s;
 }
@@ -249,8 +251,8 @@ UnitInfo requireUnit(std::string_view text, Dimension expected, const std::strin
                   " (" + known + ")";
     else if (other)
         message = "unit '" + std::string(text) + "' is a unit of " +
-                  dimensionName(other->dimension) + ", expected one of " +
-                  dimensionName(expected) + " (" + known + ")";
+                  dimensionName(other->dimension) + ", expected one of " + dimensionName(expected) +
+                  " (" + known + ")";
     else
         message = "unknown unit '" + std::string(text) + "'; expected a unit of " +
                   dimensionName(expected) + " (" + known + ")";

@@ -13,6 +13,7 @@
 #include <torsion/core/io/SourceChannels.h>
 
 #include <QByteArray>
+#include <QJsonObject>
 #include <QString>
 
 #include <optional>
@@ -49,7 +50,7 @@ struct ChannelMapping
     ChannelRole role = ChannelRole::Casing;
     std::string source; ///< SourceChannel id (or unique name) in the file
     SourceQuantity quantity = SourceQuantity::AngularDisplacement;
-    std::string unit;   ///< unit of (raw * scale + offset); must fit the quantity
+    std::string unit; ///< unit of (raw * scale + offset); must fit the quantity
     double scale = 1.0;
     double offset = 0.0;
     std::optional<int> pulsesPerRev;       ///< pulse quantities: stripes (pulses) per revolution
@@ -58,6 +59,8 @@ struct ChannelMapping
     /// TachoSquareWave: threshold in `unit` after scale/offset; nullopt = halfway between the
     /// channel's 5th and 95th percentile.
     std::optional<double> threshold;
+
+    bool operator==(const ChannelMapping &) const = default;
 };
 
 /// Where the time of sampled channels comes from.
@@ -69,10 +72,12 @@ struct TimeBase
         Explicit, ///< start_s + dt_s given here (e.g. an audio file whose rate is wrong)
     };
     Kind kind = Kind::File;
-    std::string channel;     ///< Kind::Channel: source id of the time channel
-    std::string unit = "s";  ///< Kind::Channel: its unit (s, ms, us)
-    double start_s = 0.0;    ///< Kind::Explicit
-    double dt_s = 0.0;       ///< Kind::Explicit, > 0
+    std::string channel;    ///< Kind::Channel: source id of the time channel
+    std::string unit = "s"; ///< Kind::Channel: its unit (s, ms, us)
+    double start_s = 0.0;   ///< Kind::Explicit
+    double dt_s = 0.0;      ///< Kind::Explicit, > 0
+
+    bool operator==(const TimeBase &) const = default;
 };
 
 /// One run metadata key: a literal, or a field of the file (file-level, or of a channel).
@@ -85,10 +90,13 @@ struct MetadataSource
     /// Unit of the value (a literal number or the field's), converted to the key's SI unit
     /// (temperature_K from degC, kinematic_viscosity_m2_s from cSt, ...); empty = already SI.
     std::string unit;
+
+    bool operator==(const MetadataSource &) const = default;
 };
 
 struct ImportProfile
 {
+    std::string sourceFile; ///< profile file for messages (empty: built in memory / inline)
     std::string name;       ///< free text, shown in the GUI
     std::string reader;     ///< registry name of the reader; empty = detect from the file
     ReaderOptions readerOptions;
@@ -97,6 +105,8 @@ struct ImportProfile
     std::vector<MetadataSource> metadata;
 
     [[nodiscard]] const ChannelMapping *mapping(ChannelRole role) const;
+
+    bool operator==(const ImportProfile &) const = default;
 };
 
 /// Parses a profile. InputError with the file and JSON pointer ("/channels/ring/unit") for every
@@ -105,7 +115,15 @@ struct ImportProfile
 [[nodiscard]] ImportProfile parseImportProfile(const QByteArray &json,
                                                const std::string &fileForErrors);
 [[nodiscard]] ImportProfile loadImportProfile(const QString &path);
-/// Canonical JSON text of a profile (parseImportProfile(formatImportProfile(p)) == p).
+/// The profile as a JSON object (what formatImportProfile writes; campaigns store it inline).
+[[nodiscard]] QJsonObject importProfileToJson(const ImportProfile &profile);
+/// Parses a profile already parsed as JSON; `pointerPrefix` is prepended to JSON pointers in
+/// errors ("/runs/3/profile" when inline in a campaign).
+[[nodiscard]] ImportProfile importProfileFromJson(const QJsonObject &object,
+                                                  const std::string &fileForErrors,
+                                                  const std::string &pointerPrefix = {});
+/// Canonical JSON text of a profile (parseImportProfile(formatImportProfile(p)) equals p but for
+/// sourceFile).
 [[nodiscard]] QByteArray formatImportProfile(const ImportProfile &profile);
 /// Writes formatImportProfile atomically. InputError naming the path on failure.
 void saveImportProfile(const ImportProfile &profile, const QString &path);
@@ -146,7 +164,6 @@ struct ImportedRun
 /// Loads any run file: a native one (run CSV v1, TorsionBench MAT) directly, any other through
 /// `profile`, or, when none is given, through suggestProfile() when the suggestion is complete
 /// (a warning says so) and an InputError listing what the suggestion lacks otherwise.
-[[nodiscard]] ImportedRun loadRunFile(const QString &path,
-                                      const ImportProfile *profile = nullptr);
+[[nodiscard]] ImportedRun loadRunFile(const QString &path, const ImportProfile *profile = nullptr);
 
 } // namespace torsion::core

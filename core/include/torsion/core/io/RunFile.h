@@ -7,8 +7,10 @@
 
 namespace torsion::core {
 
-/// Loads a run: `.mat` files (or files starting with a MATLAB/HDF5 signature) through
-/// readRunMat(), everything else as run CSV v1. Throws InputError. Thread-safe.
+/// Loads a run through the reader registry: loadRunFile(path) without a profile (native files
+/// directly, foreign ones through their complete suggested profile), its warnings dropped. Use
+/// loadRunFile() (ImportProfile.h) to pass a profile or to see the warnings. Throws InputError.
+/// Thread-safe.
 [[nodiscard]] Run loadRun(const QString &path);
 
 } // namespace torsion::core

@@ -29,9 +29,9 @@ using ReaderOptions = std::vector<SourceProperty>;
 struct ChannelPreview
 {
     std::string id;
-    std::vector<double> first;   ///< up to the requested count, file units
-    std::optional<double> last;  ///< nullopt when not read
-    std::optional<double> mean;  ///< nullopt when not computed (channel too large to read whole)
+    std::vector<double> first;  ///< up to the requested count, file units
+    std::optional<double> last; ///< nullopt when not read
+    std::optional<double> mean; ///< nullopt when not computed (channel too large to read whole)
 };
 
 /// How many leading bytes of a file sniff() gets (fewer when the file is shorter).
@@ -89,7 +89,7 @@ public:
     /// holds TorsionBench's variable names: nativeApplies()).
     [[nodiscard]] virtual Run readNative(const QString &path) const;
     /// For a format that holds both native and foreign files (MAT): whether this file is native.
-    [[nodiscard]] virtual bool nativeApplies(const QString &path) const { return isNative(); }
+    [[nodiscard]] virtual bool nativeApplies(const QString & /*path*/) const { return isNative(); }
 };
 
 /// A file-dialog filter entry built from the registry.

@@ -16,12 +16,12 @@ namespace torsion::core {
 /// from it; nothing is computed from a guess without a profile saying so).
 enum class QuantityGuess {
     Unknown,
-    Time,               ///< a time (abscissa) channel: s, ms, us, or absolute date-time
-    AngularDisplacement,///< rad, mrad, deg, rev
-    AngularSpeed,       ///< rad/s, rpm, Hz (rev/s)
-    PulseEdgeTimes,     ///< time stamps of stripe edges
-    PulseCounterTicks,  ///< edge time stamps or periods in counter-clock ticks
-    TachoSquareWave,    ///< an analogue once-per-revolution (or N-per-rev) square wave, volts
+    Time,                ///< a time (abscissa) channel: s, ms, us, or absolute date-time
+    AngularDisplacement, ///< rad, mrad, deg, rev
+    AngularSpeed,        ///< rad/s, rpm, Hz (rev/s)
+    PulseEdgeTimes,      ///< time stamps of stripe edges
+    PulseCounterTicks,   ///< edge time stamps or periods in counter-clock ticks
+    TachoSquareWave,     ///< an analogue once-per-revolution (or N-per-rev) square wave, volts
 };
 
 /// Stable text of a guess ("angular_displacement", ...), as used in `inspect --json`.
@@ -33,6 +33,8 @@ struct SourceProperty
 {
     std::string key;
     std::string value;
+
+    bool operator==(const SourceProperty &) const = default;
 };
 
 /// One channel as listed from the file's headers (no bulk data read).
@@ -50,8 +52,8 @@ struct SourceChannel
     /// WAV sample rate); nullopt when the channel is sampled against a time channel or explicit
     /// abscissa values (then `timeChannel` names it, or the channel carries its own x values).
     std::optional<double> dt_s;
-    double start_s = 0.0;      ///< time of the first sample [s] when dt_s is set
-    std::string timeChannel;   ///< id of the time channel this one is sampled against, if any
+    double start_s = 0.0;        ///< time of the first sample [s] when dt_s is set
+    std::string timeChannel;     ///< id of the time channel this one is sampled against, if any
     bool hasOwnAbscissa = false; ///< explicit x values per sample (UFF58 uneven abscissa)
     QuantityGuess guess = QuantityGuess::Unknown;
     std::vector<SourceProperty> properties; ///< channel-level metadata, file order
