@@ -67,6 +67,10 @@ add_executable(torsionbench-cli
 target_sources(torsionbench-cli PRIVATE
     cli/RunCommands.cpp
 )
+# --- io (inspect, import)
+target_sources(torsionbench-cli PRIVATE
+    cli/ImportCommands.cpp
+)
 # --- crankshaft (modes, frf, predict)
 target_sources(torsionbench-cli PRIVATE
     cli/CrankshaftCommands.cpp

@@ -4,7 +4,7 @@
 #include "CliCommon.h"
 
 #include <torsion/core/analysis/RunAnalysis.h>
-#include <torsion/core/io/RunFile.h>
+#include <torsion/core/io/ImportProfile.h>
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -46,22 +46,27 @@ void printWarnings(const std::vector<std::string> &warnings)
         std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-/// The options every run command shares: RUN, --orders, --json.
+/// The options every run command shares: RUN, --profile, --orders, --json.
 struct RunOptions
 {
     QString path;
+    std::optional<core::ImportProfile> profile;
     RunAnalysisSettings settings;
     bool json = false;
 };
 
 RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValueOptions = {})
 {
-    const Arguments a(args, QStringList{QStringLiteral("--orders")} + extraValueOptions,
+    const Arguments a(args,
+                      QStringList{QStringLiteral("--orders"), QStringLiteral("--profile")} +
+                          extraValueOptions,
                       {QStringLiteral("--json")});
     a.expectPositionals(1);
     RunOptions o;
     o.path = a.positional(0, "RUN");
     o.json = a.flag(QStringLiteral("--json"));
+    if (a.has(QStringLiteral("--profile")))
+        o.profile = core::loadImportProfile(a.value(QStringLiteral("--profile")));
     if (a.has(QStringLiteral("--orders"))) {
         o.settings.orders =
             parseNumberList(a.value(QStringLiteral("--orders")), QStringLiteral("--orders"));
@@ -92,10 +97,18 @@ const char *sourceName(core::RingInertiaSource s)
     return "metadata";
 }
 
+/// The run of RUN (through --profile when given); import warnings go to stderr.
+core::Run loadRunOf(const RunOptions &o)
+{
+    core::ImportedRun imported = core::loadRunFile(o.path, o.profile ? &*o.profile : nullptr);
+    printWarnings(imported.warnings);
+    return std::move(imported.run);
+}
+
 int runOrders(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args);
-    const core::Run run = core::loadRun(o.path);
+    const core::Run run = loadRunOf(o);
     const core::RunHarmonics h = core::analyseHarmonics(run, o.settings);
     if (o.json) {
         QJsonObject channels;
@@ -141,7 +154,7 @@ int runOrders(const QStringList &args)
 int runIdentify(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args, {QStringLiteral("--ring-inertia")});
-    const core::Run run = core::loadRun(o.path);
+    const core::Run run = loadRunOf(o);
     const core::RunIdentification id = core::identifyRun(run, o.settings);
     if (o.json) {
         QJsonArray orders;
@@ -210,7 +223,7 @@ int runTrack(const QStringList &args)
 {
     RunOptions o = parseRunOptions(args);
     o.settings.computeOrderMap = false;
-    const core::Run run = core::loadRun(o.path);
+    const core::Run run = loadRunOf(o);
     const core::RunTracks t = core::trackRun(run, o.settings);
     if (o.json) {
         QJsonObject channels;
@@ -264,9 +277,10 @@ int runTrack(const QStringList &args)
 
 } // namespace
 
-TORSION_CLI_COMMAND("orders", "orders RUN [--orders LIST] [--json]", &runOrders);
-TORSION_CLI_COMMAND("identify", "identify RUN [--orders LIST] [--ring-inertia KG_M2] [--json]",
+TORSION_CLI_COMMAND("orders", "orders RUN [--profile P] [--orders LIST] [--json]", &runOrders);
+TORSION_CLI_COMMAND("identify",
+                    "identify RUN [--profile P] [--orders LIST] [--ring-inertia KG_M2] [--json]",
                     &runIdentify);
-TORSION_CLI_COMMAND("track", "track RUN [--orders LIST] [--json]", &runTrack);
+TORSION_CLI_COMMAND("track", "track RUN [--profile P] [--orders LIST] [--json]", &runTrack);
 
 } // namespace torsion::cli

@@ -370,6 +370,28 @@ QString resolveRunPath(const QString &campaignPath, const CampaignRun &run)
     return QDir::cleanPath(QFileInfo(campaignPath).absoluteDir().filePath(p));
 }
 
+QString resolveProfilePath(const QString &campaignPath, const CampaignRun &run)
+{
+    if (run.profilePath.empty())
+        return {};
+    const QString p = QString::fromStdString(run.profilePath);
+    if (QFileInfo(p).isAbsolute())
+        return QDir::cleanPath(p);
+    return QDir::cleanPath(QFileInfo(campaignPath).absoluteDir().filePath(p));
+}
+
+ImportedRun loadCampaignRun(const QString &campaignPath, const CampaignRun &run)
+{
+    const QString path = resolveRunPath(campaignPath, run);
+    if (run.profile)
+        return loadRunFile(path, &*run.profile);
+    if (!run.profilePath.empty()) {
+        const ImportProfile profile = loadImportProfile(resolveProfilePath(campaignPath, run));
+        return loadRunFile(path, &profile);
+    }
+    return loadRunFile(path);
+}
+
 Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors, bool checkRunFiles)
 {
     const std::string file = fileForErrors.toStdString();
@@ -417,6 +439,16 @@ Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors, boo
         run.series = parseSeries(r, "series");
         run.included = r.boolean("included", true);
         run.notes = r.string("notes", "");
+        if (r.has("profile")) {
+            const QJsonValue profile = r.value("profile");
+            if (profile.isString() && !profile.toString().isEmpty())
+                run.profilePath = profile.toString().toStdString();
+            else if (profile.isObject())
+                run.profile = importProfileFromJson(profile.toObject(), file, r.at("profile"));
+            else
+                r.fail(r.at("profile"),
+                       "expected an import profile file name or an inline profile object");
+        }
         if (r.has("overrides")) {
             const Reader o = r.object("overrides");
             run.ringInertia_kg_m2 = o.optionalNumber("ring_inertia_kg_m2");
@@ -488,6 +520,10 @@ QByteArray serializeCampaign(const Campaign &c)
             o.insert("overrides", overrides);
         if (!r.notes.empty())
             o.insert("notes", QString::fromStdString(r.notes));
+        if (r.profile)
+            o.insert("profile", importProfileToJson(*r.profile));
+        else if (!r.profilePath.empty())
+            o.insert("profile", QString::fromStdString(r.profilePath));
         runs.append(o);
     }
     root.insert("runs", runs);

@@ -96,7 +96,8 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
     const QString path = resolveRunPath(campaignPath, run);
     r.resolvedPath = path.toStdString();
 
-    Run data = loadRun(path);
+    ImportedRun imported = loadCampaignRun(campaignPath, run);
+    Run data = std::move(imported.run);
     if (run.ringInertia_kg_m2)
         data.metadata.setNumber("ring_inertia_kg_m2", *run.ringInertia_kg_m2);
     if (run.kinematicViscosity_m2_s)

@@ -470,6 +470,12 @@ ImportedRun importRun(const QString &path, const ImportProfile &p)
     } else {
         reader = &registry.detect(path);
     }
+    return importRun(path, p, *reader);
+}
+
+ImportedRun importRun(const QString &path, const ImportProfile &p, const RunReader &readerRef)
+{
+    const RunReader *reader = &readerRef;
     const std::string file = path.toStdString();
     ImportedRun out;
     out.reader = reader->name();

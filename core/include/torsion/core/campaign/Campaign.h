@@ -20,15 +20,15 @@ namespace torsion::core {
 /// One run of a campaign.
 struct CampaignRun
 {
-    std::string path;  ///< run file, relative to the campaign file's folder (or absolute)
+    std::string path; ///< run file, relative to the campaign file's folder (or absolute)
     /// How a foreign run file becomes a run: an import profile file (relative to the campaign
     /// file's folder, or absolute; JSON key "profile" as a string) or an inline profile (key
     /// "profile" as an object; wins). Neither = a native file (run CSV v1, TorsionBench MAT) or
     /// the suggested profile when it is complete (ImportProfile.h, loadRunFile).
     std::string profilePath;
     std::optional<ImportProfile> profile;
-    std::string ring;  ///< catalogue id, e.g. "No.03-L"
-    std::string fluid; ///< catalogue id, e.g. "No.02"
+    std::string ring;                         ///< catalogue id, e.g. "No.03-L"
+    std::string fluid;                        ///< catalogue id, e.g. "No.02"
     RingSeries series = RingSeries::Standard; ///< from DamperCatalogue.h
     bool included = true;                     ///< excluded runs are listed but not analysed
 
@@ -153,5 +153,11 @@ void saveCampaign(const Campaign &campaign, const QString &path);
 
 /// Absolute path of a run file: `run.path` resolved against the campaign file's folder.
 [[nodiscard]] QString resolveRunPath(const QString &campaignPath, const CampaignRun &run);
+/// Absolute path of a run's import profile file (`run.profilePath` resolved the same way);
+/// empty when the run has none.
+[[nodiscard]] QString resolveProfilePath(const QString &campaignPath, const CampaignRun &run);
+/// Loads a campaign's run through its profile (inline, file, or none: loadRunFile()).
+/// Throws InputError. Thread-safe.
+[[nodiscard]] ImportedRun loadCampaignRun(const QString &campaignPath, const CampaignRun &run);
 
 } // namespace torsion::core

@@ -160,6 +160,9 @@ struct ImportedRun
 /// mean. Plausibility warnings: an angle that never changes, a negative or zero speed, edges
 /// not increasing. InputError naming the file, the profile field and what was expected.
 [[nodiscard]] ImportedRun importRun(const QString &path, const ImportProfile &profile);
+/// The same with a given reader (the profile's `reader` is not consulted).
+[[nodiscard]] ImportedRun importRun(const QString &path, const ImportProfile &profile,
+                                    const RunReader &reader);
 
 /// Loads any run file: a native one (run CSV v1, TorsionBench MAT) directly, any other through
 /// `profile`, or, when none is given, through suggestProfile() when the suggestion is complete
