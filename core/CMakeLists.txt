@@ -38,6 +38,9 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/DelimitedText.h
+    src/io/readers/DelimitedText.cpp
+    src/io/readers/DelimitedTextReader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
