@@ -35,8 +35,9 @@ public:
         const std::string_view rest = text.substr(pos);
         if (rest.substr(0, 14) == "channel,edge_s" || rest.substr(0, 7) == "time_s,")
             return 90;
-        const bool csv = fileName.size() > 4 && (fileName.substr(fileName.size() - 4) == ".csv" ||
-                                                 fileName.substr(fileName.size() - 4) == ".CSV");
+        const bool csv = fileName.size() > 4 &&
+                         (fileName.substr(fileName.size() - 4) == ".csv" ||
+                          fileName.substr(fileName.size() - 4) == ".CSV");
         // Another CSV: the delimited-text reader claims it with more confidence.
         return csv ? 10 : 0;
     }
