@@ -16,6 +16,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 
 using namespace torsion::core;
 
@@ -109,6 +110,7 @@ private slots:
     void readsRequestedColumnsInOrder();
     void previewReadsFirstAndLastRows();
     void sniffAndRegistry();
+    void mutatedFilesAreReadOrRefused();
 };
 
 void TestDelimitedTextReader::sampleFiles_data()
@@ -535,6 +537,9 @@ void TestDelimitedTextReader::refusals_data()
     QTest::newRow("unterminated quote") << head + "0,1;\"1,0;2,0\n"
                                         << 3 << 2 << "casing [deg]"
                                         << "unterminated quoted field";
+    QTest::newRow("line break in quotes") << head + "0,1;\"1\n,0\";2,0\n"
+                                          << 3 << 2 << "casing [deg]"
+                                          << "line breaks inside quotes are not supported";
     QTest::newRow("bad date later")
         << QByteArray(
                "Time,a\n2024-03-01T00:00:00,1\n2024-03-01T00:00:01,2\n2024-02-30T00:00:00,3\n")
@@ -699,6 +704,86 @@ void TestDelimitedTextReader::sniffAndRegistry()
     QVERIFY(sniffFile(log) < 50);
     QCOMPARE(reader().displayName(), std::string("Delimited text (CSV, TSV, TXT)"));
     QVERIFY(ReaderRegistry::instance().hasKnownExtension("export.asc"));
+}
+
+void TestDelimitedTextReader::mutatedFilesAreReadOrRefused()
+{
+    // The fuzz target's oracle on seeded mutations of the sample files: only InputError, and an
+    // accepted file gives every channel with the catalogue's sample count, finite values, and a
+    // seeking preview equal to read() on the first values and the last one.
+    static const char *const samples[] = {"dewesoft_semicolon.csv",
+                                          "catman_units.txt",
+                                          "labview_header.txt",
+                                          "whitespace_columns.dat",
+                                          "quoted_datetime.csv",
+                                          "german_datetime.csv",
+                                          "crlf_bom.csv"};
+    static const QByteArray tokens[] = {";",
+                                        ",",
+                                        "\t",
+                                        "\n",
+                                        "\r\n",
+                                        "\"",
+                                        " ",
+                                        "nan",
+                                        "1e400",
+                                        "-",
+                                        ".",
+                                        "#",
+                                        "[s]",
+                                        "Time",
+                                        "01.03.2024 12:00:00,5",
+                                        "2024-03-01T00:00:00Z",
+                                        ":"};
+    std::mt19937_64 rng(20260317);
+    QTemporaryDir dir;
+    int accepted = 0;
+    for (int iteration = 0; iteration < 400; ++iteration) {
+        QFile f(importPath(samples[iteration % std::size(samples)]));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        const int edits = 1 + static_cast<int>(rng() % 3);
+        for (int k = 0; k < edits && !text.isEmpty(); ++k) {
+            const auto at = static_cast<qsizetype>(rng() % static_cast<std::uint64_t>(text.size()));
+            switch (rng() % 3) {
+            case 0:
+                text.insert(at, tokens[rng() % std::size(tokens)]);
+                break;
+            case 1:
+                text.remove(at, 1 + static_cast<qsizetype>(rng() % 4));
+                break;
+            default:
+                text.truncate(at);
+                break;
+            }
+        }
+        const QString path = writeFile(dir, QStringLiteral("m.csv"), text);
+        ChannelCatalogue cat;
+        std::vector<ChannelData> data;
+        try {
+            cat = reader().listChannels(path, {});
+            data = reader().read(path, {}, {});
+        } catch (const InputError &) {
+            continue;
+        } catch (const std::exception &e) {
+            QFAIL(qPrintable(QString("untyped exception: ") + e.what()));
+        }
+        ++accepted;
+        QCOMPARE(data.size(), cat.channels.size());
+        for (std::size_t k = 0; k < data.size(); ++k) {
+            QCOMPARE(static_cast<std::int64_t>(data[k].values.size()), cat.channels[k].samples);
+            for (const double v : data[k].values)
+                QVERIFY(std::isfinite(v));
+        }
+        const std::vector<ChannelPreview> p = reader().preview(path, cat, {}, 3, 0);
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            for (std::size_t i = 0; i < p[k].first.size(); ++i)
+                QCOMPARE(p[k].first[i], data[k].values[i]);
+            if (!data[k].values.empty())
+                QCOMPARE(p[k].last.value_or(-1e300), data[k].values.back());
+        }
+    }
+    QVERIFY2(accepted > 40, "the mutations refuse nearly everything: the test checks little");
 }
 
 QTEST_GUILESS_MAIN(TestDelimitedTextReader)

@@ -720,7 +720,8 @@ bool leadingNumber(std::string_view value, double &number, std::string &unit)
            value[i] != '+' && value[i] != '.')
         ++i;
     std::size_t j = i;
-    while (j < value.size() && (std::strchr("0123456789+-.,eE", value[j]) != nullptr))
+    while (j < value.size() && value[j] != '\0' &&
+           std::strchr("0123456789+-.,eE", value[j]) != nullptr)
         ++j;
     std::string_view num = value.substr(i, j - i);
     // Several values ("1e-4; 1e-4" from a LabVIEW Delta_X row): the first.
@@ -1245,10 +1246,14 @@ template <bool Blanks, bool Comma> class RowParser
 public:
     RowParser(std::string_view text, const DelimitedLayout &layout, const std::vector<bool> &wanted,
               const std::string &file)
-        : m_end(text.data() + text.size()), m_layout(layout), m_wanted(wanted), m_file(file),
+        : m_end(text.data() + text.size()), m_layout(layout), m_file(file),
           m_delim(layout.delimiter), m_columns(layout.columns.size()), m_first(m_columns),
-          m_firstSet(m_columns, false)
-    {}
+          m_firstSet(m_columns, false), m_kinds(m_columns, Kind::Skip)
+    {
+        for (std::size_t c = 0; c < m_columns; ++c)
+            if (c < wanted.size() && wanted[c] && !layout.columns[c].ignored)
+                m_kinds[c] = layout.columns[c].dateTime ? Kind::DateTime : Kind::Number;
+    }
 
     /// The date-time cells of the first row, to which date-time values are relative.
     void setFirstTimes(const std::vector<DateTimeCell> &first)
@@ -1281,10 +1286,10 @@ public:
                         unexpected(c, p);
                 }
             }
-            const DelimitedColumn &col = m_layout.columns[c];
-            if (!m_wanted[c] || col.ignored) {
-                p = skipField(p);
-            } else if (col.dateTime) {
+            const Kind kind = m_kinds[c];
+            if (kind == Kind::Skip) {
+                p = skipField(p, c);
+            } else if (kind == Kind::DateTime) {
                 double v = 0.0;
                 p = dateCell(p, c, v);
                 sink(c, v);
@@ -1335,14 +1340,17 @@ private:
         }
     }
 
-    const char *skipQuoted(const char *p) const
+    /// Past a quoted field. A line break inside quotes is refused: rows are lines (the fast row
+    /// count and the line numbers of messages rely on it).
+    const char *skipQuoted(const char *p, std::size_t c) const
     {
         ++p;
         while (true) {
-            const void *q = std::memchr(p, '"', static_cast<std::size_t>(m_end - p));
-            if (!q)
-                fail(0, {}, "unterminated quoted field (a '\"' without its closing '\"')");
-            p = static_cast<const char *>(q) + 1;
+            while (p < m_end && *p != '"' && *p != '\n')
+                ++p;
+            if (p >= m_end || *p == '\n')
+                unterminatedQuote(c);
+            ++p;
             if (p < m_end && *p == '"') {
                 ++p;
                 continue;
@@ -1351,11 +1359,18 @@ private:
         }
     }
 
-    const char *skipField(const char *p) const
+    [[noreturn]] void unterminatedQuote(std::size_t c) const
+    {
+        fail(static_cast<std::int64_t>(c + 1), m_layout.columns[c].id,
+             "unterminated quoted field: a '\"' without its closing '\"' on the same line (line "
+             "breaks inside quotes are not supported)");
+    }
+
+    const char *skipField(const char *p, std::size_t c) const
     {
         p = skipBlanks(p);
         if (p < m_end && *p == '"')
-            p = skipQuoted(p);
+            p = skipQuoted(p, c);
         while (!atFieldEnd(p))
             ++p;
         if constexpr (!Blanks)
@@ -1379,9 +1394,8 @@ private:
         const char *q = p + 1;
         len = 0;
         while (true) {
-            if (q >= m_end)
-                fail(static_cast<std::int64_t>(c + 1), m_layout.columns[c].id,
-                     "unterminated quoted field (a '\"' without its closing '\"')");
+            if (q >= m_end || *q == '\n')
+                unterminatedQuote(c);
             if (*q == '"') {
                 if (q + 1 < m_end && q[1] == '"') {
                     q += 2;
@@ -1480,7 +1494,7 @@ private:
         std::string content;
         const char *q = p;
         if (p < m_end && *p == '"') {
-            q = skipQuoted(p);
+            q = skipQuoted(p, c);
             content = unquoted(std::string_view(p, static_cast<std::size_t>(q - p)));
             text = content;
         } else {
@@ -1595,7 +1609,6 @@ private:
 
     const char *m_end;
     const DelimitedLayout &m_layout;
-    const std::vector<bool> &m_wanted;
     const std::string &m_file;
     const char m_delim;
     const std::size_t m_columns;
@@ -1603,6 +1616,8 @@ private:
     const char *m_cellStart = nullptr;
     std::vector<DateTimeCell> m_first;
     std::vector<bool> m_firstSet;
+    enum class Kind : unsigned char { Skip, Number, DateTime };
+    std::vector<Kind> m_kinds; ///< per column, from `wanted` and the layout
 };
 
 template <bool Blanks, bool Comma>
