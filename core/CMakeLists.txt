@@ -38,6 +38,7 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/Uff58Reader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
