@@ -20,3 +20,8 @@ target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmar
 # --- campaign: demo generation and whole demo campaign analysis --------------------------------
 add_executable(bench_campaign bench_campaign.cpp)
 target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- io: UFF 58 / 58b read throughput (58b >= 300 MB/s), ASCII parse and listing
+add_executable(bench_uff58 bench_uff58.cpp)
+target_include_directories(bench_uff58 PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_uff58 PRIVATE torsion::core benchmark::benchmark torsion::options)
