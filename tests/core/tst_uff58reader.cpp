@@ -16,6 +16,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,8 @@ private slots:
     void listingDoesNotParseData();
     void readsRequestedIdsInOrder();
     void previewFirstLastMean();
+    void fixedColumnsAndLatin1Labels();
+    void mutatedFilesAreReadOrRefused();
     void sniff_data();
     void sniff();
     void malformed_data();
@@ -534,6 +537,95 @@ void TestUff58Reader::previewFirstLastMean()
     compareAll(part[1].first, {a.values[0], a.values[1], a.values[2]}, 0.0);
     QVERIFY(!part[1].mean);
     TORSION_COMPARE_NEAR(*part[1].last, a.values.back(), 0.0, 0.0);
+}
+
+void TestUff58Reader::fixedColumnsAndLatin1Labels()
+{
+    // Record 6 with an entity name holding a blank (read by its columns), records 8-11 written
+    // without column alignment (read by blanks), a Latin-1 degree sign in the units label.
+    uff::Function58 f = timeFunction("NONE", exactValues(3));
+    f.responseEntity = "RING 2";
+    f.responseNode = 7;
+    f.responseDirection = 4;
+    f.ordinateAxis = {8, 0, 0, 0, "Angle", "\xB0"};
+    std::string text = uff::dataset58(f);
+    const std::string r9 = uff::axisRecord(f.ordinateAxis);
+    text.replace(text.find(r9), r9.size(), "8 0 0 0 Angle \xB0");
+    const std::string r8 = uff::axisRecord(f.abscissaAxis);
+    text.replace(text.find(r8), r8.size(), "17 0 0 0 Time ms");
+    FileMaker files;
+    const QString path = files.write("cols.uff", text);
+    const ChannelCatalogue cat = reader().listChannels(path, {});
+    QCOMPARE(QString::fromStdString(cat.channels[0].name), QStringLiteral("RING 2 7 +RX"));
+    QCOMPARE(QString::fromStdString(cat.channels[0].unit), QString::fromUtf8("\u00B0"));
+    QVERIFY(cat.channels[0].guess == QuantityGuess::AngularDisplacement);
+    TORSION_COMPARE_NEAR(*cat.channels[0].dt_s, 1e-6, 0.0, 1e-12); // 1e-3 ms
+}
+
+void TestUff58Reader::mutatedFilesAreReadOrRefused()
+{
+    // Random byte flips, insertions, deletions and truncations of valid files of every kind:
+    // each is read (sizes as listed, finite values) or refused with InputError, nothing else.
+    std::vector<std::string> seeds;
+    for (int k = 0; k < 6; ++k) {
+        uff::Function58 f = timeFunction("casing", denseValues(9));
+        f.encoding = k % 2 ? uff::Encoding::Binary : uff::Encoding::Ascii;
+        f.precision = k % 3 ? uff::Precision::Double : uff::Precision::Single;
+        f.byteOrder = k >= 3 ? uff::ByteOrder::Big : uff::ByteOrder::Little;
+        f.even = k != 2 && k != 5;
+        if (!f.even)
+            f.abscissa = unevenAbscissa(9);
+        seeds.push_back(uff::dataset151("m", "d", "p") + uff::dataset58(f) +
+                        uff::dataset58(timeFunction("ring", exactValues(4))));
+    }
+    static const std::string_view tokens[] = {"    -1\n", "\n",  "\r\n", " ",    "-",    "E",
+                                              "D",        "58b", "9",    "NONE", "\xb0", "1e400"};
+    std::mt19937_64 rng(58);
+    FileMaker files;
+    int accepted = 0;
+    for (int i = 0; i < 3000; ++i) {
+        std::string text = seeds[static_cast<std::size_t>(i) % seeds.size()];
+        const int edits = 1 + static_cast<int>(rng() % 3);
+        for (int e = 0; e < edits && !text.empty(); ++e) {
+            const std::size_t at = rng() % text.size();
+            switch (rng() % 4) {
+            case 0:
+                text[at] = static_cast<char>(rng() & 0xFF);
+                break;
+            case 1:
+                text.insert(at, tokens[rng() % std::size(tokens)]);
+                break;
+            case 2:
+                text.erase(at, 1 + rng() % 8);
+                break;
+            default:
+                text.resize(at);
+                break;
+            }
+        }
+        const QString path = files.write(QStringLiteral("m%1.uff").arg(i % 8), text);
+        try {
+            const ChannelCatalogue cat = reader().listChannels(path, {});
+            for (const SourceChannel &c : cat.channels) {
+                std::vector<ChannelData> d;
+                try {
+                    d = reader().read(path, std::vector<std::string>{c.id}, {});
+                } catch (const InputError &) {
+                    continue;
+                }
+                QCOMPARE(d.size(), std::size_t(1));
+                QCOMPARE(std::int64_t(d[0].values.size()), c.samples);
+                for (double v : d[0].values)
+                    QVERIFY(std::isfinite(v));
+                for (double x : d[0].abscissa_s)
+                    QVERIFY(std::isfinite(x));
+                ++accepted;
+            }
+        } catch (const InputError &e) {
+            QVERIFY2(QString(e.what()).contains(path), e.what());
+        }
+    }
+    QVERIFY(accepted > 100); // the mutations leave many files readable: the test has teeth
 }
 
 void TestUff58Reader::sniff_data()
