@@ -160,9 +160,7 @@ const char *scanNumber(const char *p, const char *end, double &value, bool &outO
     const char *mantEnd = q;
     const char *expSign = nullptr; // sign or first digit of the exponent
     const char *expEnd = nullptr;
-    bool letter = false;
     if (q < end && (*q == 'e' || *q == 'E' || *q == 'd' || *q == 'D')) {
-        letter = true;
         ++q;
         expSign = q;
         if (q < end && (*q == '+' || *q == '-'))
@@ -203,7 +201,6 @@ const char *scanNumber(const char *p, const char *end, double &value, bool &outO
         if (!put(expSign, expEnd))
             return nullptr;
     }
-    (void)letter;
     double v = 0.0;
     const auto r = std::from_chars(buf, buf + n, v);
     if (r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && !std::isfinite(v))) {
@@ -704,7 +701,7 @@ std::vector<Line> linesToDelimiter(const Source &src, LineReader &r, int dataset
                  "): missing end-of-dataset line '    -1' (end of file reached)");
 }
 
-std::size_t expectedBinaryBytes(const Function &f, bool narrowAbscissa)
+std::size_t binaryBytesPerSample(const Function &f, bool narrowAbscissa)
 {
     const std::size_t value = f.doublePrecision() ? 8 : 4;
     const std::size_t parts = f.complex() ? 2 : 1;
@@ -812,8 +809,8 @@ void readFunction(const Source &src, LineReader &r, const Line &header, bool bin
                      " after line " + std::to_string(f.dataLine - 1));
     // What record 7 implies; for double uneven data both abscissa widths are accepted.
     const auto count = static_cast<std::uint64_t>(f.count);
-    const std::size_t wide = expectedBinaryBytes(f, false);
-    const std::size_t narrow = expectedBinaryBytes(f, true);
+    const std::size_t wide = binaryBytesPerSample(f, false);
+    const std::size_t narrow = binaryBytesPerSample(f, true);
     const bool fitsWide = count <= declared / wide && count * wide == declared;
     const bool fitsNarrow =
         !f.even && f.doublePrecision() && count <= declared / narrow && count * narrow == declared;
@@ -1187,7 +1184,6 @@ void decode(const Source &src, const Function &f, ChannelData &out, std::int64_t
                 src.fail(f.dataLine, field,
                          field + ": value " + std::to_string(i + 1) + " of " +
                              std::to_string(f.count) + " is not a finite number");
-        (void)regionBytes;
     } else {
         const auto wanted = static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(per);
         const std::uint64_t declared =
