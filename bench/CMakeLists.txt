@@ -24,3 +24,7 @@ target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark 
 # --- io: delimited-text reader vs run CSV v1, listChannels of a 1 GB export
 add_executable(bench_delimited bench_delimited.cpp)
 target_link_libraries(bench_delimited PRIVATE torsion::core benchmark::benchmark torsion::options)
+# --- io: UFF 58 / 58b read throughput (58b >= 300 MB/s), ASCII parse and listing
+add_executable(bench_uff58 bench_uff58.cpp)
+target_include_directories(bench_uff58 PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_uff58 PRIVATE torsion::core benchmark::benchmark torsion::options)

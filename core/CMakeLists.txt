@@ -43,6 +43,7 @@ target_sources(torsion_core PRIVATE
     src/io/readers/DelimitedText.h
     src/io/readers/DelimitedText.cpp
     src/io/readers/DelimitedTextReader.cpp
+    src/io/readers/Uff58Reader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

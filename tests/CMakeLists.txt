@@ -38,6 +38,7 @@ torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cp
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
 torsion_add_test(tst_units SOURCES core/tst_units.cpp LIBS torsion::core)
 torsion_add_test(tst_runimport SOURCES core/tst_runimport.cpp LIBS torsion::core)
+torsion_add_test(tst_uff58reader SOURCES core/tst_uff58reader.cpp common/Uff58TestWriter.h LIBS torsion::core)
 torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 
 # --- signal -----------------------------------------------------------------------------------
