@@ -79,6 +79,7 @@ foreach(_t tst_safesave tst_documentautosave)
 endforeach()
 torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
 torsion_add_test(tst_readerproperties SOURCES core/tst_readerproperties.cpp LIBS torsion::core)
+torsion_add_test(tst_tdmsreader SOURCES core/tst_tdmsreader.cpp common/TdmsTestWriter.h LIBS torsion::core)
 
 # --- cli --------------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
