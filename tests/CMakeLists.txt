@@ -80,6 +80,9 @@ endforeach()
 torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
 torsion_add_test(tst_readerproperties SOURCES core/tst_readerproperties.cpp LIBS torsion::core)
 torsion_add_test(tst_tdmsreader SOURCES core/tst_tdmsreader.cpp common/TdmsTestWriter.h LIBS torsion::core)
+# writes the committed hostile TDMS files (tests/data/bad/tdms_*.tdms); not a test
+add_executable(make_tdms_inputs data/tools/make_tdms_inputs.cpp)
+target_link_libraries(make_tdms_inputs PRIVATE Qt6::Core torsion_testsupport torsion::options)
 
 # --- cli --------------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)
