@@ -20,3 +20,8 @@ target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmar
 # --- campaign: demo generation and whole demo campaign analysis --------------------------------
 add_executable(bench_campaign bench_campaign.cpp)
 target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- io: NI TDMS listing of a 1 GiB file, contiguous and interleaved read throughput ---------
+add_executable(bench_tdms bench_tdms.cpp)
+target_include_directories(bench_tdms PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_tdms PRIVATE torsion::core Qt6::Core benchmark::benchmark torsion::options)

@@ -1,7 +1,8 @@
 // Writes the hostile TDMS inputs of tests/data/bad/ (manifest expected-tdms.json) with the test
 // writer tests/common/TdmsTestWriter.h. Run once; the small outputs are committed:
 //   cmake --build build/dev --target make_tdms_inputs
-//   ./build/dev/tests/make_tdms_inputs tests/data/bad
+//   ./build/dev/tests/make_tdms_inputs tests/data/bad fuzz/corpus/tdms
+// The optional second directory receives valid seed files of the fuzz target fuzz_tdms.
 #include <TdmsTestWriter.h>
 
 #include <cstdio>
@@ -38,12 +39,83 @@ bool write(const char *dir, const char *name, const std::vector<std::uint8_t> &b
     return true;
 }
 
+/// Valid files exercising each feature: the fuzzer's starting points.
+bool writeSeeds(const char *dir)
+{
+    bool ok = true;
+    ok &= write(dir, "reuse.tdms", tw::fileBytes({first(), more(3, 4), more(5, 6)}));
+    {
+        tw::Segment s;
+        s.toc = tw::MetaData | tw::NewObjList | tw::RawData | tw::Interleaved | tw::BigEndian;
+        s.objects = {tw::noData(tw::path({})), tw::plain(tw::path({"g", "a"}), tw::I16, 2),
+                     tw::plain(tw::path({"g", "b"}), tw::F32, 2,
+                               {tw::Property::f64("wf_increment", 0.001),
+                                tw::Property::str("unit_string", "rpm")})};
+        s.raw = tw::Bytes(true)
+                    .put(std::int16_t{1})
+                    .put(1.5f)
+                    .put(std::int16_t{2})
+                    .put(2.5f)
+                    .put(std::int16_t{3})
+                    .put(3.5f)
+                    .put(std::int16_t{4})
+                    .put(4.5f)
+                    .data();
+        ok &= write(dir, "interleaved_be.tdms", tw::fileBytes({s}));
+    }
+    {
+        tw::Segment s;
+        s.objects = {tw::noData(tw::path({}), {tw::Property::time("start", {3786912000, 1})}),
+                     tw::plain(tw::path({"g", "t"}), tw::Time, 2),
+                     tw::plain(tw::path({"g", "n"}), tw::String, 1)};
+        s.objects[2].stringBytes = 7;
+        s.raw = tw::Bytes()
+                    .time({3786912000, 0})
+                    .time({3786912001, 5})
+                    .put(std::uint32_t{3})
+                    .put(std::uint8_t{'a'})
+                    .put(std::uint8_t{'b'})
+                    .put(std::uint8_t{'c'})
+                    .data();
+        ok &= write(dir, "timestamp_string.tdms", tw::fileBytes({s}));
+    }
+    {
+        tw::Object lin;
+        lin.path = tw::path({"dev", "lin"});
+        lin.index = tw::Object::Index::Daqmx;
+        lin.count = 2;
+        lin.scalers = {{tw::DI16, 0, 0, 0, 0}};
+        lin.widths = {4};
+        lin.properties = {tw::Property::u32("NI_Number_Of_Scales", 2),
+                          tw::Property::str("NI_Scale[1]_Scale_Type", "Linear"),
+                          tw::Property::f64("NI_Scale[1]_Linear_Slope", 0.5),
+                          tw::Property::f64("NI_Scale[1]_Linear_Y_Intercept", 1.0),
+                          tw::Property::u32("NI_Scale[1]_Linear_Input_Source", 0)};
+        tw::Object dig = lin;
+        dig.path = tw::path({"dev", "line3"});
+        dig.index = tw::Object::Index::DaqmxDigital;
+        dig.scalers = {{tw::DU8, 0, 19, 0, 0}};
+        dig.properties = {};
+        tw::Segment s;
+        s.toc = tw::MetaData | tw::NewObjList | tw::RawData | tw::DaqmxRawData;
+        s.objects = {tw::noData(tw::path({})), lin, dig};
+        s.raw = tw::Bytes()
+                    .put(std::int16_t{10})
+                    .put(std::uint16_t{0x0800})
+                    .put(std::int16_t{-10})
+                    .put(std::uint16_t{0})
+                    .data();
+        ok &= write(dir, "daqmx.tdms", tw::fileBytes({s}));
+    }
+    return ok;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: make_tdms_inputs <tests/data/bad>\n");
+    if (argc != 2 && argc != 3) {
+        std::fprintf(stderr, "usage: make_tdms_inputs <tests/data/bad> [<fuzz seed dir>]\n");
         return 2;
     }
     const char *dir = argv[1];
@@ -96,5 +168,7 @@ int main(int argc, char **argv)
                                    tw::Property::str("NI_Scale[0]_Scale_Type", "Thermocouple")};
         ok &= write(dir, "tdms_unsupported_scale.tdms", tw::fileBytes({s}));
     }
+    if (argc == 3)
+        ok &= writeSeeds(argv[2]);
     return ok ? 0 : 1;
 }

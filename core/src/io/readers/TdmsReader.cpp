@@ -670,18 +670,23 @@ private:
         if (n > c.remaining() / 12)
             c.fail("absurd object count " + std::to_string(n) + " (only " +
                    std::to_string(c.remaining()) + " metadata bytes left)");
-        if (newList)
+        if (newList) {
             m_list.clear();
+            std::fill(m_listPos.begin(), m_listPos.end(), -1);
+        }
         for (std::uint32_t k = 0; k < n; ++k) {
             const std::int64_t at = c.position();
             const std::string path = c.str("an object path");
             const std::size_t oi = objectFor(path, c, at);
-            auto entry = std::find_if(m_list.begin(), m_list.end(),
-                                      [&](const ListEntry &e) { return e.object == oi; });
-            if (entry == m_list.end()) {
+            // Position in the object list by object (files with hundreds of channels and
+            // thousands of segments must not search the list per object).
+            if (m_listPos.size() <= oi)
+                m_listPos.resize(oi + 1, -1);
+            if (m_listPos[oi] < 0) {
                 m_list.push_back({oi, false, {}});
-                entry = m_list.end() - 1;
+                m_listPos[oi] = static_cast<std::ptrdiff_t>(m_list.size()) - 1;
             }
+            ListEntry *entry = &m_list[static_cast<std::size_t>(m_listPos[oi])];
             const std::int64_t indexAt = c.position();
             const std::uint32_t header = c.u32("the raw data index");
             Object &o = m_layout.objects[oi];
@@ -1013,6 +1018,7 @@ private:
     Layout m_layout;
     std::unordered_map<std::string, std::size_t> m_byPath;
     std::vector<ListEntry> m_list;
+    std::vector<std::ptrdiff_t> m_listPos; ///< object index -> position in m_list, -1 if absent
     std::uint32_t m_toc = 0;
     bool m_bigEndian = false;
 };
@@ -1495,6 +1501,15 @@ public:
     }
 
 private:
+    static bool digitalOnly(const Object &o)
+    {
+        for (const Stream &s : o.streams)
+            for (const Run &r : s.runs)
+                if (r.bit < 0)
+                    return false;
+        return true;
+    }
+
     static std::int64_t bytesOf(const Object &o)
     {
         std::int64_t bytes = 0;
@@ -1578,7 +1593,7 @@ private:
         const std::vector<Scale> chain = scaleChain(o, problem);
         if (!problem.empty())
             warnings.push_back("channel '" + o.path + "': " + problem + "; reading it will fail");
-        else if (o.daqmx && chain.empty())
+        else if (o.daqmx && chain.empty() && !digitalOnly(o))
             warnings.push_back("channel '" + o.path +
                                "': DAQmx raw data without NI_Scale properties: values are the "
                                "raw integer codes");
