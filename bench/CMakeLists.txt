@@ -28,3 +28,7 @@ target_link_libraries(bench_delimited PRIVATE torsion::core benchmark::benchmark
 add_executable(bench_uff58 bench_uff58.cpp)
 target_include_directories(bench_uff58 PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
 target_link_libraries(bench_uff58 PRIVATE torsion::core benchmark::benchmark torsion::options)
+# --- io: NI TDMS listing of a 1 GiB file, contiguous and interleaved read throughput ---------
+add_executable(bench_tdms bench_tdms.cpp)
+target_include_directories(bench_tdms PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_tdms PRIVATE torsion::core Qt6::Core benchmark::benchmark torsion::options)

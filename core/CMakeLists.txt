@@ -44,6 +44,7 @@ target_sources(torsion_core PRIVATE
     src/io/readers/DelimitedText.cpp
     src/io/readers/DelimitedTextReader.cpp
     src/io/readers/Uff58Reader.cpp
+    src/io/readers/TdmsReader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

@@ -122,6 +122,7 @@ ReaderRegistry::ReaderRegistry()
     m_readers.push_back(makeRunCsvReader());
     m_readers.push_back(makeDelimitedTextReader());
     m_readers.push_back(makeUff58Reader());
+    m_readers.push_back(makeTdmsReader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
