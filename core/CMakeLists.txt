@@ -38,6 +38,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/AudioReader.cpp
+    src/io/readers/Hdf5Reader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
@@ -132,5 +134,5 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE HDF5::HDF5 torsion::options)
+    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE PkgConfig::HDF5 torsion::options)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

@@ -36,6 +36,8 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
 torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
+torsion_add_test(tst_audioreader SOURCES core/tst_audioreader.cpp LIBS torsion::core)
+torsion_add_test(tst_hdf5reader SOURCES core/tst_hdf5reader.cpp LIBS torsion::core)
 
 # --- signal -----------------------------------------------------------------------------------
 torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)

@@ -121,6 +121,8 @@ ReaderRegistry::ReaderRegistry()
 {
     // Order matters only for ties in sniff(): the native format first.
     m_readers.push_back(makeRunCsvReader());
+    m_readers.push_back(makeAudioReader());
+    m_readers.push_back(makeHdf5Reader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
