@@ -20,3 +20,8 @@ target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmar
 # --- campaign: demo generation and whole demo campaign analysis --------------------------------
 add_executable(bench_campaign bench_campaign.cpp)
 target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- io: audio (libsndfile) and HDF5 read throughput, MB/s (target >= 300 MB/s) -----------------
+add_executable(bench_audiohdf5 bench_audiohdf5.cpp)
+target_link_libraries(bench_audiohdf5 PRIVATE torsion::core PkgConfig::HDF5 benchmark::benchmark
+    torsion::options)

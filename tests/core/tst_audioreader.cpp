@@ -260,7 +260,8 @@ void TestAudioReader::speakerPositions()
 void TestAudioReader::unknownChannelIsRefused()
 {
     const QString file = importFile("audio_pcm16_2ch.wav");
-    for (const std::string id : {"ch3", "ch0", "ch01", "casing", "ch", "ch99999999999999"}) {
+    for (const std::string id :
+         {"ch3", "ch0", "ch01", "casing", "ch", "ch9999999999", "ch99999999999999"}) {
         const std::vector<std::string> ids{id};
         try {
             (void)audio().read(file, ids, {});

@@ -442,9 +442,9 @@ public:
         } else {
             for (const std::string &id : ids) {
                 int c = -1;
-                if (id.size() > 2 && id.compare(0, 2, "ch") == 0 &&
-                    id.find_first_not_of("0123456789", 2) == std::string::npos && id.size() <= 12 &&
-                    id[2] != '0')
+                // "ch" and 1 to 9 digits without a leading zero (fits an int).
+                if (id.size() > 2 && id.size() <= 11 && id.compare(0, 2, "ch") == 0 &&
+                    id.find_first_not_of("0123456789", 2) == std::string::npos && id[2] != '0')
                     c = std::stoi(id.substr(2)) - 1;
                 if (c < 0 || c >= channels)
                     throw InputError({path.toStdString(), 0, 0, id},

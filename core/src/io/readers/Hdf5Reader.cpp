@@ -28,7 +28,8 @@
 // order); the declared size is checked against the file first (a deflate stream cannot expand
 // more than ~1032:1). Non-finite values are an InputError naming the dataset and the index.
 // libhdf5's own error printing is switched off around every call; its error stack becomes the
-// InputError message.
+// InputError message. Thread-safe: libhdf5 is called under its own lock (thread-safe build) or
+// under this reader's mutex.
 
 #include "../NumberText.h"
 
@@ -49,6 +50,7 @@
 #include <exception>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -94,20 +96,30 @@ private:
     Closer m_close = nullptr;
 };
 
-/// Switches libhdf5's automatic error printing off for this thread while alive, restores it.
-class ErrorPrintingOff
+/// Held around every use of libhdf5 by this reader: serialises the calls when the library was
+/// built without its own thread-safety (Debian's is thread-safe: H5_HAVE_THREADSAFE), and
+/// switches libhdf5's automatic error printing off for this thread, restoring it at the end.
+class LibraryCall
 {
 public:
-    ErrorPrintingOff()
+    LibraryCall()
     {
         H5Eget_auto2(H5E_DEFAULT, &m_func, &m_data);
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     }
-    ErrorPrintingOff(const ErrorPrintingOff &) = delete;
-    ErrorPrintingOff &operator=(const ErrorPrintingOff &) = delete;
-    ~ErrorPrintingOff() { H5Eset_auto2(H5E_DEFAULT, m_func, m_data); }
+    LibraryCall(const LibraryCall &) = delete;
+    LibraryCall &operator=(const LibraryCall &) = delete;
+    ~LibraryCall() { H5Eset_auto2(H5E_DEFAULT, m_func, m_data); }
 
 private:
+#ifndef H5_HAVE_THREADSAFE
+    static std::mutex &mutex()
+    {
+        static std::mutex m;
+        return m;
+    }
+    std::lock_guard<std::mutex> m_lock{mutex()};
+#endif
     H5E_auto2_t m_func = nullptr;
     void *m_data = nullptr;
 };
@@ -994,7 +1006,7 @@ public:
 
     ChannelCatalogue listChannels(const QString &path, const ReaderOptions &options) const override
     {
-        const ErrorPrintingOff quiet;
+        const LibraryCall call;
         Hdf5File file(path);
         return listFile(file, options).catalogue;
     }
@@ -1002,7 +1014,7 @@ public:
     std::vector<ChannelData> read(const QString &path, std::span<const std::string> ids,
                                   const ReaderOptions &options) const override
     {
-        const ErrorPrintingOff quiet;
+        const LibraryCall call;
         Hdf5File file(path);
         const Listing L = listFile(file, options);
         const ChannelCatalogue &cat = L.catalogue;
