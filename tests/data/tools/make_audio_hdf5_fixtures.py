@@ -137,6 +137,17 @@ def make_bad_audio():
     data = b"".join(struct.pack("<h", code16(i, 0)) for i in range(10)) + b"\x7f"
     with open(os.path.join(BAD, "audio_truncated.wav"), "wb") as f:
         f.write(riff_wav(pcm_fmt(1, 8000, 16), data, declared_data_size=2000))
+    # The same cut-short recording as AIFF (big-endian): COMM declares 1000 frames, SSND holds 10.
+    codes_be = b"".join(struct.pack(">h", code16(i, 0)) for i in range(10))
+    rate80 = struct.pack(">HQ", 16383 + 12, 8000 << (63 - 12))  # 8000 Hz as 80-bit extended
+    comm = b"COMM" + struct.pack(">IhIh", 18, 1, 1000, 16) + rate80
+    ssnd = b"SSND" + struct.pack(">III", 8 + 2000, 0, 0) + codes_be
+    with open(os.path.join(BAD, "audio_truncated.aiff"), "wb") as f:
+        f.write(b"FORM" + struct.pack(">I", 4 + len(comm) + 16 + 2000) + b"AIFF" + comm + ssnd)
+    # A FLAC stream cut in the middle of its frames (soundfile wrote it whole).
+    flac = open(os.path.join(IMPORT, "audio_pcm16_2ch.flac"), "rb").read()
+    with open(os.path.join(BAD, "audio_truncated.flac"), "wb") as f:
+        f.write(flac[:len(flac) // 2])
     # Not audio at all, named .wav.
     with open(os.path.join(BAD, "audio_text_named_wav.wav"), "wb") as f:
         f.write(b"time_s,casing_rad\n0,0.5\n0.001,0.25\n")

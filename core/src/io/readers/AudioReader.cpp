@@ -215,6 +215,57 @@ std::optional<std::uint64_t> declaredWaveDataBytes(const QString &path)
     return std::nullopt;
 }
 
+std::uint32_t be32(const unsigned char *p)
+{
+    return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 |
+           std::uint32_t(p[3]);
+}
+
+/// Sample frames an AIFF/AIFF-C 'COMM' chunk declares (numSampleFrames); nullopt if not found.
+std::optional<std::uint64_t> declaredAiffFrames(const QString &path)
+{
+    QFile file(path);
+    unsigned char form[12];
+    if (!file.open(QIODevice::ReadOnly) || file.read(reinterpret_cast<char *>(form), 12) != 12 ||
+        std::memcmp(form, "FORM", 4) != 0)
+        return std::nullopt;
+    qint64 pos = 12;
+    for (int chunk = 0; chunk < 256; ++chunk) {
+        unsigned char head[14];
+        if (!file.seek(pos) || file.read(reinterpret_cast<char *>(head), 14) < 8)
+            return std::nullopt;
+        const std::uint32_t size = be32(head + 4);
+        if (std::memcmp(head, "COMM", 4) == 0 && size >= 18)
+            return be32(head + 10);
+        pos += 8 + static_cast<qint64>(size) + (size & 1u);
+        if (pos > file.size())
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+/// Bytes the 'data' chunk of a Sony Wave64 file declares (its 64-bit size less the 24-byte
+/// chunk header); nullopt if not found.
+std::optional<std::uint64_t> declaredW64DataBytes(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::nullopt;
+    qint64 pos = 40; // riff GUID, 64-bit size, wave GUID
+    for (int chunk = 0; chunk < 256; ++chunk) {
+        unsigned char head[24];
+        if (!file.seek(pos) || file.read(reinterpret_cast<char *>(head), 24) != 24)
+            return std::nullopt;
+        const std::uint64_t size = le64(head + 16);
+        if (std::memcmp(head, "data", 4) == 0)
+            return size >= 24 ? size - 24 : 0;
+        if (size < 24 || size > static_cast<std::uint64_t>(file.size()))
+            return std::nullopt;
+        pos += static_cast<qint64>((size + 7) & ~std::uint64_t(7));
+    }
+    return std::nullopt;
+}
+
 /// An audio file opened by libsndfile, checked for what the reader relies on.
 struct AudioFile
 {
@@ -271,26 +322,39 @@ AudioFile openAudio(const QString &path)
     else
         sf_command(a.handle.get(), SFC_SET_NORM_DOUBLE, nullptr, SF_FALSE);
 
-    // libsndfile silently shortens a data chunk that runs past the end of the file.
+    // libsndfile silently shortens a data chunk that runs past the end of the file (a recording
+    // cut short): compare with what the header declares, for the PCM/float layouts recorders
+    // write (a compressed stream that ends early fails in read() instead).
     const int bits = bitsPerSample(a.subtype);
-    if ((a.major == SF_FORMAT_WAV || a.major == SF_FORMAT_WAVEX || a.major == SF_FORMAT_RF64) &&
-        bits % 8 == 0 && bits > 0 && a.subtype != SF_FORMAT_ULAW && a.subtype != SF_FORMAT_ALAW) {
-        const std::uint64_t block = static_cast<std::uint64_t>(a.info.channels) * (bits / 8);
-        if (const auto declared = declaredWaveDataBytes(path)) {
-            const std::uint64_t declaredFrames = *declared / block;
-            const auto present = static_cast<std::uint64_t>(a.info.frames);
-            if (*declared == 0 || *declared == 0xFFFFFFFFu)
-                a.warnings.push_back("the data chunk size was never written (" +
-                                     std::to_string(*declared) +
-                                     " bytes declared, an unfinished recording): read the " +
-                                     std::to_string(present) + " complete frames present");
-            else if (declaredFrames > present)
-                a.warnings.push_back("truncated data chunk: " + std::to_string(*declared) +
-                                     " bytes (" + std::to_string(declaredFrames) +
-                                     " frames) declared, the file ends after " +
-                                     std::to_string(present) + " complete frames; read those");
-        }
-    }
+    const bool plain = bits % 8 == 0 && bits > 0 && a.subtype != SF_FORMAT_ULAW &&
+                       a.subtype != SF_FORMAT_ALAW && a.subtype != SF_FORMAT_DPCM_8 &&
+                       a.subtype != SF_FORMAT_DPCM_16 && a.subtype != SF_FORMAT_DWVW_16 &&
+                       a.subtype != SF_FORMAT_DWVW_24 &&
+                       (a.subtype & 0xFFF0) != (SF_FORMAT_ALAC_16 & 0xFFF0);
+    const std::uint64_t block = static_cast<std::uint64_t>(a.info.channels) * (bits / 8);
+    std::optional<std::uint64_t> declaredBytes;
+    std::optional<std::uint64_t> declaredFrames;
+    if (plain &&
+        (a.major == SF_FORMAT_WAV || a.major == SF_FORMAT_WAVEX || a.major == SF_FORMAT_RF64))
+        declaredBytes = declaredWaveDataBytes(path);
+    else if (plain && a.major == SF_FORMAT_W64)
+        declaredBytes = declaredW64DataBytes(path);
+    else if (plain && a.major == SF_FORMAT_AIFF)
+        declaredFrames = declaredAiffFrames(path);
+    if (declaredBytes)
+        declaredFrames = *declaredBytes / block;
+    const auto present = static_cast<std::uint64_t>(a.info.frames);
+    if (declaredBytes && (*declaredBytes == 0 || *declaredBytes == 0xFFFFFFFFu) && present > 0)
+        a.warnings.push_back("the data chunk size was never written (" +
+                             std::to_string(*declaredBytes) +
+                             " bytes declared, an unfinished recording): read the " +
+                             std::to_string(present) + " complete frames present");
+    else if (declaredFrames && *declaredFrames > present)
+        a.warnings.push_back(
+            "truncated data chunk: " +
+            (declaredBytes ? std::to_string(*declaredBytes) + " bytes (" : std::string("(")) +
+            std::to_string(*declaredFrames) + " frames) declared, the file ends after " +
+            std::to_string(present) + " complete frames; read those");
     return a;
 }
 
