@@ -45,6 +45,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/DelimitedTextReader.cpp
     src/io/readers/Uff58Reader.cpp
     src/io/readers/TdmsReader.cpp
+    src/io/readers/AudioReader.cpp
+    src/io/readers/Hdf5Reader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

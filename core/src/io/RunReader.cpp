@@ -123,6 +123,8 @@ ReaderRegistry::ReaderRegistry()
     m_readers.push_back(makeDelimitedTextReader());
     m_readers.push_back(makeUff58Reader());
     m_readers.push_back(makeTdmsReader());
+    m_readers.push_back(makeAudioReader());
+    m_readers.push_back(makeHdf5Reader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
