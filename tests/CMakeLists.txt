@@ -39,6 +39,8 @@ torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgCo
 torsion_add_test(tst_units SOURCES core/tst_units.cpp LIBS torsion::core)
 torsion_add_test(tst_runimport SOURCES core/tst_runimport.cpp LIBS torsion::core)
 torsion_add_test(tst_uff58reader SOURCES core/tst_uff58reader.cpp common/Uff58TestWriter.h LIBS torsion::core)
+torsion_add_test(tst_importendtoend SOURCES core/tst_importendtoend.cpp common/TdmsTestWriter.h
+    common/Uff58TestWriter.h LIBS torsion::core)
 torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
 torsion_add_test(tst_audioreader SOURCES core/tst_audioreader.cpp LIBS torsion::core)
 torsion_add_test(tst_hdf5reader SOURCES core/tst_hdf5reader.cpp LIBS torsion::core)
