@@ -22,6 +22,8 @@ target_sources(torsion_core PRIVATE
     src/io/Run.cpp
     src/io/RunCsv.cpp
     src/io/RunFile.cpp
+    src/io/MatSupport.h
+    src/io/MatSupport.cpp
     src/io/RunMat.cpp
     include/torsion/core/io/SourceChannels.h
     include/torsion/core/io/RunReader.h
@@ -38,6 +40,7 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/MatReader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

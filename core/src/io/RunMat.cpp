@@ -1,6 +1,7 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunMat.h>
 
+#include "MatSupport.h"
 #include "NumberText.h"
 
 #include <QDir>
@@ -25,323 +26,36 @@ namespace torsion::core {
 
 namespace {
 
-// matio reports problems through a global log function (stderr by default). Route it into a
-// per-thread buffer so that a failed read can say what matio saw, and nothing is printed.
-thread_local std::string t_matioMessage;
-
-void matioLog(int /*level*/, char *message)
-{
-    if (message)
-        t_matioMessage = message;
-}
-
-void installMatioLog()
-{
-    static std::once_flag once;
-    std::call_once(once, [] { Mat_LogInitFunc("torsionbench", &matioLog); });
-}
-
-std::string matioDetail()
-{
-    return t_matioMessage.empty() ? std::string() : " (libmatio: " + t_matioMessage + ")";
-}
-
-struct MatCloser
-{
-    void operator()(mat_t *m) const { Mat_Close(m); }
-};
-struct VarFreer
-{
-    void operator()(matvar_t *v) const { Mat_VarFree(v); }
-};
-using MatPtr = std::unique_ptr<mat_t, MatCloser>;
-using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
-
 bool endsWith(std::string_view s, std::string_view suffix)
 {
     return s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
 }
 
-std::string className(matio_classes c)
-{
-    switch (c) {
-    case MAT_C_EMPTY:
-        return "empty";
-    case MAT_C_CELL:
-        return "cell";
-    case MAT_C_STRUCT:
-        return "struct";
-    case MAT_C_OBJECT:
-        return "object";
-    case MAT_C_CHAR:
-        return "char";
-    case MAT_C_SPARSE:
-        return "sparse";
-    case MAT_C_DOUBLE:
-        return "double";
-    case MAT_C_SINGLE:
-        return "single";
-    case MAT_C_INT8:
-        return "int8";
-    case MAT_C_UINT8:
-        return "uint8";
-    case MAT_C_INT16:
-        return "int16";
-    case MAT_C_UINT16:
-        return "uint16";
-    case MAT_C_INT32:
-        return "int32";
-    case MAT_C_UINT32:
-        return "uint32";
-    case MAT_C_INT64:
-        return "int64";
-    case MAT_C_UINT64:
-        return "uint64";
-    case MAT_C_FUNCTION:
-        return "function handle";
-    case MAT_C_OPAQUE:
-        return "opaque";
-    }
-    return "unknown";
-}
+using detail::matioDetail;
+using detail::MatPtr;
+using detail::VarPtr;
 
-std::string sizeText(const matvar_t &v)
-{
-    if (v.rank <= 0 || !v.dims)
-        return "?";
-    std::string s;
-    for (int i = 0; i < v.rank; ++i) {
-        if (i > 0)
-            s.push_back('x');
-        s.append(std::to_string(v.dims[i]));
-    }
-    return s;
-}
-
-/// Number of elements, or false on overflow / missing dims.
-bool elementCount(const matvar_t &v, std::size_t &n)
-{
-    if (v.rank <= 0 || !v.dims)
-        return false;
-    n = 1;
-    for (int i = 0; i < v.rank; ++i) {
-        if (v.dims[i] != 0 && n > SIZE_MAX / v.dims[i])
-            return false;
-        n *= v.dims[i];
-    }
-    return true;
-}
-
-std::size_t classElementSize(matio_classes c)
-{
-    switch (c) {
-    case MAT_C_DOUBLE:
-    case MAT_C_INT64:
-    case MAT_C_UINT64:
-        return 8;
-    case MAT_C_SINGLE:
-    case MAT_C_INT32:
-    case MAT_C_UINT32:
-        return 4;
-    case MAT_C_INT16:
-    case MAT_C_UINT16:
-        return 2;
-    case MAT_C_INT8:
-    case MAT_C_UINT8:
-        return 1;
-    default:
-        return 0;
-    }
-}
-
-template <typename T> void convertTo(const void *data, std::size_t n, std::vector<double> &out)
-{
-    const auto *p = static_cast<const T *>(data);
-    out.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        T x;
-        std::memcpy(&x, p + i, sizeof(T)); // data may be unaligned in a corrupt file
-        out[i] = static_cast<double>(x);
-    }
-}
-
-std::uint32_t readU32(const uchar *p, bool swap)
-{
-    std::uint32_t v = 0;
-    std::memcpy(&v, p, 4);
-    if (swap)
-        v = ((v & 0xFFu) << 24) | ((v & 0xFF00u) << 8) | ((v >> 8) & 0xFF00u) | (v >> 24);
-    return v;
-}
-
-constexpr std::uint32_t kMiMatrix = 14;
-constexpr std::uint32_t kMiCompressed = 15;
-
-std::string checkMat5Elements(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth,
-                              std::int64_t *classId, double *elementCount);
-
-/// Content of one miMATRIX element: its sub-elements must fit, and its dimensions must not claim
-/// more elements than the bytes that hold them (every class but sparse stores at least one byte
-/// per element).
-/// A declared element count for a message: whole digits while it fits, else "2.7e+21" (a
-/// product of header dimensions can exceed every integer type).
-std::string formatCount(double count)
-{
-    if (count < 9.0e15)
-        return std::to_string(static_cast<long long>(count));
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g", count);
-    return text;
-}
-
-std::string checkMat5Matrix(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth)
-{
-    if (begin == end)
-        return {}; // an empty placeholder matrix
-    std::int64_t cls = -1;
-    double count = -1.0;
-    std::string problem = checkMat5Elements(bytes, begin, end, swap, depth, &cls, &count);
-    constexpr std::int64_t sparse = 5, object = 3, function = 16, opaque = 17;
-    if (problem.empty() && cls != sparse && cls != object && cls != function && cls != opaque &&
-        count > static_cast<double>(end - begin))
-        problem = "an array claims " + formatCount(count) + " elements in " +
-                  std::to_string(end - begin) + " bytes";
-    return problem;
-}
-
-/// Walks the data elements in [begin, end): every declared size must fit in its parent. At the
-/// first level of a matrix, `classId` and `elementCount` receive the array flags' class and the
-/// product of the dimensions.
-std::string checkMat5Elements(const uchar *bytes, qint64 begin, qint64 end, bool swap, int depth,
-                              std::int64_t *classId, double *elementCount)
-{
-    if (depth > 32)
-        return "data elements nested too deeply";
-    qint64 pos = begin;
-    int index = 0;
-    while (pos < end) {
-        ++index;
-        if (end - pos < 8) {
-            // Only zero padding may trail the last element.
-            for (qint64 k = pos; k < end; ++k)
-                if (bytes[k] != 0)
-                    return "truncated data element at byte " + std::to_string(pos);
-            return {};
-        }
-        const std::uint32_t tag = readU32(bytes + pos, swap);
-        qint64 dataStart = pos + 8;
-        qint64 nbytes = 0;
-        std::uint32_t type = tag;
-        if ((tag >> 16) != 0) { // small data element: type and size in one word, data in 4
-            type = tag & 0xFFFFu;
-            nbytes = tag >> 16;
-            dataStart = pos + 4;
-            if (nbytes > 4)
-                return "invalid small data element at byte " + std::to_string(pos);
-        } else {
-            nbytes = readU32(bytes + pos + 4, swap);
-        }
-        const qint64 dataEnd = dataStart + nbytes;
-        if (dataEnd > end)
-            return "data element at byte " + std::to_string(pos) + " declares " +
-                   std::to_string(nbytes) + " bytes but only " + std::to_string(end - dataStart) +
-                   " remain (truncated or corrupt file)";
-        if (classId && index == 1 && nbytes >= 4)
-            *classId = readU32(bytes + dataStart, swap) & 0xFFu;
-        if (elementCount && index == 2) {
-            double product = 1.0;
-            for (qint64 k = dataStart; k + 4 <= dataEnd; k += 4) {
-                const auto d = static_cast<std::int32_t>(readU32(bytes + k, swap));
-                if (d < 0)
-                    return "negative array dimension at byte " + std::to_string(k);
-                product *= d;
-            }
-            *elementCount = product;
-        }
-        if (type == kMiMatrix) {
-            std::string problem = checkMat5Matrix(bytes, dataStart, dataEnd, swap, depth + 1);
-            if (!problem.empty())
-                return problem;
-        }
-        // Elements are padded to 8 bytes, small ones to 4 + 4; compressed ones are not padded.
-        if ((tag >> 16) != 0)
-            pos += 8;
-        else
-            pos = type == kMiCompressed ? dataEnd : dataStart + ((nbytes + 7) / 8) * 8;
-    }
-    return {};
-}
-
-/// libmatio reads the data of a truncated uncompressed v5 file without reporting the short
-/// read (the missing tail comes back as whatever the buffer held), and a corrupt size field
-/// makes it allocate gigabytes. So walk the data elements of a v5 file first (recursively
-/// through uncompressed matrices) and refuse one whose declared size runs past its parent.
-/// Returns an empty string when the structure is sound, else what is wrong.
-std::string checkMat5Structure(QFile &file)
-{
-    const qint64 size = file.size();
-    if (size < 128)
-        return {};
-    uchar *map = file.map(0, size);
-    QByteArray copy;
-    const uchar *bytes = map;
-    if (!bytes) {
-        copy = file.readAll();
-        bytes = reinterpret_cast<const uchar *>(copy.constData());
-    }
-    std::string problem;
-    const bool v5 =
-        (bytes[126] == 'I' && bytes[127] == 'M' && bytes[124] == 0x00 && bytes[125] == 0x01) ||
-        (bytes[126] == 'M' && bytes[127] == 'I' && bytes[124] == 0x01 && bytes[125] == 0x00);
-    if (v5) {
-        const bool swap = bytes[126] == 'M'; // written on a big-endian machine
-        problem = checkMat5Elements(bytes, 128, size, swap, 0, nullptr, nullptr);
-    }
-    if (map)
-        file.unmap(map);
-    return problem;
-}
-
-class MatReader
+class RunMatLoader
 {
 public:
-    explicit MatReader(const QString &path) : m_path(path), m_source(path.toStdString()) {}
+    explicit RunMatLoader(const QString &path) : m_path(path), m_source(path.toStdString()) {}
 
     Run read()
     {
-        installMatioLog();
-        t_matioMessage.clear();
+        const MatPtr mat = detail::openMatChecked(m_path, m_source);
         const QFileInfo info(m_path);
-        if (!info.exists())
-            fail({}, "cannot open MAT file: no such file");
-        if (info.size() == 0)
-            fail({}, "empty file (expected a MATLAB .mat file)");
-        {
-            QFile file(m_path);
-            if (!file.open(QIODevice::ReadOnly))
-                fail({}, "cannot open MAT file: " + file.errorString().toStdString());
-            const std::string problem = checkMat5Structure(file);
-            if (!problem.empty())
-                fail({}, "corrupt MAT v5 file: " + problem);
-        }
-        checkHeader();
-        const QByteArray native = QFile::encodeName(m_path);
-        MatPtr mat(Mat_Open(native.constData(), MAT_ACC_RDONLY));
-        if (!mat)
-            fail({}, "not a readable MATLAB v5/v7.3 file (corrupt, truncated or another "
-                     "format)" +
-                         matioDetail());
 
         // First the directory (names and classes), then each variable we use in full.
         std::vector<std::string> names;
         while (true) {
-            t_matioMessage.clear();
+            detail::clearMatioMessage();
             VarPtr v(Mat_VarReadNextInfo(mat.get()));
             if (!v)
                 break;
             if (v->name) {
                 names.emplace_back(v->name);
-                checkDeclaredSize(*v, static_cast<std::uint64_t>(info.size()));
+                detail::checkMatDeclaredSize(*v, static_cast<std::uint64_t>(info.size()), m_source,
+                                             v->name);
             }
         }
         if (names.empty())
@@ -368,8 +82,9 @@ public:
                 continue;
             }
             std::size_t n = 0;
-            const bool scalar = elementCount(*v, n) && n == 1;
-            if (RunMetadata::isNumericKey(name) && scalar && classElementSize(v->class_type)) {
+            const bool scalar = detail::matElementCount(*v, n) && n == 1;
+            if (RunMetadata::isNumericKey(name) && scalar &&
+                detail::matClassElementSize(v->class_type)) {
                 run.metadata.set(name, detail::formatDouble(numeric(*v, name).front()));
                 continue;
             }
@@ -408,62 +123,9 @@ private:
         throw InputError({m_source, 0, 0, field}, message);
     }
 
-    /// A v5 / v7.3 file starts with a 128-byte header ending in the version (0x0100, 0x0200 for
-    /// v7.3) and the endian indicator "IM"/"MI". Anything else would make libmatio fall back to
-    /// guessing the headerless v4 format, whose name-length field in arbitrary bytes asks for up
-    /// to gigabytes of memory: refuse it here, with a message that says what was expected.
-    void checkHeader() const
-    {
-        QFile file(m_path);
-        if (!file.open(QIODevice::ReadOnly))
-            fail({}, "cannot open MAT file: " + file.errorString().toStdString());
-        const QByteArray h = file.read(128);
-        if (h.size() < 128)
-            fail({}, "not a readable MATLAB v5/v7.3 file: shorter than the 128-byte MAT header (" +
-                         std::to_string(h.size()) + " bytes)");
-        const auto byte = [&](int i) { return static_cast<unsigned char>(h[i]); };
-        const bool little = h[126] == 'I' && h[127] == 'M';
-        const bool big = h[126] == 'M' && h[127] == 'I';
-        const unsigned version = little ? unsigned(byte(124)) | unsigned(byte(125)) << 8
-                                        : unsigned(byte(125)) | unsigned(byte(124)) << 8;
-        if (!(little || big) || (version != 0x0100 && version != 0x0200))
-            fail({}, "not a readable MATLAB v5/v7.3 file: no MAT header (expected the version and "
-                     "'IM'/'MI' endian mark at bytes 125-128; MATLAB v4 files are not supported, "
-                     "save with -v7 or -v7.3)");
-    }
-
-    /// libmatio allocates a variable's data from its declared dimensions before reading it, so
-    /// a corrupt header of a few bytes could ask for terabytes. Data cannot be larger than the
-    /// file times the best zlib ratio (about 1032:1), so refuse anything beyond that up front.
-    void checkDeclaredSize(const matvar_t &v, std::uint64_t fileSize) const
-    {
-        std::size_t n = 0;
-        std::size_t elem = classElementSize(v.class_type);
-        if (v.class_type == MAT_C_CHAR)
-            elem = 1;
-        // Each cell / struct field element is a data element of at least an 8-byte tag; matio
-        // allocates and visits elements x fields of them before it finds the file too short.
-        if (v.class_type == MAT_C_CELL || v.class_type == MAT_C_STRUCT) {
-            elem = 8;
-            if (v.class_type == MAT_C_STRUCT)
-                elem *= std::max(1u, Mat_VarGetNumberOfFields(const_cast<matvar_t *>(&v)));
-        }
-        if (elem == 0)
-            return;
-        const std::string name = v.name;
-        if (!elementCount(v, n))
-            fail(name, "invalid dimensions (corrupt MAT file)");
-        constexpr std::uint64_t maxRatio = 1100;
-        const std::uint64_t limit = fileSize * maxRatio + (std::uint64_t{1} << 20);
-        if (n > limit / elem)
-            fail(name, "declares a " + sizeText(v) + " " + className(v.class_type) +
-                           " array, more data than a file of " + std::to_string(fileSize) +
-                           " bytes can hold (truncated or corrupt MAT file)");
-    }
-
     VarPtr readVariable(mat_t *mat, const std::string &name) const
     {
-        t_matioMessage.clear();
+        detail::clearMatioMessage();
         VarPtr v(Mat_VarRead(mat, name.c_str()));
         if (!v)
             fail(name, "cannot read variable (truncated or corrupt MAT file)" + matioDetail());
@@ -483,63 +145,33 @@ private:
             v.class_type == MAT_C_STRUCT || v.class_type == MAT_C_CHAR ||
             v.class_type == MAT_C_OBJECT || v.class_type == MAT_C_FUNCTION ||
             v.class_type == MAT_C_OPAQUE || v.class_type == MAT_C_EMPTY)
-            fail(name, "expected a real numeric vector, found a " + className(v.class_type) +
-                           " variable");
+            fail(name, "expected a real numeric vector, found a " +
+                           detail::matClassName(v.class_type) + " variable");
         if (v.isComplex)
             fail(name, "expected a real numeric vector, found complex data");
         if (v.isLogical)
             fail(name, "expected a real numeric vector, found logical data");
         std::size_t n = 0;
-        if (!elementCount(v, n))
+        if (!detail::matElementCount(v, n))
             fail(name, "invalid dimensions (corrupt MAT file)");
         if (n == 0)
-            fail(name, "expected a numeric vector, found an empty (" + sizeText(v) + ") array");
+            fail(name, "expected a numeric vector, found an empty (" + detail::matSizeText(v) +
+                           ") array");
         std::size_t nonSingleton = 0;
         for (int i = 0; i < v.rank; ++i)
             nonSingleton += v.dims[i] > 1 ? 1 : 0;
         if (nonSingleton > 1)
-            fail(name, "expected a vector (1xN or Nx1), found a " + sizeText(v) + " array");
-        const std::size_t elem = classElementSize(v.class_type);
+            fail(name,
+                 "expected a vector (1xN or Nx1), found a " + detail::matSizeText(v) + " array");
+        const std::size_t elem = detail::matClassElementSize(v.class_type);
         if (elem == 0)
-            fail(name, "unsupported class " + className(v.class_type));
+            fail(name, "unsupported class " + detail::matClassName(v.class_type));
         if (!v.data || v.nbytes < n * elem)
-            fail(name, "data missing or shorter than its " + sizeText(v) +
+            fail(name, "data missing or shorter than its " + detail::matSizeText(v) +
                            " size (truncated or corrupt MAT file)" + matioDetail());
         std::vector<double> out;
-        switch (v.class_type) {
-        case MAT_C_DOUBLE:
-            convertTo<double>(v.data, n, out);
-            break;
-        case MAT_C_SINGLE:
-            convertTo<float>(v.data, n, out);
-            break;
-        case MAT_C_INT8:
-            convertTo<std::int8_t>(v.data, n, out);
-            break;
-        case MAT_C_UINT8:
-            convertTo<std::uint8_t>(v.data, n, out);
-            break;
-        case MAT_C_INT16:
-            convertTo<std::int16_t>(v.data, n, out);
-            break;
-        case MAT_C_UINT16:
-            convertTo<std::uint16_t>(v.data, n, out);
-            break;
-        case MAT_C_INT32:
-            convertTo<std::int32_t>(v.data, n, out);
-            break;
-        case MAT_C_UINT32:
-            convertTo<std::uint32_t>(v.data, n, out);
-            break;
-        case MAT_C_INT64:
-            convertTo<std::int64_t>(v.data, n, out);
-            break;
-        case MAT_C_UINT64:
-            convertTo<std::uint64_t>(v.data, n, out);
-            break;
-        default:
-            fail(name, "unsupported class " + className(v.class_type));
-        }
+        if (!detail::matToDoubles(v.class_type, v.data, n, out))
+            fail(name, "unsupported class " + detail::matClassName(v.class_type));
         for (std::size_t i = 0; i < n; ++i)
             if (!std::isfinite(out[i]))
                 fail(name, "element " + std::to_string(i + 1) +
@@ -550,12 +182,12 @@ private:
     std::string charText(const matvar_t &v, const std::string &name) const
     {
         std::size_t n = 0;
-        if (!elementCount(v, n))
+        if (!detail::matElementCount(v, n))
             fail(name, "invalid dimensions (corrupt MAT file)");
         if (n == 0)
             return {};
         if (v.rank != 2 || v.dims[0] != 1)
-            fail(name, "expected a 1xN char row, found " + sizeText(v));
+            fail(name, "expected a 1xN char row, found " + detail::matSizeText(v));
         const std::size_t width = v.data_size > 0 ? static_cast<std::size_t>(v.data_size) : 1;
         if (!v.data || v.nbytes < n * width)
             fail(name, "text data missing (truncated or corrupt MAT file)" + matioDetail());
@@ -581,10 +213,10 @@ private:
         VarPtr v = readVariable(mat, "meta");
         if (v->class_type != MAT_C_STRUCT)
             fail("meta", "expected a struct of metadata fields, found a " +
-                             className(v->class_type) + " variable");
+                             detail::matClassName(v->class_type) + " variable");
         std::size_t n = 0;
-        if (!elementCount(*v, n) || n != 1)
-            fail("meta", "expected a 1x1 struct, found " + sizeText(*v));
+        if (!detail::matElementCount(*v, n) || n != 1)
+            fail("meta", "expected a 1x1 struct, found " + detail::matSizeText(*v));
         const unsigned fields = Mat_VarGetNumberOfFields(v.get());
         char *const *fieldNames = Mat_VarGetStructFieldnames(v.get());
         if (fields > 0 && !fieldNames)
@@ -602,9 +234,11 @@ private:
                 continue;
             }
             std::size_t m = 0;
-            if (classElementSize(f->class_type) == 0 || !elementCount(*f, m) || m != 1)
+            if (detail::matClassElementSize(f->class_type) == 0 ||
+                !detail::matElementCount(*f, m) || m != 1)
                 fail(field, "expected a char row or a real numeric scalar, found a " +
-                                sizeText(*f) + " " + className(f->class_type));
+                                detail::matSizeText(*f) + " " +
+                                detail::matClassName(f->class_type));
             meta.set(key, detail::formatDouble(numeric(*f, field).front()));
         }
     }
@@ -686,13 +320,13 @@ private:
 
 Run readRunMat(const QString &path)
 {
-    return MatReader(path).read();
+    return RunMatLoader(path).read();
 }
 
 void writeRunMat(const Run &run, const QString &path, MatVersion version)
 {
-    installMatioLog();
-    t_matioMessage.clear();
+    detail::installMatioLog();
+    detail::clearMatioMessage();
     run.validate();
     const std::string source = path.toStdString();
     // matio writes in place: write a sibling temporary and rename it over the target, so that a
@@ -735,7 +369,7 @@ void writeRunMat(const Run &run, const QString &path, MatVersion version)
 bool matV73Supported()
 {
     static const bool supported = [] {
-        installMatioLog();
+        detail::installMatioLog();
         QTemporaryDir dir;
         if (!dir.isValid())
             return false;

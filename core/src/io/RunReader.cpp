@@ -121,6 +121,7 @@ ReaderRegistry::ReaderRegistry()
 {
     // Order matters only for ties in sniff(): the native format first.
     m_readers.push_back(makeRunCsvReader());
+    m_readers.push_back(makeMatReader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
