@@ -27,6 +27,7 @@ import scipy.io
 import scipy.sparse
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "import")
+BAD = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bad")
 
 
 def wave(c, n):
@@ -222,10 +223,45 @@ def write_v73():
         f.write(header)
 
 
+# --- hostile foreign files (tests/data/bad/mat_foreign_*.mat, manifest expected-mat.json) ----
+
+def write_bad():
+    def save(name, content):
+        scipy.io.savemat(os.path.join(BAD, name), content, format="5", do_compression=False,
+                         oned_as="column")
+
+    save("mat_foreign_cell_and_complex.mat",
+         {"notes": np.array([["a", "b"]], dtype=object), "z": col([1 + 2j, 3 - 1j]),
+          "good": col([0.5, 0.25])})
+    save("mat_foreign_complex_struct_data.mat",
+         {"ch": {"data": col([1 + 1j, 2, 3]), "dt": 0.1}, "good": col([1.0, 2.0])})
+    save("mat_foreign_nan.mat", {"x": col([1.0, np.nan, 3.0])})
+    save("mat_foreign_scaled_overflow.mat", {"s": {"data": col([1e308, 2.0]), "scale": 10.0}})
+    # Truncated copies of the layout fixtures (uncompressed, zlib, v7.3).
+    for src, dst, keep in (("mat_v5_layouts.mat", "mat_foreign_truncated.mat", 0.6),
+                           ("mat_v5_layouts_z.mat", "mat_foreign_truncated_z.mat", 0.6),
+                           ("mat_v73_layouts.mat", "mat_foreign_v73_truncated.mat", 0.5)):
+        with open(os.path.join(OUT, src), "rb") as f:
+            data = f.read()
+        with open(os.path.join(BAD, dst), "wb") as f:
+            f.write(data[:int(len(data) * keep)])
+    # A struct whose dimensions claim 1 x 100,000,000 elements in a few bytes: bytes 160..167 are
+    # the first variable's dimensions (128-byte header, 8-byte miMATRIX tag, 16-byte array
+    # flags element, 8-byte dimensions tag).
+    path = os.path.join(BAD, "mat_foreign_struct_huge_dims.mat")
+    save("mat_foreign_struct_huge_dims.mat", {"s": {"data": col([1.0, 2.0, 3.0])}})
+    with open(path, "r+b") as f:
+        f.seek(160)
+        assert np.frombuffer(f.read(8), dtype="<i4").tolist() == [1, 1]
+        f.seek(164)
+        f.write(np.array([100000000], dtype="<i4").tobytes())
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     write_v5()
     write_v73()
+    write_bad()
     for name in sorted(os.listdir(OUT)):
         if name.startswith("mat_"):
             print(name, os.path.getsize(os.path.join(OUT, name)), "bytes")

@@ -505,8 +505,8 @@ private:
         if (v->class_type == MAT_C_CHAR) {
             if (const auto t = charValue(*v))
                 m_listing.catalogue.metadata.push_back({m.id, *t});
-            else
-                m_listing.refused[m.id] = "a char array, not numeric";
+            m_listing.refused[m.id] = "expected a real numeric vector or matrix, found a " +
+                                      describe(*v) + " (text: listed as metadata)";
             return;
         }
         if (v->class_type == MAT_C_SPARSE) {
