@@ -42,6 +42,10 @@ target_sources(torsion_core PRIVATE
     src/io/readers/RunCsvReader.cpp
     src/io/readers/MatReader.cpp
 )
+# The MAT readers verify the zlib streams of v5 files themselves (libmatio never reaches the
+# checksum): MatSupport.cpp.
+find_package(ZLIB REQUIRED)
+target_link_libraries(torsion_core PRIVATE ZLIB::ZLIB)
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
 target_sources(torsion_core PRIVATE

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,8 @@ private slots:
     void detectPicksMat();
     void truncatedForeignFile_data();
     void truncatedForeignFile();
+    void mutatedFilesNeverCrash_data();
+    void mutatedFilesNeverCrash();
 
 private:
     QTemporaryDir m_dir;
@@ -545,6 +548,77 @@ void TestMatReader::truncatedForeignFile()
     } catch (const InputError &e) {
         QVERIFY2(QString::fromStdString(e.what()).contains(path), e.what());
     }
+}
+
+void TestMatReader::mutatedFilesNeverCrash_data()
+{
+    // v5 only: libhdf5 itself is not robust against corrupted v7.3 internals (RunMat.h).
+    QTest::addColumn<QString>("file");
+    for (const char *file : {"mat_v5_layouts.mat", "mat_v5_layouts_z.mat", "mat_v5_plain_fs.mat"})
+        QTest::newRow(file) << QString::fromLatin1(file);
+}
+
+void TestMatReader::mutatedFilesNeverCrash()
+{
+    // Seeded byte flips, insertions and deletions: each mutant is refused with InputError or
+    // listed and read whole, with as many finite values per channel as listed (v5 without
+    // compression has no checksum: a flipped data byte is a different, valid number there).
+    QFETCH(QString, file);
+    QFile in(importDir() + "/" + file);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    const QByteArray original = in.readAll();
+    const bool compressed = file.contains(QLatin1String("_z."));
+    const std::vector<ChannelData> reference = matReader().read(importDir() + "/" + file, {}, {});
+    std::mt19937_64 rng(20261217);
+    const QString path = m_dir.filePath(QStringLiteral("mutant.mat"));
+    int accepted = 0, refused = 0;
+    for (int round = 0; round < 150; ++round) {
+        QByteArray bytes = original;
+        const int edits = 1 + int(rng() % 4);
+        for (int k = 0; k < edits; ++k) {
+            const auto at = static_cast<qsizetype>(rng() % std::uint64_t(bytes.size()));
+            switch (rng() % 3) {
+            case 0:
+                bytes[at] = static_cast<char>(rng());
+                break;
+            case 1:
+                bytes.insert(at, static_cast<char>(rng()));
+                break;
+            default:
+                bytes.remove(at, 1 + qsizetype(rng() % 16));
+                break;
+            }
+        }
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        out.write(bytes);
+        out.close();
+        try {
+            const ChannelCatalogue cat = matReader().listChannels(path, {});
+            const std::vector<ChannelData> data = matReader().read(path, {}, {});
+            QCOMPARE(data.size(), cat.channels.size());
+            for (std::size_t c = 0; c < data.size(); ++c) {
+                QCOMPARE(std::int64_t(data[c].values.size()), cat.channels[c].samples);
+                for (double x : data[c].values)
+                    QVERIFY(std::isfinite(x));
+            }
+            // In a zlib-compressed file every byte of data is covered by a stream's Adler-32:
+            // a mutant that is read must give exactly the original numbers.
+            if (compressed)
+                for (std::size_t c = 0; c < data.size(); ++c)
+                    for (const ChannelData &r : reference)
+                        if (r.id == data[c].id)
+                            QVERIFY2(
+                                r.values == data[c].values,
+                                qPrintable(QString::fromStdString(r.id) + " silently changed"));
+            ++accepted;
+        } catch (const InputError &e) {
+            QVERIFY2(QString::fromStdString(e.what()).contains(path), e.what());
+            ++refused;
+        }
+    }
+    QVERIFY(accepted + refused == 150);
+    qInfo("%s: %d mutants read, %d refused", qPrintable(file), accepted, refused);
 }
 
 QTEST_GUILESS_MAIN(TestMatReader)

@@ -10,6 +10,9 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <type_traits>
+
+#include <zlib.h>
 
 namespace torsion::core::detail {
 
@@ -40,6 +43,10 @@ template <typename T> void convertTo(const void *data, std::size_t n, std::vecto
 {
     const auto *p = static_cast<const T *>(data);
     out.resize(n);
+    if constexpr (std::is_same_v<T, double>) {
+        std::memcpy(out.data(), data, n * sizeof(double)); // data may be unaligned
+        return;
+    }
     for (std::size_t i = 0; i < n; ++i) {
         T x;
         std::memcpy(&x, p + i, sizeof(T)); // data may be unaligned in a corrupt file
@@ -332,6 +339,76 @@ std::string checkMat5Structure(QFile &file)
     return problem;
 }
 
+std::string checkMat5CompressedStreams(QFile &file)
+{
+    const qint64 size = file.size();
+    if (size < 128)
+        return {};
+    uchar *map = file.map(0, size);
+    QByteArray copy;
+    const uchar *bytes = map;
+    if (!bytes) {
+        copy = file.readAll();
+        bytes = reinterpret_cast<const uchar *>(copy.constData());
+    }
+    const bool little = bytes[126] == 'I' && bytes[127] == 'M' && bytes[125] == 0x01;
+    const bool big = bytes[126] == 'M' && bytes[127] == 'I' && bytes[124] == 0x01;
+    std::string problem;
+    std::vector<unsigned char> sink(64 * 1024);
+    for (qint64 pos = 128; (little || big) && problem.empty() && size - pos >= 8;) {
+        const std::uint32_t tag = readU32(bytes + pos, big);
+        if ((tag >> 16) != 0) { // small element at the top level: not a variable, skip it
+            pos += 8;
+            continue;
+        }
+        const qint64 n = readU32(bytes + pos + 4, big);
+        const qint64 start = pos + 8;
+        if (n > size - start)
+            break; // checkMat5Structure reports it
+        if (tag == kMiCompressed) {
+            z_stream z{};
+            if (inflateInit(&z) != Z_OK)
+                return "cannot initialise zlib";
+            z.next_in = const_cast<Bytef *>(bytes + start);
+            qint64 left = n;
+            int rc = Z_OK;
+            while (rc == Z_OK) {
+                const auto chunk = static_cast<uInt>(std::min<qint64>(left, 1 << 30));
+                if (z.avail_in == 0) {
+                    z.avail_in = chunk;
+                    left -= chunk;
+                }
+                z.next_out = sink.data();
+                z.avail_out = static_cast<uInt>(sink.size());
+                rc = inflate(&z, Z_NO_FLUSH);
+                if (rc == Z_BUF_ERROR && z.avail_in == 0 && left == 0)
+                    break;
+                if (rc == Z_BUF_ERROR)
+                    rc = Z_OK; // output buffer full, go on
+            }
+            const qint64 unused = static_cast<qint64>(z.avail_in) + left;
+            const char *msg = z.msg;
+            inflateEnd(&z);
+            if (rc != Z_STREAM_END)
+                problem = "the compressed variable at byte " + std::to_string(pos) +
+                          " fails its zlib check (" +
+                          (msg ? std::string(msg) : std::string("stream ends early")) +
+                          "): corrupt or truncated data";
+            else
+                for (qint64 k = start + n - unused; k < start + n && problem.empty(); ++k)
+                    if (bytes[k] != 0)
+                        problem = "the compressed variable at byte " + std::to_string(pos) +
+                                  " has data after its zlib stream";
+            pos = start + n;
+        } else {
+            pos = start + ((n + 7) / 8) * 8;
+        }
+    }
+    if (map)
+        file.unmap(map);
+    return problem;
+}
+
 namespace {
 
 [[noreturn]] void failOpen(const std::string &source, const std::string &message)
@@ -376,7 +453,7 @@ double elementsOf(const matvar_t &v)
 
 } // namespace
 
-MatPtr openMatChecked(const QString &path, const std::string &source)
+MatPtr openMatChecked(const QString &path, const std::string &source, bool verifyCompressed)
 {
     installMatioLog();
     clearMatioMessage();
@@ -389,7 +466,9 @@ MatPtr openMatChecked(const QString &path, const std::string &source)
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly))
             failOpen(source, "cannot open MAT file: " + file.errorString().toStdString());
-        const std::string problem = checkMat5Structure(file);
+        std::string problem = checkMat5Structure(file);
+        if (problem.empty() && verifyCompressed)
+            problem = checkMat5CompressedStreams(file);
         if (!problem.empty())
             failOpen(source, "corrupt MAT v5 file: " + problem);
     }

@@ -58,9 +58,17 @@ using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
 /// every declared size fits its parent, else what is wrong. v7.3 and other files: empty.
 [[nodiscard]] std::string checkMat5Structure(QFile &file);
 
+/// Inflates every zlib-compressed top-level variable of a v5 file to its end: empty when each
+/// stream is intact (zlib's Adler-32 check passes), else what is wrong. libmatio inflates only
+/// the bytes it needs and never reaches the checksum, so a corrupted stream would otherwise
+/// give wrong numbers silently. Costs one decompression of the file.
+[[nodiscard]] std::string checkMat5CompressedStreams(QFile &file);
+
 /// Opens a MAT file for reading after the checks above (exists, not empty, v5 structure, v5 /
-/// v7.3 header). InputError with file = `source` and no field otherwise.
-[[nodiscard]] MatPtr openMatChecked(const QString &path, const std::string &source);
+/// v7.3 header; with `verifyCompressed` also the zlib streams, for reads of data). InputError
+/// with file = `source` and no field otherwise.
+[[nodiscard]] MatPtr openMatChecked(const QString &path, const std::string &source,
+                                    bool verifyCompressed);
 
 /// InputError (file `source`, field `field`) when `v` declares more data than a file of
 /// `fileSize` bytes can hold (best zlib ratio), or invalid dimensions. Structs and cells count

@@ -42,7 +42,7 @@ public:
 
     Run read()
     {
-        const MatPtr mat = detail::openMatChecked(m_path, m_source);
+        const MatPtr mat = detail::openMatChecked(m_path, m_source, true);
         const QFileInfo info(m_path);
 
         // First the directory (names and classes), then each variable we use in full.

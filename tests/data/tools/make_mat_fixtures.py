@@ -245,6 +245,20 @@ def write_bad():
             data = f.read()
         with open(os.path.join(BAD, dst), "wb") as f:
             f.write(data[:int(len(data) * keep)])
+    # One flipped byte inside the last zlib stream of the compressed fixture (libmatio alone
+    # would inflate it into different numbers without noticing).
+    with open(os.path.join(OUT, "mat_v5_layouts_z.mat"), "rb") as f:
+        data = bytearray(f.read())
+    pos, last = 128, None
+    while pos + 8 <= len(data):
+        kind, size = np.frombuffer(bytes(data[pos:pos + 8]), dtype="<u4").tolist()
+        if kind == 15:
+            last = (pos + 8, size)
+        pos += 8 + size
+    start, size = last
+    data[start + size // 2] ^= 0x5A
+    with open(os.path.join(BAD, "mat_foreign_zlib_corrupt.mat"), "wb") as f:
+        f.write(data)
     # A struct whose dimensions claim 1 x 100,000,000 elements in a few bytes: bytes 160..167 are
     # the first variable's dimensions (128-byte header, 8-byte miMATRIX tag, 16-byte array
     # flags element, 8-byte dimensions tag).

@@ -808,7 +808,7 @@ public:
 
     ChannelCatalogue listChannels(const QString &path, const ReaderOptions &) const override
     {
-        const MatPtr mat = detail::openMatChecked(path, path.toStdString());
+        const MatPtr mat = detail::openMatChecked(path, path.toStdString(), false);
         return listFile(mat.get(), path).catalogue;
     }
 
@@ -816,7 +816,7 @@ public:
                                   const ReaderOptions &) const override
     {
         const std::string source = path.toStdString();
-        const MatPtr mat = detail::openMatChecked(path, source);
+        const MatPtr mat = detail::openMatChecked(path, source, true);
         const Listing listing = listFile(mat.get(), path);
         std::vector<const Recipe *> wanted;
         if (ids.empty()) {
@@ -867,7 +867,7 @@ public:
     bool nativeApplies(const QString &path) const override
     {
         try {
-            const MatPtr mat = detail::openMatChecked(path, path.toStdString());
+            const MatPtr mat = detail::openMatChecked(path, path.toStdString(), false);
             bool time = false, sampled = false, edges = false;
             while (true) {
                 VarPtr v(Mat_VarReadNextInfo(mat.get()));
@@ -931,7 +931,8 @@ private:
             fail("unsupported class " + detail::matClassName(v->class_type));
         for (std::size_t i = 0; i < d.values.size(); ++i) {
             double &x = d.values[i];
-            x = x * r.scale + r.offset;
+            if (r.scale != 1.0 || r.offset != 0.0)
+                x = x * r.scale + r.offset;
             if (!std::isfinite(x))
                 fail("element " + std::to_string(i + 1) +
                      " is NaN or Inf: expected finite numbers");
