@@ -130,7 +130,8 @@ void TestMatReader::registered()
 
 namespace {
 
-/// The files that hold the common layouts (v7.3 without struct arrays and cells).
+/// The files that hold the common layouts (the v7.3 one without cells, sparse, N-D, logical,
+// Testlab vectors and timeseries-like structs).
 const char *const kV5Files[] = {"mat_v5_layouts.mat", "mat_v5_layouts_z.mat"};
 constexpr const char *kV73File = "mat_v73_layouts.mat";
 
@@ -165,19 +166,19 @@ const ChannelRow kChannels[] = {
     {"rig.front", "rig", "front", "deg", 30, 0.001, 0.0, "", QuantityGuess::AngularDisplacement,
      false},
     {"rig.rear", "rig", "Rear flange", "", 30, 0.002, 0.0, "", QuantityGuess::Unknown, false},
-    {"data(1)", "data", "ch1", "rpm", 20, 0.01, 0.0, "", QuantityGuess::AngularSpeed, false},
-    {"data(2)", "data", "ch2", "rpm", 21, 0.02, 0.0, "", QuantityGuess::AngularSpeed, false},
-    {"data(3)", "data", "ch3", "rpm", 22, 0.03, 0.0, "", QuantityGuess::AngularSpeed, false},
+    {"data(1)", "data", "ch1", "rpm", 20, 0.01, 0.0, "", QuantityGuess::AngularSpeed, true},
+    {"data(2)", "data", "ch2", "rpm", 21, 0.02, 0.0, "", QuantityGuess::AngularSpeed, true},
+    {"data(3)", "data", "ch3", "rpm", 22, 0.03, 0.0, "", QuantityGuess::AngularSpeed, true},
     {"Signal_0(:,1)", "", "Point1(:,1)", "g", 64, 1.0 / 1024, 0.1, "", QuantityGuess::Unknown,
      true},
     {"Signal_0(:,2)", "", "Point1(:,2)", "g", 64, 1.0 / 1024, 0.1, "", QuantityGuess::Unknown,
      true},
     {"Signal_1", "", "Mic", "Pa", 64, 0.5e-3, 0.0, "", QuantityGuess::Unknown, false},
-    {"yout.time", "yout", "time", "", 20, kNone, 0.0, "", QuantityGuess::Time, false},
+    {"yout.time", "yout", "time", "", 20, kNone, 0.0, "", QuantityGuess::Time, true},
     {"yout.signals(1)", "yout.signals", "a", "", 20, kNone, 0.0, "yout.time",
-     QuantityGuess::Unknown, false},
+     QuantityGuess::Unknown, true},
     {"yout.signals(2)", "yout.signals", "b", "", 20, kNone, 0.0, "yout.time",
-     QuantityGuess::Unknown, false},
+     QuantityGuess::Unknown, true},
     {"ts.Time", "", "Time", "", 30, kNone, 0.0, "", QuantityGuess::Time, false},
     {"ts", "", "speed", "rpm", 30, kNone, 0.0, "ts.Time", QuantityGuess::AngularSpeed, false},
 };
@@ -251,15 +252,15 @@ void TestMatReader::values_data()
         {"sig.casing", "wave", 6, 0, 40, true},
         {"rig.front", "wave", 7, 0, 30, false},
         {"rig.rear", "wave", 8, 0, 30, false},
-        {"data(1)", "wave", 10, 0, 20, false},
-        {"data(2)", "wave", 11, 0, 21, false},
-        {"data(3)", "wave", 12, 0, 22, false},
+        {"data(1)", "wave", 10, 0, 20, true},
+        {"data(2)", "wave", 11, 0, 21, true},
+        {"data(3)", "wave", 12, 0, 22, true},
         {"Signal_0(:,1)", "wave", 20, 0, 64, true},
         {"Signal_0(:,2)", "wave", 21, 0, 64, true},
         {"Signal_1", "wave", 22, 0, 64, false},
-        {"yout.time", "ramp", 0, 0.05, 20, false},
-        {"yout.signals(1)", "wave", 30, 0, 20, false},
-        {"yout.signals(2)", "wave", 31, 0, 20, false},
+        {"yout.time", "ramp", 0, 0.05, 20, true},
+        {"yout.signals(1)", "wave", 30, 0, 20, true},
+        {"yout.signals(2)", "wave", 31, 0, 20, true},
         {"ts.Time", "ramp", 0.2, 0.01, 30, false},
         {"ts", "wave", 40, 0, 30, false},
     };

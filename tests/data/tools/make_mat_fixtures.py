@@ -169,8 +169,34 @@ def h5struct(parent, name, fields):
     return g
 
 
+def h5struct_array(parent, name, elements):
+    """A 1xN struct array as MATLAB writes it in v7.3: a group (MATLAB_class "struct") whose
+    fields are Nx1 datasets of object references (MATLAB's 1xN, reversed) to the element values,
+    which live in the file's "#refs#" group."""
+    root = parent.file
+    refs = root["#refs#"] if "#refs#" in root else root.create_group("#refs#")
+    g = parent.create_group(name)
+    mclass(g, "struct")
+    keys = list(elements[0].keys())
+    vlen = h5py.vlen_dtype(np.dtype("S1"))
+    order = np.empty(len(keys), dtype=object)
+    for k, key in enumerate(keys):
+        order[k] = np.array(list(key), dtype="S1")
+    g.attrs.create("MATLAB_fields", order, dtype=vlen)
+    for key in keys:
+        r = np.empty((len(elements), 1), dtype=h5py.ref_dtype)
+        for k, element in enumerate(elements):
+            target = "%s_%s_%d" % (name, key, k)
+            write_h5_value(refs, target, element[key])
+            r[k, 0] = refs[target].ref
+        g.create_dataset(key, data=r)
+    return g
+
+
 def write_h5_value(parent, name, value):
-    if isinstance(value, dict):
+    if isinstance(value, list):
+        h5struct_array(parent, name, value)
+    elif isinstance(value, dict):
         h5struct(parent, name, value)
     elif isinstance(value, str):
         h5char(parent, name, value)
@@ -199,6 +225,12 @@ def write_v73():
                       "name": "Tacho 1", "t0": np.float64(0.25)},
             "sig": {"dt": np.float64(0.002), "unit": "rad", "ring": col(wave(5, 40)),
                     "casing": col(wave(6, 40))},
+            "data": [{"name": "ch%d" % (k + 1), "unit": "rpm", "dt": np.float64(0.01 * (k + 1)),
+                      "values": col(wave(10 + k, 20 + k))} for k in range(3)],
+            "yout": {"time": col(np.arange(20) * 0.05),
+                     "signals": [{"values": col(wave(30 + k, 20)), "label": "ab"[k],
+                                  "dimensions": np.float64(1.0)} for k in range(2)],
+                     "blockName": "model/Out"},
             "Signal_0": {
                 "x_values": {"start_value": np.float64(0.1), "increment": np.float64(1.0 / 1024),
                              "number_of_values": np.int32(64), "quantity": {"label": "s"}},

@@ -53,7 +53,8 @@
 // v7.3: HDF5 dataspaces); small scalars of structs are read one by one. Char fields of a struct
 // need the struct read whole, which is done for structs declaring up to kFullReadLimit bytes;
 // larger structs are listed without their text fields (a warning says so). v7.3 variables come
-// in HDF5 name order.
+// in HDF5 name order; v7.3 struct arrays (fields of object references into "#refs#", as MATLAB
+// writes them) are listed like v5 ones.
 
 #include "../MatSupport.h"
 #include "../NumberText.h"
