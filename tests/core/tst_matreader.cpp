@@ -102,6 +102,7 @@ private slots:
     void metadata();
     void notChannels_data();
     void notChannels();
+    void spectrumHasNoTimeBase();
     void unknownId();
     void readsOnlyRequested();
     void topLevelSampleRate();
@@ -174,6 +175,11 @@ const ChannelRow kChannels[] = {
     {"Signal_0(:,2)", "", "Point1(:,2)", "g", 64, 1.0 / 1024, 0.1, "", QuantityGuess::Unknown,
      true},
     {"Signal_1", "", "Mic", "Pa", 64, 0.5e-3, 0.0, "", QuantityGuess::Unknown, false},
+    {"Signal_2.x_values.values", "", "x_values", "", 16, kNone, 0.0, "", QuantityGuess::Time,
+     false},
+    {"Signal_2", "", "Signal_2", "N", 16, kNone, 0.0, "Signal_2.x_values.values",
+     QuantityGuess::Unknown, false},
+    {"Spectrum", "", "Spectrum", "g", 32, kNone, 0.0, "", QuantityGuess::Unknown, false},
     {"yout.time", "yout", "time", "", 20, kNone, 0.0, "", QuantityGuess::Time, true},
     {"yout.signals(1)", "yout.signals", "a", "", 20, kNone, 0.0, "yout.time",
      QuantityGuess::Unknown, true},
@@ -258,6 +264,8 @@ void TestMatReader::values_data()
         {"Signal_0(:,1)", "wave", 20, 0, 64, true},
         {"Signal_0(:,2)", "wave", 21, 0, 64, true},
         {"Signal_1", "wave", 22, 0, 64, false},
+        {"Signal_2", "wave", 23, 0, 16, false},
+        {"Spectrum", "wave", 24, 0, 32, false},
         {"yout.time", "ramp", 0, 0.05, 20, true},
         {"yout.signals(1)", "wave", 30, 0, 20, true},
         {"yout.signals(2)", "wave", 31, 0, 20, true},
@@ -376,6 +384,28 @@ void TestMatReader::notChannels()
         QVERIFY2(message.contains("'" + id + "'"), qPrintable(message));
         QCOMPARE(QString::fromStdString(e.location().field), id);
     }
+}
+
+void TestMatReader::spectrumHasNoTimeBase()
+{
+    const ChannelCatalogue cat = matReader().listChannels(importDir() + "/mat_v5_layouts.mat", {});
+    bool warned = false;
+    for (const std::string &w : cat.warnings)
+        warned = warned || QString::fromStdString(w).contains("'Spectrum' has a 'Hz' abscissa");
+    QVERIFY(warned);
+    const SourceChannel *c = cat.find("Spectrum");
+    QVERIFY(c);
+    bool xUnit = false;
+    for (const SourceProperty &p : c->properties)
+        xUnit = xUnit || (p.key == "x_unit" && p.value == "Hz");
+    QVERIFY(xUnit);
+    // The uneven Testlab abscissa: x_values.values read as written.
+    const std::vector<std::string> ids{"Signal_2.x_values.values"};
+    const std::vector<ChannelData> x =
+        matReader().read(importDir() + "/mat_v5_layouts.mat", ids, {});
+    QCOMPARE(x[0].values.size(), std::size_t(16));
+    for (int i = 0; i < 16; ++i)
+        TORSION_COMPARE_NEAR(x[0].values[std::size_t(i)], 0.5 + 0.001 * i * i, 1e-15, 1e-14);
 }
 
 void TestMatReader::unknownId()

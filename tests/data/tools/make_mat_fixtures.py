@@ -93,6 +93,16 @@ def v5_content():
             "y_values": {"values": col(wave(22, 64)), "quantity": {"label": "Pa"}},
             "function_record": {"name": "Mic"},
         },
+        # Testlab with an explicit (uneven) abscissa, and a spectrum (abscissa in Hz).
+        "Signal_2": {
+            "x_values": {"values": col(0.5 + 0.001 * np.arange(16) ** 2),
+                         "quantity": {"label": "s"}},
+            "y_values": {"values": col(wave(23, 16)), "quantity": {"label": "N"}},
+        },
+        "Spectrum": {
+            "x_values": {"start_value": 0.0, "increment": 2.5, "quantity": {"label": "Hz"}},
+            "y_values": {"values": col(wave(24, 32)), "quantity": {"label": "g"}},
+        },
         # Simulink "structure with time".
         "yout": {"time": col(np.arange(20) * 0.05), "signals": signals, "blockName": "model/Out"},
         # A timeseries-like struct with its own time vector.

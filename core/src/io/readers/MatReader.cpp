@@ -26,8 +26,10 @@
 //                      channel references when no sample interval is given
 //   Testlab / LMS exports (`x_values` {start_value, increment, number_of_values, quantity.label},
 //   `y_values` {values, quantity.label}, `function_record` {name, ...}) read as: dt = increment,
-//   start = start_value (only when the abscissa label is empty or "s"; otherwise the channel has
-//   no time base and a warning says which abscissa it has), unit = y_values.quantity.label (or
+//   start = start_value, or an x_values.values vector as its Time channel
+//   "<path>.x_values.values" (only when the abscissa label is empty or "s"; otherwise, e.g. a
+//   spectrum over Hz, the channel has no time base and a warning says which abscissa it has),
+//   unit = y_values.quantity.label (or
 //   y_values.unit/units), name = function_record.name. MATLAB timeseries-like structs (Time,
 //   Data, Name, Units) and Simulink "structure with time" (time + signals(k).values/label) are
 //   covered by the same rules. Every other char or real scalar field of a channel struct, and of
@@ -671,9 +673,13 @@ private:
         Context ctx;
         samplingOf(s.var, e, ctx);
         matvar_t *xValues = field(s.var, e, "x_values");
-        if (!ctx.dt_s && xValues && xValues->class_type == MAT_C_STRUCT && countOf(*xValues) == 1) {
+        if (xValues && (xValues->class_type != MAT_C_STRUCT || countOf(*xValues) != 1))
+            xValues = nullptr;
+        bool xIsTime = false;
+        if (!ctx.dt_s && xValues) {
             const auto xLabel = firstText(field(xValues, 0, "quantity"), 0, kLabelOnly);
             if (!xLabel || xLabel->empty() || *xLabel == "s") {
+                xIsTime = true;
                 samplingOf(xValues, 0, ctx);
             } else {
                 c.properties.push_back({"x_unit", *xLabel});
@@ -682,29 +688,47 @@ private:
                     "' abscissa (x_values), not a time base: no sample interval");
             }
         }
-        std::string ownTime;
         if (!ctx.dt_s) {
+            // An own time vector: a time-named field, or a Testlab abscissa given as values.
+            struct Candidate
+            {
+                matvar_t *var;
+                std::vector<Step> steps;
+                std::string id;
+                std::string name;
+            };
+            std::vector<Candidate> candidates;
             for (const char *t : kTimeFields) {
-                matvar_t *tv = field(s.var, e, t);
-                if (tv && isRealNumeric(*tv) && isVector(*tv) && countOf(*tv) == samples) {
-                    ownTime = path + "." + t;
-                    SourceChannel tc;
-                    tc.id = ownTime;
-                    tc.group = group;
-                    tc.name = t;
-                    tc.samples = static_cast<std::int64_t>(samples);
-                    tc.guess = QuantityGuess::Time;
-                    Recipe tr;
-                    tr.id = ownTime;
-                    tr.top = s.top;
-                    tr.steps = s.steps;
-                    tr.steps.push_back({e, t});
-                    m_listing.catalogue.channels.push_back(std::move(tc));
-                    m_listing.recipes.push_back(std::move(tr));
-                    ctx.timeId = ownTime;
-                    ctx.timeLength = samples;
-                    break;
-                }
+                std::vector<Step> st = s.steps;
+                st.push_back({e, t});
+                candidates.push_back({field(s.var, e, t), std::move(st), path + "." + t, t});
+            }
+            if (xIsTime && xValues) {
+                std::vector<Step> st = s.steps;
+                st.push_back({e, "x_values"});
+                st.push_back({0, "values"});
+                candidates.push_back({field(xValues, 0, "values"), std::move(st),
+                                      path + ".x_values.values", "x_values"});
+            }
+            for (Candidate &cand : candidates) {
+                matvar_t *tv = cand.var;
+                if (!tv || !isRealNumeric(*tv) || !isVector(*tv) || countOf(*tv) != samples)
+                    continue;
+                SourceChannel tc;
+                tc.id = cand.id;
+                tc.group = group;
+                tc.name = cand.name;
+                tc.samples = static_cast<std::int64_t>(samples);
+                tc.guess = QuantityGuess::Time;
+                Recipe tr;
+                tr.id = cand.id;
+                tr.top = s.top;
+                tr.steps = std::move(cand.steps);
+                m_listing.catalogue.channels.push_back(std::move(tc));
+                m_listing.recipes.push_back(std::move(tr));
+                ctx.timeId = cand.id;
+                ctx.timeLength = samples;
+                break;
             }
         }
         if (!ctx.dt_s && ctx.timeId.empty()) {
