@@ -205,6 +205,25 @@ std::optional<std::string> charValue(const matvar_t &v)
     return text.trimmed().toStdString();
 }
 
+/// Field `name` of element `element` (0-based) of struct `s`; nullptr when there is none. Looks
+/// the name up itself: in a corrupt file libmatio can hold a struct with missing field names,
+/// which its own Mat_VarGetStructFieldByName dereferences.
+matvar_t *structField(matvar_t *s, std::size_t element, const char *name)
+{
+    if (!s || s->class_type != MAT_C_STRUCT || !s->data)
+        return nullptr;
+    const unsigned fields = Mat_VarGetNumberOfFields(s);
+    char *const *names = Mat_VarGetStructFieldnames(s);
+    const std::size_t elements = countOf(*s);
+    if (!names || fields == 0 || element >= elements ||
+        s->nbytes / sizeof(matvar_t *) < elements * fields)
+        return nullptr;
+    for (unsigned i = 0; i < fields; ++i)
+        if (names[i] && std::strcmp(names[i], name) == 0)
+            return static_cast<matvar_t *const *>(s->data)[element * fields + i];
+    return nullptr;
+}
+
 /// One step from a struct to one of its fields: struct element (0-based) and field name.
 struct Step
 {
@@ -369,9 +388,7 @@ private:
 
     static matvar_t *field(matvar_t *s, std::size_t element, const char *name)
     {
-        if (!s || s->class_type != MAT_C_STRUCT || !s->data)
-            return nullptr;
-        return Mat_VarGetStructFieldByName(s, name, element);
+        return structField(s, element, name);
     }
 
     template <std::size_t N>
@@ -916,12 +933,8 @@ private:
     static ChannelData extract(const std::string &source, const Recipe &r, matvar_t *top)
     {
         matvar_t *v = top;
-        for (const Step &s : r.steps) {
-            if (!v || v->class_type != MAT_C_STRUCT || !v->data || s.element >= countOf(*v))
-                v = nullptr;
-            else
-                v = Mat_VarGetStructFieldByName(v, s.field.c_str(), s.element);
-        }
+        for (const Step &s : r.steps)
+            v = structField(v, s.element, s.field.c_str());
         const auto fail = [&](const std::string &what) {
             throw InputError({source, 0, 0, r.id}, "variable '" + r.id + "': " + what);
         };
