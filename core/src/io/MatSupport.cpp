@@ -339,8 +339,10 @@ std::string checkMat5Structure(QFile &file)
     return problem;
 }
 
-std::string checkMat5CompressedStreams(QFile &file)
+std::string checkMat5CompressedStreams(QFile &file, bool verifyWhole)
 {
+    // Inflated variables up to this size are also walked like uncompressed ones.
+    constexpr std::size_t inflatedWalkLimit = 32u << 20;
     const qint64 size = file.size();
     if (size < 128)
         return {};
@@ -372,6 +374,8 @@ std::string checkMat5CompressedStreams(QFile &file)
             z.next_in = const_cast<Bytef *>(bytes + start);
             qint64 left = n;
             int rc = Z_OK;
+            std::vector<unsigned char> inflated;
+            bool capped = false;
             while (rc == Z_OK) {
                 const auto chunk = static_cast<uInt>(std::min<qint64>(left, 1 << 30));
                 if (z.avail_in == 0) {
@@ -381,6 +385,17 @@ std::string checkMat5CompressedStreams(QFile &file)
                 z.next_out = sink.data();
                 z.avail_out = static_cast<uInt>(sink.size());
                 rc = inflate(&z, Z_NO_FLUSH);
+                if (!capped) {
+                    inflated.insert(inflated.end(), sink.begin(),
+                                    sink.begin() +
+                                        static_cast<std::ptrdiff_t>(sink.size() - z.avail_out));
+                    if (inflated.size() > inflatedWalkLimit) {
+                        capped = true;
+                        std::vector<unsigned char>().swap(inflated);
+                    }
+                }
+                if (capped && !verifyWhole)
+                    break; // a large variable: libmatio's own reading and size checks apply
                 if (rc == Z_BUF_ERROR && z.avail_in == 0 && left == 0)
                     break;
                 if (rc == Z_BUF_ERROR)
@@ -389,7 +404,9 @@ std::string checkMat5CompressedStreams(QFile &file)
             const qint64 unused = static_cast<qint64>(z.avail_in) + left;
             const char *msg = z.msg;
             inflateEnd(&z);
-            if (rc != Z_STREAM_END)
+            if (capped && !verifyWhole)
+                problem.clear();
+            else if (rc != Z_STREAM_END)
                 problem = "the compressed variable at byte " + std::to_string(pos) +
                           " fails its zlib check (" +
                           (msg ? std::string(msg) : std::string("stream ends early")) +
@@ -399,6 +416,16 @@ std::string checkMat5CompressedStreams(QFile &file)
                     if (bytes[k] != 0)
                         problem = "the compressed variable at byte " + std::to_string(pos) +
                                   " has data after its zlib stream";
+            if (problem.empty() && !capped) {
+                // libmatio allocates nested struct and cell elements from these headers before
+                // reading them: walk them as in an uncompressed file.
+                const std::string inner =
+                    checkMat5Elements(inflated.data(), 0, static_cast<qint64>(inflated.size()), big,
+                                      0, nullptr, nullptr);
+                if (!inner.empty())
+                    problem =
+                        "in the compressed variable at byte " + std::to_string(pos) + ": " + inner;
+            }
             pos = start + n;
         } else {
             pos = start + ((n + 7) / 8) * 8;
@@ -467,8 +494,8 @@ MatPtr openMatChecked(const QString &path, const std::string &source, bool verif
         if (!file.open(QIODevice::ReadOnly))
             failOpen(source, "cannot open MAT file: " + file.errorString().toStdString());
         std::string problem = checkMat5Structure(file);
-        if (problem.empty() && verifyCompressed)
-            problem = checkMat5CompressedStreams(file);
+        if (problem.empty())
+            problem = checkMat5CompressedStreams(file, verifyCompressed);
         if (!problem.empty())
             failOpen(source, "corrupt MAT v5 file: " + problem);
     }

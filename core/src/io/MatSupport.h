@@ -58,11 +58,14 @@ using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
 /// every declared size fits its parent, else what is wrong. v7.3 and other files: empty.
 [[nodiscard]] std::string checkMat5Structure(QFile &file);
 
-/// Inflates every zlib-compressed top-level variable of a v5 file to its end: empty when each
-/// stream is intact (zlib's Adler-32 check passes), else what is wrong. libmatio inflates only
-/// the bytes it needs and never reaches the checksum, so a corrupted stream would otherwise
-/// give wrong numbers silently. Costs one decompression of the file.
-[[nodiscard]] std::string checkMat5CompressedStreams(QFile &file);
+/// Inflates the zlib-compressed top-level variables of a v5 file: empty when all is well, else
+/// what is wrong. A variable that inflates to at most 32 MiB is walked like an uncompressed one
+/// (checkMat5Structure: libmatio allocates nested struct / cell elements from those headers).
+/// With `verifyWhole` every stream is inflated to its end and must pass zlib's Adler-32 check:
+/// libmatio inflates only the bytes it needs and never reaches the checksum, so a corrupted
+/// stream would otherwise give wrong numbers silently (costs one decompression of the file).
+/// Without it, inflation stops at 32 MiB per variable (listing stays fast on large files).
+[[nodiscard]] std::string checkMat5CompressedStreams(QFile &file, bool verifyWhole);
 
 /// Opens a MAT file for reading after the checks above (exists, not empty, v5 structure, v5 /
 /// v7.3 header; with `verifyCompressed` also the zlib streams, for reads of data). InputError
