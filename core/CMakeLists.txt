@@ -42,8 +42,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/RunCsvReader.cpp
     src/io/readers/MatReader.cpp
 )
-# The MAT readers verify the zlib streams of v5 files themselves (libmatio never reaches the
-# checksum): MatSupport.cpp.
+# The MAT readers inflate zlib-compressed v5 variables themselves to check them before libmatio
+# reads them (MatSupport.cpp).
 find_package(ZLIB REQUIRED)
 target_link_libraries(torsion_core PRIVATE ZLIB::ZLIB)
 
