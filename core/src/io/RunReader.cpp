@@ -125,6 +125,7 @@ ReaderRegistry::ReaderRegistry()
     m_readers.push_back(makeTdmsReader());
     m_readers.push_back(makeAudioReader());
     m_readers.push_back(makeHdf5Reader());
+    m_readers.push_back(makeMatReader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
