@@ -10,6 +10,7 @@
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunCsv.h>
+#include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/RunMat.h>
 #include <torsion/core/io/RunReader.h>
 
@@ -137,6 +138,12 @@ void readAndCheck(const QString &reader, const QString &path, const QJsonObject 
                 });
             QVERIFY2(found, qPrintable("no warning containing '" + w.toString() + "'"));
         }
+    } else if (reader == "profile") {
+        (void)loadImportProfile(path);
+    } else if (reader == "import") {
+        const ImportProfile profile = loadImportProfile(path);
+        const ImportedRun run = importRun(badDir() + "/" + spec.value("data").toString(), profile);
+        checkRun(run.run, spec);
     } else {
         QFAIL(qPrintable("unknown reader " + reader));
     }

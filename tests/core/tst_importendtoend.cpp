@@ -189,8 +189,7 @@ void TestImportEndToEnd::hdf5CounterTicks()
 void TestImportEndToEnd::matV5StructChannels()
 {
     const RunReader *mat = ReaderRegistry::instance().find("mat");
-    if (!mat)
-        QSKIP("the MAT reader is not registered in this build");
+    QVERIFY(mat);
     const ChannelCatalogue cat = mat->listChannels(e2e("rig_v5.mat"), {});
     const SuggestedProfile s = suggestProfile(cat);
     QVERIFY2(s.complete, s.notes.empty() ? "" : s.notes.back().c_str());
