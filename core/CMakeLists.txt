@@ -132,5 +132,5 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE HDF5::HDF5 torsion::options)
+    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE PkgConfig::HDF5 torsion::options)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

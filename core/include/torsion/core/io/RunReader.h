@@ -89,7 +89,7 @@ public:
     /// holds TorsionBench's variable names: nativeApplies()).
     [[nodiscard]] virtual Run readNative(const QString &path) const;
     /// For a format that holds both native and foreign files (MAT): whether this file is native.
-    [[nodiscard]] virtual bool nativeApplies(const QString &path) const { return isNative(); }
+    [[nodiscard]] virtual bool nativeApplies(const QString &/*path*/) const { return isNative(); }
 };
 
 /// A file-dialog filter entry built from the registry.
