@@ -16,6 +16,8 @@ set(TORSION_APP_SOURCES
     gui/CoreAdapters.h
     gui/HeadlessExport.cpp
     gui/HeadlessExport.h
+    gui/ImportDialog.cpp
+    gui/ImportDialog.h
     gui/LogDock.cpp
     gui/LogDock.h
     gui/MainWindow.cpp
@@ -26,10 +28,14 @@ set(TORSION_APP_SOURCES
     gui/PlotArea.h
     gui/PropertiesDock.cpp
     gui/PropertiesDock.h
+    gui/RunFileTypes.cpp
+    gui/RunFileTypes.h
     gui/Settings.cpp
     gui/Settings.h
     gui/SettingsDock.cpp
     gui/SettingsDock.h
+    gui/SourceChannelModel.cpp
+    gui/SourceChannelModel.h
     gui/Translations.cpp
     gui/Translations.h
     gui/UserPrompt.cpp

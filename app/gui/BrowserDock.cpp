@@ -42,6 +42,7 @@ BrowserDock::BrowserDock(CampaignDocument *document, QWidget *parent)
     setWidget(m_view);
 
     connect(m_document, &CampaignDocument::campaignOpened, this, &BrowserDock::rebuild);
+    connect(m_document, &CampaignDocument::runsChanged, this, &BrowserDock::rebuild);
     connect(m_document, &CampaignDocument::resultChanged, this, [this] {
         for (int r = 0; r < m_document->runCount(); ++r)
             updateRun(r);

@@ -1,8 +1,11 @@
 #include "CampaignDocument.h"
 
+#include "RunFileTypes.h"
+
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
+#include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/RunFile.h>
 
 #include <QDir>
@@ -10,6 +13,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <optional>
 
 namespace torsion::app {
@@ -78,29 +82,60 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign,
     m_model = editedModel ? std::move(*editedModel) : std::move(model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
+    m_loadedRun.reset();
+    m_loadedKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
     emit resultChanged();
 }
 
-void CampaignDocument::openRun(const QString &path)
+namespace {
+
+/// A run entry for `path` (absolute or relative, as given) with metadata from the run.
+core::CampaignRun entryOf(const std::string &path, const core::Run &run)
 {
-    const core::Run run = core::loadRun(path); // validates the file before anything changes
-    core::Campaign c;
-    c.name = QFileInfo(path).fileName().toStdString();
     core::CampaignRun r;
-    r.path = QFileInfo(path).absoluteFilePath().toStdString();
+    r.path = path;
     r.ring = run.metadata.ring().value_or(std::string());
     r.fluid = run.metadata.fluid().value_or(std::string());
     if (const core::RingSpec *spec = core::DamperCatalogue::builtIn().findRing(r.ring))
         r.series = spec->series;
-    c.runs.push_back(r);
+    return r;
+}
+
+} // namespace
+
+void CampaignDocument::openRun(const QString &path)
+{
+    // Validates the file before anything changes.
+    auto run = std::make_shared<const core::Run>(core::loadRunFile(path).run);
+    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), *run);
+    adoptSingleRun(path, r);
+    keepLoadedRun(r, std::move(run));
+}
+
+void CampaignDocument::openImportedRun(const QString &path, const core::ImportProfile &profile,
+                                       std::shared_ptr<const core::Run> run)
+{
+    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), *run);
+    r.profile = profile;
+    adoptSingleRun(path, r);
+    keepLoadedRun(r, std::move(run));
+}
+
+void CampaignDocument::adoptSingleRun(const QString &path, core::CampaignRun entry)
+{
+    core::Campaign c;
+    c.name = QFileInfo(path).fileName().toStdString();
+    c.runs.push_back(std::move(entry));
     m_campaign = std::move(c);
     m_model = core::defaultCrankshaftModel();
     m_savedModel = core::modelToJson(m_model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
+    m_loadedRun.reset();
+    m_loadedKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
@@ -118,6 +153,68 @@ std::string pathFrom(const QDir &dir, const QString &absolute)
 
 } // namespace
 
+core::CampaignRun CampaignDocument::importedRunEntry(const QString &path,
+                                                     const core::ImportProfile &profile,
+                                                     const core::Run &run) const
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    core::CampaignRun r =
+        entryOf(m_path.isEmpty() ? absolute.toStdString()
+                                 : pathFrom(QFileInfo(m_path).absoluteDir(), absolute),
+                run);
+    r.profile = profile;
+    return r;
+}
+
+void CampaignDocument::insertRun(int row, const core::CampaignRun &run)
+{
+    row = std::clamp(row, 0, runCount());
+    m_campaign.runs.insert(m_campaign.runs.begin() + row, run);
+    emit runsChanged();
+}
+
+void CampaignDocument::removeRun(int row)
+{
+    if (row < 0 || row >= runCount())
+        return;
+    m_campaign.runs.erase(m_campaign.runs.begin() + row);
+    emit runsChanged();
+}
+
+QString CampaignDocument::loadedKey(const core::CampaignRun &entry) const
+{
+    const QString path = core::resolveRunPath(m_path, entry);
+    if (entry.profile)
+        return path + QLatin1Char('\n') +
+               QString::fromUtf8(core::formatImportProfile(*entry.profile));
+    return path + QLatin1Char('\n') + QString::fromStdString(entry.profilePath);
+}
+
+void CampaignDocument::keepLoadedRun(const core::CampaignRun &entry,
+                                     std::shared_ptr<const core::Run> run)
+{
+    m_loadedKey = loadedKey(entry);
+    m_loadedRun = std::move(run);
+}
+
+std::shared_ptr<const core::Run> CampaignDocument::loadedRun(int row) const
+{
+    if (!m_loadedRun || row < 0 || row >= runCount())
+        return nullptr;
+    return loadedKey(run(row)) == m_loadedKey ? m_loadedRun : nullptr;
+}
+
+std::optional<core::ImportProfile> CampaignDocument::runProfile(int row) const
+{
+    const core::CampaignRun &r = run(row);
+    if (r.profile)
+        return r.profile;
+    if (r.profilePath.empty())
+        return std::nullopt;
+    return core::loadImportProfile(
+        QFileInfo(m_path).absoluteDir().absoluteFilePath(QString::fromStdString(r.profilePath)));
+}
+
 void CampaignDocument::save(const QString &path)
 {
     const QString target = QFileInfo(path).absoluteFilePath();
@@ -125,9 +222,14 @@ void CampaignDocument::save(const QString &path)
     const QDir newDir = QFileInfo(target).absoluteDir();
     const bool moved = !m_path.isEmpty() && newDir != QFileInfo(m_path).absoluteDir();
     if (moved) {
-        for (core::CampaignRun &run : saved.runs)
+        for (core::CampaignRun &run : saved.runs) {
             if (!QDir::isAbsolutePath(QString::fromStdString(run.path)))
                 run.path = pathFrom(newDir, core::resolveRunPath(m_path, run));
+            const QString profile = QString::fromStdString(run.profilePath);
+            if (!profile.isEmpty() && !QDir::isAbsolutePath(profile))
+                run.profilePath =
+                    pathFrom(newDir, QFileInfo(m_path).absoluteDir().absoluteFilePath(profile));
+        }
     }
     const QString oldModel = modelPathOf(m_campaign, m_path);
     if (isModelEdited()) {
@@ -171,7 +273,7 @@ QByteArray CampaignDocument::autosaveSnapshot() const
 
 bool CampaignDocument::isCampaignFile() const
 {
-    return QFileInfo(m_path).suffix().compare(QLatin1String("json"), Qt::CaseInsensitive) == 0;
+    return isCampaignFileName(m_path);
 }
 
 void CampaignDocument::setReadOnly(bool readOnly)

@@ -3,6 +3,7 @@
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/io/ImportProfile.h>
 
 #include <QObject>
 #include <QString>
@@ -52,9 +53,25 @@ public:
     /// one (the model then counts as edited). Throws core::InputError (file = path) or
     /// LoadCancelled; on error the document is unchanged.
     void openCampaign(const QString &path, const QByteArray &contents);
-    /// Opens one run file (CSV or MAT) as a one-run campaign. Throws core::InputError; on error
-    /// the document is unchanged.
+    /// Opens one native run file (run CSV v1, TorsionBench MAT: core::loadRunFile without a
+    /// profile) as a one-run campaign. Throws core::InputError; on error the document is
+    /// unchanged.
     void openRun(const QString &path);
+    /// Opens a run imported from a foreign file (the import dialog) as a one-run campaign whose
+    /// run entry carries `profile` inline; `run` is kept for the views (not read again).
+    void openImportedRun(const QString &path, const core::ImportProfile &profile,
+                         std::shared_ptr<const core::Run> run);
+    /// The campaign entry of an imported file: its path (relative to the campaign's folder
+    /// when below it), the profile inline, ring, fluid and series from the run's metadata.
+    [[nodiscard]] core::CampaignRun importedRunEntry(const QString &path,
+                                                     const core::ImportProfile &profile,
+                                                     const core::Run &run) const;
+    /// Inserts / removes a run entry (no undo; AddRunCommand calls them). Emit runsChanged.
+    void insertRun(int row, const core::CampaignRun &run);
+    void removeRun(int row);
+    /// Keeps `run`, already read, as the data of the entries of `path` with `profile` (the
+    /// views use it instead of reading the file again). One run is kept.
+    void keepLoadedRun(const core::CampaignRun &entry, std::shared_ptr<const core::Run> run);
     /// Saves the campaign (atomic) and marks the undo stack clean. Saving into another folder
     /// rewrites relative run and model paths so that they still name the same files (absolute
     /// when the new folder is not above them). An edited shaft-line model is saved too, first:
@@ -86,6 +103,13 @@ public:
     [[nodiscard]] const core::CampaignRun &run(int row) const;
     /// Absolute path of the run file of `row`.
     [[nodiscard]] QString runPath(int row) const;
+    /// The import profile of run `row`: inline, else its profile file (resolved against the
+    /// campaign's folder) loaded; nullopt for a native run file. Throws core::InputError when
+    /// the profile file cannot be read.
+    [[nodiscard]] std::optional<core::ImportProfile> runProfile(int row) const;
+    /// The data of run `row` when the document holds it already (just opened or imported),
+    /// else null.
+    [[nodiscard]] std::shared_ptr<const core::Run> loadedRun(int row) const;
     /// Display name of a run ("No.03-L / No.02" or the file name).
     [[nodiscard]] QString runTitle(int row) const;
     /// Kinematic viscosity of the run's fluid [m^2/s] (override, else catalogue; 0 if unknown).
@@ -112,6 +136,8 @@ public:
 
 signals:
     void campaignOpened();
+    /// Runs were inserted or removed (the row numbers changed).
+    void runsChanged();
     void runChanged(int row);
     void modelChanged();
     void resultChanged();
@@ -121,6 +147,8 @@ private:
     void adopt(const QString &path, core::Campaign campaign,
                std::optional<core::CrankshaftModel> editedModel = std::nullopt);
     void guard(const QStringList &files) const;
+    void adoptSingleRun(const QString &path, core::CampaignRun entry);
+    [[nodiscard]] QString loadedKey(const core::CampaignRun &entry) const;
 
     core::Campaign m_campaign;
     QString m_path;
@@ -130,6 +158,8 @@ private:
     QUndoStack m_undo;
     bool m_readOnly = false;
     LoadGuard m_loadGuard;
+    QString m_loadedKey; ///< loadedKey() of the entry whose data m_loadedRun is
+    std::shared_ptr<const core::Run> m_loadedRun;
 };
 
 } // namespace torsion::app

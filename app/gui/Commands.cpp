@@ -3,6 +3,7 @@
 #include <torsion/widgets/ShaftModelTableModel.h>
 
 #include <QCoreApplication>
+#include <QFileInfo>
 
 namespace torsion::app {
 
@@ -67,6 +68,27 @@ void SetModelValueCommand::swap()
     const double old = m_table->value(m_row, m_column);
     m_table->setValue(m_row, m_column, m_value);
     m_value = old;
+}
+
+AddRunCommand::AddRunCommand(CampaignDocument *document, core::CampaignRun run,
+                             std::shared_ptr<const core::Run> loaded)
+    : m_document(document), m_run(std::move(run)), m_loaded(std::move(loaded)),
+      m_row(document->runCount())
+{
+    setText(QCoreApplication::translate("torsion::app::Commands", "Add run %1")
+                .arg(QFileInfo(QString::fromStdString(m_run.path)).fileName()));
+}
+
+void AddRunCommand::redo()
+{
+    m_document->insertRun(m_row, m_run);
+    if (m_loaded)
+        m_document->keepLoadedRun(m_run, m_loaded);
+}
+
+void AddRunCommand::undo()
+{
+    m_document->removeRun(m_row);
 }
 
 } // namespace torsion::app

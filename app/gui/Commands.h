@@ -7,6 +7,8 @@
 #include <QUndoCommand>
 #include <QVariant>
 
+#include <memory>
+
 namespace torsion::widgets {
 class ShaftModelTableModel;
 }
@@ -32,6 +34,25 @@ private:
     int m_row;
     CampaignDocument::RunField m_field;
     QVariant m_value;
+};
+
+/// Adds an imported run (path and import profile, not a copy of its data) to the campaign.
+class AddRunCommand final : public QUndoCommand
+{
+public:
+    /// `loaded` (may be null) is the run's data, kept by the document for the views.
+    AddRunCommand(CampaignDocument *document, core::CampaignRun run,
+                  std::shared_ptr<const core::Run> loaded);
+    void redo() override;
+    void undo() override;
+    /// Row of the added run.
+    [[nodiscard]] int row() const { return m_row; }
+
+private:
+    CampaignDocument *m_document;
+    core::CampaignRun m_run;
+    std::shared_ptr<const core::Run> m_loaded;
+    int m_row;
 };
 
 /// Sets one numeric cell of the shaft-line table (inertia, stiffness, damping, damper k, c).

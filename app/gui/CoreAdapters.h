@@ -5,10 +5,14 @@
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/io/ImportProfile.h>
 #include <torsion/widgets/ViewData.h>
 
 #include <QString>
 #include <QStringList>
+
+#include <memory>
+#include <optional>
 
 namespace torsion::app {
 
@@ -38,9 +42,24 @@ struct CampbellOverlay
                                               const std::vector<double> &orders,
                                               double speedMin_rpm, double speedMax_rpm);
 
-/// Loads the run at `path` and computes its waveform (both channels resampled on the casing's
+/// Where a run's data come from: its file and import profile (nullopt = a native file), or
+/// the run itself when already read.
+struct RunSource
+{
+    QString path;
+    std::optional<core::ImportProfile> profile;
+    std::shared_ptr<const core::Run> loaded; ///< used instead of reading `path` when set
+};
+
+/// Loads the run (`source.loaded`, else core::loadRunFile with the profile; its warnings join
+/// RunViews::warnings) and computes its waveform (both channels resampled on the casing's
 /// mean rotation), order tracks, order map and Campbell grid with core calls. Pure and
 /// thread-safe; cancellable through `control` (throws core::AnalysisCancelled).
+[[nodiscard]] RunViews analyseRunForViews(const RunSource &source,
+                                          const core::RunAnalysisSettings &settings,
+                                          const CampbellOverlay &overlay,
+                                          const core::AnalysisControl &control = {});
+/// analyseRunForViews of a native run file.
 [[nodiscard]] RunViews analyseRunForViews(const QString &path,
                                           const core::RunAnalysisSettings &settings,
                                           const CampbellOverlay &overlay,

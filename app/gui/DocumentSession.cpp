@@ -1,11 +1,14 @@
 #include "DocumentSession.h"
 
 #include "CampaignDocument.h"
+#include "Commands.h"
 #include "LogDock.h"
+#include "RunFileTypes.h"
 #include "Settings.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/core/Error.h>
+#include <torsion/core/io/RunReader.h>
 #include <torsion/core/project/DocumentAutosave.h>
 
 #include <QDir>
@@ -33,7 +36,8 @@ double toMiB(qint64 bytes)
 DocumentSession::DocumentSession(CampaignDocument *document, Settings &settings, LogDock *log,
                                  QStatusBar *statusBar, QWidget *dialogParent)
     : m_document(document), m_settings(settings), m_log(log), m_statusBar(statusBar),
-      m_dialogParent(dialogParent), m_ask(messageBoxAskUser(dialogParent))
+      m_dialogParent(dialogParent), m_ask(messageBoxAskUser(dialogParent)),
+      m_importPrompt([](ImportDialog &dialog) { return dialog.exec(); })
 {
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
             &DocumentSession::onCleanChanged);
@@ -78,17 +82,65 @@ void DocumentSession::reportError(const QString &title, const QString &text)
 
 bool DocumentSession::open(const QString &path)
 {
+    return openOrImport(path) != OpenOutcome::Failed;
+}
+
+DocumentSession::OpenOutcome DocumentSession::openOrImport(const QString &path, bool forceImport)
+{
     const QString absolute = QFileInfo(path).absoluteFilePath();
-    const bool isCampaign = QFileInfo(path).suffix().toLower() == QLatin1String("json");
+    const bool isCampaign = !forceImport && isCampaignFileName(path);
     // The file itself first; the campaign's model and run files are asked about through the
     // document's load guard once the campaign is parsed.
     if (!confirmLoad({absolute})) {
         m_log->append(LogDock::Level::Info, tr("Loading %1 cancelled").arg(absolute));
-        return false;
+        return OpenOutcome::Failed;
+    }
+
+    // A foreign run file is imported first (the dialog can be cancelled without touching the
+    // open campaign); the run then opens alone or joins the open campaign.
+    std::unique_ptr<ImportDialog> import;
+    if (!isCampaign) {
+        try {
+            const core::RunReader &reader = core::ReaderRegistry::instance().detect(absolute);
+            if (forceImport || !reader.isNative() || !reader.nativeApplies(absolute))
+                import =
+                    std::make_unique<ImportDialog>(absolute, m_settings, m_dialogParent, &reader);
+        } catch (const std::exception &e) {
+            reportError(tr("Cannot open file"), QString::fromUtf8(e.what()));
+            return OpenOutcome::Failed;
+        }
+    }
+    std::shared_ptr<const core::Run> importedRun;
+    if (import) {
+        import->setAskUser(m_ask);
+        if (m_document->isOpen() && m_document->isCampaignFile() && !m_document->isReadOnly())
+            import->offerAddToCampaign(QString::fromStdString(m_document->campaign().name));
+        if (m_importPrompt(*import) != QDialog::Accepted || !import->imported()) {
+            m_log->append(LogDock::Level::Info, tr("Import of %1 cancelled").arg(absolute));
+            return OpenOutcome::Failed;
+        }
+        for (const std::string &w : import->imported()->warnings)
+            m_log->append(LogDock::Level::Warning, tr("%1: %2").arg(QFileInfo(absolute).fileName(),
+                                                                    QString::fromStdString(w)));
+        importedRun = std::make_shared<const core::Run>(import->imported()->run);
+        if (import->addToCampaign()) {
+            core::CampaignRun entry =
+                m_document->importedRunEntry(absolute, import->importedProfile(), *importedRun);
+            if (!m_document->push(
+                    std::make_unique<AddRunCommand>(m_document, std::move(entry), importedRun))) {
+                reportError(tr("Cannot add the run"), tr("The campaign is read-only."));
+                return OpenOutcome::Failed;
+            }
+            m_log->append(LogDock::Level::Info,
+                          tr("Added %1 to the campaign (imported with the %2 reader)")
+                              .arg(QDir::toNativeSeparators(absolute),
+                                   QString::fromStdString(import->reader().name())));
+            return OpenOutcome::RunAdded;
+        }
     }
     if (!maybeSave()) {
         m_log->append(LogDock::Level::Info, tr("Opening %1 cancelled").arg(absolute));
-        return false;
+        return OpenOutcome::Failed;
     }
 
     // The lock and the recovery offer come before the campaign replaces the current one; the
@@ -138,17 +190,19 @@ bool DocumentSession::open(const QString &path)
             }
             if (!restored)
                 m_document->openCampaign(absolute);
+        } else if (import) {
+            m_document->openImportedRun(absolute, import->importedProfile(), importedRun);
         } else {
             m_document->openRun(absolute);
         }
     } catch (const LoadCancelled &) {
         keepOld();
         m_log->append(LogDock::Level::Info, tr("Loading %1 cancelled").arg(absolute));
-        return false;
+        return OpenOutcome::Failed;
     } catch (const std::exception &e) {
         keepOld();
         reportError(tr("Cannot open file"), QString::fromUtf8(e.what()));
-        return false;
+        return OpenOutcome::Failed;
     }
     // The previous document's lock is released here (its autosave was saved or discarded by
     // maybeSave()).
@@ -182,7 +236,7 @@ bool DocumentSession::open(const QString &path)
         (void)ask(UserQuestion::Topic::LockedElsewhere, tr("Campaign opened read-only"), text,
                   QMessageBox::Ok, QMessageBox::Ok);
     }
-    return true;
+    return OpenOutcome::Opened;
 }
 
 bool DocumentSession::confirmLoad(const QStringList &files)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "ImportDialog.h"
 #include "UserPrompt.h"
 
 #include <QObject>
@@ -37,6 +38,9 @@ class Settings;
 /// - replacing or closing an edited campaign asks Save / Discard / Cancel;
 /// - before reading a file above Settings::largeFileThreshold_MiB() (the file opened, and the
 ///   model and run files of a campaign) it asks; "no" cancels and logs.
+/// - a run file that is not native (ReaderRegistry: `!isNative() || !nativeApplies()`) opens
+///   the import dialog (through the ImportPrompt hook); the imported run opens alone or, when
+///   the user chooses so, is added to the open campaign (an undoable edit).
 /// Every question goes through the AskUser hook (tests answer them headless).
 class DocumentSession final : public QObject
 {
@@ -49,6 +53,18 @@ public:
     ~DocumentSession() override;
 
     void setAskUser(AskUser ask) { m_ask = std::move(ask); }
+    /// Replaces how the import dialog is shown (default: exec()); tests answer it headless.
+    void setImportPrompt(ImportPrompt prompt) { m_importPrompt = std::move(prompt); }
+
+    /// What open() did.
+    enum class OpenOutcome {
+        Failed,   ///< failed (reported) or cancelled (logged); the document is unchanged
+        Opened,   ///< the file is the document now
+        RunAdded, ///< an imported run was added to the open campaign (the last row)
+    };
+    /// Opens `path` under the rules above; with `forceImport` a native run file goes through
+    /// the import dialog too (File > Import).
+    OpenOutcome openOrImport(const QString &path, bool forceImport = false);
     /// Puts one question to the user through the hook.
     QMessageBox::StandardButton ask(UserQuestion::Topic topic, const QString &title,
                                     const QString &text, QMessageBox::StandardButtons buttons,
@@ -56,7 +72,7 @@ public:
 
     /// Loads `path` (campaign .json or run file) into the document under the rules above.
     /// False when it failed (logged and reported) or the user cancelled (logged); the current
-    /// campaign then stays, with its lock.
+    /// campaign then stays, with its lock. (openOrImport(path) != Failed.)
     bool open(const QString &path);
     /// Asks Save / Discard / Cancel when the campaign has unsaved edits; true when it may be
     /// replaced or closed (saved, or the edits and their autosave dropped). A clean campaign
@@ -101,6 +117,7 @@ private:
     QStatusBar *m_statusBar;
     QWidget *m_dialogParent;
     AskUser m_ask;
+    ImportPrompt m_importPrompt;
     std::unique_ptr<core::DocumentAutosave> m_autosave;
     bool m_autosaveWritten = false; ///< the autosave beside the file is this session's own
     QTimer m_timer;

@@ -61,8 +61,9 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
             s.orders.push_back(0.5 * i);
         s.blockRevolutions = document.campaign().analysis.blockRevolutions;
         s.overlap = document.campaign().analysis.overlap;
-        area.setRunViews(std::make_shared<const RunViews>(
-            analyseRunForViews(document.runPath(row), s, overlay)));
+        area.setRunViews(std::make_shared<const RunViews>(analyseRunForViews(
+            RunSource{document.runPath(row), document.runProfile(row), document.loadedRun(row)}, s,
+            overlay)));
         break;
     }
     widgets::ModelView model;

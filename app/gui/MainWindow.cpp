@@ -8,6 +8,7 @@
 #include "ModelDock.h"
 #include "PlotArea.h"
 #include "PropertiesDock.h"
+#include "RunFileTypes.h"
 #include "Settings.h"
 #include "SettingsDock.h"
 
@@ -226,11 +227,21 @@ void MainWindow::createMenus()
     file->addAction(tr("&Open campaign or run..."), QKeySequence::Open, this, [this] {
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Open campaign or run"), QFileInfo(m_document->path()).absolutePath(),
-            tr("Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;"
-               "Run files (*.csv *.mat);;All files (*)"));
+            runFileDialogFilter(true));
         if (!path.isEmpty())
             openFile(path);
     });
+    QAction *import = file->addAction(tr("&Import measurement..."), this, [this] {
+        const QString dir = m_settings.lastImportDirectory().isEmpty()
+                                ? QFileInfo(m_document->path()).absolutePath()
+                                : m_settings.lastImportDirectory();
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import measurement"), dir,
+                                                          runFileDialogFilter(false));
+        if (!path.isEmpty())
+            importFile(path);
+    });
+    import->setObjectName(QStringLiteral("importAction"));
+    import->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
     file->addAction(tr("Open &demo campaign"), this, &MainWindow::openDemo);
     m_recentMenu = file->addMenu(tr("Open &recent"));
     updateRecentMenu();
@@ -351,10 +362,14 @@ void MainWindow::createMenus()
 void MainWindow::updateRecentMenu()
 {
     m_recentMenu->clear();
-    const QStringList files = m_settings.recentFiles();
-    for (const QString &f : files)
+    int shown = 0;
+    for (const QString &f : m_settings.recentFiles()) {
+        if (!isOpenableFileName(f))
+            continue; // a format no longer registered
         m_recentMenu->addAction(QDir::toNativeSeparators(f), this, [this, f] { openFile(f); });
-    m_recentMenu->setEnabled(!files.isEmpty());
+        ++shown;
+    }
+    m_recentMenu->setEnabled(shown > 0);
 }
 
 void MainWindow::updateTitle()
@@ -411,9 +426,26 @@ void MainWindow::openDemo()
 
 bool MainWindow::openFile(const QString &path)
 {
-    if (!m_session->open(path))
+    return openOrImport(path, false);
+}
+
+bool MainWindow::importFile(const QString &path)
+{
+    return openOrImport(path, true);
+}
+
+bool MainWindow::openOrImport(const QString &path, bool forceImport)
+{
+    const DocumentSession::OpenOutcome outcome = m_session->openOrImport(path, forceImport);
+    if (outcome == DocumentSession::OpenOutcome::Failed)
         return false;
     const QString absolute = QFileInfo(path).absoluteFilePath();
+    if (outcome == DocumentSession::OpenOutcome::RunAdded) {
+        m_settings.addRecentFile(absolute);
+        updateRecentMenu();
+        selectRun(m_document->runCount() - 1);
+        return true;
+    }
     const bool isCampaign = m_document->isCampaignFile();
     m_settings.addRecentFile(absolute);
     if (isCampaign)
@@ -449,6 +481,11 @@ bool MainWindow::autosaveNow()
 void MainWindow::setAskUser(AskUser ask)
 {
     m_session->setAskUser(std::move(ask));
+}
+
+void MainWindow::setImportPrompt(ImportPrompt prompt)
+{
+    m_session->setImportPrompt(std::move(prompt));
 }
 
 bool MainWindow::isReadOnly() const
@@ -489,22 +526,31 @@ void MainWindow::showRun(int row)
     if (row < 0 || row >= m_document->runCount())
         return;
     m_pendingRun = row;
-    const QString path = m_document->runPath(row);
+    RunSource source;
+    source.path = m_document->runPath(row);
+    source.loaded = m_document->loadedRun(row);
+    try {
+        source.profile = m_document->runProfile(row);
+    } catch (const std::exception &e) {
+        const QString message = QString::fromUtf8(e.what());
+        m_log->append(LogDock::Level::Error, message);
+        statusBar()->showMessage(message, 8000);
+        return;
+    }
     const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
     const CampbellOverlay overlay = m_overlay;
-    m_runTask->start([path, settings, overlay](std::stop_token stop,
-                                               const BackgroundTask::Progress &) {
-        core::AnalysisControl control;
-        control.stop = stop;
-        return std::any(
-            std::make_shared<const RunViews>(analyseRunForViews(path, settings, overlay, control)));
-    });
+    m_runTask->start(
+        [source, settings, overlay](std::stop_token stop, const BackgroundTask::Progress &) {
+            core::AnalysisControl control;
+            control.stop = stop;
+            return std::any(std::make_shared<const RunViews>(
+                analyseRunForViews(source, settings, overlay, control)));
+        });
 }
 
 void MainWindow::analyseCampaign()
 {
-    if (!m_document->isOpen() ||
-        QFileInfo(m_document->path()).suffix().toLower() != QLatin1String("json")) {
+    if (!m_document->isOpen() || !m_document->isCampaignFile()) {
         statusBar()->showMessage(tr("Open a campaign to analyse it"), 5000);
         return;
     }
@@ -648,20 +694,33 @@ void MainWindow::closeEvent(QCloseEvent *event)
     event->accept();
 }
 
+namespace {
+
+/// The first local file of a drop that the window opens (a campaign or a registered reader's
+/// extension), empty when none.
+QString droppedFile(const QMimeData *mime)
+{
+    for (const QUrl &url : mime->urls())
+        if (url.isLocalFile() && isOpenableFileName(url.toLocalFile()))
+            return url.toLocalFile();
+    return {};
+}
+
+} // namespace
+
 void MainWindow::dragEnterEvent(QDragEnterEvent *event)
 {
-    if (event->mimeData()->hasUrls())
+    if (event->mimeData()->hasUrls() && !droppedFile(event->mimeData()).isEmpty())
         event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent *event)
 {
-    for (const QUrl &url : event->mimeData()->urls())
-        if (url.isLocalFile()) {
-            openFile(url.toLocalFile());
-            break; // one document at a time
-        }
+    const QString file = droppedFile(event->mimeData());
+    if (file.isEmpty())
+        return;
     event->acceptProposedAction();
+    openFile(file); // one document at a time; a foreign run opens the import dialog
 }
 
 } // namespace torsion::app

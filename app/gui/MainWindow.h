@@ -1,6 +1,7 @@
 #pragma once
 
 #include "CoreAdapters.h"
+#include "ImportDialog.h"
 #include "UserPrompt.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
@@ -49,11 +50,14 @@ public:
     /// First start opens the demo campaign (generated once into the app data folder); later
     /// starts reopen the last campaign. Asynchronous: campaignShown() follows.
     void startUp();
-    /// Opens a campaign (.json) or a run file (.csv, .mat); errors go to the log and a message.
-    /// The one entry of every open path (menu, recent files, drop, command line, demo). False
-    /// when it failed or the user cancelled (large file, unsaved changes); the current campaign
-    /// then stays.
+    /// Opens a campaign (.json) or a run file of any registered reader (a foreign one through
+    /// the import dialog, which may add it to the open campaign instead); errors go to the log
+    /// and a message. The one entry of every open path (menu, recent files, drop, command line,
+    /// demo). False when it failed or the user cancelled (large file, unsaved changes, the
+    /// import dialog); the current campaign then stays.
     bool openFile(const QString &path);
+    /// File > Import: `path` goes through the import dialog even when it is a native run file.
+    bool importFile(const QString &path);
     /// Saves the campaign to its file; a run file, the demo (regenerated data) or a read-only
     /// campaign asks for a new name instead. False when nothing was saved.
     bool saveCampaign();
@@ -66,6 +70,8 @@ public:
     bool autosaveNow();
     /// Replaces the function that asks the user (default: message boxes); tests answer headless.
     void setAskUser(AskUser ask);
+    /// Replaces how the import dialog is shown (default: exec()); tests fill and answer it.
+    void setImportPrompt(ImportPrompt prompt);
     /// The open campaign is edited by another running instance: edits and autosave are off.
     [[nodiscard]] bool isReadOnly() const;
     /// The autosave of the open campaign file, or null (a run file, nothing open).
@@ -104,6 +110,7 @@ protected:
 
 private:
     void createMenus();
+    bool openOrImport(const QString &path, bool forceImport);
     void updateRecentMenu();
     void showRun(int row);
     void updateOverlay();

@@ -74,6 +74,7 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
     });
     connect(m_document, &CampaignDocument::resultChanged, this, &PropertiesDock::refresh);
     connect(m_document, &CampaignDocument::campaignOpened, this, [this] { setRun(-1); });
+    connect(m_document, &CampaignDocument::runsChanged, this, [this] { setRun(-1); });
     connect(m_document, &CampaignDocument::readOnlyChanged, this, [this] { setRun(m_row); });
 }
 

@@ -22,6 +22,9 @@ const QString keyPlotTab = QStringLiteral("ui/plotTab");
 const QString keyLogColour = QStringLiteral("plots/logColourScale");
 const QString keyAutosaveInterval = QStringLiteral("files/autosaveInterval_s");
 const QString keyLargeFile = QStringLiteral("files/largeFileThreshold_MiB");
+const QString keyImportDir = QStringLiteral("import/directory");
+/// One key per reader below this group: "import/profile/<reader name>".
+const QString keyImportProfileGroup = QStringLiteral("import/profile/");
 constexpr int defaultAutosaveInterval_s = 60;
 constexpr qint64 defaultLargeFileThreshold_MiB = 512;
 
@@ -166,6 +169,31 @@ qint64 Settings::largeFileThreshold_MiB() const
 void Settings::setLargeFileThreshold_MiB(qint64 mebibytes)
 {
     m_settings.setValue(keyLargeFile, std::max<qint64>(0, mebibytes));
+}
+
+QByteArray Settings::lastImportProfile(const QString &reader) const
+{
+    if (reader.isEmpty())
+        return {};
+    return m_settings.value(keyImportProfileGroup + reader).toString().toUtf8();
+}
+
+void Settings::setLastImportProfile(const QString &reader, const QByteArray &json)
+{
+    if (reader.isEmpty())
+        return;
+    // Stored as text so that the INI file stays readable and editable.
+    m_settings.setValue(keyImportProfileGroup + reader, QString::fromUtf8(json));
+}
+
+QString Settings::lastImportDirectory() const
+{
+    return m_settings.value(keyImportDir).toString();
+}
+
+void Settings::setLastImportDirectory(const QString &dir)
+{
+    m_settings.setValue(keyImportDir, dir);
 }
 
 } // namespace torsion::app

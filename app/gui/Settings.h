@@ -65,6 +65,15 @@ public:
     [[nodiscard]] qint64 largeFileThreshold_MiB() const;
     void setLargeFileThreshold_MiB(qint64 mebibytes);
 
+    /// The import profile last used with reader `reader` (registry name, e.g. "delimited"), as
+    /// the JSON text of core::formatImportProfile; empty when none. The import dialog pre-fills
+    /// it when its channels exist in the new file.
+    [[nodiscard]] QByteArray lastImportProfile(const QString &reader) const;
+    void setLastImportProfile(const QString &reader, const QByteArray &json);
+    /// Folder of the last import (file and profile dialogs start there); empty = none yet.
+    [[nodiscard]] QString lastImportDirectory() const;
+    void setLastImportDirectory(const QString &dir);
+
 private:
     mutable QSettings m_settings;
 };
