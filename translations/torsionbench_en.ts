@@ -41,6 +41,25 @@
     </message>
 </context>
 <context>
+    <name>torsion::app</name>
+    <message>
+        <source>Campaigns and runs (*.json %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All run files (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::BrowserDock</name>
     <message>
         <source>Peripheral-gap series (P)</source>
@@ -127,6 +146,10 @@
     </message>
     <message>
         <source>Set ring inertia of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add run %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -250,6 +273,394 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Import of %1 cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot add the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The campaign is read-only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Added %1 to the campaign (imported with the %2 reader)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::ImportDialog</name>
+    <message>
+        <source>Casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed reference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tacho</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular displacement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pulse edge times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pulse counter ticks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tacho square wave</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fluid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kinematic viscosity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fluid density</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ring inertia</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steady speed [rpm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The remembered profile could not be read (%1); using the suggestion.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-filled with the profile last used for %1 files (&quot;%2&quot;); the suggestion&apos;s notes follow.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The profile last used for %1 files does not fit this file (a channel it maps is missing); the suggestion is shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview failed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Imported with warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was imported with these warnings:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value [file units]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channels in the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preview of the selected channels (file units)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Channel mapping</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run metadata</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File metadata</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Load profile...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save profile...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load import profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import profiles (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save import profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import profiles (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Profile name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Roles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pulses per rev</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Counter clock [Hz]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Counter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time stamps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Periods</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time base</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file&apos;s own (per channel)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A time channel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start and interval given here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time from:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time channel:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Its unit:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start [s]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interval [s]:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>file field</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Format: %2 (reader &quot;%3&quot;), channels: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(not mapped)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The suggestion is incomplete: map at least the casing and the ring with their units.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reader: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (not in this file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 offset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 counter clock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time base start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time base interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Profile saved to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The profile %1 was written for the reader &quot;%2&quot;; this file is read by &quot;%3&quot;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot load the profile</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Profile loaded from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reading the channels for the preview...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select channels in the table to preview them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add to campaign &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::LogDock</name>
@@ -326,10 +737,6 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>Open campaign or run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;Run files (*.csv *.mat);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -570,6 +977,14 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>%1%2%3[*] - TorsionBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import measurement...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import measurement</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -828,6 +1243,73 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Band around f₁:</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SourceChannelModel</name>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angular displacement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angular speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pulse edge times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pulse counter ticks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tacho square wave</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>vs %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>own abscissa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dt [s]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quantity (guess)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -41,6 +41,25 @@
     </message>
 </context>
 <context>
+    <name>torsion::app</name>
+    <message>
+        <source>Campaigns and runs (*.json %1)</source>
+        <translation>キャンペーンと計測ラン (*.json %1)</translation>
+    </message>
+    <message>
+        <source>Campaign files (*.json)</source>
+        <translation>キャンペーンファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>All run files (%1)</source>
+        <translation>すべての計測ファイル (%1)</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>すべてのファイル (*)</translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::BrowserDock</name>
     <message>
         <source>Peripheral-gap series (P)</source>
@@ -128,6 +147,10 @@
     <message>
         <source>Set ring inertia of %1</source>
         <translation>%1 のリング慣性モーメントを設定</translation>
+    </message>
+    <message>
+        <source>Add run %1</source>
+        <translation>ラン %1 を追加</translation>
     </message>
 </context>
 <context>
@@ -253,6 +276,395 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Saved %1</source>
         <translation>%1 を保存しました</translation>
     </message>
+    <message>
+        <source>Import of %1 cancelled</source>
+        <translation>%1 のインポートを中止しました</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot add the run</source>
+        <translation>ランを追加できません</translation>
+    </message>
+    <message>
+        <source>The campaign is read-only.</source>
+        <translation>キャンペーンは読み取り専用です。</translation>
+    </message>
+    <message>
+        <source>Added %1 to the campaign (imported with the %2 reader)</source>
+        <translation>%1 をキャンペーンに追加しました（%2 リーダでインポート）</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::ImportDialog</name>
+    <message>
+        <source>Casing</source>
+        <translation>ケーシング</translation>
+    </message>
+    <message>
+        <source>Ring</source>
+        <translation>リング</translation>
+    </message>
+    <message>
+        <source>Speed reference</source>
+        <translation>回転速度基準</translation>
+    </message>
+    <message>
+        <source>Tacho</source>
+        <translation>回転パルス</translation>
+    </message>
+    <message>
+        <source>Angular displacement</source>
+        <translation>角変位</translation>
+    </message>
+    <message>
+        <source>Angular speed</source>
+        <translation>角速度</translation>
+    </message>
+    <message>
+        <source>Pulse edge times</source>
+        <translation>パルスエッジ時刻</translation>
+    </message>
+    <message>
+        <source>Pulse counter ticks</source>
+        <translation>パルスカウンタ値</translation>
+    </message>
+    <message>
+        <source>Tacho square wave</source>
+        <translation>回転パルス矩形波</translation>
+    </message>
+    <message>
+        <source>Fluid</source>
+        <translation>封入油</translation>
+    </message>
+    <message>
+        <source>Kinematic viscosity</source>
+        <translation>動粘度</translation>
+    </message>
+    <message>
+        <source>Fluid density</source>
+        <translation>封入油の密度</translation>
+    </message>
+    <message>
+        <source>Ring inertia</source>
+        <translation>リング慣性モーメント</translation>
+    </message>
+    <message>
+        <source>Temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>Steady speed [rpm]</source>
+        <translation>定常回転速度 [rpm]</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>負荷</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>メモ</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not a number</source>
+        <translation>%1: 「%2」は数値ではありません</translation>
+    </message>
+    <message>
+        <source>The remembered profile could not be read (%1); using the suggestion.</source>
+        <translation>記憶されたプロファイルを読み込めません（%1）。提案を使用します。</translation>
+    </message>
+    <message>
+        <source>Pre-filled with the profile last used for %1 files (&quot;%2&quot;); the suggestion&apos;s notes follow.</source>
+        <translation>%1 ファイルで前回使用したプロファイル（「%2」）で入力しました。以下は提案の注記です。</translation>
+    </message>
+    <message>
+        <source>The profile last used for %1 files does not fit this file (a channel it maps is missing); the suggestion is shown.</source>
+        <translation>%1 ファイルで前回使用したプロファイルはこのファイルに合いません（割り当てたチャンネルがありません）。提案を表示します。</translation>
+    </message>
+    <message>
+        <source>Preview failed: %1</source>
+        <translation>プレビューに失敗しました: %1</translation>
+    </message>
+    <message>
+        <source>Imported with warnings</source>
+        <translation>警告付きでインポートしました</translation>
+    </message>
+    <message>
+        <source>%1 was imported with these warnings:
+%2</source>
+        <translation>%1 は次の警告付きでインポートされました:
+%2</translation>
+    </message>
+    <message>
+        <source>Cannot import</source>
+        <translation>インポートできません</translation>
+    </message>
+    <message>
+        <source>Import %1</source>
+        <translation>%1 のインポート</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>時間 [s]</translation>
+    </message>
+    <message>
+        <source>Value [file units]</source>
+        <translation>値 [ファイルの単位]</translation>
+    </message>
+    <message>
+        <source>Channels in the file</source>
+        <translation>ファイル内のチャンネル</translation>
+    </message>
+    <message>
+        <source>Preview of the selected channels (file units)</source>
+        <translation>選択したチャンネルのプレビュー（ファイルの単位）</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>キー</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <source>Channel mapping</source>
+        <translation>チャンネル割り当て</translation>
+    </message>
+    <message>
+        <source>Run metadata</source>
+        <translation>ランのメタデータ</translation>
+    </message>
+    <message>
+        <source>File metadata</source>
+        <translation>ファイルのメタデータ</translation>
+    </message>
+    <message>
+        <source>&amp;Load profile...</source>
+        <translation>プロファイルを読み込む(&amp;L)...</translation>
+    </message>
+    <message>
+        <source>&amp;Save profile...</source>
+        <translation>プロファイルを保存(&amp;S)...</translation>
+    </message>
+    <message>
+        <source>Load import profile</source>
+        <translation>インポートプロファイルを読み込む</translation>
+    </message>
+    <message>
+        <source>Import profiles (*.json);;All files (*)</source>
+        <translation>インポートプロファイル (*.json);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Save import profile</source>
+        <translation>インポートプロファイルを保存</translation>
+    </message>
+    <message>
+        <source>Import profiles (*.json)</source>
+        <translation>インポートプロファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>&amp;Import</source>
+        <translation>インポート(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Profile name:</source>
+        <translation>プロファイル名:</translation>
+    </message>
+    <message>
+        <source>Roles</source>
+        <translation>役割</translation>
+    </message>
+    <message>
+        <source>Source channel</source>
+        <translation>元チャンネル</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>物理量</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>倍率</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>オフセット</translation>
+    </message>
+    <message>
+        <source>Pulses per rev</source>
+        <translation>1 回転あたりのパルス数</translation>
+    </message>
+    <message>
+        <source>Counter clock [Hz]</source>
+        <translation>カウンタクロック [Hz]</translation>
+    </message>
+    <message>
+        <source>Counter values</source>
+        <translation>カウンタ値</translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation>しきい値</translation>
+    </message>
+    <message>
+        <source>Time stamps</source>
+        <translation>時刻</translation>
+    </message>
+    <message>
+        <source>Periods</source>
+        <translation>周期</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <source>Time base</source>
+        <translation>時間軸</translation>
+    </message>
+    <message>
+        <source>The file&apos;s own (per channel)</source>
+        <translation>ファイルの時間軸（チャンネルごと）</translation>
+    </message>
+    <message>
+        <source>A time channel</source>
+        <translation>時間チャンネル</translation>
+    </message>
+    <message>
+        <source>Start and interval given here</source>
+        <translation>ここで指定する開始時刻と間隔</translation>
+    </message>
+    <message>
+        <source>Time from:</source>
+        <translation>時間の取得元:</translation>
+    </message>
+    <message>
+        <source>Time channel:</source>
+        <translation>時間チャンネル:</translation>
+    </message>
+    <message>
+        <source>Its unit:</source>
+        <translation>その単位:</translation>
+    </message>
+    <message>
+        <source>Start [s]:</source>
+        <translation>開始 [s]:</translation>
+    </message>
+    <message>
+        <source>Interval [s]:</source>
+        <translation>間隔 [s]:</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>取得元</translation>
+    </message>
+    <message>
+        <source>File field</source>
+        <translation>ファイルの項目</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>未設定</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <source>file field</source>
+        <translation>ファイルの項目</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Format: %2 (reader &quot;%3&quot;), channels: %4</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;形式: %2（リーダ「%3」）、チャンネル数: %4</translation>
+    </message>
+    <message>
+        <source>(not mapped)</source>
+        <translation>（割り当てなし）</translation>
+    </message>
+    <message>
+        <source>The suggestion is incomplete: map at least the casing and the ring with their units.</source>
+        <translation>提案は不完全です。少なくともケーシングとリングを単位とともに割り当ててください。</translation>
+    </message>
+    <message>
+        <source>Reader: %1</source>
+        <translation>リーダ: %1</translation>
+    </message>
+    <message>
+        <source>%1 (not in this file)</source>
+        <translation>%1（このファイルにはありません）</translation>
+    </message>
+    <message>
+        <source>%1 scale</source>
+        <translation>%1 の倍率</translation>
+    </message>
+    <message>
+        <source>%1 offset</source>
+        <translation>%1 のオフセット</translation>
+    </message>
+    <message>
+        <source>%1 counter clock</source>
+        <translation>%1 のカウンタクロック</translation>
+    </message>
+    <message>
+        <source>%1 threshold</source>
+        <translation>%1 のしきい値</translation>
+    </message>
+    <message>
+        <source>Time base start</source>
+        <translation>時間軸の開始</translation>
+    </message>
+    <message>
+        <source>Time base interval</source>
+        <translation>時間軸の間隔</translation>
+    </message>
+    <message>
+        <source>Cannot save the profile</source>
+        <translation>プロファイルを保存できません</translation>
+    </message>
+    <message>
+        <source>Profile saved to %1</source>
+        <translation>プロファイルを %1 に保存しました</translation>
+    </message>
+    <message>
+        <source>The profile %1 was written for the reader &quot;%2&quot;; this file is read by &quot;%3&quot;.</source>
+        <translation>プロファイル %1 はリーダ「%2」用です。このファイルは「%3」で読み込まれます。</translation>
+    </message>
+    <message>
+        <source>Cannot load the profile</source>
+        <translation>プロファイルを読み込めません</translation>
+    </message>
+    <message>
+        <source>Profile loaded from %1</source>
+        <translation>プロファイルを %1 から読み込みました</translation>
+    </message>
+    <message>
+        <source>Reading the channels for the preview...</source>
+        <translation>プレビュー用にチャンネルを読み込んでいます...</translation>
+    </message>
+    <message>
+        <source>Sample</source>
+        <translation>サンプル</translation>
+    </message>
+    <message>
+        <source>Select channels in the table to preview them.</source>
+        <translation>表でチャンネルを選択するとプレビューされます。</translation>
+    </message>
+    <message>
+        <source>Add to campaign &quot;%1&quot;</source>
+        <translation>キャンペーン「%1」に追加</translation>
+    </message>
+    <message>
+        <source>Importing...</source>
+        <translation>インポート中...</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::LogDock</name>
@@ -330,10 +742,6 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>Open campaign or run</source>
         <translation>キャンペーン／ランを開く</translation>
-    </message>
-    <message>
-        <source>Campaigns and runs (*.json *.csv *.mat);;Campaign files (*.json);;Run files (*.csv *.mat);;All files (*)</source>
-        <translation>キャンペーンとラン (*.json *.csv *.mat);;キャンペーンファイル (*.json);;ランファイル (*.csv *.mat);;すべてのファイル (*)</translation>
     </message>
     <message>
         <source>Open &amp;demo campaign</source>
@@ -574,6 +982,14 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>%1%2%3[*] - TorsionBench</source>
         <translation>%1%2%3[*] - TorsionBench</translation>
+    </message>
+    <message>
+        <source>&amp;Import measurement...</source>
+        <translation>計測データをインポート(&amp;I)...</translation>
+    </message>
+    <message>
+        <source>Import measurement</source>
+        <translation>計測データのインポート</translation>
     </message>
 </context>
 <context>
@@ -834,6 +1250,73 @@ c = %2 N m s/rad
     <message>
         <source>Band around f₁:</source>
         <translation>f₁ 周辺の帯域:</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SourceChannelModel</name>
+    <message>
+        <source>unknown</source>
+        <translation>不明</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>時間</translation>
+    </message>
+    <message>
+        <source>angular displacement</source>
+        <translation>角変位</translation>
+    </message>
+    <message>
+        <source>angular speed</source>
+        <translation>角速度</translation>
+    </message>
+    <message>
+        <source>pulse edge times</source>
+        <translation>パルスエッジ時刻</translation>
+    </message>
+    <message>
+        <source>pulse counter ticks</source>
+        <translation>パルスカウンタ値</translation>
+    </message>
+    <message>
+        <source>tacho square wave</source>
+        <translation>回転パルス矩形波</translation>
+    </message>
+    <message>
+        <source>vs %1</source>
+        <translation>%1 に対して</translation>
+    </message>
+    <message>
+        <source>own abscissa</source>
+        <translation>固有の横軸</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Group</source>
+        <translation>グループ</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>サンプル数</translation>
+    </message>
+    <message>
+        <source>dt [s]</source>
+        <translation>dt [s]</translation>
+    </message>
+    <message>
+        <source>Quantity (guess)</source>
+        <translation>物理量（推定）</translation>
     </message>
 </context>
 <context>
