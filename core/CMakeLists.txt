@@ -29,6 +29,8 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/io/ImportProfile.h
     src/io/RunReader.cpp
     src/io/Units.cpp
+    src/io/ImportProfile.cpp
+    src/io/RunImport.cpp
     include/torsion/core/analysis/RunAnalysis.h
     src/analysis/RunAnalysis.cpp
 )
