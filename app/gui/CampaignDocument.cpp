@@ -163,6 +163,7 @@ core::CampaignRun CampaignDocument::importedRunEntry(const QString &path,
                                  : pathFrom(QFileInfo(m_path).absoluteDir(), absolute),
                 run);
     r.profile = profile;
+    r.profile->sourceFile.clear(); // inline in the campaign now
     return r;
 }
 
@@ -211,8 +212,7 @@ std::optional<core::ImportProfile> CampaignDocument::runProfile(int row) const
         return r.profile;
     if (r.profilePath.empty())
         return std::nullopt;
-    return core::loadImportProfile(
-        QFileInfo(m_path).absoluteDir().absoluteFilePath(QString::fromStdString(r.profilePath)));
+    return core::loadImportProfile(core::resolveProfilePath(m_path, r));
 }
 
 void CampaignDocument::save(const QString &path)
@@ -227,8 +227,7 @@ void CampaignDocument::save(const QString &path)
                 run.path = pathFrom(newDir, core::resolveRunPath(m_path, run));
             const QString profile = QString::fromStdString(run.profilePath);
             if (!profile.isEmpty() && !QDir::isAbsolutePath(profile))
-                run.profilePath =
-                    pathFrom(newDir, QFileInfo(m_path).absoluteDir().absoluteFilePath(profile));
+                run.profilePath = pathFrom(newDir, core::resolveProfilePath(m_path, run));
         }
     }
     const QString oldModel = modelPathOf(m_campaign, m_path);

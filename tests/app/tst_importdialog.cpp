@@ -19,6 +19,7 @@
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/RunReader.h>
+#include <torsion/core/io/Units.h>
 #include <torsion/widgets/LevelOfDetailSeries.h>
 
 #include <QApplication>
@@ -35,6 +36,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <QUrl>
+#include <QwtPlot>
 #include <QwtPlotCurve>
 
 #include <cmath>
@@ -134,6 +136,14 @@ app::AskUser recordingAsk(QList<app::UserQuestion> *asked)
 
 } // namespace
 
+/// The sample needs the delimited-text reader (core/src/io/readers); skipped without it.
+#define REQUIRE_DELIMITED_READER()                                                                 \
+    do {                                                                                           \
+        if (!core::ReaderRegistry::instance().find("delimited"))                                   \
+            QSKIP("the delimited-text reader is not registered");                                  \
+        QVERIFY(QFileInfo::exists(samplePath()));                                                  \
+    } while (false)
+
 class TestImportDialog : public QObject
 {
     Q_OBJECT
@@ -143,13 +153,6 @@ private:
     int m_ini = 0;
 
     QString iniFile() { return m_dir.filePath(QStringLiteral("s%1.ini").arg(++m_ini)); }
-
-    void requireDelimitedReader()
-    {
-        if (!core::ReaderRegistry::instance().find("delimited"))
-            QSKIP("the delimited-text reader is not registered (core/src/io/readers)");
-        QVERIFY(QFileInfo::exists(samplePath()));
-    }
 
 private slots:
     void initTestCase()
@@ -162,7 +165,7 @@ private slots:
 
     void pickersArePrefilledFromTheSuggestion()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         app::Settings settings(iniFile());
         app::ImportDialog d(samplePath(), settings);
         QCOMPARE(QString::fromStdString(d.reader().name()), QStringLiteral("delimited"));
@@ -214,7 +217,7 @@ private slots:
 
     void importedValuesFollowTheUnits()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         QFETCH(QString, ringUnit);
         QFETCH(double, ringFactor);
         app::Settings settings(iniFile());
@@ -264,7 +267,7 @@ private slots:
 
     void previewCurveShowsTheChannelSamples()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         app::Settings settings(iniFile());
         app::ImportDialog d(samplePath(), settings);
         d.previewTask()->waitForFinished(); // the mapped channels are read at construction
@@ -286,12 +289,14 @@ private slots:
              {Case{casing, casingDeg, kAngleTol_deg}, Case{speed, speedRpm, kSpeedTol_rpm}}) {
             const QwtPlotCurve *curve = d.previewCurve(c.id);
             QVERIFY(curve);
-            auto *series = dynamic_cast<widgets::LevelOfDetailSeries *>(curve->data());
+            const auto *series = dynamic_cast<const widgets::LevelOfDetailSeries *>(curve->data());
             QVERIFY(series);
             QCOMPARE(series->sourceSize(), size_t(kSamples));
-            // Whatever the decimation exposes, every point is a sample of the channel at its
-            // time: x = k dt, y = formula(k dt) in the file's unit.
-            series->setRectOfInterest(series->boundingRect());
+            // Whatever the decimation of a paint exposes, every point is a sample of the
+            // channel at its time: x = k dt, y = formula(k dt) in the file's unit.
+            d.previewPlot()->resize(300, 200); // fewer pixel columns than samples
+            d.previewPlot()->replot();
+            (void)d.previewPlot()->grab();
             QVERIFY(series->size() > 0);
             for (size_t i = 0; i < series->size(); ++i) {
                 const QPointF p = series->sample(i);
@@ -310,7 +315,7 @@ private slots:
 
     void savedProfileReadsBackEqual()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         app::Settings settings(iniFile());
         app::ImportDialog d(samplePath(), settings);
         QList<app::UserQuestion> asked;
@@ -378,7 +383,7 @@ private slots:
 
     void rememberedProfilePrefillsWhenItsChannelsExist()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         app::Settings settings(iniFile());
         {
             app::ImportDialog d(samplePath(), settings);
@@ -427,7 +432,7 @@ private slots:
 
     void droppedForeignFileOpensTheImportDialog()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         app::Settings settings(iniFile());
         app::MainWindow window(settings);
         window.resize(1200, 800);
@@ -479,7 +484,7 @@ private slots:
 
     void importedRunJoinsTheCampaignAsPathAndProfile()
     {
-        requireDelimitedReader();
+        REQUIRE_DELIMITED_READER();
         const QString campaign = test::writeSmallCampaign(m_dir.filePath(QStringLiteral("c")));
         QVERIFY(!campaign.isEmpty());
         app::Settings settings(iniFile());
@@ -489,7 +494,8 @@ private slots:
         bool offered = false;
         window.setImportPrompt([&](app::ImportDialog &d) {
             offered = d.addToCampaign(); // offered and checked: a campaign is open
-            QVERIFY(selectUnit(d, core::ChannelRole::Ring, QStringLiteral("mrad")));
+            if (!selectUnit(d, core::ChannelRole::Ring, QStringLiteral("mrad")))
+                return int(QDialog::Rejected);
             return importNow(d);
         });
         QVERIFY(window.openFile(campaign));
