@@ -20,3 +20,19 @@ target_link_libraries(bench_crankshaft PRIVATE torsion::core benchmark::benchmar
 # --- campaign: demo generation and whole demo campaign analysis --------------------------------
 add_executable(bench_campaign bench_campaign.cpp)
 target_link_libraries(bench_campaign PRIVATE torsion::core benchmark::benchmark torsion::options)
+
+# --- io: delimited-text reader vs run CSV v1, listChannels of a 1 GB export
+add_executable(bench_delimited bench_delimited.cpp)
+target_link_libraries(bench_delimited PRIVATE torsion::core benchmark::benchmark torsion::options)
+# --- io: UFF 58 / 58b read throughput (58b >= 300 MB/s), ASCII parse and listing
+add_executable(bench_uff58 bench_uff58.cpp)
+target_include_directories(bench_uff58 PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_uff58 PRIVATE torsion::core benchmark::benchmark torsion::options)
+# --- io: NI TDMS listing of a 1 GiB file, contiguous and interleaved read throughput ---------
+add_executable(bench_tdms bench_tdms.cpp)
+target_include_directories(bench_tdms PRIVATE "${PROJECT_SOURCE_DIR}/tests/common")
+target_link_libraries(bench_tdms PRIVATE torsion::core Qt6::Core benchmark::benchmark torsion::options)
+# --- io: audio (libsndfile) and HDF5 read throughput, MB/s (target >= 300 MB/s) -----------------
+add_executable(bench_audiohdf5 bench_audiohdf5.cpp)
+target_link_libraries(bench_audiohdf5 PRIVATE torsion::core PkgConfig::HDF5 benchmark::benchmark
+    torsion::options)

@@ -40,6 +40,13 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/DelimitedText.h
+    src/io/readers/DelimitedText.cpp
+    src/io/readers/DelimitedTextReader.cpp
+    src/io/readers/Uff58Reader.cpp
+    src/io/readers/TdmsReader.cpp
+    src/io/readers/AudioReader.cpp
+    src/io/readers/Hdf5Reader.cpp
 )
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----

@@ -34,10 +34,14 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
+torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
 torsion_add_test(tst_units SOURCES core/tst_units.cpp LIBS torsion::core)
 torsion_add_test(tst_runimport SOURCES core/tst_runimport.cpp LIBS torsion::core)
+torsion_add_test(tst_uff58reader SOURCES core/tst_uff58reader.cpp common/Uff58TestWriter.h LIBS torsion::core)
 torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
+torsion_add_test(tst_audioreader SOURCES core/tst_audioreader.cpp LIBS torsion::core)
+torsion_add_test(tst_hdf5reader SOURCES core/tst_hdf5reader.cpp LIBS torsion::core)
 
 # --- signal -----------------------------------------------------------------------------------
 torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::core)
@@ -81,6 +85,10 @@ foreach(_t tst_safesave tst_documentautosave)
 endforeach()
 torsion_add_test(tst_hostileinputs SOURCES core/tst_hostileinputs.cpp LIBS torsion::core)
 torsion_add_test(tst_readerproperties SOURCES core/tst_readerproperties.cpp LIBS torsion::core)
+torsion_add_test(tst_tdmsreader SOURCES core/tst_tdmsreader.cpp common/TdmsTestWriter.h LIBS torsion::core)
+# writes the committed hostile TDMS files (tests/data/bad/tdms_*.tdms); not a test
+add_executable(make_tdms_inputs data/tools/make_tdms_inputs.cpp)
+target_link_libraries(make_tdms_inputs PRIVATE Qt6::Core torsion_testsupport torsion::options)
 
 # --- cli --------------------------------------------------------------------------------------
 torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsion::core)

@@ -1,5 +1,5 @@
 // The import dialog on a committed foreign file (a Dewesoft-style semicolon CSV with decimal
-// commas, tests/data/import/dewesoft_semicolon.csv, written by tests/data/tools/
+// commas, tests/data/import/gui_dewesoft_semicolon.csv, written by tests/data/tools/
 // make_import_samples.py from the closed forms repeated below): the pickers are pre-filled from
 // the suggestion, a changed unit reaches the imported run, the preview shows the channel's own
 // samples, profiles save and load, the last profile per reader is remembered, the file filters
@@ -69,7 +69,7 @@ constexpr double kSpeedTol_rpm = 0.5e-3 + 1e-9;
 
 QString samplePath()
 {
-    return QStringLiteral(TORSION_TEST_DATA_DIR "/import/dewesoft_semicolon.csv");
+    return QStringLiteral(TORSION_TEST_DATA_DIR "/import/gui_dewesoft_semicolon.csv");
 }
 
 /// Id of the channel whose name starts with `prefix` ("TV casing"), empty when none.

@@ -120,6 +120,11 @@ ReaderRegistry::ReaderRegistry()
 {
     // Order matters only for ties in sniff(): the native format first.
     m_readers.push_back(makeRunCsvReader());
+    m_readers.push_back(makeDelimitedTextReader());
+    m_readers.push_back(makeUff58Reader());
+    m_readers.push_back(makeTdmsReader());
+    m_readers.push_back(makeAudioReader());
+    m_readers.push_back(makeHdf5Reader());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes tests/data/import/dewesoft_semicolon.csv once (committed; the tests do not need Python).
+"""Writes tests/data/import/gui_dewesoft_semicolon.csv once (committed; the tests do not need Python).
 
 A Dewesoft-style text export: semicolon separated, decimal commas, CRLF line ends, one header
 line "Time [s];TV casing [deg];TV ring [deg];Engine speed [rpm]". The values follow the closed
@@ -38,7 +38,7 @@ def cell(value, decimals):
 
 
 def main():
-    out = Path(__file__).resolve().parent.parent / "import" / "dewesoft_semicolon.csv"
+    out = Path(__file__).resolve().parent.parent / "import" / "gui_dewesoft_semicolon.csv"
     lines = ["Time [s];TV casing [deg];TV ring [deg];Engine speed [rpm]"]
     for i in range(N):
         t = i * DT
