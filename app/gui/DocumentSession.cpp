@@ -113,7 +113,10 @@ DocumentSession::OpenOutcome DocumentSession::openOrImport(const QString &path, 
     std::shared_ptr<const core::Run> importedRun;
     if (import) {
         import->setAskUser(m_ask);
-        if (m_document->isOpen() && m_document->isCampaignFile() && !m_document->isReadOnly())
+        // Measured data never join a synthetic (demo) campaign: its truth tables know only the
+        // generated rings, and the demo is regenerated data.
+        if (m_document->isOpen() && m_document->isCampaignFile() && !m_document->isReadOnly() &&
+            !m_document->campaign().synthetic)
             import->offerAddToCampaign(QString::fromStdString(m_document->campaign().name));
         if (m_importPrompt(*import) != QDialog::Accepted || !import->imported()) {
             m_log->append(LogDock::Level::Info, tr("Import of %1 cancelled").arg(absolute));

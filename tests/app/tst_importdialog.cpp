@@ -485,8 +485,17 @@ private slots:
     void importedRunJoinsTheCampaignAsPathAndProfile()
     {
         REQUIRE_DELIMITED_READER();
-        const QString campaign = test::writeSmallCampaign(m_dir.filePath(QStringLiteral("c")));
-        QVERIFY(!campaign.isEmpty());
+        // A measured campaign: the small demo's runs without the generator's truth (measured
+        // data never join the synthetic demo itself, see below).
+        const QString demo = test::writeSmallCampaign(m_dir.filePath(QStringLiteral("c")));
+        QVERIFY(!demo.isEmpty());
+        core::Campaign measured = core::loadCampaign(demo);
+        measured.synthetic = false;
+        measured.syntheticLabel.clear();
+        measured.truth.reset();
+        measured.name = "measured";
+        const QString campaign = m_dir.filePath(QStringLiteral("c/measured.json"));
+        core::saveCampaign(measured, campaign);
         app::Settings settings(iniFile());
         app::MainWindow window(settings);
         QList<app::UserQuestion> asked;
@@ -508,7 +517,7 @@ private slots:
         QCOMPARE(QFileInfo(window.document()->path()).canonicalFilePath(),
                  QFileInfo(campaign).canonicalFilePath());
         QCOMPARE(window.document()->runCount(), 3);
-        const core::CampaignRun &added = window.document()->run(2);
+        const core::CampaignRun added = window.document()->run(2); // a copy: undo edits the list
         QVERIFY(added.profile.has_value());
         QCOMPARE(added.profile->mapping(core::ChannelRole::Ring)->unit, std::string("mrad"));
         QCOMPARE(QFileInfo(window.document()->runPath(2)).canonicalFilePath(),
@@ -541,6 +550,14 @@ private slots:
                                  kAngleTol_deg * 1e-3, 0.0);
         for (const app::UserQuestion &q : asked)
             QVERIFY2(q.topic != app::UserQuestion::Topic::Error, qPrintable(q.text));
+
+        // The synthetic demo campaign is not offered the run: it opens alone.
+        QVERIFY(window.openFile(demo));
+        window.cancelAnalysis();
+        QVERIFY(window.importFile(samplePath()));
+        QVERIFY(!offered);
+        QCOMPARE(window.document()->runCount(), 1);
+        QVERIFY(window.document()->run(0).profile.has_value());
     }
 };
 
