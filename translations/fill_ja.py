@@ -415,6 +415,8 @@ JA = {
     "Samples": "サンプル数",
     "dt [s]": "dt [s]",
     "Quantity (guess)": "物理量（推定）",
+    "no unit": "単位なし",
+    "Value [%1]": "値 [%1]",
 }
 
 

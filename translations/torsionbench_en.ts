@@ -661,6 +661,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Importing...</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>no unit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Value [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::LogDock</name>

@@ -665,6 +665,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Importing...</source>
         <translation>インポート中...</translation>
     </message>
+    <message>
+        <source>no unit</source>
+        <translation>単位なし</translation>
+    </message>
+    <message>
+        <source>Value [%1]</source>
+        <translation>値 [%1]</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::LogDock</name>

@@ -395,6 +395,10 @@ void ImportDialog::buildUi()
     m_channelView->verticalHeader()->hide();
     m_channelView->horizontalHeader()->setStretchLastSection(true);
     m_channelView->setAlternatingRowColors(true);
+    m_channelView->setWordWrap(false);
+    m_channelView->verticalHeader()->setDefaultSectionSize(m_channelView->fontMetrics().height() +
+                                                           8);
+    m_channelView->setMinimumHeight(6 * (m_channelView->fontMetrics().height() + 8));
     connect(m_channelView->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
         if (m_filling)
             return;
@@ -432,8 +436,8 @@ void ImportDialog::buildUi()
     previewLayout->addWidget(m_previewStatus);
     left->addWidget(channelsBox);
     left->addWidget(previewBox);
-    left->setStretchFactor(0, 2);
-    left->setStretchFactor(1, 3);
+    left->setStretchFactor(0, 1);
+    left->setStretchFactor(1, 1);
 
     m_fileMetadata = new QTableWidget(0, 2);
     m_fileMetadata->setObjectName(QStringLiteral("fileMetadata"));
@@ -465,8 +469,8 @@ void ImportDialog::buildUi()
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(left);
     split->addWidget(right);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 1);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 3);
 
     auto *load = new QPushButton(tr("&Load profile..."));
     load->setObjectName(QStringLiteral("loadProfileButton"));
@@ -513,7 +517,8 @@ void ImportDialog::buildUi()
     layout->addWidget(m_fileInfo);
     layout->addWidget(split, 1);
     layout->addLayout(bottom);
-    resize(1280, 780);
+    resize(1400, 820);
+    split->setSizes({560, 840}); // the four role columns need the room
 }
 
 QWidget *ImportDialog::buildMappingPage()
@@ -1171,20 +1176,42 @@ void ImportDialog::rebuildCurves()
     m_curveIds.clear();
     bool allTime = true;
     int colour = 0;
+    // The first channel's unit owns the left axis; channels in other units (a speed in rpm
+    // beside angles in deg) go to the right one, so that neither is flattened by the other.
+    std::optional<QString> leftUnit;
+    QStringList rightUnits;
     for (const std::string &id : m_previewIds) {
         const auto it = m_previewCache.find(id);
         if (it == m_previewCache.end())
             continue;
         const core::SourceChannel *c = catalogue().find(id);
+        const QString unit = c ? qs(c->unit) : QString();
+        if (!leftUnit)
+            leftUnit = unit;
+        const bool right = unit != *leftUnit;
+        if (right && !rightUnits.contains(unit))
+            rightUnits.push_back(unit);
         auto *curve = new widgets::LevelOfDetailCurve(c ? channelLabel(*c) : qs(id));
         curve->setPen(widgets::style::seriesColour(colour++), 1.0);
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
         curve->setData(new widgets::LevelOfDetailSeries(it->second.x, it->second.y));
+        curve->setYAxis(right ? QwtAxis::YRight : QwtAxis::YLeft);
         curve->attach(m_plot);
         m_curves.push_back(curve);
         m_curveIds.push_back(id);
         allTime = allTime && it->second.timeAxis;
     }
+    const auto axisTitle = [](const QStringList &units) {
+        QStringList shown;
+        for (const QString &u : units)
+            shown.push_back(u.isEmpty() ? tr("no unit") : u);
+        return shown.isEmpty() ? tr("Value [file units]")
+                               : tr("Value [%1]").arg(shown.join(QStringLiteral(", ")));
+    };
+    m_plot->setAxisTitle(QwtAxis::YLeft,
+                         axisTitle(leftUnit ? QStringList{*leftUnit} : QStringList{}));
+    m_plot->setAxisVisible(QwtAxis::YRight, !rightUnits.isEmpty());
+    m_plot->setAxisTitle(QwtAxis::YRight, axisTitle(rightUnits));
     m_plot->setAxisTitle(QwtAxis::XBottom, allTime ? tr("Time [s]") : tr("Sample"));
     m_plot->replot();
     m_previewStatus->setVisible(m_previewIds.empty());
