@@ -22,6 +22,8 @@ target_sources(torsion_core PRIVATE
     src/io/Run.cpp
     src/io/RunCsv.cpp
     src/io/RunFile.cpp
+    src/io/MatSupport.h
+    src/io/MatSupport.cpp
     src/io/RunMat.cpp
     include/torsion/core/io/SourceChannels.h
     include/torsion/core/io/RunReader.h
@@ -47,7 +49,12 @@ target_sources(torsion_core PRIVATE
     src/io/readers/TdmsReader.cpp
     src/io/readers/AudioReader.cpp
     src/io/readers/Hdf5Reader.cpp
+    src/io/readers/MatReader.cpp
 )
+# The MAT readers inflate zlib-compressed v5 variables themselves to check them before libmatio
+# reads them (MatSupport.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(torsion_core PRIVATE ZLIB::ZLIB)
 
 # --- signal: pulses -> speed -> displacement, angle-domain resampling, FFTW harmonics, tracks -----
 target_sources(torsion_core PRIVATE
