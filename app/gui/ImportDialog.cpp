@@ -1175,6 +1175,7 @@ void ImportDialog::rebuildCurves()
     m_curves.clear();
     m_curveIds.clear();
     bool allTime = true;
+    bool anyTime = false;
     int colour = 0;
     // The first channel's unit owns the left axis; channels in other units (a speed in rpm
     // beside angles in deg) go to the right one, so that neither is flattened by the other.
@@ -1196,10 +1197,14 @@ void ImportDialog::rebuildCurves()
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
         curve->setData(new widgets::LevelOfDetailSeries(it->second.x, it->second.y));
         curve->setYAxis(right ? QwtAxis::YRight : QwtAxis::YLeft);
+        // Channels without a time (edge lists, counter values) are drawn against their sample
+        // index on the top axis, so that they do not squeeze the sampled ones into a corner.
+        curve->setXAxis(it->second.timeAxis ? QwtAxis::XBottom : QwtAxis::XTop);
         curve->attach(m_plot);
         m_curves.push_back(curve);
         m_curveIds.push_back(id);
         allTime = allTime && it->second.timeAxis;
+        anyTime = anyTime || it->second.timeAxis;
     }
     const auto axisTitle = [](const QStringList &units) {
         QStringList shown;
@@ -1212,7 +1217,10 @@ void ImportDialog::rebuildCurves()
                          axisTitle(leftUnit ? QStringList{*leftUnit} : QStringList{}));
     m_plot->setAxisVisible(QwtAxis::YRight, !rightUnits.isEmpty());
     m_plot->setAxisTitle(QwtAxis::YRight, axisTitle(rightUnits));
-    m_plot->setAxisTitle(QwtAxis::XBottom, allTime ? tr("Time [s]") : tr("Sample"));
+    m_plot->setAxisVisible(QwtAxis::XBottom, anyTime || m_curves.empty());
+    m_plot->setAxisTitle(QwtAxis::XBottom, tr("Time [s]"));
+    m_plot->setAxisVisible(QwtAxis::XTop, !allTime);
+    m_plot->setAxisTitle(QwtAxis::XTop, tr("Sample"));
     m_plot->replot();
     m_previewStatus->setVisible(m_previewIds.empty());
     if (m_previewIds.empty())
