@@ -152,9 +152,8 @@ void BM_ReadAscii58Double(benchmark::State &state)
 {
     readAll(state, files().ascii, kAsciiSamples);
 }
-void BM_ListAscii58(benchmark::State &state)
+void listOnly(benchmark::State &state, const QString &path)
 {
-    const QString path = files().ascii;
     const qint64 bytes = QFileInfo(path).size();
     for (auto _ : state) {
         const ChannelCatalogue cat = reader().listChannels(path, {});
@@ -162,13 +161,21 @@ void BM_ListAscii58(benchmark::State &state)
     }
     state.SetBytesProcessed(state.iterations() * bytes);
 }
-
+void BM_List58bDouble(benchmark::State &state)
+{
+    listOnly(state, files().binaryDouble);
+}
+void BM_ListAscii58(benchmark::State &state)
+{
+    listOnly(state, files().ascii);
+}
 } // namespace
 
 BENCHMARK(BM_Read58bDoubleLittle)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Read58bDoubleBig)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Read58bSingleLittle)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ReadAscii58Double)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_List58bDouble)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ListAscii58)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -61,6 +61,10 @@
 #include <string_view>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace torsion::core {
 
 namespace {
@@ -1122,6 +1126,22 @@ Parsed parse(const Source &src, const std::string &readerName)
 // ------------------------------------------------------------------------------------------
 // Record 12
 
+/// Reserves `n` values in `v` and, on Linux, asks for transparent huge pages for the block
+/// before it is first touched: filling hundreds of MB of fresh 4 KiB pages costs more than
+/// decoding them (one page fault per 512 values; measured 3-4x on a virtual machine).
+void reserveLarge(std::vector<double> &v, std::size_t n)
+{
+    v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t huge = 2u << 20;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t end = begin + n * sizeof(double);
+    const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1);
+    if (n * sizeof(double) >= 4 * huge && first < end)
+        (void)madvise(reinterpret_cast<void *>(first), (end - first) & ~(huge - 1), MADV_HUGEPAGE);
+#endif
+}
+
 template <typename U> U byteSwap(U v)
 {
     if constexpr (sizeof(U) == 4)
@@ -1167,9 +1187,12 @@ void decode(const Source &src, const Function &f, ChannelData &out, std::int64_t
         const std::size_t xBytes = f.even ? 0 : (f.narrowAbscissa ? 4 : yBytes);
         const std::size_t stride = xBytes + yBytes;
         const auto n = static_cast<std::size_t>(samples);
+        reserveLarge(out.values, n);
         out.values.resize(n);
-        if (!f.even)
+        if (!f.even) {
+            reserveLarge(out.abscissa_s, n);
             out.abscissa_s.resize(n);
+        }
         const char *p = src.data + f.dataBegin;
         for (std::size_t i = 0; i < n; ++i, p += stride) {
             if (xBytes == 4)
@@ -1190,10 +1213,10 @@ void decode(const Source &src, const Function &f, ChannelData &out, std::int64_t
             static_cast<std::uint64_t>(f.count) * static_cast<std::uint64_t>(per);
         // Each number takes at least two bytes with its separator: no allocation beyond that.
         const std::size_t room = regionBytes / 2 + 1;
-        out.values.reserve(static_cast<std::size_t>(
-            std::min<std::uint64_t>(static_cast<std::uint64_t>(samples), room)));
+        reserveLarge(out.values, static_cast<std::size_t>(std::min<std::uint64_t>(
+                                     static_cast<std::uint64_t>(samples), room)));
         if (!f.even)
-            out.abscissa_s.reserve(out.values.capacity());
+            reserveLarge(out.abscissa_s, out.values.capacity());
         const char *p = src.data + f.dataBegin;
         const char *end = src.data + f.dataEnd;
         const char *lineStart = p;
