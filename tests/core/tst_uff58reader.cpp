@@ -720,7 +720,7 @@ void TestUff58Reader::malformed_data()
         {"expected '    -1' starting dataset 2", "end-of-dataset line of dataset 1 missing"}, 17);
     std::string r7 = uff::dataset58(f);
     r7.replace(r7.find("         2        10         1"), 30, "         2       ten         1");
-    row("non-numeric record 7", r7, {"dataset 1 (58) record 7", "expected", "'ten"}, 9);
+    row("non-numeric record 7", r7, {"dataset 1 (58) record 7", "expected", "found 'ten'"}, 9);
     std::string r7type = uff::dataset58(f);
     r7type.replace(r7type.find("         2        10"), 20, "         3        10");
     row("unknown ordinate type", r7type, {"ordinate data type 3"}, 9);
@@ -734,7 +734,7 @@ void TestUff58Reader::malformed_data()
     row("empty", "", {"empty file"}, 0);
     std::string nan = uff::dataset58(f);
     nan.replace(nan.find("-6.25000E-01"), 12, "         NaN");
-    row("NaN value", nan, {"expected a number", "'NaN"}, 14);
+    row("NaN value", nan, {"expected a number", "found 'NaN'"}, 14);
     std::string big = uff::dataset58(f);
     big.replace(big.find("-6.25000E-01"), 12, "   1.0E+400 ");
     row("out of range", big, {"out of the double range"}, 14);

@@ -119,6 +119,15 @@ std::string excerpt(std::string_view line)
     return out;
 }
 
+/// The blank-delimited field starting at p, for messages.
+std::string_view fieldAt(const char *p, const char *end)
+{
+    const char *q = p;
+    while (q < end && *q != ' ' && *q != '\t' && *q != '\r' && *q != '\n')
+        ++q;
+    return std::string_view(p, static_cast<std::size_t>(q - p));
+}
+
 std::string numberText(double v)
 {
     char buf[32];
@@ -570,9 +579,8 @@ std::vector<double> numbersOf(const Source &src, const Line &l, const std::strin
         const char *q = scanNumber(p, end, v, range);
         if (!q || range)
             src.fail(l.number, field,
-                     field + ": expected " + expected + ", found '" +
-                         excerpt(std::string_view(p, static_cast<std::size_t>(end - p))) + "'" +
-                         (range ? " (out of the double range)" : ""));
+                     field + ": expected " + expected + ", found '" + excerpt(fieldAt(p, end)) +
+                         "'" + (range ? " (out of the double range)" : ""));
         out.push_back(v);
         p = q;
     }
@@ -1238,14 +1246,11 @@ void decode(const Source &src, const Function &f, ChannelData &out, std::int64_t
             bool range = false;
             const char *q = scanNumber(p, end, v, range);
             if (!q || range) {
-                const char *nl = static_cast<const char *>(
-                    std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
                 throw InputError(
                     {src.path, line, static_cast<std::int64_t>(p - lineStart) + 1, field},
                     field + " (data values): expected a number, found '" +
-                        excerpt(
-                            std::string_view(p, static_cast<std::size_t>((nl ? nl : end) - p))) +
-                        "'" + (range ? " (out of the double range)" : ""));
+                        excerpt(fieldAt(p, end)) + "'" +
+                        (range ? " (out of the double range)" : ""));
             }
             if (found < wanted) {
                 const auto k = static_cast<int>(found % static_cast<std::uint64_t>(per));
