@@ -39,7 +39,10 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
     src/io/readers/DelimitedText.h
-    src/io/readers/DelimitedText.cpp
+    src/io/readers/DelimitedTextSupport.h
+    src/io/readers/DelimitedTextSupport.cpp
+    src/io/readers/DelimitedLayout.cpp
+    src/io/readers/DelimitedRows.cpp
     src/io/readers/DelimitedTextReader.cpp
 )
 
