@@ -107,6 +107,7 @@ private slots:
     void refusals_data();
     void refusals();
     void sampleCountSkipsEmptyLines();
+    void sampleCountOfLargeFile();
     void readsRequestedColumnsInOrder();
     void previewReadsFirstAndLastRows();
     void sniffAndRegistry();
@@ -610,6 +611,31 @@ void TestDelimitedTextReader::sampleCountSkipsEmptyLines()
         QCOMPARE(data[1].values.size(), static_cast<std::size_t>(rows));
         TORSION_COMPARE_NEAR(data[1].values[49], 147.0, 0.0, 0.0);
     }
+}
+
+void TestDelimitedTextReader::sampleCountOfLargeFile()
+{
+    // Past the 4 MiB head the count streams through 1 MiB reads: empty lines (LF, CRLF) land
+    // on every offset modulo 64 and across the piece boundaries.
+    QByteArray text = "Time [s];casing [deg]\n";
+    std::int64_t rows = 0;
+    std::mt19937_64 rng(7);
+    while (text.size() < 6'500'000) {
+        text += QByteArray::number(rows) + ";" + QByteArray::number(rows % 97) +
+                (rng() % 2 ? "\r\n" : "\n");
+        ++rows;
+        if (rng() % 13 == 0)
+            text += rng() % 2 ? "\r\n" : "\n";
+    }
+    text += QByteArray::number(rows) + ";1\r"; // unterminated, CR only
+    ++rows;
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("large.csv"), text);
+    const ChannelCatalogue cat = reader().listChannels(path, {});
+    QCOMPARE(cat.channels[0].samples, rows);
+    const std::vector<ChannelData> data = reader().read(path, {}, {});
+    QCOMPARE(static_cast<std::int64_t>(data[0].values.size()), rows);
+    TORSION_COMPARE_NEAR(data[0].values.back(), static_cast<double>(rows - 1), 0.0, 0.0);
 }
 
 void TestDelimitedTextReader::readsRequestedColumnsInOrder()

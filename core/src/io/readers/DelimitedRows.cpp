@@ -25,16 +25,13 @@ using namespace delim;
 
 // --- counting rows ---------------------------------------------------------------------------
 
-std::int64_t countDataRows(std::string_view text, std::size_t dataOffset)
+void RowCounter::feed(std::string_view bytes)
 {
     // rows = newlines - empty lines ("\n\n" and "\n\r\n" end an empty line) + an unterminated
-    // last line. The first data line is never empty, so nothing before dataOffset matters.
-    const char *const begin = text.data() + std::min(dataOffset, text.size());
-    const char *const end = text.data() + text.size();
-    std::int64_t newlines = 0, empties = 0;
-    const char *p = begin;
+    // last line. The first data line is never empty, so nothing before the first byte matters.
+    const char *p = bytes.data();
+    const char *const end = p + bytes.size();
 #if defined(__SSE2__)
-    std::uint64_t prevNl = 0, prevCr = 0; // bits 62-63: the previous block's last two bytes
     const __m128i nlv = _mm_set1_epi8('\n');
     const __m128i crv = _mm_set1_epi8('\r');
     while (end - p >= 64) {
@@ -48,35 +45,66 @@ std::int64_t countDataRows(std::string_view text, std::size_t dataOffset)
                       static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, crv))))
                   << (16 * k);
         }
-        newlines += std::popcount(nl);
-        // Byte j ends an empty line when j-1 is '\n', or j-1 is '\r' and j-2 is '\n'.
-        const std::uint64_t nl1 = (nl << 1) | (prevNl >> 63);
-        const std::uint64_t cr1 = (cr << 1) | (prevCr >> 63);
-        const std::uint64_t nl2 = (nl << 2) | (prevNl >> 62);
-        empties += std::popcount(nl & (nl1 | (cr1 & nl2)));
-        prevNl = nl;
-        prevCr = cr;
+        m_newlines += std::popcount(nl);
+        // Byte j ends an empty line when j-1 is '\n', or j-1 is '\r' and j-2 is '\n'; bits 0
+        // and 1 take the bytes before this block.
+        const std::uint64_t nl1 = (nl << 1) | (m_prev1 == '\n' ? 1u : 0u);
+        const std::uint64_t cr1 = (cr << 1) | (m_prev1 == '\r' ? 1u : 0u);
+        const std::uint64_t nl2 =
+            (nl << 2) | (m_prev1 == '\n' ? 2u : 0u) | (m_prev2 == '\n' ? 1u : 0u);
+        m_empties += std::popcount(nl & (nl1 | (cr1 & nl2)));
+        m_lineLength = nl ? std::countl_zero(nl) : m_lineLength + 64;
+        m_prev2 = p[62];
+        m_prev1 = p[63];
         p += 64;
     }
 #endif
     for (; p < end; ++p) {
-        if (*p != '\n')
-            continue;
-        ++newlines;
-        if (p > begin && (p[-1] == '\n' || (p[-1] == '\r' && p - 1 > begin && p[-2] == '\n')))
-            ++empties;
+        if (*p == '\n') {
+            ++m_newlines;
+            if (m_prev1 == '\n' || (m_prev1 == '\r' && m_prev2 == '\n'))
+                ++m_empties;
+            m_lineLength = 0;
+        } else {
+            ++m_lineLength;
+        }
+        m_prev2 = m_prev1;
+        m_prev1 = *p;
     }
-    std::int64_t rows = newlines - empties;
-    // An unterminated last line is a row unless it is empty or a lone CR.
-    if (end > begin && end[-1] != '\n') {
-        std::size_t k = static_cast<std::size_t>(end - begin);
-        while (k > 0 && begin[k - 1] != '\n')
-            --k;
-        const char *lineStart = begin + k;
-        if (!(end - lineStart == 1 && *lineStart == '\r'))
-            ++rows;
+}
+
+std::int64_t RowCounter::rows() const
+{
+    // An unterminated last line is a row unless it is a lone CR.
+    const bool lastRow = m_lineLength > 0 && !(m_lineLength == 1 && m_prev1 == '\r');
+    return m_newlines - m_empties + (lastRow ? 1 : 0);
+}
+
+std::int64_t countDataRows(std::string_view text, std::size_t dataOffset)
+{
+    RowCounter counter;
+    counter.feed(text.substr(std::min(dataOffset, text.size())));
+    return counter.rows();
+}
+
+std::int64_t estimateDataRows(std::string_view text, std::size_t dataOffset)
+{
+    const std::string_view data = text.substr(std::min(dataOffset, text.size()));
+    std::size_t pos = 0, lines = 0;
+    while (lines < 1000 && pos < data.size()) {
+        const void *nl = std::memchr(data.data() + pos, '\n', data.size() - pos);
+        if (!nl)
+            break;
+        pos = static_cast<std::size_t>(static_cast<const char *>(nl) - data.data()) + 1;
+        ++lines;
     }
-    return rows;
+    if (pos >= data.size() || lines == 0)
+        return static_cast<std::int64_t>(lines + 1);
+    const double perLine = static_cast<double>(pos) / static_cast<double>(lines);
+    const auto estimate =
+        static_cast<std::int64_t>(1.1 * static_cast<double>(data.size()) / perLine) + 16;
+    // A row takes at least two bytes (a character and its line end).
+    return std::min<std::int64_t>(estimate, static_cast<std::int64_t>(data.size() / 2 + 1));
 }
 
 // --- reading rows ----------------------------------------------------------------------------

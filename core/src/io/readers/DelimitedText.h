@@ -80,8 +80,27 @@ struct DelimitedLayout
 [[nodiscard]] DelimitedLayout detectLayout(std::string_view text, bool complete,
                                            const std::string &file, const ReaderOptions &options);
 
-/// Number of data rows from `layout.dataOffset` to the end of `text` (empty lines are not rows),
-/// by a word-at-a-time newline count: no parsing.
+/// Counts data rows (lines that are not empty; CRLF or LF) from the first data line on, fed in
+/// pieces of any size, 64 bytes at a time: no parsing.
+class RowCounter
+{
+public:
+    void feed(std::string_view bytes);
+    [[nodiscard]] std::int64_t rows() const;
+
+private:
+    std::int64_t m_newlines = 0;
+    std::int64_t m_empties = 0;
+    std::int64_t m_lineLength = 0; ///< bytes after the last '\n' so far
+    char m_prev1 = 0;              ///< the last byte fed
+    char m_prev2 = 0;              ///< the byte before it
+};
+
+/// Rows to reserve for a read: from the mean length of the first 1000 data lines, plus 10 %
+/// (a full count would cost a pass over the mapped file), at most one per two bytes.
+[[nodiscard]] std::int64_t estimateDataRows(std::string_view text, std::size_t dataOffset);
+
+/// Number of data rows from `dataOffset` to the end of `text` (RowCounter over it).
 [[nodiscard]] std::int64_t countDataRows(std::string_view text, std::size_t dataOffset);
 
 /// Reads the data rows of `text` from `layout.dataOffset`: the columns whose `wanted` flag is

@@ -112,6 +112,56 @@ private:
     std::string_view m_text;
 };
 
+/// The first kLayoutHeadBytes of a file, read (not mapped), and a streamed row count: listing a
+/// 1 GB file reads the head and counts newlines through one small buffer.
+class FileHead
+{
+public:
+    explicit FileHead(const QString &path) : m_file(path), m_name(path.toStdString())
+    {
+        if (!m_file.open(QIODevice::ReadOnly))
+            throw InputError({m_name, 0, 0, {}},
+                             "cannot open file: " + m_file.errorString().toStdString());
+        m_complete = m_file.size() <= static_cast<qint64>(kLayoutHeadBytes);
+        m_head = m_file.read(static_cast<qint64>(kLayoutHeadBytes));
+        m_text = detail::textAfterBom(
+            std::string_view(m_head.constData(), static_cast<std::size_t>(m_head.size())), m_name);
+    }
+
+    [[nodiscard]] std::string_view text() const { return m_text; }
+    [[nodiscard]] const std::string &name() const { return m_name; }
+
+    [[nodiscard]] DelimitedLayout layout(const ReaderOptions &options) const
+    {
+        return detail::detectLayout(m_text, m_complete, m_name, options);
+    }
+
+    /// Rows from the first data line to the end of the file.
+    [[nodiscard]] std::int64_t countRows(std::size_t dataOffset)
+    {
+        detail::RowCounter counter;
+        counter.feed(m_text.substr(std::min(dataOffset, m_text.size())));
+        QByteArray buffer(1 << 20, Qt::Uninitialized);
+        while (true) {
+            const qint64 n = m_file.read(buffer.data(), buffer.size());
+            if (n < 0)
+                throw InputError({m_name, 0, 0, {}},
+                                 "read error: " + m_file.errorString().toStdString());
+            if (n == 0)
+                break;
+            counter.feed(std::string_view(buffer.constData(), static_cast<std::size_t>(n)));
+        }
+        return counter.rows();
+    }
+
+private:
+    QFile m_file;
+    std::string m_name;
+    QByteArray m_head;
+    std::string_view m_text;
+    bool m_complete = true;
+};
+
 bool containsAny(const std::string &lowerName, std::initializer_list<std::string_view> words)
 {
     return std::any_of(words.begin(), words.end(),
@@ -244,9 +294,9 @@ public:
 
     ChannelCatalogue listChannels(const QString &path, const ReaderOptions &options) const override
     {
-        const FileText file(path);
+        FileHead file(path);
         const DelimitedLayout layout = file.layout(options);
-        const std::int64_t rows = detail::countDataRows(file.text(), layout.dataOffset);
+        const std::int64_t rows = file.countRows(layout.dataOffset);
         ChannelCatalogue cat;
         cat.reader = name();
         cat.file = file.name();
@@ -296,7 +346,7 @@ public:
         const FileText file(path);
         const DelimitedLayout layout = file.layout(options);
         const std::vector<std::size_t> columns = resolveColumns(layout, ids, file.name());
-        const std::int64_t rows = detail::countDataRows(file.text(), layout.dataOffset);
+        const std::int64_t rows = detail::estimateDataRows(file.text(), layout.dataOffset);
         std::vector<bool> wanted(layout.columns.size(), false);
         for (const std::size_t c : columns)
             wanted[c] = true;
