@@ -69,7 +69,7 @@ void writeDelimited(const QString &path, const std::string &header, std::size_t 
 struct Files
 {
     QTemporaryDir dir{QStringLiteral("/tmp/bench_delimited-XXXXXX")};
-    QString runCsv, comma, semicolon, huge;
+    QString runCsv, comma, semicolon;
     Files()
     {
         Run run;
@@ -87,10 +87,26 @@ struct Files
         writeDelimited(comma, "Time [s],TV casing [rad]", kRows, 2, ',', false, value);
         semicolon = dir.filePath(QStringLiteral("10M_semicolon.csv"));
         writeDelimited(semicolon, "Zeit [s];TV Gehaeuse [rad]", kRows, 2, ';', true, value);
-        // ~1 GB: time + 3 channels, about 60 bytes a row.
-        huge = dir.filePath(QStringLiteral("1GB.csv"));
+    }
+};
+
+Files &files()
+{
+    static Files f;
+    return f;
+}
+
+/// Generated on first use only, so that a filtered run of the read benchmarks skips it.
+struct HugeFile
+{
+    QTemporaryDir dir{QStringLiteral("/tmp/bench_delimited-XXXXXX")};
+    QString path;
+    HugeFile()
+    {
+        // ~1 GB: time + 3 channels, about 68 bytes a row.
+        path = dir.filePath(QStringLiteral("1GB.csv"));
         writeDelimited(
-            huge,
+            path,
             "Dewesoft-style export\nSample rate;51200;Hz\n\nTime [s];TV casing [deg];TV ring "
             "[deg];Engine speed [rpm]",
             17'500'000, 4, ';', true, [](std::size_t i, std::size_t c) {
@@ -99,9 +115,9 @@ struct Files
     }
 };
 
-Files &files()
+HugeFile &hugeFile()
 {
-    static Files f;
+    static HugeFile f;
     return f;
 }
 
@@ -170,7 +186,7 @@ BENCHMARK(BM_DelimitedCommaOneColumn10M)
 
 void BM_ListChannels1GB(benchmark::State &state)
 {
-    const QString path = files().huge;
+    const QString path = hugeFile().path;
     std::int64_t samples = 0;
     for (auto _ : state) {
         const ChannelCatalogue cat = delimited().listChannels(path, {});
@@ -184,7 +200,7 @@ BENCHMARK(BM_ListChannels1GB)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Preview1GB(benchmark::State &state)
 {
-    const QString path = files().huge;
+    const QString path = hugeFile().path;
     const ChannelCatalogue cat = delimited().listChannels(path, {});
     for (auto _ : state) {
         const auto p = delimited().preview(path, cat, {}, 10, 64 << 20);

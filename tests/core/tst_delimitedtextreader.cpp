@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <bit>
+#include <charconv>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -112,6 +114,7 @@ private slots:
     void previewReadsFirstAndLastRows();
     void sniffAndRegistry();
     void mutatedFilesAreReadOrRefused();
+    void decimalCommaNumbersAreExact();
 };
 
 void TestDelimitedTextReader::sampleFiles_data()
@@ -810,6 +813,61 @@ void TestDelimitedTextReader::mutatedFilesAreReadOrRefused()
         }
     }
     QVERIFY2(accepted > 40, "the mutations refuse nearly everything: the test checks little");
+}
+
+void TestDelimitedTextReader::decimalCommaNumbersAreExact()
+{
+    // Shortest round-trip texts (up to 17 digits, all exponents) and fixed-decimal texts, written
+    // with a decimal comma, must read back bit for bit as std::from_chars reads the '.' text.
+    std::mt19937_64 rng(42);
+    QByteArray text = "a;b\n";
+    std::vector<double> expected;
+    for (int i = 0; i < 20000; ++i) {
+        double x = 0.0;
+        switch (i % 4) {
+        case 0:
+            do
+                x = std::bit_cast<double>(rng());
+            while (!std::isfinite(x));
+            break;
+        case 1:
+            x = std::uniform_real_distribution<double>(-1e6, 1e6)(rng);
+            break;
+        case 2:
+            x = std::ldexp(std::uniform_real_distribution<double>(-1, 1)(rng),
+                           static_cast<int>(rng() % 120) - 60);
+            break;
+        default:
+            x = static_cast<double>(static_cast<std::int64_t>(rng() % 2000001) - 1000000) / 1000.0;
+            break;
+        }
+        char buffer[400];
+        const auto [end, ec] = i % 3 == 0 ? std::to_chars(buffer, buffer + sizeof buffer, x,
+                                                          std::chars_format::fixed, 6)
+                                          : std::to_chars(buffer, buffer + sizeof buffer, x);
+        QVERIFY(ec == std::errc());
+        std::string dotted(buffer, end);
+        if (dotted.size() > 60)
+            continue; // a fixed text of a huge number: longer than a cell may be
+        double truth = 0.0;
+        std::from_chars(dotted.data(), dotted.data() + dotted.size(), truth);
+        std::string comma = dotted;
+        std::replace(comma.begin(), comma.end(), '.', ',');
+        text += QByteArray::number(i) + ";" + QByteArray::fromStdString(comma) + "\n";
+        expected.push_back(truth);
+    }
+    QTemporaryDir dir;
+    const QString path = writeFile(dir, QStringLiteral("exact.csv"), text);
+    const std::vector<ChannelData> data =
+        reader().read(path, std::vector<std::string>{"b"}, ReaderOptions{{"decimal", ","}});
+    QCOMPARE(data[0].values.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+        if (std::bit_cast<std::uint64_t>(data[0].values[i]) !=
+            std::bit_cast<std::uint64_t>(expected[i]))
+            QFAIL(qPrintable(QString("row %1: %2 read as %3")
+                                 .arg(i)
+                                 .arg(expected[i], 0, 'g', 17)
+                                 .arg(data[0].values[i], 0, 'g', 17)));
 }
 
 QTEST_GUILESS_MAIN(TestDelimitedTextReader)

@@ -8,6 +8,7 @@
 #include <torsion/core/io/Units.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -111,6 +112,16 @@ std::int64_t estimateDataRows(std::string_view text, std::size_t dataOffset)
 
 namespace {
 
+/// Characters of a decimal-comma number: 1 digits, signs, exponent; 2 the comma; 3 a point.
+constexpr std::array<unsigned char, 256> kNumberChar = [] {
+    std::array<unsigned char, 256> t{};
+    for (const char c : std::string_view("0123456789+-eE"))
+        t[static_cast<unsigned char>(c)] = 1;
+    t[static_cast<unsigned char>(',')] = 2;
+    t[static_cast<unsigned char>('.')] = 3;
+    return t;
+}();
+
 /// Parses data rows. `Blanks`: fields separated by runs of blanks; `Comma`: decimal comma.
 template <bool Blanks, bool Comma> class RowParser
 {
@@ -199,6 +210,9 @@ private:
     /// After a cell: blanks, then the delimiter or the line end must follow.
     const char *afterCell(const char *p, std::size_t c) const
     {
+        if constexpr (!Blanks)
+            if (p < m_end && (*p == m_delim || *p == '\n'))
+                return p;
         const char *q = skipBlanks(p);
         if constexpr (Blanks) {
             if (q == p && !atLineEnd(q))
@@ -306,9 +320,31 @@ private:
                 notFinite(c, p);
             return afterCell(ptr, c);
         } else {
+            if (const char *q = exactDecimalComma(p, v))
+                return afterCell(q, c);
+            // Next: copy the number characters, the decimal comma as '.', and parse; any
+            // problem goes to the careful loop below for its message.
             char buffer[kMaxNumberChars + 1];
             std::size_t len = 0;
             const char *q = p;
+            bool point = false;
+            while (q < m_end && len < kMaxNumberChars) {
+                const unsigned char kind = kNumberChar[static_cast<unsigned char>(*q)];
+                if (kind == 0)
+                    break;
+                point = point || kind == 3;
+                buffer[len++] = kind == 2 ? '.' : *q;
+                ++q;
+            }
+            if (!point && len > 0 && len < kMaxNumberChars) {
+                const char *first = buffer + (buffer[0] == '+' ? 1 : 0);
+                const auto [ptr, ec] =
+                    std::from_chars(first, buffer + len, v, std::chars_format::general);
+                if (ec == std::errc() && ptr == buffer + len && ptr != first)
+                    return afterCell(q, c);
+            }
+            len = 0;
+            q = p;
             while (!atFieldEnd(q)) {
                 if (len == kMaxNumberChars)
                     badNumber(c, p, false);
@@ -323,6 +359,71 @@ private:
             parseBuffer(buffer, len, c, p, v);
             return afterCell(q, c);
         }
+    }
+
+    /// A decimal-comma number whose decimal mantissa is at most 2^53 and whose power of ten is
+    /// within 1e+-22: both are exact doubles, so one multiplication or division rounds it
+    /// correctly (the classic fast path of decimal-to-binary conversion). Returns the position
+    /// after it, nullptr for anything else (the caller's general path decides).
+    const char *exactDecimalComma(const char *p, double &v) const
+    {
+        static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        const char *q = p;
+        bool negative = false;
+        if (q < m_end && (*q == '-' || *q == '+')) {
+            negative = *q == '-';
+            ++q;
+        }
+        std::uint64_t mantissa = 0;
+        int significant = 0, exp10 = 0, digits = 0;
+        const auto digit = [&](bool fraction) {
+            const auto d = static_cast<unsigned>(*q - '0');
+            if (mantissa != 0 || d != 0)
+                ++significant;
+            mantissa = mantissa * 10 + d;
+            exp10 -= fraction ? 1 : 0;
+            ++digits;
+            ++q;
+        };
+        while (q < m_end && static_cast<unsigned>(*q - '0') < 10 && significant < 17)
+            digit(false);
+        if (q < m_end && *q == ',') {
+            ++q;
+            while (q < m_end && static_cast<unsigned>(*q - '0') < 10 && significant < 17)
+                digit(true);
+        }
+        if (digits == 0 || (q < m_end && static_cast<unsigned>(*q - '0') < 10))
+            return nullptr; // no digits, or more than 17 significant ones
+        if (q < m_end && (*q == 'e' || *q == 'E')) {
+            ++q;
+            int sign = 1;
+            if (q < m_end && (*q == '-' || *q == '+')) {
+                sign = *q == '-' ? -1 : 1;
+                ++q;
+            }
+            int e = 0, eDigits = 0;
+            while (q < m_end && static_cast<unsigned>(*q - '0') < 10 && e < 1000) {
+                e = e * 10 + (*q - '0');
+                ++eDigits;
+                ++q;
+            }
+            if (eDigits == 0 || e >= 1000)
+                return nullptr;
+            exp10 += sign * e;
+        }
+        if (mantissa > (std::uint64_t(1) << 53))
+            return nullptr;
+        double x = 0.0;
+        if (mantissa != 0) {
+            if (exp10 < -22 || exp10 > 22)
+                return nullptr;
+            x = static_cast<double>(mantissa);
+            x = exp10 >= 0 ? x * kPow10[exp10] : x / kPow10[-exp10];
+        }
+        v = negative ? -x : x;
+        return q;
     }
 
     const char *quotedNumber(const char *p, std::size_t c, double &v)
