@@ -622,23 +622,23 @@ std::int64_t readRowsWith(std::string_view text, const DelimitedLayout &layout,
             ++line;
             continue;
         }
-        p = parser.row(p, line, [&](std::size_t c, double v) {
-            if (c == timeColumn && checkTime) {
-                if (!(v > lastTime)) {
-                    const std::string id = layout.columns[c].id;
-                    throw InputError(
-                        {file, line, static_cast<std::int64_t>(c + 1), id},
-                        (v == lastTime ? "repeated time " : "time ") + formatDouble(v) +
-                            (v == lastTime ? " (as on line " : " is before the time on line ") +
-                            std::to_string(lastTimeLine) +
-                            (v == lastTime ? ")" : " (" + formatDouble(lastTime) + ")") +
-                            ": expected the time column to increase strictly");
-                }
-                lastTime = v;
-                lastTimeLine = line;
+        p = parser.row(p, line, [targets](std::size_t c, double v) { targets[c]->push_back(v); });
+        // The time check after the row keeps the per-cell sink small enough to inline.
+        if (checkTime) {
+            const double v = out[timeColumn].back();
+            if (!(v > lastTime)) {
+                const std::string id = layout.columns[timeColumn].id;
+                throw InputError(
+                    {file, line, static_cast<std::int64_t>(timeColumn + 1), id},
+                    (v == lastTime ? "repeated time " : "time ") + formatDouble(v) +
+                        (v == lastTime ? " (as on line " : " is before the time on line ") +
+                        std::to_string(lastTimeLine) +
+                        (v == lastTime ? ")" : " (" + formatDouble(lastTime) + ")") +
+                        ": expected the time column to increase strictly");
             }
-            targets[c]->push_back(v);
-        });
+            lastTime = v;
+            lastTimeLine = line;
+        }
         ++rows;
         ++line;
     }
