@@ -376,26 +376,33 @@ private:
             negative = *q == '-';
             ++q;
         }
-        std::uint64_t mantissa = 0;
-        int significant = 0, exp10 = 0, digits = 0;
-        const auto digit = [&](bool fraction) {
-            const auto d = static_cast<unsigned>(*q - '0');
-            if (mantissa != 0 || d != 0)
-                ++significant;
-            mantissa = mantissa * 10 + d;
-            exp10 -= fraction ? 1 : 0;
-            ++digits;
-            ++q;
+        // Two digits a step halves the multiply chain; more than 19 digits (wrapped, unsigned)
+        // are handed back below.
+        const auto isDigit = [](char ch) { return static_cast<unsigned>(ch - '0') < 10; };
+        const auto digitRun = [&](std::uint64_t &m) {
+            const char *start = q;
+            while (m_end - q >= 2 && isDigit(q[0]) && isDigit(q[1])) {
+                m = m * 100 + static_cast<unsigned>(q[0] - '0') * 10 +
+                    static_cast<unsigned>(q[1] - '0');
+                q += 2;
+            }
+            if (q < m_end && isDigit(*q)) {
+                m = m * 10 + static_cast<unsigned>(*q - '0');
+                ++q;
+            }
+            return static_cast<int>(q - start);
         };
-        while (q < m_end && static_cast<unsigned>(*q - '0') < 10 && significant < 17)
-            digit(false);
+        std::uint64_t mantissa = 0;
+        int digits = digitRun(mantissa);
+        int exp10 = 0;
         if (q < m_end && *q == ',') {
             ++q;
-            while (q < m_end && static_cast<unsigned>(*q - '0') < 10 && significant < 17)
-                digit(true);
+            const int fraction = digitRun(mantissa);
+            digits += fraction;
+            exp10 = -fraction;
         }
-        if (digits == 0 || (q < m_end && static_cast<unsigned>(*q - '0') < 10))
-            return nullptr; // no digits, or more than 17 significant ones
+        if (digits == 0 || digits > 19)
+            return nullptr;
         if (q < m_end && (*q == 'e' || *q == 'E')) {
             ++q;
             int sign = 1;
