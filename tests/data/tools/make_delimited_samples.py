@@ -32,7 +32,7 @@ def fmt(x, comma=False):
     return s.replace(".", ",") if comma else s
 
 
-def write(path, text, mode="w", newline="\n"):
+def write(path, text, newline="\n"):
     with open(path, "w", encoding="utf-8", newline=newline) as f:
         f.write(text)
 
@@ -132,7 +132,6 @@ def quoted_datetime():
 
 def german_datetime():
     # Day-first German date-times with a decimal-comma fraction, semicolon fields.
-    lines = ["Datum/Zeit;Drehzahl [U/min];Winkel Gehaeuse [Grad]", ";U/min;deg"]
     lines = ["Datum/Zeit;Drehzahl;Winkel Gehaeuse", ";U/min;deg"]
     for i in range(10):
         ms = 250 * i
