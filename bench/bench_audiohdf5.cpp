@@ -207,6 +207,25 @@ void BM_ReadHdf5Gzip(benchmark::State &state)
 }
 BENCHMARK(BM_ReadHdf5Gzip)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// The machine's ceiling for any reader: filling the same 33.5 M doubles (4 x 8 M, the PCM16
+/// WAV's output) into fresh vectors, no file involved. MB_per_s counted on the 64 MB WAV.
+void BM_FillDoublesBaseline(benchmark::State &state)
+{
+    for (auto _ : state) {
+        std::vector<std::vector<double>> channels(kChannels);
+        for (int c = 0; c < kChannels; ++c) {
+            channels[static_cast<std::size_t>(c)].reserve(static_cast<std::size_t>(kFrames));
+            for (std::int64_t i = 0; i < kFrames; ++i)
+                channels[static_cast<std::size_t>(c)].push_back(static_cast<double>(i) * 0.5);
+        }
+        benchmark::DoNotOptimize(channels.data());
+    }
+    const double bytes = static_cast<double>(kFrames) * kChannels * 2.0;
+    state.counters["MB_per_s"] = benchmark::Counter(
+        bytes / 1e6 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FillDoublesBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 } // namespace
 
 BENCHMARK_MAIN();

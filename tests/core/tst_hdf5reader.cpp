@@ -119,6 +119,7 @@ private slots:
     void readsEveryValue();
     void readsOneColumnByHyperslab();
     void matrixOrientationOption();
+    void readsWideTableColumnsInRowBlocks();
     void nonNumericDatasetRefusedWhenRequested_data();
     void nonNumericDatasetRefusedWhenRequested();
     void sniff_data();
@@ -295,6 +296,37 @@ void TestHdf5Reader::matrixOrientationOption()
         QCOMPARE(e.location().field, std::string("matrix_channels"));
         QVERIFY2(QString(e.what()).contains("auto, columns or rows"), e.what());
     }
+}
+
+void TestHdf5Reader::readsWideTableColumnsInRowBlocks()
+{
+    // [300, 2000] int16, gzip chunks of [50, 500]: auto orientation gives 300 row channels;
+    // as columns, 2000 channels of 300 samples, read in several blocks of chunk-aligned rows.
+    const QString file = importFile("hdf5_blocks.h5");
+    const ChannelCatalogue rows = hdf5().listChannels(file, {});
+    QCOMPARE(rows.channels.size(), std::size_t(300));
+    const std::vector<std::string> rowIds{"/table[299,:]"};
+    const std::vector<ChannelData> row = hdf5().read(file, rowIds, {});
+    QCOMPARE(row[0].values.size(), std::size_t(2000));
+    for (int c = 0; c < 2000; ++c)
+        TORSION_COMPARE_NEAR(row[0].values[static_cast<std::size_t>(c)], (299 * 7 + c) % 1000, 0.0,
+                             0.0);
+
+    const ReaderOptions columns{{"matrix_channels", "columns"}};
+    const std::vector<ChannelData> all = hdf5().read(file, {}, columns);
+    QCOMPARE(all.size(), std::size_t(2000));
+    for (int c = 0; c < 2000; ++c) {
+        const ChannelData &d = all[static_cast<std::size_t>(c)];
+        QCOMPARE(d.id, "/table[:," + std::to_string(c) + "]");
+        QCOMPARE(d.values.size(), std::size_t(300));
+        for (int r = 0; r < 300; ++r)
+            TORSION_COMPARE_NEAR(d.values[static_cast<std::size_t>(r)], (r * 7 + c) % 1000, 0.0,
+                                 0.0);
+    }
+    const std::vector<std::string> some{"/table[:,1999]", "/table[:,0]"};
+    const std::vector<ChannelData> two = hdf5().read(file, some, columns);
+    QCOMPARE(two[0].values[299], static_cast<double>((299 * 7 + 1999) % 1000));
+    QCOMPARE(two[1].values[299], static_cast<double>((299 * 7) % 1000));
 }
 
 void TestHdf5Reader::nonNumericDatasetRefusedWhenRequested_data()

@@ -208,6 +208,13 @@ def make_hdf5():
         meta.create_dataset("flags", data=np.array([True, False, True]))
         meta.create_dataset("cube", data=np.zeros((2, 2, 2)))
 
+    # A wide gzip-chunked int16 table: read column-wise (reader option), its 2000 columns need
+    # several row blocks in the reader. Value (r * 7 + c) % 1000.
+    r, c = np.meshgrid(np.arange(300), np.arange(2000), indexing="ij")
+    with h5py.File(os.path.join(IMPORT, "hdf5_blocks.h5"), "w") as f:
+        f.create_dataset("table", data=((r * 7 + c) % 1000).astype(np.int16), chunks=(50, 500),
+                         compression="gzip", shuffle=True)
+
     # MATLAB v7.3: HDF5 behind a 512-byte user block that starts with the 128-byte MAT header.
     mat = os.path.join(IMPORT, "hdf5_matlab73.mat")
     with h5py.File(mat, "w", userblock_size=512) as f:

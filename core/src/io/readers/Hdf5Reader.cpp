@@ -25,11 +25,12 @@
 // Time: a 1-D numeric dataset named time_s, time, Time or t is a Time channel; its siblings in
 // the same group with the same number of samples and no dt_s get timeChannel = its id.
 // Reading: H5Dread with conversion to native double (any integer or float type, either byte
-// order); the declared size is checked against the file first (a deflate stream cannot expand
-// more than ~1032:1). Non-finite values are an InputError naming the dataset and the index.
-// libhdf5's own error printing is switched off around every call; its error stack becomes the
-// InputError message. Thread-safe: libhdf5 is called under its own lock (thread-safe build) or
-// under this reader's mutex.
+// order): 1-D whole, table rows by one hyperslab each, table columns in one pass over blocks of
+// rows aligned to the chunk rows; the declared size is checked against the file first (a deflate
+// stream cannot expand more than ~1032:1). Non-finite values are an InputError naming the dataset
+// and the index. libhdf5's own error printing is switched off around every call; its error stack
+// becomes the InputError message. Thread-safe: libhdf5 is called under its own lock (thread-safe
+// build) or under this reader's mutex.
 
 #include "../NumberText.h"
 
@@ -912,63 +913,83 @@ void readDataset(Hdf5File &file, const std::vector<std::pair<std::size_t, const 
         return s.rank == 1 ? s.rows : (s.rowsAreChannels ? s.cols : s.rows);
     };
     const std::size_t n = static_cast<std::size_t>(samplesOf(first));
-    const std::size_t channelsInTable =
-        first.rank == 1 ? 1
-                        : static_cast<std::size_t>(first.rowsAreChannels ? first.rows : first.cols);
 
     if (first.rank == 1) {
         std::vector<double> v(n);
         if (n > 0 &&
             H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
             readFailed();
-        for (const auto &[k, slot] : wanted) {
-            out[k].values = v;
-            requireFinite(out[k].values, file.path(), out[k].id);
-        }
+        requireFinite(v, file.path(), out[wanted.front().first].id);
+        for (std::size_t w = 1; w < wanted.size(); ++w)
+            out[wanted[w].first].values = v;
+        out[wanted.front().first].values = std::move(v);
         return;
     }
 
-    // 2-D: read the whole table when most of it is wanted, else one hyperslab per channel.
-    if (2 * wanted.size() >= channelsInTable) {
-        std::vector<double> all(static_cast<std::size_t>(elements));
-        if (!all.empty() &&
-            H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data()) < 0)
+    Hid fileSpace(H5Dget_space(ds.get()), H5Sclose);
+    if (!fileSpace.valid())
+        readFailed();
+    if (first.rowsAreChannels) {
+        // A row of a C-order table is contiguous in the file: one hyperslab per channel.
+        const hsize_t count1[1] = {static_cast<hsize_t>(n)};
+        Hid memSpace(H5Screate_simple(1, count1, nullptr), H5Sclose);
+        if (!memSpace.valid())
             readFailed();
-        const std::size_t cols = static_cast<std::size_t>(first.cols);
         for (const auto &[k, slot] : wanted) {
+            const hsize_t start[2] = {slot->index, 0};
+            const hsize_t count[2] = {1, static_cast<hsize_t>(n)};
             std::vector<double> &v = out[k].values;
             v.resize(n);
-            const std::size_t j = static_cast<std::size_t>(slot->index);
-            if (slot->rowsAreChannels)
-                std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(j * cols), n, v.begin());
-            else
-                for (std::size_t i = 0; i < n; ++i)
-                    v[i] = all[i * cols + j];
+            if (n > 0 && (H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start, nullptr,
+                                              count, nullptr) < 0 ||
+                          H5Dread(ds.get(), H5T_NATIVE_DOUBLE, memSpace.get(), fileSpace.get(),
+                                  H5P_DEFAULT, v.data()) < 0))
+                readFailed();
             requireFinite(v, file.path(), out[k].id);
         }
         return;
     }
-    Hid fileSpace(H5Dget_space(ds.get()), H5Sclose);
-    const hsize_t count1[1] = {static_cast<hsize_t>(n)};
-    Hid memSpace(H5Screate_simple(1, count1, nullptr), H5Sclose);
-    if (!fileSpace.valid() || !memSpace.valid())
-        readFailed();
-    for (const auto &[k, slot] : wanted) {
-        const hsize_t start[2] = {slot->rowsAreChannels ? slot->index : 0,
-                                  slot->rowsAreChannels ? 0 : slot->index};
-        const hsize_t count[2] = {slot->rowsAreChannels ? 1 : static_cast<hsize_t>(n),
-                                  slot->rowsAreChannels ? static_cast<hsize_t>(n) : 1};
-        std::vector<double> &v = out[k].values;
-        v.resize(n);
-        if (n == 0)
-            continue;
-        if (H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) <
+
+    // Column channels: one pass over blocks of whole rows (a small buffer, aligned to the chunk
+    // rows so that each chunk is decompressed once), each block spread into the wanted columns.
+    const std::size_t cols = static_cast<std::size_t>(first.cols);
+    hsize_t blockRows = std::max<hsize_t>(1, (1u << 18) / cols);
+    {
+        Hid dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+        hsize_t chunk[2] = {0, 0};
+        if (dcpl.valid() && H5Pget_layout(dcpl.get()) == H5D_CHUNKED &&
+            H5Pget_chunk(dcpl.get(), 2, chunk) == 2 && chunk[0] > 0) {
+            const hsize_t aligned = (blockRows + chunk[0] - 1) / chunk[0] * chunk[0];
+            if (static_cast<double>(aligned) * static_cast<double>(cols) <= (1 << 24))
+                blockRows = aligned;
+        }
+    }
+    for (const auto &[k, slot] : wanted)
+        out[k].values.resize(n);
+    std::vector<double> buffer(
+        static_cast<std::size_t>(std::min<hsize_t>(blockRows, static_cast<hsize_t>(n))) * cols);
+    for (std::size_t r0 = 0; r0 < n; r0 += static_cast<std::size_t>(blockRows)) {
+        const std::size_t rowsHere =
+            std::min<std::size_t>(static_cast<std::size_t>(blockRows), n - r0);
+        const hsize_t start[2] = {static_cast<hsize_t>(r0), 0};
+        const hsize_t count[2] = {static_cast<hsize_t>(rowsHere), static_cast<hsize_t>(cols)};
+        const hsize_t memCount[1] = {static_cast<hsize_t>(rowsHere * cols)};
+        Hid memSpace(H5Screate_simple(1, memCount, nullptr), H5Sclose);
+        if (!memSpace.valid() ||
+            H5Sselect_hyperslab(fileSpace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) <
                 0 ||
             H5Dread(ds.get(), H5T_NATIVE_DOUBLE, memSpace.get(), fileSpace.get(), H5P_DEFAULT,
-                    v.data()) < 0)
+                    buffer.data()) < 0)
             readFailed();
-        requireFinite(v, file.path(), out[k].id);
+        for (const auto &[k, slot] : wanted) {
+            double *dst = out[k].values.data() + r0;
+            const double *src = buffer.data() + slot->index;
+            for (std::size_t i = 0; i < rowsHere; ++i, src += cols)
+                dst[i] = *src;
+        }
     }
+    for (const auto &[k, slot] : wanted)
+        requireFinite(out[k].values, file.path(), out[k].id);
 }
 
 bool startsWith(std::span<const std::byte> head, std::size_t offset, const char *magic,
