@@ -905,6 +905,31 @@ void readDataset(Hdf5File &file, const std::vector<std::pair<std::size_t, const 
                  std::to_string(typeSize) + " bytes, more than a file of " +
                  std::to_string(file.size_bytes()) + " bytes can hold");
 
+    // libhdf5 allocates a chunk's buffer from the sizes in the chunk index before it reads
+    // (a fuzzed index asked for 1.8 GB in a 3.5 kB file): the stored bytes must fit in the file,
+    // one chunk uncompressed within the expansion bound.
+    const hsize_t stored = H5Dget_storage_size(ds.get());
+    if (static_cast<double>(stored) > static_cast<double>(file.size_bytes()))
+        fail(file.path(), path,
+             "dataset " + path + " claims " + std::to_string(stored) +
+                 " bytes of stored data, more than the whole file (" +
+                 std::to_string(file.size_bytes()) + " bytes): corrupt chunk index or size");
+    {
+        Hid dcpl(H5Dget_create_plist(ds.get()), H5Pclose);
+        hsize_t chunk[2] = {0, 0};
+        if (dcpl.valid() && H5Pget_layout(dcpl.get()) == H5D_CHUNKED &&
+            H5Pget_chunk(dcpl.get(), first.rank, chunk) == first.rank) {
+            const double chunkBytes = static_cast<double>(chunk[0]) *
+                                      static_cast<double>(first.rank == 2 ? chunk[1] : 1) *
+                                      static_cast<double>(std::max<std::size_t>(typeSize, 1));
+            if (chunkBytes > limit)
+                fail(file.path(), path,
+                     "dataset " + path + " declares chunks of " + formatDouble(chunkBytes) +
+                         " bytes, more than a file of " + std::to_string(file.size_bytes()) +
+                         " bytes can hold");
+        }
+    }
+
     const auto readFailed = [&]() {
         fail(file.path(), path,
              "reading dataset " + path + " failed: libhdf5 says \"" + errorStackText() + "\"");
