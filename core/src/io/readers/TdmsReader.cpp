@@ -738,7 +738,7 @@ private:
 
     /// Adds the runs of one segment's raw data; `available` bytes of raw data are in the file.
     void addRawData(int segment, std::int64_t segStart, std::int64_t rawStart,
-                    std::int64_t declared, std::int64_t available, bool cut, bool openEnded)
+                    std::uint64_t declared, std::int64_t available, bool cut, bool openEnded)
     {
         std::vector<const ListEntry *> data;
         for (const ListEntry &e : m_list)
@@ -824,7 +824,7 @@ private:
                                 " bytes of raw data, but the raw data index declares no values");
             return;
         }
-        if (!openEnded && declared % chunkSize != 0)
+        if (!openEnded && declared % static_cast<std::uint64_t>(chunkSize) != 0)
             failSegment(segment, segStart,
                         "raw data of " + std::to_string(declared) +
                             " bytes is not a whole number of chunks of " +
@@ -844,9 +844,10 @@ private:
             m_layout.warnings.push_back(
                 "segment " + std::to_string(segment) + " at byte " + std::to_string(segStart) +
                 " truncated: " + std::to_string(chunks) + " of " +
-                std::to_string(declared / chunkSize) + " chunks intact (the file ends at byte " +
-                std::to_string(fileSize) + ", the segment at byte " +
-                std::to_string(rawStart + declared) + ")");
+                std::to_string(declared / static_cast<std::uint64_t>(chunkSize)) +
+                " chunks intact (the file ends at byte " + std::to_string(fileSize) +
+                ", the segment " + std::to_string(declared) + " bytes after byte " +
+                std::to_string(rawStart) + ")");
         }
         if (chunks == 0)
             return;
@@ -1003,11 +1004,12 @@ private:
             readMetadata(segment, metaStart, meta, m_bigEndian, m_toc & kTocNewObjList);
         }
         const std::int64_t available = size - rawStart;
-        const std::int64_t declared =
-            openEnded ? available : static_cast<std::int64_t>(next - rawOffset);
+        const std::uint64_t declared =
+            openEnded ? static_cast<std::uint64_t>(available) : next - rawOffset;
+        const std::int64_t present =
+            cut ? available : static_cast<std::int64_t>(declared); // not cut: declared <= available
         if (m_toc & kTocRawData)
-            addRawData(segment, pos, rawStart, declared, std::min(declared, available), cut,
-                       openEnded);
+            addRawData(segment, pos, rawStart, declared, present, cut, openEnded);
         if (openEnded || cut)
             return false;
         pos = metaStart + static_cast<std::int64_t>(next);
