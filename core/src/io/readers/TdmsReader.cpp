@@ -1029,8 +1029,11 @@ private:
 
 /// Reads values [first, first + n) of `stream` into `out` (converted to double).
 void readStream(BinFile &f, const Stream &stream, std::int64_t first, std::int64_t n,
-                const Stamp &origin, double *out)
+                const Stamp &origin, std::vector<double> &out)
 {
+    // Values are appended piece by piece (at most kPieceValues at once), so that the vector's
+    // fresh pages are touched once, while the piece is in cache, and never zero-filled in bulk.
+    constexpr std::int64_t kPieceValues = 1 << 17;
     std::vector<std::uint8_t> window;
     std::int64_t runStart = 0; // flat index of the run's first value
     for (const Run &r : stream.runs) {
@@ -1048,12 +1051,14 @@ void readStream(BinFile &f, const Stream &stream, std::int64_t first, std::int64
         std::int64_t k = lo - (runStart - runTotal);
         const std::int64_t kEnd = hi - (runStart - runTotal);
         while (k < kEnd) {
-            double *dst = out + (runStart - runTotal + k - first);
             const std::int64_t inChunk = r.count - k % r.count;
             if (packed && size <= 8 && std::min(inChunk, kEnd - k) >= 2048) {
                 // One bulk read into the tail of the destination, converted front to back in
                 // place (a value is never overwritten before it is converted).
-                const std::int64_t m = std::min(inChunk, kEnd - k);
+                const std::int64_t m = std::min({inChunk, kEnd - k, kPieceValues});
+                const std::size_t old = out.size();
+                out.resize(old + static_cast<std::size_t>(m));
+                double *dst = out.data() + old;
                 auto *bytes = reinterpret_cast<std::uint8_t *>(dst);
                 std::uint8_t *raw = bytes + m * (8 - size);
                 f.readAt(at(k), raw, m * size);
@@ -1074,6 +1079,10 @@ void readStream(BinFile &f, const Stream &stream, std::int64_t first, std::int64
                 m = std::min(kEnd - k,
                              inChunk + std::max<std::int64_t>(0, kWindowBytes / r.chunkStride - 1) *
                                            r.count);
+            m = std::min(m, kPieceValues);
+            const std::size_t old = out.size();
+            out.resize(old + static_cast<std::size_t>(m));
+            double *dst = out.data() + old;
             const std::int64_t spanStart = at(k);
             const std::int64_t spanEnd = at(k + m - 1) + (r.bit >= 0 ? 1 : size);
             window.resize(static_cast<std::size_t>(spanEnd - spanStart));
@@ -1302,9 +1311,9 @@ public:
             return out;
         const Stamp t0 = origin(o);
         if (chain.empty()) {
-            out.resize(static_cast<std::size_t>(n));
+            out.reserve(static_cast<std::size_t>(n));
             if (!o.streams.empty())
-                readStream(m_file, o.streams.front(), first, n, t0, out.data());
+                readStream(m_file, o.streams.front(), first, n, t0, out);
         } else {
             std::map<std::int64_t, std::vector<double>> memo; // scale index (-1 raw) -> values
             out =
@@ -1324,8 +1333,9 @@ private:
     std::vector<double> streamValues(const Object &o, const Stream &s, std::int64_t first,
                                      std::int64_t n, const Stamp &t0)
     {
-        std::vector<double> v(static_cast<std::size_t>(n));
-        readStream(m_file, s, first, n, t0, v.data());
+        std::vector<double> v;
+        v.reserve(static_cast<std::size_t>(n));
+        readStream(m_file, s, first, n, t0, v);
         (void)o;
         return v;
     }
