@@ -41,6 +41,10 @@
 #include <map>
 #include <unordered_map>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace torsion::core {
 
 namespace {
@@ -1027,6 +1031,23 @@ private:
 
 // --- values -----------------------------------------------------------------------------------
 
+/// Reserves `n` values; for large channels asks Linux for transparent huge pages, so that the
+/// first touch of the output costs one page fault per 2 MiB instead of one per 4 KiB (the
+/// dominant cost of reading a large file from the page cache). A hint only.
+void reserveLarge(std::vector<double> &v, std::int64_t n)
+{
+    v.reserve(static_cast<std::size_t>(n));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = 2u << 20;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t end = begin + static_cast<std::uintptr_t>(n) * sizeof(double);
+    const std::uintptr_t lo = (begin + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t hi = end & ~(kHuge - 1);
+    if (n >= (1 << 20) && hi > lo)
+        (void)madvise(reinterpret_cast<void *>(lo), hi - lo, MADV_HUGEPAGE);
+#endif
+}
+
 /// Reads values [first, first + n) of `stream` into `out` (converted to double).
 void readStream(BinFile &f, const Stream &stream, std::int64_t first, std::int64_t n,
                 const Stamp &origin, std::vector<double> &out)
@@ -1311,7 +1332,7 @@ public:
             return out;
         const Stamp t0 = origin(o);
         if (chain.empty()) {
-            out.reserve(static_cast<std::size_t>(n));
+            reserveLarge(out, n);
             if (!o.streams.empty())
                 readStream(m_file, o.streams.front(), first, n, t0, out);
         } else {
@@ -1334,7 +1355,7 @@ private:
                                      std::int64_t n, const Stamp &t0)
     {
         std::vector<double> v;
-        v.reserve(static_cast<std::size_t>(n));
+        reserveLarge(v, n);
         readStream(m_file, s, first, n, t0, v);
         (void)o;
         return v;
