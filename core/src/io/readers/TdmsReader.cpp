@@ -1330,6 +1330,13 @@ public:
         std::vector<double> out;
         if (n <= 0)
             return out;
+        // Every value occupies at least one byte of the file (a digital line: one stride).
+        if (first < 0 || n > m_layout.fileSize || first > totalOf(o) - n)
+            throw InputError({m_layout.file, 0, 0, id},
+                             "channel '" + o.path + "': values " + std::to_string(first) + ".." +
+                                 std::to_string(first + n) + " requested, the index gives " +
+                                 std::to_string(totalOf(o)) + " in a file of " +
+                                 std::to_string(m_layout.fileSize) + " bytes");
         const Stamp t0 = origin(o);
         if (chain.empty()) {
             reserveLarge(out, n);
