@@ -22,7 +22,17 @@
 //    NI_Scaling_Status is "unscaled". Final scale = NI_Scale[NI_Number_Of_Scales - 1]; a scale
 //    without a Scale_Type is the DAQmx scaler with that scale id. Linear and Polynomial only.
 //  - DAQmx digital line scaler: bit (raw bit offset % 8) of the byte at (raw bit offset / 8) in
-//    the scaler's raw buffer stride.
+//    the scaler's raw buffer stride. Several raw buffers (one per device) follow one another in a
+//    chunk: buffer b starts after count x width[k] bytes of every buffer k < b. DAQmx and plain
+//    raw data in one segment are refused.
+//  - A raw data index length must be exactly 20 (28 for strings); array dimension must be 1.
+//  - Incremental metadata: an object listed with 0xFFFFFFFF in a segment without kTocNewObjList
+//    stays in the object list without data in that segment (and in following segments without
+//    metadata); objects not listed keep their index; new objects are appended in file order.
+//  - A channel keeps one tdsDataType throughout; a change is an InputError.
+//  - wf_increment becomes dt_s only when wf_xunit_string is absent, empty or "s".
+//  - NaN / infinite samples are refused (InputError naming the channel and sample index): the
+//    rest of TorsionBench relies on finite samples.
 #include "../NumberText.h"
 
 #include <torsion/core/Error.h>
