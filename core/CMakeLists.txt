@@ -38,6 +38,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/NativeRunChannels.h
     src/io/readers/NativeRunChannels.cpp
     src/io/readers/RunCsvReader.cpp
+    src/io/readers/TdmsFormat.h
+    src/io/readers/TdmsLayout.cpp
     src/io/readers/TdmsReader.cpp
 )
 
