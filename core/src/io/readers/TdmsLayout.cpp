@@ -433,7 +433,6 @@ private:
             }
         } else {
             const bool interleaved = m_toc & kTocInterleavedData;
-            std::int64_t row = 0;
             for (const ListEntry *e : data) {
                 const Object &o = m_layout.objects[e->object];
                 const std::optional<TdsType> t = tdsType(e->index.dataType);
@@ -460,7 +459,6 @@ private:
                                     std::to_string(data.front()->index.count) + " and " +
                                     std::to_string(n) + " for '" + o.path + "')");
                 chunkSize += static_cast<std::int64_t>(bytes);
-                row += t->size;
             }
         }
         if (chunkSize == 0) {
