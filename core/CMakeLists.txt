@@ -49,6 +49,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/DelimitedRows.cpp
     src/io/readers/DelimitedTextReader.cpp
     src/io/readers/Uff58Reader.cpp
+    src/io/readers/TdmsFormat.h
+    src/io/readers/TdmsLayout.cpp
     src/io/readers/TdmsReader.cpp
     src/io/readers/AudioReader.cpp
     src/io/readers/Hdf5Reader.cpp
