@@ -1,5 +1,6 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunReader.h>
+#include <torsion/core/io/Units.h>
 
 #include <QFile>
 #include <QFileInfo>
@@ -28,6 +29,23 @@ const char *quantityGuessName(QuantityGuess guess) noexcept
         return "tacho_square_wave";
     }
     return "unknown";
+}
+
+QuantityGuess guessFromUnit(const std::string &unit)
+{
+    const std::optional<UnitInfo> u = findUnit(unit);
+    if (!u)
+        return QuantityGuess::Unknown;
+    switch (u->dimension) {
+    case Dimension::Angle:
+        return QuantityGuess::AngularDisplacement;
+    case Dimension::AngularSpeed:
+        return QuantityGuess::AngularSpeed;
+    case Dimension::Ticks:
+        return QuantityGuess::PulseCounterTicks;
+    default:
+        return QuantityGuess::Unknown;
+    }
 }
 
 const SourceChannel *ChannelCatalogue::find(const std::string &idOrName) const

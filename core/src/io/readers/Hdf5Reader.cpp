@@ -531,23 +531,6 @@ std::string unwrittenData(hid_t dataset, int rank, const hsize_t *dims)
     return {};
 }
 
-QuantityGuess guessFromUnit(const std::string &unit)
-{
-    if (unit.empty())
-        return QuantityGuess::Unknown;
-    const auto info = findUnit(unit);
-    if (!info)
-        return QuantityGuess::Unknown;
-    switch (info->dimension) {
-    case Dimension::Angle:
-        return QuantityGuess::AngularDisplacement;
-    case Dimension::AngularSpeed:
-        return QuantityGuess::AngularSpeed;
-    default:
-        return QuantityGuess::Unknown;
-    }
-}
-
 class Hdf5File
 {
 public:

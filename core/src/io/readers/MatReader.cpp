@@ -271,23 +271,6 @@ struct Listing
     std::map<std::string, std::string> refused; ///< id -> what it is instead of a channel
 };
 
-QuantityGuess guessFromUnit(const std::string &unit)
-{
-    if (unit.empty())
-        return QuantityGuess::Unknown;
-    const auto u = findUnit(unit);
-    if (!u)
-        return QuantityGuess::Unknown;
-    switch (u->dimension) {
-    case Dimension::Angle:
-        return QuantityGuess::AngularDisplacement;
-    case Dimension::AngularSpeed:
-        return QuantityGuess::AngularSpeed;
-    default:
-        return QuantityGuess::Unknown;
-    }
-}
-
 /// TorsionBench's own suffixes when the file states no unit.
 void unitFromSuffix(const std::string &name, SourceChannel &c)
 {

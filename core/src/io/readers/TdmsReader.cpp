@@ -486,18 +486,9 @@ QuantityGuess guessOf(const std::string &unit, bool timestamp)
     if (timestamp)
         return QuantityGuess::Time;
     const std::optional<UnitInfo> u = findUnit(unit);
-    if (!u)
-        return QuantityGuess::Unknown;
-    switch (u->dimension) {
-    case Dimension::Time:
+    if (u && u->dimension == Dimension::Time)
         return QuantityGuess::Time;
-    case Dimension::Angle:
-        return QuantityGuess::AngularDisplacement;
-    case Dimension::AngularSpeed:
-        return QuantityGuess::AngularSpeed;
-    default:
-        return QuantityGuess::Unknown;
-    }
+    return guessFromUnit(unit);
 }
 
 class TdmsReader final : public RunReader

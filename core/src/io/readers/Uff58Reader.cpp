@@ -1015,18 +1015,9 @@ void describe(Function &f)
 QuantityGuess guessOf(const std::string &unit)
 {
     const auto u = findUnit(unit);
-    if (!u)
-        return QuantityGuess::Unknown;
-    switch (u->dimension) {
-    case Dimension::Angle:
-        return QuantityGuess::AngularDisplacement;
-    case Dimension::AngularSpeed:
-        return QuantityGuess::AngularSpeed;
-    case Dimension::Time:
+    if (u && u->dimension == Dimension::Time)
         return QuantityGuess::Time;
-    default:
-        return QuantityGuess::Unknown;
-    }
+    return guessFromUnit(unit);
 }
 
 void addAxisProperties(std::vector<SourceProperty> &p, const char *prefix, const Axis &a)

@@ -27,6 +27,11 @@ enum class QuantityGuess {
 /// Stable text of a guess ("angular_displacement", ...), as used in `inspect --json`.
 [[nodiscard]] const char *quantityGuessName(QuantityGuess guess) noexcept;
 
+/// The guess a unit alone allows (Units.h): an angle unit -> AngularDisplacement, a speed unit ->
+/// AngularSpeed, counter ticks -> PulseCounterTicks, anything else (time, volts, unknown) ->
+/// Unknown: a time or voltage channel needs its name or layout to say more, which the reader knows.
+[[nodiscard]] QuantityGuess guessFromUnit(const std::string &unit);
+
 /// One key/value pair of file or channel metadata (TDMS property, HDF5 attribute, UFF id line,
 /// CSV preamble line, MAT char field), value as text; numbers in shortest round-trip form.
 struct SourceProperty
