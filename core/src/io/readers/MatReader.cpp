@@ -238,6 +238,7 @@ struct Recipe
     std::string top;                   ///< top-level variable
     std::vector<Step> steps;           ///< from the top-level variable to the numeric array
     std::optional<std::size_t> column; ///< 0-based column of a 2-D matrix
+    std::size_t rows = 0, cols = 0;    ///< the array's dimensions as listed
     double scale = 1.0;
     double offset = 0.0;
     std::optional<double> dt_s;
@@ -324,6 +325,16 @@ public:
             if (!v->name)
                 continue;
             detail::checkMatDeclaredSize(*v, m_fileSize, m_source, v->name);
+            // MATLAB cannot write two variables of one name, and libmatio reads only the first
+            // by name: a later one is not listed.
+            const bool duplicate = std::any_of(infos.begin(), infos.end(), [&](const VarPtr &x) {
+                return std::strcmp(x->name, v->name) == 0;
+            });
+            if (duplicate) {
+                m_listing.catalogue.warnings.push_back("variable '" + std::string(v->name) +
+                                                       "' appears twice: only the first is read");
+                continue;
+            }
             infos.push_back(std::move(v));
         }
         if (infos.empty())
@@ -593,6 +604,8 @@ private:
                 r.column = j;
             }
             r.id = c.id;
+            r.rows = rows;
+            r.cols = cols;
             c.samples = static_cast<std::int64_t>(samples);
             if (ctx.dt_s) {
                 c.dt_s = ctx.dt_s;
@@ -741,6 +754,8 @@ private:
                 tr.id = cand.id;
                 tr.top = s.top;
                 tr.steps = std::move(cand.steps);
+                tr.rows = tv->dims[0];
+                tr.cols = tv->dims[1];
                 m_listing.catalogue.channels.push_back(std::move(tc));
                 m_listing.recipes.push_back(std::move(tr));
                 ctx.timeId = cand.id;
@@ -945,6 +960,9 @@ private:
         std::size_t rows = 0, cols = 0;
         if (!shape2(*v, rows, cols))
             fail("expected a vector or 2-D matrix, found a " + describe(*v) + " array");
+        if (rows != r.rows || cols != r.cols)
+            fail("read as " + detail::matSizeText(*v) + " but listed as " + std::to_string(r.rows) +
+                 "x" + std::to_string(r.cols) + " (corrupt MAT file)");
         const std::size_t n = countOf(*v);
         const std::size_t elem = detail::matClassElementSize(v->class_type);
         if (!v->data || v->nbytes < n * elem)
