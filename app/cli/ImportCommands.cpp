@@ -196,8 +196,7 @@ int runImport(const QStringList &args)
         if (out.isEmpty() || out == QLatin1String("-")) {
             std::fflush(stderr);
             writeOut(core::formatImportProfile(s.profile), out);
-        }
-        else
+        } else
             core::saveImportProfile(s.profile, out);
         return 0;
     }

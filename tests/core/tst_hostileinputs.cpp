@@ -9,8 +9,8 @@
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/Error.h>
-#include <torsion/core/io/RunCsv.h>
 #include <torsion/core/io/ImportProfile.h>
+#include <torsion/core/io/RunCsv.h>
 #include <torsion/core/io/RunMat.h>
 #include <torsion/core/io/RunReader.h>
 
