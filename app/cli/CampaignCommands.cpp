@@ -115,10 +115,10 @@ int runCampaign(const QStringList &args)
                 QString::fromStdString(r.run.fluid),
                 num(r.kinematicViscosity_m2_s, 3),
                 r.wellConditionedPoints > 0
-                    ? plusMinus(r.stiffness_Nm_per_rad, r.stiffnessUncertainty_Nm_per_rad)
+                    ? plusMinus(r.stiffness_Nm_per_rad, r.stiffnessStdErr_Nm_per_rad)
                     : QStringLiteral("ill-conditioned"),
                 r.wellConditionedPoints > 0
-                    ? plusMinus(r.damping_Nms_per_rad, r.dampingUncertainty_Nms_per_rad)
+                    ? plusMinus(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad)
                     : QStringLiteral("ill-conditioned"),
                 QString::number(r.wellConditionedPoints),
                 num(r.fitRmsRelative, 3)};

@@ -78,7 +78,7 @@ int runModes(const QStringList &args)
         for (size_t m = 0; m < f.size(); ++m) {
             const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
                                                             2.0 * std::numbers::pi * f[m]);
-            modes.naturalFrequencies_hz[m] = f[m];
+            modes.naturalFrequencies_Hz[m] = f[m];
             modes.shapes.col(static_cast<Eigen::Index>(m)) =
                 at.shapes.col(static_cast<Eigen::Index>(m));
         }
@@ -89,18 +89,18 @@ int runModes(const QStringList &args)
     // first crankshaft mode with the ring locked: the first elastic mode in which the free end
     // moves at least half as much as the largest station.
     double evalHz = 0.0;
-    for (size_t m = 1; m < locked.naturalFrequencies_hz.size() && evalHz == 0.0; ++m)
-        if (locked.naturalFrequencies_hz[m] > 0.0 &&
+    for (size_t m = 1; m < locked.naturalFrequencies_Hz.size() && evalHz == 0.0; ++m)
+        if (locked.naturalFrequencies_Hz[m] > 0.0 &&
             std::abs(locked.shapes(0, static_cast<Eigen::Index>(m))) >= 0.5)
-            evalHz = locked.naturalFrequencies_hz[m];
-    if (evalHz == 0.0 && locked.naturalFrequencies_hz.size() > 1)
-        evalHz = locked.naturalFrequencies_hz[1];
+            evalHz = locked.naturalFrequencies_Hz[m];
+    if (evalHz == 0.0 && locked.naturalFrequencies_Hz.size() > 1)
+        evalHz = locked.naturalFrequencies_Hz[1];
     const core::DampedModalResult damped =
         core::computeDampedModes(model, 2.0 * std::numbers::pi * std::max(evalHz, 1.0));
     if (a.flag(QStringLiteral("--json"))) {
         QJsonObject o;
         o[QStringLiteral("model")] = path;
-        o[QStringLiteral("natural_frequencies_hz")] = toArray(modes.naturalFrequencies_hz);
+        o[QStringLiteral("natural_frequencies_hz")] = toArray(modes.naturalFrequencies_Hz);
         QJsonArray shapes;
         for (Eigen::Index m = 0; m < modes.shapes.cols(); ++m) {
             QJsonArray col;
@@ -116,7 +116,7 @@ int runModes(const QStringList &args)
         o[QStringLiteral("normalisation")] = QStringLiteral("max |x| = 1, largest entry positive");
         std::vector<double> df, dz;
         for (const core::DampedMode &d : damped.modes) {
-            df.push_back(d.frequency_hz);
+            df.push_back(d.frequency_Hz);
             dz.push_back(d.dampingRatio);
         }
         o[QStringLiteral("damped_modes")] = QJsonObject{
@@ -127,9 +127,9 @@ int runModes(const QStringList &args)
             {QStringLiteral("overdamped_rates_per_s"), toArray(damped.overdampedRates_per_s)}};
         if (model.damper) {
             o[QStringLiteral("ring_removed_natural_frequencies_hz")] =
-                toArray(removed.naturalFrequencies_hz);
+                toArray(removed.naturalFrequencies_Hz);
             o[QStringLiteral("ring_locked_natural_frequencies_hz")] =
-                toArray(locked.naturalFrequencies_hz);
+                toArray(locked.naturalFrequencies_Hz);
         }
         printJson(o);
         return 0;
@@ -142,13 +142,13 @@ int runModes(const QStringList &args)
     TextTable t(headers);
     for (Eigen::Index m = 0; m < modes.shapes.cols(); ++m) {
         const auto mi = static_cast<size_t>(m);
-        QStringList row{QString::number(m), num(modes.naturalFrequencies_hz[mi], 6)};
+        QStringList row{QString::number(m), num(modes.naturalFrequencies_Hz[mi], 6)};
         if (model.damper) {
-            row << (mi < removed.naturalFrequencies_hz.size()
-                        ? num(removed.naturalFrequencies_hz[mi], 6)
+            row << (mi < removed.naturalFrequencies_Hz.size()
+                        ? num(removed.naturalFrequencies_Hz[mi], 6)
                         : QStringLiteral("-"));
-            row << (mi < locked.naturalFrequencies_hz.size()
-                        ? num(locked.naturalFrequencies_hz[mi], 6)
+            row << (mi < locked.naturalFrequencies_Hz.size()
+                        ? num(locked.naturalFrequencies_Hz[mi], 6)
                         : QStringLiteral("-"));
         }
         for (Eigen::Index i = 0; i < modes.shapes.rows(); ++i)
@@ -162,7 +162,7 @@ int runModes(const QStringList &args)
                 damped.damperOmega_rad_s / (2.0 * std::numbers::pi));
     TextTable dt({QStringLiteral("f_damped_Hz"), QStringLiteral("damping_ratio")});
     for (const core::DampedMode &d : damped.modes)
-        dt.addRow({num(d.frequency_hz, 6), num(d.dampingRatio, 4)});
+        dt.addRow({num(d.frequency_Hz, 6), num(d.dampingRatio, 4)});
     dt.print();
     for (double rate : damped.overdampedRates_per_s)
         std::printf("over-damped decay rate %.4g 1/s\n", rate);
@@ -337,14 +337,14 @@ int runPredict(const QStringList &args)
         for (const core::CampbellCrossing &c : campbell.crossings)
             crossings.append(QJsonObject{{QStringLiteral("order"), c.order},
                                          {QStringLiteral("mode"), c.mode},
-                                         {QStringLiteral("frequency_hz"), c.frequency_hz},
+                                         {QStringLiteral("frequency_hz"), c.frequency_Hz},
                                          {QStringLiteral("speed_rpm"), c.speed_rpm}});
         o[QStringLiteral("campbell")] = QJsonObject{
-            {QStringLiteral("natural_frequencies_hz"), toArray(campbell.naturalFrequencies_hz)},
+            {QStringLiteral("natural_frequencies_hz"), toArray(campbell.naturalFrequencies_Hz)},
             {QStringLiteral("ring_removed_natural_frequencies_hz"),
-             toArray(campbell.naturalFrequenciesRingRemoved_hz)},
+             toArray(campbell.naturalFrequenciesRingRemoved_Hz)},
             {QStringLiteral("ring_locked_natural_frequencies_hz"),
-             toArray(campbell.naturalFrequenciesRingLocked_hz)},
+             toArray(campbell.naturalFrequenciesRingLocked_Hz)},
             {QStringLiteral("crossings"), crossings}};
         printJson(o);
         return 0;

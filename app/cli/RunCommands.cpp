@@ -117,11 +117,11 @@ int runOrders(const QStringList &args)
             for (const core::OrderHarmonic &e : c.orders)
                 orders.append(QJsonObject{
                     {QStringLiteral("order"), e.order},
-                    {QStringLiteral("frequency_hz"), e.frequency_hz},
+                    {QStringLiteral("frequency_hz"), e.frequency_Hz},
                     {QStringLiteral("amplitude_rad"), e.amplitude_rad},
                     {QStringLiteral("phase_rad"), e.phase_rad},
-                    {QStringLiteral("amplitude_stderr_rad"), jsonNumber(e.amplitudeStdError_rad)},
-                    {QStringLiteral("phase_stderr_rad"), jsonNumber(e.phaseStdError_rad)},
+                    {QStringLiteral("amplitude_stderr_rad"), jsonNumber(e.amplitudeStdErr_rad)},
+                    {QStringLiteral("phase_stderr_rad"), jsonNumber(e.phaseStdErr_rad)},
                 });
             channels.insert(QString::fromStdString(c.channel), orders);
         }
@@ -143,9 +143,9 @@ int runOrders(const QStringList &args)
                      QStringLiteral("+-phase_rad")});
     for (const core::ChannelHarmonics &c : h.channels)
         for (const core::OrderHarmonic &e : c.orders)
-            table.addRow({QString::fromStdString(c.channel), num(e.order), cell(e.frequency_hz),
-                          cell(e.amplitude_rad, 4), cell(e.amplitudeStdError_rad, 2),
-                          cell(e.phase_rad, 4), cell(e.phaseStdError_rad, 2)});
+            table.addRow({QString::fromStdString(c.channel), num(e.order), cell(e.frequency_Hz),
+                          cell(e.amplitude_rad, 4), cell(e.amplitudeStdErr_rad, 2),
+                          cell(e.phase_rad, 4), cell(e.phaseStdErr_rad, 2)});
     table.print();
     printWarnings(h.warnings);
     return 0;
@@ -161,7 +161,7 @@ int runIdentify(const QStringList &args)
         for (const core::OrderIdentification &e : id.orders)
             orders.append(QJsonObject{
                 {QStringLiteral("order"), e.order},
-                {QStringLiteral("frequency_hz"), e.frequency_hz},
+                {QStringLiteral("frequency_hz"), e.frequency_Hz},
                 {QStringLiteral("casing_amplitude_rad"), e.casingAmplitude_rad},
                 {QStringLiteral("ring_amplitude_rad"), e.ringAmplitude_rad},
                 {QStringLiteral("amplitude_ratio"), jsonNumber(e.amplitudeRatio)},
@@ -169,9 +169,9 @@ int runIdentify(const QStringList &args)
                 {QStringLiteral("stiffness_Nm_per_rad"), jsonNumber(e.stiffness_Nm_per_rad)},
                 {QStringLiteral("damping_Nms_per_rad"), jsonNumber(e.damping_Nms_per_rad)},
                 {QStringLiteral("stiffness_uncertainty_Nm_per_rad"),
-                 jsonNumber(e.stiffnessUncertainty_Nm_per_rad)},
+                 jsonNumber(e.stiffnessStdErr_Nm_per_rad)},
                 {QStringLiteral("damping_uncertainty_Nms_per_rad"),
-                 jsonNumber(e.dampingUncertainty_Nms_per_rad)},
+                 jsonNumber(e.dampingStdErr_Nms_per_rad)},
                 {QStringLiteral("ill_conditioned"), e.illConditioned},
                 {QStringLiteral("conditioning_note"), QString::fromStdString(e.conditioningNote)},
             });
@@ -200,11 +200,11 @@ int runIdentify(const QStringList &args)
         const auto value = [&](double v) {
             return e.illConditioned ? QStringLiteral("(%1)").arg(cell(v, 3)) : cell(v, 5);
         };
-        table.addRow({num(e.order), cell(e.frequency_hz), cell(e.casingAmplitude_rad, 4),
+        table.addRow({num(e.order), cell(e.frequency_Hz), cell(e.casingAmplitude_rad, 4),
                       cell(e.ringAmplitude_rad, 4), cell(e.amplitudeRatio, 5),
                       cell(e.phaseLag_rad * 180.0 / std::numbers::pi, 4),
-                      value(e.stiffness_Nm_per_rad), cell(e.stiffnessUncertainty_Nm_per_rad, 2),
-                      value(e.damping_Nms_per_rad), cell(e.dampingUncertainty_Nms_per_rad, 2),
+                      value(e.stiffness_Nm_per_rad), cell(e.stiffnessStdErr_Nm_per_rad, 2),
+                      value(e.damping_Nms_per_rad), cell(e.dampingStdErr_Nms_per_rad, 2),
                       e.illConditioned ? QStringLiteral("ILL-CONDITIONED") : QStringLiteral("ok")});
     }
     table.print();
@@ -235,7 +235,7 @@ int runTrack(const QStringList &args)
                     speed.append(track.speed_rpm[b]);
                     amplitude.append(track.amplitude_rad[b]);
                     phase.append(track.phase_rad[b]);
-                    stderrs.append(jsonNumber(track.amplitudeStdError_rad[b]));
+                    stderrs.append(jsonNumber(track.amplitudeStdErr_rad[b]));
                 }
                 tracks.append(QJsonObject{{QStringLiteral("order"), track.order},
                                           {QStringLiteral("speed_rpm"), speed},

@@ -142,9 +142,9 @@ void BrowserDock::updateRun(int row)
     cell(ViscosityColumn)->setText(QString::number(m_document->runViscosity_m2_s(row), 'g', 3));
     if (const core::CampaignRunResult *r = m_document->runResult(row)) {
         cell(KColumn)->setText(
-            formatWithUncertainty(r->stiffness_Nm_per_rad, r->stiffnessUncertainty_Nm_per_rad));
+            formatWithUncertainty(r->stiffness_Nm_per_rad, r->stiffnessStdErr_Nm_per_rad));
         cell(CColumn)->setText(
-            formatWithUncertainty(r->damping_Nms_per_rad, r->dampingUncertainty_Nms_per_rad));
+            formatWithUncertainty(r->damping_Nms_per_rad, r->dampingStdErr_Nms_per_rad));
         cell(StatusColumn)->setText(tr("analysed (%1 points)").arg(r->wellConditionedPoints));
     } else {
         cell(KColumn)->setText(QString());

@@ -316,7 +316,7 @@ double CampaignDocument::runViscosity_m2_s(int row) const
     if (r.kinematicViscosity_m2_s)
         return *r.kinematicViscosity_m2_s;
     if (const core::FluidSpec *f = core::DamperCatalogue::builtIn().findFluid(r.fluid))
-        return f->kinematic_viscosity_m2_s;
+        return f->kinematicViscosity_m2_s;
     return 0.0;
 }
 

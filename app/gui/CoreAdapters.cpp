@@ -185,7 +185,7 @@ CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
         speeds.push_back(speedMin_rpm + (speedMax_rpm - speedMin_rpm) * i / 200.0);
     const core::EngineExcitation excitation(model);
     const core::CampbellData c = core::campbellData(model, excitation, orders, speeds);
-    o.naturalFrequencies_Hz = c.naturalFrequencies_hz;
+    o.naturalFrequencies_Hz = c.naturalFrequencies_Hz;
     // Resonances where the model's forced response of each order peaks (not where an order line
     // crosses an undamped natural frequency: a viscous damper's heavily damped ring mode moves
     // the peak well away from every undamped frequency). A maximum at the end of the speed range
@@ -351,7 +351,7 @@ widgets::DynamicCharacteristicsData figurePoints(const std::vector<core::FigureP
             p.viscosity_m2_per_s = f.x;
         }
         (stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad) = f.value;
-        (stiffness ? p.kSigma_Nm_per_rad : p.cSigma_Nms_per_rad) = f.uncertainty;
+        (stiffness ? p.kStdErr_Nm_per_rad : p.cStdErr_Nms_per_rad) = f.uncertainty;
         p.illConditioned = f.illConditioned;
         if (f.illConditioned)
             p.reason = QCoreApplication::translate(
@@ -374,12 +374,12 @@ widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result
             p.series = seriesLetter(r.run.series);
             p.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
             p.order = o.order;
-            p.frequency_Hz = o.frequency_hz;
+            p.frequency_Hz = o.frequency_Hz;
             p.speed_rpm = o.speed_rpm;
             p.k_Nm_per_rad = o.stiffness_Nm_per_rad;
-            p.kSigma_Nm_per_rad = o.stiffnessUncertainty_Nm_per_rad;
+            p.kStdErr_Nm_per_rad = o.stiffnessStdErr_Nm_per_rad;
             p.c_Nms_per_rad = o.damping_Nms_per_rad;
-            p.cSigma_Nms_per_rad = o.dampingUncertainty_Nms_per_rad;
+            p.cStdErr_Nms_per_rad = o.dampingStdErr_Nms_per_rad;
             p.illConditioned = o.illConditioned;
             if (o.illConditioned)
                 p.reason = QCoreApplication::translate(
@@ -406,7 +406,7 @@ widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
         d.damperStation = model.damperStation();
         // k, c at the first elastic (ring-locked) natural frequency: where the damper works.
         const double f1 =
-            locked.naturalFrequencies_hz.size() > 1 ? locked.naturalFrequencies_hz[1] : 200.0;
+            locked.naturalFrequencies_Hz.size() > 1 ? locked.naturalFrequencies_Hz[1] : 200.0;
         const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
         d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
         d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;

@@ -125,9 +125,9 @@ void PropertiesDock::refresh()
     if (const core::CampaignRunResult *res = m_document->runResult(m_row))
         m_result->setText(tr("k = %1 N m/rad\nc = %2 N m s/rad\nfit RMS %3 %")
                               .arg(formatWithUncertainty(res->stiffness_Nm_per_rad,
-                                                         res->stiffnessUncertainty_Nm_per_rad),
+                                                         res->stiffnessStdErr_Nm_per_rad),
                                    formatWithUncertainty(res->damping_Nms_per_rad,
-                                                         res->dampingUncertainty_Nms_per_rad))
+                                                         res->dampingStdErr_Nms_per_rad))
                               .arg(100.0 * res->fitRmsRelative, 0, 'f', 1));
     else
         m_result->setText(tr("not analysed"));

@@ -144,7 +144,7 @@ private slots:
         for (size_t i = 0; i < k.points.size(); ++i) {
             const core::FigurePoint &f = r.figures.fig7StiffnessVsViscosity[i];
             QCOMPARE(k.points[i].k_Nm_per_rad, f.value);
-            QCOMPARE(k.points[i].kSigma_Nm_per_rad, f.uncertainty);
+            QCOMPARE(k.points[i].kStdErr_Nm_per_rad, f.uncertainty);
             QCOMPARE(k.points[i].viscosity_m2_per_s, f.x);
             QCOMPARE(k.points[i].illConditioned, f.illConditioned);
             QCOMPARE(k.points[i].ring, QString::fromStdString(f.ring));

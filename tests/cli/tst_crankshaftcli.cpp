@@ -66,7 +66,7 @@ private slots:
             QVERIFY(f[i].toDouble() >= f[i - 1].toDouble());
         const ModalResult lib = computeModes(m);
         for (qsizetype i = 0; i < f.size(); ++i) {
-            TORSION_COMPARE_NEAR(f[i].toDouble(), lib.naturalFrequencies_hz[size_t(i)], 1e-9,
+            TORSION_COMPARE_NEAR(f[i].toDouble(), lib.naturalFrequencies_Hz[size_t(i)], 1e-9,
                                  1e-12);
             QCOMPARE(modes[i].toArray().size(), f.size());
         }

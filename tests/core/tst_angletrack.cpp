@@ -30,11 +30,11 @@ private slots:
     void speedIntegratesToClosedForm()
     {
         QFETCH(bool, rpm);
-        QFETCH(double, rate_hz);
+        QFETCH(double, rate_Hz);
         // Omega(t) = W0 + a sin(w t): theta = W0 t + a (1 - cos w t) / w. 24th order at 3000 rpm.
         const double w0 = rpmToRadPerSecond(3000.0), a = 5.0, w = 24.0 * w0;
         std::vector<double> t, v;
-        for (double x = 0.0; x < 0.2; x += 1.0 / rate_hz) {
+        for (double x = 0.0; x < 0.2; x += 1.0 / rate_Hz) {
             t.push_back(x);
             const double omega = w0 + a * std::sin(w * x);
             v.push_back(rpm ? radPerSecondToRpm(omega) : omega);
@@ -49,7 +49,7 @@ private slots:
         }
         // Fourth order: the error scales as (w dt)^4 and stays far below the trapezoidal rule's
         // (computed here as the second method).
-        const double dt = 1.0 / rate_hz;
+        const double dt = 1.0 / rate_Hz;
         double trapezoid = 0.0, worstTrapezoid = 0.0;
         for (std::size_t i = 1; i < t.size(); ++i) {
             const double o0 = w0 + a * std::sin(w * t[i - 1]), o1 = w0 + a * std::sin(w * t[i]);

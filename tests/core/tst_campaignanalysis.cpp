@@ -87,9 +87,9 @@ private slots:
                     continue;
                 ++n;
                 const double zk = std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) /
-                                  p.stiffnessUncertainty_Nm_per_rad;
+                                  p.stiffnessStdErr_Nm_per_rad;
                 const double zc = std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) /
-                                  p.dampingUncertainty_Nms_per_rad;
+                                  p.dampingStdErr_Nms_per_rad;
                 k1 += zk <= 1.0;
                 c1 += zc <= 1.0;
                 k3 += zk <= 3.0;
@@ -120,9 +120,9 @@ private slots:
                     continue;
                 ++n;
                 k3 += std::abs(p.stiffness_Nm_per_rad - p.truthStiffness_Nm_per_rad) <=
-                      3.0 * p.stiffnessUncertainty_Nm_per_rad;
+                      3.0 * p.stiffnessStdErr_Nm_per_rad;
                 c3 += std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
-                      3.0 * p.dampingUncertainty_Nms_per_rad;
+                      3.0 * p.dampingStdErr_Nms_per_rad;
             }
         qInfo("integer orders: n %d, within 3 sigma k %d c %d", n, k3, c3);
         QVERIFY(n > 50);
@@ -135,9 +135,9 @@ private slots:
         for (const CampaignRunResult &r : m_result.runs)
             for (const CampaignOrderPoint &p : r.orders)
                 if (!p.illConditioned) {
-                    QVERIFY(p.stiffnessUncertainty_Nm_per_rad <=
+                    QVERIFY(p.stiffnessStdErr_Nm_per_rad <=
                             0.25 * std::abs(p.stiffness_Nm_per_rad) + 1e-9);
-                    QVERIFY(p.dampingUncertainty_Nms_per_rad <=
+                    QVERIFY(p.dampingStdErr_Nms_per_rad <=
                             0.25 * std::abs(p.damping_Nms_per_rad) + 1e-9);
                 }
     }
@@ -188,10 +188,10 @@ private slots:
             const CampaignRunResult *mid = find(m_result, ring, "No.02");
             const CampaignRunResult *hi = find(m_result, ring, "No.03");
             QVERIFY(lo && mid && hi);
-            QVERIFY(lo->damping_Nms_per_rad + 2 * lo->dampingUncertainty_Nms_per_rad <
-                    mid->damping_Nms_per_rad - 2 * mid->dampingUncertainty_Nms_per_rad);
-            QVERIFY(mid->damping_Nms_per_rad + 2 * mid->dampingUncertainty_Nms_per_rad <
-                    hi->damping_Nms_per_rad - 2 * hi->dampingUncertainty_Nms_per_rad);
+            QVERIFY(lo->damping_Nms_per_rad + 2 * lo->dampingStdErr_Nms_per_rad <
+                    mid->damping_Nms_per_rad - 2 * mid->dampingStdErr_Nms_per_rad);
+            QVERIFY(mid->damping_Nms_per_rad + 2 * mid->dampingStdErr_Nms_per_rad <
+                    hi->damping_Nms_per_rad - 2 * hi->dampingStdErr_Nms_per_rad);
             QVERIFY(lo->stiffness_Nm_per_rad < mid->stiffness_Nm_per_rad);
             QVERIFY(mid->stiffness_Nm_per_rad < hi->stiffness_Nm_per_rad);
         }
@@ -287,7 +287,7 @@ private slots:
         // A fluid 20x more viscous at 1/20 of the relaxation time: c = K_g mu0 ~ 1.5e3 N m s/rad.
         for (MaxwellMode &m : c.truth->fluids[0].modes) {
             m.viscosity_Pa_s *= 20.0;
-            m.relaxation_time_s /= 20.0;
+            m.relaxationTime_s /= 20.0;
         }
         QTemporaryDir dir;
         QDir(dir.path()).mkpath("runs");
@@ -312,7 +312,7 @@ private slots:
                 continue;
             QVERIFY(std::abs(p.phaseLag_rad) < 0.1); // a few degrees at most: nearly locked
             QVERIFY(std::abs(p.damping_Nms_per_rad - p.truthDamping_Nms_per_rad) <=
-                    4.0 * p.dampingUncertainty_Nms_per_rad);
+                    4.0 * p.dampingStdErr_Nms_per_rad);
         }
         qInfo("locked ring: %d of %d points flagged", flagged, total);
         QVERIFY(flagged > total / 2);

@@ -132,7 +132,7 @@ private slots:
         QCOMPARE(back.truth->seed, std::uint64_t(77));
         QCOMPARE(back.truth->fluids.size(), std::size_t(3));
         QCOMPARE(back.truth->fluids[1].modes.size(), std::size_t(2));
-        TORSION_COMPARE_NEAR(back.truth->fluids[1].modes[1].relaxation_time_s, 1e-3, 0, 0);
+        TORSION_COMPARE_NEAR(back.truth->fluids[1].modes[1].relaxationTime_s, 1e-3, 0, 0);
         // Byte-identical when saved again (deterministic serialisation).
         QCOMPARE(serializeCampaign(back), serializeCampaign(c));
         // Paths resolve against the campaign file's folder.

@@ -289,9 +289,9 @@ private slots:
         const ModalResult locked = computeModes(defaultCrankshaftModel(), RingCoupling::Locked);
         // The first mode with a large casing amplitude is the crankshaft mode.
         double crank = 0.0;
-        for (size_t m = 1; m < locked.naturalFrequencies_hz.size(); ++m)
+        for (size_t m = 1; m < locked.naturalFrequencies_Hz.size(); ++m)
             if (std::abs(locked.shapes(0, Eigen::Index(m))) > 0.5) {
-                crank = locked.naturalFrequencies_hz[m];
+                crank = locked.naturalFrequencies_Hz[m];
                 break;
             }
         QVERIFY2(crank > 150.0 && crank < 225.0, qPrintable(QString::number(crank)));

@@ -75,14 +75,14 @@ private slots:
         QCOMPARE(QString::fromLatin1(seriesCode(r.series).data(), 1), series);
         TORSION_COMPARE_NEAR(r.inertia_kg_m2, inertia, 0.0, 1e-12);
         TORSION_COMPARE_NEAR(r.dimensions.width_m, b, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(r.dimensions.outer_radius_m, ro, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(r.dimensions.inner_radius_m, ri, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(r.dimensions.outerRadius_m, ro, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(r.dimensions.innerRadius_m, ri, 0.0, 1e-12);
         // Listed inertia vs. plain annulus of the catalogue's ring density: within ~1-2 %.
         TORSION_COMPARE_NEAR(ringInertia(r.dimensions, cat.ringMaterialDensity_kg_m3()), inertia,
                              0.0, 0.02);
         // Every ring fits the assumed casing, with positive gaps and a finite K_g.
         const DamperGaps g = cat.gaps(r);
-        QVERIFY(g.lateral_gap_m > 0.0 && g.outer_peripheral_gap_m > 0.0);
+        QVERIFY(g.lateralGap_m > 0.0 && g.outerPeripheralGap_m > 0.0);
         QVERIFY(cat.damperConstant_m3(r) > 0.0);
     }
 
@@ -91,17 +91,17 @@ private slots:
         const auto &cat = DamperCatalogue::builtIn();
         QCOMPARE(cat.rings().size(), std::size_t(11));
         QCOMPARE(cat.fluids().size(), std::size_t(3));
-        TORSION_COMPARE_NEAR(cat.casing().internal_width_m, 0.020, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(cat.casing().internal_outer_radius_m, 0.121, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(cat.casing().inner_peripheral_gap_m, 0.0005, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(cat.casing().internalWidth_m, 0.020, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(cat.casing().internalOuterRadius_m, 0.121, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(cat.casing().innerPeripheralGap_m, 0.0005, 0.0, 1e-12);
         TORSION_COMPARE_NEAR(cat.defaultDensity_kg_m3(), 970.0, 0.0, 1e-12);
         const FluidSpec &standard = cat.fluid("No.02");
         QVERIFY(standard.standard);
-        QVERIFY(standard.density_assumed);
-        TORSION_COMPARE_NEAR(standard.kinematic_viscosity_m2_s, 0.1, 0.0, 1e-12);
+        QVERIFY(standard.densityAssumed);
+        TORSION_COMPARE_NEAR(standard.kinematicViscosity_m2_s, 0.1, 0.0, 1e-12);
         TORSION_COMPARE_NEAR(standard.dynamicViscosity_Pa_s(), 97.0, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(cat.fluid("No.01").kinematic_viscosity_m2_s, 0.05, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(cat.fluid("No.03").kinematic_viscosity_m2_s, 0.3, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(cat.fluid("No.01").kinematicViscosity_m2_s, 0.05, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(cat.fluid("No.03").kinematicViscosity_m2_s, 0.3, 0.0, 1e-12);
         QVERIFY(!cat.fluid("No.01").standard);
         QCOMPARE(cat.ringIds().front(), std::string("No.01-L"));
         QCOMPARE(cat.fluidIds().size(), std::size_t(3));
@@ -109,9 +109,9 @@ private slots:
         for (const auto &r : cat.rings()) {
             const DamperGaps g = cat.gaps(r);
             if (r.series == RingSeries::PeripheralGap)
-                TORSION_COMPARE_NEAR(g.lateral_gap_m, 0.5e-3, 1e-12, 0.0);
+                TORSION_COMPARE_NEAR(g.lateralGap_m, 0.5e-3, 1e-12, 0.0);
             if (r.series == RingSeries::LateralGap)
-                TORSION_COMPARE_NEAR(g.outer_peripheral_gap_m, 0.5e-3, 1e-12, 0.0);
+                TORSION_COMPARE_NEAR(g.outerPeripheralGap_m, 0.5e-3, 1e-12, 0.0);
         }
     }
 

@@ -36,16 +36,16 @@ double shearTorquePerMuOmega(const RingDimensions &ring, const DamperGaps &gaps)
     const int n = 2000;
     // Each annular face: dA = 2 pi r dr.
     const double face =
-        simpson([&](double r) { return (r / gaps.lateral_gap_m) * r * 2.0 * kPi * r; },
-                ring.inner_radius_m, ring.outer_radius_m, n);
+        simpson([&](double r) { return (r / gaps.lateralGap_m) * r * 2.0 * kPi * r; },
+                ring.innerRadius_m, ring.outerRadius_m, n);
     // Cylindrical faces: integrate along the axial width (constant integrand, done the same way).
     auto cylinder = [&](double radius, double gap) {
         return simpson([&](double) { return (radius / gap) * radius * 2.0 * kPi * radius; }, 0.0,
                        ring.width_m, 2);
     };
-    double t = 2.0 * face + cylinder(ring.outer_radius_m, gaps.outer_peripheral_gap_m);
-    if (ring.inner_radius_m > 0.0)
-        t += cylinder(ring.inner_radius_m, gaps.inner_peripheral_gap_m);
+    double t = 2.0 * face + cylinder(ring.outerRadius_m, gaps.outerPeripheralGap_m);
+    if (ring.innerRadius_m > 0.0)
+        t += cylinder(ring.innerRadius_m, gaps.innerPeripheralGap_m);
     return t;
 }
 
@@ -157,9 +157,9 @@ private slots:
         QFETCH(double, lateral);
         QFETCH(double, outer);
         const DamperGaps g = gapsInCasing(RingDimensions{b, ro, 0.0904}, CasingDimensions{});
-        TORSION_COMPARE_NEAR(g.lateral_gap_m, lateral, 1e-12, 0.0);
-        TORSION_COMPARE_NEAR(g.outer_peripheral_gap_m, outer, 1e-12, 0.0);
-        TORSION_COMPARE_NEAR(g.inner_peripheral_gap_m, 0.5e-3, 1e-15, 0.0);
+        TORSION_COMPARE_NEAR(g.lateralGap_m, lateral, 1e-12, 0.0);
+        TORSION_COMPARE_NEAR(g.outerPeripheralGap_m, outer, 1e-12, 0.0);
+        TORSION_COMPARE_NEAR(g.innerPeripheralGap_m, 0.5e-3, 1e-15, 0.0);
     }
 
     void badGeometryIsRejected()

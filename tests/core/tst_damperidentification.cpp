@@ -125,19 +125,19 @@ private slots:
 
         const auto id =
             identifyDamper(PhasorEstimate{kCasing}, PhasorEstimate{r * kCasing}, w, inertia);
-        TORSION_COMPARE_NEAR(id.ratio.amplitude_ratio, std::abs(r), 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(id.ratio.phase_lag_rad, -std::arg(r), 1e-15, 1e-12);
-        QVERIFY(id.ratio.phase_lag_rad > 0.0); // c > 0: the ring lags
+        TORSION_COMPARE_NEAR(id.ratio.amplitudeRatio, std::abs(r), 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(id.ratio.phaseLag_rad, -std::arg(r), 1e-15, 1e-12);
+        QVERIFY(id.ratio.phaseLag_rad > 0.0); // c > 0: the ring lags
         TORSION_COMPARE_NEAR(id.stiffness_Nm_per_rad, k, 0.0, 1e-8);
         TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, c, 0.0, 1e-9);
         // D = |r - 1|^2 = (I w^2)^2 / |Z - I w^2|^2 (from the inverse relation).
         const double dExpected = std::pow(inertia * w * w / std::abs(z - inertia * w * w), 2);
         TORSION_COMPARE_NEAR(id.denominator, dExpected, 0.0, 1e-9);
-        QVERIFY(!id.uncertainty_supplied);
+        QVERIFY(!id.uncertaintySupplied);
 
         // Second method: complex-ratio form agrees with Eqs. 5-6.
         const cd zRatio = complexStiffnessFromRatio(
-            std::polar(id.ratio.amplitude_ratio, -id.ratio.phase_lag_rad), w, inertia);
+            std::polar(id.ratio.amplitudeRatio, -id.ratio.phaseLag_rad), w, inertia);
         TORSION_COMPARE_NEAR(zRatio.real(), id.stiffness_Nm_per_rad, 0.0, 1e-8);
         TORSION_COMPARE_NEAR(zRatio.imag() / w, id.damping_Nms_per_rad, 0.0, 1e-9);
     }
@@ -162,7 +162,7 @@ private slots:
         const cd expected = ringToCasingRatio(k, c, w, inertia) * kCasing;
         TORSION_COMPARE_NEAR(std::abs(ring - expected), 0.0, 1e-6 * std::abs(kCasing), 0.0);
         const auto id = identifyDamper(PhasorEstimate{kCasing}, PhasorEstimate{ring}, w, inertia);
-        QVERIFY(id.ratio.phase_lag_rad > 0.0);
+        QVERIFY(id.ratio.phaseLag_rad > 0.0);
         TORSION_COMPARE_NEAR(id.stiffness_Nm_per_rad, k, 0.0, 1e-3);
         TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, c, 0.0, 1e-3);
     }
@@ -176,21 +176,21 @@ private slots:
         // Harmonic estimates with an excellent signal-to-noise ratio of 1000 in each channel.
         const double sigma = 1e-3 * std::abs(kCasing);
         const auto id =
-            identifyDamper(PhasorEstimate::fromComponentStderr(kCasing, sigma),
-                           PhasorEstimate::fromComponentStderr(r * kCasing, sigma), w, inertia);
-        const double lagDeg = id.ratio.phase_lag_rad * 180.0 / kPi;
+            identifyDamper(PhasorEstimate::fromComponentStdErr(kCasing, sigma),
+                           PhasorEstimate::fromComponentStdErr(r * kCasing, sigma), w, inertia);
+        const double lagDeg = id.ratio.phaseLag_rad * 180.0 / kPi;
         QVERIFY2(lagDeg > 1.0 && lagDeg < 3.0, qPrintable(QString::number(lagDeg)));
         QVERIFY(id.denominator < 1e-3);
-        QVERIFY(id.uncertainty_supplied);
-        QVERIFY(id.ill_conditioned);
-        QVERIFY(id.flags.uncertainty_exceeded);
-        QVERIFY(id.flags.stiffness_uncertainty_exceeded);
-        QVERIFY(!id.flags.damping_uncertainty_exceeded);
+        QVERIFY(id.uncertaintySupplied);
+        QVERIFY(id.illConditioned);
+        QVERIFY(id.flags.uncertaintyExceeded);
+        QVERIFY(id.flags.stiffnessUncertaintyExceeded);
+        QVERIFY(!id.flags.dampingUncertaintyExceeded);
         // k is hopeless (its relative error >> 1) while c is still determined to a few percent:
         // near lock, k rests on the tiny excess of M over cos(theta).
-        QVERIFY(id.stiffness_stderr_Nm_per_rad > 1.0 * id.stiffness_Nm_per_rad);
-        QVERIFY(id.damping_stderr_Nms_per_rad < 0.1 * id.damping_Nms_per_rad);
-        QVERIFY(!id.conditioning_note.empty());
+        QVERIFY(id.stiffnessStdErr_Nm_per_rad > 1.0 * id.stiffness_Nm_per_rad);
+        QVERIFY(id.dampingStdErr_Nms_per_rad < 0.1 * id.damping_Nms_per_rad);
+        QVERIFY(!id.conditioningNote.empty());
     }
 
     void wellConditionedPointIsNotFlagged()
@@ -199,12 +199,12 @@ private slots:
         const cd r = ringToCasingRatio(5.0e3, 40.0, w, 0.03);
         const double sigma = 1e-3 * std::abs(kCasing);
         const auto id =
-            identifyDamper(PhasorEstimate::fromComponentStderr(kCasing, sigma),
-                           PhasorEstimate::fromComponentStderr(r * kCasing, sigma), w, 0.03);
-        QVERIFY2(!id.ill_conditioned, id.conditioning_note.c_str());
-        QVERIFY(id.conditioning_note.empty());
-        QVERIFY(id.stiffness_stderr_Nm_per_rad > 0.0);
-        QVERIFY(id.stiffness_stderr_Nm_per_rad < 0.25 * id.stiffness_Nm_per_rad);
+            identifyDamper(PhasorEstimate::fromComponentStdErr(kCasing, sigma),
+                           PhasorEstimate::fromComponentStdErr(r * kCasing, sigma), w, 0.03);
+        QVERIFY2(!id.illConditioned, id.conditioningNote.c_str());
+        QVERIFY(id.conditioningNote.empty());
+        QVERIFY(id.stiffnessStdErr_Nm_per_rad > 0.0);
+        QVERIFY(id.stiffnessStdErr_Nm_per_rad < 0.25 * id.stiffness_Nm_per_rad);
     }
 
     void nearLockedRingIsFlagged_data()
@@ -221,12 +221,12 @@ private slots:
         const cd r = ringToCasingRatio(3.0e4, 1.0e5, w, 0.03); // very viscous: |r - 1| ~ 6e-4
         const double sigma = withErrors ? 1e-3 * std::abs(kCasing) : 0.0;
         const auto id =
-            identifyDamper(PhasorEstimate::fromComponentStderr(kCasing, sigma),
-                           PhasorEstimate::fromComponentStderr(r * kCasing, sigma), w, 0.03);
-        QVERIFY(id.ill_conditioned);
-        QVERIFY(id.flags.relative_motion_too_small);
-        QCOMPARE(id.flags.relative_motion_not_significant, withErrors);
-        QCOMPARE(id.flags.uncertainty_exceeded, withErrors);
+            identifyDamper(PhasorEstimate::fromComponentStdErr(kCasing, sigma),
+                           PhasorEstimate::fromComponentStdErr(r * kCasing, sigma), w, 0.03);
+        QVERIFY(id.illConditioned);
+        QVERIFY(id.flags.relativeMotionTooSmall);
+        QCOMPARE(id.flags.relativeMotionNotSignificant, withErrors);
+        QCOMPARE(id.flags.uncertaintyExceeded, withErrors);
         // The numbers themselves are still the exact inverse of the synthesis.
         TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, 1.0e5, 0.0, 1e-7);
     }
@@ -237,10 +237,10 @@ private slots:
         const cd r = ringToCasingRatio(5.0e3, 40.0, w, 0.03);
         const double sigma = 0.5 * std::abs(r * kCasing); // SNR 2 in the ring channel
         const auto id =
-            identifyDamper(PhasorEstimate::fromComponentStderr(kCasing, 1e-9),
-                           PhasorEstimate::fromComponentStderr(r * kCasing, sigma), w, 0.03);
-        QVERIFY(id.ill_conditioned);
-        QVERIFY(id.flags.ratio_not_significant);
+            identifyDamper(PhasorEstimate::fromComponentStdErr(kCasing, 1e-9),
+                           PhasorEstimate::fromComponentStdErr(r * kCasing, sigma), w, 0.03);
+        QVERIFY(id.illConditioned);
+        QVERIFY(id.flags.ratioNotSignificant);
     }
 
     void exactlyLockedRingIsRefused()
@@ -275,11 +275,11 @@ private slots:
         RatioEstimate base{std::abs(r), -std::arg(r)};
         const auto id = identifyDamper(base, w, inertia);
         // Central differences with steps small against |r - 1| (the scale of the curvature).
-        const double h = 1e-4 * id.relative_motion;
+        const double h = 1e-4 * id.relativeMotion;
         auto at = [&](double dm, double dt) {
             RatioEstimate e = base;
-            e.amplitude_ratio += dm;
-            e.phase_lag_rad += dt;
+            e.amplitudeRatio += dm;
+            e.phaseLag_rad += dt;
             return identifyDamper(e, w, inertia);
         };
         const auto mp = at(h, 0.0), mm = at(-h, 0.0), tp = at(0.0, h), tm = at(0.0, -h);
@@ -321,19 +321,19 @@ private slots:
         const double sigmaP = std::abs(kCasing) / snr;
         const double sigmaD = std::abs(ring) / snr;
         IdentificationOptions options;
-        options.ring_inertia_rel_stderr = inertiaRelStderr;
+        options.ringInertiaRelStdErr = inertiaRelStderr;
         const auto id =
-            identifyDamper(PhasorEstimate::fromComponentStderr(kCasing, sigmaP),
-                           PhasorEstimate::fromComponentStderr(ring, sigmaD), w, inertia, options);
+            identifyDamper(PhasorEstimate::fromComponentStdErr(kCasing, sigmaP),
+                           PhasorEstimate::fromComponentStdErr(ring, sigmaD), w, inertia, options);
 
         // Closed form for circular errors (Z is holomorphic in both phasors):
         // sigma_Z per component = I w^2 / (D |Phi_p|) sqrt(sigma_d^2 + M^2 sigma_p^2).
         const double m = std::abs(ring) / std::abs(kCasing);
         const double sz =
             inertia * w * w / (id.denominator * std::abs(kCasing)) * std::hypot(sigmaD, m * sigmaP);
-        TORSION_COMPARE_NEAR(id.stiffness_stderr_Nm_per_rad, std::hypot(sz, inertiaRelStderr * k),
+        TORSION_COMPARE_NEAR(id.stiffnessStdErr_Nm_per_rad, std::hypot(sz, inertiaRelStderr * k),
                              0.0, 1e-6);
-        TORSION_COMPARE_NEAR(id.damping_stderr_Nms_per_rad,
+        TORSION_COMPARE_NEAR(id.dampingStdErr_Nms_per_rad,
                              std::hypot(sz / w, inertiaRelStderr * c), 0.0, 1e-6);
 
         std::mt19937_64 rng(20261213);
@@ -351,10 +351,10 @@ private slots:
             cs.push_back(z.imag() / w);
         }
         // 20000 draws: the sample std is good to ~0.5 %; allow 4 % for residual nonlinearity.
-        TORSION_COMPARE_NEAR(id.stiffness_stderr_Nm_per_rad, sampleStd(ks), 0.0, 0.04);
-        TORSION_COMPARE_NEAR(id.damping_stderr_Nms_per_rad, sampleStd(cs), 0.0, 0.04);
-        const double covScale = id.stiffness_stderr_Nm_per_rad * id.damping_stderr_Nms_per_rad;
-        TORSION_COMPARE_NEAR(id.stiffness_damping_covariance, sampleCov(ks, cs), 0.03 * covScale,
+        TORSION_COMPARE_NEAR(id.stiffnessStdErr_Nm_per_rad, sampleStd(ks), 0.0, 0.04);
+        TORSION_COMPARE_NEAR(id.dampingStdErr_Nms_per_rad, sampleStd(cs), 0.0, 0.04);
+        const double covScale = id.stiffnessStdErr_Nm_per_rad * id.dampingStdErr_Nms_per_rad;
+        TORSION_COMPARE_NEAR(id.stiffnessDampingCovariance, sampleCov(ks, cs), 0.03 * covScale,
                              0.0);
     }
 
@@ -381,18 +381,18 @@ private slots:
         const double m = std::abs(r);
         const double sr = sigma * std::sqrt(1.0 + m * m) / std::abs(kCasing);
         const double sM = sr / std::sqrt(double(n));
-        TORSION_COMPARE_NEAR(e.amplitude_ratio_stderr, sM, 0.0, 0.15);
-        TORSION_COMPARE_NEAR(e.phase_lag_stderr_rad, sM / m, 0.0, 0.15);
-        TORSION_COMPARE_NEAR(e.amplitude_ratio, m, 4.0 * sM, 0.0);
-        TORSION_COMPARE_NEAR(e.phase_lag_rad, -std::arg(r), 4.0 * sM / m, 0.0);
+        TORSION_COMPARE_NEAR(e.amplitudeRatioStdErr, sM, 0.0, 0.15);
+        TORSION_COMPARE_NEAR(e.phaseLagStdErr_rad, sM / m, 0.0, 0.15);
+        TORSION_COMPARE_NEAR(e.amplitudeRatio, m, 4.0 * sM, 0.0);
+        TORSION_COMPARE_NEAR(e.phaseLag_rad, -std::arg(r), 4.0 * sM / m, 0.0);
 
         const auto ec = ratioEstimateFromBlocks(casingCommon, ringCommon);
-        TORSION_COMPARE_NEAR(ec.amplitude_ratio, m, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(ec.amplitude_ratio_stderr, 0.0, 1e-12, 0.0);
+        TORSION_COMPARE_NEAR(ec.amplitudeRatio, m, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(ec.amplitudeRatioStdErr, 0.0, 1e-12, 0.0);
         const auto id = identifyDamper(e, w, 0.03);
-        TORSION_COMPARE_NEAR(id.stiffness_Nm_per_rad, 5.0e3, 4.0 * id.stiffness_stderr_Nm_per_rad,
+        TORSION_COMPARE_NEAR(id.stiffness_Nm_per_rad, 5.0e3, 4.0 * id.stiffnessStdErr_Nm_per_rad,
                              0.0);
-        TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, 40.0, 4.0 * id.damping_stderr_Nms_per_rad,
+        TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, 40.0, 4.0 * id.dampingStdErr_Nms_per_rad,
                              0.0);
     }
 
@@ -440,7 +440,7 @@ private slots:
                                            PhasorEstimate{kCasing}, 100.0, 0.03);
                  }),
                  QStringLiteral("casing.phasor_rad"));
-        QCOMPARE(inputErrorField([&] { return PhasorEstimate::fromComponentStderr(kCasing, nan); }),
+        QCOMPARE(inputErrorField([&] { return PhasorEstimate::fromComponentStdErr(kCasing, nan); }),
                  QStringLiteral("component_stderr_rad"));
         QCOMPARE(inputErrorField([] { return ringToCasingRatio(1.0, 1.0, 0.0, 0.03); }),
                  QStringLiteral("omega_rad_s"));

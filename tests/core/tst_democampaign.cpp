@@ -146,7 +146,7 @@ private slots:
         QCOMPARE(f->modes.size(), std::size_t(1));
         TORSION_COMPARE_NEAR(f->zeroShearViscosity_Pa_s(), mu0, 0, 1e-9);
         const double lambda = mu0 / 2.0e5;
-        TORSION_COMPARE_NEAR(f->modes[0].relaxation_time_s, lambda, 0, 1e-9);
+        TORSION_COMPARE_NEAR(f->modes[0].relaxationTime_s, lambda, 0, 1e-9);
         // Plausibility window of the documentation (docs/demo-campaign.md).
         QVERIFY(lambda > 1e-4 && lambda < 1e-3);
 

@@ -35,10 +35,10 @@ private slots:
         QFETCH(double, j2);
         QFETCH(double, k);
         const ModalResult r = computeModes(chain({j1, j2}, {k}), RingCoupling::Removed);
-        QCOMPARE(r.naturalFrequencies_hz.size(), size_t(2));
-        QCOMPARE(r.naturalFrequencies_hz[0], 0.0); // free-free rigid-body mode
+        QCOMPARE(r.naturalFrequencies_Hz.size(), size_t(2));
+        QCOMPARE(r.naturalFrequencies_Hz[0], 0.0); // free-free rigid-body mode
         const double f = std::sqrt(k * (j1 + j2) / (j1 * j2)) / (2 * std::numbers::pi);
-        TORSION_COMPARE_NEAR(r.naturalFrequencies_hz[1], f, 0, 1e-12);
+        TORSION_COMPARE_NEAR(r.naturalFrequencies_Hz[1], f, 0, 1e-12);
         // Momentum balance of the elastic mode: J1 x1 + J2 x2 = 0, max |x| = 1 and positive.
         const double x1 = r.shapes(0, 1), x2 = r.shapes(1, 1);
         TORSION_COMPARE_NEAR(j1 * x1 + j2 * x2, 0.0, 1e-12, 0);
@@ -69,11 +69,11 @@ private slots:
         const double j = 0.04, k = 1.25e6;
         const ModalResult r = computeModes(
             chain(std::vector<double>(size_t(n), j), std::vector<double>(size_t(n - 1), k)));
-        QCOMPARE(r.naturalFrequencies_hz.size(), size_t(n));
+        QCOMPARE(r.naturalFrequencies_Hz.size(), size_t(n));
         for (int m = 0; m < n; ++m) {
             const double f =
                 std::sqrt(k / j) * std::sin(m * std::numbers::pi / (2.0 * n)) / std::numbers::pi;
-            TORSION_COMPARE_NEAR(r.naturalFrequencies_hz[size_t(m)], f, 1e-9, 1e-11);
+            TORSION_COMPARE_NEAR(r.naturalFrequencies_Hz[size_t(m)], f, 1e-9, 1e-11);
             // Shape: cos(m pi (i - 1/2)/n) up to the normalisation.
             Eigen::VectorXd x(n);
             for (int i = 0; i < n; ++i)
@@ -99,9 +99,9 @@ private slots:
         // Removed: as if there were no damper.
         const ModalResult removed = computeModes(m, RingCoupling::Removed);
         const ModalResult plain = computeModes(base);
-        QCOMPARE(removed.naturalFrequencies_hz.size(), base.stations.size());
-        for (size_t i = 0; i < plain.naturalFrequencies_hz.size(); ++i)
-            TORSION_COMPARE_NEAR(removed.naturalFrequencies_hz[i], plain.naturalFrequencies_hz[i],
+        QCOMPARE(removed.naturalFrequencies_Hz.size(), base.stations.size());
+        for (size_t i = 0; i < plain.naturalFrequencies_Hz.size(); ++i)
+            TORSION_COMPARE_NEAR(removed.naturalFrequencies_Hz[i], plain.naturalFrequencies_Hz[i],
                                  1e-9, 1e-12);
 
         // Locked: ring inertia added to the casing.
@@ -109,8 +109,8 @@ private slots:
         heavier.stations[0].inertia_kg_m2 += 0.032;
         const ModalResult locked = computeModes(m, RingCoupling::Locked);
         const ModalResult heavy = computeModes(heavier);
-        for (size_t i = 0; i < heavy.naturalFrequencies_hz.size(); ++i)
-            TORSION_COMPARE_NEAR(locked.naturalFrequencies_hz[i], heavy.naturalFrequencies_hz[i],
+        for (size_t i = 0; i < heavy.naturalFrequencies_Hz.size(); ++i)
+            TORSION_COMPARE_NEAR(locked.naturalFrequencies_Hz[i], heavy.naturalFrequencies_Hz[i],
                                  1e-9, 1e-12);
 
         // Spring: the ring is its own DOF; the casing is at the chain's end, so this is the
@@ -120,10 +120,10 @@ private slots:
         extended.shafts.insert(extended.shafts.begin(), {3.0e4, 0.0, 0.0, 0.0, {}});
         const ModalResult spring = computeModes(m, RingCoupling::Spring);
         const ModalResult ext = computeModes(extended);
-        QCOMPARE(spring.naturalFrequencies_hz.size(), base.stations.size() + 1);
+        QCOMPARE(spring.naturalFrequencies_Hz.size(), base.stations.size() + 1);
         QCOMPARE(spring.dofNames.back(), std::string("damper ring"));
-        for (size_t i = 0; i < ext.naturalFrequencies_hz.size(); ++i)
-            TORSION_COMPARE_NEAR(spring.naturalFrequencies_hz[i], ext.naturalFrequencies_hz[i],
+        for (size_t i = 0; i < ext.naturalFrequencies_Hz.size(); ++i)
+            TORSION_COMPARE_NEAR(spring.naturalFrequencies_Hz[i], ext.naturalFrequencies_Hz[i],
                                  1e-9, 1e-11);
         // Ring row of the spring model = first row of the extended chain (same normalisation).
         for (Eigen::Index mo = 1; mo < spring.shapes.cols(); ++mo)
@@ -131,7 +131,7 @@ private slots:
                                  1e-8, 0);
 
         // Interlacing: adding the ring on a spring puts one mode between each locked pair.
-        QVERIFY(spring.naturalFrequencies_hz[1] < removed.naturalFrequencies_hz[1]);
+        QVERIFY(spring.naturalFrequencies_Hz[1] < removed.naturalFrequencies_Hz[1]);
     }
 
     void frequencyDependentStiffnessIsIterated()
@@ -148,7 +148,7 @@ private slots:
         for (size_t i = 1; i < f.size(); ++i) {
             const ModalResult at =
                 computeModes(m, RingCoupling::Spring, 2 * std::numbers::pi * f[i]);
-            TORSION_COMPARE_NEAR(at.naturalFrequencies_hz[i], f[i], 0, 1e-8);
+            TORSION_COMPARE_NEAR(at.naturalFrequencies_Hz[i], f[i], 0, 1e-8);
         }
     }
 
@@ -164,10 +164,10 @@ private slots:
         QCOMPARE(r.modes.size(), size_t(1));
         const double mu = j1 * j2 / (j1 + j2);
         const double wn = std::sqrt(k / mu), zeta = c / (2 * std::sqrt(k * mu));
-        TORSION_COMPARE_NEAR(r.modes[0].undampedFrequency_hz, wn / (2 * std::numbers::pi), 0,
+        TORSION_COMPARE_NEAR(r.modes[0].undampedFrequency_Hz, wn / (2 * std::numbers::pi), 0,
                              1e-10);
         TORSION_COMPARE_NEAR(r.modes[0].dampingRatio, zeta, 0, 1e-9);
-        TORSION_COMPARE_NEAR(r.modes[0].frequency_hz,
+        TORSION_COMPARE_NEAR(r.modes[0].frequency_Hz,
                              wn * std::sqrt(1 - zeta * zeta) / (2 * std::numbers::pi), 0, 1e-10);
     }
 
@@ -180,18 +180,18 @@ private slots:
         addDamper(m, 0, 0.032, 3.0e4, 1e-6);
         const DampedModalResult light = computeDampedModes(m, 1.0);
         const ModalResult spring = computeModes(m, RingCoupling::Spring);
-        QCOMPARE(light.modes.size(), spring.naturalFrequencies_hz.size() - 1);
+        QCOMPARE(light.modes.size(), spring.naturalFrequencies_Hz.size() - 1);
         for (size_t i = 0; i < light.modes.size(); ++i)
-            TORSION_COMPARE_NEAR(light.modes[i].frequency_hz, spring.naturalFrequencies_hz[i + 1],
+            TORSION_COMPARE_NEAR(light.modes[i].frequency_Hz, spring.naturalFrequencies_Hz[i + 1],
                                  0, 1e-7); // non-symmetric QR: a few digits below machine precision
         // Very large c: the ring locks; the oscillatory modes are those of the locked chain and
         // the ring's relative motion is one fast over-damped decay.
         addDamper(m, 0, 0.032, 3.0e4, 1e7);
         const DampedModalResult heavy = computeDampedModes(m, 1.0);
         const ModalResult locked = computeModes(m, RingCoupling::Locked);
-        QCOMPARE(heavy.modes.size(), locked.naturalFrequencies_hz.size() - 1);
+        QCOMPARE(heavy.modes.size(), locked.naturalFrequencies_Hz.size() - 1);
         for (size_t i = 0; i < heavy.modes.size(); ++i)
-            TORSION_COMPARE_NEAR(heavy.modes[i].frequency_hz, locked.naturalFrequencies_hz[i + 1],
+            TORSION_COMPARE_NEAR(heavy.modes[i].frequency_Hz, locked.naturalFrequencies_Hz[i + 1],
                                  0, 1e-4);
         QVERIFY(!heavy.overdampedRates_per_s.empty());
     }

@@ -33,16 +33,16 @@ std::vector<DamperObservation> synthesise(const std::vector<MaxwellMode> &modes,
     for (double w : omegas) {
         double k = 0.0, c = 0.0;
         for (const auto &m : modes) {
-            const double x = w * m.relaxation_time_s;
+            const double x = w * m.relaxationTime_s;
             c += kKg * m.viscosity_Pa_s / (1.0 + x * x);
-            k += kKg * m.viscosity_Pa_s * w * w * m.relaxation_time_s / (1.0 + x * x);
+            k += kKg * m.viscosity_Pa_s * w * w * m.relaxationTime_s / (1.0 + x * x);
         }
         DamperObservation o;
         o.omega_rad_s = w;
-        o.stiffness_stderr_Nm_per_rad = relNoise > 0.0 ? relNoise * k : 0.0;
-        o.damping_stderr_Nms_per_rad = relNoise > 0.0 ? relNoise * c : 0.0;
-        o.stiffness_Nm_per_rad = k + (rng ? o.stiffness_stderr_Nm_per_rad * gauss(*rng) : 0.0);
-        o.damping_Nms_per_rad = c + (rng ? o.damping_stderr_Nms_per_rad * gauss(*rng) : 0.0);
+        o.stiffnessStdErr_Nm_per_rad = relNoise > 0.0 ? relNoise * k : 0.0;
+        o.dampingStdErr_Nms_per_rad = relNoise > 0.0 ? relNoise * c : 0.0;
+        o.stiffness_Nm_per_rad = k + (rng ? o.stiffnessStdErr_Nm_per_rad * gauss(*rng) : 0.0);
+        o.damping_Nms_per_rad = c + (rng ? o.dampingStdErr_Nms_per_rad * gauss(*rng) : 0.0);
         out.push_back(o);
     }
     return out;
@@ -93,9 +93,9 @@ private slots:
         QVERIFY(fit.converged);
         QCOMPARE(fit.fluid.modes().size(), std::size_t(1));
         TORSION_COMPARE_NEAR(fit.fluid.modes()[0].viscosity_Pa_s, mu0, 0.0, 1e-9);
-        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxation_time_s, lambda, 0.0, 1e-9);
-        TORSION_COMPARE_NEAR(fit.rms_relative_residual, 0.0, 1e-9, 0.0);
-        QCOMPARE(fit.degrees_of_freedom, 2 * 10 - 2);
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxationTime_s, lambda, 0.0, 1e-9);
+        TORSION_COMPARE_NEAR(fit.rmsRelativeResidual, 0.0, 1e-9, 0.0);
+        QCOMPARE(fit.degreesOfFreedom, 2 * 10 - 2);
         QCOMPARE(fit.residuals.size(), obs.size());
     }
 
@@ -103,11 +103,11 @@ private slots:
     {
         const auto obs = synthesise({{97.0, 2e-4}}, engineBand(), 0.0, nullptr);
         MaxwellFitOptions options;
-        options.initial_guess = {{5.0, 1e-1}}; // factors 20 and 500 off
+        options.initialGuess = {{5.0, 1e-1}}; // factors 20 and 500 off
         const auto fit = fitMaxwell(obs, kKg, options);
         QVERIFY(fit.converged);
         TORSION_COMPARE_NEAR(fit.fluid.modes()[0].viscosity_Pa_s, 97.0, 0.0, 1e-8);
-        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxation_time_s, 2e-4, 0.0, 1e-8);
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxationTime_s, 2e-4, 0.0, 1e-8);
     }
 
     void noisyFitHasHonestErrors()
@@ -122,12 +122,12 @@ private slots:
         for (int i = 0; i < reps; ++i) {
             const auto obs = synthesise({{mu0, lambda}}, engineBand(), 0.03, &rng);
             const auto fit = fitMaxwell(obs, kKg);
-            QCOMPARE(fit.weighting_used, FitWeighting::FromStandardErrors);
+            QCOMPARE(fit.weightingUsed, FitWeighting::FromStandardErrors);
             mus.push_back(fit.fluid.modes()[0].viscosity_Pa_s);
-            lambdas.push_back(fit.fluid.modes()[0].relaxation_time_s);
-            meanSigmaMu += fit.viscosity_stderr_Pa_s[0] / reps;
-            meanSigmaLambda += fit.relaxation_time_stderr_s[0] / reps;
-            meanChi2 += fit.reduced_chi_square / reps;
+            lambdas.push_back(fit.fluid.modes()[0].relaxationTime_s);
+            meanSigmaMu += fit.viscosityStdErr_Pa_s[0] / reps;
+            meanSigmaLambda += fit.relaxationTimeStdErr_s[0] / reps;
+            meanChi2 += fit.reducedChiSquare / reps;
         }
         auto stats = [](const std::vector<double> &v, double &mean, double &sd) {
             mean = 0.0;
@@ -155,7 +155,7 @@ private slots:
         const auto obs = synthesise(truth, logSpaced(100.0, 1e6, 16), 0.0, nullptr);
         MaxwellFitOptions options;
         options.modes = 2;
-        options.max_iterations = 500;
+        options.maxIterations = 500;
         const auto fit = fitMaxwell(obs, kKg, options);
         QVERIFY(fit.converged);
         QCOMPARE(fit.fluid.modes().size(), std::size_t(2));
@@ -163,7 +163,7 @@ private slots:
         for (std::size_t i = 0; i < 2; ++i) {
             TORSION_COMPARE_NEAR(fit.fluid.modes()[i].viscosity_Pa_s, truth[i].viscosity_Pa_s, 0.0,
                                  1e-6);
-            TORSION_COMPARE_NEAR(fit.fluid.modes()[i].relaxation_time_s, truth[i].relaxation_time_s,
+            TORSION_COMPARE_NEAR(fit.fluid.modes()[i].relaxationTime_s, truth[i].relaxationTime_s,
                                  0.0, 1e-6);
         }
     }
@@ -183,29 +183,29 @@ private slots:
             const std::complex<double> casing = std::polar(1e-3, 0.3);
             const std::complex<double> ring = ringToCasingRatio(k, c, w, inertia) * casing;
             const auto id =
-                identifyDamper(PhasorEstimate::fromComponentStderr(casing, sigma),
-                               PhasorEstimate::fromComponentStderr(ring, sigma), w, inertia);
+                identifyDamper(PhasorEstimate::fromComponentStdErr(casing, sigma),
+                               PhasorEstimate::fromComponentStdErr(ring, sigma), w, inertia);
             obs.push_back(toObservation(id));
             QCOMPARE(obs.back().omega_rad_s, w);
-            QVERIFY(obs.back().stiffness_stderr_Nm_per_rad > 0.0);
+            QVERIFY(obs.back().stiffnessStdErr_Nm_per_rad > 0.0);
         }
         const auto fit = fitMaxwell(obs, kKg);
-        QCOMPARE(fit.weighting_used, FitWeighting::FromStandardErrors);
+        QCOMPARE(fit.weightingUsed, FitWeighting::FromStandardErrors);
         TORSION_COMPARE_NEAR(fit.fluid.modes()[0].viscosity_Pa_s, mu0, 0.0, 1e-6);
-        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxation_time_s, lambda, 0.0, 1e-6);
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxationTime_s, lambda, 0.0, 1e-6);
     }
 
     void singlePointWithErrorsIsExact()
     {
         const auto obs = synthesise({{97.0, 2e-4}}, {1500.0}, 0.05, nullptr);
         const auto fit = fitMaxwell(obs, kKg);
-        QCOMPARE(fit.degrees_of_freedom, 0);
+        QCOMPARE(fit.degreesOfFreedom, 0);
         const MaxwellMode direct = maxwellModeFromPoint(
             {obs[0].stiffness_Nm_per_rad, obs[0].damping_Nms_per_rad}, 1500.0, kKg);
         TORSION_COMPARE_NEAR(fit.fluid.modes()[0].viscosity_Pa_s, direct.viscosity_Pa_s, 0.0, 1e-9);
-        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxation_time_s, direct.relaxation_time_s, 0.0,
+        TORSION_COMPARE_NEAR(fit.fluid.modes()[0].relaxationTime_s, direct.relaxationTime_s, 0.0,
                              1e-9);
-        QVERIFY(fit.viscosity_stderr_Pa_s[0] > 0.0);
+        QVERIFY(fit.viscosityStdErr_Pa_s[0] > 0.0);
     }
 
     void underDeterminedIsRefused()
@@ -236,13 +236,13 @@ private slots:
         QCOMPARE(inputErrorField([&] { return fitMaxwell(zeroOmega, kKg); }),
                  QStringLiteral("/observations/0/omega_rad_s"));
         auto noSigma = obs;
-        noSigma[2].damping_stderr_Nms_per_rad = 0.0;
+        noSigma[2].dampingStdErr_Nms_per_rad = 0.0;
         MaxwellFitOptions strict;
         strict.weighting = FitWeighting::FromStandardErrors;
         QCOMPARE(inputErrorField([&] { return fitMaxwell(noSigma, kKg, strict); }),
                  QStringLiteral("/observations/2/damping_stderr_Nms_per_rad"));
         // Automatic weighting falls back to relative when some stderr is missing.
-        QCOMPARE(fitMaxwell(noSigma, kKg).weighting_used, FitWeighting::Relative);
+        QCOMPARE(fitMaxwell(noSigma, kKg).weightingUsed, FitWeighting::Relative);
         MaxwellFitOptions zeroModes;
         zeroModes.modes = 0;
         QCOMPARE(inputErrorField([&] { return fitMaxwell(obs, kKg, zeroModes); }),

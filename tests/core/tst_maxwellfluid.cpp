@@ -61,7 +61,7 @@ private slots:
         const MaxwellFluid fluid({{60.0, 1e-3}, {30.0, 1e-4}, {7.0, 0.0}});
         cd expected = 0.0;
         for (const auto &m : fluid.modes())
-            expected += m.viscosity_Pa_s / cd(1.0, omega * m.relaxation_time_s);
+            expected += m.viscosity_Pa_s / cd(1.0, omega * m.relaxationTime_s);
         const cd mu = fluid.complexViscosity(omega);
         TORSION_COMPARE_NEAR(mu.real(), expected.real(), 0.0, 1e-14);
         TORSION_COMPARE_NEAR(mu.imag(), expected.imag(), 0.0, 1e-14);
@@ -103,7 +103,7 @@ private slots:
         const auto point = damperCoefficients(MaxwellFluid({{mu0, lambda}}), kg, omega);
         const MaxwellMode m = maxwellModeFromPoint(point, omega, kg);
         TORSION_COMPARE_NEAR(m.viscosity_Pa_s, mu0, 0.0, 1e-12);
-        TORSION_COMPARE_NEAR(m.relaxation_time_s, lambda, 0.0, 1e-12);
+        TORSION_COMPARE_NEAR(m.relaxationTime_s, lambda, 0.0, 1e-12);
     }
 
     void shiftFactors()

@@ -122,9 +122,9 @@ private slots:
             speeds.push_back(n);
         const std::vector<double> orders{4.5, 6.0, 7.5, 9.0};
         const CampbellData c = campbellData(m, ex, orders, speeds);
-        QVERIFY(!c.naturalFrequencies_hz.empty());
+        QVERIFY(!c.naturalFrequencies_Hz.empty());
         for (const CampbellCrossing &x : c.crossings) {
-            TORSION_COMPARE_NEAR(x.speed_rpm, 60.0 * x.frequency_hz / x.order, 0, 1e-12);
+            TORSION_COMPARE_NEAR(x.speed_rpm, 60.0 * x.frequency_Hz / x.order, 0, 1e-12);
             QVERIFY(x.speed_rpm >= 1000.0 && x.speed_rpm <= 3000.0);
         }
         // c = 2e3 N m s/rad all but locks the ring: the casing resonance of every order lies at
@@ -133,7 +133,7 @@ private slots:
         Eigen::Index crank = 1;
         while (std::abs(locked.shapes(0, crank)) < 0.5)
             ++crank;
-        const double f = locked.naturalFrequencies_hz[size_t(crank)];
+        const double f = locked.naturalFrequencies_Hz[size_t(crank)];
         QCOMPARE(c.peaks.size(), orders.size());
         for (const OrderPeak &p : c.peaks) {
             TORSION_COMPARE_NEAR(p.speed_rpm, 60.0 * f / p.order, 0, 0.02);

@@ -98,7 +98,7 @@ Run pulseRun(const Truth &truth, double duration_s, int stripes, double jitter_s
 }
 
 /// Sampled displacement channels (casing_rad, ring_rad) of the same motion.
-Run sampledRun(const Truth &truth, double duration_s, double rate_hz, double noise_rad)
+Run sampledRun(const Truth &truth, double duration_s, double rate_Hz, double noise_rad)
 {
     Run run;
     run.metadata.setSourceFile("sampled.csv");
@@ -111,7 +111,7 @@ Run sampledRun(const Truth &truth, double duration_s, double rate_hz, double noi
     run.sampled.push_back({"casing", SampledQuantity::Displacement_rad, {}});
     run.sampled.push_back({"ring", SampledQuantity::Displacement_rad, {}});
     const double w = truth.omega();
-    for (double t = 0.0; t < duration_s; t += 1.0 / rate_hz) {
+    for (double t = 0.0; t < duration_s; t += 1.0 / rate_Hz) {
         run.time_s.push_back(t);
         run.sampled[0].values.push_back(casing.angle_rad(t) - w * t + noise(rng));
         run.sampled[1].values.push_back(ring.angle_rad(t) - w * t - 0.7 + noise(rng));
@@ -186,7 +186,7 @@ void TestRunAnalysis::steadyPulseRun()
         const OrderIdentification &o = id.orders[i];
         const std::complex<double> r = truth.ratio(h.order);
         TORSION_COMPARE_NEAR(o.order, h.order, 0.0, 0.0);
-        TORSION_COMPARE_NEAR(o.frequency_hz, h.order * speed_rpm / 60.0, 0.0, 1e-6);
+        TORSION_COMPARE_NEAR(o.frequency_Hz, h.order * speed_rpm / 60.0, 0.0, 1e-6);
         TORSION_COMPARE_NEAR(o.casingAmplitude_rad, std::abs(h.casing_rad), 0.0, 0.01);
         TORSION_COMPARE_NEAR(o.ringAmplitude_rad, std::abs(r * h.casing_rad), 0.0, 0.01);
         TORSION_COMPARE_NEAR(o.amplitudeRatio, std::abs(r), 0.0, 0.01);
@@ -195,13 +195,13 @@ void TestRunAnalysis::steadyPulseRun()
         const OrderHarmonic &ph = id.harmonics.channels[0].orders[i];
         TORSION_COMPARE_NEAR(ph.phase_rad, std::arg(h.casing_rad), 0.01, 0.0);
         QVERIFY2(!o.illConditioned, o.conditioningNote.c_str());
-        QVERIFY(std::isfinite(o.stiffnessUncertainty_Nm_per_rad));
+        QVERIFY(std::isfinite(o.stiffnessStdErr_Nm_per_rad));
         // k and c within their own error bars (4 sigma) and within a few percent of the truth.
-        const double kTol = 4.0 * o.stiffnessUncertainty_Nm_per_rad + 0.03 * truth.stiffness;
-        const double cTol = 4.0 * o.dampingUncertainty_Nms_per_rad + 0.03 * truth.damping;
+        const double kTol = 4.0 * o.stiffnessStdErr_Nm_per_rad + 0.03 * truth.stiffness;
+        const double cTol = 4.0 * o.dampingStdErr_Nms_per_rad + 0.03 * truth.damping;
         TORSION_COMPARE_NEAR(o.stiffness_Nm_per_rad, truth.stiffness, kTol, 0.0);
         TORSION_COMPARE_NEAR(o.damping_Nms_per_rad, truth.damping, cTol, 0.0);
-        QVERIFY(o.stiffnessUncertainty_Nm_per_rad < 0.25 * truth.stiffness);
+        QVERIFY(o.stiffnessStdErr_Nm_per_rad < 0.25 * truth.stiffness);
     }
 }
 
@@ -219,9 +219,9 @@ void TestRunAnalysis::sampledDisplacementRun()
     TORSION_COMPARE_NEAR(o6.order, 6.0, 0.0, 0.0);
     TORSION_COMPARE_NEAR(o6.casingAmplitude_rad, 1.2e-3, 0.0, 0.01);
     TORSION_COMPARE_NEAR(o6.stiffness_Nm_per_rad, truth.stiffness,
-                         4.0 * o6.stiffnessUncertainty_Nm_per_rad + 0.03 * truth.stiffness, 0.0);
+                         4.0 * o6.stiffnessStdErr_Nm_per_rad + 0.03 * truth.stiffness, 0.0);
     TORSION_COMPARE_NEAR(o6.damping_Nms_per_rad, truth.damping,
-                         4.0 * o6.dampingUncertainty_Nms_per_rad + 0.03 * truth.damping, 0.0);
+                         4.0 * o6.dampingStdErr_Nms_per_rad + 0.03 * truth.damping, 0.0);
     // The same run as speed channels (rad/s, numerically differentiated displacement).
     Run speed = run;
     speed.metadata.remove("speed_rpm");

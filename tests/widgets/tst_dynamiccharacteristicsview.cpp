@@ -25,9 +25,9 @@ DynamicPoint point(const QString &ring, double nu, double k, double kSigma, doub
     p.frequency_Hz = 250.0;
     p.speed_rpm = 2500.0;
     p.k_Nm_per_rad = k;
-    p.kSigma_Nm_per_rad = kSigma;
+    p.kStdErr_Nm_per_rad = kSigma;
     p.c_Nms_per_rad = c;
-    p.cSigma_Nms_per_rad = 0.05 * c;
+    p.cStdErr_Nms_per_rad = 0.05 * c;
     p.illConditioned = ill;
     if (ill)
         p.reason = QStringLiteral("phase lag 1.2 deg: D = 4e-4");

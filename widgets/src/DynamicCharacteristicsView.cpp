@@ -102,7 +102,7 @@ void DynamicCharacteristicsView::rebuild()
         QVector<QwtIntervalSample> bars;
         for (const DynamicPoint *p : byRing[ring]) {
             const QPointF pos = position(*p);
-            const double sigma = stiffness ? p->kSigma_Nm_per_rad : p->cSigma_Nms_per_rad;
+            const double sigma = stiffness ? p->kStdErr_Nm_per_rad : p->cStdErr_Nms_per_rad;
             const QwtIntervalSample bar(pos.x(), pos.y() - sigma, pos.y() + sigma);
             if (p->illConditioned) {
                 illPoints.push_back(pos);
@@ -179,9 +179,9 @@ QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
                        .arg(best->frequency_Hz, 0, 'f', 1)
                        .arg(best->speed_rpm, 0, 'f', 0)
                        .arg(best->k_Nm_per_rad, 0, 'g', 4)
-                       .arg(best->kSigma_Nm_per_rad, 0, 'g', 2)
+                       .arg(best->kStdErr_Nm_per_rad, 0, 'g', 2)
                        .arg(best->c_Nms_per_rad, 0, 'g', 4)
-                       .arg(best->cSigma_Nms_per_rad, 0, 'g', 2);
+                       .arg(best->cStdErr_Nms_per_rad, 0, 'g', 2);
     if (best->illConditioned)
         text += tr("<br><font color='#c00000'><b>Ill-conditioned:</b> %1</font>")
                     .arg(best->reason.isEmpty()
@@ -237,9 +237,9 @@ QString DynamicCharacteristicsView::dataCsv() const
                    .arg(p->frequency_Hz, 0, 'g', 8)
                    .arg(p->speed_rpm, 0, 'g', 8)
                    .arg(p->k_Nm_per_rad, 0, 'g', 8)
-                   .arg(p->kSigma_Nm_per_rad, 0, 'g', 4)
+                   .arg(p->kStdErr_Nm_per_rad, 0, 'g', 4)
                    .arg(p->c_Nms_per_rad, 0, 'g', 8)
-                   .arg(p->cSigma_Nms_per_rad, 0, 'g', 4)
+                   .arg(p->cStdErr_Nms_per_rad, 0, 'g', 4)
                    .arg(p->illConditioned ? 1 : 0)
                    .arg(reason);
     }

@@ -190,11 +190,11 @@ OrderHarmonic toHarmonic(const OrderEstimate &e, double meanSpeed_rad_s)
 {
     OrderHarmonic h;
     h.order = e.order;
-    h.frequency_hz = e.order * meanSpeed_rad_s / (2.0 * std::numbers::pi);
+    h.frequency_Hz = e.order * meanSpeed_rad_s / (2.0 * std::numbers::pi);
     h.amplitude_rad = e.amplitude_rad();
     h.phase_rad = e.phase_rad();
-    h.amplitudeStdError_rad = std::isfinite(e.componentStdErr_rad) ? e.amplitudeStdErr_rad() : kNaN;
-    h.phaseStdError_rad =
+    h.amplitudeStdErr_rad = std::isfinite(e.componentStdErr_rad) ? e.amplitudeStdErr_rad() : kNaN;
+    h.phaseStdErr_rad =
         std::isfinite(e.componentStdErr_rad) && h.amplitude_rad > 0.0 ? e.phaseStdErr_rad() : kNaN;
     return h;
 }
@@ -214,8 +214,8 @@ PhasorEstimate toPhasor(double amplitude, double phase, double amplitudeSe, doub
     p.phasor_rad = std::polar(amplitude, phase);
     // Unknown errors (NaN) enter as 0 = "not supplied"; the damper area then guards the point
     // by its relative-motion floor only, and we report the uncertainty as unknown.
-    p.magnitude_stderr_rad = std::isfinite(amplitudeSe) ? amplitudeSe : 0.0;
-    p.phase_stderr_rad = std::isfinite(phaseSe) ? phaseSe : 0.0;
+    p.magnitudeStdErr_rad = std::isfinite(amplitudeSe) ? amplitudeSe : 0.0;
+    p.phaseStdErr_rad = std::isfinite(phaseSe) ? phaseSe : 0.0;
     return p;
 }
 
@@ -234,7 +234,7 @@ OrderIdentification identifyOrder(double order, double meanSpeed_rad_s, const Ph
     r.order = order;
     r.speed_rpm = radPerSecondToRpm(meanSpeed_rad_s);
     const double omega = order * meanSpeed_rad_s;
-    r.frequency_hz = omega / (2.0 * std::numbers::pi);
+    r.frequency_Hz = omega / (2.0 * std::numbers::pi);
     r.casingAmplitude_rad = std::abs(pc.phasor_rad);
     r.ringAmplitude_rad = std::abs(pr.phasor_rad);
     r.amplitudeRatio =
@@ -242,14 +242,14 @@ OrderIdentification identifyOrder(double order, double meanSpeed_rad_s, const Ph
     r.phaseLag_rad = wrapPi(std::arg(pc.phasor_rad) - std::arg(pr.phasor_rad));
     try {
         const DamperIdentification d = identifyDamper(pc, pr, omega, inertia, options);
-        r.amplitudeRatio = d.ratio.amplitude_ratio;
-        r.phaseLag_rad = d.ratio.phase_lag_rad;
+        r.amplitudeRatio = d.ratio.amplitudeRatio;
+        r.phaseLag_rad = d.ratio.phaseLag_rad;
         r.stiffness_Nm_per_rad = d.stiffness_Nm_per_rad;
         r.damping_Nms_per_rad = d.damping_Nms_per_rad;
-        r.stiffnessUncertainty_Nm_per_rad = errorsKnown ? d.stiffness_stderr_Nm_per_rad : kNaN;
-        r.dampingUncertainty_Nms_per_rad = errorsKnown ? d.damping_stderr_Nms_per_rad : kNaN;
-        r.illConditioned = d.ill_conditioned;
-        r.conditioningNote = d.conditioning_note;
+        r.stiffnessStdErr_Nm_per_rad = errorsKnown ? d.stiffnessStdErr_Nm_per_rad : kNaN;
+        r.dampingStdErr_Nms_per_rad = errorsKnown ? d.dampingStdErr_Nms_per_rad : kNaN;
+        r.illConditioned = d.illConditioned;
+        r.conditioningNote = d.conditioningNote;
         if (!errorsKnown) {
             r.conditioningNote += std::string(r.conditioningNote.empty() ? "" : "; ") +
                                   "no standard error available from the data";
@@ -259,8 +259,8 @@ OrderIdentification identifyOrder(double order, double meanSpeed_rad_s, const Ph
         // ratio and flag the point instead of failing the whole run.
         r.stiffness_Nm_per_rad = kNaN;
         r.damping_Nms_per_rad = kNaN;
-        r.stiffnessUncertainty_Nm_per_rad = kNaN;
-        r.dampingUncertainty_Nms_per_rad = kNaN;
+        r.stiffnessStdErr_Nm_per_rad = kNaN;
+        r.dampingStdErr_Nms_per_rad = kNaN;
         r.illConditioned = true;
         r.conditioningNote = e.what();
     }
@@ -302,7 +302,7 @@ ChannelTracks toChannelTracks(const std::string &name, const std::vector<double>
             t.speed_rpm.push_back(blocks[b].speed_rpm);
             t.amplitude_rad.push_back(e.amplitude_rad());
             t.phase_rad.push_back(e.phase_rad());
-            t.amplitudeStdError_rad.push_back(
+            t.amplitudeStdErr_rad.push_back(
                 std::isfinite(e.componentStdErr_rad) ? e.amplitudeStdErr_rad() : kNaN);
         }
         c.tracks.push_back(std::move(t));
@@ -425,12 +425,12 @@ RunIdentification identifyRun(const Run &run, const RunAnalysisSettings &setting
         const OrderHarmonic &p = casing->orders[k];
         const OrderHarmonic &d = ring->orders[k];
         const bool errorsKnown =
-            std::isfinite(p.amplitudeStdError_rad) && std::isfinite(d.amplitudeStdError_rad) &&
-            std::isfinite(p.phaseStdError_rad) && std::isfinite(d.phaseStdError_rad);
+            std::isfinite(p.amplitudeStdErr_rad) && std::isfinite(d.amplitudeStdErr_rad) &&
+            std::isfinite(p.phaseStdErr_rad) && std::isfinite(d.phaseStdErr_rad);
         result.orders.push_back(identifyOrder(
             p.order, meanSpeed,
-            toPhasor(p.amplitude_rad, p.phase_rad, p.amplitudeStdError_rad, p.phaseStdError_rad),
-            toPhasor(d.amplitude_rad, d.phase_rad, d.amplitudeStdError_rad, d.phaseStdError_rad),
+            toPhasor(p.amplitude_rad, p.phase_rad, p.amplitudeStdErr_rad, p.phaseStdErr_rad),
+            toPhasor(d.amplitude_rad, d.phase_rad, d.amplitudeStdErr_rad, d.phaseStdErr_rad),
             errorsKnown, result.ringInertia.inertia_kg_m2, settings.identification));
     }
     return result;
@@ -518,7 +518,7 @@ RunTrackIdentification identifyTracks(const Run &run, const RunAnalysisSettings 
             const bool known =
                 std::isfinite(p.componentStdErr_rad) && std::isfinite(d.componentStdErr_rad);
             const auto phasor = [&](const OrderEstimate &e) {
-                return known ? PhasorEstimate::fromComponentStderr(e.phasor_rad,
+                return known ? PhasorEstimate::fromComponentStdErr(e.phasor_rad,
                                                                    e.componentStdErr_rad)
                              : toPhasor(e.amplitude_rad(), e.phase_rad(), kNaN, kNaN);
             };

@@ -280,7 +280,7 @@ QJsonObject truthToJson(const GeneratorTruth &t)
         QJsonArray modes;
         for (const MaxwellMode &m : f.modes)
             modes.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
-                                     {"relaxation_time_s", m.relaxation_time_s}});
+                                     {"relaxation_time_s", m.relaxationTime_s}});
         fluids.append(QJsonObject{{"fluid", QString::fromStdString(f.fluid)},
                                   {"kinematic_viscosity_m2_s", f.kinematicViscosity_m2_s},
                                   {"density_kg_m3", f.density_kg_m3},

@@ -137,24 +137,24 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
             p.order = order;
             p.speed_rpm = c->speed_rpm[b];
             const double omega = 2.0 * std::numbers::pi * order * p.speed_rpm / 60.0;
-            p.frequency_hz = omega / (2.0 * std::numbers::pi);
-            const PhasorEstimate casing = PhasorEstimate::fromComponentStderr(
-                std::polar(c->amplitude_rad[b], c->phase_rad[b]), c->amplitudeStdError_rad[b]);
-            const PhasorEstimate ring = PhasorEstimate::fromComponentStderr(
-                std::polar(g->amplitude_rad[b], g->phase_rad[b]), g->amplitudeStdError_rad[b]);
+            p.frequency_Hz = omega / (2.0 * std::numbers::pi);
+            const PhasorEstimate casing = PhasorEstimate::fromComponentStdErr(
+                std::polar(c->amplitude_rad[b], c->phase_rad[b]), c->amplitudeStdErr_rad[b]);
+            const PhasorEstimate ring = PhasorEstimate::fromComponentStdErr(
+                std::polar(g->amplitude_rad[b], g->phase_rad[b]), g->amplitudeStdErr_rad[b]);
             p.casingAmplitude_rad = c->amplitude_rad[b];
             p.tapeLimited = tapes && std::abs(order - std::round(order)) < 1e-9;
             p.ringAmplitude_rad = g->amplitude_rad[b];
             try {
                 const DamperIdentification id =
                     identifyDamper(casing, ring, omega, inertia.inertia_kg_m2);
-                p.amplitudeRatio = id.ratio.amplitude_ratio;
-                p.phaseLag_rad = id.ratio.phase_lag_rad;
+                p.amplitudeRatio = id.ratio.amplitudeRatio;
+                p.phaseLag_rad = id.ratio.phaseLag_rad;
                 p.stiffness_Nm_per_rad = id.stiffness_Nm_per_rad;
                 p.damping_Nms_per_rad = id.damping_Nms_per_rad;
-                p.stiffnessUncertainty_Nm_per_rad = id.stiffness_stderr_Nm_per_rad;
-                p.dampingUncertainty_Nms_per_rad = id.damping_stderr_Nms_per_rad;
-                p.illConditioned = id.ill_conditioned;
+                p.stiffnessStdErr_Nm_per_rad = id.stiffnessStdErr_Nm_per_rad;
+                p.dampingStdErr_Nms_per_rad = id.dampingStdErr_Nms_per_rad;
+                p.illConditioned = id.illConditioned;
             } catch (const ComputationError &) {
                 // exactly locked or zero phasor: no k, c at all
                 p.illConditioned = true;
@@ -174,7 +174,7 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
     for (const CampaignOrderPoint &p : r.orders)
         if (p.casingAmplitude_rad > peak[p.order]) {
             peak[p.order] = p.casingAmplitude_rad;
-            peakFrequency[p.order] = p.frequency_hz;
+            peakFrequency[p.order] = p.frequency_Hz;
         }
     std::vector<std::pair<double, double>> ks, cs;
     const double band = campaign.analysis.nearNaturalBand_Hz;
@@ -183,19 +183,19 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
             if (p.illConditioned || (p.tapeLimited && !allowTapeLimited))
                 continue;
             const bool near = band > 0.0
-                                  ? std::abs(p.frequency_hz - peakFrequency[p.order]) <= 0.5 * band
+                                  ? std::abs(p.frequency_Hz - peakFrequency[p.order]) <= 0.5 * band
                                   : p.casingAmplitude_rad >= kHalfPower * peak[p.order];
             if (near) {
-                ks.emplace_back(p.stiffness_Nm_per_rad, p.stiffnessUncertainty_Nm_per_rad);
-                cs.emplace_back(p.damping_Nms_per_rad, p.dampingUncertainty_Nms_per_rad);
+                ks.emplace_back(p.stiffness_Nm_per_rad, p.stiffnessStdErr_Nm_per_rad);
+                cs.emplace_back(p.damping_Nms_per_rad, p.dampingStdErr_Nms_per_rad);
             }
         }
         if (!ks.empty())
             break;
     }
     r.wellConditionedPoints = int(ks.size());
-    std::tie(r.stiffness_Nm_per_rad, r.stiffnessUncertainty_Nm_per_rad) = weightedMean(ks);
-    std::tie(r.damping_Nms_per_rad, r.dampingUncertainty_Nms_per_rad) = weightedMean(cs);
+    std::tie(r.stiffness_Nm_per_rad, r.stiffnessStdErr_Nm_per_rad) = weightedMean(ks);
+    std::tie(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad) = weightedMean(cs);
 
     // Computed casing amplitude: the prediction model with this run's ring inertia and its
     // representative (constant) k, c, as the paper does for Figs. 3-4.
@@ -211,7 +211,7 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
         for (CampaignOrderPoint &p : r.orders) {
             predictor.excitation->stationTorques(p.order, p.speed_rpm, torques);
             Complex angle;
-            const double omega = 2.0 * std::numbers::pi * p.frequency_hz;
+            const double omega = 2.0 * std::numbers::pi * p.frequency_Hz;
             if (solver.solveAt(omega, model.damper->constant, torques, predictor.station, angle,
                                nullptr)) {
                 p.computedCasingAmplitude_rad = std::abs(angle);
@@ -244,8 +244,8 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
             ek.push_back(dk / std::abs(p.truthStiffness_Nm_per_rad));
             ec.push_back(dc / std::abs(p.truthDamping_Nms_per_rad));
             ++counted;
-            if (dk <= 2.0 * p.stiffnessUncertainty_Nm_per_rad &&
-                dc <= 2.0 * p.dampingUncertainty_Nms_per_rad)
+            if (dk <= 2.0 * p.stiffnessStdErr_Nm_per_rad &&
+                dc <= 2.0 * p.dampingStdErr_Nms_per_rad)
                 ++within;
         }
         r.recoveryStiffnessMedianRelError = median(ek);
@@ -292,8 +292,8 @@ CampaignFigures buildFigures(const std::vector<CampaignRunResult> &runs)
             for (const CampaignOrderPoint &p : r.orders)
                 if (p.casingAmplitude_rad >= kHalfPower * peak[p.order])
                     f.fig5StiffnessVsFrequency.push_back(
-                        {r.run.ring, r.run.fluid, p.frequency_hz, p.stiffness_Nm_per_rad,
-                         p.stiffnessUncertainty_Nm_per_rad, p.order, p.illConditioned,
+                        {r.run.ring, r.run.fluid, p.frequency_Hz, p.stiffness_Nm_per_rad,
+                         p.stiffnessStdErr_Nm_per_rad, p.order, p.illConditioned,
                          p.tapeLimited});
         }
         const bool noValue = r.wellConditionedPoints == 0;
@@ -301,14 +301,14 @@ CampaignFigures buildFigures(const std::vector<CampaignRunResult> &runs)
                             r.run.fluid,
                             r.kinematicViscosity_m2_s,
                             r.stiffness_Nm_per_rad,
-                            r.stiffnessUncertainty_Nm_per_rad,
+                            r.stiffnessStdErr_Nm_per_rad,
                             0.0,
                             noValue};
         const FigurePoint c{r.run.ring,
                             r.run.fluid,
                             r.kinematicViscosity_m2_s,
                             r.damping_Nms_per_rad,
-                            r.dampingUncertainty_Nms_per_rad,
+                            r.dampingStdErr_Nms_per_rad,
                             0.0,
                             noValue};
         f.fig7StiffnessVsViscosity.push_back(k);
@@ -448,15 +448,15 @@ QJsonObject campaignResultToJson(const CampaignResult &result)
         for (const CampaignOrderPoint &p : r.orders) {
             QJsonObject o{{"order", p.order},
                           {"speed_rpm", p.speed_rpm},
-                          {"frequency_hz", p.frequency_hz},
+                          {"frequency_hz", p.frequency_Hz},
                           {"casing_amplitude_rad", p.casingAmplitude_rad},
                           {"ring_amplitude_rad", p.ringAmplitude_rad},
                           {"amplitude_ratio", p.amplitudeRatio},
                           {"phase_lag_rad", p.phaseLag_rad},
                           {"stiffness_Nm_per_rad", p.stiffness_Nm_per_rad},
                           {"damping_Nms_per_rad", p.damping_Nms_per_rad},
-                          {"stiffness_uncertainty_Nm_per_rad", p.stiffnessUncertainty_Nm_per_rad},
-                          {"damping_uncertainty_Nms_per_rad", p.dampingUncertainty_Nms_per_rad},
+                          {"stiffness_uncertainty_Nm_per_rad", p.stiffnessStdErr_Nm_per_rad},
+                          {"damping_uncertainty_Nms_per_rad", p.dampingStdErr_Nms_per_rad},
                           {"ill_conditioned", p.illConditioned},
                           {"tape_limited", p.tapeLimited},
                           {"computed_casing_amplitude_rad", number(p.computedCasingAmplitude_rad)}};
@@ -476,9 +476,9 @@ QJsonObject campaignResultToJson(const CampaignResult &result)
                       {"ring_inertia_kg_m2", r.ringInertia_kg_m2},
                       {"temperature_K", r.temperature_K},
                       {"stiffness_Nm_per_rad", r.stiffness_Nm_per_rad},
-                      {"stiffness_uncertainty_Nm_per_rad", r.stiffnessUncertainty_Nm_per_rad},
+                      {"stiffness_uncertainty_Nm_per_rad", r.stiffnessStdErr_Nm_per_rad},
                       {"damping_Nms_per_rad", r.damping_Nms_per_rad},
-                      {"damping_uncertainty_Nms_per_rad", r.dampingUncertainty_Nms_per_rad},
+                      {"damping_uncertainty_Nms_per_rad", r.dampingStdErr_Nms_per_rad},
                       {"well_conditioned_points", r.wellConditionedPoints},
                       {"fit_rms_rad", r.fitRms_rad},
                       {"fit_rms_relative", r.fitRmsRelative},

@@ -200,15 +200,15 @@ GeneratorTruth makeDemoTruth(const DemoOptions &options)
     GeneratorTruth t;
     t.seed = options.seed;
     t.temperature_K = kCampaignTemperature_K;
-    t.casingInnerWidth_m = cat.casing().internal_width_m;
-    t.casingInnerOuterRadius_m = cat.casing().internal_outer_radius_m;
-    t.innerGap_m = cat.casing().inner_peripheral_gap_m;
+    t.casingInnerWidth_m = cat.casing().internalWidth_m;
+    t.casingInnerOuterRadius_m = cat.casing().internalOuterRadius_m;
+    t.innerGap_m = cat.casing().innerPeripheralGap_m;
 
     for (const std::string &id : selectIds(options.fluids, cat.fluidIds(), "fluid")) {
         const FluidSpec &spec = cat.fluid(id);
         FluidTruth f;
         f.fluid = id;
-        f.kinematicViscosity_m2_s = spec.kinematic_viscosity_m2_s;
+        f.kinematicViscosity_m2_s = spec.kinematicViscosity_m2_s;
         f.density_kg_m3 = spec.density_kg_m3;
         f.referenceTemperature_K = kReferenceTemperature_K;
         f.activationEnergy_J_per_mol = kSiliconeActivationEnergy_J_per_mol;
@@ -226,11 +226,11 @@ GeneratorTruth makeDemoTruth(const DemoOptions &options)
         r.ring = id;
         r.inertia_kg_m2 = spec.inertia_kg_m2;
         r.width_m = spec.dimensions.width_m;
-        r.outerRadius_m = spec.dimensions.outer_radius_m;
-        r.innerRadius_m = spec.dimensions.inner_radius_m;
-        r.lateralGap_m = gaps.lateral_gap_m;
-        r.outerGap_m = gaps.outer_peripheral_gap_m;
-        r.innerGap_m = gaps.inner_peripheral_gap_m;
+        r.outerRadius_m = spec.dimensions.outerRadius_m;
+        r.innerRadius_m = spec.dimensions.innerRadius_m;
+        r.lateralGap_m = gaps.lateralGap_m;
+        r.outerGap_m = gaps.outerPeripheralGap_m;
+        r.innerGap_m = gaps.innerPeripheralGap_m;
         r.damperConstant_m3 = cat.damperConstant_m3(spec);
         t.rings.push_back(std::move(r));
     }

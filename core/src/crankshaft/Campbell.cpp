@@ -26,17 +26,17 @@ CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &
     CampbellData c;
     c.orders = orders;
     c.speeds_rpm = speeds_rpm;
-    c.naturalFrequencies_hz = elastic(naturalFrequenciesIterated(model));
-    c.naturalFrequenciesRingRemoved_hz =
-        elastic(computeModes(model, RingCoupling::Removed).naturalFrequencies_hz);
-    c.naturalFrequenciesRingLocked_hz =
-        elastic(computeModes(model, RingCoupling::Locked).naturalFrequencies_hz);
+    c.naturalFrequencies_Hz = elastic(naturalFrequenciesIterated(model));
+    c.naturalFrequenciesRingRemoved_Hz =
+        elastic(computeModes(model, RingCoupling::Removed).naturalFrequencies_Hz);
+    c.naturalFrequenciesRingLocked_Hz =
+        elastic(computeModes(model, RingCoupling::Locked).naturalFrequencies_Hz);
     if (speeds_rpm.empty() || orders.empty())
         return c;
     const auto [minIt, maxIt] = std::minmax_element(speeds_rpm.begin(), speeds_rpm.end());
     for (double n : orders)
-        for (size_t m = 0; m < c.naturalFrequencies_hz.size(); ++m) {
-            const double f = c.naturalFrequencies_hz[m];
+        for (size_t m = 0; m < c.naturalFrequencies_Hz.size(); ++m) {
+            const double f = c.naturalFrequencies_Hz[m];
             const double speed = 60.0 * f / n;
             if (speed >= *minIt && speed <= *maxIt)
                 c.crossings.push_back({n, static_cast<int>(m), f, speed});

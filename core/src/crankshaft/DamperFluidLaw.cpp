@@ -34,11 +34,11 @@ void resolveFluidLaw(DamperModel &damper, const std::string &pointer, const std:
                          "expected a relaxation time >= 0 s");
     DamperGaps gaps = catalogue.gaps(*ring);
     if (ref.lateralGap_m > 0.0)
-        gaps.lateral_gap_m = ref.lateralGap_m;
+        gaps.lateralGap_m = ref.lateralGap_m;
     if (ref.outerGap_m > 0.0)
-        gaps.outer_peripheral_gap_m = ref.outerGap_m;
+        gaps.outerPeripheralGap_m = ref.outerGap_m;
     if (ref.innerGap_m > 0.0)
-        gaps.inner_peripheral_gap_m = ref.innerGap_m;
+        gaps.innerPeripheralGap_m = ref.innerGap_m;
 
     double kg = 0.0;
     std::shared_ptr<const MaxwellFluid> model;
@@ -54,8 +54,8 @@ void resolveFluidLaw(DamperModel &damper, const std::string &pointer, const std:
     if (damper.ringInertia_kg_m2 <= 0.0)
         damper.ringInertia_kg_m2 = ring->inertia_kg_m2;
     if (damper.ringOuterRadius_m <= 0.0 && damper.ringWidth_m <= 0.0) {
-        damper.ringOuterRadius_m = ring->dimensions.outer_radius_m;
-        damper.ringInnerRadius_m = ring->dimensions.inner_radius_m;
+        damper.ringOuterRadius_m = ring->dimensions.outerRadius_m;
+        damper.ringInnerRadius_m = ring->dimensions.innerRadius_m;
         damper.ringWidth_m = ring->dimensions.width_m;
     }
     damper.law = [model, kg](double omega) { return damperCoefficients(*model, kg, omega); };

@@ -72,7 +72,7 @@ ModalResult computeModes(const CrankshaftModel &model, RingCoupling coupling,
         if (lambda < 0.0)
             throw ComputationError("free vibration: negative eigenvalue (stiffness not "
                                    "positive semi-definite)");
-        r.naturalFrequencies_hz.push_back(std::sqrt(lambda) / (2.0 * std::numbers::pi));
+        r.naturalFrequencies_Hz.push_back(std::sqrt(lambda) / (2.0 * std::numbers::pi));
         Eigen::VectorXd x = solver.eigenvectors().col(m);
         Eigen::Index at = 0;
         const double peak = x.cwiseAbs().maxCoeff();
@@ -95,16 +95,16 @@ std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model)
 {
     ModalResult first = computeModes(model, RingCoupling::Spring, 0.0);
     if (!model.damper || !model.damper->law)
-        return first.naturalFrequencies_hz;
+        return first.naturalFrequencies_Hz;
     std::vector<double> out;
-    const size_t modes = first.naturalFrequencies_hz.size();
+    const size_t modes = first.naturalFrequencies_Hz.size();
     for (size_t m = 0; m < modes; ++m) {
-        double f = first.naturalFrequencies_hz[m];
+        double f = first.naturalFrequencies_Hz[m];
         // A free ring (k(0) = 0) starts at 0 Hz: start its iteration at the locked-ring
         // fundamental instead, where k(omega) of a viscoelastic fluid is no longer ~0.
         if (f == 0.0 && m > 0) {
             const ModalResult locked = computeModes(model, RingCoupling::Locked);
-            f = locked.naturalFrequencies_hz.size() > 1 ? locked.naturalFrequencies_hz[1] : 1.0;
+            f = locked.naturalFrequencies_Hz.size() > 1 ? locked.naturalFrequencies_Hz[1] : 1.0;
         }
         if (m == 0) {
             out.push_back(f); // free-free rigid-body mode: stays 0
@@ -114,7 +114,7 @@ std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model)
         for (int it = 0; it < 100; ++it) {
             const double next =
                 computeModes(model, RingCoupling::Spring, 2.0 * std::numbers::pi * f)
-                    .naturalFrequencies_hz[m];
+                    .naturalFrequencies_Hz[m];
             const double change = std::abs(next - f);
             f = next;
             if (change <= 1e-9 * std::max(f, 1e-12)) {
@@ -189,7 +189,7 @@ DampedModalResult computeDampedModes(const CrankshaftModel &model, double damper
         }
     }
     std::sort(r.modes.begin(), r.modes.end(), [](const DampedMode &x, const DampedMode &y) {
-        return x.frequency_hz < y.frequency_hz;
+        return x.frequency_Hz < y.frequency_Hz;
     });
     std::sort(r.overdampedRates_per_s.begin(), r.overdampedRates_per_s.end());
     return r;

@@ -411,7 +411,7 @@ QByteArray modelToJson(const CrankshaftModel &m)
                 for (const MaxwellMode &mm : r.modes)
                     modes.append(
                         QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
-                                    {QStringLiteral("relaxation_time_s"), mm.relaxation_time_s}});
+                                    {QStringLiteral("relaxation_time_s"), mm.relaxationTime_s}});
                 f[QStringLiteral("modes")] = modes;
             }
             o[QStringLiteral("fluid_model")] = f;

@@ -148,10 +148,10 @@ DamperCatalogue DamperCatalogue::fromJson(const QByteArray &json, const std::str
 
     DamperCatalogue cat;
     const QJsonObject casing = rd.object(root.value(QLatin1String("casing")), "/casing");
-    cat.m_casing.internal_width_m = rd.positive(casing, "internal_width_m", "/casing");
-    cat.m_casing.internal_outer_radius_m =
+    cat.m_casing.internalWidth_m = rd.positive(casing, "internal_width_m", "/casing");
+    cat.m_casing.internalOuterRadius_m =
         rd.positive(casing, "internal_outer_radius_m", "/casing");
-    cat.m_casing.inner_peripheral_gap_m = rd.positive(casing, "inner_peripheral_gap_m", "/casing");
+    cat.m_casing.innerPeripheralGap_m = rd.positive(casing, "inner_peripheral_gap_m", "/casing");
     bool densityAssumed = true;
     cat.m_defaultDensity = rd.positive(root, "fluid_density_kg_m3", "", &densityAssumed);
     cat.m_ringDensity = rd.positive(root, "ring_material_density_kg_m3", "");
@@ -175,9 +175,9 @@ DamperCatalogue DamperCatalogue::fromJson(const QByteArray &json, const std::str
             rd.fail(ptr + "/series", "expected \"L\", \"P\" or \"S\", found \"" + series + "\"");
         r.inertia_kg_m2 = rd.positive(o, "inertia_kg_m2", ptr);
         r.dimensions.width_m = rd.positive(o, "width_m", ptr);
-        r.dimensions.outer_radius_m = rd.positive(o, "outer_radius_m", ptr);
-        r.dimensions.inner_radius_m = rd.positive(o, "inner_radius_m", ptr);
-        if (!(r.dimensions.inner_radius_m < r.dimensions.outer_radius_m))
+        r.dimensions.outerRadius_m = rd.positive(o, "outer_radius_m", ptr);
+        r.dimensions.innerRadius_m = rd.positive(o, "inner_radius_m", ptr);
+        if (!(r.dimensions.innerRadius_m < r.dimensions.outerRadius_m))
             rd.fail(ptr + "/inner_radius_m", "expected an inner radius below the outer radius");
         cat.m_rings.push_back(std::move(r));
     }
@@ -190,12 +190,12 @@ DamperCatalogue DamperCatalogue::fromJson(const QByteArray &json, const std::str
         f.id = rd.string(o, "id", ptr);
         if (cat.findFluid(f.id) != nullptr)
             rd.fail(ptr + "/id", "duplicate fluid id '" + f.id + "'");
-        f.kinematic_viscosity_m2_s = rd.positive(o, "kinematic_viscosity_m2_s", ptr);
+        f.kinematicViscosity_m2_s = rd.positive(o, "kinematic_viscosity_m2_s", ptr);
         if (o.contains(QLatin1String("density_kg_m3"))) {
-            f.density_kg_m3 = rd.positive(o, "density_kg_m3", ptr, &f.density_assumed);
+            f.density_kg_m3 = rd.positive(o, "density_kg_m3", ptr, &f.densityAssumed);
         } else {
             f.density_kg_m3 = cat.m_defaultDensity;
-            f.density_assumed = densityAssumed;
+            f.densityAssumed = densityAssumed;
         }
         f.standard = o.value(QLatin1String("standard")).toBool(false);
         cat.m_fluids.push_back(std::move(f));

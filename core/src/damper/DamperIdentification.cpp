@@ -63,17 +63,17 @@ void appendNote(std::string &note, const std::string &text)
 
 } // namespace
 
-PhasorEstimate PhasorEstimate::fromComponentStderr(std::complex<double> phasor_rad,
-                                                   double component_stderr_rad)
+PhasorEstimate PhasorEstimate::fromComponentStdErr(std::complex<double> phasor_rad,
+                                                   double componentStdErr_rad)
 {
     requireFinite(phasor_rad, "phasor_rad");
-    requireNonNegative(component_stderr_rad, "component_stderr_rad");
+    requireNonNegative(componentStdErr_rad, "component_stderr_rad");
     PhasorEstimate e;
     e.phasor_rad = phasor_rad;
-    e.magnitude_stderr_rad = component_stderr_rad;
+    e.magnitudeStdErr_rad = componentStdErr_rad;
     const double magnitude = std::abs(phasor_rad);
     // A zero phasor has an undefined phase; ratioEstimate refuses it, so any value does here.
-    e.phase_stderr_rad = magnitude > 0.0 ? component_stderr_rad / magnitude : 0.0;
+    e.phaseStdErr_rad = magnitude > 0.0 ? componentStdErr_rad / magnitude : 0.0;
     return e;
 }
 
@@ -81,10 +81,10 @@ RatioEstimate ratioEstimate(const PhasorEstimate &casing, const PhasorEstimate &
 {
     requireFinite(casing.phasor_rad, "casing.phasor_rad");
     requireFinite(ring.phasor_rad, "ring.phasor_rad");
-    requireNonNegative(casing.magnitude_stderr_rad, "casing.magnitude_stderr_rad");
-    requireNonNegative(casing.phase_stderr_rad, "casing.phase_stderr_rad");
-    requireNonNegative(ring.magnitude_stderr_rad, "ring.magnitude_stderr_rad");
-    requireNonNegative(ring.phase_stderr_rad, "ring.phase_stderr_rad");
+    requireNonNegative(casing.magnitudeStdErr_rad, "casing.magnitude_stderr_rad");
+    requireNonNegative(casing.phaseStdErr_rad, "casing.phase_stderr_rad");
+    requireNonNegative(ring.magnitudeStdErr_rad, "ring.magnitude_stderr_rad");
+    requireNonNegative(ring.phaseStdErr_rad, "ring.phase_stderr_rad");
     const double ap = std::abs(casing.phasor_rad);
     const double ad = std::abs(ring.phasor_rad);
     if (!(ap > 0.0))
@@ -95,13 +95,13 @@ RatioEstimate ratioEstimate(const PhasorEstimate &casing, const PhasorEstimate &
                                "ring-to-casing ratio (and its phase) is undefined");
     RatioEstimate r;
     const std::complex<double> ratio = ring.phasor_rad / casing.phasor_rad;
-    r.amplitude_ratio = ad / ap;
-    r.phase_lag_rad = lagOf(ratio);
+    r.amplitudeRatio = ad / ap;
+    r.phaseLag_rad = lagOf(ratio);
     // ln r = ln|Phi_d| - ln|Phi_p| + j(arg Phi_d - arg Phi_p): independent channels add variances.
-    r.amplitude_ratio_stderr = r.amplitude_ratio * std::hypot(ring.magnitude_stderr_rad / ad,
-                                                              casing.magnitude_stderr_rad / ap);
-    r.phase_lag_stderr_rad = std::hypot(ring.phase_stderr_rad, casing.phase_stderr_rad);
-    r.ratio_lag_covariance_rad = 0.0;
+    r.amplitudeRatioStdErr = r.amplitudeRatio * std::hypot(ring.magnitudeStdErr_rad / ad,
+                                                              casing.magnitudeStdErr_rad / ap);
+    r.phaseLagStdErr_rad = std::hypot(ring.phaseStdErr_rad, casing.phaseStdErr_rad);
+    r.ratioLagCovariance_rad = 0.0;
     return r;
 }
 
@@ -153,36 +153,36 @@ RatioEstimate ratioEstimateFromBlocks(std::span<const std::complex<double>> casi
     const double covMT = g11 * g21 * s.a + (g11 * g22 + g12 * g21) * s.b + g12 * g22 * s.d;
 
     RatioEstimate r;
-    r.amplitude_ratio = m;
-    r.phase_lag_rad = lagOf(mean);
-    r.amplitude_ratio_stderr = std::sqrt(std::max(varM, 0.0));
-    r.phase_lag_stderr_rad = std::sqrt(std::max(varT, 0.0));
-    r.ratio_lag_covariance_rad = covMT;
+    r.amplitudeRatio = m;
+    r.phaseLag_rad = lagOf(mean);
+    r.amplitudeRatioStdErr = std::sqrt(std::max(varM, 0.0));
+    r.phaseLagStdErr_rad = std::sqrt(std::max(varT, 0.0));
+    r.ratioLagCovariance_rad = covMT;
     return r;
 }
 
 DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad_s,
-                                    double ring_inertia_kg_m2, const IdentificationOptions &options)
+                                    double ringInertia_kg_m2, const IdentificationOptions &options)
 {
     requirePositive(omega_rad_s, "omega_rad_s");
-    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
-    requirePositive(ratio.amplitude_ratio, "amplitude_ratio");
-    requireFinite(ratio.phase_lag_rad, "phase_lag_rad");
-    requireNonNegative(ratio.amplitude_ratio_stderr, "amplitude_ratio_stderr");
-    requireNonNegative(ratio.phase_lag_stderr_rad, "phase_lag_stderr_rad");
-    requireFinite(ratio.ratio_lag_covariance_rad, "ratio_lag_covariance_rad");
-    requireNonNegative(options.ring_inertia_rel_stderr, "ring_inertia_rel_stderr");
-    requirePositive(options.max_relative_uncertainty, "max_relative_uncertainty");
-    requireNonNegative(options.min_relative_motion, "min_relative_motion");
-    requireNonNegative(options.significance_sigmas, "significance_sigmas");
-    requirePositive(options.min_snr, "min_snr");
+    requirePositive(ringInertia_kg_m2, "ring_inertia_kg_m2");
+    requirePositive(ratio.amplitudeRatio, "amplitude_ratio");
+    requireFinite(ratio.phaseLag_rad, "phase_lag_rad");
+    requireNonNegative(ratio.amplitudeRatioStdErr, "amplitude_ratio_stderr");
+    requireNonNegative(ratio.phaseLagStdErr_rad, "phase_lag_stderr_rad");
+    requireFinite(ratio.ratioLagCovariance_rad, "ratio_lag_covariance_rad");
+    requireNonNegative(options.ringInertiaRelStdErr, "ring_inertia_rel_stderr");
+    requirePositive(options.maxRelativeUncertainty, "max_relative_uncertainty");
+    requireNonNegative(options.minRelativeMotion, "min_relative_motion");
+    requireNonNegative(options.significanceSigmas, "significance_sigmas");
+    requirePositive(options.minSnr, "min_snr");
 
-    const double m = ratio.amplitude_ratio;
-    const double theta = ratio.phase_lag_rad;
+    const double m = ratio.amplitudeRatio;
+    const double theta = ratio.phaseLag_rad;
     const double cs = std::cos(theta);
     const double sn = std::sin(theta);
-    const double aK = ring_inertia_kg_m2 * omega_rad_s * omega_rad_s; // I omega^2
-    const double aC = ring_inertia_kg_m2 * omega_rad_s;               // I omega
+    const double aK = ringInertia_kg_m2 * omega_rad_s * omega_rad_s; // I omega^2
+    const double aC = ringInertia_kg_m2 * omega_rad_s;               // I omega
 
     // D = |r - 1|^2 from the components of r - 1: near lock (M -> 1, theta -> 0) this keeps a
     // relative rounding error of order eps / sqrt(D) instead of eps / D for 1 - 2 M cos + M^2.
@@ -201,10 +201,10 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
 
     DamperIdentification out;
     out.omega_rad_s = omega_rad_s;
-    out.ring_inertia_kg_m2 = ring_inertia_kg_m2;
+    out.ringInertia_kg_m2 = ringInertia_kg_m2;
     out.ratio = ratio;
     out.denominator = d;
-    out.relative_motion = std::sqrt(d);
+    out.relativeMotion = std::sqrt(d);
     out.stiffness_Nm_per_rad = aK * nk / d;
     out.damping_Nms_per_rad = aC * nc / d;
     out.dk_dM = aK * ((2.0 * m - cs) * d - nk * dD_dM) / (d * d);
@@ -212,10 +212,10 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
     out.dc_dM = aC * (sn * d - nc * dD_dM) / (d * d);
     out.dc_dtheta = aC * (m * cs * d - nc * dD_dT) / (d * d);
 
-    const double sM = ratio.amplitude_ratio_stderr;
-    const double sT = ratio.phase_lag_stderr_rad;
-    const double cMT = ratio.ratio_lag_covariance_rad;
-    const double u = options.ring_inertia_rel_stderr;
+    const double sM = ratio.amplitudeRatioStdErr;
+    const double sT = ratio.phaseLagStdErr_rad;
+    const double cMT = ratio.ratioLagCovariance_rad;
+    const double u = options.ringInertiaRelStdErr;
     const double k = out.stiffness_Nm_per_rad;
     const double c = out.damping_Nms_per_rad;
     auto quad = [&](double gM, double gT, double hM, double hT) {
@@ -223,43 +223,43 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
     };
     const double varK = quad(out.dk_dM, out.dk_dtheta, out.dk_dM, out.dk_dtheta) + k * k * u * u;
     const double varC = quad(out.dc_dM, out.dc_dtheta, out.dc_dM, out.dc_dtheta) + c * c * u * u;
-    out.stiffness_stderr_Nm_per_rad = std::sqrt(std::max(varK, 0.0));
-    out.damping_stderr_Nms_per_rad = std::sqrt(std::max(varC, 0.0));
-    out.stiffness_damping_covariance =
+    out.stiffnessStdErr_Nm_per_rad = std::sqrt(std::max(varK, 0.0));
+    out.dampingStdErr_Nms_per_rad = std::sqrt(std::max(varC, 0.0));
+    out.stiffnessDampingCovariance =
         quad(out.dk_dM, out.dk_dtheta, out.dc_dM, out.dc_dtheta) + k * c * u * u;
 
     for (double v : {out.stiffness_Nm_per_rad, out.damping_Nms_per_rad, out.dk_dM, out.dk_dtheta,
-                     out.dc_dM, out.dc_dtheta, out.stiffness_stderr_Nm_per_rad,
-                     out.damping_stderr_Nms_per_rad, out.stiffness_damping_covariance}) {
+                     out.dc_dM, out.dc_dtheta, out.stiffnessStdErr_Nm_per_rad,
+                     out.dampingStdErr_Nms_per_rad, out.stiffnessDampingCovariance}) {
         if (!std::isfinite(v))
             throw ComputationError("damper identification: k, c or their sensitivities overflow "
                                    "(D = " +
                                    number(d) + "); the ring is effectively locked");
     }
 
-    out.uncertainty_supplied = sM > 0.0 || sT > 0.0;
-    std::string &note = out.conditioning_note;
-    const double thr = options.max_relative_uncertainty;
-    out.flags.stiffness_uncertainty_exceeded = out.stiffness_stderr_Nm_per_rad > thr * std::abs(k);
-    out.flags.damping_uncertainty_exceeded = out.damping_stderr_Nms_per_rad > thr * std::abs(c);
-    if (out.flags.stiffness_uncertainty_exceeded || out.flags.damping_uncertainty_exceeded) {
-        out.flags.uncertainty_exceeded = true;
-        const std::string which = out.flags.stiffness_uncertainty_exceeded
-                                      ? (out.flags.damping_uncertainty_exceeded ? "k and c" : "k")
+    out.uncertaintySupplied = sM > 0.0 || sT > 0.0;
+    std::string &note = out.conditioningNote;
+    const double thr = options.maxRelativeUncertainty;
+    out.flags.stiffnessUncertaintyExceeded = out.stiffnessStdErr_Nm_per_rad > thr * std::abs(k);
+    out.flags.dampingUncertaintyExceeded = out.dampingStdErr_Nms_per_rad > thr * std::abs(c);
+    if (out.flags.stiffnessUncertaintyExceeded || out.flags.dampingUncertaintyExceeded) {
+        out.flags.uncertaintyExceeded = true;
+        const std::string which = out.flags.stiffnessUncertaintyExceeded
+                                      ? (out.flags.dampingUncertaintyExceeded ? "k and c" : "k")
                                       : "c";
         appendNote(note,
                    "uncertainty of " + which + " too large: sigma_k/|k| = " +
-                       number(out.stiffness_stderr_Nm_per_rad / std::abs(k)) +
-                       ", sigma_c/|c| = " + number(out.damping_stderr_Nms_per_rad / std::abs(c)) +
+                       number(out.stiffnessStdErr_Nm_per_rad / std::abs(k)) +
+                       ", sigma_c/|c| = " + number(out.dampingStdErr_Nms_per_rad / std::abs(c)) +
                        " (threshold " + number(thr) + ")");
     }
-    if (out.relative_motion < options.min_relative_motion) {
-        out.flags.relative_motion_too_small = true;
+    if (out.relativeMotion < options.minRelativeMotion) {
+        out.flags.relativeMotionTooSmall = true;
         appendNote(note,
-                   "ring nearly locked: relative motion |r - 1| = " + number(out.relative_motion) +
-                       " below " + number(options.min_relative_motion));
+                   "ring nearly locked: relative motion |r - 1| = " + number(out.relativeMotion) +
+                       " below " + number(options.minRelativeMotion));
     }
-    if (out.uncertainty_supplied) {
+    if (out.uncertaintySupplied) {
         // Covariance of (Re r, Im r) from that of (M, theta): r = M (cos theta - j sin theta).
         const double j11 = cs, j12 = -m * sn;  // d Re r / d(M, theta)
         const double j21 = -sn, j22 = -m * cs; // d Im r / d(M, theta)
@@ -268,39 +268,39 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
         cr.b = j11 * j21 * sM * sM + (j11 * j22 + j12 * j21) * cMT + j12 * j22 * sT * sT;
         cr.d = j21 * j21 * sM * sM + 2.0 * j21 * j22 * cMT + j22 * j22 * sT * sT;
         const double distance = mahalanobis(ux, uy, cr);
-        if (distance < options.significance_sigmas) {
-            out.flags.relative_motion_not_significant = true;
+        if (distance < options.significanceSigmas) {
+            out.flags.relativeMotionNotSignificant = true;
             appendNote(note, "relative motion of ring and casing only " + number(distance) +
                                  " standard deviations from zero");
         }
-        if (sM > m / options.min_snr || sT > 1.0 / options.min_snr) {
-            out.flags.ratio_not_significant = true;
+        if (sM > m / options.minSnr || sT > 1.0 / options.minSnr) {
+            out.flags.ratioNotSignificant = true;
             appendNote(note, "amplitude ratio or phase lag dominated by noise (sigma_M/M = " +
                                  number(sM / m) + ", sigma_theta = " + number(sT) + " rad)");
         }
     }
-    out.ill_conditioned = out.flags.uncertainty_exceeded || out.flags.relative_motion_too_small ||
-                          out.flags.relative_motion_not_significant ||
-                          out.flags.ratio_not_significant;
+    out.illConditioned = out.flags.uncertaintyExceeded || out.flags.relativeMotionTooSmall ||
+                          out.flags.relativeMotionNotSignificant ||
+                          out.flags.ratioNotSignificant;
     return out;
 }
 
 DamperIdentification identifyDamper(const PhasorEstimate &casing, const PhasorEstimate &ring,
-                                    double omega_rad_s, double ring_inertia_kg_m2,
+                                    double omega_rad_s, double ringInertia_kg_m2,
                                     const IdentificationOptions &options)
 {
-    return identifyDamper(ratioEstimate(casing, ring), omega_rad_s, ring_inertia_kg_m2, options);
+    return identifyDamper(ratioEstimate(casing, ring), omega_rad_s, ringInertia_kg_m2, options);
 }
 
 std::complex<double> ringToCasingRatio(double stiffness_Nm_per_rad, double damping_Nms_per_rad,
-                                       double omega_rad_s, double ring_inertia_kg_m2)
+                                       double omega_rad_s, double ringInertia_kg_m2)
 {
     requireFinite(stiffness_Nm_per_rad, "stiffness_Nm_per_rad");
     requireFinite(damping_Nms_per_rad, "damping_Nms_per_rad");
     requirePositive(omega_rad_s, "omega_rad_s");
-    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
+    requirePositive(ringInertia_kg_m2, "ring_inertia_kg_m2");
     const std::complex<double> z(stiffness_Nm_per_rad, omega_rad_s * damping_Nms_per_rad);
-    const std::complex<double> den = z - ring_inertia_kg_m2 * omega_rad_s * omega_rad_s;
+    const std::complex<double> den = z - ringInertia_kg_m2 * omega_rad_s * omega_rad_s;
     if (den == 0.0)
         throw ComputationError("ring-to-casing ratio: undamped ring resonance (c = 0 and "
                                "k = I omega^2), the ratio is infinite");
@@ -308,17 +308,17 @@ std::complex<double> ringToCasingRatio(double stiffness_Nm_per_rad, double dampi
 }
 
 std::complex<double> complexStiffnessFromRatio(std::complex<double> ratio, double omega_rad_s,
-                                               double ring_inertia_kg_m2)
+                                               double ringInertia_kg_m2)
 {
     requireFinite(ratio, "ratio");
     requirePositive(omega_rad_s, "omega_rad_s");
-    requirePositive(ring_inertia_kg_m2, "ring_inertia_kg_m2");
+    requirePositive(ringInertia_kg_m2, "ring_inertia_kg_m2");
     if (ratio == 1.0)
         throw ComputationError(
             "complex stiffness: r = 1 (ring locked to the casing), k + j omega c "
             "is unbounded");
     const std::complex<double> z =
-        ring_inertia_kg_m2 * omega_rad_s * omega_rad_s * ratio / (ratio - 1.0);
+        ringInertia_kg_m2 * omega_rad_s * omega_rad_s * ratio / (ratio - 1.0);
     if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
         throw ComputationError("complex stiffness: overflow, the ring is effectively locked");
     return z;

@@ -117,15 +117,15 @@ Eigen::VectorXd gridGuess(const Problem &pb, double wMin, double wMax, double sp
 Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options)
 {
     Eigen::VectorXd p(2 * pb.modes);
-    if (!options.initial_guess.empty()) {
+    if (!options.initialGuess.empty()) {
         for (int i = 0; i < pb.modes; ++i) {
-            const auto &g = options.initial_guess[static_cast<std::size_t>(i)];
+            const auto &g = options.initialGuess[static_cast<std::size_t>(i)];
             const std::string base = "/initial_guess/" + std::to_string(i) + "/";
             damper_detail::requirePositive(g.viscosity_Pa_s, (base + "viscosity_Pa_s").c_str());
-            damper_detail::requirePositive(g.relaxation_time_s,
+            damper_detail::requirePositive(g.relaxationTime_s,
                                            (base + "relaxation_time_s").c_str());
             p[2 * i] = std::log(g.viscosity_Pa_s);
-            p[2 * i + 1] = std::log(g.relaxation_time_s);
+            p[2 * i + 1] = std::log(g.relaxationTime_s);
         }
         return p;
     }
@@ -140,7 +140,7 @@ Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options
             const MaxwellMode m = maxwellModeFromPoint(
                 {o.stiffness_Nm_per_rad, o.damping_Nms_per_rad}, o.omega_rad_s, pb.kg);
             logMu.push_back(std::log(m.viscosity_Pa_s));
-            logLambda.push_back(std::log(m.relaxation_time_s));
+            logLambda.push_back(std::log(m.relaxationTime_s));
         }
     }
     if (pb.modes == 1) {
@@ -176,7 +176,7 @@ LmState levenbergMarquardt(const Problem &pb, Eigen::VectorXd p0, const MaxwellF
     st.chi2 = st.res.squaredNorm();
     double damping = 1e-3;
     const int np = 2 * pb.modes;
-    for (int iter = 1; iter <= options.max_iterations; ++iter) {
+    for (int iter = 1; iter <= options.maxIterations; ++iter) {
         st.iterations = iter;
         const Eigen::MatrixXd a = st.jac.transpose() * st.jac;
         const Eigen::VectorXd g = st.jac.transpose() * st.res;
@@ -244,26 +244,26 @@ DamperObservation toObservation(const DamperIdentification &identified) noexcept
     o.omega_rad_s = identified.omega_rad_s;
     o.stiffness_Nm_per_rad = identified.stiffness_Nm_per_rad;
     o.damping_Nms_per_rad = identified.damping_Nms_per_rad;
-    o.stiffness_stderr_Nm_per_rad = identified.stiffness_stderr_Nm_per_rad;
-    o.damping_stderr_Nms_per_rad = identified.damping_stderr_Nms_per_rad;
+    o.stiffnessStdErr_Nm_per_rad = identified.stiffnessStdErr_Nm_per_rad;
+    o.dampingStdErr_Nms_per_rad = identified.dampingStdErr_Nms_per_rad;
     return o;
 }
 
 MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
-                            double damper_constant_m3, const MaxwellFitOptions &options)
+                            double damperConstant_m3, const MaxwellFitOptions &options)
 {
-    damper_detail::requirePositive(damper_constant_m3, "damper_constant_m3");
+    damper_detail::requirePositive(damperConstant_m3, "damper_constant_m3");
     if (options.modes < 1 || options.modes > kMaxModes)
         fail("modes", "expected 1 to " + std::to_string(kMaxModes) + " Maxwell modes, found " +
                           std::to_string(options.modes));
-    if (options.max_iterations < 1)
+    if (options.maxIterations < 1)
         fail("max_iterations", "expected at least 1 iteration");
     damper_detail::requirePositive(options.tolerance, "tolerance");
-    if (!options.initial_guess.empty() &&
-        options.initial_guess.size() != static_cast<std::size_t>(options.modes))
+    if (!options.initialGuess.empty() &&
+        options.initialGuess.size() != static_cast<std::size_t>(options.modes))
         fail("initial_guess", "expected " + std::to_string(options.modes) +
                                   " modes in the initial guess, found " +
-                                  std::to_string(options.initial_guess.size()));
+                                  std::to_string(options.initialGuess.size()));
     if (observations.empty())
         throw ComputationError("Maxwell fit: no observations");
 
@@ -275,13 +275,13 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         damper_detail::requireFinite(o.stiffness_Nm_per_rad,
                                      (base + "stiffness_Nm_per_rad").c_str());
         damper_detail::requireFinite(o.damping_Nms_per_rad, (base + "damping_Nms_per_rad").c_str());
-        damper_detail::requireNonNegative(o.stiffness_stderr_Nm_per_rad,
+        damper_detail::requireNonNegative(o.stiffnessStdErr_Nm_per_rad,
                                           (base + "stiffness_stderr_Nm_per_rad").c_str());
-        damper_detail::requireNonNegative(o.damping_stderr_Nms_per_rad,
+        damper_detail::requireNonNegative(o.dampingStdErr_Nms_per_rad,
                                           (base + "damping_stderr_Nms_per_rad").c_str());
-        const bool has = o.stiffness_stderr_Nm_per_rad > 0.0 && o.damping_stderr_Nms_per_rad > 0.0;
+        const bool has = o.stiffnessStdErr_Nm_per_rad > 0.0 && o.dampingStdErr_Nms_per_rad > 0.0;
         if (!has && options.weighting == FitWeighting::FromStandardErrors)
-            fail(base + (o.stiffness_stderr_Nm_per_rad > 0.0 ? "damping_stderr_Nms_per_rad"
+            fail(base + (o.stiffnessStdErr_Nm_per_rad > 0.0 ? "damping_stderr_Nms_per_rad"
                                                              : "stiffness_stderr_Nm_per_rad"),
                  "weighting from standard errors needs stderrs > 0 for k and c");
         allSigmas = allSigmas && has;
@@ -301,21 +301,21 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                                std::to_string(distinct));
 
     MaxwellFitResult result;
-    result.weighting_used =
+    result.weightingUsed =
         options.weighting == FitWeighting::Automatic
             ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Relative)
             : options.weighting;
     const auto nObs = static_cast<int>(observations.size());
-    result.degrees_of_freedom = 2 * nObs - 2 * options.modes;
-    const bool scaleByChi2 = result.weighting_used != FitWeighting::FromStandardErrors;
-    if (scaleByChi2 && result.degrees_of_freedom < 1)
+    result.degreesOfFreedom = 2 * nObs - 2 * options.modes;
+    const bool scaleByChi2 = result.weightingUsed != FitWeighting::FromStandardErrors;
+    if (scaleByChi2 && result.degreesOfFreedom < 1)
         throw ComputationError("Maxwell fit under-determined: without standard errors the scatter "
                                "is estimated from the residuals, which needs more than " +
                                std::to_string(options.modes) + " distinct frequencies");
 
     Problem pb;
     pb.obs = observations;
-    pb.kg = damper_constant_m3;
+    pb.kg = damperConstant_m3;
     pb.modes = options.modes;
     if (scaleByChi2) {
         double sk = 0.0, sc = 0.0;
@@ -327,7 +327,7 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         sc = std::sqrt(sc / nObs);
         if (!(sk > 0.0) || !(sc > 0.0))
             throw ComputationError("Maxwell fit: all observed k or all observed c are zero");
-        if (result.weighting_used == FitWeighting::Uniform) {
+        if (result.weightingUsed == FitWeighting::Uniform) {
             pb.sigmaK.assign(observations.size(), sk);
             pb.sigmaC.assign(observations.size(), sc);
         } else {
@@ -338,13 +338,13 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         }
     } else {
         for (const auto &o : observations) {
-            pb.sigmaK.push_back(o.stiffness_stderr_Nm_per_rad);
-            pb.sigmaC.push_back(o.damping_stderr_Nms_per_rad);
+            pb.sigmaK.push_back(o.stiffnessStdErr_Nm_per_rad);
+            pb.sigmaC.push_back(o.dampingStdErr_Nms_per_rad);
         }
     }
 
     LmState best = levenbergMarquardt(pb, initialGuess(pb, options), options);
-    if (pb.modes > 1 && options.initial_guess.empty()) {
+    if (pb.modes > 1 && options.initialGuess.empty()) {
         // Several modes have local minima: restart from narrower and wider grids.
         double wMin = observations.front().omega_rad_s, wMax = wMin;
         for (const auto &o : observations) {
@@ -378,38 +378,38 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     Eigen::MatrixXd cov = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
                           eig.eigenvectors().transpose();
 
-    result.chi_square = chi2;
-    result.reduced_chi_square =
-        result.degrees_of_freedom > 0 ? chi2 / result.degrees_of_freedom : 0.0;
+    result.chiSquare = chi2;
+    result.reducedChiSquare =
+        result.degreesOfFreedom > 0 ? chi2 / result.degreesOfFreedom : 0.0;
     if (scaleByChi2)
-        cov *= result.reduced_chi_square;
+        cov *= result.reducedChiSquare;
 
     std::vector<MaxwellMode> modes;
     for (int i = 0; i < options.modes; ++i) {
         MaxwellMode m{std::exp(p[2 * i]), std::exp(p[2 * i + 1])};
         modes.push_back(m);
-        result.viscosity_stderr_Pa_s.push_back(m.viscosity_Pa_s *
+        result.viscosityStdErr_Pa_s.push_back(m.viscosity_Pa_s *
                                                std::sqrt(std::max(cov(2 * i, 2 * i), 0.0)));
-        result.relaxation_time_stderr_s.push_back(
-            m.relaxation_time_s * std::sqrt(std::max(cov(2 * i + 1, 2 * i + 1), 0.0)));
+        result.relaxationTimeStdErr_s.push_back(
+            m.relaxationTime_s * std::sqrt(std::max(cov(2 * i + 1, 2 * i + 1), 0.0)));
     }
     // Longest relaxation time first, for a stable presentation.
     std::vector<std::size_t> order(modes.size());
     for (std::size_t i = 0; i < order.size(); ++i)
         order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
-        return modes[l].relaxation_time_s > modes[r].relaxation_time_s;
+        return modes[l].relaxationTime_s > modes[r].relaxationTime_s;
     });
     std::vector<MaxwellMode> sorted;
     std::vector<double> sMu, sLambda;
     for (std::size_t i : order) {
         sorted.push_back(modes[i]);
-        sMu.push_back(result.viscosity_stderr_Pa_s[i]);
-        sLambda.push_back(result.relaxation_time_stderr_s[i]);
+        sMu.push_back(result.viscosityStdErr_Pa_s[i]);
+        sLambda.push_back(result.relaxationTimeStdErr_s[i]);
     }
     result.fluid = MaxwellFluid(std::move(sorted));
-    result.viscosity_stderr_Pa_s = std::move(sMu);
-    result.relaxation_time_stderr_s = std::move(sLambda);
+    result.viscosityStdErr_Pa_s = std::move(sMu);
+    result.relaxationTimeStdErr_s = std::move(sLambda);
 
     double sumRel = 0.0;
     int terms = 0;
@@ -427,7 +427,7 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
             ++terms;
         }
     }
-    result.rms_relative_residual = terms > 0 ? std::sqrt(sumRel / terms) : 0.0;
+    result.rmsRelativeResidual = terms > 0 ? std::sqrt(sumRel / terms) : 0.0;
     return result;
 }
 

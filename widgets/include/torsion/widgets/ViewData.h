@@ -109,9 +109,9 @@ struct DynamicPoint
     double frequency_Hz = 0.0;
     double speed_rpm = 0.0;
     double k_Nm_per_rad = 0.0;
-    double kSigma_Nm_per_rad = 0.0; ///< one standard uncertainty of k
+    double kStdErr_Nm_per_rad = 0.0; ///< one standard uncertainty of k
     double c_Nms_per_rad = 0.0;
-    double cSigma_Nms_per_rad = 0.0;
+    double cStdErr_Nms_per_rad = 0.0;
     bool illConditioned = false;
     QString reason; ///< why the point is ill-conditioned (shown in the tooltip)
 };

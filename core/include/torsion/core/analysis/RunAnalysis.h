@@ -47,7 +47,7 @@ struct RunAnalysisSettings
     /// Run-up tracks: window per block.
     AnalysisWindow window = AnalysisWindow::Hann;
     /// Ring inertia given on the command line / in the GUI; used only when the run's metadata
-    /// has no `ring_inertia_kg_m2` (see resolveRingInertia()).
+    /// has no `ringInertia_kg_m2` (see resolveRingInertia()).
     std::optional<double> ringInertiaOverride_kg_m2;
     /// Channel names of the damper casing and the inertia ring.
     std::string casingChannel = "casing";
@@ -95,11 +95,11 @@ public:
 struct OrderHarmonic
 {
     double order = 0.0;
-    double frequency_hz = 0.0;          ///< order * mean speed
+    double frequency_Hz = 0.0;          ///< order * mean speed
     double amplitude_rad = 0.0;         ///< |Phi_n| [rad]
     double phase_rad = 0.0;             ///< psi_n, in (-pi, pi]
-    double amplitudeStdError_rad = 0.0; ///< standard error of amplitude_rad
-    double phaseStdError_rad = 0.0;     ///< standard error of phase_rad
+    double amplitudeStdErr_rad = 0.0; ///< standard error of amplitude_rad
+    double phaseStdErr_rad = 0.0;     ///< standard error of phase_rad
 };
 
 struct ChannelHarmonics
@@ -123,15 +123,15 @@ struct OrderIdentification
 {
     double order = 0.0;
     double speed_rpm = 0.0;
-    double frequency_hz = 0.0;
+    double frequency_Hz = 0.0;
     double casingAmplitude_rad = 0.0;             ///< |Phi_p|
     double ringAmplitude_rad = 0.0;               ///< |Phi_d|
     double amplitudeRatio = 0.0;                  ///< M = |Phi_d| / |Phi_p|
     double phaseLag_rad = 0.0;                    ///< theta, Phi_d / Phi_p = M exp(-j theta)
     double stiffness_Nm_per_rad = 0.0;            ///< k
     double damping_Nms_per_rad = 0.0;             ///< c
-    double stiffnessUncertainty_Nm_per_rad = 0.0; ///< 1-sigma, first-order; NaN = unknown
-    double dampingUncertainty_Nms_per_rad = 0.0;  ///< 1-sigma, first-order; NaN = unknown
+    double stiffnessStdErr_Nm_per_rad = 0.0; ///< 1-sigma, first-order; NaN = unknown
+    double dampingStdErr_Nms_per_rad = 0.0;  ///< 1-sigma, first-order; NaN = unknown
     /// True when D = 1 - 2 M cos(theta) + M^2 is so small that the relative uncertainty of k or
     /// c exceeds the damper area's documented threshold: do not report k, c as confident values.
     /// Also true when k, c could not be formed at all (ring exactly locked: then k, c are NaN).
@@ -156,7 +156,7 @@ struct OrderTrack
     std::vector<double> speed_rpm; ///< mean speed of each block
     std::vector<double> amplitude_rad;
     std::vector<double> phase_rad; ///< same convention as OrderHarmonic
-    std::vector<double> amplitudeStdError_rad;
+    std::vector<double> amplitudeStdErr_rad;
 };
 
 struct ChannelTracks
@@ -212,7 +212,7 @@ struct RunTrackIdentification
                                                     const AnalysisControl &control = {});
 
 /// Ring inertia for identification, in this order of precedence: the run's
-/// `ring_inertia_kg_m2` metadata, then `override_kg_m2`, then the built-in catalogue entry of
+/// `ringInertia_kg_m2` metadata, then `override_kg_m2`, then the built-in catalogue entry of
 /// the run's `ring` id. Throws InputError naming the run's file when none applies or the ring id
 /// is not in the catalogue (the message lists the known ids). Thread-safe.
 [[nodiscard]] ResolvedRingInertia resolveRingInertia(const Run &run,

@@ -22,15 +22,15 @@ struct CampaignOrderPoint
     static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     double order = 0.0;
     double speed_rpm = 0.0;
-    double frequency_hz = 0.0;
+    double frequency_Hz = 0.0;
     double casingAmplitude_rad = 0.0;
     double ringAmplitude_rad = 0.0;
     double amplitudeRatio = 0.0; ///< M = |Phi_d| / |Phi_p|
     double phaseLag_rad = 0.0;   ///< theta, ring behind casing positive
     double stiffness_Nm_per_rad = 0.0;
     double damping_Nms_per_rad = 0.0;
-    double stiffnessUncertainty_Nm_per_rad = 0.0; ///< 1 sigma
-    double dampingUncertainty_Nms_per_rad = 0.0;  ///< 1 sigma
+    double stiffnessStdErr_Nm_per_rad = 0.0; ///< 1 sigma
+    double dampingStdErr_Nms_per_rad = 0.0;  ///< 1 sigma
     bool illConditioned = false;
     /// An integer order measured with striped tapes: it carries the tapes' uncorrectable
     /// low-order stripe-width error (revolution-synchronous, see signal/PulseDecoder.h), which
@@ -60,9 +60,9 @@ struct CampaignRunResult
     /// nearNaturalBand_Hz), with its 1-sigma uncertainty; tape-limited points are used only
     /// when no other point qualifies.
     double stiffness_Nm_per_rad = 0.0;
-    double stiffnessUncertainty_Nm_per_rad = 0.0;
+    double stiffnessStdErr_Nm_per_rad = 0.0;
     double damping_Nms_per_rad = 0.0;
-    double dampingUncertainty_Nms_per_rad = 0.0;
+    double dampingStdErr_Nms_per_rad = 0.0;
     int wellConditionedPoints = 0;
 
     /// Fit quality: RMS over points of (measured - computed casing amplitude) [rad], and the same

@@ -10,8 +10,8 @@ namespace torsion::core {
 struct CampbellCrossing
 {
     double order = 0.0;
-    int mode = 0;              ///< index into CampbellData::naturalFrequencies_hz
-    double frequency_hz = 0.0; ///< natural frequency of that mode
+    int mode = 0;              ///< index into CampbellData::naturalFrequencies_Hz
+    double frequency_Hz = 0.0; ///< natural frequency of that mode
     double speed_rpm = 0.0;    ///< 60 f / n
 };
 
@@ -27,10 +27,10 @@ struct CampbellData
     /// Elastic natural frequencies [Hz] with the ring on k(omega), k iterated to each mode's own
     /// frequency (naturalFrequenciesIterated); the rigid-body 0 Hz mode is left out. They do not
     /// depend on speed in this linear model, so they are horizontal lines of the diagram.
-    std::vector<double> naturalFrequencies_hz;
+    std::vector<double> naturalFrequencies_Hz;
     /// Ring removed and ring locked, for the limiting lines.
-    std::vector<double> naturalFrequenciesRingRemoved_hz;
-    std::vector<double> naturalFrequenciesRingLocked_hz;
+    std::vector<double> naturalFrequenciesRingRemoved_Hz;
+    std::vector<double> naturalFrequenciesRingLocked_Hz;
     std::vector<double> orders;
     std::vector<double> speeds_rpm;          ///< the speed axis (order line n: f = n N / 60)
     std::vector<CampbellCrossing> crossings; ///< every order x mode crossing inside the speeds

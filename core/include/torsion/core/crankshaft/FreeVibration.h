@@ -21,7 +21,7 @@ struct ModalResult
 {
     /// Natural frequencies [Hz], ascending; the free-free rigid-body mode (0 Hz) is included
     /// (reported as exactly 0 when the numerical value is below 1e-6 of the highest).
-    std::vector<double> naturalFrequencies_hz;
+    std::vector<double> naturalFrequencies_Hz;
     /// Mode shapes, one column per frequency, rows = degrees of freedom (stations in order,
     /// ring last for RingCoupling::Spring). Normalised to max |x_i| = 1 with the entry of
     /// largest magnitude positive (on ties within 1e-9 relative, the first such entry).
@@ -52,14 +52,14 @@ void assembleUndamped(const CrankshaftModel &model, RingCoupling coupling,
 /// One oscillatory mode of the damped chain, from an eigenvalue lambda = -zeta w_n + j w_d.
 struct DampedMode
 {
-    double frequency_hz = 0.0;         ///< damped natural frequency w_d / 2 pi
-    double undampedFrequency_hz = 0.0; ///< |lambda| / 2 pi
+    double frequency_Hz = 0.0;         ///< damped natural frequency w_d / 2 pi
+    double undampedFrequency_Hz = 0.0; ///< |lambda| / 2 pi
     double dampingRatio = 0.0;         ///< zeta = -Re(lambda) / |lambda|
 };
 
 struct DampedModalResult
 {
-    std::vector<DampedMode> modes; ///< oscillatory modes, ascending frequency_hz
+    std::vector<DampedMode> modes; ///< oscillatory modes, ascending frequency_Hz
     /// Decay rates -lambda [1/s] of the real (over-damped) eigenvalues, e.g. an inertia ring
     /// on a very stiff fluid film; the rigid-body zero eigenvalues are left out.
     std::vector<double> overdampedRates_per_s;

@@ -33,13 +33,13 @@ struct RingSpec
 struct FluidSpec
 {
     std::string id; ///< e.g. "No.02"
-    double kinematic_viscosity_m2_s = 0.0;
+    double kinematicViscosity_m2_s = 0.0;
     double density_kg_m3 = 0.0;
-    bool density_assumed = true; ///< true: not from the paper (default 970 kg/m^3)
+    bool densityAssumed = true; ///< true: not from the paper (default 970 kg/m^3)
     bool standard = false;       ///< the paper's standard fluid
     [[nodiscard]] double dynamicViscosity_Pa_s() const
     {
-        return density_kg_m3 * kinematic_viscosity_m2_s;
+        return density_kg_m3 * kinematicViscosity_m2_s;
     }
 };
 

@@ -8,8 +8,8 @@ namespace torsion::core {
 struct RingDimensions
 {
     double width_m = 0.0;        ///< b, axial thickness [m]
-    double outer_radius_m = 0.0; ///< R_o [m]
-    double inner_radius_m = 0.0; ///< R_i [m]
+    double outerRadius_m = 0.0; ///< R_o [m]
+    double innerRadius_m = 0.0; ///< R_i [m]
 };
 
 /// Internal casing dimensions. The paper does not give them: the defaults are the project's
@@ -17,17 +17,17 @@ struct RingDimensions
 /// gaps stepping 0.3, 0.5, 1.0, 1.5, 2.0, 2.5 mm.
 struct CasingDimensions
 {
-    double internal_width_m = 0.020;        ///< axial clearance width [m] (assumed 20.0 mm)
-    double internal_outer_radius_m = 0.121; ///< radius of the outer cylindrical wall [m] (121.0 mm)
-    double inner_peripheral_gap_m = 0.0005; ///< h_i [m] (assumed 0.5 mm, unknown in the paper)
+    double internalWidth_m = 0.020;        ///< axial clearance width [m] (assumed 20.0 mm)
+    double internalOuterRadius_m = 0.121; ///< radius of the outer cylindrical wall [m] (121.0 mm)
+    double innerPeripheralGap_m = 0.0005; ///< h_i [m] (assumed 0.5 mm, unknown in the paper)
 };
 
 /// Oil-film gaps between ring and casing.
 struct DamperGaps
 {
-    double lateral_gap_m = 0.0;          ///< h_s, axial gap on EACH side [m]
-    double outer_peripheral_gap_m = 0.0; ///< h_o, at the outer radius [m]
-    double inner_peripheral_gap_m = 0.0; ///< h_i, at the inner radius [m]
+    double lateralGap_m = 0.0;          ///< h_s, axial gap on EACH side [m]
+    double outerPeripheralGap_m = 0.0; ///< h_o, at the outer radius [m]
+    double innerPeripheralGap_m = 0.0; ///< h_i, at the inner radius [m]
 };
 
 /// Polar moment of inertia of a plain annular ring, I = rho pi b (R_o^4 - R_i^4) / 2 [kg m^2].
@@ -35,7 +35,7 @@ struct DamperGaps
 [[nodiscard]] double ringInertia(const RingDimensions &ring, double density_kg_m3);
 
 /// Gaps of a ring in a casing: h_s = (casing width - b) / 2, h_o = casing outer radius - R_o,
-/// h_i = casing.inner_peripheral_gap_m. Throws InputError when the ring does not fit (a gap <= 0).
+/// h_i = casing.innerPeripheralGap_m. Throws InputError when the ring does not fit (a gap <= 0).
 [[nodiscard]] DamperGaps gapsInCasing(const RingDimensions &ring, const CasingDimensions &casing);
 
 /// Geometric damper constant (Eq. 3), from the Couette shear stress mu omega r / h on the two
@@ -48,7 +48,7 @@ struct DamperGaps
 
 /// Newtonian damping coefficient c = K_g rho nu [N m s/rad] (DOMAIN.md section 3).
 /// Throws InputError for non-positive or non-finite arguments.
-[[nodiscard]] double newtonianDamping(double damper_constant_m3, double density_kg_m3,
-                                      double kinematic_viscosity_m2_s);
+[[nodiscard]] double newtonianDamping(double damperConstant_m3, double density_kg_m3,
+                                      double kinematicViscosity_m2_s);
 
 } // namespace torsion::core

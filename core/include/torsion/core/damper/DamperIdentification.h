@@ -19,7 +19,7 @@
 //        c = I omega M sin(theta) / D                  (Eq. 6)
 //  * Near lock (M -> 1, theta -> 0) D -> 0 and k, c are amplified differences of nearly equal
 //    measured quantities: the relative error of Z is about |delta r| / |r - 1|. The result then
-//    carries ill_conditioned = true (see IdentificationOptions for the documented criteria).
+//    carries illConditioned = true (see IdentificationOptions for the documented criteria).
 //
 // All functions are pure and thread-safe (no shared state).
 
@@ -34,25 +34,25 @@ namespace torsion::core {
 struct PhasorEstimate
 {
     std::complex<double> phasor_rad;   ///< Phi [rad], phi(t) = Re(Phi e^{j omega t})
-    double magnitude_stderr_rad = 0.0; ///< standard error of |Phi| [rad]; 0 = unknown
-    double phase_stderr_rad = 0.0;     ///< standard error of arg Phi [rad]; 0 = unknown
+    double magnitudeStdErr_rad = 0.0; ///< standard error of |Phi| [rad]; 0 = unknown
+    double phaseStdErr_rad = 0.0;     ///< standard error of arg Phi [rad]; 0 = unknown
 
     /// A circular complex-Gaussian estimate: real and imaginary part each with standard error
-    /// `component_stderr_rad`, independent (what a DFT bin with white noise gives). Then
-    /// magnitude_stderr = sigma and phase_stderr = sigma / |Phi| (to first order).
+    /// `componentStdErr_rad`, independent (what a DFT bin with white noise gives). Then
+    /// magnitudeStdErr = sigma and phaseStdErr = sigma / |Phi| (to first order).
     /// Throws InputError if sigma is negative or not finite.
-    [[nodiscard]] static PhasorEstimate fromComponentStderr(std::complex<double> phasor_rad,
-                                                            double component_stderr_rad);
+    [[nodiscard]] static PhasorEstimate fromComponentStdErr(std::complex<double> phasor_rad,
+                                                            double componentStdErr_rad);
 };
 
 /// The ring-to-casing ratio r = M e^{-j theta} with its (co)variance.
 struct RatioEstimate
 {
-    double amplitude_ratio = 0.0;          ///< M = |Phi_d| / |Phi_p| [-]
-    double phase_lag_rad = 0.0;            ///< theta, ring lag behind casing, in (-pi, pi]
-    double amplitude_ratio_stderr = 0.0;   ///< standard error of M; 0 = unknown
-    double phase_lag_stderr_rad = 0.0;     ///< standard error of theta [rad]; 0 = unknown
-    double ratio_lag_covariance_rad = 0.0; ///< cov(M, theta) [rad]
+    double amplitudeRatio = 0.0;          ///< M = |Phi_d| / |Phi_p| [-]
+    double phaseLag_rad = 0.0;            ///< theta, ring lag behind casing, in (-pi, pi]
+    double amplitudeRatioStdErr = 0.0;   ///< standard error of M; 0 = unknown
+    double phaseLagStdErr_rad = 0.0;     ///< standard error of theta [rad]; 0 = unknown
+    double ratioLagCovariance_rad = 0.0; ///< cov(M, theta) [rad]
 };
 
 /// Thresholds of the conditioning verdict. Defaults are documented engineering choices.
@@ -61,49 +61,49 @@ struct IdentificationOptions
     /// Relative standard uncertainty of the ring inertia (0.01 = 1 %, appropriate when I comes
     /// from dimensions and an assumed density, DOMAIN.md section 6). 0 = inertia taken as exact.
     /// k and c are both proportional to I, so this adds k*u and c*u (fully correlated).
-    double ring_inertia_rel_stderr = 0.0;
+    double ringInertiaRelStdErr = 0.0;
     /// A point is ill-conditioned when sigma_k/|k| or sigma_c/|c| exceeds this (default 25 %).
     /// Beyond it the first-order propagation itself is no longer a reliable error bar.
-    double max_relative_uncertainty = 0.25;
+    double maxRelativeUncertainty = 0.25;
     /// A point is ill-conditioned when the relative motion |r - 1| = |Phi_d - Phi_p| / |Phi_p|
     /// is below this floor, whatever the standard errors say (default 0.01). Rationale: the
     /// relative error of Z is about |delta r| / |r - 1|, and channel-to-channel calibration
     /// errors of the ratio (tape scale, sensor gain) of 0.1-1 % are not in the random standard
     /// errors; below 1 % relative motion those alone make k and c meaningless.
-    double min_relative_motion = 0.01;
+    double minRelativeMotion = 0.01;
     /// The relative motion r - 1 must differ from 0 by at least this many standard deviations
     /// (Mahalanobis distance in the complex plane, default 3); otherwise the ring is not shown
     /// to move relative to the casing at all and k, c are not identifiable.
-    double significance_sigmas = 3.0;
+    double significanceSigmas = 3.0;
     /// The ratio estimate is "not significant" when sigma_M / M or sigma_theta [rad] exceeds
-    /// 1 / min_snr (default min_snr = 3): a channel is buried in noise.
-    double min_snr = 3.0;
+    /// 1 / minSnr (default minSnr = 3): a channel is buried in noise.
+    double minSnr = 3.0;
 };
 
 /// Which of the criteria of IdentificationOptions fired.
 struct ConditioningFlags
 {
-    bool uncertainty_exceeded = false; ///< sigma_k/|k| or sigma_c/|c| too large
-    /// Which of the two exceeded max_relative_uncertainty. Near lock k typically goes first
+    bool uncertaintyExceeded = false; ///< sigma_k/|k| or sigma_c/|c| too large
+    /// Which of the two exceeded maxRelativeUncertainty. Near lock k typically goes first
     /// (it rests on the tiny excess of M over cos theta) while c may still be usable: a caller
-    /// may show c with its error bar and k as undetermined. The overall ill_conditioned flag
+    /// may show c with its error bar and k as undetermined. The overall illConditioned flag
     /// still applies to the point.
-    bool stiffness_uncertainty_exceeded = false;
-    bool damping_uncertainty_exceeded = false;
-    bool relative_motion_too_small = false;       ///< |r - 1| < min_relative_motion
-    bool relative_motion_not_significant = false; ///< |r - 1| within significance_sigmas
-    bool ratio_not_significant = false;           ///< M or theta dominated by noise
+    bool stiffnessUncertaintyExceeded = false;
+    bool dampingUncertaintyExceeded = false;
+    bool relativeMotionTooSmall = false;       ///< |r - 1| < minRelativeMotion
+    bool relativeMotionNotSignificant = false; ///< |r - 1| within significanceSigmas
+    bool ratioNotSignificant = false;           ///< M or theta dominated by noise
 };
 
 /// The identified damper point of one order.
 struct DamperIdentification
 {
     double omega_rad_s = 0.0;        ///< angular frequency of the order [rad/s]
-    double ring_inertia_kg_m2 = 0.0; ///< I used [kg m^2]
+    double ringInertia_kg_m2 = 0.0; ///< I used [kg m^2]
     RatioEstimate ratio;             ///< M, theta and their errors
 
     double denominator = 0.0;     ///< D = 1 - 2 M cos(theta) + M^2 = |r - 1|^2 [-]
-    double relative_motion = 0.0; ///< |r - 1| = sqrt(D) [-]
+    double relativeMotion = 0.0; ///< |r - 1| = sqrt(D) [-]
 
     double stiffness_Nm_per_rad = 0.0; ///< k (Eq. 5) [N m/rad]
     double damping_Nms_per_rad = 0.0;  ///< c (Eq. 6) [N m s/rad]
@@ -115,16 +115,16 @@ struct DamperIdentification
     double dc_dtheta = 0.0; ///< [N m s/rad per rad of theta]
 
     /// First-order propagated standard errors (from M, theta and the ring inertia).
-    double stiffness_stderr_Nm_per_rad = 0.0;
-    double damping_stderr_Nms_per_rad = 0.0;
-    double stiffness_damping_covariance = 0.0; ///< cov(k, c) [N^2 m^2 s/rad^2]
+    double stiffnessStdErr_Nm_per_rad = 0.0;
+    double dampingStdErr_Nms_per_rad = 0.0;
+    double stiffnessDampingCovariance = 0.0; ///< cov(k, c) [N^2 m^2 s/rad^2]
 
     /// False when no standard error was given (all zero): the error bars above are then 0 and
     /// only the relative-motion floor guards the point.
-    bool uncertainty_supplied = false;
-    bool ill_conditioned = false; ///< any of `flags` set: do NOT present k, c as confident
+    bool uncertaintySupplied = false;
+    bool illConditioned = false; ///< any of `flags` set: do NOT present k, c as confident
     ConditioningFlags flags;
-    std::string conditioning_note; ///< human-readable reasons ("" when well-conditioned)
+    std::string conditioningNote; ///< human-readable reasons ("" when well-conditioned)
 };
 
 /// M, theta and their first-order errors from two phasor estimates (casing Phi_p, ring Phi_d),
@@ -148,18 +148,18 @@ struct DamperIdentification
                                                     std::span<const std::complex<double>> ring);
 
 /// Identification of one order (Eqs. 5-6) with first-order propagation of `ratio`'s errors and of
-/// options.ring_inertia_rel_stderr, and the conditioning verdict.
+/// options.ringInertiaRelStdErr, and the conditioning verdict.
 /// Throws InputError (field named) for omega <= 0, inertia <= 0, non-finite values, negative
 /// standard errors or M <= 0; ComputationError when D underflows (ring exactly locked) so that k,
 /// c cannot be formed. Never returns NaN or Inf.
 [[nodiscard]] DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad_s,
-                                                  double ring_inertia_kg_m2,
+                                                  double ringInertia_kg_m2,
                                                   const IdentificationOptions &options = {});
 
 /// Convenience: ratioEstimate(casing, ring) followed by identifyDamper.
 [[nodiscard]] DamperIdentification identifyDamper(const PhasorEstimate &casing,
                                                   const PhasorEstimate &ring, double omega_rad_s,
-                                                  double ring_inertia_kg_m2,
+                                                  double ringInertia_kg_m2,
                                                   const IdentificationOptions &options = {});
 
 /// The inverse relation (synthesis): r = Phi_d / Phi_p = Z / (Z - I omega^2), Z = k + j omega c.
@@ -167,13 +167,13 @@ struct DamperIdentification
 /// non-finite input, ComputationError when Z - I omega^2 = 0 (undamped ring resonance, c = 0).
 [[nodiscard]] std::complex<double> ringToCasingRatio(double stiffness_Nm_per_rad,
                                                      double damping_Nms_per_rad, double omega_rad_s,
-                                                     double ring_inertia_kg_m2);
+                                                     double ringInertia_kg_m2);
 
 /// Second method: the complex stiffness Z = k + j omega c = I omega^2 r / (r - 1) directly from
 /// the complex ratio r = M e^{-j theta}. Must agree with Eqs. 5-6. Throws like ringToCasingRatio;
 /// ComputationError when r = 1.
 [[nodiscard]] std::complex<double> complexStiffnessFromRatio(std::complex<double> ratio,
                                                              double omega_rad_s,
-                                                             double ring_inertia_kg_m2);
+                                                             double ringInertia_kg_m2);
 
 } // namespace torsion::core

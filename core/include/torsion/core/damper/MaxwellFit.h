@@ -20,8 +20,8 @@ struct DamperObservation
     double omega_rad_s = 0.0;
     double stiffness_Nm_per_rad = 0.0;
     double damping_Nms_per_rad = 0.0;
-    double stiffness_stderr_Nm_per_rad = 0.0; ///< > 0 for FromStandardErrors weighting
-    double damping_stderr_Nms_per_rad = 0.0;  ///< > 0 for FromStandardErrors weighting
+    double stiffnessStdErr_Nm_per_rad = 0.0; ///< > 0 for FromStandardErrors weighting
+    double dampingStdErr_Nms_per_rad = 0.0;  ///< > 0 for FromStandardErrors weighting
 };
 
 enum class FitWeighting {
@@ -44,29 +44,29 @@ struct MaxwellFitOptions
 {
     int modes = 1; ///< number of Maxwell elements (1..6)
     FitWeighting weighting = FitWeighting::Automatic;
-    int max_iterations = 200;
+    int maxIterations = 200;
     double tolerance = 1e-12;               ///< relative change of chi-square / step to stop
-    std::vector<MaxwellMode> initial_guess; ///< optional start (size == modes), else automatic
+    std::vector<MaxwellMode> initialGuess; ///< optional start (size == modes), else automatic
 };
 
 struct MaxwellFitResult
 {
     MaxwellFluid fluid{std::vector<MaxwellMode>{{1.0, 0.0}}}; ///< fitted fluid
-    std::vector<double> viscosity_stderr_Pa_s;                ///< per mode, first order
-    std::vector<double> relaxation_time_stderr_s;             ///< per mode, first order
-    double chi_square = 0.0;                                  ///< sum of squared weighted residuals
-    int degrees_of_freedom = 0;                               ///< 2 * points - 2 * modes
-    double reduced_chi_square = 0.0;                          ///< chi_square / dof (0 when dof = 0)
-    double rms_relative_residual = 0.0; ///< RMS over k and c of (model - observed) / |observed|
+    std::vector<double> viscosityStdErr_Pa_s;                ///< per mode, first order
+    std::vector<double> relaxationTimeStdErr_s;             ///< per mode, first order
+    double chiSquare = 0.0;                                  ///< sum of squared weighted residuals
+    int degreesOfFreedom = 0;                               ///< 2 * points - 2 * modes
+    double reducedChiSquare = 0.0;                          ///< chiSquare / dof (0 when dof = 0)
+    double rmsRelativeResidual = 0.0; ///< RMS over k and c of (model - observed) / |observed|
     std::vector<DamperCoefficients> residuals; ///< model - observed per observation
     int iterations = 0;
     bool converged = false;
-    FitWeighting weighting_used = FitWeighting::FromStandardErrors;
+    FitWeighting weightingUsed = FitWeighting::FromStandardErrors;
 };
 
 /// The observation of one identified point: omega, k, c and their propagated standard errors.
 /// Ill-conditioned points keep their (large) error bars, so a FromStandardErrors fit weights them
-/// down by itself; callers who prefer to drop them test DamperIdentification::ill_conditioned.
+/// down by itself; callers who prefer to drop them test DamperIdentification::illConditioned.
 [[nodiscard]] DamperObservation toObservation(const DamperIdentification &identified) noexcept;
 
 /// Fits `options.modes` Maxwell elements to `observations` in a damper of constant K_g [m^3]
@@ -76,7 +76,7 @@ struct MaxwellFitResult
 /// fewer equations than parameters, Uniform/Relative weighting with zero degrees of freedom), when
 /// the normal matrix is singular, or when the fit does not produce finite parameters.
 [[nodiscard]] MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
-                                          double damper_constant_m3,
+                                          double damperConstant_m3,
                                           const MaxwellFitOptions &options = {});
 
 } // namespace torsion::core

@@ -22,7 +22,7 @@ namespace torsion::core {
 struct MaxwellMode
 {
     double viscosity_Pa_s = 0.0;    ///< mu_i, the mode's share of the zero-shear viscosity [Pa s]
-    double relaxation_time_s = 0.0; ///< lambda_i [s]; 0 = purely viscous (Newtonian) element
+    double relaxationTime_s = 0.0; ///< lambda_i [s]; 0 = purely viscous (Newtonian) element
 };
 
 /// k and c of the damper at one angular frequency.
@@ -41,7 +41,7 @@ public:
     explicit MaxwellFluid(std::vector<MaxwellMode> modes);
 
     /// A Newtonian fluid of dynamic viscosity mu = rho nu (one mode with lambda = 0).
-    [[nodiscard]] static MaxwellFluid newtonian(double dynamic_viscosity_Pa_s);
+    [[nodiscard]] static MaxwellFluid newtonian(double dynamicViscosity_Pa_s);
 
     [[nodiscard]] const std::vector<MaxwellMode> &modes() const noexcept { return m_modes; }
 
@@ -58,7 +58,7 @@ public:
     /// Time-temperature superposition with shift factor a_T (> 0): mu_i -> a_T mu_i and
     /// lambda_i -> a_T lambda_i (the vertical density/temperature factor rho T / rho_0 T_0 is
     /// neglected, a few % over 300-400 K). See arrheniusShiftFactor / wlfShiftFactor.
-    [[nodiscard]] MaxwellFluid shifted(double shift_factor) const;
+    [[nodiscard]] MaxwellFluid shifted(double shiftFactor) const;
 
 private:
     std::vector<MaxwellMode> m_modes;
@@ -67,27 +67,27 @@ private:
 /// c(omega) = K_g mu'(omega), k(omega) = K_g G'(omega) of a damper of constant K_g [m^3]
 /// (see damperConstant). Throws InputError for K_g <= 0 or omega < 0.
 [[nodiscard]] DamperCoefficients damperCoefficients(const MaxwellFluid &fluid,
-                                                    double damper_constant_m3, double omega_rad_s);
+                                                    double damperConstant_m3, double omega_rad_s);
 
 /// The single Maxwell mode that reproduces one identified point exactly:
 ///   lambda = k / (c omega^2),  mu_0 = c (1 + (omega lambda)^2) / K_g.
 /// Throws InputError unless k >= 0, c > 0, omega > 0, K_g > 0 (all finite).
 [[nodiscard]] MaxwellMode maxwellModeFromPoint(const DamperCoefficients &point, double omega_rad_s,
-                                               double damper_constant_m3);
+                                               double damperConstant_m3);
 
 /// Arrhenius shift factor a_T = exp(E_a / R (1/T - 1/T_ref)), R = 8.314462618 J/(mol K).
 /// For dimethyl silicone (PDMS) a flow activation energy of about 15 kJ/mol is a typical value
 /// (an *assumption*, not from the paper): viscosity falls by roughly 1.6 % per K near 333 K.
 /// Throws InputError unless T, T_ref > 0 and E_a >= 0, all finite.
-[[nodiscard]] double arrheniusShiftFactor(double temperature_K, double reference_temperature_K,
-                                          double activation_energy_J_per_mol);
+[[nodiscard]] double arrheniusShiftFactor(double temperature_K, double referenceTemperature_K,
+                                          double activationEnergy_J_per_mol);
 
 /// Default flow activation energy of dimethyl silicone used by callers (*assumption*) [J/mol].
 inline constexpr double kSiliconeActivationEnergy_J_per_mol = 15.0e3;
 
 /// WLF shift factor log10 a_T = -C1 (T - T_ref) / (C2 + T - T_ref).
 /// Throws InputError for non-finite input or when C2 + T - T_ref <= 0 (outside the WLF range).
-[[nodiscard]] double wlfShiftFactor(double temperature_K, double reference_temperature_K, double c1,
+[[nodiscard]] double wlfShiftFactor(double temperature_K, double referenceTemperature_K, double c1,
                                     double c2_K);
 
 } // namespace torsion::core

@@ -88,7 +88,7 @@ struct MetadataSource
     std::string field;                  ///< file metadata key to take the value from
     std::string channel;                ///< with `field`: take it from this channel's properties
     /// Unit of the value (a literal number or the field's), converted to the key's SI unit
-    /// (temperature_K from degC, kinematic_viscosity_m2_s from cSt, ...); empty = already SI.
+    /// (temperature_K from degC, kinematicViscosity_m2_s from cSt, ...); empty = already SI.
     std::string unit;
 
     bool operator==(const MetadataSource &) const = default;

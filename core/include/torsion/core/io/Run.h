@@ -11,8 +11,8 @@ namespace torsion::core {
 
 /// Metadata of a run: the documented keys with typed accessors plus every other key as text.
 ///
-/// Known keys (units in the key): `ring`, `fluid`, `kinematic_viscosity_m2_s`, `density_kg_m3`,
-/// `ring_inertia_kg_m2`, `temperature_K`, `load`, `speed_rpm` (steady runs),
+/// Known keys (units in the key): `ring`, `fluid`, `kinematicViscosity_m2_s`, `density_kg_m3`,
+/// `ringInertia_kg_m2`, `temperature_K`, `load`, `speed_rpm` (steady runs),
 /// `pulses_per_rev_casing`, `pulses_per_rev_ring` (generally `pulses_per_rev_<channel>`),
 /// `notes`. Numeric keys are validated when set (finite, > 0; pulse counts integers >= 1).
 /// Unknown keys are kept verbatim in file order. All keys are optional; a computation that needs

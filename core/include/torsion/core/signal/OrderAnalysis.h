@@ -17,7 +17,7 @@
 //
 // Standard error (componentStdErr_rad: the standard deviation of Re Phi_n and of Im Phi_n each,
 // the noise taken as circular; then sd|Phi_n| ~ s and sd psi_n ~ s / |Phi_n|, see
-// PhasorEstimate::fromComponentStderr in the damper area):
+// PhasorEstimate::fromComponentStdErr in the damper area):
 //  * NoiseFloor (default): the residual spectrum. In a block of K cycles with K >= 2 the bins
 //    between the order bins carry no order content; the mean of |2 X_b / sum w|^2 over those
 //    "noise bins" within +-noiseHalfBand_orders of the order (bins adjacent to an order bin
