@@ -23,7 +23,7 @@ private slots:
     void speedIntegratesToClosedForm_data()
     {
         QTest::addColumn<bool>("rpm");
-        QTest::addColumn<double>("rate_hz");
+        QTest::addColumn<double>("rate_Hz");
         QTest::newRow("rad/s, 51.2 kHz") << false << 51200.0;
         QTest::newRow("rpm, 20 kHz") << true << 20000.0;
     }
