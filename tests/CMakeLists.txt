@@ -72,10 +72,6 @@ torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion
 torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion::core)
 torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
     TIMEOUT 300)
-torsion_add_test(tst_campaigncli SOURCES core/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)
-target_compile_definitions(tst_campaigncli PRIVATE
-    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
-add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- reliability: crash-safe saves, autosave, hostile inputs ---------------------------------
 add_executable(save_helper core/save_helper.cpp)
@@ -98,9 +94,13 @@ torsion_add_test(tst_crankshaftcli SOURCES cli/tst_crankshaftcli.cpp LIBS torsio
 target_compile_definitions(tst_crankshaftcli PRIVATE
     TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
 add_dependencies(tst_crankshaftcli torsionbench-cli)
-torsion_add_test(tst_cli_run SOURCES app/tst_cli_run.cpp LIBS torsion::core TIMEOUT 300)
+torsion_add_test(tst_cli_run SOURCES cli/tst_cli_run.cpp LIBS torsion::core TIMEOUT 300)
 target_compile_definitions(tst_cli_run PRIVATE TORSIONBENCH_CLI="$<TARGET_FILE:torsionbench-cli>")
 add_dependencies(tst_cli_run torsionbench-cli)
+torsion_add_test(tst_campaigncli SOURCES cli/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_campaigncli PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(tst_campaigncli torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
