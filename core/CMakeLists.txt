@@ -46,14 +46,25 @@ target_sources(torsion_core PRIVATE
     src/io/readers/DelimitedTextSupport.h
     src/io/readers/DelimitedTextSupport.cpp
     src/io/readers/DelimitedLayout.cpp
+    src/io/readers/DelimitedColumns.cpp
     src/io/readers/DelimitedRows.cpp
     src/io/readers/DelimitedTextReader.cpp
+    src/io/readers/Uff58Format.h
+    src/io/readers/Uff58Text.cpp
+    src/io/readers/Uff58Records.cpp
+    src/io/readers/Uff58Values.cpp
     src/io/readers/Uff58Reader.cpp
     src/io/readers/TdmsFormat.h
     src/io/readers/TdmsLayout.cpp
     src/io/readers/TdmsReader.cpp
     src/io/readers/AudioReader.cpp
+    src/io/readers/Hdf5Support.h
+    src/io/readers/Hdf5Support.cpp
+    src/io/readers/Hdf5Catalogue.cpp
     src/io/readers/Hdf5Reader.cpp
+    src/io/readers/MatListing.h
+    src/io/readers/MatVariables.cpp
+    src/io/readers/MatLister.cpp
     src/io/readers/MatReader.cpp
 )
 # The MAT readers inflate zlib-compressed v5 variables themselves to check them before libmatio

@@ -241,6 +241,24 @@ std::string matSizeText(const matvar_t &v)
 }
 
 /// Number of elements, or false on overflow / missing dims.
+std::optional<QString> matCharData(const matvar_t &v, std::size_t n)
+{
+    const std::size_t width = v.data_size > 0 ? static_cast<std::size_t>(v.data_size) : 1;
+    if (width == 1)
+        return QString::fromUtf8(static_cast<const char *>(v.data), static_cast<qsizetype>(n));
+    if (width == 2) {
+        std::vector<char16_t> u(n);
+        std::memcpy(u.data(), v.data, n * 2);
+        return QString::fromUtf16(u.data(), static_cast<qsizetype>(n));
+    }
+    if (width == 4) {
+        std::vector<char32_t> u(n);
+        std::memcpy(u.data(), v.data, n * 4);
+        return QString::fromUcs4(u.data(), static_cast<qsizetype>(n));
+    }
+    return std::nullopt;
+}
+
 bool matElementCount(const matvar_t &v, std::size_t &n)
 {
     if (v.rank <= 0 || !v.dims)

@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
 [[nodiscard]] std::string matSizeText(const matvar_t &v);
 /// Number of elements, false on overflow or missing dimensions.
 [[nodiscard]] bool matElementCount(const matvar_t &v, std::size_t &n);
+/// The first `n` characters of a char variable's data (libmatio gives 1-, 2- or 4-byte code
+/// units: UTF-8, UTF-16, UCS-4); nullopt for another character width. The caller checked that
+/// `v.data` holds `n` characters of `v.data_size` bytes (1 when 0).
+[[nodiscard]] std::optional<QString> matCharData(const matvar_t &v, std::size_t n);
 /// Bytes per element of a numeric class, 0 for every other class.
 [[nodiscard]] std::size_t matClassElementSize(matio_classes c);
 /// Converts `n` elements of numeric class `c` at `data` (possibly unaligned) to double.

@@ -191,21 +191,10 @@ private:
         const std::size_t width = v.data_size > 0 ? static_cast<std::size_t>(v.data_size) : 1;
         if (!v.data || v.nbytes < n * width)
             fail(name, "text data missing (truncated or corrupt MAT file)" + matioDetail());
-        QString text;
-        if (width == 1) {
-            text = QString::fromUtf8(static_cast<const char *>(v.data), static_cast<qsizetype>(n));
-        } else if (width == 2) {
-            std::vector<char16_t> u(n);
-            std::memcpy(u.data(), v.data, n * 2);
-            text = QString::fromUtf16(u.data(), static_cast<qsizetype>(n));
-        } else if (width == 4) {
-            std::vector<char32_t> u(n);
-            std::memcpy(u.data(), v.data, n * 4);
-            text = QString::fromUcs4(u.data(), static_cast<qsizetype>(n));
-        } else {
+        const std::optional<QString> text = detail::matCharData(v, n);
+        if (!text)
             fail(name, "unsupported character width " + std::to_string(width));
-        }
-        return text.toStdString();
+        return text->toStdString();
     }
 
     void readMeta(mat_t *mat, RunMetadata &meta) const

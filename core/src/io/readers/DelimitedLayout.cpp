@@ -80,12 +80,6 @@ SplitLine classify(std::string_view line, char delimiter, char decimal)
     return s;
 }
 
-bool bracketed(std::string_view s)
-{
-    return s.size() >= 2 &&
-           ((s.front() == '[' && s.back() == ']') || (s.front() == '(' && s.back() == ')'));
-}
-
 /// A row of unit texts under the names ("s;deg;deg;rpm", "[s]\t[deg]").
 bool looksLikeUnits(const std::vector<std::string> &fields)
 {
@@ -397,90 +391,10 @@ void intervalFromPreamble(const std::vector<SourceProperty> &metadata, Delimited
     }
 }
 
-// --- columns ---------------------------------------------------------------------------------
-
-bool isTimeName(const std::string &label)
+/// The head of the file: up to kMaxHeadLines lines, the last one only when it is complete
+/// (`complete`: `text` is the whole file). InputError for a lone CR or a file without text.
+std::vector<HeadLine> readHead(std::string_view text, bool complete, const std::string &file)
 {
-    static constexpr std::string_view names[] = {
-        "time",          "zeit",          "t",        "time_s",        "times",     "timestamp",
-        "time stamp",    "zeitstempel",   "datetime", "date time",     "date/time", "datum/zeit",
-        "datum zeit",    "datum/uhrzeit", "x_value",  "relative time", "rel. time", "abs time",
-        "absolute time", "messzeit",      "sec",      "seconds",       "zeit_s",    "t_s",
-        "elapsed time",  "time_ms",       "time_us"};
-    const std::string l = lower(label);
-    if (std::find(std::begin(names), std::end(names), l) != std::end(names))
-        return true;
-    // "Time (abs)", "Time-Channel", "Zeit 1"
-    for (const std::string_view prefix : {std::string_view("time"), std::string_view("zeit")})
-        if (l.size() > prefix.size() && l.compare(0, prefix.size(), prefix) == 0 &&
-            !(l[prefix.size()] >= 'a' && l[prefix.size()] <= 'z'))
-            return true;
-    return false;
-}
-
-/// "Angle in deg" -> ("Angle", "deg") when the word after " in " is a known unit.
-bool splitInUnit(const std::string &label, std::string &name, std::string &unit)
-{
-    const std::size_t at = label.rfind(" in ");
-    if (at == std::string::npos || at == 0)
-        return false;
-    const std::string u(trimmed(std::string_view(label).substr(at + 4)));
-    if (u.empty() || !findUnit(u))
-        return false;
-    name = std::string(trimmed(std::string_view(label).substr(0, at)));
-    unit = u;
-    return true;
-}
-
-std::string stripBrackets(std::string s)
-{
-    std::string_view t = trimmed(s);
-    if (bracketed(t) || (t.size() >= 2 && t.front() == '{' && t.back() == '}'))
-        t = trimmed(t.substr(1, t.size() - 2));
-    return std::string(t);
-}
-
-std::optional<std::size_t> columnOption(const ReaderOptions &options,
-                                        const std::vector<DelimitedColumn> &columns,
-                                        const std::string &file, bool &none)
-{
-    none = false;
-    const auto v = readerOption(options, "time_column");
-    if (!v)
-        return std::nullopt;
-    const std::string t(trimmed(*v));
-    if (lower(t) == "none") {
-        none = true;
-        return std::nullopt;
-    }
-    for (std::size_t i = 0; i < columns.size(); ++i)
-        if (columns[i].id == t)
-            return i;
-    for (std::size_t i = 0; i < columns.size(); ++i)
-        if (columns[i].name == t || columns[i].header == t)
-            return i;
-    std::size_t n = 0;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), n);
-    if (!t.empty() && ec == std::errc() && ptr == t.data() + t.size() && n >= 1 &&
-        n <= columns.size())
-        return n - 1;
-    std::string known;
-    for (const DelimitedColumn &c : columns)
-        known += (known.empty() ? "'" : ", '") + c.id + "'";
-    throw InputError({file, 0, 0, "reader_options/time_column"},
-                     "no column " + quotedForMessage(t) +
-                         " (expected a column name or a 1-based "
-                         "index up to " +
-                         std::to_string(columns.size()) + "; columns: " + known + ")");
-}
-
-} // namespace
-
-DelimitedLayout detectLayout(std::string_view text, bool complete, const std::string &file,
-                             const ReaderOptions &options)
-{
-    DelimitedLayout layout;
-    // The head: up to kMaxHeadLines lines, the last one only when it is complete.
     std::vector<HeadLine> head;
     std::size_t pos = 0;
     while (pos < text.size() && head.size() < kMaxHeadLines) {
@@ -511,9 +425,27 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
                          "empty file: expected a header line with channel names and rows of "
                          "numbers");
 
-    // Options.
+    return head;
+}
+
+/// The reader options that constrain the layout: delimiters and decimals to try, the date
+/// order (set in `layout`), pinned header / units / first data lines (checked against the
+/// `headLines` inspected).
+struct LayoutOptions
+{
     std::vector<char> delimiters = {';', '\t', ',', ' '};
     std::vector<char> decimals = {'.', ','};
+    std::optional<std::int64_t> headerLine, unitsLine, firstDataLine;
+    bool noHeader = false; ///< header_line = none
+    bool noUnits = false;  ///< units_line = none
+};
+
+LayoutOptions layoutOptions(const ReaderOptions &options, std::size_t headLines, bool complete,
+                            const std::string &file, DelimitedLayout &layout)
+{
+    LayoutOptions o;
+    std::vector<char> &delimiters = o.delimiters;
+    std::vector<char> &decimals = o.decimals;
     if (const auto d = readerOption(options, "delimiter")) {
         const std::string v = lower(*d);
         if (v == ",")
@@ -550,24 +482,31 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
                              "expected \"day_first\" or \"month_first\", found " +
                                  quotedForMessage(*d));
     }
-    bool noHeader = false, noUnits = false, unusedNone = false;
-    const auto headerOpt = lineOption(options, "header_line", file, true, noHeader);
-    const auto unitsOpt = lineOption(options, "units_line", file, true, noUnits);
-    const auto dataOpt = lineOption(options, "first_data_line", file, false, unusedNone);
+    bool unusedNone = false;
+    o.headerLine = lineOption(options, "header_line", file, true, o.noHeader);
+    o.unitsLine = lineOption(options, "units_line", file, true, o.noUnits);
+    o.firstDataLine = lineOption(options, "first_data_line", file, false, unusedNone);
     for (const auto &[key, value] :
-         {std::pair{"header_line", headerOpt}, std::pair{"units_line", unitsOpt},
-          std::pair{"first_data_line", dataOpt}})
-        if (value && static_cast<std::size_t>(*value) > head.size())
+         {std::pair{"header_line", o.headerLine}, std::pair{"units_line", o.unitsLine},
+          std::pair{"first_data_line", o.firstDataLine}})
+        if (value && static_cast<std::size_t>(*value) > headLines)
             throw InputError(
                 {file, 0, 0, std::string("reader_options/") + key},
                 "line " + std::to_string(*value) + " is beyond the first " +
-                    std::to_string(head.size()) + " lines the reader inspects" +
-                    (complete ? " (the file has " + std::to_string(head.size()) + " lines)" : ""));
+                    std::to_string(headLines) + " lines the reader inspects" +
+                    (complete ? " (the file has " + std::to_string(headLines) + " lines)" : ""));
 
-    // Try every (delimiter, decimal) pair; keep the one with the most columns, then the most
-    // consistent rows, then the earlier in {';' ',' / ';' '.' / tab / ',' / blanks}.
+    return o;
+}
+
+/// Tries every (delimiter, decimal) pair the options allow; keeps the one with the most
+/// columns, then the most consistent rows, then the earlier in {';' ',' / ';' '.' / tab / ','
+/// / blanks}. `bestLines` are the head lines split by it. InputError saying what the head holds
+/// when no pair gives rows of numbers.
+Candidate bestCandidate(const std::vector<HeadLine> &head, const LayoutOptions &opt, bool complete,
+                        const std::string &file, std::vector<SplitLine> &bestLines)
+{
     Candidate best;
-    std::vector<SplitLine> bestLines;
     int preference = 0;
     // Ties go to the earlier pair: ';' usually carries a decimal comma, tab and blanks a point.
     static constexpr std::pair<char, char> pairs[] = {
@@ -575,8 +514,9 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
     for (const auto &[delimiter, decimal] : pairs) {
         {
             ++preference;
-            if (std::find(delimiters.begin(), delimiters.end(), delimiter) == delimiters.end() ||
-                std::find(decimals.begin(), decimals.end(), decimal) == decimals.end())
+            if (std::find(opt.delimiters.begin(), opt.delimiters.end(), delimiter) ==
+                    opt.delimiters.end() ||
+                std::find(opt.decimals.begin(), opt.decimals.end(), decimal) == opt.decimals.end())
                 continue;
             std::vector<SplitLine> lines;
             lines.reserve(head.size());
@@ -586,7 +526,8 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
             c.delimiter = delimiter;
             c.decimal = decimal;
             c.preference = preference;
-            findStructure(lines, c, headerOpt, noHeader, unitsOpt, noUnits, dataOpt);
+            findStructure(lines, c, opt.headerLine, opt.noHeader, opt.unitsLine, opt.noUnits,
+                          opt.firstDataLine);
             if (!c.found)
                 continue;
             const bool withHeader = c.headerIndex != SIZE_MAX;
@@ -601,13 +542,13 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
         }
     }
     if (!best.found) {
-        if (headerOpt || dataOpt || noHeader)
-            throw InputError({file, headerOpt.value_or(dataOpt.value_or(0)), 0, {}},
+        if (opt.headerLine || opt.firstDataLine || opt.noHeader)
+            throw InputError({file, opt.headerLine.value_or(opt.firstDataLine.value_or(0)), 0, {}},
                              "no rows of numbers found with the given reader options (header_line "
                              "/ first_data_line / delimiter / decimal)");
         // Say what is there: a header and nothing after it, or no structure at all.
         for (std::size_t i = 0; i < head.size(); ++i) {
-            const SplitLine s = classify(head[i].text, delimiters.front(), '.');
+            const SplitLine s = classify(head[i].text, opt.delimiters.front(), '.');
             if (s.kind == LineKind::Text) {
                 bool more = false;
                 for (std::size_t j = i + 1; j < head.size(); ++j)
@@ -624,6 +565,20 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
                          "separated by ',', ';', tab or blanks (the first " +
                              std::to_string(head.size()) + " lines were inspected)");
     }
+
+    return best;
+}
+
+} // namespace
+
+DelimitedLayout detectLayout(std::string_view text, bool complete, const std::string &file,
+                             const ReaderOptions &options)
+{
+    DelimitedLayout layout;
+    const std::vector<HeadLine> head = readHead(text, complete, file);
+    const LayoutOptions opt = layoutOptions(options, head.size(), complete, file, layout);
+    std::vector<SplitLine> bestLines;
+    const Candidate best = bestCandidate(head, opt, complete, file, bestLines);
 
     layout.delimiter = best.delimiter;
     layout.decimal = best.decimal;
@@ -649,137 +604,22 @@ DelimitedLayout detectLayout(std::string_view text, bool complete, const std::st
     }
     intervalFromPreamble(layout.metadata, layout);
 
-    // Columns.
-    const std::size_t n = best.fields;
-    std::vector<std::string> names(n), units(n);
-    if (best.headerIndex != SIZE_MAX) {
-        const auto &h = bestLines[best.headerIndex].fields;
-        for (std::size_t i = 0; i < n && i < h.size(); ++i)
-            names[i] = h[i];
-    }
-    if (best.unitsIndex != SIZE_MAX) {
-        const SplitLine u = classify(head[best.unitsIndex].text, best.delimiter, best.decimal);
-        for (std::size_t i = 0; i < n && i < u.fields.size(); ++i)
-            units[i] = stripBrackets(u.fields[i]);
-    }
-    layout.columns.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        DelimitedColumn &c = layout.columns[i];
-        c.header = names[i];
-        std::string name = labelWithoutUnit(names[i]);
-        std::string unit = unitFromLabel(names[i]);
-        std::string inName, inUnit;
-        if (unit.empty() && splitInUnit(names[i], inName, inUnit)) {
-            name = inName;
-            unit = inUnit;
-        }
-        c.name = name;
-        c.unit = units[i].empty() ? unit : units[i];
-        std::string id = names[i].empty() ? "Column " + std::to_string(i + 1) : names[i];
-        // Repeated header texts: the second is "<text> #2", the third "<text> #3", ...
-        const std::string base = id;
-        for (int k = 2; std::any_of(layout.columns.begin(),
-                                    layout.columns.begin() + static_cast<std::ptrdiff_t>(i),
-                                    [&](const DelimitedColumn &o) { return o.id == id; });
-             ++k)
-            id = base + " #" + std::to_string(k);
-        c.id = id;
-        if (c.name.empty())
-            c.name = names[i].empty() ? c.id : names[i];
-    }
-
-    // Column kinds from the inspected rows: empty columns, date-time columns, date order.
-    std::vector<std::size_t> nonEmpty(n, 0), dates(n, 0);
-    std::vector<bool> increasing(n, true);
-    std::vector<double> last(n, -std::numeric_limits<double>::infinity());
-    int maxFirst = 0, maxSecond = 0;
-    bool slashDates = false;
-    std::size_t probed = 0;
-    for (std::size_t i = best.dataIndex; i < bestLines.size() && probed < kProbeRows; ++i) {
+    // Columns: names and units from the header, kinds from the first data rows, the time column.
+    std::vector<std::string> header, units;
+    if (best.headerIndex != SIZE_MAX)
+        header = bestLines[best.headerIndex].fields;
+    if (best.unitsIndex != SIZE_MAX)
+        units = classify(head[best.unitsIndex].text, best.delimiter, best.decimal).fields;
+    std::vector<const std::vector<std::string> *> rows;
+    for (std::size_t i = best.dataIndex; i < bestLines.size() && rows.size() < kProbeRows; ++i) {
         const SplitLine &l = bestLines[i];
         if (l.kind == LineKind::Blank)
             continue;
-        if (l.kind != LineKind::Numeric || l.fields.size() < n)
+        if (l.kind != LineKind::Numeric || l.fields.size() < best.fields)
             break;
-        ++probed;
-        for (std::size_t c = 0; c < n; ++c) {
-            const std::string &f = l.fields[c];
-            if (f.empty())
-                continue;
-            ++nonEmpty[c];
-            double v = 0.0;
-            if (parseNumber(f, best.decimal, v)) {
-                increasing[c] = increasing[c] && v > last[c];
-                last[c] = v;
-            } else if (isDateTimeCell(f)) {
-                ++dates[c];
-                int a = 0, b = 0;
-                std::size_t p = 0;
-                if (readDigits(f, p, 1, 2, a) && p < f.size() && f[p] == '/') {
-                    ++p;
-                    if (readDigits(f, p, 1, 2, b) && p < f.size() && f[p] == '/') {
-                        slashDates = true;
-                        maxFirst = std::max(maxFirst, a);
-                        maxSecond = std::max(maxSecond, b);
-                    }
-                }
-            }
-        }
+        rows.push_back(&l.fields);
     }
-    if (slashDates && !readerOption(options, "date_order")) {
-        if (maxSecond > 12 && maxFirst <= 12) {
-            layout.dateOrder = DateOrder::MonthFirst;
-            layout.warnings.push_back("dates with '/' read month first (mm/dd/yyyy): a day " +
-                                      std::to_string(maxSecond) + " is in the second place");
-        } else if (maxFirst <= 12) {
-            layout.warnings.push_back(
-                "dates like 01/03/2024 are ambiguous in the inspected rows: read day first "
-                "(dd/mm/yyyy); set reader option date_order to \"month_first\" for US dates");
-        }
-    }
-    for (std::size_t c = 0; c < n; ++c) {
-        DelimitedColumn &col = layout.columns[c];
-        if (nonEmpty[c] == 0 && probed > 0) {
-            col.ignored = true;
-            layout.warnings.push_back("column " + std::to_string(c + 1) + " '" + col.id +
-                                      "' is empty in the first " + std::to_string(probed) +
-                                      " rows: not listed and not read");
-        } else if (dates[c] > 0 && dates[c] == nonEmpty[c]) {
-            col.dateTime = true;
-            col.unit = "s";
-        } else if (dates[c] > 0) {
-            layout.warnings.push_back("column '" + col.id +
-                                      "' mixes numbers and date-times in the first rows");
-        }
-    }
-
-    // The time column.
-    bool noTime = false;
-    if (const auto t = columnOption(options, layout.columns, file, noTime)) {
-        if (layout.columns[*t].ignored)
-            throw InputError({file, layout.headerLine, static_cast<std::int64_t>(*t + 1),
-                              "reader_options/time_column"},
-                             "time column '" + layout.columns[*t].id + "' is empty");
-        layout.timeColumn = *t;
-    } else if (!noTime) {
-        for (std::size_t c = 0; c < n && !layout.timeColumn; ++c)
-            if (!layout.columns[c].ignored && isTimeName(layout.columns[c].name))
-                layout.timeColumn = c;
-        for (std::size_t c = 0; c < n && !layout.timeColumn; ++c)
-            if (!layout.columns[c].ignored && layout.columns[c].dateTime)
-                layout.timeColumn = c;
-        if (!layout.timeColumn && n > 0 && !layout.columns[0].ignored) {
-            const auto u = findUnit(layout.columns[0].unit);
-            const bool timeUnit = u && u->dimension == Dimension::Time;
-            // The first column when it is in a time unit, or has no unit and increases strictly
-            // (a sample index is taken as time too: the profile may override it).
-            if (timeUnit ||
-                (layout.columns[0].unit.empty() && increasing[0] && probed >= 2 && n > 1))
-                layout.timeColumn = 0;
-        }
-    }
-    if (layout.timeColumn)
-        layout.dt_s.reset(); // the time column rules over a preamble rate
+    describeColumns(layout, best.fields, header, units, rows, options, file);
 
     // What was found, in the option syntax, so that a profile can pin it.
     layout.metadata.push_back({"reader.delimiter", delimiterOptionText(layout.delimiter)});

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -79,6 +80,15 @@ struct DelimitedLayout
 /// line is not used). InputError naming `file` when no header and data are found.
 [[nodiscard]] DelimitedLayout detectLayout(std::string_view text, bool complete,
                                            const std::string &file, const ReaderOptions &options);
+
+/// Part of detectLayout() (DelimitedColumns.cpp): the `n` columns of `layout` named from the
+/// header and units-line cells (either may be empty), their kinds (empty, date-time) and the
+/// date order from the first data `rows` (each with at least `n` fields), and the time column
+/// (reader option "time_column", else by name, kind or unit). Adds warnings to `layout`.
+void describeColumns(DelimitedLayout &layout, std::size_t n, const std::vector<std::string> &header,
+                     const std::vector<std::string> &unitTexts,
+                     std::span<const std::vector<std::string> *const> rows,
+                     const ReaderOptions &options, const std::string &file);
 
 /// Counts data rows (lines that are not empty; CRLF or LF) from the first data line on, fed in
 /// pieces of any size, 64 bytes at a time: no parsing.

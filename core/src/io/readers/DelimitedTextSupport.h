@@ -15,6 +15,13 @@ inline bool isBlank(char c)
     return c == ' ' || c == '\t';
 }
 
+/// A text in [brackets] or (parentheses), as units are written.
+[[nodiscard]] inline bool bracketed(std::string_view s)
+{
+    return s.size() >= 2 &&
+           ((s.front() == '[' && s.back() == ']') || (s.front() == '(' && s.back() == ')'));
+}
+
 /// 's' quoted for a message, cut after 40 characters.
 [[nodiscard]] std::string quotedForMessage(std::string_view s);
 /// ASCII lower case.

@@ -391,76 +391,14 @@ private:
             if (e.hasData)
                 data.push_back(&e);
         const std::int64_t fileSize = m_layout.fileSize;
-        std::int64_t chunkSize = 0;
         const bool daqmx = !data.empty() && data.front()->index.daqmx;
         for (const ListEntry *e : data)
             if (e->index.daqmx != daqmx)
                 failSegment(segment, segStart,
                             "mixes DAQmx raw data and plain raw data (expected one kind per "
                             "segment)");
-        const bool be = m_bigEndian;
-        auto absurd = [&](std::uint64_t v) { return v > static_cast<std::uint64_t>(fileSize); };
-        if (daqmx) {
-            const RawIndex &first = data.front()->index;
-            std::uint64_t width = 0;
-            for (std::uint32_t w : first.widths)
-                width += w;
-            if (absurd(first.count) || absurd(width) ||
-                (width > 0 && first.count > static_cast<std::uint64_t>(fileSize) / width))
-                failSegment(segment, segStart,
-                            "absurd DAQmx chunk: " + std::to_string(first.count) + " values of " +
-                                std::to_string(width) + " bytes (file has " +
-                                std::to_string(fileSize) + " bytes)");
-            chunkSize = static_cast<std::int64_t>(first.count * width);
-            for (const ListEntry *e : data) {
-                const Object &o = m_layout.objects[e->object];
-                if (e->index.count != first.count || e->index.widths != first.widths)
-                    failSegment(segment, segStart,
-                                "DAQmx channel '" + o.path +
-                                    "' disagrees with the segment's first DAQmx channel on the "
-                                    "values per chunk or raw data widths");
-                for (const Scaler &s : e->index.scalers) {
-                    const int size = s.digital ? 1 : elemSize(*daqmxElem(s.type));
-                    const std::uint64_t byte = s.digital ? s.offset / 8 : s.offset;
-                    if (s.buffer >= first.widths.size() ||
-                        byte + static_cast<std::uint64_t>(size) > first.widths[s.buffer])
-                        failSegment(segment, segStart,
-                                    "DAQmx scaler of '" + o.path + "' (raw buffer " +
-                                        std::to_string(s.buffer) + ", offset " +
-                                        std::to_string(s.offset) +
-                                        ") lies outside the raw data width vector");
-                }
-            }
-        } else {
-            const bool interleaved = m_toc & kTocInterleavedData;
-            for (const ListEntry *e : data) {
-                const Object &o = m_layout.objects[e->object];
-                const std::optional<TdsType> t = tdsType(e->index.dataType);
-                const std::uint64_t n = e->index.count;
-                if (absurd(n))
-                    failSegment(segment, segStart,
-                                "absurd value count " + std::to_string(n) + " for '" + o.path +
-                                    "' (file has " + std::to_string(fileSize) + " bytes)");
-                std::uint64_t bytes = n * static_cast<std::uint64_t>(t->size);
-                if (e->index.dataType == kTdsString) {
-                    if (interleaved)
-                        failSegment(segment, segStart,
-                                    "string channel '" + o.path +
-                                        "' in interleaved data (expected contiguous data)");
-                    bytes = e->index.bytes;
-                }
-                if (absurd(bytes))
-                    failSegment(segment, segStart,
-                                "absurd data size " + std::to_string(bytes) + " bytes for '" +
-                                    o.path + "'");
-                if (interleaved && n != data.front()->index.count)
-                    failSegment(segment, segStart,
-                                "interleaved channels with different value counts (" +
-                                    std::to_string(data.front()->index.count) + " and " +
-                                    std::to_string(n) + " for '" + o.path + "')");
-                chunkSize += static_cast<std::int64_t>(bytes);
-            }
-        }
+        const std::int64_t chunkSize = daqmx ? daqmxChunkSize(segment, segStart, data)
+                                             : plainChunkSize(segment, segStart, data);
         if (chunkSize == 0) {
             if (declared > 0 && !openEnded)
                 failSegment(segment, segStart,
@@ -495,31 +433,125 @@ private:
         }
         if (chunks == 0)
             return;
-        if (daqmx) {
-            const RawIndex &first = data.front()->index;
-            std::vector<std::int64_t> bufferStart(first.widths.size(), 0);
-            for (std::size_t b = 1; b < first.widths.size(); ++b)
-                bufferStart[b] = bufferStart[b - 1] +
-                                 static_cast<std::int64_t>(first.count * first.widths[b - 1]);
-            for (const ListEntry *e : data) {
-                Object &o = m_layout.objects[e->object];
-                for (const Scaler &s : e->index.scalers) {
-                    ValueRun r;
-                    r.offset = rawStart + bufferStart[s.buffer] +
-                               static_cast<std::int64_t>(s.digital ? s.offset / 8 : s.offset);
-                    r.count = static_cast<std::int64_t>(first.count);
-                    r.stride = first.widths[s.buffer];
-                    r.chunks = chunks;
-                    r.chunkStride = chunkSize;
-                    r.elem = *daqmxElem(s.type);
-                    r.bigEndian = be;
-                    r.bit = s.digital ? static_cast<int>(s.offset % 8) : -1;
-                    r.segment = segment;
-                    addRun(o, s.scaleId, r, segment, segStart);
-                }
+        if (daqmx)
+            addDaqmxRuns(data, rawStart, chunks, chunkSize, segment, segStart);
+        else
+            addPlainRuns(data, rawStart, chunks, chunkSize, segment, segStart);
+    }
+
+    /// Bytes of one chunk of DAQmx raw data; checks the channels agree on it and that every
+    /// scaler lies inside the raw data width vector.
+    std::int64_t daqmxChunkSize(int segment, std::int64_t segStart,
+                                const std::vector<const ListEntry *> &data)
+    {
+        const std::int64_t fileSize = m_layout.fileSize;
+        auto absurd = [&](std::uint64_t v) { return v > static_cast<std::uint64_t>(fileSize); };
+        const RawIndex &first = data.front()->index;
+        std::uint64_t width = 0;
+        for (std::uint32_t w : first.widths)
+            width += w;
+        if (absurd(first.count) || absurd(width) ||
+            (width > 0 && first.count > static_cast<std::uint64_t>(fileSize) / width))
+            failSegment(segment, segStart,
+                        "absurd DAQmx chunk: " + std::to_string(first.count) + " values of " +
+                            std::to_string(width) + " bytes (file has " + std::to_string(fileSize) +
+                            " bytes)");
+        const auto chunkSize = static_cast<std::int64_t>(first.count * width);
+        for (const ListEntry *e : data) {
+            const Object &o = m_layout.objects[e->object];
+            if (e->index.count != first.count || e->index.widths != first.widths)
+                failSegment(segment, segStart,
+                            "DAQmx channel '" + o.path +
+                                "' disagrees with the segment's first DAQmx channel on the "
+                                "values per chunk or raw data widths");
+            for (const Scaler &s : e->index.scalers) {
+                const int size = s.digital ? 1 : elemSize(*daqmxElem(s.type));
+                const std::uint64_t byte = s.digital ? s.offset / 8 : s.offset;
+                if (s.buffer >= first.widths.size() ||
+                    byte + static_cast<std::uint64_t>(size) > first.widths[s.buffer])
+                    failSegment(segment, segStart,
+                                "DAQmx scaler of '" + o.path + "' (raw buffer " +
+                                    std::to_string(s.buffer) + ", offset " +
+                                    std::to_string(s.offset) +
+                                    ") lies outside the raw data width vector");
             }
-            return;
         }
+        return chunkSize;
+    }
+
+    /// Bytes of one chunk of plain (interleaved or contiguous) raw data; refuses absurd counts
+    /// and sizes, strings in interleaved data and interleaved channels of different counts.
+    std::int64_t plainChunkSize(int segment, std::int64_t segStart,
+                                const std::vector<const ListEntry *> &data)
+    {
+        const std::int64_t fileSize = m_layout.fileSize;
+        auto absurd = [&](std::uint64_t v) { return v > static_cast<std::uint64_t>(fileSize); };
+        std::int64_t chunkSize = 0;
+        const bool interleaved = m_toc & kTocInterleavedData;
+        for (const ListEntry *e : data) {
+            const Object &o = m_layout.objects[e->object];
+            const std::optional<TdsType> t = tdsType(e->index.dataType);
+            const std::uint64_t n = e->index.count;
+            if (absurd(n))
+                failSegment(segment, segStart,
+                            "absurd value count " + std::to_string(n) + " for '" + o.path +
+                                "' (file has " + std::to_string(fileSize) + " bytes)");
+            std::uint64_t bytes = n * static_cast<std::uint64_t>(t->size);
+            if (e->index.dataType == kTdsString) {
+                if (interleaved)
+                    failSegment(segment, segStart,
+                                "string channel '" + o.path +
+                                    "' in interleaved data (expected contiguous data)");
+                bytes = e->index.bytes;
+            }
+            if (absurd(bytes))
+                failSegment(segment, segStart,
+                            "absurd data size " + std::to_string(bytes) + " bytes for '" + o.path +
+                                "'");
+            if (interleaved && n != data.front()->index.count)
+                failSegment(segment, segStart,
+                            "interleaved channels with different value counts (" +
+                                std::to_string(data.front()->index.count) + " and " +
+                                std::to_string(n) + " for '" + o.path + "')");
+            chunkSize += static_cast<std::int64_t>(bytes);
+        }
+        return chunkSize;
+    }
+
+    void addDaqmxRuns(const std::vector<const ListEntry *> &data, std::int64_t rawStart,
+                      std::int64_t chunks, std::int64_t chunkSize, int segment,
+                      std::int64_t segStart)
+    {
+        const bool be = m_bigEndian;
+        const RawIndex &first = data.front()->index;
+        std::vector<std::int64_t> bufferStart(first.widths.size(), 0);
+        for (std::size_t b = 1; b < first.widths.size(); ++b)
+            bufferStart[b] =
+                bufferStart[b - 1] + static_cast<std::int64_t>(first.count * first.widths[b - 1]);
+        for (const ListEntry *e : data) {
+            Object &o = m_layout.objects[e->object];
+            for (const Scaler &s : e->index.scalers) {
+                ValueRun r;
+                r.offset = rawStart + bufferStart[s.buffer] +
+                           static_cast<std::int64_t>(s.digital ? s.offset / 8 : s.offset);
+                r.count = static_cast<std::int64_t>(first.count);
+                r.stride = first.widths[s.buffer];
+                r.chunks = chunks;
+                r.chunkStride = chunkSize;
+                r.elem = *daqmxElem(s.type);
+                r.bigEndian = be;
+                r.bit = s.digital ? static_cast<int>(s.offset % 8) : -1;
+                r.segment = segment;
+                addRun(o, s.scaleId, r, segment, segStart);
+            }
+        }
+    }
+
+    void addPlainRuns(const std::vector<const ListEntry *> &data, std::int64_t rawStart,
+                      std::int64_t chunks, std::int64_t chunkSize, int segment,
+                      std::int64_t segStart)
+    {
+        const bool be = m_bigEndian;
         const bool interleaved = m_toc & kTocInterleavedData;
         std::int64_t row = 0;
         for (const ListEntry *e : data)
