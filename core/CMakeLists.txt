@@ -32,7 +32,9 @@ target_sources(torsion_core PRIVATE
     src/io/RunReader.cpp
     src/io/Units.cpp
     src/io/ImportProfile.cpp
+    src/io/RunImportSupport.h
     src/io/RunImport.cpp
+    src/io/SuggestProfile.cpp
     include/torsion/core/analysis/RunAnalysis.h
     src/analysis/RunAnalysis.cpp
 )

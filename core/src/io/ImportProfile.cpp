@@ -104,23 +104,6 @@ private:
     std::set<std::string> m_used;
 };
 
-Dimension dimensionOf(SourceQuantity q)
-{
-    switch (q) {
-    case SourceQuantity::AngularDisplacement:
-        return Dimension::Angle;
-    case SourceQuantity::AngularSpeed:
-        return Dimension::AngularSpeed;
-    case SourceQuantity::PulseEdgeTimes:
-        return Dimension::Time;
-    case SourceQuantity::PulseCounterTicks:
-        return Dimension::Ticks;
-    case SourceQuantity::TachoSquareWave:
-        return Dimension::Voltage;
-    }
-    return Dimension::Dimensionless;
-}
-
 bool isPulseQuantity(SourceQuantity q)
 {
     return q == SourceQuantity::PulseEdgeTimes || q == SourceQuantity::PulseCounterTicks ||
@@ -166,7 +149,7 @@ ChannelMapping parseMapping(ChannelRole role, const QJsonObject &object, const s
         m.unit = "ticks";
     if (m.unit.empty() && m.quantity == SourceQuantity::TachoSquareWave)
         m.unit = "V";
-    (void)requireUnit(m.unit, dimensionOf(m.quantity), file, r.pointer("unit"));
+    (void)requireUnit(m.unit, sourceQuantityDimension(m.quantity), file, r.pointer("unit"));
     m.scale = r.number("scale").value_or(1.0);
     if (m.scale == 0.0)
         r.fail("scale", "must not be 0");
@@ -277,6 +260,23 @@ QJsonValue numberOrText(const std::string &text)
 }
 
 } // namespace
+
+Dimension sourceQuantityDimension(SourceQuantity q) noexcept
+{
+    switch (q) {
+    case SourceQuantity::AngularDisplacement:
+        return Dimension::Angle;
+    case SourceQuantity::AngularSpeed:
+        return Dimension::AngularSpeed;
+    case SourceQuantity::PulseEdgeTimes:
+        return Dimension::Time;
+    case SourceQuantity::PulseCounterTicks:
+        return Dimension::Ticks;
+    case SourceQuantity::TachoSquareWave:
+        return Dimension::Voltage;
+    }
+    return Dimension::Dimensionless;
+}
 
 const char *channelRoleName(ChannelRole role) noexcept
 {

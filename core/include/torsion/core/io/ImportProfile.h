@@ -11,6 +11,7 @@
 #include <torsion/core/io/Run.h>
 #include <torsion/core/io/RunReader.h>
 #include <torsion/core/io/SourceChannels.h>
+#include <torsion/core/io/Units.h>
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -40,6 +41,9 @@ enum class SourceQuantity {
 /// "tacho_square_wave".
 [[nodiscard]] const char *sourceQuantityName(SourceQuantity q) noexcept;
 [[nodiscard]] std::optional<SourceQuantity> sourceQuantityFromName(std::string_view name) noexcept;
+/// The dimension of the unit a source quantity is given in: angle, angular speed, time, counter
+/// ticks, or voltage (tacho square wave).
+[[nodiscard]] Dimension sourceQuantityDimension(SourceQuantity q) noexcept;
 
 /// Counter values: edge time stamps (cumulative ticks) or periods between edges (ticks).
 enum class CounterMode { Timestamps, Periods };
