@@ -17,6 +17,10 @@ set(TORSION_APP_SOURCES
     gui/HeadlessExport.cpp
     gui/HeadlessExport.h
     gui/ImportDialog.cpp
+    gui/ImportDialogForm.cpp
+    gui/ImportDialogPreview.cpp
+    gui/ImportDialogSupport.cpp
+    gui/ImportDialogSupport.h
     gui/ImportDialog.h
     gui/LogDock.cpp
     gui/LogDock.h

@@ -19,6 +19,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QPlainTextEdit;
 class QSpinBox;
@@ -157,6 +158,8 @@ private:
     };
 
     void buildUi();
+    QWidget *buildChannelsPanel();
+    QLayout *buildButtonRow();
     QWidget *buildMappingPage();
     QWidget *buildMetadataPage();
     void relist(const core::ReaderOptions &options);
