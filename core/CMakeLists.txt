@@ -108,6 +108,7 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/crankshaft/EngineExcitation.h
     include/torsion/core/crankshaft/ForcedResponse.h
     include/torsion/core/crankshaft/FreeVibration.h
+    include/torsion/core/crankshaft/ModelEdit.h
     include/torsion/core/crankshaft/ModelFile.h
     include/torsion/core/crankshaft/OrderSweep.h
     src/crankshaft/Campbell.cpp
@@ -117,6 +118,7 @@ target_sources(torsion_core PRIVATE
     src/crankshaft/EngineExcitation.cpp
     src/crankshaft/ForcedResponse.cpp
     src/crankshaft/FreeVibration.cpp
+    src/crankshaft/ModelEdit.cpp
     src/crankshaft/ModelFile.cpp
     src/crankshaft/OrderSweep.cpp
 )
