@@ -110,6 +110,7 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/crankshaft/FreeVibration.h
     include/torsion/core/crankshaft/ModelEdit.h
     include/torsion/core/crankshaft/ModelFile.h
+    include/torsion/core/crankshaft/ModelSummary.h
     include/torsion/core/crankshaft/OrderSweep.h
     src/crankshaft/Campbell.cpp
     src/crankshaft/CrankshaftModel.cpp
@@ -120,6 +121,7 @@ target_sources(torsion_core PRIVATE
     src/crankshaft/FreeVibration.cpp
     src/crankshaft/ModelEdit.cpp
     src/crankshaft/ModelFile.cpp
+    src/crankshaft/ModelSummary.cpp
     src/crankshaft/OrderSweep.cpp
 )
 # Default engine model and the synthetic gas-torque harmonic table, as ":/torsion/..." resources.

@@ -71,18 +71,8 @@ int runModes(const QStringList &args)
     a.expectPositionals(1);
     const QString path = a.positional(0, "MODEL");
     const CrankshaftModel model = core::loadModel(path);
-    core::ModalResult modes = core::computeModes(model, core::RingCoupling::Spring, 0.0);
-    if (model.damper && model.damper->law) {
-        // k(omega): each mode with k at its own (iterated) frequency.
-        const std::vector<double> f = core::naturalFrequenciesIterated(model);
-        for (size_t m = 0; m < f.size(); ++m) {
-            const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
-                                                            2.0 * std::numbers::pi * f[m]);
-            modes.naturalFrequencies_Hz[m] = f[m];
-            modes.shapes.col(static_cast<Eigen::Index>(m)) =
-                at.shapes.col(static_cast<Eigen::Index>(m));
-        }
-    }
+    // Each mode with k(omega) at its own (iterated) frequency.
+    const core::ModalResult modes = core::computeModesIterated(model);
     const core::ModalResult removed = core::computeModes(model, core::RingCoupling::Removed);
     const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
     // Damped modes with k, c (and the loss factors' equivalent viscous damping) taken at the

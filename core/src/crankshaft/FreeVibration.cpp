@@ -130,6 +130,22 @@ std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model)
     return out;
 }
 
+ModalResult computeModesIterated(const CrankshaftModel &model)
+{
+    ModalResult modes = computeModes(model, RingCoupling::Spring, 0.0);
+    if (!model.damper || !model.damper->law)
+        return modes;
+    const std::vector<double> f = naturalFrequenciesIterated(model);
+    for (size_t m = 0; m < f.size(); ++m) {
+        const auto column = static_cast<Eigen::Index>(m);
+        const ModalResult at =
+            computeModes(model, RingCoupling::Spring, 2.0 * std::numbers::pi * f[m]);
+        modes.naturalFrequencies_Hz[m] = f[m];
+        modes.shapes.col(column) = at.shapes.col(column);
+    }
+    return modes;
+}
+
 DampedModalResult computeDampedModes(const CrankshaftModel &model, double damperOmega_rad_s)
 {
     const double w = damperOmega_rad_s;

@@ -49,6 +49,12 @@ void assembleUndamped(const CrankshaftModel &model, RingCoupling coupling,
 /// steps; ComputationError when it does not converge). Equals computeModes for a constant k.
 [[nodiscard]] std::vector<double> naturalFrequenciesIterated(const CrankshaftModel &model);
 
+/// Modes with the ring as its own degree of freedom on k(omega) taken at each mode's own
+/// frequency: naturalFrequenciesIterated, and as column m of the shapes the mode m of
+/// computeModes(model, RingCoupling::Spring, 2 pi f_m). Equals computeModes(model) for a damper
+/// without law and for a model without damper. Throws what those throw.
+[[nodiscard]] ModalResult computeModesIterated(const CrankshaftModel &model);
+
 /// One oscillatory mode of the damped chain, from an eigenvalue lambda = -zeta w_n + j w_d.
 struct DampedMode
 {
