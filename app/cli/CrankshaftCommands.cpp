@@ -7,6 +7,7 @@
 #include <torsion/core/crankshaft/FreeVibration.h>
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
+#include <torsion/core/crankshaft/Prediction.h>
 #include <torsion/core/Error.h>
 
 #include <QFileInfo>
@@ -203,6 +204,127 @@ int runFrf(const QStringList &args)
     return 0;
 }
 
+QJsonArray predictionOrdersJson(const core::Prediction &p)
+{
+    const core::SweepResult &sweep = p.sweep;
+    QJsonArray perOrder;
+    for (size_t k = 0; k < sweep.orders.size(); ++k) {
+        std::vector<double> amp, ph, ring, ringPh;
+        for (size_t s = 0; s < sweep.speeds_rpm.size(); ++s) {
+            amp.push_back(std::abs(sweep.angle(k, s)));
+            ph.push_back(std::arg(sweep.angle(k, s)));
+            if (!sweep.ringAngle_rad.empty()) {
+                ring.push_back(std::abs(sweep.ring(k, s)));
+                ringPh.push_back(std::arg(sweep.ring(k, s)));
+            }
+        }
+        QJsonObject oo;
+        oo[QStringLiteral("order")] = sweep.orders[k];
+        oo[QStringLiteral("speed_rpm")] = toArray(sweep.speeds_rpm);
+        oo[QStringLiteral("amplitude_rad")] = toArray(amp);
+        oo[QStringLiteral("phase_rad")] = toArray(ph);
+        if (!ring.empty()) {
+            oo[QStringLiteral("ring_amplitude_rad")] = toArray(ring);
+            oo[QStringLiteral("ring_phase_rad")] = toArray(ringPh);
+        }
+        const core::OrderPeak &peak = p.campbell.peaks[k];
+        oo[QStringLiteral("peak")] =
+            QJsonObject{{QStringLiteral("speed_rpm"), peak.speed_rpm},
+                        {QStringLiteral("amplitude_rad"), peak.amplitude_rad}};
+        perOrder.append(oo);
+    }
+    return perOrder;
+}
+
+QJsonArray predictionShaftsJson(const core::Prediction &p)
+{
+    QJsonArray shafts;
+    for (const core::ShaftPrediction &shaft : p.shafts) {
+        QJsonObject so{{QStringLiteral("name"), QString::fromStdString(shaft.name)},
+                       {QStringLiteral("vibratory_torque_Nm"), toArray(shaft.vibratoryTorque_Nm)}};
+        if (shaft.diameter_m > 0.0) {
+            so[QStringLiteral("diameter_m")] = shaft.diameter_m;
+            so[QStringLiteral("shear_stress_Pa")] = toArray(shaft.shearStress_Pa);
+        }
+        shafts.append(so);
+    }
+    return shafts;
+}
+
+QJsonObject campbellJson(const core::CampbellData &campbell)
+{
+    QJsonArray crossings;
+    for (const core::CampbellCrossing &c : campbell.crossings)
+        crossings.append(QJsonObject{{QStringLiteral("order"), c.order},
+                                     {QStringLiteral("mode"), c.mode},
+                                     {QStringLiteral("frequency_hz"), c.frequency_Hz},
+                                     {QStringLiteral("speed_rpm"), c.speed_rpm}});
+    return QJsonObject{
+        {QStringLiteral("natural_frequencies_hz"), toArray(campbell.naturalFrequencies_Hz)},
+        {QStringLiteral("ring_removed_natural_frequencies_hz"),
+         toArray(campbell.naturalFrequenciesRingRemoved_Hz)},
+        {QStringLiteral("ring_locked_natural_frequencies_hz"),
+         toArray(campbell.naturalFrequenciesRingLocked_Hz)},
+        {QStringLiteral("crossings"), crossings}};
+}
+
+QJsonObject predictionJson(const CrankshaftModel &model, const QString &path,
+                           const core::Prediction &p)
+{
+    const std::vector<double> &speeds = p.sweep.speeds_rpm;
+    QJsonObject o;
+    o[QStringLiteral("model")] = path;
+    o[QStringLiteral("station")] =
+        QString::fromStdString(model.stations[static_cast<size_t>(p.station)].name);
+    o[QStringLiteral("orders")] = predictionOrdersJson(p);
+    o[QStringLiteral("total")] = QJsonObject{
+        {QStringLiteral("speed_rpm"), toArray(speeds)},
+        {QStringLiteral("amplitude_sum_rad"), toArray(p.total.amplitudeSum_rad)},
+        {QStringLiteral("synthesised_amplitude_rad"), toArray(p.total.synthesisedAmplitude_rad)},
+        {QStringLiteral("note"),
+         QStringLiteral("amplitude_sum_rad = sum over orders of |X_n| (worst case); "
+                        "synthesised_amplitude_rad = half peak-to-peak of the phase-correct "
+                        "time synthesis over one engine cycle")}};
+    if (model.damper) {
+        QJsonObject d{{QStringLiteral("speed_rpm"), toArray(speeds)},
+                      {QStringLiteral("dissipated_power_W"), toArray(p.damperPower_W)},
+                      {QStringLiteral("wetted_area_m2"), p.wettedArea_m2}};
+        if (!p.heatLoad_W_per_m2.empty())
+            d[QStringLiteral("heat_load_W_per_m2")] = toArray(p.heatLoad_W_per_m2);
+        o[QStringLiteral("damper")] = d;
+    }
+    o[QStringLiteral("shafts")] = predictionShaftsJson(p);
+    o[QStringLiteral("campbell")] = campbellJson(p.campbell);
+    return o;
+}
+
+void printPrediction(const CrankshaftModel &model, const core::Prediction &p)
+{
+    const core::SweepResult &sweep = p.sweep;
+    std::printf("station: %s\n", model.stations[static_cast<size_t>(p.station)].name.c_str());
+    std::puts("order peaks (amplitude at the station):");
+    for (const core::OrderPeak &peak : p.campbell.peaks)
+        std::printf("  order %5.1f: %.4g mrad at %.0f r/min\n", peak.order,
+                    1e3 * peak.amplitude_rad, peak.speed_rpm);
+    QStringList headers{QStringLiteral("speed_rpm"), QStringLiteral("sum_mrad"),
+                        QStringLiteral("synth_mrad")};
+    if (model.damper)
+        headers << QStringLiteral("damper_W");
+    for (double o : sweep.orders)
+        headers << QStringLiteral("n%1_mrad").arg(o);
+    TextTable t(headers);
+    for (size_t s = 0; s < sweep.speeds_rpm.size(); ++s) {
+        QStringList row{num(sweep.speeds_rpm[s], 6), num(1e3 * p.total.amplitudeSum_rad[s], 4),
+                        num(1e3 * p.total.synthesisedAmplitude_rad[s], 4)};
+        if (model.damper)
+            row << num(p.damperPower_W[s], 4);
+        for (size_t k = 0; k < sweep.orders.size(); ++k)
+            row << num(1e3 * std::abs(sweep.angle(k, s)), 4);
+        t.addRow(row);
+    }
+    t.print();
+}
+
 int runPredict(const QStringList &args)
 {
     const Arguments a(
@@ -230,138 +352,12 @@ int runPredict(const QStringList &args)
     if (a.has(QStringLiteral("--station")))
         station = dofIndex(model, a.value(QStringLiteral("--station")), "--station", false);
     const core::EngineExcitation excitation(model, modelDir(path));
-
-    core::SweepRequest request;
-    request.orders = orders;
-    request.speeds_rpm = speeds;
-    request.stations = {station};
-    request.shaftTorques = true;
-    const core::SweepResult sweep = core::sweepForcedResponse(model, excitation, request);
-    const core::SynthesisedTotal total = core::synthesiseTotal(sweep, 0);
-    const std::vector<double> power = core::totalDamperPower_W(sweep);
-    const core::CampbellData campbell =
-        core::campbellData(model, excitation, orders, speeds, station);
-    const double area = model.damper ? model.damper->wettedArea_m2() : 0.0;
-
-    // Shaft vibratory torque: phase-correct synthesis over the orders per shaft and speed.
-    const size_t ns = speeds.size(), no = orders.size();
-    std::vector<std::vector<double>> shaftTorque(sweep.shaftCount, std::vector<double>(ns));
-    std::vector<Complex> amps(no);
-    for (size_t i = 0; i < sweep.shaftCount; ++i)
-        for (size_t s = 0; s < ns; ++s) {
-            for (size_t o = 0; o < no; ++o)
-                amps[o] = sweep.shaftTorque(o, s, i);
-            shaftTorque[i][s] = core::synthesisedAmplitude(orders, amps);
-        }
-    auto shaftName = [&](size_t i) {
-        return QString::fromStdString(model.stations[i].name + " - " + model.stations[i + 1].name);
-    };
-
-    if (a.flag(QStringLiteral("--json"))) {
-        QJsonObject o;
-        o[QStringLiteral("model")] = path;
-        o[QStringLiteral("station")] =
-            QString::fromStdString(model.stations[static_cast<size_t>(station)].name);
-        QJsonArray perOrder;
-        for (size_t k = 0; k < no; ++k) {
-            std::vector<double> amp, ph, ring, ringPh;
-            for (size_t s = 0; s < ns; ++s) {
-                amp.push_back(std::abs(sweep.angle(k, s)));
-                ph.push_back(std::arg(sweep.angle(k, s)));
-                if (!sweep.ringAngle_rad.empty()) {
-                    ring.push_back(std::abs(sweep.ring(k, s)));
-                    ringPh.push_back(std::arg(sweep.ring(k, s)));
-                }
-            }
-            QJsonObject oo;
-            oo[QStringLiteral("order")] = orders[k];
-            oo[QStringLiteral("speed_rpm")] = toArray(speeds);
-            oo[QStringLiteral("amplitude_rad")] = toArray(amp);
-            oo[QStringLiteral("phase_rad")] = toArray(ph);
-            if (!ring.empty()) {
-                oo[QStringLiteral("ring_amplitude_rad")] = toArray(ring);
-                oo[QStringLiteral("ring_phase_rad")] = toArray(ringPh);
-            }
-            const core::OrderPeak &p = campbell.peaks[k];
-            oo[QStringLiteral("peak")] =
-                QJsonObject{{QStringLiteral("speed_rpm"), p.speed_rpm},
-                            {QStringLiteral("amplitude_rad"), p.amplitude_rad}};
-            perOrder.append(oo);
-        }
-        o[QStringLiteral("orders")] = perOrder;
-        o[QStringLiteral("total")] = QJsonObject{
-            {QStringLiteral("speed_rpm"), toArray(speeds)},
-            {QStringLiteral("amplitude_sum_rad"), toArray(total.amplitudeSum_rad)},
-            {QStringLiteral("synthesised_amplitude_rad"), toArray(total.synthesisedAmplitude_rad)},
-            {QStringLiteral("note"),
-             QStringLiteral("amplitude_sum_rad = sum over orders of |X_n| (worst case); "
-                            "synthesised_amplitude_rad = half peak-to-peak of the phase-correct "
-                            "time synthesis over one engine cycle")}};
-        if (model.damper) {
-            std::vector<double> heat;
-            for (double p : power)
-                heat.push_back(area > 0.0 ? p / area : 0.0);
-            QJsonObject d{{QStringLiteral("speed_rpm"), toArray(speeds)},
-                          {QStringLiteral("dissipated_power_W"), toArray(power)},
-                          {QStringLiteral("wetted_area_m2"), area}};
-            if (area > 0.0)
-                d[QStringLiteral("heat_load_W_per_m2")] = toArray(heat);
-            o[QStringLiteral("damper")] = d;
-        }
-        QJsonArray shafts;
-        for (size_t i = 0; i < sweep.shaftCount; ++i) {
-            QJsonObject so{{QStringLiteral("name"), shaftName(i)},
-                           {QStringLiteral("vibratory_torque_Nm"), toArray(shaftTorque[i])}};
-            const double d = model.shafts[i].diameter_m;
-            if (d > 0.0) {
-                std::vector<double> tau;
-                for (double t : shaftTorque[i])
-                    tau.push_back(core::nominalShearStress_Pa(t, d));
-                so[QStringLiteral("diameter_m")] = d;
-                so[QStringLiteral("shear_stress_Pa")] = toArray(tau);
-            }
-            shafts.append(so);
-        }
-        o[QStringLiteral("shafts")] = shafts;
-        QJsonArray crossings;
-        for (const core::CampbellCrossing &c : campbell.crossings)
-            crossings.append(QJsonObject{{QStringLiteral("order"), c.order},
-                                         {QStringLiteral("mode"), c.mode},
-                                         {QStringLiteral("frequency_hz"), c.frequency_Hz},
-                                         {QStringLiteral("speed_rpm"), c.speed_rpm}});
-        o[QStringLiteral("campbell")] = QJsonObject{
-            {QStringLiteral("natural_frequencies_hz"), toArray(campbell.naturalFrequencies_Hz)},
-            {QStringLiteral("ring_removed_natural_frequencies_hz"),
-             toArray(campbell.naturalFrequenciesRingRemoved_Hz)},
-            {QStringLiteral("ring_locked_natural_frequencies_hz"),
-             toArray(campbell.naturalFrequenciesRingLocked_Hz)},
-            {QStringLiteral("crossings"), crossings}};
-        printJson(o);
-        return 0;
-    }
-
-    std::printf("station: %s\n", model.stations[static_cast<size_t>(station)].name.c_str());
-    std::puts("order peaks (amplitude at the station):");
-    for (const core::OrderPeak &p : campbell.peaks)
-        std::printf("  order %5.1f: %.4g mrad at %.0f r/min\n", p.order, 1e3 * p.amplitude_rad,
-                    p.speed_rpm);
-    QStringList headers{QStringLiteral("speed_rpm"), QStringLiteral("sum_mrad"),
-                        QStringLiteral("synth_mrad")};
-    if (model.damper)
-        headers << QStringLiteral("damper_W");
-    for (double o : orders)
-        headers << QStringLiteral("n%1_mrad").arg(o);
-    TextTable t(headers);
-    for (size_t s = 0; s < ns; ++s) {
-        QStringList row{num(speeds[s], 6), num(1e3 * total.amplitudeSum_rad[s], 4),
-                        num(1e3 * total.synthesisedAmplitude_rad[s], 4)};
-        if (model.damper)
-            row << num(power[s], 4);
-        for (size_t k = 0; k < no; ++k)
-            row << num(1e3 * std::abs(sweep.angle(k, s)), 4);
-        t.addRow(row);
-    }
-    t.print();
+    const core::Prediction prediction =
+        core::predictResponse(model, excitation, {orders, speeds, station, {}});
+    if (a.flag(QStringLiteral("--json")))
+        printJson(predictionJson(model, path, prediction));
+    else
+        printPrediction(model, prediction);
     return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -134,6 +135,14 @@ private slots:
                 TORSION_COMPARE_NEAR(amp[k].toDouble(), std::abs(d.stations_rad[0]), 0, 1e-10);
                 TORSION_COMPARE_NEAR(ph[k].toDouble(), std::arg(d.stations_rad[0]), 1e-9, 0);
             }
+            // The peak is taken from these very amplitudes (one sweep): never below their
+            // maximum, and no more than a parabola's refinement above it.
+            double largest = 0.0;
+            for (const QJsonValue &a : amp)
+                largest = std::max(largest, a.toDouble());
+            const double peak = oo["peak"].toObject()["amplitude_rad"].toDouble();
+            QVERIFY2(peak >= largest, qPrintable(QStringLiteral("order %1").arg(n)));
+            TORSION_COMPARE_NEAR(peak, largest, 0, 0.05);
         }
         const QJsonObject total = o["total"].toObject();
         QCOMPARE(total["speed_rpm"].toArray().size(), qsizetype(21));

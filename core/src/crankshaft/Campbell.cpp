@@ -19,9 +19,8 @@ std::vector<double> elastic(const std::vector<double> &f)
 
 } // namespace
 
-CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &excitation,
-                          const std::vector<double> &orders, const std::vector<double> &speeds_rpm,
-                          int station)
+CampbellData campbellLines(const CrankshaftModel &model, const std::vector<double> &orders,
+                           const std::vector<double> &speeds_rpm)
 {
     CampbellData c;
     c.orders = orders;
@@ -41,25 +40,27 @@ CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &
             if (speed >= *minIt && speed <= *maxIt)
                 c.crossings.push_back({n, static_cast<int>(m), f, speed});
         }
-    SweepRequest request;
-    request.orders = orders;
-    request.speeds_rpm = speeds_rpm;
-    if (station >= 0)
-        request.stations = {station};
-    const SweepResult sweep = sweepForcedResponse(model, excitation, request);
-    for (size_t o = 0; o < orders.size(); ++o) {
+    return c;
+}
+
+std::vector<OrderPeak> orderPeaks(const SweepResult &sweep, std::size_t k)
+{
+    std::vector<OrderPeak> peaks;
+    const std::vector<double> &speeds = sweep.speeds_rpm;
+    if (speeds.empty())
+        return peaks;
+    for (size_t o = 0; o < sweep.orders.size(); ++o) {
         size_t best = 0;
-        for (size_t s = 1; s < speeds_rpm.size(); ++s)
-            if (std::abs(sweep.angle(o, s)) > std::abs(sweep.angle(o, best)))
+        for (size_t s = 1; s < speeds.size(); ++s)
+            if (std::abs(sweep.angle(o, s, k)) > std::abs(sweep.angle(o, best, k)))
                 best = s;
-        OrderPeak p{orders[o], speeds_rpm[best], std::abs(sweep.angle(o, best))};
+        OrderPeak p{sweep.orders[o], speeds[best], std::abs(sweep.angle(o, best, k))};
         // Parabola through the three points around an interior maximum (equal spacing assumed
         // only locally: the general three-point vertex formula).
-        if (best > 0 && best + 1 < speeds_rpm.size()) {
-            const double x0 = speeds_rpm[best - 1], x1 = speeds_rpm[best],
-                         x2 = speeds_rpm[best + 1];
-            const double y0 = std::abs(sweep.angle(o, best - 1)), y1 = p.amplitude_rad,
-                         y2 = std::abs(sweep.angle(o, best + 1));
+        if (best > 0 && best + 1 < speeds.size()) {
+            const double x0 = speeds[best - 1], x1 = speeds[best], x2 = speeds[best + 1];
+            const double y0 = std::abs(sweep.angle(o, best - 1, k)), y1 = p.amplitude_rad,
+                         y2 = std::abs(sweep.angle(o, best + 1, k));
             const double d = (x0 - x1) * (x0 - x2) * (x1 - x2);
             const double a = (x2 * (y1 - y0) + x1 * (y0 - y2) + x0 * (y2 - y1)) / d;
             const double b = (x2 * x2 * (y0 - y1) + x1 * x1 * (y2 - y0) + x0 * x0 * (y1 - y2)) / d;
@@ -72,8 +73,24 @@ CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &
                 }
             }
         }
-        c.peaks.push_back(p);
+        peaks.push_back(p);
     }
+    return peaks;
+}
+
+CampbellData campbellData(const CrankshaftModel &model, const EngineExcitation &excitation,
+                          const std::vector<double> &orders, const std::vector<double> &speeds_rpm,
+                          int station)
+{
+    CampbellData c = campbellLines(model, orders, speeds_rpm);
+    if (speeds_rpm.empty() || orders.empty())
+        return c;
+    SweepRequest request;
+    request.orders = orders;
+    request.speeds_rpm = speeds_rpm;
+    if (station >= 0)
+        request.stations = {station};
+    c.peaks = orderPeaks(sweepForcedResponse(model, excitation, request));
     return c;
 }
 

@@ -3,6 +3,7 @@
 
 #include <torsion/core/crankshaft/OrderSweep.h>
 
+#include <cstddef>
 #include <vector>
 
 namespace torsion::core {
@@ -37,7 +38,20 @@ struct CampbellData
     std::vector<OrderPeak> peaks;            ///< per order, at recorded station 0 of the sweep
 };
 
-/// Builds the Campbell data; peaks come from a forced sweep at `station` (-1 = damper casing).
+/// The free-vibration part of the Campbell data: natural frequencies (iterated, ring removed,
+/// ring locked) and the order x mode crossings inside [min, max] of `speeds_rpm`; `peaks` is
+/// left empty (no forced sweep).
+[[nodiscard]] CampbellData campbellLines(const CrankshaftModel &model,
+                                         const std::vector<double> &orders,
+                                         const std::vector<double> &speeds_rpm);
+
+/// Per order the largest |X_n| of recorded station `k` over the sweep's speeds, refined by the
+/// parabola through it and its two neighbours when it is an interior maximum (the refined
+/// amplitude is never below the largest sample).
+[[nodiscard]] std::vector<OrderPeak> orderPeaks(const SweepResult &sweep, std::size_t k = 0);
+
+/// campbellLines plus the peaks of a forced sweep at `station` (-1 = damper casing). A caller
+/// that has a sweep already takes campbellLines and orderPeaks of it instead.
 [[nodiscard]] CampbellData campbellData(const CrankshaftModel &model,
                                         const EngineExcitation &excitation,
                                         const std::vector<double> &orders,
