@@ -29,6 +29,16 @@ namespace torsion::core {
 /// orders fall on exact bins and no window is needed).
 enum class AnalysisWindow { Rectangular, Hann };
 
+/// Typed overrides of a run's metadata. For each value the precedence is: the override, then
+/// the run's metadata, then the built-in catalogue (the ring inertia of the run's `ring` id,
+/// the nominal viscosity and density of its `fluid` id). They are never written into the run.
+struct RunOverrides
+{
+    std::optional<double> ringInertia_kg_m2;
+    std::optional<double> kinematicViscosity_m2_s;
+    std::optional<double> temperature_K;
+};
+
 /// Settings of a run analysis. Defaults suit a 4-stroke engine measured with striped tapes.
 struct RunAnalysisSettings
 {
@@ -46,9 +56,8 @@ struct RunAnalysisSettings
     double overlap = 0.5;
     /// Run-up tracks: window per block.
     AnalysisWindow window = AnalysisWindow::Hann;
-    /// Ring inertia given on the command line / in the GUI; used only when the run's metadata
-    /// has no `ringInertia_kg_m2` (see resolveRingInertia()).
-    std::optional<double> ringInertiaOverride_kg_m2;
+    /// Values that replace what the run's metadata says (campaign entry, --ring-inertia, GUI).
+    RunOverrides overrides;
     /// Channel names of the damper casing and the inertia ring.
     std::string casingChannel = "casing";
     std::string ringChannel = "ring";
@@ -118,25 +127,34 @@ struct RunHarmonics
     std::vector<std::string> warnings;      ///< e.g. corrected stripe edges, truncated length
 };
 
-/// Damper identification of one order (Eqs. 5-6 of DOMAIN.md).
-struct OrderIdentification
+/// The one k/c result of the project: the damper identified at one order of one steady run or
+/// one speed block of a run-up (Eqs. 5-6 of DOMAIN.md). The campaign's points
+/// (CampaignOrderPoint) add their comparisons to it; the views map it; damperPointToJson()
+/// is its one JSON form.
+struct DamperPoint
 {
     double order = 0.0;
     double speed_rpm = 0.0;
     double frequency_Hz = 0.0;
-    double casingAmplitude_rad = 0.0;             ///< |Phi_p|
-    double ringAmplitude_rad = 0.0;               ///< |Phi_d|
-    double amplitudeRatio = 0.0;                  ///< M = |Phi_d| / |Phi_p|
-    double phaseLag_rad = 0.0;                    ///< theta, Phi_d / Phi_p = M exp(-j theta)
-    double stiffness_Nm_per_rad = 0.0;            ///< k
-    double damping_Nms_per_rad = 0.0;             ///< c
+    double casingAmplitude_rad = 0.0;        ///< |Phi_p|
+    double ringAmplitude_rad = 0.0;          ///< |Phi_d|
+    double amplitudeRatio = 0.0;             ///< M = |Phi_d| / |Phi_p|
+    double phaseLag_rad = 0.0;               ///< theta, Phi_d / Phi_p = M exp(-j theta)
+    double stiffness_Nm_per_rad = 0.0;       ///< k
+    double damping_Nms_per_rad = 0.0;        ///< c
     double stiffnessStdErr_Nm_per_rad = 0.0; ///< 1-sigma, first-order; NaN = unknown
     double dampingStdErr_Nms_per_rad = 0.0;  ///< 1-sigma, first-order; NaN = unknown
     /// True when D = 1 - 2 M cos(theta) + M^2 is so small that the relative uncertainty of k or
     /// c exceeds the damper area's documented threshold: do not report k, c as confident values.
     /// Also true when k, c could not be formed at all (ring exactly locked: then k, c are NaN).
     bool illConditioned = false;
-    std::string conditioningNote; ///< why it is ill-conditioned ("" otherwise)
+    /// Why it is ill-conditioned, in the damper area's words ("" otherwise): the text every
+    /// table and tooltip shows.
+    std::string conditioningNote;
+    /// An integer order measured with striped tapes: it carries the tapes' uncorrectable
+    /// low-order stripe-width error (revolution-synchronous, see signal/PulseDecoder.h), which
+    /// is NOT in the stated uncertainty. Half orders are immune.
+    bool tapeLimited = false;
 };
 
 /// Identification of a steady run.
@@ -145,7 +163,7 @@ struct RunIdentification
     double speed_rpm = 0.0;
     ResolvedRingInertia ringInertia;
     RunHarmonics harmonics;                  ///< the harmonics it was computed from
-    std::vector<OrderIdentification> orders; ///< in the order of the requested orders
+    std::vector<DamperPoint> orders; ///< in the order of the requested orders
     std::vector<std::string> warnings;
 };
 
@@ -177,7 +195,7 @@ struct RunTracks
 struct IdentifiedTrack
 {
     double order = 0.0;
-    std::vector<OrderIdentification> points; ///< per block, increasing time
+    std::vector<DamperPoint> points; ///< per block, increasing time
 };
 
 struct RunTrackIdentification
@@ -211,10 +229,111 @@ struct RunTrackIdentification
                                                     const RunAnalysisSettings &settings,
                                                     const AnalysisControl &control = {});
 
-/// Ring inertia for identification, in this order of precedence: the run's
-/// `ringInertia_kg_m2` metadata, then `override_kg_m2`, then the built-in catalogue entry of
-/// the run's `ring` id. Throws InputError naming the run's file when none applies or the ring id
-/// is not in the catalogue (the message lists the known ids). Thread-safe.
+/// What analyseRun() computes besides the order tracks (always computed).
+struct RunOutputs
+{
+    /// Steady runs: harmonics over the whole engine cycles (and, with `identification`, k and c
+    /// per order from them). A run-up gets none: RunResult::steadyNote says why.
+    bool harmonics = true;
+    /// Refuse a run-up (InputError "... a run-up, analyse it with order tracks") instead of
+    /// noting it in steadyNote: `orders` and `identify` of the CLI.
+    bool requireSteady = false;
+    /// Order tracks per block of every channel (and, with `identification`, k and c per order
+    /// and block).
+    bool tracks = true;
+    /// k and c per order (steady) and per order and block (tracks). Needs the casing and ring
+    /// channels and a ring inertia; `requireIdentification` makes their absence an InputError,
+    /// else it is a warning and the identification is left empty.
+    bool identification = true;
+    bool requireIdentification = false;
+    /// The casing and ring displacement on the casing's mean rotation, each about its mean over
+    /// one engine cycle (RunWaveform).
+    bool waveform = false;
+    /// The casing's order map (order x speed) and its Campbell regrid (frequency x speed).
+    bool orderMap = false;
+    bool campbell = false;
+};
+
+/// Casing and ring on one angle grid (the casing's mean rotation), for the waveform view. Each
+/// channel is shown about its mean over one engine cycle: the constant part is only the tape's
+/// angle origin, and the slow drift of a run-up would otherwise wander through the plot; every
+/// engine order passes unchanged.
+struct RunWaveform
+{
+    std::vector<double> time_s;
+    std::vector<double> crankAngle_rad; ///< mean rotation angle of each sample
+    std::vector<double> casing_rad;
+    std::vector<double> ring_rad;
+    bool cycleMeanRemoved = true;
+};
+
+/// An amplitude grid over speed for the order-map and Campbell views: column c is the speed
+/// block speed_rpm[c] (ascending), row r the value y = yMin + r (yMax - yMin) / (rows - 1)
+/// (an order, or a frequency in Hz). NaN marks a cell the data does not cover.
+struct AmplitudeGrid
+{
+    std::vector<double> speed_rpm;
+    double yMin = 0.0;
+    double yMax = 0.0;
+    std::size_t rows = 0;
+    std::vector<double> amplitude_rad; ///< [row * speed_rpm.size() + column]
+
+    [[nodiscard]] std::size_t columns() const { return speed_rpm.size(); }
+    [[nodiscard]] bool empty() const { return rows == 0 || speed_rpm.empty(); }
+};
+
+/// The fluid state a run was measured with (RunOverrides precedence); 0 = unknown.
+struct RunFluid
+{
+    double kinematicViscosity_m2_s = 0.0;
+    double density_kg_m3 = 0.0;
+    double temperature_K = 0.0;
+};
+
+/// Everything one run yields, from one decoding of each channel.
+struct RunResult
+{
+    std::string file;                        ///< the run's source file
+    bool steady = false;                     ///< harmonics were computed
+    std::string steadyNote;                  ///< why not ("" when steady or not requested)
+    std::optional<RunHarmonics> harmonics;   ///< steady runs (outputs.harmonics)
+    std::vector<DamperPoint> steadyPoints;   ///< per requested order, from `harmonics`
+    RunTracks tracks;                        ///< every angle-capable channel
+    std::vector<IdentifiedTrack> identified; ///< per requested order, per block
+    std::optional<ResolvedRingInertia> ringInertia; ///< nullopt: no identification
+    RunFluid fluid;
+    RunWaveform waveform;       ///< outputs.waveform
+    /// The block where the casing responds most (sum over the tracked orders): the block the
+    /// order-spectrum view shows. 0 when there is no block.
+    std::size_t peakBlock = 0;
+    AmplitudeGrid orderMap;     ///< casing, y = order (outputs.orderMap)
+    AmplitudeGrid campbell;     ///< casing, y = frequency [Hz] (outputs.campbell)
+    std::vector<std::string> warnings;
+};
+
+/// The one run analysis: decodes each channel once, then harmonics (steady runs), order tracks,
+/// identification per order and per block, waveform and grids as `outputs` asks. Reports
+/// progress and stops through `control` only (throws AnalysisCancelled). Throws InputError /
+/// ComputationError for what the run cannot give. Pure and thread-safe. The CLI commands, the
+/// campaign analysis and the GUI all call it.
+[[nodiscard]] RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings,
+                                   const RunOutputs &outputs = {},
+                                   const AnalysisControl &control = {});
+
+/// The order map of one channel on the views' grid (y = order).
+[[nodiscard]] AmplitudeGrid orderGrid(const OrderMap &map);
+/// The same map on a frequency axis from 0 to the highest order at the highest speed, `rows`
+/// rows: cell (speed, f) holds the map's bin nearest to order 60 f / speed.
+[[nodiscard]] AmplitudeGrid campbellGrid(const OrderMap &map, std::size_t rows = 400);
+
+/// Kinematic viscosity, density and temperature of the run's fluid (RunOverrides precedence:
+/// override, metadata, catalogue entry of the run's `fluid` id; 0 when none gives a value).
+[[nodiscard]] RunFluid resolveFluid(const Run &run, const RunOverrides &overrides);
+
+/// Ring inertia for identification, in this order of precedence: `override_kg_m2`, then the
+/// run's `ring_inertia_kg_m2` metadata, then the built-in catalogue entry of the run's `ring`
+/// id. Throws InputError naming the run's file when none applies or the ring id is not in the
+/// catalogue (the message lists the known ids). Thread-safe.
 [[nodiscard]] ResolvedRingInertia resolveRingInertia(const Run &run,
                                                      std::optional<double> override_kg_m2);
 
