@@ -12,7 +12,6 @@ target_sources(torsion_core PRIVATE
 )
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
-# (plus the `analysis` area: RunAnalysis, the glue io -> signal -> damper)
 target_sources(torsion_core PRIVATE
     include/torsion/core/io/Run.h
     include/torsion/core/io/RunCsv.h
@@ -33,8 +32,20 @@ target_sources(torsion_core PRIVATE
     src/io/Units.cpp
     src/io/ImportProfile.cpp
     src/io/RunImport.cpp
+)
+
+# --- analysis: analyseRun, the one run analysis (the glue io -> signal -> damper) ----------------
+target_sources(torsion_core PRIVATE
+    include/torsion/core/analysis/AnalysisJson.h
     include/torsion/core/analysis/RunAnalysis.h
+    src/analysis/AnalysisDetail.h
+    src/analysis/AnalysisJson.cpp
+    src/analysis/DamperPoints.cpp
     src/analysis/RunAnalysis.cpp
+    src/analysis/RunChannels.cpp
+    src/analysis/RunInputs.cpp
+    src/analysis/RunSpectra.cpp
+    src/analysis/RunViewData.cpp
 )
 
 # --- io readers: one file per format behind RunReader (RunReader.h), registered in RunReader.cpp --

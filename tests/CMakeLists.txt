@@ -42,7 +42,10 @@ torsion_add_test(tst_uff58reader SOURCES core/tst_uff58reader.cpp common/Uff58Te
 torsion_add_test(tst_importendtoend SOURCES core/tst_importendtoend.cpp common/TdmsTestWriter.h
     common/Uff58TestWriter.h LIBS torsion::core)
 torsion_add_test(tst_matreader SOURCES core/tst_matreader.cpp LIBS torsion::core)
-torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp LIBS torsion::core Qt6::Concurrent)
+torsion_add_test(tst_runanalysis SOURCES core/tst_runanalysis.cpp core/RunAnalysisTestSupport.h
+    LIBS torsion::core Qt6::Concurrent)
+torsion_add_test(tst_analyserun SOURCES core/tst_analyserun.cpp core/RunAnalysisTestSupport.h
+    LIBS torsion::core)
 torsion_add_test(tst_audioreader SOURCES core/tst_audioreader.cpp LIBS torsion::core)
 torsion_add_test(tst_hdf5reader SOURCES core/tst_hdf5reader.cpp LIBS torsion::core)
 

@@ -1,8 +1,10 @@
-// torsionbench-cli orders / identify / track: the run analysis of core (RunAnalysis) from the
-// command line. Human-readable tables by default, --json for machines. Every error of the input
-// (file, metadata, options) is thrown and becomes exit code 2 with the message on stderr.
+// torsionbench-cli orders / identify / track: the run analysis of core (analyseRun, one call per
+// command) from the command line. Human-readable tables by default, --json for machines (the
+// analysis area's JSON writers, AnalysisJson.h). Every error of the input (file, metadata,
+// options) is thrown and becomes exit code 2 with the message on stderr.
 #include "CliCommon.h"
 
+#include <torsion/core/analysis/AnalysisJson.h>
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/io/ImportProfile.h>
 
@@ -21,23 +23,9 @@ namespace {
 
 using core::RunAnalysisSettings;
 
-/// A number for JSON: NaN / Inf (an unknown uncertainty, k of an exactly locked ring) is null.
-QJsonValue jsonNumber(double v)
-{
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
-}
-
 QString cell(double v, int digits = 6)
 {
     return std::isfinite(v) ? num(v, digits) : QStringLiteral("n/a");
-}
-
-QJsonArray jsonStrings(const std::vector<std::string> &strings)
-{
-    QJsonArray a;
-    for (const std::string &s : strings)
-        a.append(QString::fromStdString(s));
-    return a;
 }
 
 void printWarnings(const std::vector<std::string> &warnings)
@@ -46,25 +34,29 @@ void printWarnings(const std::vector<std::string> &warnings)
         std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
-/// The options every run command shares: RUN, --profile, --orders, --json.
+/// The options every run command shares: RUN, --profile, --orders, --json (and --ring-inertia,
+/// --identify for the commands that take them).
 struct RunOptions
 {
     QString path;
     std::optional<core::ImportProfile> profile;
     RunAnalysisSettings settings;
     bool json = false;
+    bool identify = false;
 };
 
-RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValueOptions = {})
+RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValueOptions = {},
+                           const QStringList &extraFlags = {})
 {
     const Arguments a(args,
                       QStringList{QStringLiteral("--orders"), QStringLiteral("--profile")} +
                           extraValueOptions,
-                      {QStringLiteral("--json")});
+                      QStringList{QStringLiteral("--json")} + extraFlags);
     a.expectPositionals(1);
     RunOptions o;
     o.path = a.positional(0, "RUN");
     o.json = a.flag(QStringLiteral("--json"));
+    o.identify = a.flag(QStringLiteral("--identify"));
     if (a.has(QStringLiteral("--profile")))
         o.profile = core::loadImportProfile(a.value(QStringLiteral("--profile")));
     if (a.has(QStringLiteral("--orders"))) {
@@ -79,22 +71,10 @@ RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValu
                                        QStringLiteral("--ring-inertia"));
         if (v.size() != 1 || v.front() <= 0.0)
             throw UsageError("--ring-inertia: expected one positive number [kg m^2]");
-        o.settings.ringInertiaOverride_kg_m2 = v.front();
+        // A value typed on the command line is meant to be used: it outranks the run's metadata.
+        o.settings.overrides.ringInertia_kg_m2 = v.front();
     }
     return o;
-}
-
-const char *sourceName(core::RingInertiaSource s)
-{
-    switch (s) {
-    case core::RingInertiaSource::Metadata:
-        return "metadata";
-    case core::RingInertiaSource::Override:
-        return "override";
-    case core::RingInertiaSource::Catalogue:
-        return "catalogue";
-    }
-    return "metadata";
 }
 
 /// The run of RUN (through --profile when given); import warnings go to stderr.
@@ -105,34 +85,89 @@ core::Run loadRunOf(const RunOptions &o)
     return std::move(imported.run);
 }
 
+QString sourceOf(const core::ResolvedRingInertia &inertia)
+{
+    return QString::fromLatin1(core::ringInertiaSourceName(inertia.source));
+}
+
+/// "order 3, 6, 9" style list of the tape-limited points' orders (each once).
+void printTapeLimited(const std::vector<core::DamperPoint> &points)
+{
+    std::vector<double> orders;
+    for (const core::DamperPoint &p : points)
+        if (p.tapeLimited && std::find(orders.begin(), orders.end(), p.order) == orders.end())
+            orders.push_back(p.order);
+    if (orders.empty())
+        return;
+    QStringList list;
+    for (double n : orders)
+        list << num(n);
+    std::printf("\ntape-limited orders (integer orders of striped tapes carry the tapes' "
+                "stripe-width error, which +-k and +-c do not include): %s\n",
+                qPrintable(list.join(QStringLiteral(", "))));
+}
+
+/// The k, c table of identify and track --identify; `withSpeed` adds the block speed column.
+void printDamperPoints(const std::vector<core::DamperPoint> &points, bool withSpeed)
+{
+    QStringList headers{QStringLiteral("order")};
+    if (withSpeed)
+        headers << QStringLiteral("speed_rpm");
+    headers << QStringLiteral("frequency_hz") << QStringLiteral("casing_rad")
+            << QStringLiteral("ring_rad") << QStringLiteral("M") << QStringLiteral("lag_deg")
+            << QStringLiteral("k_Nm_per_rad") << QStringLiteral("+-k")
+            << QStringLiteral("c_Nms_per_rad") << QStringLiteral("+-c") << QStringLiteral("status");
+    TextTable table(headers);
+    bool anyIll = false;
+    for (const core::DamperPoint &e : points) {
+        anyIll = anyIll || e.illConditioned;
+        // An ill-conditioned point is shown in parentheses: a number the data does not determine.
+        const auto value = [&](double v) {
+            return e.illConditioned ? QStringLiteral("(%1)").arg(cell(v, 3)) : cell(v, 5);
+        };
+        QStringList row{num(e.order)};
+        if (withSpeed)
+            row << cell(e.speed_rpm, 5);
+        row << cell(e.frequency_Hz) << cell(e.casingAmplitude_rad, 4)
+            << cell(e.ringAmplitude_rad, 4) << cell(e.amplitudeRatio, 5)
+            << cell(e.phaseLag_rad * 180.0 / std::numbers::pi, 4) << value(e.stiffness_Nm_per_rad)
+            << cell(e.stiffnessStdErr_Nm_per_rad, 2) << value(e.damping_Nms_per_rad)
+            << cell(e.dampingStdErr_Nms_per_rad, 2)
+            << (e.illConditioned ? QStringLiteral("ILL-CONDITIONED") : QStringLiteral("ok"));
+        table.addRow(row);
+    }
+    table.print();
+    if (anyIll) {
+        std::printf("\nill-conditioned %s (k, c in parentheses are not determined by the "
+                    "data):\n",
+                    withSpeed ? "points" : "orders");
+        for (const core::DamperPoint &e : points) {
+            if (!e.illConditioned)
+                continue;
+            if (withSpeed)
+                std::printf("  order %g at %.5g r/min: %s\n", e.order, e.speed_rpm,
+                            e.conditioningNote.c_str());
+            else
+                std::printf("  order %g: %s\n", e.order, e.conditioningNote.c_str());
+        }
+    }
+    printTapeLimited(points);
+}
+
 int runOrders(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args);
     const core::Run run = loadRunOf(o);
-    const core::RunHarmonics h = core::analyseHarmonics(run, o.settings);
+    core::RunOutputs outputs;
+    outputs.requireSteady = true;
+    outputs.tracks = false;
+    outputs.identification = false;
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    const core::RunHarmonics &h = *r.harmonics;
     if (o.json) {
-        QJsonObject channels;
-        for (const core::ChannelHarmonics &c : h.channels) {
-            QJsonArray orders;
-            for (const core::OrderHarmonic &e : c.orders)
-                orders.append(QJsonObject{
-                    {QStringLiteral("order"), e.order},
-                    {QStringLiteral("frequency_hz"), e.frequency_Hz},
-                    {QStringLiteral("amplitude_rad"), e.amplitude_rad},
-                    {QStringLiteral("phase_rad"), e.phase_rad},
-                    {QStringLiteral("amplitude_stderr_rad"), jsonNumber(e.amplitudeStdErr_rad)},
-                    {QStringLiteral("phase_stderr_rad"), jsonNumber(e.phaseStdErr_rad)},
-                });
-            channels.insert(QString::fromStdString(c.channel), orders);
-        }
-        printJson(QJsonObject{
-            {QStringLiteral("file"), o.path},
-            {QStringLiteral("speed_rpm"), h.speed_rpm},
-            {QStringLiteral("cycles"), h.cycles},
-            {QStringLiteral("analysed_s"), h.analysed_s},
-            {QStringLiteral("channels"), channels},
-            {QStringLiteral("warnings"), jsonStrings(h.warnings)},
-        });
+        QJsonObject json = core::harmonicsToJson(h);
+        json.insert(QStringLiteral("file"), o.path);
+        printJson(json);
         return 0;
     }
     std::printf("%s: %.6g r/min, %d engine cycles (%.4g s) analysed\n", qPrintable(o.path),
@@ -155,103 +190,32 @@ int runIdentify(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args, {QStringLiteral("--ring-inertia")});
     const core::Run run = loadRunOf(o);
-    const core::RunIdentification id = core::identifyRun(run, o.settings);
+    core::RunOutputs outputs;
+    outputs.requireSteady = true;
+    outputs.tracks = false;
+    outputs.requireIdentification = true;
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    const core::ResolvedRingInertia &inertia = *r.ringInertia;
     if (o.json) {
-        QJsonArray orders;
-        for (const core::OrderIdentification &e : id.orders)
-            orders.append(QJsonObject{
-                {QStringLiteral("order"), e.order},
-                {QStringLiteral("frequency_hz"), e.frequency_Hz},
-                {QStringLiteral("casing_amplitude_rad"), e.casingAmplitude_rad},
-                {QStringLiteral("ring_amplitude_rad"), e.ringAmplitude_rad},
-                {QStringLiteral("amplitude_ratio"), jsonNumber(e.amplitudeRatio)},
-                {QStringLiteral("phase_lag_rad"), e.phaseLag_rad},
-                {QStringLiteral("stiffness_Nm_per_rad"), jsonNumber(e.stiffness_Nm_per_rad)},
-                {QStringLiteral("damping_Nms_per_rad"), jsonNumber(e.damping_Nms_per_rad)},
-                {QStringLiteral("stiffness_uncertainty_Nm_per_rad"),
-                 jsonNumber(e.stiffnessStdErr_Nm_per_rad)},
-                {QStringLiteral("damping_uncertainty_Nms_per_rad"),
-                 jsonNumber(e.dampingStdErr_Nms_per_rad)},
-                {QStringLiteral("ill_conditioned"), e.illConditioned},
-                {QStringLiteral("conditioning_note"), QString::fromStdString(e.conditioningNote)},
-            });
         printJson(QJsonObject{
             {QStringLiteral("file"), o.path},
-            {QStringLiteral("speed_rpm"), id.speed_rpm},
-            {QStringLiteral("ring_inertia_kg_m2"), id.ringInertia.inertia_kg_m2},
-            {QStringLiteral("ring_inertia_source"),
-             QString::fromLatin1(sourceName(id.ringInertia.source))},
-            {QStringLiteral("orders"), orders},
-            {QStringLiteral("warnings"), jsonStrings(id.warnings)},
+            {QStringLiteral("speed_rpm"), r.harmonics->speed_rpm},
+            {QStringLiteral("ring_inertia_kg_m2"), inertia.inertia_kg_m2},
+            {QStringLiteral("ring_inertia_source"), sourceOf(inertia)},
+            {QStringLiteral("orders"), core::damperPointsToJson(r.steadyPoints)},
+            {QStringLiteral("warnings"), core::jsonStrings(r.warnings)},
         });
         return 0;
     }
-    std::printf("%s: %.6g r/min, ring inertia %.6g kg m^2 (%s)\n", qPrintable(o.path), id.speed_rpm,
-                id.ringInertia.inertia_kg_m2, sourceName(id.ringInertia.source));
-    TextTable table({QStringLiteral("order"), QStringLiteral("frequency_hz"),
-                     QStringLiteral("casing_rad"), QStringLiteral("ring_rad"), QStringLiteral("M"),
-                     QStringLiteral("lag_deg"), QStringLiteral("k_Nm_per_rad"),
-                     QStringLiteral("+-k"), QStringLiteral("c_Nms_per_rad"), QStringLiteral("+-c"),
-                     QStringLiteral("status")});
-    bool anyIll = false;
-    for (const core::OrderIdentification &e : id.orders) {
-        anyIll = anyIll || e.illConditioned;
-        // An ill-conditioned point is shown in parentheses: a number the data does not determine.
-        const auto value = [&](double v) {
-            return e.illConditioned ? QStringLiteral("(%1)").arg(cell(v, 3)) : cell(v, 5);
-        };
-        table.addRow({num(e.order), cell(e.frequency_Hz), cell(e.casingAmplitude_rad, 4),
-                      cell(e.ringAmplitude_rad, 4), cell(e.amplitudeRatio, 5),
-                      cell(e.phaseLag_rad * 180.0 / std::numbers::pi, 4),
-                      value(e.stiffness_Nm_per_rad), cell(e.stiffnessStdErr_Nm_per_rad, 2),
-                      value(e.damping_Nms_per_rad), cell(e.dampingStdErr_Nms_per_rad, 2),
-                      e.illConditioned ? QStringLiteral("ILL-CONDITIONED") : QStringLiteral("ok")});
-    }
-    table.print();
-    if (anyIll) {
-        std::printf("\nill-conditioned orders (k, c in parentheses are not determined by the "
-                    "data):\n");
-        for (const core::OrderIdentification &e : id.orders)
-            if (e.illConditioned)
-                std::printf("  order %g: %s\n", e.order, e.conditioningNote.c_str());
-    }
-    printWarnings(id.warnings);
+    std::printf("%s: %.6g r/min, ring inertia %.6g kg m^2 (%s)\n", qPrintable(o.path),
+                r.harmonics->speed_rpm, inertia.inertia_kg_m2, qPrintable(sourceOf(inertia)));
+    printDamperPoints(r.steadyPoints, false);
+    printWarnings(r.warnings);
     return 0;
 }
 
-int runTrack(const QStringList &args)
+void printTrackTable(const core::RunTracks &t)
 {
-    RunOptions o = parseRunOptions(args);
-    o.settings.computeOrderMap = false;
-    const core::Run run = loadRunOf(o);
-    const core::RunTracks t = core::trackRun(run, o.settings);
-    if (o.json) {
-        QJsonObject channels;
-        for (const core::ChannelTracks &c : t.channels) {
-            QJsonArray tracks;
-            for (const core::OrderTrack &track : c.tracks) {
-                QJsonArray speed, amplitude, phase, stderrs;
-                for (std::size_t b = 0; b < track.speed_rpm.size(); ++b) {
-                    speed.append(track.speed_rpm[b]);
-                    amplitude.append(track.amplitude_rad[b]);
-                    phase.append(track.phase_rad[b]);
-                    stderrs.append(jsonNumber(track.amplitudeStdErr_rad[b]));
-                }
-                tracks.append(QJsonObject{{QStringLiteral("order"), track.order},
-                                          {QStringLiteral("speed_rpm"), speed},
-                                          {QStringLiteral("amplitude_rad"), amplitude},
-                                          {QStringLiteral("phase_rad"), phase},
-                                          {QStringLiteral("amplitude_stderr_rad"), stderrs}});
-            }
-            channels.insert(QString::fromStdString(c.channel), tracks);
-        }
-        printJson(QJsonObject{{QStringLiteral("file"), o.path},
-                              {QStringLiteral("channels"), channels},
-                              {QStringLiteral("warnings"), jsonStrings(t.warnings)}});
-        return 0;
-    }
-    std::printf("%s: order tracks, %g-revolution blocks, %g %% overlap\n", qPrintable(o.path),
-                o.settings.blockRevolutions, o.settings.overlap * 100.0);
     TextTable table({QStringLiteral("channel"), QStringLiteral("order"), QStringLiteral("blocks"),
                      QStringLiteral("from_rpm"), QStringLiteral("to_rpm"),
                      QStringLiteral("peak_amplitude_rad"), QStringLiteral("at_rpm")});
@@ -271,7 +235,45 @@ int runTrack(const QStringList &args)
         }
     }
     table.print();
-    printWarnings(t.warnings);
+}
+
+int runTrack(const QStringList &args)
+{
+    RunOptions o =
+        parseRunOptions(args, {QStringLiteral("--ring-inertia")}, {QStringLiteral("--identify")});
+    if (o.settings.overrides.ringInertia_kg_m2 && !o.identify)
+        throw UsageError("--ring-inertia is used by the identification: add --identify");
+    o.settings.computeOrderMap = false;
+    const core::Run run = loadRunOf(o);
+    core::RunOutputs outputs;
+    outputs.harmonics = false;
+    outputs.identification = o.identify;
+    outputs.requireIdentification = o.identify;
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    if (o.json) {
+        QJsonObject json = core::tracksToJson(r.tracks);
+        json.insert(QStringLiteral("file"), o.path);
+        if (o.identify) {
+            json.insert(QStringLiteral("ring_inertia_kg_m2"), r.ringInertia->inertia_kg_m2);
+            json.insert(QStringLiteral("ring_inertia_source"), sourceOf(*r.ringInertia));
+            json.insert(QStringLiteral("identification"),
+                        core::identifiedTracksToJson(r.identified));
+        }
+        printJson(json);
+        return 0;
+    }
+    std::printf("%s: order tracks, %g-revolution blocks, %g %% overlap\n", qPrintable(o.path),
+                o.settings.blockRevolutions, o.settings.overlap * 100.0);
+    printTrackTable(r.tracks);
+    if (o.identify) {
+        std::printf("\nk, c per order and block, ring inertia %.6g kg m^2 (%s):\n",
+                    r.ringInertia->inertia_kg_m2, qPrintable(sourceOf(*r.ringInertia)));
+        std::vector<core::DamperPoint> points;
+        for (const core::IdentifiedTrack &t : r.identified)
+            points.insert(points.end(), t.points.begin(), t.points.end());
+        printDamperPoints(points, true);
+    }
+    printWarnings(r.tracks.warnings);
     return 0;
 }
 
@@ -279,8 +281,12 @@ int runTrack(const QStringList &args)
 
 TORSION_CLI_COMMAND("orders", "orders RUN [--profile P] [--orders LIST] [--json]", &runOrders);
 TORSION_CLI_COMMAND("identify",
-                    "identify RUN [--profile P] [--orders LIST] [--ring-inertia KG_M2] [--json]",
+                    "identify RUN [--profile P] [--orders LIST] [--ring-inertia KG_M2] [--json]"
+                    "  (--ring-inertia outranks the run's ring_inertia_kg_m2)",
                     &runIdentify);
-TORSION_CLI_COMMAND("track", "track RUN [--profile P] [--orders LIST] [--json]", &runTrack);
+TORSION_CLI_COMMAND("track",
+                    "track RUN [--profile P] [--orders LIST] [--identify [--ring-inertia KG_M2]] "
+                    "[--json]  (--identify: k, c per order and block)",
+                    &runTrack);
 
 } // namespace torsion::cli

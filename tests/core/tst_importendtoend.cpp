@@ -38,7 +38,7 @@ RunAnalysisSettings settings()
 {
     RunAnalysisSettings s;
     s.orders = {4.5, 6.0, 7.5, 9.0};
-    s.ringInertiaOverride_kg_m2 = kRingInertia_kg_m2;
+    s.overrides.ringInertia_kg_m2 = kRingInertia_kg_m2;
     return s;
 }
 
@@ -72,7 +72,7 @@ void compareIdentification(const Run &run, const Run &twin, double rtol)
     }
     // The twin itself identifies the generator's damper (k = 2e5, c = 200), so the comparison
     // is between meaningful numbers.
-    for (const OrderIdentification &o : b.orders) {
+    for (const DamperPoint &o : b.orders) {
         TORSION_COMPARE_NEAR(o.stiffness_Nm_per_rad, 2e5, 0.0, 2e-3);
         TORSION_COMPARE_NEAR(o.damping_Nms_per_rad, 200.0, 0.0, 2e-3);
     }

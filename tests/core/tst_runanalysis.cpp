@@ -10,6 +10,7 @@
 #include <torsion/core/signal/AngleTrack.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "RunAnalysisTestSupport.h"
 #include "TestCompare.h"
 
 #include <QtConcurrent>
@@ -24,114 +25,7 @@
 #include <vector>
 
 using namespace torsion::core;
-
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-struct Harmonic
-{
-    double order;
-    std::complex<double> casing_rad; ///< Phi_p = |Phi_p| e^{j psi}
-};
-
-/// A damper with frequency-independent k, c on a casing that vibrates in a few orders.
-struct Truth
-{
-    double speed_rpm = 2000.0;
-    double stiffness = 2.5e4;  ///< k [N m/rad]
-    double damping = 150.0;    ///< c [N m s/rad]
-    double inertia = 3.029e-2; ///< I [kg m^2]
-    std::vector<Harmonic> harmonics{{4.5, std::polar(0.8e-3, 0.3)},
-                                    {6.0, std::polar(1.2e-3, -1.1)},
-                                    {9.0, std::polar(0.5e-3, 2.0)}};
-
-    [[nodiscard]] double omega() const { return rpmToRadPerSecond(speed_rpm); }
-    [[nodiscard]] std::complex<double> ratio(double order) const
-    {
-        return ringToCasingRatio(stiffness, damping, order * omega(), inertia);
-    }
-    /// theta(t) of casing (ring = false) or ring; the mean rotation is omega * t.
-    [[nodiscard]] RotationFunction rotation(bool ring) const
-    {
-        std::vector<std::pair<double, std::complex<double>>> terms;
-        for (const Harmonic &h : harmonics)
-            terms.emplace_back(h.order, ring ? ratio(h.order) * h.casing_rad : h.casing_rad);
-        const double w = omega();
-        const double offset = ring ? 0.7 : 0.0; // the ring's tape starts elsewhere
-        return {[=](double t) {
-                    double a = w * t + offset;
-                    for (const auto &[n, z] : terms)
-                        a += std::real(z * std::polar(1.0, n * w * t));
-                    return a;
-                },
-                [=](double t) {
-                    double s = w;
-                    for (const auto &[n, z] : terms)
-                        s += std::real(std::complex<double>(0.0, n * w) * z *
-                                       std::polar(1.0, n * w * t));
-                    return s;
-                }};
-    }
-};
-
-Run pulseRun(const Truth &truth, double duration_s, int stripes, double jitter_s,
-             std::uint64_t seed = 1)
-{
-    SyntheticTapeOptions tape;
-    tape.stripesPerRevolution = stripes;
-    tape.buttJointError = 0.3;
-    tape.stripeWidthStd = 0.0;
-    tape.timingJitter_s = jitter_s;
-    tape.seed = seed;
-    Run run;
-    run.metadata.setSourceFile("synthetic.csv");
-    run.metadata.setNumber("pulses_per_rev_casing", stripes);
-    run.metadata.setNumber("pulses_per_rev_ring", stripes);
-    run.pulses.push_back(
-        {"casing", synthesizePulses(truth.rotation(false), 0.0, duration_s, tape).edges_s});
-    tape.seed = seed + 1000;
-    run.pulses.push_back(
-        {"ring", synthesizePulses(truth.rotation(true), 0.0, duration_s, tape).edges_s});
-    run.validate();
-    return run;
-}
-
-/// Sampled displacement channels (casing_rad, ring_rad) of the same motion.
-Run sampledRun(const Truth &truth, double duration_s, double rate_Hz, double noise_rad)
-{
-    Run run;
-    run.metadata.setSourceFile("sampled.csv");
-    run.metadata.setNumber("speed_rpm", truth.speed_rpm);
-    run.metadata.setNumber("ring_inertia_kg_m2", truth.inertia);
-    const RotationFunction casing = truth.rotation(false);
-    const RotationFunction ring = truth.rotation(true);
-    std::mt19937_64 rng(7);
-    std::normal_distribution<double> noise(0.0, noise_rad);
-    run.sampled.push_back({"casing", SampledQuantity::Displacement_rad, {}});
-    run.sampled.push_back({"ring", SampledQuantity::Displacement_rad, {}});
-    const double w = truth.omega();
-    for (double t = 0.0; t < duration_s; t += 1.0 / rate_Hz) {
-        run.time_s.push_back(t);
-        run.sampled[0].values.push_back(casing.angle_rad(t) - w * t + noise(rng));
-        run.sampled[1].values.push_back(ring.angle_rad(t) - w * t - 0.7 + noise(rng));
-    }
-    return run;
-}
-
-std::string errorOf(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const InputError &e) {
-        return e.what();
-    } catch (const std::exception &e) {
-        return std::string("other exception: ") + e.what();
-    }
-    return "no error";
-}
-
-} // namespace
+using namespace torsion::core::test_support;
 
 class TestRunAnalysis : public QObject
 {
@@ -175,7 +69,7 @@ void TestRunAnalysis::steadyPulseRun()
 
     RunAnalysisSettings settings;
     settings.orders = {4.5, 6.0, 9.0};
-    settings.ringInertiaOverride_kg_m2 = truth.inertia;
+    settings.overrides.ringInertia_kg_m2 = truth.inertia;
     const RunIdentification id = identifyRun(run, settings);
     QCOMPARE(id.ringInertia.source, RingInertiaSource::Override);
     TORSION_COMPARE_NEAR(id.speed_rpm, speed_rpm, 0.0, 1e-6);
@@ -183,7 +77,7 @@ void TestRunAnalysis::steadyPulseRun()
     QCOMPARE(id.harmonics.channels.size(), std::size_t(2));
     for (std::size_t i = 0; i < truth.harmonics.size(); ++i) {
         const Harmonic &h = truth.harmonics[i];
-        const OrderIdentification &o = id.orders[i];
+        const DamperPoint &o = id.orders[i];
         const std::complex<double> r = truth.ratio(h.order);
         TORSION_COMPARE_NEAR(o.order, h.order, 0.0, 0.0);
         TORSION_COMPARE_NEAR(o.frequency_Hz, h.order * speed_rpm / 60.0, 0.0, 1e-6);
@@ -215,7 +109,7 @@ void TestRunAnalysis::sampledDisplacementRun()
     const RunIdentification id = identifyRun(run, settings);
     QCOMPARE(id.ringInertia.source, RingInertiaSource::Metadata);
     TORSION_COMPARE_NEAR(id.speed_rpm, 1500.0, 0.0, 1e-3);
-    const OrderIdentification &o6 = id.orders[0];
+    const DamperPoint &o6 = id.orders[0];
     TORSION_COMPARE_NEAR(o6.order, 6.0, 0.0, 0.0);
     TORSION_COMPARE_NEAR(o6.casingAmplitude_rad, 1.2e-3, 0.0, 0.01);
     TORSION_COMPARE_NEAR(o6.stiffness_Nm_per_rad, truth.stiffness,
@@ -255,9 +149,9 @@ void TestRunAnalysis::nearLockedRingIsFlagged()
     const Run run = pulseRun(truth, 2.5, 360, jitter_s);
     RunAnalysisSettings settings;
     settings.orders = {6.0, 9.0};
-    settings.ringInertiaOverride_kg_m2 = truth.inertia;
+    settings.overrides.ringInertia_kg_m2 = truth.inertia;
     const RunIdentification id = identifyRun(run, settings);
-    for (const OrderIdentification &o : id.orders) {
+    for (const DamperPoint &o : id.orders) {
         QVERIFY2(std::abs(truth.ratio(o.order) - 1.0) < 0.01, "test set-up: not near lock");
         QVERIFY2(o.illConditioned, "a near-locked ring was reported as well-conditioned");
         QVERIFY(!o.conditioningNote.empty());
@@ -323,8 +217,13 @@ void TestRunAnalysis::inertiaResolution()
     r = resolveRingInertia(run, 0.05);
     QCOMPARE(r.source, RingInertiaSource::Override);
     TORSION_COMPARE_NEAR(r.inertia_kg_m2, 0.05, 0.0, 0.0);
+    // The override outranks the run's metadata (a value typed on the command line or given in
+    // the campaign is meant to be used), the metadata outranks the catalogue.
     run.metadata.setNumber("ring_inertia_kg_m2", 0.031);
     r = resolveRingInertia(run, 0.05);
+    QCOMPARE(r.source, RingInertiaSource::Override);
+    TORSION_COMPARE_NEAR(r.inertia_kg_m2, 0.05, 0.0, 0.0);
+    r = resolveRingInertia(run, std::nullopt);
     QCOMPARE(r.source, RingInertiaSource::Metadata);
     TORSION_COMPARE_NEAR(r.inertia_kg_m2, 0.031, 0.0, 0.0);
 
@@ -356,7 +255,7 @@ void TestRunAnalysis::missingInputs()
     QVERIFY2(err.find("ring_inertia_kg_m2") != std::string::npos, err.c_str());
     // Stripe count missing for a pulse channel.
     run.metadata.remove("pulses_per_rev_ring");
-    settings.ringInertiaOverride_kg_m2 = 0.03;
+    settings.overrides.ringInertia_kg_m2 = 0.03;
     err = errorOf([&] { (void)identifyRun(run, settings); });
     QVERIFY2(err.find("pulses_per_rev_ring") != std::string::npos, err.c_str());
     QVERIFY2(err.find("synthetic.csv") != std::string::npos, err.c_str());
@@ -405,7 +304,7 @@ void TestRunAnalysis::concurrentRuns()
     }
     RunAnalysisSettings settings;
     settings.orders = {4.5, 6.0};
-    settings.ringInertiaOverride_kg_m2 = Truth{}.inertia;
+    settings.overrides.ringInertia_kg_m2 = Truth{}.inertia;
     const std::vector<RunIdentification> parallel =
         QtConcurrent::blockingMapped(runs, [&](const Run &r) { return identifyRun(r, settings); });
     for (std::size_t i = 0; i < runs.size(); ++i) {

@@ -1,7 +1,9 @@
 #pragma once
-// RunAnalysis: the one core call that turns a loaded Run into analysis results (harmonics per
-// order, damper identification per order, run-up order tracks). The GUI, torsionbench-cli and the
-// campaign analysis all call these functions; they hold no state.
+// RunAnalysis: the one core call, analyseRun(), that turns a loaded Run into everything it yields
+// (harmonics per order, damper identification per order and per speed block, run-up order tracks,
+// the waveform and the order-map / Campbell grids of the views). The GUI, torsionbench-cli and the
+// campaign analysis all call it; it holds no state. analyseHarmonics(), identifyRun(), trackRun()
+// and identifyTracks() are thin wrappers that ask it for one part.
 //
 // Chain (DOMAIN.md sections 2-3): per channel, pulses / speed / displacement -> angle track on a
 // common reference (signal area) -> angle-domain resampling over whole engine cycles -> FFTW
@@ -9,7 +11,7 @@
 // area) with first-order uncertainty and an ill-conditioning flag.
 //
 // Lives in its own area folder `analysis` because it depends on io, signal and damper (it is the
-// only place that knows all three); its sources are listed in the io block of core/CMakeLists.txt.
+// only place that knows all three); its sources have their own block in core/CMakeLists.txt.
 
 #include <torsion/core/damper/DamperIdentification.h>
 #include <torsion/core/io/Run.h>
@@ -62,7 +64,8 @@ struct RunAnalysisSettings
     std::string casingChannel = "casing";
     std::string ringChannel = "ring";
     /// A run whose mean speed changes by more than this fraction between its first and last
-    /// engine cycles is a run-up: analyseHarmonics()/identifyRun() refuse it (use trackRun()).
+    /// engine cycles is a run-up: analyseRun() gives it no harmonics (RunResult::steadyNote, or
+    /// an InputError with RunOutputs::requireSteady, as analyseHarmonics()/identifyRun() do).
     double steadySpeedTolerance = 0.05;
     /// Stripe-geometry correction of pulse channels (signal area, PulseDecoder.h).
     StripeCorrection stripeCorrection = StripeCorrection::Local;
@@ -71,7 +74,8 @@ struct RunAnalysisSettings
     StdErrEstimator stdErrEstimator = StdErrEstimator::NoiseFloor;
     /// Conditioning thresholds and ring-inertia uncertainty of the identification (damper area).
     IdentificationOptions identification;
-    /// trackRun(): also compute the order map (order x speed amplitude grid) of every channel.
+    /// Order tracks: also compute the order map (order x speed amplitude grid) of every channel
+    /// (always computed when RunOutputs::orderMap or ::campbell asks for the casing's grids).
     bool computeOrderMap = true;
 };
 
@@ -104,9 +108,9 @@ public:
 struct OrderHarmonic
 {
     double order = 0.0;
-    double frequency_Hz = 0.0;          ///< order * mean speed
-    double amplitude_rad = 0.0;         ///< |Phi_n| [rad]
-    double phase_rad = 0.0;             ///< psi_n, in (-pi, pi]
+    double frequency_Hz = 0.0;        ///< order * mean speed
+    double amplitude_rad = 0.0;       ///< |Phi_n| [rad]
+    double phase_rad = 0.0;           ///< psi_n, in (-pi, pi]
     double amplitudeStdErr_rad = 0.0; ///< standard error of amplitude_rad
     double phaseStdErr_rad = 0.0;     ///< standard error of phase_rad
 };
@@ -162,7 +166,7 @@ struct RunIdentification
 {
     double speed_rpm = 0.0;
     ResolvedRingInertia ringInertia;
-    RunHarmonics harmonics;                  ///< the harmonics it was computed from
+    RunHarmonics harmonics;          ///< the harmonics it was computed from
     std::vector<DamperPoint> orders; ///< in the order of the requested orders
     std::vector<std::string> warnings;
 };
@@ -229,7 +233,8 @@ struct RunTrackIdentification
                                                     const RunAnalysisSettings &settings,
                                                     const AnalysisControl &control = {});
 
-/// What analyseRun() computes besides the order tracks (always computed).
+/// What analyseRun() computes. Whatever is asked, each channel is decoded once and resampled
+/// once; the parts below share that.
 struct RunOutputs
 {
     /// Steady runs: harmonics over the whole engine cycles (and, with `identification`, k and c
@@ -239,7 +244,7 @@ struct RunOutputs
     /// noting it in steadyNote: `orders` and `identify` of the CLI.
     bool requireSteady = false;
     /// Order tracks per block of every channel (and, with `identification`, k and c per order
-    /// and block).
+    /// and block). The order map and the Campbell grid compute the tracks whatever this says.
     bool tracks = true;
     /// k and c per order (steady) and per order and block (tracks). Needs the casing and ring
     /// channels and a ring inertia; `requireIdentification` makes their absence an InputError,
@@ -247,7 +252,7 @@ struct RunOutputs
     bool identification = true;
     bool requireIdentification = false;
     /// The casing and ring displacement on the casing's mean rotation, each about its mean over
-    /// one engine cycle (RunWaveform).
+    /// one engine cycle (RunWaveform). Needs both channels, else a warning and no waveform.
     bool waveform = false;
     /// The casing's order map (order x speed) and its Campbell regrid (frequency x speed).
     bool orderMap = false;
@@ -257,7 +262,8 @@ struct RunOutputs
 /// Casing and ring on one angle grid (the casing's mean rotation), for the waveform view. Each
 /// channel is shown about its mean over one engine cycle: the constant part is only the tape's
 /// angle origin, and the slow drift of a run-up would otherwise wander through the plot; every
-/// engine order passes unchanged.
+/// engine order passes unchanged. Sampled like the analysis (signal/AngleResampler.h) with at
+/// least the resampler's automatic density for order 24.
 struct RunWaveform
 {
     std::vector<double> time_s;
@@ -293,21 +299,21 @@ struct RunFluid
 /// Everything one run yields, from one decoding of each channel.
 struct RunResult
 {
-    std::string file;                        ///< the run's source file
-    bool steady = false;                     ///< harmonics were computed
-    std::string steadyNote;                  ///< why not ("" when steady or not requested)
-    std::optional<RunHarmonics> harmonics;   ///< steady runs (outputs.harmonics)
-    std::vector<DamperPoint> steadyPoints;   ///< per requested order, from `harmonics`
-    RunTracks tracks;                        ///< every angle-capable channel
-    std::vector<IdentifiedTrack> identified; ///< per requested order, per block
+    std::string file;                               ///< the run's source file
+    bool steady = false;                            ///< harmonics were computed
+    std::string steadyNote;                         ///< why not ("" when steady or not requested)
+    std::optional<RunHarmonics> harmonics;          ///< steady runs (outputs.harmonics)
+    std::vector<DamperPoint> steadyPoints;          ///< per requested order, from `harmonics`
+    RunTracks tracks;                               ///< every angle-capable channel
+    std::vector<IdentifiedTrack> identified;        ///< per requested order, per block
     std::optional<ResolvedRingInertia> ringInertia; ///< nullopt: no identification
     RunFluid fluid;
-    RunWaveform waveform;       ///< outputs.waveform
+    RunWaveform waveform; ///< outputs.waveform
     /// The block where the casing responds most (sum over the tracked orders): the block the
     /// order-spectrum view shows. 0 when there is no block.
     std::size_t peakBlock = 0;
-    AmplitudeGrid orderMap;     ///< casing, y = order (outputs.orderMap)
-    AmplitudeGrid campbell;     ///< casing, y = frequency [Hz] (outputs.campbell)
+    AmplitudeGrid orderMap; ///< casing, y = order (outputs.orderMap)
+    AmplitudeGrid campbell; ///< casing, y = frequency [Hz] (outputs.campbell)
     std::vector<std::string> warnings;
 };
 

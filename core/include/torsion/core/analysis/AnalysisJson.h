@@ -1,0 +1,47 @@
+#pragma once
+// The JSON forms of the run analysis' results: one writer per result type, used by the CLI and by
+// every other JSON output of them (campaign, exports), so a key is spelled once. JSON keys keep the
+// file formats' spelling (snake_case, `_hz`). A number that is not finite (an unknown standard
+// error, k of an exactly locked ring) is written as null. Thread-safe (pure functions).
+
+#include <torsion/core/analysis/RunAnalysis.h>
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QJsonValue>
+
+#include <string>
+#include <vector>
+
+namespace torsion::core {
+
+/// A number, or null when it is NaN or infinite.
+[[nodiscard]] QJsonValue jsonNumber(double value);
+
+/// Strings as a JSON array (warnings).
+[[nodiscard]] QJsonArray jsonStrings(const std::vector<std::string> &strings);
+
+/// "metadata", "override" or "catalogue".
+[[nodiscard]] const char *ringInertiaSourceName(RingInertiaSource source);
+
+/// The one JSON form of the k/c result: order, speed_rpm, frequency_hz, casing_amplitude_rad,
+/// ring_amplitude_rad, amplitude_ratio, phase_lag_rad, stiffness_Nm_per_rad, damping_Nms_per_rad,
+/// stiffness_uncertainty_Nm_per_rad, damping_uncertainty_Nms_per_rad, ill_conditioned,
+/// conditioning_note, tape_limited.
+[[nodiscard]] QJsonObject damperPointToJson(const DamperPoint &point);
+
+/// damperPointToJson() of each point, in order.
+[[nodiscard]] QJsonArray damperPointsToJson(const std::vector<DamperPoint> &points);
+
+/// Per identified order: {order, points: [damperPointToJson per block]}.
+[[nodiscard]] QJsonArray identifiedTracksToJson(const std::vector<IdentifiedTrack> &tracks);
+
+/// {speed_rpm, cycles, analysed_s, channels: {<channel>: [{order, frequency_hz, amplitude_rad,
+/// phase_rad, amplitude_stderr_rad, phase_stderr_rad}]}, warnings}.
+[[nodiscard]] QJsonObject harmonicsToJson(const RunHarmonics &harmonics);
+
+/// {channels: {<channel>: [{order, speed_rpm: [...], amplitude_rad: [...], phase_rad: [...],
+/// amplitude_stderr_rad: [...]}]}, warnings}. The order maps are not written.
+[[nodiscard]] QJsonObject tracksToJson(const RunTracks &tracks);
+
+} // namespace torsion::core

@@ -1,0 +1,135 @@
+#include <torsion/core/analysis/AnalysisJson.h>
+
+#include <QString>
+
+#include <cmath>
+
+namespace torsion::core {
+
+namespace {
+
+QString qs(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+
+QJsonArray jsonNumbers(const std::vector<double> &values)
+{
+    QJsonArray a;
+    for (double v : values)
+        a.append(jsonNumber(v));
+    return a;
+}
+
+} // namespace
+
+QJsonValue jsonNumber(double value)
+{
+    return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonArray jsonStrings(const std::vector<std::string> &strings)
+{
+    QJsonArray a;
+    for (const std::string &s : strings)
+        a.append(qs(s));
+    return a;
+}
+
+const char *ringInertiaSourceName(RingInertiaSource source)
+{
+    switch (source) {
+    case RingInertiaSource::Metadata:
+        return "metadata";
+    case RingInertiaSource::Override:
+        return "override";
+    case RingInertiaSource::Catalogue:
+        return "catalogue";
+    }
+    return "metadata";
+}
+
+QJsonObject damperPointToJson(const DamperPoint &p)
+{
+    return QJsonObject{
+        {QStringLiteral("order"), jsonNumber(p.order)},
+        {QStringLiteral("speed_rpm"), jsonNumber(p.speed_rpm)},
+        {QStringLiteral("frequency_hz"), jsonNumber(p.frequency_Hz)},
+        {QStringLiteral("casing_amplitude_rad"), jsonNumber(p.casingAmplitude_rad)},
+        {QStringLiteral("ring_amplitude_rad"), jsonNumber(p.ringAmplitude_rad)},
+        {QStringLiteral("amplitude_ratio"), jsonNumber(p.amplitudeRatio)},
+        {QStringLiteral("phase_lag_rad"), jsonNumber(p.phaseLag_rad)},
+        {QStringLiteral("stiffness_Nm_per_rad"), jsonNumber(p.stiffness_Nm_per_rad)},
+        {QStringLiteral("damping_Nms_per_rad"), jsonNumber(p.damping_Nms_per_rad)},
+        {QStringLiteral("stiffness_uncertainty_Nm_per_rad"),
+         jsonNumber(p.stiffnessStdErr_Nm_per_rad)},
+        {QStringLiteral("damping_uncertainty_Nms_per_rad"),
+         jsonNumber(p.dampingStdErr_Nms_per_rad)},
+        {QStringLiteral("ill_conditioned"), p.illConditioned},
+        {QStringLiteral("conditioning_note"), qs(p.conditioningNote)},
+        {QStringLiteral("tape_limited"), p.tapeLimited},
+    };
+}
+
+QJsonArray damperPointsToJson(const std::vector<DamperPoint> &points)
+{
+    QJsonArray a;
+    for (const DamperPoint &p : points)
+        a.append(damperPointToJson(p));
+    return a;
+}
+
+QJsonArray identifiedTracksToJson(const std::vector<IdentifiedTrack> &tracks)
+{
+    QJsonArray a;
+    for (const IdentifiedTrack &t : tracks)
+        a.append(QJsonObject{{QStringLiteral("order"), jsonNumber(t.order)},
+                             {QStringLiteral("points"), damperPointsToJson(t.points)}});
+    return a;
+}
+
+QJsonObject harmonicsToJson(const RunHarmonics &h)
+{
+    QJsonObject channels;
+    for (const ChannelHarmonics &c : h.channels) {
+        QJsonArray orders;
+        for (const OrderHarmonic &e : c.orders)
+            orders.append(QJsonObject{
+                {QStringLiteral("order"), jsonNumber(e.order)},
+                {QStringLiteral("frequency_hz"), jsonNumber(e.frequency_Hz)},
+                {QStringLiteral("amplitude_rad"), jsonNumber(e.amplitude_rad)},
+                {QStringLiteral("phase_rad"), jsonNumber(e.phase_rad)},
+                {QStringLiteral("amplitude_stderr_rad"), jsonNumber(e.amplitudeStdErr_rad)},
+                {QStringLiteral("phase_stderr_rad"), jsonNumber(e.phaseStdErr_rad)},
+            });
+        channels.insert(qs(c.channel), orders);
+    }
+    return QJsonObject{
+        {QStringLiteral("speed_rpm"), jsonNumber(h.speed_rpm)},
+        {QStringLiteral("cycles"), h.cycles},
+        {QStringLiteral("analysed_s"), jsonNumber(h.analysed_s)},
+        {QStringLiteral("channels"), channels},
+        {QStringLiteral("warnings"), jsonStrings(h.warnings)},
+    };
+}
+
+QJsonObject tracksToJson(const RunTracks &t)
+{
+    QJsonObject channels;
+    for (const ChannelTracks &c : t.channels) {
+        QJsonArray tracks;
+        for (const OrderTrack &track : c.tracks)
+            tracks.append(QJsonObject{
+                {QStringLiteral("order"), jsonNumber(track.order)},
+                {QStringLiteral("speed_rpm"), jsonNumbers(track.speed_rpm)},
+                {QStringLiteral("amplitude_rad"), jsonNumbers(track.amplitude_rad)},
+                {QStringLiteral("phase_rad"), jsonNumbers(track.phase_rad)},
+                {QStringLiteral("amplitude_stderr_rad"), jsonNumbers(track.amplitudeStdErr_rad)},
+            });
+        channels.insert(qs(c.channel), tracks);
+    }
+    return QJsonObject{{QStringLiteral("channels"), channels},
+                       {QStringLiteral("warnings"), jsonStrings(t.warnings)}};
+}
+
+} // namespace torsion::core
