@@ -83,6 +83,10 @@ void TestAnalyseRun::analyseRunSteady()
                              4.0 * p.stiffnessStdErr_Nm_per_rad, 0.0);
         TORSION_COMPARE_NEAR(p.damping_Nms_per_rad, truth.damping,
                              4.0 * p.dampingStdErr_Nms_per_rad, 0.0);
+        // The default 1 % of the ring inertia is in every error bar (k and c are proportional
+        // to I): sigma_k >= 0.01 |k|.
+        QVERIFY(p.stiffnessStdErr_Nm_per_rad >= 0.01 * std::abs(p.stiffness_Nm_per_rad));
+        QVERIFY(p.dampingStdErr_Nms_per_rad >= 0.01 * std::abs(p.damping_Nms_per_rad));
     }
 }
 

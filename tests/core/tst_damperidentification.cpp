@@ -193,6 +193,32 @@ private slots:
         QVERIFY(!id.conditioningNote.empty());
     }
 
+    void defaultRingInertiaUncertaintyIsOnePercent()
+    {
+        // DOMAIN.md section 6: an inertia from dimensions and the listed Table II values agree to
+        // about 1 %, the default. k and c are proportional to I, so the 1 % adds in quadrature to
+        // the error propagated from M and theta: sigma^2 = sigma_0^2 + (0.01 k)^2.
+        QCOMPARE(IdentificationOptions{}.ringInertiaRelStdErr, 0.01);
+        const double w = 2.0 * kPi * 150.0;
+        const cd r = ringToCasingRatio(5.0e3, 40.0, w, 0.03);
+        IdentificationOptions exact;
+        exact.ringInertiaRelStdErr = 0.0;
+        const double sigma = 1e-3 * std::abs(kCasing);
+        const PhasorEstimate casing = PhasorEstimate::fromComponentStdErr(kCasing, sigma);
+        const PhasorEstimate ring = PhasorEstimate::fromComponentStdErr(r * kCasing, sigma);
+        const auto id0 = identifyDamper(casing, ring, w, 0.03, exact);
+        const auto id = identifyDamper(casing, ring, w, 0.03);
+        TORSION_COMPARE_NEAR(id.stiffnessStdErr_Nm_per_rad,
+                             std::hypot(id0.stiffnessStdErr_Nm_per_rad, 0.01 * 5.0e3), 0.0, 1e-9);
+        TORSION_COMPARE_NEAR(id.dampingStdErr_Nms_per_rad,
+                             std::hypot(id0.dampingStdErr_Nms_per_rad, 0.01 * 40.0), 0.0, 1e-9);
+        // Exact phasors: only the inertia's 1 % is left.
+        const auto idExact =
+            identifyDamper(PhasorEstimate{kCasing}, PhasorEstimate{r * kCasing}, w, 0.03);
+        TORSION_COMPARE_NEAR(idExact.stiffnessStdErr_Nm_per_rad, 0.01 * 5.0e3, 0.0, 1e-9);
+        TORSION_COMPARE_NEAR(idExact.dampingStdErr_Nms_per_rad, 0.01 * 40.0, 0.0, 1e-9);
+    }
+
     void wellConditionedPointIsNotFlagged()
     {
         const double w = 2.0 * kPi * 150.0;
@@ -333,8 +359,8 @@ private slots:
             inertia * w * w / (id.denominator * std::abs(kCasing)) * std::hypot(sigmaD, m * sigmaP);
         TORSION_COMPARE_NEAR(id.stiffnessStdErr_Nm_per_rad, std::hypot(sz, inertiaRelStderr * k),
                              0.0, 1e-6);
-        TORSION_COMPARE_NEAR(id.dampingStdErr_Nms_per_rad,
-                             std::hypot(sz / w, inertiaRelStderr * c), 0.0, 1e-6);
+        TORSION_COMPARE_NEAR(id.dampingStdErr_Nms_per_rad, std::hypot(sz / w, inertiaRelStderr * c),
+                             0.0, 1e-6);
 
         std::mt19937_64 rng(20261213);
         std::normal_distribution<double> gauss(0.0, 1.0);
@@ -392,8 +418,7 @@ private slots:
         const auto id = identifyDamper(e, w, 0.03);
         TORSION_COMPARE_NEAR(id.stiffness_Nm_per_rad, 5.0e3, 4.0 * id.stiffnessStdErr_Nm_per_rad,
                              0.0);
-        TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, 40.0, 4.0 * id.dampingStdErr_Nms_per_rad,
-                             0.0);
+        TORSION_COMPARE_NEAR(id.damping_Nms_per_rad, 40.0, 4.0 * id.dampingStdErr_Nms_per_rad, 0.0);
     }
 
     void badInputIsRejected_data()

@@ -58,10 +58,11 @@ struct RatioEstimate
 /// Thresholds of the conditioning verdict. Defaults are documented engineering choices.
 struct IdentificationOptions
 {
-    /// Relative standard uncertainty of the ring inertia (0.01 = 1 %, appropriate when I comes
-    /// from dimensions and an assumed density, DOMAIN.md section 6). 0 = inertia taken as exact.
-    /// k and c are both proportional to I, so this adds k*u and c*u (fully correlated).
-    double ringInertiaRelStdErr = 0.0;
+    /// Relative standard uncertainty of the ring inertia. Default 0.01 = 1 %: an inertia from the
+    /// ring's dimensions and the listed Table II values agree to about 1 % (DOMAIN.md section 6).
+    /// 0 = inertia taken as exact. k and c are both proportional to I, so this adds k*u and c*u
+    /// (fully correlated) in quadrature to their standard errors.
+    double ringInertiaRelStdErr = 0.01;
     /// A point is ill-conditioned when sigma_k/|k| or sigma_c/|c| exceeds this (default 25 %).
     /// Beyond it the first-order propagation itself is no longer a reliable error bar.
     double maxRelativeUncertainty = 0.25;
