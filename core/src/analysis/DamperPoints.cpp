@@ -99,11 +99,16 @@ std::vector<DamperPoint> steadyPointsOf(const Run &run, const RunAnalysisSetting
         const bool errorsKnown =
             std::isfinite(p.amplitudeStdErr_rad) && std::isfinite(d.amplitudeStdErr_rad) &&
             std::isfinite(p.phaseStdErr_rad) && std::isfinite(d.phaseStdErr_rad);
-        points.push_back(identifyPoint(
+        DamperPoint point = identifyPoint(
             p.order, harmonics.speed_rpm,
             toPhasor(p.amplitude_rad, p.phase_rad, p.amplitudeStdErr_rad, p.phaseStdErr_rad),
             toPhasor(d.amplitude_rad, d.phase_rad, d.amplitudeStdErr_rad, d.phaseStdErr_rad),
-            errorsKnown, input));
+            errorsKnown, input);
+        // The amplitudes exactly as the harmonics state them (|polar(a, psi)| may differ by an
+        // ulp).
+        point.casingAmplitude_rad = p.amplitude_rad;
+        point.ringAmplitude_rad = d.amplitude_rad;
+        points.push_back(std::move(point));
     }
     return points;
 }
@@ -125,8 +130,12 @@ std::vector<IdentifiedTrack> trackPointsOf(const TwoChannelOrderTracks &tracks,
                 return known ? PhasorEstimate::fromComponentStdErr(z, e.componentStdErr_rad)
                              : toPhasor(e.amplitude_rad(), e.phase_rad(), kNaN, kNaN);
             };
-            t.points.push_back(identifyPoint(t.order, tracks.blocks[b].speed_rpm, phasor(p),
-                                             phasor(d), known, input));
+            DamperPoint point = identifyPoint(t.order, tracks.blocks[b].speed_rpm, phasor(p),
+                                              phasor(d), known, input);
+            // The amplitudes exactly as the tracks state them (OrderTrack::amplitude_rad).
+            point.casingAmplitude_rad = p.amplitude_rad();
+            point.ringAmplitude_rad = d.amplitude_rad();
+            t.points.push_back(std::move(point));
         }
         out.push_back(std::move(t));
     }
