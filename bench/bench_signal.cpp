@@ -3,12 +3,16 @@
 //   pulses -> angle (stripe geometry, joint) -> common-reference angle-domain resampling
 //   -> order tracks of all half orders 0.5 .. 12 (8-revolution Hann blocks, 50 % overlap)
 //   -> order maps, casing and ring.
+// BM_AnalyseRun: the one run analysis (analyseRun) of a demo-sized run (12 s run-up 1000 -> 3000
+// r/min, 120 stripes per revolution, casing + ring), with what the CLI `track --identify` asks
+// (Arg 0) and with everything the GUI's run views ask (Arg 1: waveform, order map, Campbell).
 // Run (release build):
 //   ./build/release/bench/bench_signal --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
 // Counters: edges_per_second (both channels), peak_rss_MB (process peak resident set), and a
 // sanity check of the result: joints found, order-4.5 lag error, order-6 lag error in stated sd.
 
+#include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/signal/AngleResampler.h>
 #include <torsion/core/signal/OrderAnalysis.h>
 #include <torsion/core/signal/PulseDecoder.h>
@@ -258,6 +262,62 @@ void BM_SynthesizePulses(benchmark::State &state)
     setCounters(state, static_cast<double>(n));
 }
 BENCHMARK(BM_SynthesizePulses)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// A demo-sized run: the same kind of run-up over 12 s on 120-stripe tapes, as a Run.
+const Run &demoRun()
+{
+    static const Run run = [] {
+        constexpr double duration_s = 12.0;
+        constexpr int stripes = 120;
+        Synthetic s;
+        s.alpha = (3000.0 - 1000.0) * std::numbers::pi / 30.0 / duration_s;
+        const std::complex<double> ratio = std::polar(1.2, -0.3);
+        RotationFunction fc, fr;
+        fc.angle_rad = [s](double t) { return s.angle(t, 1.0); };
+        fr.angle_rad = [s, ratio](double t) { return s.angle(t, ratio) + 0.7; };
+        SyntheticTapeOptions oc;
+        oc.stripesPerRevolution = stripes;
+        oc.buttJointError = 0.3;
+        oc.stripeWidthStd = 0.002;
+        oc.timingJitter_s = 10e-9;
+        oc.seed = 21;
+        SyntheticTapeOptions orr = oc;
+        orr.buttJointError = -0.2;
+        orr.seed = 22;
+        Run r;
+        r.metadata.setSourceFile("demo-sized.csv");
+        r.metadata.setNumber("pulses_per_rev_casing", stripes);
+        r.metadata.setNumber("pulses_per_rev_ring", stripes);
+        r.metadata.setNumber("ring_inertia_kg_m2", 3.029e-2);
+        r.pulses.push_back({"casing", synthesizePulses(fc, 0.0, duration_s, oc).edges_s});
+        r.pulses.push_back({"ring", synthesizePulses(fr, 0.0, duration_s, orr).edges_s});
+        r.validate();
+        return r;
+    }();
+    return run;
+}
+
+void BM_AnalyseRun(benchmark::State &state)
+{
+    const Run &run = demoRun();
+    RunAnalysisSettings settings;
+    RunOutputs outputs;
+    const bool views = state.range(0) == 1;
+    settings.computeOrderMap = views;
+    outputs.waveform = outputs.orderMap = outputs.campbell = views;
+    std::size_t points = 0;
+    for (auto _ : state) {
+        const RunResult r = analyseRun(run, settings, outputs);
+        points = 0;
+        for (const IdentifiedTrack &t : r.identified)
+            points += t.points.size();
+        benchmark::DoNotOptimize(r.tracks.channels.data());
+    }
+    state.counters["identified_points"] = static_cast<double>(points);
+    setCounters(state,
+                static_cast<double>(run.pulses[0].edges_s.size() + run.pulses[1].edges_s.size()));
+}
+BENCHMARK(BM_AnalyseRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 
