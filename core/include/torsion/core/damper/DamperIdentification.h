@@ -33,7 +33,7 @@ namespace torsion::core {
 /// Errors of magnitude and phase are taken as independent (first-order, small-error model).
 struct PhasorEstimate
 {
-    std::complex<double> phasor_rad;   ///< Phi [rad], phi(t) = Re(Phi e^{j omega t})
+    std::complex<double> phasor_rad;  ///< Phi [rad], phi(t) = Re(Phi e^{j omega t})
     double magnitudeStdErr_rad = 0.0; ///< standard error of |Phi| [rad]; 0 = unknown
     double phaseStdErr_rad = 0.0;     ///< standard error of arg Phi [rad]; 0 = unknown
 
@@ -48,8 +48,8 @@ struct PhasorEstimate
 /// The ring-to-casing ratio r = M e^{-j theta} with its (co)variance.
 struct RatioEstimate
 {
-    double amplitudeRatio = 0.0;          ///< M = |Phi_d| / |Phi_p| [-]
-    double phaseLag_rad = 0.0;            ///< theta, ring lag behind casing, in (-pi, pi]
+    double amplitudeRatio = 0.0;         ///< M = |Phi_d| / |Phi_p| [-]
+    double phaseLag_rad = 0.0;           ///< theta, ring lag behind casing, in (-pi, pi]
     double amplitudeRatioStdErr = 0.0;   ///< standard error of M; 0 = unknown
     double phaseLagStdErr_rad = 0.0;     ///< standard error of theta [rad]; 0 = unknown
     double ratioLagCovariance_rad = 0.0; ///< cov(M, theta) [rad]
@@ -93,17 +93,17 @@ struct ConditioningFlags
     bool dampingUncertaintyExceeded = false;
     bool relativeMotionTooSmall = false;       ///< |r - 1| < minRelativeMotion
     bool relativeMotionNotSignificant = false; ///< |r - 1| within significanceSigmas
-    bool ratioNotSignificant = false;           ///< M or theta dominated by noise
+    bool ratioNotSignificant = false;          ///< M or theta dominated by noise
 };
 
 /// The identified damper point of one order.
 struct DamperIdentification
 {
-    double omega_rad_s = 0.0;        ///< angular frequency of the order [rad/s]
+    double omega_rad_s = 0.0;       ///< angular frequency of the order [rad/s]
     double ringInertia_kg_m2 = 0.0; ///< I used [kg m^2]
-    RatioEstimate ratio;             ///< M, theta and their errors
+    RatioEstimate ratio;            ///< M, theta and their errors
 
-    double denominator = 0.0;     ///< D = 1 - 2 M cos(theta) + M^2 = |r - 1|^2 [-]
+    double denominator = 0.0;    ///< D = 1 - 2 M cos(theta) + M^2 = |r - 1|^2 [-]
     double relativeMotion = 0.0; ///< |r - 1| = sqrt(D) [-]
 
     double stiffness_Nm_per_rad = 0.0; ///< k (Eq. 5) [N m/rad]
@@ -173,8 +173,7 @@ struct DamperIdentification
 /// Second method: the complex stiffness Z = k + j omega c = I omega^2 r / (r - 1) directly from
 /// the complex ratio r = M e^{-j theta}. Must agree with Eqs. 5-6. Throws like ringToCasingRatio;
 /// ComputationError when r = 1.
-[[nodiscard]] std::complex<double> complexStiffnessFromRatio(std::complex<double> ratio,
-                                                             double omega_rad_s,
-                                                             double ringInertia_kg_m2);
+[[nodiscard]] std::complex<double>
+complexStiffnessFromRatio(std::complex<double> ratio, double omega_rad_s, double ringInertia_kg_m2);
 
 } // namespace torsion::core
