@@ -372,6 +372,18 @@ void CampaignDocument::setModel(const core::CrankshaftModel &model)
     emit modelChanged();
 }
 
+void CampaignDocument::setModelValue(core::ModelQuantity quantity, int index, double value)
+{
+    core::setModelValue(m_model, quantity, index, value);
+    emit modelChanged();
+}
+
+void CampaignDocument::restoreDamper(std::optional<core::DamperModel> damper)
+{
+    m_model.damper = std::move(damper);
+    emit modelChanged();
+}
+
 void CampaignDocument::setResult(std::shared_ptr<const core::CampaignResult> result)
 {
     m_result = std::move(result);

@@ -3,6 +3,7 @@
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/crankshaft/ModelEdit.h>
 #include <torsion/core/io/ImportProfile.h>
 
 #include <QObject>
@@ -124,8 +125,15 @@ public:
     [[nodiscard]] const core::CrankshaftModel &model() const { return m_model; }
     /// The model differs from the one last loaded or saved (save() writes it).
     [[nodiscard]] bool isModelEdited() const;
-    /// Replaces the model (after an edit in the model table). Emits modelChanged.
+    /// Replaces the model (no undo). Emits modelChanged.
     void setModel(const core::CrankshaftModel &model);
+    /// Sets one editable value of the model with core::setModelValue (a station, shaft or
+    /// ring-inertia edit keeps the damper's law; see ModelEdit.h). No undo: SetModelValueCommand
+    /// calls it. Throws core::InputError with the model unchanged. Emits modelChanged.
+    void setModelValue(core::ModelQuantity quantity, int index, double value);
+    /// Puts the damper back exactly as given (law and fluid reference included): the undo of a
+    /// damper edit. No undo. Emits modelChanged.
+    void restoreDamper(std::optional<core::DamperModel> damper);
 
     [[nodiscard]] std::shared_ptr<const core::CampaignResult> result() const { return m_result; }
     void setResult(std::shared_ptr<const core::CampaignResult> result);

@@ -1,7 +1,5 @@
 #include "Commands.h"
 
-#include <torsion/widgets/ShaftModelTableModel.h>
-
 #include <QCoreApplication>
 #include <QFileInfo>
 
@@ -54,22 +52,6 @@ bool SetRunFieldCommand::mergeWith(const QUndoCommand *other)
            m_field == CampaignDocument::RunField::Notes;
 }
 
-SetModelValueCommand::SetModelValueCommand(widgets::ShaftModelTableModel *table, int row,
-                                           int column, double value)
-    : m_table(table), m_row(row), m_column(column), m_value(value)
-{
-    const QString name = table->data(table->index(row, 0), Qt::DisplayRole).toString();
-    const QString what = table->headerData(column, Qt::Horizontal, Qt::DisplayRole).toString();
-    setText(QCoreApplication::translate("torsion::app::Commands", "Set %1 of %2").arg(what, name));
-}
-
-void SetModelValueCommand::swap()
-{
-    const double old = m_table->value(m_row, m_column);
-    m_table->setValue(m_row, m_column, m_value);
-    m_value = old;
-}
-
 AddRunCommand::AddRunCommand(CampaignDocument *document, core::CampaignRun run,
                              std::shared_ptr<const core::Run> loaded)
     : m_document(document), m_run(std::move(run)), m_loaded(std::move(loaded)),
@@ -89,6 +71,74 @@ void AddRunCommand::redo()
 void AddRunCommand::undo()
 {
     m_document->removeRun(m_row);
+}
+
+namespace {
+
+QString describe(const core::CrankshaftModel &model, core::ModelQuantity quantity, int index)
+{
+    const auto tr = [](const char *text) {
+        return QCoreApplication::translate("torsion::app::Commands", text);
+    };
+    const auto station = [&](int i) {
+        return i >= 0 && size_t(i) < model.stations.size()
+                   ? QString::fromStdString(model.stations[size_t(i)].name)
+                   : QString::number(i);
+    };
+    const QString shaft = station(index) + QStringLiteral(" - ") + station(index + 1);
+    switch (quantity) {
+    case core::ModelQuantity::StationInertia:
+        return tr("Set inertia of %1").arg(station(index));
+    case core::ModelQuantity::StationDamping:
+        return tr("Set absolute damping of %1").arg(station(index));
+    case core::ModelQuantity::ShaftStiffness:
+        return tr("Set stiffness of %1").arg(shaft);
+    case core::ModelQuantity::ShaftDamping:
+        return tr("Set relative damping of %1").arg(shaft);
+    case core::ModelQuantity::RingInertia:
+        return tr("Set damper ring inertia");
+    case core::ModelQuantity::DamperStiffness:
+        return tr("Set damper stiffness k");
+    case core::ModelQuantity::DamperDamping:
+        return tr("Set damper damping c");
+    }
+    return {};
+}
+
+} // namespace
+
+SetModelValueCommand::SetModelValueCommand(CampaignDocument *document, core::ModelQuantity quantity,
+                                           int index, double value)
+    : m_document(document), m_quantity(quantity), m_index(index), m_value(value)
+{
+    core::CrankshaftModel trial = document->model();
+    core::setModelValue(trial, quantity, index, value); // throws on an invalid edit
+    setText(describe(trial, quantity, index));
+}
+
+bool SetModelValueCommand::editsDamper() const
+{
+    return m_quantity == core::ModelQuantity::RingInertia ||
+           m_quantity == core::ModelQuantity::DamperStiffness ||
+           m_quantity == core::ModelQuantity::DamperDamping;
+}
+
+void SetModelValueCommand::redo()
+{
+    // What undo puts back is taken at each redo, from the model the edit applies to.
+    if (editsDamper())
+        m_previousDamper = m_document->model().damper;
+    else
+        m_previous = core::modelValue(m_document->model(), m_quantity, m_index);
+    m_document->setModelValue(m_quantity, m_index, m_value);
+}
+
+void SetModelValueCommand::undo()
+{
+    if (editsDamper())
+        m_document->restoreDamper(m_previousDamper);
+    else
+        m_document->setModelValue(m_quantity, m_index, m_previous);
 }
 
 } // namespace torsion::app

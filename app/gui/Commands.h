@@ -4,14 +4,13 @@
 
 #include "CampaignDocument.h"
 
+#include <torsion/core/crankshaft/ModelEdit.h>
+
 #include <QUndoCommand>
 #include <QVariant>
 
 #include <memory>
-
-namespace torsion::widgets {
-class ShaftModelTableModel;
-}
+#include <optional>
 
 namespace torsion::app {
 
@@ -55,20 +54,29 @@ private:
     int m_row;
 };
 
-/// Sets one numeric cell of the shaft-line table (inertia, stiffness, damping, damper k, c).
+/// Sets one editable value of the document's shaft-line model (core::setModelValue: a station,
+/// shaft or ring-inertia edit keeps a fluid-law damper as it is; a k or c edit replaces the law
+/// by constants). Undo restores the value before, and after a damper edit the whole damper as
+/// it was (its law and fluid reference included).
 class SetModelValueCommand final : public QUndoCommand
 {
 public:
-    SetModelValueCommand(widgets::ShaftModelTableModel *table, int row, int column, double value);
-    void redo() override { swap(); }
-    void undo() override { swap(); }
+    /// Throws core::InputError (naming the quantity, index and field) when the edit is invalid
+    /// for the document's model as it is now, so that a pushed command always applies.
+    SetModelValueCommand(CampaignDocument *document, core::ModelQuantity quantity, int index,
+                         double value);
+    void redo() override;
+    void undo() override;
 
 private:
-    void swap();
+    [[nodiscard]] bool editsDamper() const;
 
-    widgets::ShaftModelTableModel *m_table;
-    int m_row, m_column;
+    CampaignDocument *m_document;
+    core::ModelQuantity m_quantity;
+    int m_index;
     double m_value;
+    double m_previous = 0.0;                           ///< station and shaft quantities
+    std::optional<core::DamperModel> m_previousDamper; ///< damper quantities
 };
 
 } // namespace torsion::app

@@ -446,29 +446,4 @@ widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
     return d;
 }
 
-void applyShaftModelData(core::CrankshaftModel &model, const widgets::ShaftModelData &data)
-{
-    for (size_t i = 0; i < std::min(model.stations.size(), data.stations.size()); ++i) {
-        model.stations[i].inertia_kg_m2 = data.stations[i].inertia_kg_m2;
-        model.stations[i].damping_Nms_per_rad = data.stations[i].absoluteDamping_Nms_per_rad;
-    }
-    for (size_t i = 0; i < std::min(model.shafts.size(), data.shafts.size()); ++i) {
-        model.shafts[i].stiffness_Nm_per_rad = data.shafts[i].stiffness_Nm_per_rad;
-        model.shafts[i].damping_Nms_per_rad = data.shafts[i].relativeDamping_Nms_per_rad;
-    }
-    if (model.damper) {
-        model.damper->ringInertia_kg_m2 = data.ringInertia_kg_m2;
-        const widgets::ShaftModelData current = shaftModelData(model);
-        const bool kcEdited =
-            current.damperStiffness_Nm_per_rad != data.damperStiffness_Nm_per_rad ||
-            current.damperDamping_Nms_per_rad != data.damperDamping_Nms_per_rad;
-        if (kcEdited) { // an edited k or c replaces the fluid law by constants
-            model.damper->law = {};
-            model.damper->fluidReference.reset();
-            model.damper->constant = {data.damperStiffness_Nm_per_rad,
-                                      data.damperDamping_Nms_per_rad};
-        }
-    }
-}
-
 } // namespace torsion::app

@@ -92,8 +92,4 @@ figurePoints(const std::vector<core::FigurePoint> &points, const core::CampaignR
 /// receptance at the damper casing (core TransferMatrixSolver) from 10 to 1000 Hz.
 [[nodiscard]] widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model);
 
-/// Writes the editable values of `data` (inertias, damping, stiffness, damper k, c, ring
-/// inertia) back into `model`. Station count must match.
-void applyShaftModelData(core::CrankshaftModel &model, const widgets::ShaftModelData &data);
-
 } // namespace torsion::app

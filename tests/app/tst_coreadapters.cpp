@@ -208,11 +208,6 @@ private slots:
                                  -w * w * model.damper->ringInertia_kg_m2 * mode.ringAmplitude,
                                  1e-7 * scale, 0.0);
         }
-        d.stations[1].inertia_kg_m2 *= 2.0;
-        d.shafts[0].stiffness_Nm_per_rad = 1.5e6;
-        app::applyShaftModelData(model, d);
-        QCOMPARE(model.stations[1].inertia_kg_m2, d.stations[1].inertia_kg_m2);
-        QCOMPARE(model.shafts[0].stiffness_Nm_per_rad, 1.5e6);
     }
 };
 

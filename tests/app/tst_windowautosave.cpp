@@ -423,9 +423,8 @@ private slots:
         QVERIFY(window.openFile(campaign));
         window.cancelAnalysis();
         const double inertia = window.document()->model().stations.at(0).inertia_kg_m2 * 1.25;
-        widgets::ShaftModelTableModel *table = window.modelDock()->modelView()->tableModel();
         QVERIFY(window.document()->push(std::make_unique<app::SetModelValueCommand>(
-            table, 1, widgets::ShaftModelTableModel::InertiaColumn, inertia)));
+            window.document(), core::ModelQuantity::StationInertia, 0, inertia)));
         TORSION_COMPARE_NEAR(window.document()->model().stations.at(0).inertia_kg_m2, inertia, 0.0,
                              1e-12);
         QVERIFY(window.isWindowModified());
@@ -468,8 +467,7 @@ private slots:
             window.cancelAnalysis();
             inertia = window.document()->model().stations.at(0).inertia_kg_m2 * 0.8;
             QVERIFY(window.document()->push(std::make_unique<app::SetModelValueCommand>(
-                window.modelDock()->modelView()->tableModel(), 1,
-                widgets::ShaftModelTableModel::InertiaColumn, inertia)));
+                window.document(), core::ModelQuantity::StationInertia, 0, inertia)));
             QVERIFY(edit(window, 0, Field::Notes, QStringLiteral("with the model")));
             QVERIFY(window.autosaveNow());
         } // the crash

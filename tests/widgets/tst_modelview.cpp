@@ -1,6 +1,8 @@
-// ModelView: the table shows and edits the shaft line (through the edit handler when set),
+// ModelView: the table shows the shaft line and hands each edit, as the core quantity and index
+// of the cell, to the edit handler (read-only without one);
 // mode shapes are drawn at their stations and amplitudes, the FRF on a log axis.
 #include "PlotTestSupport.h"
+#include "TestCompare.h"
 
 #include <torsion/widgets/ModelView.h>
 #include <torsion/widgets/PlotView.h>
@@ -11,6 +13,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 using namespace torsion::widgets;
 using torsion::test::closeTo;
@@ -47,7 +51,7 @@ class TestModelView : public QObject
 private slots:
     void initTestCase() { torsion::test::setUpDeterministicRendering(); }
 
-    void tableShowsAndEdits()
+    void tableShowsTheModel()
     {
         ModelView view;
         view.setShaftModel(threeStations());
@@ -59,12 +63,9 @@ private slots:
         QVERIFY(
             !(t->flags(t->index(3, ShaftModelTableModel::StiffnessColumn)) & Qt::ItemIsEditable));
 
-        QSignalSpy edited(t, &ShaftModelTableModel::modelEdited);
-        QVERIFY(t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), 0.02, Qt::EditRole));
-        QCOMPARE(edited.count(), 1);
-        QCOMPARE(t->shaftModel().stations[0].inertia_kg_m2, 0.02);
-        // Negative or non-numeric input is refused.
-        QVERIFY(!t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), -1.0, Qt::EditRole));
+        // Without an edit handler the table is a read-only view.
+        QVERIFY(!(t->flags(t->index(1, ShaftModelTableModel::InertiaColumn)) & Qt::ItemIsEditable));
+        QVERIFY(!t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), 0.02, Qt::EditRole));
         // The damper row says where its k and c come from and what editing them does.
         QVERIFY(t->data(t->index(0, ShaftModelTableModel::StiffnessColumn), Qt::ToolTipRole)
                     .toString()
@@ -80,20 +81,76 @@ private slots:
                                 .toString();
         QVERIFY2(tip.contains(QStringLiteral("193.1 Hz")) && tip.contains(QStringLiteral("Undo")),
                  qPrintable(tip));
-        QVERIFY(!t->setData(t->index(1, ShaftModelTableModel::InertiaColumn), QStringLiteral("abc"),
-                            Qt::EditRole));
+    }
 
-        // With a handler (the undo stack) the edit is routed there instead.
-        int calls = 0;
-        t->setEditHandler([&](int row, int column, double v) {
-            ++calls;
-            t->setValue(row, column, v);
+    void editsNameTheModelQuantity_data()
+    {
+        using Q = torsion::core::ModelQuantity;
+        QTest::addColumn<int>("row");
+        QTest::addColumn<int>("column");
+        QTest::addColumn<int>("quantity");
+        QTest::addColumn<int>("index");
+        QTest::newRow("ring inertia")
+            << 0 << int(ShaftModelTableModel::InertiaColumn) << int(Q::RingInertia) << 0;
+        QTest::newRow("damper k") << 0 << int(ShaftModelTableModel::StiffnessColumn)
+                                  << int(Q::DamperStiffness) << 0;
+        QTest::newRow("damper c") << 0 << int(ShaftModelTableModel::RelativeDampingColumn)
+                                  << int(Q::DamperDamping) << 0;
+        QTest::newRow("station inertia")
+            << 2 << int(ShaftModelTableModel::InertiaColumn) << int(Q::StationInertia) << 1;
+        QTest::newRow("station damping")
+            << 3 << int(ShaftModelTableModel::AbsoluteDampingColumn) << int(Q::StationDamping) << 2;
+        QTest::newRow("shaft stiffness")
+            << 1 << int(ShaftModelTableModel::StiffnessColumn) << int(Q::ShaftStiffness) << 0;
+        QTest::newRow("shaft damping")
+            << 2 << int(ShaftModelTableModel::RelativeDampingColumn) << int(Q::ShaftDamping) << 1;
+    }
+
+    void editsNameTheModelQuantity()
+    {
+        QFETCH(int, row);
+        QFETCH(int, column);
+        QFETCH(int, quantity);
+        QFETCH(int, index);
+        ShaftModelTableModel t;
+        t.setShaftModel(threeStations());
+        std::vector<std::tuple<int, int, double>> edits;
+        t.setEditHandler([&](torsion::core::ModelQuantity q, int i, double v) {
+            edits.emplace_back(int(q), i, v);
             return true;
         });
-        QVERIFY(t->setData(t->index(0, ShaftModelTableModel::RelativeDampingColumn), 1500.0,
-                           Qt::EditRole));
-        QCOMPARE(calls, 1);
-        QCOMPARE(t->shaftModel().damperDamping_Nms_per_rad, 1500.0);
+        const double shown = t.value(row, column);
+        QVERIFY(t.flags(t.index(row, column)) & Qt::ItemIsEditable);
+        QVERIFY(t.setData(t.index(row, column), 1234.5, Qt::EditRole));
+        QCOMPARE(edits.size(), size_t(1));
+        QCOMPARE(std::get<0>(edits[0]), quantity);
+        QCOMPARE(std::get<1>(edits[0]), index);
+        TORSION_COMPARE_NEAR(std::get<2>(edits[0]), 1234.5, 0.0, 0.0);
+        // The table shows the model, not the edit: it changes when the model is set again.
+        TORSION_COMPARE_NEAR(t.value(row, column), shown, 0.0, 0.0);
+        // Negative, non-finite or non-numeric input never reaches the handler.
+        QVERIFY(!t.setData(t.index(row, column), -1.0, Qt::EditRole));
+        QVERIFY(!t.setData(t.index(row, column), qInf(), Qt::EditRole));
+        QVERIFY(!t.setData(t.index(row, column), QStringLiteral("abc"), Qt::EditRole));
+        QCOMPARE(edits.size(), size_t(1));
+    }
+
+    void cellsWithoutValueAreNotEditable()
+    {
+        ShaftModelTableModel t;
+        t.setShaftModel(threeStations());
+        t.setEditHandler([](torsion::core::ModelQuantity, int, double) { return true; });
+        for (const auto &[row, column] : {std::pair{0, int(ShaftModelTableModel::NameColumn)},
+                                          {0, int(ShaftModelTableModel::AbsoluteDampingColumn)},
+                                          {3, int(ShaftModelTableModel::StiffnessColumn)}}) {
+            QVERIFY(!t.quantityAt(row, column));
+            QVERIFY(!(t.flags(t.index(row, column)) & Qt::ItemIsEditable));
+            QVERIFY(!t.setData(t.index(row, column), 1.0, Qt::EditRole));
+        }
+        ShaftModelData noDamper = threeStations();
+        noDamper.damperStation = -1;
+        t.setShaftModel(noDamper);
+        QVERIFY(!t.quantityAt(0, ShaftModelTableModel::InertiaColumn)); // no ring to edit
     }
 
     void modeShapesAndFrfDrawn()

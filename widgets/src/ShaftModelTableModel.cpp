@@ -14,58 +14,65 @@ void ShaftModelTableModel::setShaftModel(const ShaftModelData &model)
     endResetModel();
 }
 
-namespace {
-
-/// The value behind a cell, or null; const-correct for both const and mutable models.
-template <class Model>
-auto cellOf(Model &model, int row, int column) -> decltype(&model.ringInertia_kg_m2)
+std::optional<ShaftModelTableModel::Cell> ShaftModelTableModel::quantityAt(int row,
+                                                                           int column) const
 {
+    using Q = core::ModelQuantity;
     if (row == 0) {
+        if (m_model.damperStation < 0)
+            return std::nullopt;
         switch (column) {
-        case ShaftModelTableModel::InertiaColumn:
-            return &model.ringInertia_kg_m2;
-        case ShaftModelTableModel::StiffnessColumn:
-            return &model.damperStiffness_Nm_per_rad;
-        case ShaftModelTableModel::RelativeDampingColumn:
-            return &model.damperDamping_Nms_per_rad;
+        case InertiaColumn:
+            return Cell{Q::RingInertia, 0};
+        case StiffnessColumn:
+            return Cell{Q::DamperStiffness, 0};
+        case RelativeDampingColumn:
+            return Cell{Q::DamperDamping, 0};
         default:
-            return nullptr;
+            return std::nullopt;
         }
     }
-    const auto s = static_cast<size_t>(row - 1);
-    if (row < 1 || s >= model.stations.size())
-        return nullptr;
+    const int station = row - 1;
+    if (station < 0 || station >= static_cast<int>(m_model.stations.size()))
+        return std::nullopt;
+    const bool hasShaft = station < static_cast<int>(m_model.shafts.size());
     switch (column) {
-    case ShaftModelTableModel::InertiaColumn:
-        return &model.stations[s].inertia_kg_m2;
-    case ShaftModelTableModel::AbsoluteDampingColumn:
-        return &model.stations[s].absoluteDamping_Nms_per_rad;
-    case ShaftModelTableModel::StiffnessColumn:
-        return s < model.shafts.size() ? &model.shafts[s].stiffness_Nm_per_rad : nullptr;
-    case ShaftModelTableModel::RelativeDampingColumn:
-        return s < model.shafts.size() ? &model.shafts[s].relativeDamping_Nms_per_rad : nullptr;
+    case InertiaColumn:
+        return Cell{Q::StationInertia, station};
+    case AbsoluteDampingColumn:
+        return Cell{Q::StationDamping, station};
+    case StiffnessColumn:
+        return hasShaft ? std::optional(Cell{Q::ShaftStiffness, station}) : std::nullopt;
+    case RelativeDampingColumn:
+        return hasShaft ? std::optional(Cell{Q::ShaftDamping, station}) : std::nullopt;
     default:
-        return nullptr;
+        return std::nullopt;
     }
 }
-
-} // namespace
 
 double ShaftModelTableModel::value(int row, int column) const
 {
-    const double *v = cellOf(m_model, row, column);
-    return v ? *v : std::numeric_limits<double>::quiet_NaN();
-}
-
-void ShaftModelTableModel::setValue(int row, int column, double value)
-{
-    double *v = cellOf(m_model, row, column);
-    if (!v)
-        return;
-    *v = value;
-    const QModelIndex i = index(row, column);
-    emit dataChanged(i, i, {Qt::DisplayRole, Qt::EditRole});
-    emit modelEdited();
+    const std::optional<Cell> cell = quantityAt(row, column);
+    if (!cell)
+        return std::numeric_limits<double>::quiet_NaN();
+    const auto i = static_cast<size_t>(cell->index);
+    switch (cell->quantity) {
+    case core::ModelQuantity::StationInertia:
+        return m_model.stations[i].inertia_kg_m2;
+    case core::ModelQuantity::StationDamping:
+        return m_model.stations[i].absoluteDamping_Nms_per_rad;
+    case core::ModelQuantity::ShaftStiffness:
+        return m_model.shafts[i].stiffness_Nm_per_rad;
+    case core::ModelQuantity::ShaftDamping:
+        return m_model.shafts[i].relativeDamping_Nms_per_rad;
+    case core::ModelQuantity::RingInertia:
+        return m_model.ringInertia_kg_m2;
+    case core::ModelQuantity::DamperStiffness:
+        return m_model.damperStiffness_Nm_per_rad;
+    case core::ModelQuantity::DamperDamping:
+        return m_model.damperDamping_Nms_per_rad;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
 }
 
 int ShaftModelTableModel::rowCount(const QModelIndex &parent) const
@@ -135,24 +142,23 @@ QVariant ShaftModelTableModel::headerData(int section, Qt::Orientation orientati
 Qt::ItemFlags ShaftModelTableModel::flags(const QModelIndex &index) const
 {
     Qt::ItemFlags f = QAbstractTableModel::flags(index);
-    if (index.isValid() && !std::isnan(value(index.row(), index.column())))
+    if (m_editHandler && index.isValid() && quantityAt(index.row(), index.column()))
         f |= Qt::ItemIsEditable;
     return f;
 }
 
 bool ShaftModelTableModel::setData(const QModelIndex &index, const QVariant &value, int role)
 {
-    if (role != Qt::EditRole || !index.isValid())
+    if (role != Qt::EditRole || !index.isValid() || !m_editHandler)
         return false;
+    const std::optional<Cell> cell = quantityAt(index.row(), index.column());
     bool ok = false;
     const double v = value.toDouble(&ok);
-    // Inertias, stiffnesses and damping are physical magnitudes: finite and not negative.
-    if (!ok || !std::isfinite(v) || v < 0.0 || std::isnan(this->value(index.row(), index.column())))
+    // Inertias, stiffnesses and damping are physical magnitudes: finite and not negative
+    // (core::setModelValue also refuses a zero inertia or stiffness).
+    if (!cell || !ok || !std::isfinite(v) || v < 0.0)
         return false;
-    if (m_editHandler)
-        return m_editHandler(index.row(), index.column(), v);
-    setValue(index.row(), index.column(), v);
-    return true;
+    return m_editHandler(cell->quantity, cell->index, v);
 }
 
 } // namespace torsion::widgets

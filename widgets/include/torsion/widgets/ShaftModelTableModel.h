@@ -1,19 +1,23 @@
 #pragma once
 
+#include <torsion/core/crankshaft/ModelEdit.h>
 #include <torsion/widgets/ViewData.h>
 
 #include <QAbstractTableModel>
 
 #include <functional>
+#include <optional>
 
 namespace torsion::widgets {
 
-/// Table of the shaft line for editing: row 0 is the damper's inertia ring (connected to the
-/// casing, station 1, through the damper's k and c), rows 1..n are the stations, each with the
-/// shaft that joins it to the next station. Numeric cells are SI values.
+/// Table of the shaft line, a view of the application's model: row 0 is the damper's inertia
+/// ring (connected to the casing through the damper's k and c), rows 1..n are the stations,
+/// each with the shaft that joins it to the next station. Numeric cells are SI values.
 ///
-/// Edits made in a view go through the edit handler when one is set (the application pushes an
-/// undo command that then calls setValue); without a handler they are applied directly.
+/// The table never changes what it shows by itself: an edit in a view is handed, as the core
+/// quantity and index it names (quantityAt), to the edit handler, which edits the model (the
+/// application pushes an undo command) and shows the result again through setShaftModel.
+/// Without a handler the table is read-only.
 class ShaftModelTableModel final : public QAbstractTableModel
 {
     Q_OBJECT
@@ -27,8 +31,15 @@ public:
         RelativeDampingColumn, ///< [N m s/rad] to the next station (ring row: damper c)
         ColumnCount
     };
-    /// Receives (row, column, new value); returns whether the edit was accepted.
-    using EditHandler = std::function<bool(int row, int column, double value)>;
+    /// The model value behind a cell: core::setModelValue(model, quantity, index, value).
+    struct Cell
+    {
+        core::ModelQuantity quantity = core::ModelQuantity::StationInertia;
+        int index = 0;
+    };
+    /// Receives an edit of the value of `quantity` at `index` (ModelEdit.h) to `value`; returns
+    /// whether the edit was accepted.
+    using EditHandler = std::function<bool(core::ModelQuantity quantity, int index, double value)>;
 
     explicit ShaftModelTableModel(QObject *parent = nullptr);
 
@@ -36,10 +47,12 @@ public:
     [[nodiscard]] const ShaftModelData &shaftModel() const { return m_model; }
     void setEditHandler(EditHandler handler) { m_editHandler = std::move(handler); }
 
-    /// The numeric value of a cell, NaN for cells without one.
+    /// The quantity and index of the value in (row, column); nullopt for the name column and
+    /// cells without a value (the ring's absolute damping, the last station's shaft, a ring row
+    /// without damper).
+    [[nodiscard]] std::optional<Cell> quantityAt(int row, int column) const;
+    /// The numeric value of a cell as shown, NaN for cells without one.
     [[nodiscard]] double value(int row, int column) const;
-    /// Applies a value to the model (no undo); emits dataChanged and modelEdited.
-    void setValue(int row, int column, double value);
 
     [[nodiscard]] int rowCount(const QModelIndex &parent = {}) const override;
     [[nodiscard]] int columnCount(const QModelIndex &parent = {}) const override;
@@ -47,10 +60,9 @@ public:
     [[nodiscard]] QVariant headerData(int section, Qt::Orientation orientation,
                                       int role) const override;
     [[nodiscard]] Qt::ItemFlags flags(const QModelIndex &index) const override;
+    /// Hands a finite, non-negative number to the edit handler (core checks the rest); false
+    /// without a handler, for other input or when the handler refuses.
     bool setData(const QModelIndex &index, const QVariant &value, int role) override;
-
-signals:
-    void modelEdited();
 
 private:
     ShaftModelData m_model;
