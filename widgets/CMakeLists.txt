@@ -15,6 +15,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/OrderTrackView.h
     include/torsion/widgets/PlotView.h
     include/torsion/widgets/SeriesAdapter.h
+    include/torsion/widgets/ShaftLoadView.h
     include/torsion/widgets/ShaftModelTableModel.h
     include/torsion/widgets/ViewData.h
     include/torsion/widgets/ViewStyle.h
@@ -31,6 +32,7 @@ target_sources(torsion_widgets PRIVATE
     src/OrderTrackView.cpp
     src/PlotView.cpp
     src/SeriesAdapter.cpp
+    src/ShaftLoadView.cpp
     src/ShaftModelTableModel.cpp
     src/ViewStyle.cpp
     src/WaveformView.cpp

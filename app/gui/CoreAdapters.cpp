@@ -2,8 +2,7 @@
 
 #include <torsion/core/crankshaft/Campbell.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
-#include <torsion/core/crankshaft/ForcedResponse.h>
-#include <torsion/core/crankshaft/FreeVibration.h>
+#include <torsion/core/crankshaft/ModelSummary.h>
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunFile.h>
@@ -395,55 +394,64 @@ widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result
 
 widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
 {
+    const core::ModelSummary summary = core::summariseModel(model);
     widgets::ShaftModelData d;
     for (const core::Station &s : model.stations)
         d.stations.push_back({qs(s.name), s.inertia_kg_m2, s.damping_Nms_per_rad});
     for (const core::Shaft &s : model.shafts)
         d.shafts.push_back({s.stiffness_Nm_per_rad, s.damping_Nms_per_rad});
-    const core::ModalResult locked = core::computeModes(model, core::RingCoupling::Locked);
+    d.damperStation = summary.damperStation;
     if (model.damper) {
         d.ringInertia_kg_m2 = model.damper->ringInertia_kg_m2;
-        d.damperStation = model.damperStation();
-        // k, c at the first elastic (ring-locked) natural frequency: where the damper works.
-        const double f1 =
-            locked.naturalFrequencies_Hz.size() > 1 ? locked.naturalFrequencies_Hz[1] : 200.0;
-        const core::DamperCoefficients kc = model.damper->coefficients(2.0 * std::numbers::pi * f1);
-        d.damperStiffness_Nm_per_rad = kc.stiffness_Nm_per_rad;
-        d.damperDamping_Nms_per_rad = kc.damping_Nms_per_rad;
-        d.damperFrequency_Hz = f1;
-        d.damperFromFluidLaw = static_cast<bool>(model.damper->law);
+        d.damperStiffness_Nm_per_rad = summary.damperStiffness_Nm_per_rad;
+        d.damperDamping_Nms_per_rad = summary.damperDamping_Nms_per_rad;
+        d.damperFrequency_Hz = summary.damperFrequency_Hz;
+        d.damperFromFluidLaw = summary.damperFromFluidLaw;
     }
-    // Mode shapes with the ring as its own degree of freedom on the fluid's spring, k taken at
-    // each mode's own frequency (naturalFrequenciesIterated), so the ring's motion relative to
-    // the casing shows. Without a damper the chain alone.
-    const std::vector<double> frequencies = core::naturalFrequenciesIterated(model);
-    const auto stations = Eigen::Index(model.stations.size());
-    for (size_t m = 0; m < frequencies.size() && d.modes.size() < 4; ++m) {
-        if (frequencies[m] <= 0.0)
-            continue; // rigid-body mode
-        const core::ModalResult at = core::computeModes(model, core::RingCoupling::Spring,
-                                                        2.0 * std::numbers::pi * frequencies[m]);
-        const auto column = Eigen::Index(m);
-        widgets::ShaftModelData::Mode mode;
-        mode.frequency_Hz = frequencies[m];
-        for (Eigen::Index i = 0; i < stations; ++i)
-            mode.shape.push_back(at.shapes(i, column));
-        if (at.shapes.rows() > stations)
-            mode.ringAmplitude = at.shapes(stations, column);
-        d.modes.push_back(std::move(mode));
-    }
-    const core::TransferMatrixSolver solver(model);
-    const int station = std::max(0, model.damperStation());
-    for (double f = 10.0; f <= 1000.0; f += 2.0) {
-        d.frfFrequency_Hz.push_back(f);
-        try {
-            d.frfAmplitude_rad_per_Nm.push_back(
-                std::abs(solver.receptance(2.0 * std::numbers::pi * f, station, station)));
-        } catch (const core::ComputationError &) {
-            d.frfAmplitude_rad_per_Nm.push_back(std::numeric_limits<double>::quiet_NaN());
-        }
-    }
+    for (const core::ModelMode &m : summary.modes)
+        d.modes.push_back({m.frequency_Hz, m.shape, m.ringAmplitude});
+    d.frfFrequency_Hz = summary.frfFrequency_Hz;
+    d.frfAmplitude_rad_per_Nm = summary.frfReceptance_rad_per_Nm;
     return d;
+}
+
+core::PredictionRequest shaftLoadRequest()
+{
+    core::PredictionRequest request;
+    for (int k = 1; k <= 24; ++k)
+        request.orders.push_back(0.5 * k);
+    for (int speed = 1000; speed <= 3000; speed += 10)
+        request.speeds_rpm.push_back(speed);
+    return request;
+}
+
+widgets::ShaftLoadData shaftLoadData(const core::Prediction &prediction)
+{
+    widgets::ShaftLoadData d;
+    d.speed_rpm = prediction.sweep.speeds_rpm;
+    for (const core::ShaftPrediction &s : prediction.shafts) {
+        widgets::ShaftLoadData::Shaft shaft{qs(s.name), s.vibratoryTorque_Nm, {}};
+        for (double stress_Pa : s.shearStress_Pa)
+            shaft.shearStress_MPa.push_back(stress_Pa * 1e-6);
+        d.shafts.push_back(std::move(shaft));
+    }
+    d.note = QCoreApplication::translate("torsion::app::CoreAdapters",
+                                         "synthesised over orders %1 to %2")
+                 .arg(prediction.sweep.orders.empty() ? 0.0 : prediction.sweep.orders.front())
+                 .arg(prediction.sweep.orders.empty() ? 0.0 : prediction.sweep.orders.back());
+    return d;
+}
+
+widgets::ShaftLoadData shaftLoadData(const core::CrankshaftModel &model)
+{
+    if (!model.engine) {
+        widgets::ShaftLoadData d;
+        d.note = QCoreApplication::translate("torsion::app::CoreAdapters",
+                                             "The model has no engine data: no excitation.");
+        return d;
+    }
+    const core::EngineExcitation excitation(model);
+    return shaftLoadData(core::predictResponse(model, excitation, shaftLoadRequest()));
 }
 
 } // namespace torsion::app

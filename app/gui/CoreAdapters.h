@@ -5,6 +5,7 @@
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/crankshaft/Prediction.h>
 #include <torsion/core/io/ImportProfile.h>
 #include <torsion/widgets/ViewData.h>
 
@@ -88,8 +89,22 @@ figurePoints(const std::vector<core::FigurePoint> &points, const core::CampaignR
 /// Every identified point of every run (all orders and blocks), for the free k/c explorer.
 [[nodiscard]] widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result);
 
-/// The shaft line of `model` with its modes (core computeModes, ring on its spring) and the
-/// receptance at the damper casing (core TransferMatrixSolver) from 10 to 1000 Hz.
+/// The shaft line of `model` (its editable values) with what core summariseModel computes: the
+/// modes (ring on its spring), the damper's k, c at the first natural frequency and the
+/// receptance at the damper casing from 10 to 1000 Hz. Throws what core throws.
 [[nodiscard]] widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model);
+
+/// Engine speeds and orders of the shaft-load view (those of `torsionbench-cli predict`):
+/// 1000-3000 r/min in 10 r/min steps, orders 0.5 to 12 in half orders, the damper casing.
+[[nodiscard]] core::PredictionRequest shaftLoadRequest();
+
+/// Vibratory torque [N m] and nominal shear stress [MPa] of every shaft of `prediction`, per
+/// speed (a mapping: names, Pa -> MPa).
+[[nodiscard]] widgets::ShaftLoadData shaftLoadData(const core::Prediction &prediction);
+
+/// shaftLoadData of core predictResponse of `model` with its own excitation over
+/// shaftLoadRequest(); without engine data no shafts and a note saying why. Throws what core
+/// throws.
+[[nodiscard]] widgets::ShaftLoadData shaftLoadData(const core::CrankshaftModel &model);
 
 } // namespace torsion::app

@@ -6,9 +6,12 @@
 
 #include <torsion/core/Error.h>
 #include <torsion/widgets/ModelView.h>
+#include <torsion/widgets/ShaftLoadView.h>
 #include <torsion/widgets/ShaftModelTableModel.h>
 
+#include <QComboBox>
 #include <QLabel>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace torsion::app {
@@ -20,12 +23,16 @@ ModelDock::ModelDock(CampaignDocument *document, QWidget *parent)
     auto *content = new QWidget(this);
     auto *layout = new QVBoxLayout(content);
     layout->setContentsMargins(0, 0, 0, 0);
-    m_view = new widgets::ModelView(content);
+    m_tabs = new QTabWidget(content);
+    m_tabs->setObjectName(QStringLiteral("modelTabs"));
+    m_view = new widgets::ModelView(m_tabs);
+    m_tabs->addTab(m_view, tr("Modes and FRF"));
+    m_tabs->addTab(createLoadsPage(), tr("Shaft loads"));
     m_message = new QLabel(content);
     m_message->setObjectName(QStringLiteral("modelMessage"));
     m_message->setWordWrap(true);
     m_message->setVisible(false);
-    layout->addWidget(m_view, 1);
+    layout->addWidget(m_tabs, 1);
     layout->addWidget(m_message);
     setWidget(content);
     m_view->tableModel()->setEditHandler(
@@ -34,6 +41,30 @@ ModelDock::ModelDock(CampaignDocument *document, QWidget *parent)
         });
     connect(m_document, &CampaignDocument::modelChanged, this, &ModelDock::showModel);
     showModel();
+}
+
+QWidget *ModelDock::createLoadsPage()
+{
+    auto *page = new QWidget(m_tabs);
+    auto *layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_loadQuantity = new QComboBox(page);
+    m_loadQuantity->setObjectName(QStringLiteral("shaftLoadQuantity"));
+    m_loadQuantity->addItem(tr("Vibratory torque [N m]"),
+                            int(widgets::ShaftLoadView::Quantity::Torque));
+    m_loadQuantity->addItem(tr("Nominal shear stress [MPa]"),
+                            int(widgets::ShaftLoadView::Quantity::ShearStress));
+    m_loads = new widgets::ShaftLoadView(page);
+    m_loads->setObjectName(QStringLiteral("shaftLoadView"));
+    layout->addWidget(m_loadQuantity);
+    layout->addWidget(m_loads, 1);
+    connect(m_loadQuantity, &QComboBox::currentIndexChanged, this, [this] {
+        m_loads->setQuantity(
+            static_cast<widgets::ShaftLoadView::Quantity>(m_loadQuantity->currentData().toInt()));
+    });
+    connect(m_loads, &widgets::PlotView::pointerTextChanged, m_view,
+            &widgets::ModelView::pointerTextChanged);
+    return page;
 }
 
 QString ModelDock::message() const
@@ -62,14 +93,18 @@ bool ModelDock::edit(core::ModelQuantity quantity, int index, double value)
 void ModelDock::showModel()
 {
     showMessage({});
-    if (m_document->model().stations.empty()) { // nothing opened yet
+    const core::CrankshaftModel &model = m_document->model();
+    if (model.stations.empty()) { // nothing opened yet
         m_view->setShaftModel({});
+        m_loads->setData({});
         return;
     }
     try {
-        m_view->setShaftModel(shaftModelData(m_document->model()));
+        m_view->setShaftModel(shaftModelData(model));
+        m_loads->setData(shaftLoadData(model));
     } catch (const std::exception &e) { // InputError, ComputationError: say why, show nothing
         m_view->setShaftModel({});
+        m_loads->setData({});
         showMessage(tr("The model cannot be shown: %1").arg(QString::fromUtf8(e.what())));
     }
 }

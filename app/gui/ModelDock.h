@@ -4,17 +4,22 @@
 
 #include <QDockWidget>
 
+class QComboBox;
 class QLabel;
+class QTabWidget;
 
 namespace torsion::widgets {
 class ModelView;
-}
+class ShaftLoadView;
+} // namespace torsion::widgets
 
 namespace torsion::app {
 
 class CampaignDocument;
 
-/// The shaft-line model of the document: table editor, mode shapes and FRF. The table is a
+/// The shaft-line model of the document: one tab with the table editor, mode shapes and FRF,
+/// one with the predicted shaft torque or stress against speed (core predictResponse of the
+/// model with its excitation, shaftLoadData). The table is a
 /// view of the document's model: each cell edit is pushed as a SetModelValueCommand onto the
 /// document, and every modelChanged shows the model (and what core computes from it) again.
 class ModelDock final : public QDockWidget
@@ -25,6 +30,8 @@ public:
     ModelDock(CampaignDocument *document, QWidget *parent = nullptr);
 
     [[nodiscard]] widgets::ModelView *modelView() const { return m_view; }
+    [[nodiscard]] widgets::ShaftLoadView *shaftLoadView() const { return m_loads; }
+    [[nodiscard]] QTabWidget *tabs() const { return m_tabs; }
     /// Why the last edit was refused or the model cannot be shown; empty when all is well.
     [[nodiscard]] QString message() const;
 
@@ -35,8 +42,13 @@ private:
     void showModel();
     void showMessage(const QString &text);
 
+    [[nodiscard]] QWidget *createLoadsPage();
+
     CampaignDocument *m_document;
     widgets::ModelView *m_view;
+    widgets::ShaftLoadView *m_loads = nullptr;
+    QComboBox *m_loadQuantity = nullptr;
+    QTabWidget *m_tabs;
     QLabel *m_message;
 };
 

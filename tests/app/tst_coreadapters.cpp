@@ -5,15 +5,23 @@
 #include "TestCompare.h"
 
 #include "CampaignDocument.h"
+#include "Commands.h"
 #include "CoreAdapters.h"
+#include "ModelDock.h"
 
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
+#include <torsion/core/crankshaft/Prediction.h>
 #include <torsion/core/io/RunFile.h>
+#include <torsion/widgets/ShaftLoadView.h>
 
+#include <QComboBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QwtPlotCurve>
+#include <QwtText>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace torsion;
@@ -161,6 +169,57 @@ private slots:
                                a.curves.front().measuredSpeed_rpm.end()));
     }
 
+    void shaftLoadViewShowsTheCorePrediction()
+    {
+        // The model dock's shaft-load tab: each shaft's curve passes through core's prediction
+        // of the document's model at the speeds asked for here (a request of our own).
+        app::CampaignDocument doc;
+        app::ModelDock dock(&doc);
+        doc.openCampaign(m_campaign);
+        const auto check = [&] {
+            const core::CrankshaftModel &model = doc.model();
+            core::PredictionRequest request;
+            for (int k = 1; k <= 24; ++k)
+                request.orders.push_back(0.5 * k);
+            request.speeds_rpm = {1250.0, 2000.0, 2730.0};
+            const core::Prediction truth =
+                core::predictResponse(model, core::EngineExcitation(model), request);
+            auto *quantity = dock.findChild<QComboBox *>(QStringLiteral("shaftLoadQuantity"));
+            QVERIFY(quantity);
+            for (int stress = 0; stress < 2; ++stress) {
+                quantity->setCurrentIndex(stress);
+                const QwtPlotItemList curves =
+                    dock.shaftLoadView()->itemList(QwtPlotItem::Rtti_PlotCurve);
+                QCOMPARE(curves.size(), qsizetype(truth.shafts.size()));
+                for (const core::ShaftPrediction &shaft : truth.shafts) {
+                    const auto *curve = static_cast<const QwtPlotCurve *>(
+                        *std::find_if(curves.begin(), curves.end(), [&](const QwtPlotItem *c) {
+                            return c->title().text() == QString::fromStdString(shaft.name);
+                        }));
+                    for (size_t s = 0; s < request.speeds_rpm.size(); ++s) {
+                        const double expected =
+                            stress ? shaft.shearStress_Pa[s] * 1e-6 : shaft.vibratoryTorque_Nm[s];
+                        bool found = false;
+                        for (size_t j = 0; j < curve->dataSize(); ++j)
+                            if (curve->sample(j).x() == request.speeds_rpm[s]) {
+                                TORSION_COMPARE_NEAR(curve->sample(j).y(), expected, 0.0, 1e-9);
+                                found = true;
+                            }
+                        QVERIFY2(found, qPrintable(QString::number(request.speeds_rpm[s])));
+                    }
+                }
+            }
+        };
+        check();
+        if (QTest::currentTestFailed())
+            return;
+        // After an edit the curves are those of the edited model.
+        QVERIFY(doc.push(std::make_unique<app::SetModelValueCommand>(
+            &doc, core::ModelQuantity::ShaftStiffness, 1, 1.2e6)));
+        check();
+        QVERIFY(dock.message().isEmpty());
+    }
+
     void shaftModelRoundTrip()
     {
         app::CampaignDocument doc;
@@ -211,5 +270,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestCoreAdapters)
+QTEST_MAIN(TestCoreAdapters)
 #include "tst_coreadapters.moc"

@@ -159,4 +159,19 @@ struct ShaftModelData
     std::vector<double> frfAmplitude_rad_per_Nm; ///< receptance at the pulley, |X/T|
 };
 
+/// Vibratory torque and nominal shear stress of every shaft of the shaft line against engine
+/// speed (the forced response synthesised over the engine orders, DOMAIN.md section 4).
+struct ShaftLoadData
+{
+    struct Shaft ///< between station i and i + 1
+    {
+        QString name;                           ///< "<station i> - <station i + 1>"
+        std::vector<double> vibratoryTorque_Nm; ///< per speed [N m]
+        std::vector<double> shearStress_MPa;    ///< per speed [MPa]; empty without a diameter
+    };
+    std::vector<double> speed_rpm; ///< ascending [r/min]
+    std::vector<Shaft> shafts;
+    QString note; ///< what the curves are (orders, station) or why there are none
+};
+
 } // namespace torsion::widgets
