@@ -6,11 +6,13 @@
 
 #include <torsion/widgets/ModelView.h>
 #include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/ShaftLoadView.h>
 #include <torsion/widgets/ShaftModelTableModel.h>
 #include <torsion/widgets/ViewStyle.h>
 
-#include <QSignalSpy>
 #include <QTest>
+#include <QwtPlotCurve>
+#include <QwtText>
 
 #include <cmath>
 #include <tuple>
@@ -182,6 +184,40 @@ private slots:
         const double f = 100.0, a = 1e-6 / std::abs(1.0 - (f / 217.0) * (f / 217.0) + 0.05);
         QVERIFY(colourAtData(*frf, frfImg, f, a, 2, closeTo(style::casingColour())));
         QVERIFY(view.dataCsv().contains(QStringLiteral("flywheel")));
+    }
+
+    void shaftLoadsOneCurvePerShaft()
+    {
+        ShaftLoadData d;
+        d.speed_rpm = {1000.0, 2000.0, 3000.0};
+        d.shafts = {{QStringLiteral("a - b"), {10.0, 40.0, 20.0}, {1.0, 4.0, 2.0}},
+                    {QStringLiteral("b - c"), {5.0, 6.0, 7.0}, {}}}; // no diameter: no stress
+        ShaftLoadView view;
+        view.setData(d);
+        const auto samples = [&](int curve) {
+            const auto *c = static_cast<const QwtPlotCurve *>(
+                view.itemList(QwtPlotItem::Rtti_PlotCurve).at(curve));
+            std::vector<QPointF> out;
+            for (size_t i = 0; i < c->dataSize(); ++i)
+                out.push_back(c->sample(i));
+            return out;
+        };
+        QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotCurve).size(), 2);
+        QCOMPARE(samples(0)[1], QPointF(2000.0, 40.0));
+        QCOMPARE(samples(1)[2], QPointF(3000.0, 7.0));
+        QVERIFY(view.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("N m")));
+        view.setQuantity(ShaftLoadView::Quantity::ShearStress);
+        QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotCurve).size(), 1); // b - c has no diameter
+        QCOMPARE(samples(0)[1], QPointF(2000.0, 4.0));
+        QVERIFY(view.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("MPa")));
+        QVERIFY(view.dataCsv().contains(QStringLiteral("2000,4\n")));
+        // Exportable: the print copy shows the same curves and quantity.
+        const std::unique_ptr<QWidget> copy = view.createPrintCopy();
+        auto *printed = dynamic_cast<ShaftLoadView *>(copy.get());
+        QVERIFY(printed);
+        QCOMPARE(printed->quantity(), ShaftLoadView::Quantity::ShearStress);
+        QCOMPARE(printed->itemList(QwtPlotItem::Rtti_PlotCurve).size(), 1);
+        QCOMPARE(printed->figurePlots().size(), 1);
     }
 };
 
