@@ -4,8 +4,15 @@
 #include "Commands.h"
 #include "CoreAdapters.h"
 
+#include <torsion/core/Error.h>
 #include <torsion/widgets/ModelView.h>
+#include <torsion/widgets/ShaftLoadView.h>
 #include <torsion/widgets/ShaftModelTableModel.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QTabWidget>
+#include <QVBoxLayout>
 
 namespace torsion::app {
 
@@ -13,30 +20,99 @@ ModelDock::ModelDock(CampaignDocument *document, QWidget *parent)
     : QDockWidget(tr("Shaft-line model"), parent), m_document(document)
 {
     setObjectName(QStringLiteral("modelDock"));
-    m_view = new widgets::ModelView(this);
-    setWidget(m_view);
-    widgets::ShaftModelTableModel *table = m_view->tableModel();
-    table->setEditHandler([this, table](int row, int column, double value) {
-        return m_document->push(std::make_unique<SetModelValueCommand>(table, row, column, value));
+    auto *content = new QWidget(this);
+    auto *layout = new QVBoxLayout(content);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_tabs = new QTabWidget(content);
+    m_tabs->setObjectName(QStringLiteral("modelTabs"));
+    m_view = new widgets::ModelView(m_tabs);
+    m_tabs->addTab(m_view, tr("Modes and FRF"));
+    m_tabs->addTab(createLoadsPage(), tr("Shaft loads"));
+    m_message = new QLabel(content);
+    m_message->setObjectName(QStringLiteral("modelMessage"));
+    m_message->setWordWrap(true);
+    m_message->setVisible(false);
+    layout->addWidget(m_tabs, 1);
+    layout->addWidget(m_message);
+    setWidget(content);
+    m_view->tableModel()->setEditHandler(
+        [this](core::ModelQuantity quantity, int index, double value) {
+            return edit(quantity, index, value);
+        });
+    connect(m_document, &CampaignDocument::modelChanged, this, &ModelDock::showModel);
+    showModel();
+}
+
+QWidget *ModelDock::createLoadsPage()
+{
+    auto *page = new QWidget(m_tabs);
+    auto *layout = new QVBoxLayout(page);
+    layout->setContentsMargins(0, 0, 0, 0);
+    m_loadQuantity = new QComboBox(page);
+    m_loadQuantity->setObjectName(QStringLiteral("shaftLoadQuantity"));
+    m_loadQuantity->addItem(tr("Vibratory torque [N m]"),
+                            int(widgets::ShaftLoadView::Quantity::Torque));
+    m_loadQuantity->addItem(tr("Nominal shear stress [MPa]"),
+                            int(widgets::ShaftLoadView::Quantity::ShearStress));
+    m_loads = new widgets::ShaftLoadView(page);
+    m_loads->setObjectName(QStringLiteral("shaftLoadView"));
+    layout->addWidget(m_loadQuantity);
+    layout->addWidget(m_loads, 1);
+    connect(m_loadQuantity, &QComboBox::currentIndexChanged, this, [this] {
+        m_loads->setQuantity(
+            static_cast<widgets::ShaftLoadView::Quantity>(m_loadQuantity->currentData().toInt()));
     });
-    // The table is the edited state; push it into the core model and redraw modes and FRF.
-    connect(table, &widgets::ShaftModelTableModel::modelEdited, this, [this, table] {
-        core::CrankshaftModel model = m_document->model();
-        applyShaftModelData(model, table->shaftModel());
-        m_applying = true;
-        m_document->setModel(model);
-        m_applying = false;
-        m_view->setResults(shaftModelData(model));
-    });
-    connect(m_document, &CampaignDocument::modelChanged, this, [this] {
-        if (!m_applying)
-            showModel();
-    });
+    connect(m_loads, &widgets::PlotView::pointerTextChanged, m_view,
+            &widgets::ModelView::pointerTextChanged);
+    return page;
+}
+
+QString ModelDock::message() const
+{
+    return m_message->text();
+}
+
+bool ModelDock::edit(core::ModelQuantity quantity, int index, double value)
+{
+    if (m_document->isReadOnly()) {
+        showMessage(tr("The document is read-only: the model was not changed."));
+        return false;
+    }
+    try {
+        // Typing the value already shown is no edit (and keeps a fluid law as it is).
+        if (core::modelValue(m_document->model(), quantity, index) == value)
+            return true;
+        return m_document->push(
+            std::make_unique<SetModelValueCommand>(m_document, quantity, index, value));
+    } catch (const core::InputError &e) {
+        showMessage(tr("Not applied: %1").arg(QString::fromUtf8(e.what())));
+        return false;
+    }
 }
 
 void ModelDock::showModel()
 {
-    m_view->setShaftModel(shaftModelData(m_document->model()));
+    showMessage({});
+    const core::CrankshaftModel &model = m_document->model();
+    if (model.stations.empty()) { // nothing opened yet
+        m_view->setShaftModel({});
+        m_loads->setData({});
+        return;
+    }
+    try {
+        m_view->setShaftModel(shaftModelData(model));
+        m_loads->setData(shaftLoadData(model));
+    } catch (const std::exception &e) { // InputError, ComputationError: say why, show nothing
+        m_view->setShaftModel({});
+        m_loads->setData({});
+        showMessage(tr("The model cannot be shown: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void ModelDock::showMessage(const QString &text)
+{
+    m_message->setText(text);
+    m_message->setVisible(!text.isEmpty());
 }
 
 } // namespace torsion::app
