@@ -145,9 +145,13 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/campaign/Campaign.h
     include/torsion/core/campaign/CampaignAnalysis.h
     include/torsion/core/campaign/DemoCampaign.h
+    include/torsion/core/campaign/FigureSpec.h
     src/campaign/Campaign.cpp
     src/campaign/CampaignAnalysis.cpp
+    src/campaign/CampaignFigures.cpp
+    src/campaign/CampaignFigures.h
     src/campaign/DemoCampaign.cpp
+    src/campaign/FigureSpec.cpp
     src/campaign/ParallelFor.h
 )
 

@@ -73,6 +73,7 @@ torsion_add_test(tst_ordersweep SOURCES core/tst_ordersweep.cpp LIBS torsion::co
 # --- campaign ---------------------------------------------------------------------------------
 torsion_add_test(tst_campaignfile SOURCES core/tst_campaignfile.cpp LIBS torsion::core)
 torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion::core)
+torsion_add_test(tst_campaignfigures SOURCES core/tst_campaignfigures.cpp LIBS torsion::core)
 torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
     TIMEOUT 300)
 torsion_add_test(tst_campaigncli SOURCES core/tst_campaigncli.cpp LIBS Qt6::Core TIMEOUT 300)

@@ -105,23 +105,25 @@ int runCampaign(const QStringList &args)
                     << QStringLiteral("in 2 sigma");
         TextTable table(headers);
         for (const core::CampaignRunResult &r : result.runs) {
+            for (const std::string &w : r.warnings)
+                std::fprintf(stderr, "%s %s: warning: %s\n", r.run.ring.c_str(),
+                             r.run.fluid.c_str(), w.c_str());
             if (!r.ok) {
                 std::fprintf(stderr, "%s %s: %s\n", r.run.ring.c_str(), r.run.fluid.c_str(),
                              r.error.c_str());
                 continue;
             }
-            QStringList row{
-                QString::fromStdString(r.run.ring),
-                QString::fromStdString(r.run.fluid),
-                num(r.kinematicViscosity_m2_s, 3),
-                r.wellConditionedPoints > 0
-                    ? plusMinus(r.stiffness_Nm_per_rad, r.stiffnessStdErr_Nm_per_rad)
-                    : QStringLiteral("ill-conditioned"),
-                r.wellConditionedPoints > 0
-                    ? plusMinus(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad)
-                    : QStringLiteral("ill-conditioned"),
-                QString::number(r.wellConditionedPoints),
-                num(r.fitRmsRelative, 3)};
+            QStringList row{QString::fromStdString(r.run.ring),
+                            QString::fromStdString(r.run.fluid),
+                            num(r.kinematicViscosity_m2_s, 3),
+                            r.wellConditionedPoints > 0
+                                ? plusMinus(r.stiffness_Nm_per_rad, r.stiffnessStdErr_Nm_per_rad)
+                                : QStringLiteral("ill-conditioned"),
+                            r.wellConditionedPoints > 0
+                                ? plusMinus(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad)
+                                : QStringLiteral("ill-conditioned"),
+                            QString::number(r.wellConditionedPoints),
+                            num(r.fitRmsRelative, 3)};
             if (truth)
                 row << num(r.recoveryStiffnessMedianRelError, 2)
                     << num(r.recoveryDampingMedianRelError, 2) << num(r.recoveryWithin2Sigma, 2);

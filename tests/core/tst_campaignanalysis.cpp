@@ -15,7 +15,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <stop_token>
+#include <thread>
 
 using namespace torsion::core;
 
@@ -199,30 +205,45 @@ private slots:
 
     void figureSeriesPresent()
     {
-        const CampaignFigures &f = m_result.figures;
+        QCOMPARE(m_result.figures.size(), paperFigures().size());
         const std::size_t orders = m_campaign.analysis.orders.size();
+        const FigureData *fig3 = m_result.figure("fig3_casing_amplitude_peripheral_series");
+        const FigureData *fig4 = m_result.figure("fig4_casing_amplitude_lateral_series");
+        const FigureData *fig5 = m_result.figure("fig5_stiffness_vs_frequency_No03L");
+        const FigureData *fig6 = m_result.figure("fig6_damping_vs_viscosity_peripheral_series");
+        const FigureData *fig7 = m_result.figure("fig7_stiffness_vs_viscosity");
+        const FigureData *fig8 = m_result.figure("fig8_damping_vs_viscosity");
+        QVERIFY(fig3 && fig4 && fig5 && fig6 && fig7 && fig8);
         // Fig. 3: P series + S at No.02; Fig. 4: L series + S at No.02.
-        QCOMPARE(f.fig3PeripheralSeries.size(), 2 * orders);
-        QCOMPARE(f.fig4LateralSeries.size(), 2 * orders);
-        for (const AmplitudeCurve &c : f.fig3PeripheralSeries) {
+        QCOMPARE(fig3->curves.size(), 2 * orders);
+        QCOMPARE(fig4->curves.size(), 2 * orders);
+        for (const AmplitudeCurve &c : fig3->curves) {
             QCOMPARE(c.fluid, std::string("No.02"));
             QVERIFY(c.ring == "No.02-S" || c.ring == "No.04-P");
+            QVERIFY(c.series != RingSeries::LateralGap);
+            TORSION_COMPARE_NEAR(c.kinematicViscosity_m2_s, 0.1, 0, 1e-12);
             QVERIFY(!c.speed_rpm.empty());
             QCOMPARE(c.measured_rad.size(), c.speed_rpm.size());
             QCOMPARE(c.computed_rad.size(), c.speed_rpm.size());
         }
         bool fluids[3] = {false, false, false};
-        for (const FigurePoint &p : f.fig5StiffnessVsFrequency) {
+        for (const FigurePoint &p : fig5->points) {
             QCOMPARE(p.ring, std::string("No.03-L"));
             QCOMPARE(p.tapeLimited, p.order == std::round(p.order));
+            QCOMPARE(p.illConditioned, !p.conditioningNote.empty());
             fluids[p.fluid.back() - '1'] = true;
         }
         QVERIFY(fluids[0] && fluids[1] && fluids[2]);
-        QCOMPARE(f.fig6DampingVsViscosityP.size(), std::size_t(6)); // 2 rings x 3 fluids
-        QCOMPARE(f.fig7StiffnessVsViscosity.size(), std::size_t(9));
-        QCOMPARE(f.fig8DampingVsViscosity.size(), std::size_t(9));
-        for (const FigurePoint &p : f.fig8DampingVsViscosity)
-            QVERIFY(p.x > 0.0 && p.value > 0.0 && p.uncertainty > 0.0);
+        QCOMPARE(fig6->points.size(), std::size_t(6)); // 2 rings x 3 fluids
+        QCOMPARE(fig7->points.size(), std::size_t(9));
+        QCOMPARE(fig8->points.size(), std::size_t(9));
+        for (const FigurePoint &p : fig8->points) {
+            QVERIFY(p.x > 0.0 && p.value > 0.0 && p.stdErr > 0.0);
+            const CampaignRunResult *r = find(m_result, p.ring, p.fluid);
+            QVERIFY(r);
+            TORSION_COMPARE_NEAR(p.ringInertia_kg_m2, r->ringInertia_kg_m2, 0, 0);
+            TORSION_COMPARE_NEAR(p.value, r->damping_Nms_per_rad, 0, 0);
+        }
     }
 
     void jsonLayout()
@@ -254,12 +275,247 @@ private slots:
 
     void cancelledBeforeStart()
     {
-        std::atomic<bool> cancel{true};
+        std::stop_source stop;
+        stop.request_stop();
         CampaignAnalysisControl control;
-        control.cancel = &cancel;
+        control.stop = stop.get_token();
         const CampaignResult r = analyseCampaign(m_campaign, m_path, control);
         QVERIFY(r.cancelled);
         QVERIFY(r.runs.empty());
+    }
+
+    /// The one mapping of campaign settings to run settings (the GUI's copies dropped the
+    /// window and the overrides).
+    void runAnalysisSettingsMapping()
+    {
+        CampaignAnalysisSettings a;
+        a.orders = {9.0, 4.25, 13.0, 4.5};
+        a.blockRevolutions = 12.0;
+        a.overlap = 0.25;
+        a.window = "rectangular";
+        const RunAnalysisSettings s = runAnalysisSettings(a);
+        std::vector<double> expected = defaultOrders();
+        expected.push_back(4.25);
+        expected.push_back(13.0);
+        std::sort(expected.begin(), expected.end());
+        QCOMPARE(s.orders, expected); // sorted union, each order once
+        TORSION_COMPARE_NEAR(s.blockRevolutions, 12.0, 0, 0);
+        TORSION_COMPARE_NEAR(s.overlap, 0.25, 0, 0);
+        QVERIFY(s.window == AnalysisWindow::Rectangular);
+        QVERIFY(!s.overrides.ringInertia_kg_m2 && !s.overrides.kinematicViscosity_m2_s &&
+                !s.overrides.temperature_K);
+        a.window = "hann";
+        QVERIFY(runAnalysisSettings(a).window == AnalysisWindow::Hann);
+        a.window = "flattop";
+        try {
+            (void)runAnalysisSettings(a);
+            QFAIL("expected an InputError");
+        } catch (const InputError &e) {
+            QCOMPARE(e.location().field, std::string("window"));
+        }
+        a.window = "hann";
+        CampaignRun run;
+        run.ringInertia_kg_m2 = 0.031;
+        run.kinematicViscosity_m2_s = 0.2;
+        run.temperature_K = 340.0;
+        const RunAnalysisSettings o = runAnalysisSettings(a, &run);
+        TORSION_COMPARE_NEAR(*o.overrides.ringInertia_kg_m2, 0.031, 0, 0);
+        TORSION_COMPARE_NEAR(*o.overrides.kinematicViscosity_m2_s, 0.2, 0, 0);
+        TORSION_COMPARE_NEAR(*o.overrides.temperature_K, 340.0, 0, 0);
+        // The demo's orders are among the views' half orders: the union adds none of its own.
+        QCOMPARE(runAnalysisSettings(m_campaign.analysis).orders, defaultOrders());
+    }
+
+    /// The campaign's window reaches the run analysis: the campaign's points equal those of
+    /// analyseRun with that window set explicitly, and the two windows give different numbers.
+    void windowReachesTheRunAnalysis()
+    {
+        Campaign c = m_campaign;
+        c.runs.resize(1);
+        const Run run = loadCampaignRun(m_path, c.runs[0]).run;
+        std::vector<double> casing[2];
+        for (int w = 0; w < 2; ++w) {
+            c.analysis.window = w == 0 ? "rectangular" : "hann";
+            RunAnalysisSettings explicitSettings;
+            explicitSettings.orders = defaultOrders();
+            explicitSettings.blockRevolutions = c.analysis.blockRevolutions;
+            explicitSettings.overlap = c.analysis.overlap;
+            explicitSettings.window = w == 0 ? AnalysisWindow::Rectangular : AnalysisWindow::Hann;
+            const RunResult direct = analyseRun(run, explicitSettings);
+            const CampaignResult r = analyseCampaign(c, m_path);
+            QCOMPARE(r.runs.size(), std::size_t(1));
+            QVERIFY2(r.runs[0].ok, r.runs[0].error.c_str());
+            std::size_t i = 0;
+            for (double order : c.analysis.orders)
+                for (const IdentifiedTrack &t : direct.identified)
+                    if (t.order == order)
+                        for (const DamperPoint &p : t.points) {
+                            QVERIFY(i < r.runs[0].orders.size());
+                            const CampaignOrderPoint &q = r.runs[0].orders[i++];
+                            TORSION_COMPARE_NEAR(q.casingAmplitude_rad, p.casingAmplitude_rad, 0,
+                                                 1e-12);
+                            TORSION_COMPARE_NEAR(q.stiffness_Nm_per_rad, p.stiffness_Nm_per_rad, 0,
+                                                 1e-12);
+                            casing[w].push_back(q.casingAmplitude_rad);
+                        }
+            QCOMPARE(i, r.runs[0].orders.size());
+        }
+        QCOMPARE(casing[0].size(), casing[1].size());
+        double largest = 0.0;
+        for (std::size_t i = 0; i < casing[0].size(); ++i)
+            largest = std::max(largest, std::abs(casing[0][i] - casing[1][i]) / casing[1][i]);
+        QVERIFY2(largest > 1e-4, qPrintable(QString::number(largest)));
+    }
+
+    /// The campaign's ring inertia wins over the run file's metadata and is never written into
+    /// the run. Eqs. 5-6 are linear in I at fixed M and theta: k and c scale with the inertia.
+    void ringInertiaOverrideWinsWithoutTouchingTheRun()
+    {
+        Campaign c = m_campaign;
+        c.runs.resize(1);
+        const QString file = resolveRunPath(m_path, c.runs[0]);
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        auto shared = std::make_shared<const Run>(loadCampaignRun(m_path, c.runs[0]).run);
+        const double fileInertia = *shared->metadata.ringInertia_kg_m2();
+        const double override_kg_m2 = 1.5 * fileInertia;
+        c.runs.push_back(c.runs[0]);
+        c.runs[1].ringInertia_kg_m2 = override_kg_m2;
+        CampaignAnalysisControl control;
+        std::atomic<int> loads{0};
+        control.loadRun = [&](const CampaignRun &, const QString &path) {
+            ++loads;
+            return path == file ? shared : nullptr;
+        };
+        const CampaignResult r = analyseCampaign(c, m_path, control);
+        QCOMPARE(loads.load(), 2);
+        QCOMPARE(r.runs.size(), std::size_t(2));
+        QVERIFY2(r.runs[0].ok && r.runs[1].ok, (r.runs[0].error + r.runs[1].error).c_str());
+        TORSION_COMPARE_NEAR(r.runs[0].ringInertia_kg_m2, fileInertia, 0, 0);
+        TORSION_COMPARE_NEAR(r.runs[1].ringInertia_kg_m2, override_kg_m2, 0, 0);
+        QCOMPARE(r.runs[0].orders.size(), r.runs[1].orders.size());
+        for (std::size_t i = 0; i < r.runs[0].orders.size(); ++i) {
+            const CampaignOrderPoint &plain = r.runs[0].orders[i];
+            const CampaignOrderPoint &over = r.runs[1].orders[i];
+            if (!std::isfinite(plain.stiffness_Nm_per_rad))
+                continue;
+            TORSION_COMPARE_NEAR(over.stiffness_Nm_per_rad, 1.5 * plain.stiffness_Nm_per_rad, 1e-9,
+                                 1e-9);
+            TORSION_COMPARE_NEAR(over.damping_Nms_per_rad, 1.5 * plain.damping_Nms_per_rad, 1e-9,
+                                 1e-9);
+        }
+        // Neither the shared run nor its file changed.
+        TORSION_COMPARE_NEAR(*shared->metadata.ringInertia_kg_m2(), fileInertia, 0, 0);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), before);
+    }
+
+    /// A stop request ends the analysis at the running runs' next block: it returns well
+    /// before the whole campaign would have taken, with cancelled = true and the finished runs.
+    void stopTokenCancelsPromptly()
+    {
+        std::stop_source stop;
+        std::chrono::steady_clock::time_point requested;
+        std::atomic<bool> once{false};
+        CampaignAnalysisControl control;
+        control.threads = 1;
+        control.stop = stop.get_token();
+        control.progress = [&](int, int, const std::string &) {
+            if (!once.exchange(true)) {
+                requested = std::chrono::steady_clock::now();
+                stop.request_stop();
+            }
+        };
+        const CampaignResult r = analyseCampaign(m_campaign, m_path, control);
+        const double afterStop_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - requested).count();
+        QVERIFY(r.cancelled);
+        QCOMPARE(r.runs.size(), std::size_t(1)); // one thread: the run that reported
+        QVERIFY(r.runs[0].ok);
+        QVERIFY2(afterStop_s < 0.25 * m_result.elapsed_s,
+                 qPrintable(QString::number(afterStop_s)));
+
+        // A stop during a run's analysis: the run stops at its next block and is dropped,
+        // not reported as failed.
+        Campaign one = m_campaign;
+        one.runs.resize(1);
+        const auto t0 = std::chrono::steady_clock::now();
+        QVERIFY(analyseCampaign(one, m_path).runs.at(0).ok);
+        const auto full = std::chrono::steady_clock::now() - t0;
+        std::stop_source midRun;
+        CampaignAnalysisControl c2;
+        c2.stop = midRun.get_token();
+        std::jthread stopper;
+        std::chrono::steady_clock::time_point stoppedAt;
+        c2.loadRun = [&](const CampaignRun &entry, const QString &) {
+            auto run = std::make_shared<const Run>(loadCampaignRun(m_path, entry).run);
+            stopper = std::jthread([&, full] {
+                std::this_thread::sleep_for(full / 10);
+                stoppedAt = std::chrono::steady_clock::now();
+                midRun.request_stop();
+            });
+            return run;
+        };
+        const CampaignResult r2 = analyseCampaign(one, m_path, c2);
+        const auto returned = std::chrono::steady_clock::now();
+        stopper.join();
+        QVERIFY(r2.cancelled);
+        QVERIFY(r2.runs.empty());
+        const double late = std::chrono::duration<double>(returned - stoppedAt).count();
+        const double whole = std::chrono::duration<double>(full).count();
+        qInfo("stop honoured %.3f s after the request (one run: %.3f s)", late, whole);
+        QVERIFY2(late < 0.5 * whole, qPrintable(QString::number(late)));
+    }
+
+    /// The run analysis' warnings (here: a channel it cannot analyse) reach the run's result
+    /// and `campaign --json`.
+    void warningsReachTheResult()
+    {
+        QTemporaryDir dir;
+        Campaign c = m_campaign;
+        c.runs.resize(1);
+        QFile in(resolveRunPath(m_path, c.runs[0]));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.readAll();
+        text.append("extra,0.5\nextra,1.0\nextra,1.5\n"); // no pulses_per_rev_extra
+        QDir(dir.path()).mkpath("runs");
+        const QString path = QDir(dir.path()).filePath("c.json");
+        QFile out(resolveRunPath(path, c.runs[0]));
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(text);
+        out.close();
+        c.truth.reset();
+        const CampaignResult r = analyseCampaign(c, path);
+        QCOMPARE(r.runs.size(), std::size_t(1));
+        QVERIFY2(r.runs[0].ok, r.runs[0].error.c_str());
+        const auto &w = r.runs[0].warnings;
+        QVERIFY(std::any_of(w.begin(), w.end(), [](const std::string &s) {
+            return s.find("extra") != std::string::npos;
+        }));
+        const QJsonArray json = campaignResultToJson(r)
+                                    .value("runs")
+                                    .toArray()
+                                    .at(0)
+                                    .toObject()
+                                    .value("warnings")
+                                    .toArray();
+        QCOMPARE(json.size(), qsizetype(w.size()));
+    }
+
+    /// View outputs are kept per run only when asked for.
+    void viewOutputsOnRequest()
+    {
+        Campaign c = m_campaign;
+        c.runs.resize(1);
+        QVERIFY(!analyseCampaign(c, m_path).runs[0].detail);
+        CampaignAnalysisControl control;
+        control.viewOutputs.orderMap = true;
+        const CampaignResult r = analyseCampaign(c, m_path, control);
+        QVERIFY(r.runs[0].detail);
+        QVERIFY(!r.runs[0].detail->orderMap.empty());
+        QCOMPARE(r.runs[0].detail->identified.size(), defaultOrders().size());
     }
 
     void missingRunIsReportedNotFatal()

@@ -15,8 +15,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
+#include <stop_token>
+#include <thread>
 
 using namespace torsion::core;
 
@@ -256,9 +259,26 @@ private slots:
         QCOMPARE(lastTotal.load(), 4);
 
         QTemporaryDir other;
-        std::atomic<bool> cancel{true};
-        QCOMPARE(writeDemoCampaign(other.path(), small(), {}, &cancel), QString());
+        std::stop_source stopped;
+        stopped.request_stop();
+        QCOMPARE(writeDemoCampaign(other.path(), small(), {}, stopped.get_token()), QString());
         QVERIFY(!QFileInfo::exists(QDir(other.path()).filePath(demoCampaignFileName())));
+
+        // A stop requested while generating: the runs not yet started are skipped.
+        QTemporaryDir third;
+        std::stop_source midway;
+        std::atomic<int> generated{0};
+        QCOMPARE(writeDemoCampaign(
+                     third.path(), small(),
+                     [&](int, int, const std::string &) {
+                         ++generated;
+                         midway.request_stop();
+                     },
+                     midway.get_token()),
+                 QString());
+        if (std::thread::hardware_concurrency() < 4) // else all four may start at once
+            QVERIFY(generated.load() < 4);
+        QVERIFY(!QFileInfo::exists(QDir(third.path()).filePath(demoCampaignFileName())));
     }
 
     /// The GUI's first start: an existing complete demo is reused, not regenerated; one of a

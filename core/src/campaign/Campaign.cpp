@@ -255,6 +255,24 @@ GeneratorTruth parseTruth(const Reader &r)
     return t;
 }
 
+/// The campaign's figure list; ids must be unique (they name exports and JSON keys).
+std::vector<FigureSpec> parseFigures(const Reader &root, const std::string &file)
+{
+    const QJsonArray a = root.array("figures");
+    std::vector<FigureSpec> figures;
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const std::string p = "/figures/" + std::to_string(i);
+        if (!a.at(i).isObject())
+            root.fail(p, "expected a figure object");
+        FigureSpec f = figureSpecFromJson(a.at(i).toObject(), file, p);
+        for (const FigureSpec &g : figures)
+            if (g.id == f.id)
+                root.fail(p + "/id", "figure id \"" + f.id + "\" is used twice");
+        figures.push_back(std::move(f));
+    }
+    return figures;
+}
+
 QJsonArray toArray(const std::vector<double> &v)
 {
     QJsonArray a;
@@ -466,6 +484,8 @@ Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors, boo
 
     if (root.has("truth"))
         c.truth = parseTruth(root.object("truth"));
+    if (root.has("figures"))
+        c.figures = parseFigures(root, file);
     if (c.truth) {
         for (std::size_t i = 0; i < c.runs.size(); ++i) {
             const std::string p = "/runs/" + std::to_string(i);
@@ -529,6 +549,12 @@ QByteArray serializeCampaign(const Campaign &c)
     root.insert("runs", runs);
     if (c.truth)
         root.insert("truth", truthToJson(*c.truth));
+    if (c.figures != paperFigures()) {
+        QJsonArray figures;
+        for (const FigureSpec &f : c.figures)
+            figures.append(figureSpecToJson(f));
+        root.insert("figures", figures);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

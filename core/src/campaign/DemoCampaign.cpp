@@ -391,7 +391,7 @@ QByteArray generateSyntheticRun(const Campaign &campaign, const CampaignRun &run
 }
 
 QString writeDemoCampaign(const QString &dir, const DemoOptions &options,
-                          const ProgressCallback &progress, const std::atomic<bool> *cancel)
+                          const ProgressCallback &progress, std::stop_token stop)
 {
     const Campaign campaign = makeDemoCampaign(options);
     const QDir root(dir);
@@ -415,21 +415,21 @@ QString writeDemoCampaign(const QString &dir, const DemoOptions &options,
             if (progress)
                 progress(d, total, run.ring + " " + run.fluid);
         },
-        cancel);
-    if (cancel && cancel->load())
+        stop);
+    if (stop.stop_requested())
         return {};
     saveCampaign(campaign, campaignPath); // last: its presence marks a complete demo
     return campaignPath;
 }
 
 QString ensureDemoCampaign(const QString &dir, const ProgressCallback &progress,
-                           const std::atomic<bool> *cancel)
+                           std::stop_token stop)
 {
-    return ensureDemoCampaign(dir, DemoOptions{}, progress, cancel);
+    return ensureDemoCampaign(dir, DemoOptions{}, progress, std::move(stop));
 }
 
 QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
-                           const ProgressCallback &progress, const std::atomic<bool> *cancel)
+                           const ProgressCallback &progress, std::stop_token stop)
 {
     const QString path = QDir(dir).filePath(demoCampaignFileName());
     if (QFileInfo::exists(path)) {
@@ -443,7 +443,7 @@ QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
             // incomplete or damaged demo: generate it again below
         }
     }
-    return writeDemoCampaign(dir, options, progress, cancel);
+    return writeDemoCampaign(dir, options, progress, std::move(stop));
 }
 
 } // namespace torsion::core

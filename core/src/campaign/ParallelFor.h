@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <stop_token>
 #include <thread>
 #include <vector>
 
@@ -14,10 +15,10 @@ namespace torsion::core::detail {
 
 /// Calls body(i) for i in [0, count) on up to `threads` threads (0 = hardware concurrency).
 /// Items are handed out one at a time (runs differ in cost). Stops handing out items once
-/// `cancel` is set. The first exception thrown by a body is rethrown after all threads joined.
+/// `stop` is requested. The first exception thrown by a body is rethrown after all threads joined.
 inline void parallelFor(std::size_t count, int threads,
                         const std::function<void(std::size_t)> &body,
-                        const std::atomic<bool> *cancel = nullptr)
+                        const std::stop_token &stop = {})
 {
     if (count == 0)
         return;
@@ -29,7 +30,7 @@ inline void parallelFor(std::size_t count, int threads,
     std::mutex failureMutex;
     auto worker = [&] {
         for (;;) {
-            if (cancel && cancel->load(std::memory_order_relaxed))
+            if (stop.stop_requested())
                 return;
             const std::size_t i = next.fetch_add(1);
             if (i >= count)

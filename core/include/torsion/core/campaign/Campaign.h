@@ -2,6 +2,7 @@
 // Campaign (project) file v1: a named set of two-point runs, the model used for predictions, the
 // analysis settings and, for synthetic campaigns, every parameter of the generator's truth.
 
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/damper/MaxwellFluid.h>
 #include <torsion/core/io/ImportProfile.h>
@@ -131,6 +132,10 @@ struct Campaign
     CampaignAnalysisSettings analysis;
     std::vector<CampaignRun> runs;
     std::optional<GeneratorTruth> truth;
+    /// The figures the analysis builds (FigureSpec.h). File key "figures": absent = the paper's
+    /// figures; written only when it differs from paperFigures(), so files without it round-trip
+    /// byte-identically.
+    std::vector<FigureSpec> figures = paperFigures();
 };
 
 /// Reads a campaign file (JSON, "format": "torsionbench-campaign", "version": 1).

@@ -1,45 +1,38 @@
 #pragma once
-// Campaign analysis: every included run order-tracked and identified (in parallel), then the
-// tables behind the paper's Figs. 3-8, fit quality and, for synthetic campaigns, the recovery
-// check against the generator truth.
+// Campaign analysis: every included run analysed by the one run analysis (analyseRun, in
+// parallel), then the campaign's figures (FigureSpec.h; the paper's Figs. 3-8 by default), fit
+// quality and, for synthetic campaigns, the recovery check against the generator truth.
 
+#include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/core/campaign/FigureSpec.h>
 
 #include <QJsonObject>
 #include <QString>
 
-#include <atomic>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <stop_token>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace torsion::core {
 
-/// One identified point: one order in one speed block of one run (keys of `identify --json`).
-struct CampaignOrderPoint
+/// One identified point: one order in one speed block of one run. The k/c result is the
+/// project's one DamperPoint (RunAnalysis.h); the campaign adds its comparisons.
+struct CampaignOrderPoint : DamperPoint
 {
     static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-    double order = 0.0;
-    double speed_rpm = 0.0;
-    double frequency_Hz = 0.0;
-    double casingAmplitude_rad = 0.0;
-    double ringAmplitude_rad = 0.0;
-    double amplitudeRatio = 0.0; ///< M = |Phi_d| / |Phi_p|
-    double phaseLag_rad = 0.0;   ///< theta, ring behind casing positive
-    double stiffness_Nm_per_rad = 0.0;
-    double damping_Nms_per_rad = 0.0;
-    double stiffnessStdErr_Nm_per_rad = 0.0; ///< 1 sigma
-    double dampingStdErr_Nms_per_rad = 0.0;  ///< 1 sigma
-    bool illConditioned = false;
-    /// An integer order measured with striped tapes: it carries the tapes' uncorrectable
-    /// low-order stripe-width error (revolution-synchronous, see signal/PulseDecoder.h), which
-    /// is NOT in the stated uncertainty. Half orders are immune. Such points are reported but
-    /// left out of the run's representative k, c when half-order points exist.
-    bool tapeLimited = false;
-    double truthStiffness_Nm_per_rad = nan; ///< NaN when the campaign has no truth
+    double truthStiffness_Nm_per_rad = nan; ///< generator truth; NaN when the campaign has none
     double truthDamping_Nms_per_rad = nan;
     double computedCasingAmplitude_rad = nan; ///< model with the run's representative k, c
+    /// Near the natural frequency of its order in the run (CampaignAnalysisSettings::
+    /// nearNaturalBand_Hz): the points behind the run's representative k, c and the
+    /// StiffnessVsFrequency figures.
+    bool nearNaturalFrequency = false;
 };
 
 /// Result of one run.
@@ -49,11 +42,13 @@ struct CampaignRunResult
     std::string resolvedPath;
     bool ok = false;
     std::string error; ///< why the run could not be analysed (ok == false)
-    double kinematicViscosity_m2_s = 0.0;
+    /// Import warnings (default loader) and the run analysis' warnings, in that order.
+    std::vector<std::string> warnings;
+    double kinematicViscosity_m2_s = 0.0; ///< RunOverrides precedence (resolveFluid); 0 = unknown
     double density_kg_m3 = 0.0;
-    double ringInertia_kg_m2 = 0.0;
+    double ringInertia_kg_m2 = 0.0; ///< the inertia the identification used
     double temperature_K = 0.0;
-    std::vector<CampaignOrderPoint> orders; ///< one per order and speed block
+    std::vector<CampaignOrderPoint> orders; ///< campaign orders (in their order) x speed blocks
 
     /// Representative k, c of the run: inverse-variance weighted mean over the well-conditioned,
     /// not tape-limited points near the natural frequency (CampaignAnalysisSettings::
@@ -79,39 +74,51 @@ struct CampaignRunResult
     double recoveryWithin2Sigma = CampaignOrderPoint::nan;
     double recoveryTapeLimitedStiffnessMedianRelError = CampaignOrderPoint::nan;
     double recoveryTapeLimitedDampingMedianRelError = CampaignOrderPoint::nan;
+
+    /// The whole run analysis (every tracked order, waveform, grids) when
+    /// CampaignAnalysisControl::viewOutputs asked for view outputs; null otherwise.
+    std::shared_ptr<const RunResult> detail;
 };
 
-/// One curve of Fig. 3 / 4: casing amplitude vs. speed for one run and order.
+/// One curve of a CasingAmplitudeVsSpeed figure: casing amplitude vs. speed of one run and order.
 struct AmplitudeCurve
 {
     std::string ring, fluid;
+    RingSeries series = RingSeries::Standard;
+    double kinematicViscosity_m2_s = 0.0;
     double order = 0.0;
     std::vector<double> speed_rpm;
     std::vector<double> measured_rad;
-    std::vector<double> computed_rad; ///< same speeds, model with the run's k, c
+    std::vector<double> computed_rad; ///< same speeds, model with the run's k, c (NaN = none)
 };
 
-/// One point of Figs. 5-8 (x = frequency [Hz] for Fig. 5, kinematic viscosity [m^2/s] else).
+/// One point of a k or c figure. StiffnessVsFrequency: one identified block, x = frequency
+/// [Hz]. StiffnessVsViscosity / DampingVsViscosity: the run's representative value, x =
+/// kinematic viscosity [m^2/s], order 0.
 struct FigurePoint
 {
     std::string ring, fluid;
+    RingSeries series = RingSeries::Standard;
+    double kinematicViscosity_m2_s = 0.0;
+    double ringInertia_kg_m2 = 0.0;
     double x = 0.0;
-    double value = 0.0;
-    double uncertainty = 0.0;
-    double order = 0.0;          ///< Fig. 5 only
-    bool illConditioned = false; ///< Figs. 6-8: the run had no well-conditioned point
-    bool tapeLimited = false;    ///< Fig. 5 only: integer order (see CampaignOrderPoint)
+    double value = 0.0;  ///< k [N m/rad] or c [N m s/rad]
+    double stdErr = 0.0; ///< 1 sigma, same unit
+    double order = 0.0;
+    /// The block's flag, or (representative values) the run had no well-conditioned point.
+    bool illConditioned = false;
+    /// An integer order of striped tapes (CampaignOrderPoint), or (representative values) the
+    /// value rests on tape-limited points only.
+    bool tapeLimited = false;
+    std::string conditioningNote; ///< why it is ill-conditioned ("" otherwise)
 };
 
-/// The data behind the paper's figures.
-struct CampaignFigures
+/// The data of one figure: curves (CasingAmplitudeVsSpeed) or points (the others).
+struct FigureData
 {
-    std::vector<AmplitudeCurve> fig3PeripheralSeries;  ///< P series + S at fluid No.02 (0.10 m^2/s)
-    std::vector<AmplitudeCurve> fig4LateralSeries;     ///< L series + S at fluid No.02
-    std::vector<FigurePoint> fig5StiffnessVsFrequency; ///< ring No.03-L, every fluid
-    std::vector<FigurePoint> fig6DampingVsViscosityP;  ///< P series + S
-    std::vector<FigurePoint> fig7StiffnessVsViscosity; ///< every ring
-    std::vector<FigurePoint> fig8DampingVsViscosity;   ///< every ring
+    FigureSpec spec;
+    std::vector<AmplitudeCurve> curves;
+    std::vector<FigurePoint> points;
 };
 
 /// Whole result.
@@ -121,19 +128,48 @@ struct CampaignResult
     bool synthetic = false;
     std::string syntheticLabel;
     std::vector<CampaignRunResult> runs; ///< included runs, in campaign order
-    CampaignFigures figures;
+    std::vector<FigureData> figures;     ///< one per Campaign::figures entry, in its order
     bool cancelled = false;
     double elapsed_s = 0.0;
+
+    /// The figure with this spec id, or null.
+    [[nodiscard]] const FigureData *figure(std::string_view id) const;
 };
 
-/// Controls of a campaign analysis. `progress` is called from worker threads after each run
-/// (thread-safe callback required); `cancel` is polled between runs (and inside long runs).
+/// Controls of a campaign analysis.
 struct CampaignAnalysisControl
 {
+    /// Called from worker threads after each run (must be thread-safe).
     ProgressCallback progress;
-    const std::atomic<bool> *cancel = nullptr;
+    /// Requested stop: no new run starts, running ones stop at their next block; the result
+    /// then has cancelled = true and only the finished runs.
+    std::stop_token stop;
     int threads = 0; ///< 0 = std::thread::hardware_concurrency()
+    /// What each run keeps for the views besides its campaign points: harmonics (steady runs),
+    /// waveform, orderMap, campbell. When any is set, CampaignRunResult::detail holds the run's
+    /// whole RunResult. Default: none.
+    RunOutputs viewOutputs{.harmonics = false};
+    /// Reads a run (the GUI passes its document's cache, so a run is read once); called from
+    /// worker threads. Empty = loadCampaignRun (whose import warnings reach the result; a
+    /// custom loader reports its own).
+    std::function<std::shared_ptr<const Run>(const CampaignRun &entry, const QString &resolvedPath)>
+        loadRun;
 };
+
+/// The one mapping of campaign settings to run settings: block, overlap and window of
+/// `analysis`; orders = the sorted union of analysis.orders and defaultOrders() (the views show
+/// every half order up to 12; the campaign keeps points at its own orders only); the typed
+/// overrides of the run entry (ring inertia, viscosity, temperature) when `run` is given.
+/// Throws InputError (field "window") for a window other than "hann" / "rectangular".
+[[nodiscard]] RunAnalysisSettings runAnalysisSettings(const CampaignAnalysisSettings &analysis,
+                                                      const CampaignRun *run = nullptr);
+
+/// The figures of `specs` from analysed runs: a run enters a figure when it is ok and matches
+/// the spec's series, rings and fluids filters. CasingAmplitudeVsSpeed: one curve per matching
+/// run and order (ascending); StiffnessVsFrequency: every point near the natural frequency
+/// (spec.order set: of that order only); the viscosity figures: one point per matching run.
+[[nodiscard]] std::vector<FigureData> buildFigures(const std::vector<CampaignRunResult> &runs,
+                                                   const std::vector<FigureSpec> &specs);
 
 /// Analyses every included run of the campaign at `campaignPath` (already loaded as
 /// `campaign`), in parallel (std::thread pool). A run that fails is reported in its result
@@ -142,9 +178,12 @@ struct CampaignAnalysisControl
                                              const CampaignAnalysisControl &control = {});
 
 /// The `campaign --json` document: {"campaign", "synthetic", "synthetic_label", "runs": [...],
-/// "figures": {...}}; each run holds its metadata keys and "orders" with the keys of
-/// `identify --json` plus "speed_rpm", "truth_stiffness_Nm_per_rad",
-/// "truth_damping_Nms_per_rad" (when the truth is known).
+/// "figures": {<spec id>: [...]}}; each run holds its metadata keys, "warnings" and "orders"
+/// (damperPointToJson() plus "computed_casing_amplitude_rad", "truth_stiffness_Nm_per_rad",
+/// "truth_damping_Nms_per_rad" when the truth is known). Curves of a figure: ring, fluid,
+/// order, speed_rpm, measured/computed_amplitude_rad; points: ring, fluid, x ("frequency_hz" or
+/// "kinematic_viscosity_m2_s"), value and its uncertainty, ill_conditioned, and for
+/// StiffnessVsFrequency order and tape_limited.
 [[nodiscard]] QJsonObject campaignResultToJson(const CampaignResult &result);
 
 } // namespace torsion::core

@@ -6,9 +6,9 @@
 
 #include <QString>
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -46,22 +46,21 @@ using ProgressCallback = std::function<void(int done, int total, const std::stri
 
 /// Writes the demo campaign file "demo-campaign.json" and all its runs into `dir` (created when
 /// missing), in parallel, each file atomically. Returns the campaign file path. Throws
-/// InputError when a file cannot be written; returns an empty string when cancelled.
+/// InputError when a file cannot be written; returns an empty string when `stop` was requested
+/// (files already written stay; the campaign file, written last, does not).
 QString writeDemoCampaign(const QString &dir, const DemoOptions &options = {},
-                          const ProgressCallback &progress = {},
-                          const std::atomic<bool> *cancel = nullptr);
+                          const ProgressCallback &progress = {}, std::stop_token stop = {});
 
 /// First-start helper for the GUI: returns the path of dir/demo-campaign.json, generating the
 /// demo (default options) first when it is missing, incomplete (any run file missing) or was
 /// written by a different demo definition. Blocking (about 1-3 s of CPU on 2 cores): call it from
 /// a worker thread and show `progress`. Returns an empty string when cancelled.
 QString ensureDemoCampaign(const QString &dir, const ProgressCallback &progress = {},
-                           const std::atomic<bool> *cancel = nullptr);
+                           std::stop_token stop = {});
 
 /// The same for a demo of the given options (tests, reduced demos).
 QString ensureDemoCampaign(const QString &dir, const DemoOptions &options,
-                           const ProgressCallback &progress = {},
-                           const std::atomic<bool> *cancel = nullptr);
+                           const ProgressCallback &progress = {}, std::stop_token stop = {});
 
 /// File name of the demo campaign inside its folder.
 [[nodiscard]] QString demoCampaignFileName();
