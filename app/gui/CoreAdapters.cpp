@@ -351,7 +351,7 @@ widgets::DynamicCharacteristicsData figurePoints(const std::vector<core::FigureP
             p.viscosity_m2_per_s = f.x;
         }
         (stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad) = f.value;
-        (stiffness ? p.kStdErr_Nm_per_rad : p.cStdErr_Nms_per_rad) = f.uncertainty;
+        (stiffness ? p.kStdErr_Nm_per_rad : p.cStdErr_Nms_per_rad) = f.stdErr;
         p.illConditioned = f.illConditioned;
         if (f.illConditioned)
             p.reason = QCoreApplication::translate(

@@ -56,11 +56,8 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
     for (int row = 0; row < document.runCount(); ++row) {
         if (!document.run(row).included)
             continue;
-        core::RunAnalysisSettings s;
-        for (int i = 1; i <= 24; ++i)
-            s.orders.push_back(0.5 * i);
-        s.blockRevolutions = document.campaign().analysis.blockRevolutions;
-        s.overlap = document.campaign().analysis.overlap;
+        const core::RunAnalysisSettings s =
+            core::runAnalysisSettings(document.campaign().analysis, &document.run(row));
         area.setRunViews(std::make_shared<const RunViews>(analyseRunForViews(
             RunSource{document.runPath(row), document.runProfile(row), document.loadedRun(row)}, s,
             overlay)));

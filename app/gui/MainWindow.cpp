@@ -37,23 +37,10 @@
 #include <QUndoStack>
 
 #include <algorithm>
-#include <atomic>
 
 namespace torsion::app {
 
 namespace {
-
-/// Per-run view settings from the campaign's: every half order up to 12 for spectra and maps.
-core::RunAnalysisSettings runViewSettings(const core::CampaignAnalysisSettings &c)
-{
-    core::RunAnalysisSettings s;
-    for (int i = 1; i <= 24; ++i)
-        s.orders.push_back(0.5 * i);
-    s.blockRevolutions = c.blockRevolutions;
-    s.overlap = c.overlap;
-    s.computeOrderMap = true;
-    return s;
-}
 
 QString demoDirectory()
 {
@@ -406,8 +393,6 @@ void MainWindow::openDemo()
     const core::DemoOptions options = m_demoOptions;
     m_demoTask->start(
         [dir, options](std::stop_token stop, const BackgroundTask::Progress &progress) {
-            std::atomic<bool> cancel{false};
-            const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
             const QString path = core::ensureDemoCampaign(
                 dir, options,
                 [&progress](int done, int total, const std::string &) {
@@ -417,7 +402,7 @@ void MainWindow::openDemo()
                                  .arg(done)
                                  .arg(total));
                 },
-                &cancel);
+                stop);
             if (path.isEmpty())
                 return std::any();
             return std::any(path);
@@ -537,7 +522,8 @@ void MainWindow::showRun(int row)
         statusBar()->showMessage(message, 8000);
         return;
     }
-    const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
+    const core::RunAnalysisSettings settings =
+        core::runAnalysisSettings(m_document->campaign().analysis, &m_document->run(row));
     const CampbellOverlay overlay = m_overlay;
     m_runTask->start(
         [source, settings, overlay](std::stop_token stop, const BackgroundTask::Progress &) {
@@ -561,10 +547,8 @@ void MainWindow::analyseCampaign()
     m_settingsDock->setAnalysisRunning(true);
     m_campaignTask->start([campaign, path](std::stop_token stop,
                                            const BackgroundTask::Progress &progress) {
-        std::atomic<bool> cancel{false};
-        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
         core::CampaignAnalysisControl control;
-        control.cancel = &cancel;
+        control.stop = stop;
         control.progress = [&progress](int done, int total, const std::string &item) {
             progress(total > 0 ? double(done) / total : 0.0, QString::fromStdString(item));
         };

@@ -252,11 +252,16 @@ void PlotArea::setCampaignResult(std::shared_ptr<const core::CampaignResult> res
             v->setData({});
         return;
     }
-    const core::CampaignFigures &f = m_result->figures;
-    m_fig5->setData(figurePoints(f.fig5StiffnessVsFrequency, *m_result, true, true));
-    m_fig6->setData(figurePoints(f.fig6DampingVsViscosityP, *m_result, false, false));
-    m_fig7->setData(figurePoints(f.fig7StiffnessVsViscosity, *m_result, true, false));
-    m_fig8->setData(figurePoints(f.fig8DampingVsViscosity, *m_result, false, false));
+    const auto points = [this](const char *id) {
+        const core::FigureData *f = m_result->figure(id);
+        return f ? f->points : std::vector<core::FigurePoint>{};
+    };
+    m_fig5->setData(
+        figurePoints(points("fig5_stiffness_vs_frequency_No03L"), *m_result, true, true));
+    m_fig6->setData(figurePoints(points("fig6_damping_vs_viscosity_peripheral_series"), *m_result,
+                                 false, false));
+    m_fig7->setData(figurePoints(points("fig7_stiffness_vs_viscosity"), *m_result, true, false));
+    m_fig8->setData(figurePoints(points("fig8_damping_vs_viscosity"), *m_result, false, false));
 }
 
 void PlotArea::setLogColourScale(bool log)

@@ -137,14 +137,15 @@ private slots:
         app::CampaignDocument doc;
         doc.openCampaign(m_campaign);
         const core::CampaignResult r = core::analyseCampaign(doc.campaign(), doc.path());
-        QVERIFY(!r.figures.fig7StiffnessVsViscosity.empty());
+        const core::FigureData *fig7 = r.figure("fig7_stiffness_vs_viscosity");
+        QVERIFY(fig7 && !fig7->points.empty());
         const widgets::DynamicCharacteristicsData k =
-            app::figurePoints(r.figures.fig7StiffnessVsViscosity, r, true, false);
-        QCOMPARE(k.points.size(), r.figures.fig7StiffnessVsViscosity.size());
+            app::figurePoints(fig7->points, r, true, false);
+        QCOMPARE(k.points.size(), fig7->points.size());
         for (size_t i = 0; i < k.points.size(); ++i) {
-            const core::FigurePoint &f = r.figures.fig7StiffnessVsViscosity[i];
+            const core::FigurePoint &f = fig7->points[i];
             QCOMPARE(k.points[i].k_Nm_per_rad, f.value);
-            QCOMPARE(k.points[i].kStdErr_Nm_per_rad, f.uncertainty);
+            QCOMPARE(k.points[i].kStdErr_Nm_per_rad, f.stdErr);
             QCOMPARE(k.points[i].viscosity_m2_per_s, f.x);
             QCOMPARE(k.points[i].illConditioned, f.illConditioned);
             QCOMPARE(k.points[i].ring, QString::fromStdString(f.ring));
