@@ -255,7 +255,7 @@ private slots:
         const QJsonObject run = runs.at(0).toObject();
         for (const char *key :
              {"ring", "fluid", "kinematic_viscosity_m2_s", "density_kg_m3", "ring_inertia_kg_m2",
-              "temperature_K", "orders", "recovery", "fit_rms_rad"})
+              "temperature_K", "orders", "recovery", "fit_rms_rad", "warnings"})
             QVERIFY2(run.contains(key), key);
         for (const char *key :
              {"stiffness_median_relative_error", "damping_median_relative_error",
@@ -266,11 +266,20 @@ private slots:
              {"order", "speed_rpm", "frequency_hz", "casing_amplitude_rad", "ring_amplitude_rad",
               "amplitude_ratio", "phase_lag_rad", "stiffness_Nm_per_rad", "damping_Nms_per_rad",
               "stiffness_uncertainty_Nm_per_rad", "damping_uncertainty_Nms_per_rad",
-              "ill_conditioned", "tape_limited", "truth_stiffness_Nm_per_rad",
+              "ill_conditioned", "conditioning_note", "tape_limited",
+              "computed_casing_amplitude_rad", "truth_stiffness_Nm_per_rad",
               "truth_damping_Nms_per_rad"})
             QVERIFY2(point.contains(key), key);
         const QJsonObject figures = j.value("figures").toObject();
         QCOMPARE(figures.size(), 6);
+        for (const FigureSpec &spec : paperFigures())
+            QVERIFY2(figures.contains(QString::fromStdString(spec.id)), spec.id.c_str());
+        const QJsonObject fig5 =
+            figures.value("fig5_stiffness_vs_frequency_No03L").toArray().at(0).toObject();
+        for (const char *key :
+             {"ring", "fluid", "frequency_hz", "stiffness_Nm_per_rad",
+              "stiffness_uncertainty_Nm_per_rad", "ill_conditioned", "order", "tape_limited"})
+            QVERIFY2(fig5.contains(key), key);
     }
 
     void cancelledBeforeStart()
@@ -367,6 +376,35 @@ private slots:
         QVERIFY2(largest > 1e-4, qPrintable(QString::number(largest)));
     }
 
+    /// The views' extra orders (every half order up to 12) do not move the campaign's points:
+    /// the angle-domain rate is 256 samples per cycle for the demo's highest order 9 and for 12
+    /// (8 x order x 2 revolutions, rounded up to a power of two), and each order is read from its
+    /// own bin. Same numbers as an analysis of the campaign's orders alone.
+    void viewOrdersDoNotMoveTheCampaignPoints()
+    {
+        const Run run = loadCampaignRun(m_path, m_campaign.runs[0]).run;
+        RunAnalysisSettings own = runAnalysisSettings(m_campaign.analysis);
+        own.orders = m_campaign.analysis.orders;
+        const RunResult alone = analyseRun(run, own);
+        const RunResult all = analyseRun(run, runAnalysisSettings(m_campaign.analysis));
+        QCOMPARE(alone.identified.size(), m_campaign.analysis.orders.size());
+        for (const IdentifiedTrack &t : alone.identified) {
+            const auto u =
+                std::find_if(all.identified.begin(), all.identified.end(),
+                             [&](const IdentifiedTrack &x) { return x.order == t.order; });
+            QVERIFY(u != all.identified.end());
+            QCOMPARE(u->points.size(), t.points.size());
+            for (std::size_t b = 0; b < t.points.size(); ++b) {
+                TORSION_COMPARE_NEAR(u->points[b].casingAmplitude_rad,
+                                     t.points[b].casingAmplitude_rad, 0, 0);
+                TORSION_COMPARE_NEAR(u->points[b].stiffness_Nm_per_rad,
+                                     t.points[b].stiffness_Nm_per_rad, 0, 0);
+                TORSION_COMPARE_NEAR(u->points[b].dampingStdErr_Nms_per_rad,
+                                     t.points[b].dampingStdErr_Nms_per_rad, 0, 0);
+            }
+        }
+    }
+
     /// The campaign's ring inertia wins over the run file's metadata and is never written into
     /// the run. Eqs. 5-6 are linear in I at fixed M and theta: k and c scale with the inertia.
     void ringInertiaOverrideWinsWithoutTouchingTheRun()
@@ -434,8 +472,7 @@ private slots:
         QVERIFY(r.cancelled);
         QCOMPARE(r.runs.size(), std::size_t(1)); // one thread: the run that reported
         QVERIFY(r.runs[0].ok);
-        QVERIFY2(afterStop_s < 0.25 * m_result.elapsed_s,
-                 qPrintable(QString::number(afterStop_s)));
+        QVERIFY2(afterStop_s < 0.25 * m_result.elapsed_s, qPrintable(QString::number(afterStop_s)));
 
         // A stop during a run's analysis: the run stops at its next block and is dropped,
         // not reported as failed.

@@ -8,6 +8,7 @@
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunFile.h>
+#include <torsion/core/signal/AngleResampler.h>
 
 #include "CampaignFigures.h"
 #include "ParallelFor.h"
@@ -94,6 +95,20 @@ bool wantsDetail(const RunOutputs &view)
     return view.harmonics || view.waveform || view.orderMap || view.campbell;
 }
 
+/// Without view outputs the views' extra orders are not analysed (they would cost an
+/// identification each and give no campaign point). The angle-domain rate is pinned to the one
+/// the whole order set gives, so the campaign's points are the same with or without views.
+void keepCampaignOrders(RunAnalysisSettings &s, const std::vector<double> &orders)
+{
+    if (s.samplesPerRevolution == 0) {
+        const double highest = *std::max_element(s.orders.begin(), s.orders.end());
+        const int perCycle =
+            chooseSamplesPerCycle(highest, 2.0 * std::numbers::pi * s.cycleRevolutions);
+        s.samplesPerRevolution = static_cast<int>(std::lround(perCycle / s.cycleRevolutions));
+    }
+    s.orders = orders;
+}
+
 /// Loads the run (the control's loader or loadCampaignRun, keeping its import warnings),
 /// analyses it once and keeps the campaign's orders as points.
 void analyseRunOnce(const Campaign &campaign, const QString &campaignPath, const QString &path,
@@ -111,9 +126,11 @@ void analyseRunOnce(const Campaign &campaign, const QString &campaignPath, const
     }
     AnalysisControl runControl;
     runControl.stop = control.stop;
+    RunAnalysisSettings settings = runAnalysisSettings(campaign.analysis, &r.run);
+    if (!wantsDetail(control.viewOutputs))
+        keepCampaignOrders(settings, campaign.analysis.orders);
     auto result = std::make_shared<RunResult>(
-        analyseRun(*data, runAnalysisSettings(campaign.analysis, &r.run),
-                   campaignOutputs(control.viewOutputs), runControl));
+        analyseRun(*data, settings, campaignOutputs(control.viewOutputs), runControl));
     r.warnings.insert(r.warnings.end(), result->warnings.begin(), result->warnings.end());
     r.kinematicViscosity_m2_s = result->fluid.kinematicViscosity_m2_s;
     r.density_kg_m3 = result->fluid.density_kg_m3;
@@ -313,15 +330,16 @@ QJsonObject runToJson(const CampaignRunResult &r)
         o.insert("error", qs(r.error));
     if (std::isfinite(r.recoveryStiffnessMedianRelError) ||
         std::isfinite(r.recoveryDampingMedianRelError))
-        o.insert("recovery",
-                 QJsonObject{
-                     {"stiffness_median_relative_error", jsonNumber(r.recoveryStiffnessMedianRelError)},
-                     {"damping_median_relative_error", jsonNumber(r.recoveryDampingMedianRelError)},
-                     {"fraction_within_2_sigma", jsonNumber(r.recoveryWithin2Sigma)},
-                     {"tape_limited_stiffness_median_relative_error",
-                      jsonNumber(r.recoveryTapeLimitedStiffnessMedianRelError)},
-                     {"tape_limited_damping_median_relative_error",
-                      jsonNumber(r.recoveryTapeLimitedDampingMedianRelError)}});
+        o.insert(
+            "recovery",
+            QJsonObject{
+                {"stiffness_median_relative_error", jsonNumber(r.recoveryStiffnessMedianRelError)},
+                {"damping_median_relative_error", jsonNumber(r.recoveryDampingMedianRelError)},
+                {"fraction_within_2_sigma", jsonNumber(r.recoveryWithin2Sigma)},
+                {"tape_limited_stiffness_median_relative_error",
+                 jsonNumber(r.recoveryTapeLimitedStiffnessMedianRelError)},
+                {"tape_limited_damping_median_relative_error",
+                 jsonNumber(r.recoveryTapeLimitedDampingMedianRelError)}});
     return o;
 }
 
@@ -339,6 +357,7 @@ RunAnalysisSettings runAnalysisSettings(const CampaignAnalysisSettings &analysis
     s.orders = std::move(orders);
     s.blockRevolutions = analysis.blockRevolutions;
     s.overlap = analysis.overlap;
+    s.computeOrderMap = false; // an output: RunOutputs::orderMap / campbell ask for it
     if (analysis.window == "hann")
         s.window = AnalysisWindow::Hann;
     else if (analysis.window == "rectangular")

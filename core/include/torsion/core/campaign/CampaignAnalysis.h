@@ -145,9 +145,9 @@ struct CampaignAnalysisControl
     /// then has cancelled = true and only the finished runs.
     std::stop_token stop;
     int threads = 0; ///< 0 = std::thread::hardware_concurrency()
-    /// What each run keeps for the views besides its campaign points: harmonics (steady runs),
-    /// waveform, orderMap, campbell. When any is set, CampaignRunResult::detail holds the run's
-    /// whole RunResult. Default: none.
+    /// For the views: harmonics (steady runs), waveform, orderMap, campbell. When any is set,
+    /// CampaignRunResult::detail holds the whole RunResult over every order; default none (then
+    /// only the campaign's orders are analysed, at the same angle-domain rate: same points).
     RunOutputs viewOutputs{.harmonics = false};
     /// Reads a run (the GUI passes its document's cache, so a run is read once); called from
     /// worker threads. Empty = loadCampaignRun (whose import warnings reach the result; a
