@@ -14,7 +14,6 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/OrderSpectrumView.h
     include/torsion/widgets/OrderTrackView.h
     include/torsion/widgets/PlotView.h
-    include/torsion/widgets/SeriesAdapter.h
     include/torsion/widgets/ShaftModelTableModel.h
     include/torsion/widgets/ViewData.h
     include/torsion/widgets/ViewStyle.h
@@ -30,14 +29,15 @@ target_sources(torsion_widgets PRIVATE
     src/OrderSpectrumView.cpp
     src/OrderTrackView.cpp
     src/PlotView.cpp
-    src/SeriesAdapter.cpp
     src/ShaftModelTableModel.cpp
     src/ViewStyle.cpp
     src/WaveformView.cpp
     src/WidgetsInfo.cpp
 )
 target_include_directories(torsion_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# Only what the views use: Qt Widgets (QtGui's QPdfWriter comes with it), Qt Svg (SVG export)
+# and Qwt. The views know no core type (app/gui/CoreAdapters maps core results onto ViewData).
 target_link_libraries(torsion_widgets
-    PUBLIC torsion::core Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent Qwt::Qwt
+    PUBLIC Qt6::Widgets Qt6::Svg Qwt::Qwt
     PRIVATE torsion::options)
 set_target_properties(torsion_widgets PROPERTIES AUTOMOC ON)

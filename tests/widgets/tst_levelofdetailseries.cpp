@@ -1,14 +1,14 @@
 // LevelOfDetailSeries: what it exposes to Qwt is a subset of the real samples that keeps every
 // visible extreme, is bounded in size, and draws the same picture as all samples do (checked
-// against a curve fed every sample through the plain SeriesAdapter).
+// against a curve fed every sample through a plain QwtPointArrayData).
 #include "PlotTestSupport.h"
 
 #include <torsion/widgets/LevelOfDetailSeries.h>
-#include <torsion/widgets/SeriesAdapter.h>
 
 #include <QTest>
 #include <QwtPlot>
 #include <QwtPlotCurve>
+#include <QwtPointArrayData>
 #include <QwtScaleMap>
 
 #include <algorithm>
@@ -18,7 +18,6 @@
 
 using torsion::widgets::LevelOfDetailCurve;
 using torsion::widgets::LevelOfDetailSeries;
-using torsion::widgets::SeriesAdapter;
 
 namespace {
 
@@ -144,7 +143,9 @@ private slots:
         QFETCH(double, x0);
         QFETCH(double, x1);
         const auto [t, y] = hostileRecord(3'000'000, 11);
-        const QImage all = drawCurve(new QwtPlotCurve, new SeriesAdapter(t, y), x0, x1);
+        const QImage all =
+            drawCurve(new QwtPlotCurve,
+                      new QwtPointArrayData<double>(t->data(), y->data(), t->size()), x0, x1);
         const QImage lod = drawCurve(new LevelOfDetailCurve, new LevelOfDetailSeries(t, y), x0, x1);
         QCOMPARE(all.size(), lod.size());
         const auto a = columnExtents(all);

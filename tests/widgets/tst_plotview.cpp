@@ -1,6 +1,5 @@
 // Renders a PlotView offscreen and checks that the curve's pixels lie where the data says.
 #include <torsion/widgets/PlotView.h>
-#include <torsion/widgets/SeriesAdapter.h>
 
 #include <QApplication>
 #include <QImage>
@@ -13,7 +12,6 @@
 #include <memory>
 
 using torsion::widgets::PlotView;
-using torsion::widgets::SeriesAdapter;
 
 namespace {
 
@@ -61,7 +59,8 @@ private slots:
         auto *curve = new QwtPlotCurve(QStringLiteral("parabola"));
         curve->setPen(QColor(220, 0, 0), 2.0);
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
-        curve->setData(new SeriesAdapter(x, y));
+        curve->setSamples(QVector<double>(x->begin(), x->end()),
+                          QVector<double>(y->begin(), y->end()));
         curve->attach(&plot);
         plot.resize(500, 400);
         plot.replot();
@@ -81,18 +80,6 @@ private slots:
             QVERIFY2(!curveNear(img, xMap.transform(xv), yMap.transform(yv), 3),
                      qPrintable(QStringLiteral("stray curve pixels at (%1, %2)").arg(xv).arg(yv)));
         }
-    }
-
-    void adapterBoundsAndSharing()
-    {
-        auto x = std::make_shared<const std::vector<double>>(std::vector<double>{-1.0, 2.0, 4.0});
-        auto y =
-            std::make_shared<const std::vector<double>>(std::vector<double>{3.0, -5.0, 0.5, 9.0});
-        SeriesAdapter s(x, y);
-        QCOMPARE(s.size(), size_t(3)); // the longer vector is cut to the shorter
-        QCOMPARE(s.sample(1), QPointF(2.0, -5.0));
-        QCOMPARE(s.boundingRect(), QRectF(QPointF(-1.0, -5.0), QPointF(4.0, 3.0)));
-        QCOMPARE(x.use_count(), 2L); // shared, not copied
     }
 };
 
