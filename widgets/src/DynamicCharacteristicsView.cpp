@@ -182,12 +182,16 @@ QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
                        .arg(best->kStdErr_Nm_per_rad, 0, 'g', 2)
                        .arg(best->c_Nms_per_rad, 0, 'g', 4)
                        .arg(best->cStdErr_Nms_per_rad, 0, 'g', 2);
+    // The reason is the core's (the conditioning note of the identification); the view never
+    // supplies one of its own.
     if (best->illConditioned)
-        text += tr("<br><font color='#c00000'><b>Ill-conditioned:</b> %1</font>")
-                    .arg(best->reason.isEmpty()
-                             ? tr("the ring is nearly locked to the casing, so k and c are "
-                                  "very sensitive to small amplitude and phase errors")
-                             : best->reason.toHtmlEscaped());
+        text += best->reason.isEmpty()
+                    ? tr("<br><font color='#c00000'><b>Ill-conditioned</b></font>")
+                    : tr("<br><font color='#c00000'><b>Ill-conditioned:</b> %1</font>")
+                          .arg(best->reason.toHtmlEscaped());
+    if (best->tapeLimited)
+        text += tr("<br><i>Integer order: carries the tapes' stripe-width error, which is not "
+                   "in the stated uncertainty.</i>");
     return text;
 }
 

@@ -113,7 +113,10 @@ struct DynamicPoint
     double c_Nms_per_rad = 0.0;
     double cStdErr_Nms_per_rad = 0.0;
     bool illConditioned = false;
-    QString reason; ///< why the point is ill-conditioned (shown in the tooltip)
+    QString reason; ///< why the point is ill-conditioned: the core's conditioning note (tooltip)
+    /// An integer order measured with striped tapes: the tapes' stripe-width error is not in
+    /// the stated uncertainty (the tooltip says so).
+    bool tapeLimited = false;
 };
 
 struct DynamicCharacteristicsData
