@@ -28,6 +28,8 @@ set(TORSION_APP_SOURCES
     gui/PlotArea.h
     gui/PropertiesDock.cpp
     gui/PropertiesDock.h
+    gui/RunCache.cpp
+    gui/RunCache.h
     gui/RunFileTypes.cpp
     gui/RunFileTypes.h
     gui/Settings.cpp

@@ -8,19 +8,37 @@
 #include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/RunFile.h>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QPointer>
 
 #include <algorithm>
 #include <optional>
 
 namespace torsion::app {
 
-CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent) {}
+CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent)
+{
+    // Reads finish on worker threads; the entry is completed on the GUI thread (the pointer is
+    // checked there, the cache may outlive the document in a background task).
+    m_cache->setReadCallback([self = QPointer<CampaignDocument>(this)](const std::string &key) {
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, key] {
+                if (self)
+                    self->onRunRead(key);
+            },
+            Qt::QueuedConnection);
+    });
+}
 
-CampaignDocument::~CampaignDocument() = default;
+CampaignDocument::~CampaignDocument()
+{
+    m_cache->setReadCallback({});
+}
 
 namespace {
 
@@ -82,8 +100,8 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign,
     m_model = editedModel ? std::move(*editedModel) : std::move(model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
-    m_loadedRun.reset();
-    m_loadedKey.clear();
+    m_cache->clear();
+    m_describeKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
@@ -108,11 +126,30 @@ core::CampaignRun entryOf(const std::string &path, const core::Run &run)
 
 void CampaignDocument::openRun(const QString &path)
 {
-    // Validates the file before anything changes.
-    auto run = std::make_shared<const core::Run>(core::loadRunFile(path).run);
-    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), *run);
+    const QFileInfo file(path);
+    if (!file.isFile())
+        throw core::InputError({path.toStdString(), 0, 0, {}},
+                               "no such run file (expected a readable file)");
+    core::CampaignRun r;
+    r.path = file.absoluteFilePath().toStdString();
     adoptSingleRun(path, r);
-    keepLoadedRun(r, std::move(run));
+    m_describeKey = RunCache::keyOf(sourceOf(r));
+}
+
+void CampaignDocument::onRunRead(const std::string &key)
+{
+    if (key != m_describeKey || runCount() != 1)
+        return;
+    const std::shared_ptr<const core::Run> loaded = loadedRun(0);
+    if (!loaded)
+        return;
+    m_describeKey.clear();
+    const core::CampaignRun described = entryOf(m_campaign.runs.front().path, *loaded);
+    core::CampaignRun &entry = m_campaign.runs.front();
+    entry.ring = described.ring;
+    entry.fluid = described.fluid;
+    entry.series = described.series;
+    emit runChanged(0);
 }
 
 void CampaignDocument::openImportedRun(const QString &path, const core::ImportProfile &profile,
@@ -134,8 +171,8 @@ void CampaignDocument::adoptSingleRun(const QString &path, core::CampaignRun ent
     m_savedModel = core::modelToJson(m_model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
-    m_loadedRun.reset();
-    m_loadedKey.clear();
+    m_cache->clear();
+    m_describeKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
@@ -182,37 +219,49 @@ void CampaignDocument::removeRun(int row)
     emit runsChanged();
 }
 
-QString CampaignDocument::loadedKey(const core::CampaignRun &entry) const
+RunSource CampaignDocument::sourceOf(const core::CampaignRun &entry) const
 {
-    const QString path = core::resolveRunPath(m_path, entry);
-    if (entry.profile)
-        return path + QLatin1Char('\n') +
-               QString::fromUtf8(core::formatImportProfile(*entry.profile));
-    return path + QLatin1Char('\n') + QString::fromStdString(entry.profilePath);
+    RunSource source;
+    source.path = core::resolveRunPath(m_path, entry);
+    if (entry.profile) {
+        source.profile = entry.profile;
+    } else if (!entry.profilePath.empty()) {
+        source.profilePath = core::resolveProfilePath(m_path, entry);
+        source.profile = core::loadImportProfile(source.profilePath);
+    }
+    return source;
+}
+
+RunSource CampaignDocument::runSource(int row) const
+{
+    return sourceOf(run(row));
 }
 
 void CampaignDocument::keepLoadedRun(const core::CampaignRun &entry,
                                      std::shared_ptr<const core::Run> run)
 {
-    m_loadedKey = loadedKey(entry);
-    m_loadedRun = std::move(run);
+    try {
+        m_cache->insert(sourceOf(entry), std::move(run));
+    } catch (const std::exception &) {
+        // The entry's profile file is unreadable: nothing to key the data by; the views report
+        // the profile error when they read the run.
+    }
 }
 
 std::shared_ptr<const core::Run> CampaignDocument::loadedRun(int row) const
 {
-    if (!m_loadedRun || row < 0 || row >= runCount())
+    if (row < 0 || row >= runCount())
         return nullptr;
-    return loadedKey(run(row)) == m_loadedKey ? m_loadedRun : nullptr;
+    try {
+        return m_cache->find(runSource(row));
+    } catch (const std::exception &) {
+        return nullptr; // an unreadable profile file: nothing was read with it
+    }
 }
 
 std::optional<core::ImportProfile> CampaignDocument::runProfile(int row) const
 {
-    const core::CampaignRun &r = run(row);
-    if (r.profile)
-        return r.profile;
-    if (r.profilePath.empty())
-        return std::nullopt;
-    return core::loadImportProfile(core::resolveProfilePath(m_path, r));
+    return runSource(row).profile;
 }
 
 void CampaignDocument::save(const QString &path)

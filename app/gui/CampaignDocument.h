@@ -5,6 +5,8 @@
 #include <torsion/core/crankshaft/CrankshaftModel.h>
 #include <torsion/core/io/ImportProfile.h>
 
+#include "RunCache.h"
+
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -54,8 +56,11 @@ public:
     /// LoadCancelled; on error the document is unchanged.
     void openCampaign(const QString &path, const QByteArray &contents);
     /// Opens one native run file (run CSV v1, TorsionBench MAT: core::loadRunFile without a
-    /// profile) as a one-run campaign. Throws core::InputError; on error the document is
-    /// unchanged.
+    /// profile) as a one-run campaign. The file is not read here (never on the GUI thread): the
+    /// views read it through runCache(), and once it is read the entry's ring, fluid and series
+    /// are taken from its metadata (runChanged(0)). A file that cannot be read shows its error
+    /// where it is read (the views' task, the log). Throws core::InputError when `path` is not a
+    /// file.
     void openRun(const QString &path);
     /// Opens a run imported from a foreign file (the import dialog) as a one-run campaign whose
     /// run entry carries `profile` inline; `run` is kept for the views (not read again).
@@ -69,8 +74,8 @@ public:
     /// Inserts / removes a run entry (no undo; AddRunCommand calls them). Emit runsChanged.
     void insertRun(int row, const core::CampaignRun &run);
     void removeRun(int row);
-    /// Keeps `run`, already read, as the data of the entries of `path` with `profile` (the
-    /// views use it instead of reading the file again). One run is kept.
+    /// Keeps `run`, already read, in the run cache as the data of `entry` (the views use it
+    /// instead of reading the file again).
     void keepLoadedRun(const core::CampaignRun &entry, std::shared_ptr<const core::Run> run);
     /// Saves the campaign (atomic) and marks the undo stack clean. Saving into another folder
     /// rewrites relative run and model paths so that they still name the same files (absolute
@@ -107,9 +112,15 @@ public:
     /// campaign's folder) loaded; nullopt for a native run file. Throws core::InputError when
     /// the profile file cannot be read.
     [[nodiscard]] std::optional<core::ImportProfile> runProfile(int row) const;
-    /// The data of run `row` when the document holds it already (just opened or imported),
-    /// else null.
+    /// Where the data of run `row` come from (resolved path, profile). Throws core::InputError
+    /// when the profile file cannot be read.
+    [[nodiscard]] RunSource runSource(int row) const;
+    /// The data of run `row` when the run cache holds it already (read, or imported), else null.
+    /// Never reads.
     [[nodiscard]] std::shared_ptr<const core::Run> loadedRun(int row) const;
+    /// The store every run is read into once (views, campaign analysis, export share it).
+    /// Thread-safe; shared so that background work may hold it past the document.
+    [[nodiscard]] std::shared_ptr<RunCache> runCache() const { return m_cache; }
     /// Display name of a run ("No.03-L / No.02" or the file name).
     [[nodiscard]] QString runTitle(int row) const;
     /// Kinematic viscosity of the run's fluid [m^2/s] (override, else catalogue; 0 if unknown).
@@ -148,7 +159,8 @@ private:
                std::optional<core::CrankshaftModel> editedModel = std::nullopt);
     void guard(const QStringList &files) const;
     void adoptSingleRun(const QString &path, core::CampaignRun entry);
-    [[nodiscard]] QString loadedKey(const core::CampaignRun &entry) const;
+    [[nodiscard]] RunSource sourceOf(const core::CampaignRun &entry) const;
+    void onRunRead(const std::string &key);
 
     core::Campaign m_campaign;
     QString m_path;
@@ -158,8 +170,9 @@ private:
     QUndoStack m_undo;
     bool m_readOnly = false;
     LoadGuard m_loadGuard;
-    QString m_loadedKey; ///< loadedKey() of the entry whose data m_loadedRun is
-    std::shared_ptr<const core::Run> m_loadedRun;
+    std::shared_ptr<RunCache> m_cache = std::make_shared<RunCache>();
+    /// RunCache key of the run file opened alone whose entry still lacks its metadata.
+    std::string m_describeKey;
 };
 
 } // namespace torsion::app

@@ -201,27 +201,12 @@ CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
     return o;
 }
 
-RunViews analyseRunForViews(const QString &path, const core::RunAnalysisSettings &settings,
-                            const CampbellOverlay &overlay, const core::AnalysisControl &control)
-{
-    return analyseRunForViews(RunSource{path, std::nullopt, nullptr}, settings, overlay, control);
-}
-
-RunViews analyseRunForViews(const RunSource &source, const core::RunAnalysisSettings &settings,
+RunViews analyseRunForViews(const core::Run &run, const QString &name,
+                            const core::RunAnalysisSettings &settings,
                             const CampbellOverlay &overlay, const core::AnalysisControl &control)
 {
     RunViews v;
-    v.path = source.path;
-    const QString name = QFileInfo(source.path).completeBaseName();
-    std::shared_ptr<const core::Run> loaded = source.loaded;
-    if (!loaded) {
-        core::ImportedRun imported =
-            core::loadRunFile(source.path, source.profile ? &*source.profile : nullptr);
-        for (const std::string &w : imported.warnings)
-            v.warnings.push_back(qs(w));
-        loaded = std::make_shared<const core::Run>(std::move(imported.run));
-    }
-    const core::Run &run = *loaded;
+    v.path = QString::fromStdString(run.sourceFile());
     if (control.stop.stop_requested())
         throw core::AnalysisCancelled();
     v.waveform = waveformOf(run, settings, name);

@@ -42,25 +42,10 @@ struct CampbellOverlay
                                               const std::vector<double> &orders,
                                               double speedMin_rpm, double speedMax_rpm);
 
-/// Where a run's data come from: its file and import profile (nullopt = a native file), or
-/// the run itself when already read.
-struct RunSource
-{
-    QString path;
-    std::optional<core::ImportProfile> profile;
-    std::shared_ptr<const core::Run> loaded; ///< used instead of reading `path` when set
-};
-
-/// Loads the run (`source.loaded`, else core::loadRunFile with the profile; its warnings join
-/// RunViews::warnings) and computes its waveform (both channels resampled on the casing's
-/// mean rotation), order tracks, order map and Campbell grid with core calls. Pure and
-/// thread-safe; cancellable through `control` (throws core::AnalysisCancelled).
-[[nodiscard]] RunViews analyseRunForViews(const RunSource &source,
-                                          const core::RunAnalysisSettings &settings,
-                                          const CampbellOverlay &overlay,
-                                          const core::AnalysisControl &control = {});
-/// analyseRunForViews of a native run file.
-[[nodiscard]] RunViews analyseRunForViews(const QString &path,
+/// Computes the waveform (both channels resampled on the casing's mean rotation), order
+/// tracks, order map and Campbell grid of `run` (named `name` in the views) with core calls.
+/// Pure and thread-safe; cancellable through `control` (throws core::AnalysisCancelled).
+[[nodiscard]] RunViews analyseRunForViews(const core::Run &run, const QString &name,
                                           const core::RunAnalysisSettings &settings,
                                           const CampbellOverlay &overlay,
                                           const core::AnalysisControl &control = {});

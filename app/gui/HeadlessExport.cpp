@@ -9,6 +9,7 @@
 #include <torsion/widgets/ModelView.h>
 
 #include <QDir>
+#include <QFileInfo>
 #include <QStandardPaths>
 
 #include <stdexcept>
@@ -61,9 +62,9 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
             s.orders.push_back(0.5 * i);
         s.blockRevolutions = document.campaign().analysis.blockRevolutions;
         s.overlap = document.campaign().analysis.overlap;
+        const LoadedRun loaded = document.runCache()->load(document.runSource(row));
         area.setRunViews(std::make_shared<const RunViews>(analyseRunForViews(
-            RunSource{document.runPath(row), document.runProfile(row), document.loadedRun(row)}, s,
-            overlay)));
+            *loaded.run, QFileInfo(document.runPath(row)).completeBaseName(), s, overlay)));
         break;
     }
     widgets::ModelView model;

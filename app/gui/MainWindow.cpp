@@ -8,6 +8,7 @@
 #include "ModelDock.h"
 #include "PlotArea.h"
 #include "PropertiesDock.h"
+#include "RunCache.h"
 #include "RunFileTypes.h"
 #include "Settings.h"
 #include "SettingsDock.h"
@@ -196,6 +197,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         auto views = std::any_cast<std::shared_ptr<const RunViews>>(result);
         for (const QString &w : views->warnings)
             m_log->append(LogDock::Level::Warning, w);
+        m_properties->setRunWarnings(m_pendingRun, views->warnings);
         m_plots->setRunViews(views);
         emit runShown(m_pendingRun);
     });
@@ -527,10 +529,8 @@ void MainWindow::showRun(int row)
         return;
     m_pendingRun = row;
     RunSource source;
-    source.path = m_document->runPath(row);
-    source.loaded = m_document->loadedRun(row);
     try {
-        source.profile = m_document->runProfile(row);
+        source = m_document->runSource(row);
     } catch (const std::exception &e) {
         const QString message = QString::fromUtf8(e.what());
         m_log->append(LogDock::Level::Error, message);
@@ -539,13 +539,19 @@ void MainWindow::showRun(int row)
     }
     const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
     const CampbellOverlay overlay = m_overlay;
-    m_runTask->start(
-        [source, settings, overlay](std::stop_token stop, const BackgroundTask::Progress &) {
-            core::AnalysisControl control;
-            control.stop = stop;
-            return std::any(std::make_shared<const RunViews>(
-                analyseRunForViews(source, settings, overlay, control)));
-        });
+    const std::shared_ptr<RunCache> cache = m_document->runCache();
+    const QString name = QFileInfo(source.path).completeBaseName();
+    m_runTask->start([source, settings, overlay, cache, name](std::stop_token stop,
+                                                              const BackgroundTask::Progress &) {
+        // Read once into the document's cache (off the GUI thread), then analysed.
+        const LoadedRun loaded = cache->load(source, stop);
+        core::AnalysisControl control;
+        control.stop = stop;
+        RunViews views = analyseRunForViews(*loaded.run, name, settings, overlay, control);
+        for (const std::string &w : loaded.warnings)
+            views.warnings.prepend(QString::fromStdString(w));
+        return std::any(std::make_shared<const RunViews>(std::move(views)));
+    });
 }
 
 void MainWindow::analyseCampaign()

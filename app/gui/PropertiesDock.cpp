@@ -41,6 +41,10 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
     m_notes->setObjectName(QStringLiteral("notesEdit"));
     m_result = new QLabel;
     m_result->setWordWrap(true);
+    m_warnings = new QLabel;
+    m_warnings->setObjectName(QStringLiteral("runWarnings"));
+    m_warnings->setWordWrap(true);
+    m_warnings->setTextInteractionFlags(Qt::TextSelectableByMouse);
     form->addRow(tr("File:"), m_file);
     form->addRow(tr("Ring:"), m_ring);
     form->addRow(tr("Fluid:"), m_fluid);
@@ -50,6 +54,7 @@ PropertiesDock::PropertiesDock(CampaignDocument *document, QWidget *parent)
     form->addRow(tr("Ring inertia I [kg m²]:"), m_inertia);
     form->addRow(tr("Notes:"), m_notes);
     form->addRow(tr("Identified:"), m_result);
+    form->addRow(tr("Warnings:"), m_warnings);
     setWidget(w);
     w->setEnabled(false);
 
@@ -103,7 +108,7 @@ void PropertiesDock::setRun(int row)
 void PropertiesDock::refresh()
 {
     if (m_row < 0 || m_row >= m_document->runCount()) {
-        for (QLabel *l : {m_file, m_ring, m_fluid, m_series, m_result})
+        for (QLabel *l : {m_file, m_ring, m_fluid, m_series, m_result, m_warnings})
             l->clear();
         return;
     }
@@ -131,6 +136,18 @@ void PropertiesDock::refresh()
                               .arg(100.0 * res->fitRmsRelative, 0, 'f', 1));
     else
         m_result->setText(tr("not analysed"));
+    QStringList warnings = m_warningsRow == m_row ? m_runWarnings : QStringList();
+    m_warnings->setText(warnings.isEmpty()
+                            ? tr("none")
+                            : QStringLiteral("• ") + warnings.join(QStringLiteral("\n• ")));
+}
+
+void PropertiesDock::setRunWarnings(int row, const QStringList &warnings)
+{
+    m_warningsRow = row;
+    m_runWarnings = warnings;
+    if (row == m_row)
+        refresh();
 }
 
 } // namespace torsion::app

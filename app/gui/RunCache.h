@@ -1,0 +1,81 @@
+#pragma once
+
+#include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/io/ImportProfile.h>
+#include <torsion/core/io/Run.h>
+
+#include <QString>
+
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <vector>
+
+namespace torsion::app {
+
+/// Where a run's data come from: its resolved file and its import profile (nullopt = a native
+/// file, or a foreign one through its complete suggested profile).
+struct RunSource
+{
+    QString path;
+    std::optional<core::ImportProfile> profile;
+    /// The profile file the entry names (part of the key: an edited profile file is another run).
+    QString profilePath;
+};
+
+/// A run as read from its file, with the reader's warnings.
+struct LoadedRun
+{
+    std::shared_ptr<const core::Run> run;
+    std::vector<std::string> warnings;
+};
+
+/// The campaign document's store of run data: every run is read from its file once (by
+/// core::loadRunFile) and shared by every view, the campaign analysis and the export. Keyed by
+/// the resolved path plus the import profile (keyOf()).
+///
+/// Thread-safe: load() runs on the caller's thread (a BackgroundTask or a campaign-analysis
+/// worker, never the GUI thread); two callers asking for the same run share one read.
+class RunCache final
+{
+public:
+    /// Cache key of `source`: resolved path, then the profile (inline JSON or its file).
+    [[nodiscard]] static std::string keyOf(const RunSource &source);
+
+    /// The run of `source`: from the cache, else read now on the calling thread (a concurrent
+    /// caller for the same key waits for that read instead of reading again). Throws what
+    /// core::loadRunFile throws (a failed read is not kept, the next call tries again) and
+    /// core::AnalysisCancelled when `stop` was requested before the read.
+    [[nodiscard]] LoadedRun load(const RunSource &source, std::stop_token stop = {});
+    /// The run of `source` when it is in the cache (never reads; null while being read).
+    [[nodiscard]] std::shared_ptr<const core::Run> find(const RunSource &source) const;
+    /// Keeps `run`, already read elsewhere (the import dialog), as the data of `source`.
+    void insert(const RunSource &source, std::shared_ptr<const core::Run> run,
+                std::vector<std::string> warnings = {});
+
+    /// Forgets everything (another campaign was opened). Reads in progress finish unkept.
+    void clear();
+
+    /// How many times a file was read (tests count loads through the cache).
+    [[nodiscard]] int reads() const;
+
+    /// Called (on the reading thread) after a run was read and kept, with its key.
+    void setReadCallback(std::function<void(const std::string &key)> callback);
+
+private:
+    using Pending = std::shared_future<LoadedRun>;
+
+    mutable std::mutex m_mutex;
+    std::map<std::string, LoadedRun> m_runs;
+    std::map<std::string, Pending> m_reading;
+    int m_reads = 0;
+    int m_generation = 0; ///< bumped by clear(): reads started before are not kept
+    std::function<void(const std::string &)> m_onRead;
+};
+
+} // namespace torsion::app
