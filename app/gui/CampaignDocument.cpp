@@ -221,15 +221,7 @@ void CampaignDocument::removeRun(int row)
 
 RunSource CampaignDocument::sourceOf(const core::CampaignRun &entry) const
 {
-    RunSource source;
-    source.path = core::resolveRunPath(m_path, entry);
-    if (entry.profile) {
-        source.profile = entry.profile;
-    } else if (!entry.profilePath.empty()) {
-        source.profilePath = core::resolveProfilePath(m_path, entry);
-        source.profile = core::loadImportProfile(source.profilePath);
-    }
-    return source;
+    return RunCache::sourceOf(m_path, entry);
 }
 
 RunSource CampaignDocument::runSource(int row) const

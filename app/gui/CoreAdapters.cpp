@@ -6,18 +6,13 @@
 #include <torsion/core/crankshaft/FreeVibration.h>
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
-#include <torsion/core/io/RunFile.h>
-#include <torsion/core/signal/AngleResampler.h>
-#include <torsion/core/signal/PulseDecoder.h>
 
 #include <QCoreApplication>
-#include <QFileInfo>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <span>
 
 namespace torsion::app {
 
@@ -28,65 +23,6 @@ QString qs(const std::string &s)
     return QString::fromStdString(s);
 }
 
-/// Rotation angle history of a casing/ring channel (pulse edges or sampled signal).
-core::AngleTrack channelTrack(const core::Run &run, const std::string &name,
-                              const core::RunAnalysisSettings &settings)
-{
-    if (const core::PulseChannel *p = run.pulseChannel(name)) {
-        core::PulseDecoderOptions options;
-        options.stripesPerRevolution =
-            run.metadata.requirePulsesPerRev(name, "drawing the waveform of '" + name + "'");
-        options.correction = settings.stripeCorrection;
-        return core::decodePulses(p->edges_s, options).track;
-    }
-    const core::SampledChannel *s = run.sampledChannel(name);
-    if (!s)
-        throw core::InputError({run.sourceFile(), 0, 0, name},
-                               "the run has no channel '" + name + "' to draw");
-    switch (s->quantity) {
-    case core::SampledQuantity::Speed_rad_s:
-        return core::angleFromSpeed(run.time_s, s->values, core::SpeedUnit::RadPerSecond);
-    case core::SampledQuantity::Speed_rpm:
-        return core::angleFromSpeed(run.time_s, s->values, core::SpeedUnit::Rpm);
-    case core::SampledQuantity::Displacement_rad:
-        break;
-    }
-    const double speed = run.metadata.requireNumber("speed_rpm", "drawing a displacement channel");
-    return core::angleFromDisplacement(run.time_s, s->values, core::rpmToRadPerSecond(speed));
-}
-
-widgets::WaveformData waveformOf(const core::Run &run, const core::RunAnalysisSettings &settings,
-                                 const QString &name)
-{
-    const core::AngleTrack casing = channelTrack(run, settings.casingChannel, settings);
-    const core::AngleTrack ring = channelTrack(run, settings.ringChannel, settings);
-    core::ResampleOptions options;
-    options.cycleAngle_rad = 2.0 * std::numbers::pi * settings.cycleRevolutions;
-    const core::TwoChannelAngleSignal two = core::resampleTwoChannel(casing, ring, options);
-    const size_t n = std::min(two.casing.time_s.size(), two.ring.displacement_rad.size());
-    auto angle = std::make_shared<std::vector<double>>(n);
-    const double step = two.casing.cycleAngle_rad / double(std::max(1, two.casing.samplesPerCycle));
-    for (size_t j = 0; j < n; ++j)
-        (*angle)[j] = (two.casing.startAngle_rad + step * double(j)) * 180.0 / std::numbers::pi;
-    widgets::WaveformData w;
-    w.runName = name;
-    w.time_s = std::make_shared<const std::vector<double>>(
-        two.casing.time_s.begin(), two.casing.time_s.begin() + std::ptrdiff_t(n));
-    w.crankAngle_deg = angle;
-    // Each channel about its mean over one engine cycle: the constant part is only the tape's
-    // angle origin, and the slow drift of a run-up (speed changing within the record) would
-    // otherwise wander through the plot; every engine order passes unchanged.
-    const auto aboutCycleMean = [n, perCycle =
-                                        two.casing.samplesPerCycle](const std::vector<double> &v) {
-        return std::make_shared<const std::vector<double>>(
-            core::removeCycleMean(std::span<const double>(v.data(), n), perCycle));
-    };
-    w.casing_rad = aboutCycleMean(two.casing.displacement_rad);
-    w.ring_rad = aboutCycleMean(two.ring.displacement_rad);
-    w.cycleMeanRemoved = true;
-    return w;
-}
-
 const core::ChannelTracks *channel(const core::RunTracks &tracks, const std::string &name)
 {
     for (const core::ChannelTracks &c : tracks.channels)
@@ -95,56 +31,42 @@ const core::ChannelTracks *channel(const core::RunTracks &tracks, const std::str
     return nullptr;
 }
 
-widgets::OrderMapData orderMapOf(const core::OrderMap &map, const QString &name)
+/// A view grid sharing the core grid's values.
+widgets::OrderMapData gridOf(const std::shared_ptr<const core::RunResult> &result,
+                             const core::AmplitudeGrid &grid, widgets::OrderMapData::YKind kind,
+                             const QString &name, const CampbellOverlay &overlay)
 {
     widgets::OrderMapData d;
     d.runName = name;
-    d.yKind = widgets::OrderMapData::YKind::Order;
-    d.speed_rpm = map.speed_rpm;
-    if (map.binCount() == 0 || !std::is_sorted(d.speed_rpm.begin(), d.speed_rpm.end()))
-        return d;
-    d.yMin = map.orders.front();
-    d.yMax = map.orders.back();
-    d.rows = map.binCount();
-    // core: [block * bins + bin]; view: [row(bin) * columns + column(block)].
-    auto a = std::make_shared<std::vector<double>>(d.rows * map.blockCount());
-    for (size_t b = 0; b < map.blockCount(); ++b)
-        for (size_t k = 0; k < map.binCount(); ++k)
-            (*a)[k * map.blockCount() + b] = map.at(b, k);
-    d.amplitude = a;
-    return d;
-}
-
-/// The same map on a frequency axis: cell (speed, f) shows the bin of order 60 f / speed.
-widgets::OrderMapData campbellOf(const core::OrderMap &map, const QString &name,
-                                 const CampbellOverlay &overlay)
-{
-    widgets::OrderMapData d;
-    d.runName = name;
-    d.yKind = widgets::OrderMapData::YKind::Frequency_Hz;
+    d.yKind = kind;
     d.orders = overlay.orders;
     d.naturalFrequencies_Hz = overlay.naturalFrequencies_Hz;
     d.resonances = overlay.resonances;
-    d.speed_rpm = map.speed_rpm;
-    if (map.binCount() < 2 || d.speed_rpm.empty() ||
-        !std::is_sorted(d.speed_rpm.begin(), d.speed_rpm.end()))
+    d.speed_rpm = grid.speed_rpm;
+    if (grid.empty())
         return d;
-    const double binWidth = map.orders[1] - map.orders[0];
-    const double fMax = map.orders.back() * d.speed_rpm.back() / 60.0;
-    d.rows = 400;
-    d.yMin = 0.0;
-    d.yMax = fMax;
-    auto a = std::make_shared<std::vector<double>>(d.rows * map.blockCount(),
-                                                   std::numeric_limits<double>::quiet_NaN());
-    for (size_t r = 0; r < d.rows; ++r) {
-        const double f = fMax * double(r) / double(d.rows - 1);
-        for (size_t b = 0; b < map.blockCount(); ++b) {
-            const double bin = std::round((60.0 * f / map.speed_rpm[b] - map.orders[0]) / binWidth);
-            if (bin >= 0.0 && bin < double(map.binCount()))
-                (*a)[r * map.blockCount() + b] = map.at(b, size_t(bin));
-        }
-    }
-    d.amplitude = a;
+    d.yMin = grid.yMin;
+    d.yMax = grid.yMax;
+    d.rows = grid.rows;
+    // The same layout ([row * columns + column]); shared with the result, not copied.
+    d.amplitude = widgets::SharedVector(result, &grid.amplitude_rad);
+    return d;
+}
+
+widgets::WaveformData waveformOf(const std::shared_ptr<const core::RunResult> &result,
+                                 const QString &name)
+{
+    const core::RunWaveform &w = result->waveform;
+    widgets::WaveformData d;
+    d.runName = name;
+    d.time_s = widgets::SharedVector(result, &w.time_s);
+    d.casing_rad = widgets::SharedVector(result, &w.casing_rad);
+    d.ring_rad = widgets::SharedVector(result, &w.ring_rad);
+    auto deg = std::make_shared<std::vector<double>>(w.crankAngle_rad.size());
+    std::transform(w.crankAngle_rad.begin(), w.crankAngle_rad.end(), deg->begin(),
+                   [](double rad) { return rad * 180.0 / std::numbers::pi; });
+    d.crankAngle_deg = std::move(deg);
+    d.cycleMeanRemoved = w.cycleMeanRemoved;
     return d;
 }
 
@@ -201,71 +123,56 @@ CampbellOverlay campbellOverlay(const core::CrankshaftModel &model,
     return o;
 }
 
-RunViews analyseRunForViews(const core::Run &run, const QString &name,
-                            const core::RunAnalysisSettings &settings,
-                            const CampbellOverlay &overlay, const core::AnalysisControl &control)
+core::RunOutputs viewOutputs()
+{
+    core::RunOutputs o;
+    o.harmonics = false; // the views draw tracks, also of a steady run
+    o.waveform = true;
+    o.orderMap = true;
+    o.campbell = true;
+    return o;
+}
+
+RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &name,
+                  const std::string &casingChannel, const std::string &ringChannel,
+                  const CampbellOverlay &overlay)
 {
     RunViews v;
-    v.path = QString::fromStdString(run.sourceFile());
-    if (control.stop.stop_requested())
-        throw core::AnalysisCancelled();
-    v.waveform = waveformOf(run, settings, name);
-    if (control.stop.stop_requested())
-        throw core::AnalysisCancelled();
-
-    core::RunAnalysisSettings s = settings;
-    s.computeOrderMap = true;
-    const core::RunTracks tracks = core::trackRun(run, s, control);
-    for (const std::string &w : tracks.warnings)
+    v.path = qs(result->file);
+    v.result = result;
+    for (const std::string &w : result->warnings)
         v.warnings.push_back(qs(w));
-    const core::ChannelTracks *casing = channel(tracks, settings.casingChannel);
-    const core::ChannelTracks *ring = channel(tracks, settings.ringChannel);
+    v.waveform = waveformOf(result, name);
+    v.orderMap =
+        gridOf(result, result->orderMap, widgets::OrderMapData::YKind::Order, name, overlay);
+    v.campbell =
+        gridOf(result, result->campbell, widgets::OrderMapData::YKind::Frequency_Hz, name, overlay);
+    const core::ChannelTracks *casing = channel(result->tracks, casingChannel);
+    const core::ChannelTracks *ring = channel(result->tracks, ringChannel);
+    v.tracks.runName = name;
+    v.spectrum.runName = name;
     if (!casing)
         return v;
-
-    v.tracks.runName = name;
+    const auto ringTrack = [ring](size_t k) -> const core::OrderTrack * {
+        return ring && k < ring->tracks.size() ? &ring->tracks[k] : nullptr;
+    };
+    const size_t b = result->peakBlock;
     for (size_t k = 0; k < casing->tracks.size(); ++k) {
-        widgets::OrderTrackData::Track t;
-        t.order = casing->tracks[k].order;
-        t.speed_rpm = casing->tracks[k].speed_rpm;
-        t.casingAmplitude_rad = casing->tracks[k].amplitude_rad;
-        if (ring && k < ring->tracks.size())
-            t.ringAmplitude_rad = ring->tracks[k].amplitude_rad;
-        v.tracks.tracks.push_back(std::move(t));
-    }
-
-    // The spectrum of the block where the casing responds most (summed over the orders).
-    size_t blocks = casing->tracks.empty() ? 0 : casing->tracks.front().speed_rpm.size();
-    size_t best = 0;
-    double bestSum = -1.0;
-    for (size_t b = 0; b < blocks; ++b) {
-        double sum = 0.0;
-        for (const core::OrderTrack &t : casing->tracks)
-            sum += b < t.amplitude_rad.size() ? t.amplitude_rad[b] : 0.0;
-        if (sum > bestSum) {
-            bestSum = sum;
-            best = b;
+        const core::OrderTrack &c = casing->tracks[k];
+        const core::OrderTrack *r = ringTrack(k);
+        v.tracks.tracks.push_back(
+            {c.order, c.speed_rpm, c.amplitude_rad, r ? r->amplitude_rad : std::vector<double>()});
+        if (b >= c.amplitude_rad.size())
+            continue;
+        v.spectrum.meanSpeed_rpm = c.speed_rpm[b];
+        v.spectrum.order.push_back(c.order);
+        v.spectrum.casingAmplitude_rad.push_back(c.amplitude_rad[b]);
+        v.spectrum.casingPhase_rad.push_back(c.phase_rad[b]);
+        if (r && b < r->amplitude_rad.size()) {
+            v.spectrum.ringAmplitude_rad.push_back(r->amplitude_rad[b]);
+            v.spectrum.ringPhase_rad.push_back(r->phase_rad[b]);
         }
     }
-    v.spectrum.runName = name;
-    if (blocks > 0) {
-        v.spectrum.meanSpeed_rpm = casing->tracks.front().speed_rpm[best];
-        for (size_t k = 0; k < casing->tracks.size(); ++k) {
-            const core::OrderTrack &c = casing->tracks[k];
-            v.spectrum.order.push_back(c.order);
-            v.spectrum.casingAmplitude_rad.push_back(c.amplitude_rad[best]);
-            v.spectrum.casingPhase_rad.push_back(c.phase_rad[best]);
-            if (ring && k < ring->tracks.size()) {
-                v.spectrum.ringAmplitude_rad.push_back(ring->tracks[k].amplitude_rad[best]);
-                v.spectrum.ringPhase_rad.push_back(ring->tracks[k].phase_rad[best]);
-            }
-        }
-    }
-    v.orderMap = orderMapOf(casing->map, name);
-    v.orderMap.orders = overlay.orders;
-    v.orderMap.naturalFrequencies_Hz = overlay.naturalFrequencies_Hz;
-    v.orderMap.resonances = overlay.resonances;
-    v.campbell = campbellOf(casing->map, name, overlay);
     return v;
 }
 

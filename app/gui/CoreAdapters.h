@@ -1,27 +1,30 @@
 #pragma once
-// Thin adapters from core results to the view-side data of torsion::widgets. They rearrange and
-// relabel numbers (units, series letters, grids); every number comes from a core call.
+// Thin adapters from core results to the view-side data of torsion::widgets. They only map:
+// units, labels, the layout of arrays; every number comes from a core result.
 
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
-#include <torsion/core/io/ImportProfile.h>
 #include <torsion/widgets/ViewData.h>
 
 #include <QString>
 #include <QStringList>
 
 #include <memory>
-#include <optional>
+#include <string>
+#include <vector>
 
 namespace torsion::app {
 
-/// What the per-run views draw for one run.
+/// What the per-run views draw for one run: a mapping of its core::RunResult (the waveform and
+/// the grids share the result's vectors, no copy).
 struct RunViews
 {
     QString path;
+    std::shared_ptr<const core::RunResult> result; ///< what the views map
     widgets::WaveformData waveform;
-    widgets::OrderSpectrumData spectrum; ///< at the block of largest casing response
+    widgets::OrderSpectrumData spectrum; ///< the tracks at result->peakBlock
     widgets::OrderTrackData tracks;
     widgets::OrderMapData orderMap; ///< casing, y = order
     widgets::OrderMapData campbell; ///< casing, y = frequency, with the model's lines
@@ -42,13 +45,16 @@ struct CampbellOverlay
                                               const std::vector<double> &orders,
                                               double speedMin_rpm, double speedMax_rpm);
 
-/// Computes the waveform (both channels resampled on the casing's mean rotation), order
-/// tracks, order map and Campbell grid of `run` (named `name` in the views) with core calls.
-/// Pure and thread-safe; cancellable through `control` (throws core::AnalysisCancelled).
-[[nodiscard]] RunViews analyseRunForViews(const core::Run &run, const QString &name,
-                                          const core::RunAnalysisSettings &settings,
-                                          const CampbellOverlay &overlay,
-                                          const core::AnalysisControl &control = {});
+/// The outputs of core::analyseRun the per-run views draw (the campaign analysis keeps them
+/// per run as CampaignRunResult::detail, a run analysed for the views alone gets the same).
+[[nodiscard]] core::RunOutputs viewOutputs();
+
+/// Maps an analysed run onto the per-run views (named `name`): waveform (crank angle in
+/// degrees), spectrum = the tracks of channels `casingChannel` / `ringChannel` at
+/// result->peakBlock, the tracks, the order-map and Campbell grids plus `overlay`. Only maps.
+[[nodiscard]] RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &name,
+                                const std::string &casingChannel, const std::string &ringChannel,
+                                const CampbellOverlay &overlay);
 
 /// "value ± sigma" with sigma to two significant digits and the value to the same decimal
 /// place (e.g. "53.2 ± 0.41", "10761 ± 19").

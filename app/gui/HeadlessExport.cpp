@@ -63,8 +63,11 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
         s.blockRevolutions = document.campaign().analysis.blockRevolutions;
         s.overlap = document.campaign().analysis.overlap;
         const LoadedRun loaded = document.runCache()->load(document.runSource(row));
-        area.setRunViews(std::make_shared<const RunViews>(analyseRunForViews(
-            *loaded.run, QFileInfo(document.runPath(row)).completeBaseName(), s, overlay)));
+        area.setRunViews(std::make_shared<const RunViews>(
+            runViews(std::make_shared<const core::RunResult>(
+                         core::analyseRun(*loaded.run, s, viewOutputs())),
+                     QFileInfo(document.runPath(row)).completeBaseName(), s.casingChannel,
+                     s.ringChannel, overlay)));
         break;
     }
     widgets::ModelView model;

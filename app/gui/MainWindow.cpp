@@ -538,18 +538,27 @@ void MainWindow::showRun(int row)
         return;
     }
     const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
+    // The analysis the views made before of this run is drawn as it is; else the run is read
+    // through the cache and analysed once.
+    const std::shared_ptr<const core::RunResult> analysed = m_document->runCache()->result(source);
     const CampbellOverlay overlay = m_overlay;
     const std::shared_ptr<RunCache> cache = m_document->runCache();
     const QString name = QFileInfo(source.path).completeBaseName();
-    m_runTask->start([source, settings, overlay, cache, name](std::stop_token stop,
-                                                              const BackgroundTask::Progress &) {
-        // Read once into the document's cache (off the GUI thread), then analysed.
-        const LoadedRun loaded = cache->load(source, stop);
-        core::AnalysisControl control;
-        control.stop = stop;
-        RunViews views = analyseRunForViews(*loaded.run, name, settings, overlay, control);
-        for (const std::string &w : loaded.warnings)
-            views.warnings.prepend(QString::fromStdString(w));
+    m_runTask->start([source, settings, overlay, cache, analysed,
+                      name](std::stop_token stop, const BackgroundTask::Progress &) {
+        const LoadedRun loaded = cache->load(source, stop); // read once, off the GUI thread
+        std::shared_ptr<const core::RunResult> result = analysed;
+        if (!result) {
+            core::AnalysisControl control;
+            control.stop = stop;
+            result = std::make_shared<const core::RunResult>(
+                core::analyseRun(*loaded.run, settings, viewOutputs(), control));
+            cache->keepResult(source, result);
+        }
+        RunViews views =
+            runViews(result, name, settings.casingChannel, settings.ringChannel, overlay);
+        for (auto w = loaded.warnings.rbegin(); w != loaded.warnings.rend(); ++w)
+            views.warnings.prepend(QString::fromStdString(*w));
         return std::any(std::make_shared<const RunViews>(std::move(views)));
     });
 }

@@ -6,6 +6,29 @@
 
 namespace torsion::app {
 
+RunSource RunCache::sourceOf(const QString &campaignPath, const core::CampaignRun &entry)
+{
+    RunSource source;
+    source.path = core::resolveRunPath(campaignPath, entry);
+    if (entry.profile) {
+        source.profile = entry.profile;
+    } else if (!entry.profilePath.empty()) {
+        source.profilePath = core::resolveProfilePath(campaignPath, entry);
+        source.profile = core::loadImportProfile(source.profilePath);
+    }
+    return source;
+}
+
+std::function<std::shared_ptr<const core::Run>(const core::CampaignRun &, const QString &)>
+RunCache::campaignLoader(std::shared_ptr<RunCache> cache, QString campaignPath,
+                         std::stop_token stop)
+{
+    return [cache = std::move(cache), campaignPath = std::move(campaignPath),
+            stop](const core::CampaignRun &entry, const QString &) {
+        return cache->load(sourceOf(campaignPath, entry), stop).run;
+    };
+}
+
 std::string RunCache::keyOf(const RunSource &source)
 {
     std::string key = source.path.toStdString();
@@ -81,10 +104,30 @@ void RunCache::insert(const RunSource &source, std::shared_ptr<const core::Run> 
     m_runs[keyOf(source)] = LoadedRun{std::move(run), std::move(warnings)};
 }
 
+std::shared_ptr<const core::RunResult> RunCache::result(const RunSource &source) const
+{
+    const std::lock_guard lock(m_mutex);
+    const auto it = m_results.find(keyOf(source));
+    return it == m_results.end() ? nullptr : it->second;
+}
+
+void RunCache::keepResult(const RunSource &source, std::shared_ptr<const core::RunResult> result)
+{
+    const std::lock_guard lock(m_mutex);
+    m_results[keyOf(source)] = std::move(result);
+}
+
+void RunCache::dropResults()
+{
+    const std::lock_guard lock(m_mutex);
+    m_results.clear();
+}
+
 void RunCache::clear()
 {
     const std::lock_guard lock(m_mutex);
     m_runs.clear();
+    m_results.clear();
     ++m_generation;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/Run.h>
 
@@ -37,13 +38,25 @@ struct LoadedRun
 
 /// The campaign document's store of run data: every run is read from its file once (by
 /// core::loadRunFile) and shared by every view, the campaign analysis and the export. Keyed by
-/// the resolved path plus the import profile (keyOf()).
+/// the resolved path plus the import profile (keyOf()). It also keeps the RunResult of runs the
+/// views analysed on their own, so that each is analysed once.
 ///
 /// Thread-safe: load() runs on the caller's thread (a BackgroundTask or a campaign-analysis
 /// worker, never the GUI thread); two callers asking for the same run share one read.
 class RunCache final
 {
 public:
+    /// The source of campaign entry `entry` of the campaign file `campaignPath` (path and
+    /// profile file resolved against its folder, the profile file read). Throws
+    /// core::InputError when the profile file cannot be read.
+    [[nodiscard]] static RunSource sourceOf(const QString &campaignPath,
+                                            const core::CampaignRun &entry);
+    /// A CampaignAnalysisControl::loadRun that reads through `cache` (runs of the campaign file
+    /// `campaignPath`); stops with `stop`.
+    [[nodiscard]] static std::function<std::shared_ptr<const core::Run>(const core::CampaignRun &,
+                                                                        const QString &)>
+    campaignLoader(std::shared_ptr<RunCache> cache, QString campaignPath, std::stop_token stop);
+
     /// Cache key of `source`: resolved path, then the profile (inline JSON or its file).
     [[nodiscard]] static std::string keyOf(const RunSource &source);
 
@@ -58,6 +71,12 @@ public:
     void insert(const RunSource &source, std::shared_ptr<const core::Run> run,
                 std::vector<std::string> warnings = {});
 
+    /// The analysis of a run the views had analysed on their own (a run file opened alone, an
+    /// excluded run), kept by keepResult(); null when none.
+    [[nodiscard]] std::shared_ptr<const core::RunResult> result(const RunSource &source) const;
+    void keepResult(const RunSource &source, std::shared_ptr<const core::RunResult> result);
+    /// Forgets the kept analyses (the settings they were made with changed); the data stay.
+    void dropResults();
     /// Forgets everything (another campaign was opened). Reads in progress finish unkept.
     void clear();
 
@@ -73,6 +92,7 @@ private:
     mutable std::mutex m_mutex;
     std::map<std::string, LoadedRun> m_runs;
     std::map<std::string, Pending> m_reading;
+    std::map<std::string, std::shared_ptr<const core::RunResult>> m_results;
     int m_reads = 0;
     int m_generation = 0; ///< bumped by clear(): reads started before are not kept
     std::function<void(const std::string &)> m_onRead;

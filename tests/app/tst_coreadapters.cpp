@@ -7,6 +7,7 @@
 #include "CampaignDocument.h"
 #include "CoreAdapters.h"
 
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
 #include <torsion/core/io/RunFile.h>
@@ -81,19 +82,53 @@ private slots:
                     best = i;
             TORSION_COMPARE_NEAR(fine.speeds_rpm[best], peak.speed_rpm, 2.0, 0.0);
         }
-        const app::RunViews v = app::analyseRunForViews(doc.runPath(0), s, overlay);
+        const core::Run run = core::loadRun(doc.runPath(0));
+        const auto result =
+            std::make_shared<const core::RunResult>(core::analyseRun(run, s, app::viewOutputs()));
+        const app::RunViews v =
+            app::runViews(result, QStringLiteral("run"), s.casingChannel, s.ringChannel, overlay);
 
-        // The second, independent route: the core call itself.
-        const core::RunTracks tracks = core::trackRun(core::loadRun(doc.runPath(0)), s);
+        // The views share the result's vectors (mapped, not recomputed or copied).
+        QCOMPARE(v.orderMap.amplitude.get(), &result->orderMap.amplitude_rad);
+        QCOMPARE(v.campbell.amplitude.get(), &result->campbell.amplitude_rad);
+        QCOMPARE(v.waveform.casing_rad.get(), &result->waveform.casing_rad);
+        QCOMPARE(v.orderMap.speed_rpm, result->orderMap.speed_rpm);
+        QCOMPARE(v.orderMap.rows, result->orderMap.rows);
+        QCOMPARE(v.campbell.yMax, result->campbell.yMax);
+        QCOMPARE(v.campbell.naturalFrequencies_Hz, overlay.naturalFrequencies_Hz);
+
+        // The second, independent route: the order map of the core's track call itself,
+        // [block * bins + bin] in core, [bin * blocks + block] in the view.
+        const core::RunTracks tracks = core::trackRun(run, s);
         const core::OrderMap &map = tracks.channels.front().map;
         QCOMPARE(v.orderMap.speed_rpm, map.speed_rpm);
         QCOMPARE(v.orderMap.rows, map.binCount());
         for (size_t b : {size_t(0), map.blockCount() / 2, map.blockCount() - 1})
             for (size_t k : {size_t(0), map.binCount() / 3, map.binCount() - 1})
                 QCOMPARE((*v.orderMap.amplitude)[k * map.blockCount() + b], map.at(b, k));
-        QCOMPARE(v.tracks.tracks.size(), size_t(3));
+        QCOMPARE(v.tracks.tracks.size(), s.orders.size());
         QCOMPARE(v.tracks.tracks[2].casingAmplitude_rad,
                  tracks.channels.front().tracks[2].amplitude_rad);
+
+        // The spectrum is the tracks at the block where the casing responds most (summed over
+        // the orders), found here independently of the core's peakBlock.
+        const core::ChannelTracks &casing = tracks.channels.front();
+        size_t peak = 0;
+        double peakSum = -1.0;
+        for (size_t b = 0; b < casing.tracks.front().amplitude_rad.size(); ++b) {
+            double sum = 0.0;
+            for (const core::OrderTrack &t : casing.tracks)
+                sum += t.amplitude_rad[b];
+            if (sum > peakSum) {
+                peakSum = sum;
+                peak = b;
+            }
+        }
+        QCOMPARE(result->peakBlock, peak);
+        QCOMPARE(v.spectrum.order, s.orders);
+        for (size_t k = 0; k < s.orders.size(); ++k)
+            QCOMPARE(v.spectrum.casingAmplitude_rad[k], casing.tracks[k].amplitude_rad[peak]);
+        QCOMPARE(v.spectrum.meanSpeed_rpm, casing.tracks.front().speed_rpm[peak]);
 
         // Campbell cell (speed N, f) shows the order-map bin of order 60 f / N.
         const size_t b = map.blockCount() / 2;
