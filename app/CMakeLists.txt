@@ -11,6 +11,8 @@ set(TORSION_APP_SOURCES
     gui/Commands.cpp
     gui/Commands.h
     gui/DocumentSession.cpp
+    gui/FigureCommands.cpp
+    gui/FigureCommands.h
     gui/DocumentSession.h
     gui/CoreAdapters.cpp
     gui/CoreAdapters.h

@@ -1,5 +1,6 @@
 // GUI speed targets (issue 6): start to first plot of the demo campaign (< 2 s), redraw of a
-// 10-million-point waveform (< 100 ms), switching runs (< 200 ms). Offscreen platform, Fusion
+// 10-million-point waveform (< 100 ms), switching runs (< 200 ms; BM_SwitchRuns before the
+// campaign analysis finished, BM_SwitchAnalysedRuns after it). Offscreen platform, Fusion
 // style, fixed window size; the demo is generated once beforehand (not timed).
 //
 // Run: ./build/release/bench/bench_gui --benchmark_repetitions=5
@@ -161,6 +162,31 @@ void BM_SwitchRuns(benchmark::State &state)
     }
 }
 BENCHMARK(BM_SwitchRuns)->Unit(benchmark::kMillisecond)->Iterations(8);
+
+/// Selecting another run of an analysed campaign: the views map the campaign analysis' own
+/// result of the run (kept per run, read once through the document's cache): no read, no
+/// analysis, only the mapping and the redraw.
+void BM_SwitchAnalysedRuns(benchmark::State &state)
+{
+    const QString campaign = demoCampaign();
+    QTemporaryDir dir;
+    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
+    torsion::app::MainWindow window(settings);
+    window.resize(1500, 950);
+    window.show();
+    window.openFile(campaign);
+    if (!waitFor(&window, &torsion::app::MainWindow::analysisFinished))
+        state.SkipWithError("the campaign analysis did not finish");
+    int row = 0;
+    for (auto _ : state) {
+        row = (row + 1) % 4;
+        window.selectRun(row);
+        if (!waitFor(&window, &torsion::app::MainWindow::runShown))
+            state.SkipWithError("the run was not shown");
+        window.plotArea()->currentWidget()->grab();
+    }
+}
+BENCHMARK(BM_SwitchAnalysedRuns)->Unit(benchmark::kMillisecond)->Iterations(8);
 
 } // namespace
 

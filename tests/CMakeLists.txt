@@ -121,6 +121,8 @@ torsion_add_test(tst_commands SOURCES app/tst_commands.cpp app/AppTestSupport.h
     LIBS torsion::app GUI)
 torsion_add_test(tst_coreadapters SOURCES app/tst_coreadapters.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_figuretabs SOURCES app/tst_figuretabs.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_runcache SOURCES app/tst_runcache.cpp app/AppTestSupport.h
     LIBS torsion::app Qt6::Concurrent GUI)
 torsion_add_test(tst_settings SOURCES app/tst_settings.cpp LIBS torsion::app GUI)

@@ -152,17 +152,17 @@
         <source>Add run %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Choose the rings of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add figure %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::CoreAdapters</name>
-    <message>
-        <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>order %1 peak (model)</source>
         <translation type="unfinished"></translation>
@@ -1062,75 +1062,7 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Fig. 3: amplitude, P series</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fig. 4: amplitude, L series</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>k vs frequency near resonance, No.03-L</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fig. 5: k vs frequency</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>c vs viscosity, P series</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fig. 6: c vs viscosity (P)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>k vs viscosity, every ring</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fig. 7: k vs viscosity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>c vs viscosity, every ring</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Fig. 8: c vs viscosity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Series:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Peripheral gap (P)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Lateral gap (L)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All rings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Viscosity:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Order:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 m²/s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1143,6 +1075,22 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>Campbell diagram, casing: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the rings this figure shows (saved with the campaign)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings: all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings: %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1204,6 +1152,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>k = %1 N m/rad
 c = %2 N m s/rad
 fit RMS %3 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1407,7 +1363,11 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the ring is nearly locked to the casing, so k and c are very sensitive to small amplitude and phase errors</source>
+        <source>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;Ill-conditioned&lt;/b&gt;&lt;/font&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;i&gt;Integer order: carries the tapes&apos; stripe-width error, which is not in the stated uncertainty.&lt;/i&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

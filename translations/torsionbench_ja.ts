@@ -152,17 +152,17 @@
         <source>Add run %1</source>
         <translation>ラン %1 を追加</translation>
     </message>
+    <message>
+        <source>Choose the rings of %1</source>
+        <translation>%1 のリングを選択</translation>
+    </message>
+    <message>
+        <source>Add figure %1</source>
+        <translation>図 %1 を追加</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::CoreAdapters</name>
-    <message>
-        <source>the ring is nearly locked to the casing (amplitude ratio close to 1, small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react strongly to small amplitude and phase errors</source>
-        <translation>慣性リングがケーシングとほぼ一体に動いています（振幅比が 1 に近く、位相遅れが小さい）。D = 1 - 2M cos θ + M² が小さいため、k と c は振幅・位相のわずかな誤差に大きく影響されます</translation>
-    </message>
-    <message>
-        <source>M = %1, θ = %2°: the ring is nearly locked to the casing, so k and c are very sensitive to amplitude and phase errors</source>
-        <translation>M = %1, θ = %2°: 慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相の誤差に非常に敏感です</translation>
-    </message>
     <message>
         <source>order %1 peak (model)</source>
         <translation>%1 次のピーク（モデル）</translation>
@@ -1066,76 +1066,8 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation>キャンベル線図</translation>
     </message>
     <message>
-        <source>Fig. 3: amplitude, P series</source>
-        <translation>図 3: 振幅、P シリーズ</translation>
-    </message>
-    <message>
-        <source>Fig. 4: amplitude, L series</source>
-        <translation>図 4: 振幅、L シリーズ</translation>
-    </message>
-    <message>
-        <source>k vs frequency near resonance, No.03-L</source>
-        <translation>共振付近の k と周波数、No.03-L</translation>
-    </message>
-    <message>
-        <source>Fig. 5: k vs frequency</source>
-        <translation>図 5: k と周波数</translation>
-    </message>
-    <message>
-        <source>c vs viscosity, P series</source>
-        <translation>c と粘度、P シリーズ</translation>
-    </message>
-    <message>
-        <source>Fig. 6: c vs viscosity (P)</source>
-        <translation>図 6: c と粘度（P）</translation>
-    </message>
-    <message>
-        <source>k vs viscosity, every ring</source>
-        <translation>k と粘度、全リング</translation>
-    </message>
-    <message>
-        <source>Fig. 7: k vs viscosity</source>
-        <translation>図 7: k と粘度</translation>
-    </message>
-    <message>
-        <source>c vs viscosity, every ring</source>
-        <translation>c と粘度、全リング</translation>
-    </message>
-    <message>
-        <source>Fig. 8: c vs viscosity</source>
-        <translation>図 8: c と粘度</translation>
-    </message>
-    <message>
-        <source>Series:</source>
-        <translation>シリーズ:</translation>
-    </message>
-    <message>
-        <source>Peripheral gap (P)</source>
-        <translation>周方向すきま（P）</translation>
-    </message>
-    <message>
-        <source>Lateral gap (L)</source>
-        <translation>側面すきま（L）</translation>
-    </message>
-    <message>
-        <source>All rings</source>
-        <translation>全リング</translation>
-    </message>
-    <message>
-        <source>Viscosity:</source>
-        <translation>粘度:</translation>
-    </message>
-    <message>
         <source>Order:</source>
         <translation>次数:</translation>
-    </message>
-    <message>
-        <source>All</source>
-        <translation>すべて</translation>
-    </message>
-    <message>
-        <source>%1 m²/s</source>
-        <translation>%1 m²/s</translation>
     </message>
     <message>
         <source>%1 at %2 r/min</source>
@@ -1148,6 +1080,22 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>Campbell diagram, casing: %1</source>
         <translation>キャンベル線図、ケーシング: %1</translation>
+    </message>
+    <message>
+        <source>Rings</source>
+        <translation>リング</translation>
+    </message>
+    <message>
+        <source>Choose the rings this figure shows (saved with the campaign)</source>
+        <translation>この図に表示するリングを選択（キャンペーンと共に保存）</translation>
+    </message>
+    <message>
+        <source>Rings: all</source>
+        <translation>リング: すべて</translation>
+    </message>
+    <message>
+        <source>Rings: %1 of %2</source>
+        <translation>リング: %2 個中 %1 個</translation>
     </message>
 </context>
 <context>
@@ -1211,6 +1159,14 @@ fit RMS %3 %</source>
         <translation>k = %1 N m/rad
 c = %2 N m s/rad
 適合 RMS %3 %</translation>
+    </message>
+    <message>
+        <source>Warnings:</source>
+        <translation>警告:</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>なし</translation>
     </message>
 </context>
 <context>
@@ -1413,8 +1369,12 @@ c = %2 N m s/rad
         <translation>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;悪条件:&lt;/b&gt; %1&lt;/font&gt;</translation>
     </message>
     <message>
-        <source>the ring is nearly locked to the casing, so k and c are very sensitive to small amplitude and phase errors</source>
-        <translation>慣性リングがケーシングとほぼ一体に動いているため、k と c は振幅・位相のわずかな誤差に非常に敏感です</translation>
+        <source>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;Ill-conditioned&lt;/b&gt;&lt;/font&gt;</source>
+        <translation>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;悪条件&lt;/b&gt;&lt;/font&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;&lt;i&gt;Integer order: carries the tapes&apos; stripe-width error, which is not in the stated uncertainty.&lt;/i&gt;</source>
+        <translation>&lt;br&gt;&lt;i&gt;整数次: テープの縞幅誤差を含みます（示した不確かさには含まれません）。&lt;/i&gt;</translation>
     </message>
 </context>
 <context>

@@ -399,11 +399,17 @@ void CampaignDocument::setRunField(int row, RunField field, const QVariant &valu
         r.ringInertia_kg_m2 = optionalNumber();
         break;
     }
+    if (field == RunField::ViscosityOverride || field == RunField::InertiaOverride)
+        m_cache->dropResults(); // the views' own analyses used the old overrides
     emit runChanged(row);
 }
 
 void CampaignDocument::setAnalysisSettings(const core::CampaignAnalysisSettings &settings)
 {
+    const core::CampaignAnalysisSettings &old = m_campaign.analysis;
+    if (settings.orders != old.orders || settings.blockRevolutions != old.blockRevolutions ||
+        settings.overlap != old.overlap || settings.window != old.window)
+        m_cache->dropResults(); // the views' own analyses used the old settings
     m_campaign.analysis = settings;
 }
 
@@ -413,10 +419,60 @@ void CampaignDocument::setModel(const core::CrankshaftModel &model)
     emit modelChanged();
 }
 
+const core::FigureSpec *CampaignDocument::figureSpec(const std::string &id) const
+{
+    for (const core::FigureSpec &f : m_campaign.figures)
+        if (f.id == id)
+            return &f;
+    return nullptr;
+}
+
+void CampaignDocument::setFigureSpec(const core::FigureSpec &spec)
+{
+    for (core::FigureSpec &f : m_campaign.figures)
+        if (f.id == spec.id)
+            f = spec;
+    rebuildFigures();
+}
+
+void CampaignDocument::insertFigure(const core::FigureSpec &spec)
+{
+    m_campaign.figures.push_back(spec);
+    rebuildFigures();
+}
+
+void CampaignDocument::removeFigure(const std::string &id)
+{
+    std::erase_if(m_campaign.figures, [&id](const core::FigureSpec &f) { return f.id == id; });
+    rebuildFigures();
+}
+
+void CampaignDocument::rebuildFigures()
+{
+    if (!m_result)
+        return;
+    auto rebuilt = std::make_shared<core::CampaignResult>(*m_result);
+    rebuilt->figures = core::buildFigures(rebuilt->runs, m_campaign.figures);
+    setResult(std::move(rebuilt));
+}
+
 void CampaignDocument::setResult(std::shared_ptr<const core::CampaignResult> result)
 {
     m_result = std::move(result);
     emit resultChanged();
+}
+
+std::shared_ptr<const core::RunResult> CampaignDocument::analysedRun(int row) const
+{
+    if (const core::CampaignRunResult *r = runResult(row); r && r->detail)
+        return r->detail;
+    if (row < 0 || row >= runCount())
+        return nullptr;
+    try {
+        return m_cache->result(runSource(row));
+    } catch (const std::exception &) {
+        return nullptr; // an unreadable profile file: the views report it when they read
+    }
 }
 
 const core::CampaignRunResult *CampaignDocument::runResult(int row) const

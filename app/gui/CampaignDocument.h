@@ -138,8 +138,21 @@ public:
     /// Replaces the model (after an edit in the model table). Emits modelChanged.
     void setModel(const core::CrankshaftModel &model);
 
+    /// The figure of Campaign::figures with this id, null when none.
+    [[nodiscard]] const core::FigureSpec *figureSpec(const std::string &id) const;
+    /// Replace the figure with spec.id, add one at the end, remove one (no undo:
+    /// FigureCommands call them). Each rebuilds the figures of the current result from its runs
+    /// (core buildFigures, no new analysis): resultChanged.
+    void setFigureSpec(const core::FigureSpec &spec);
+    void insertFigure(const core::FigureSpec &spec);
+    void removeFigure(const std::string &id);
+
     [[nodiscard]] std::shared_ptr<const core::CampaignResult> result() const { return m_result; }
     void setResult(std::shared_ptr<const core::CampaignResult> result);
+    /// The analysis of run `row` the per-run views draw: the campaign result's
+    /// (CampaignRunResult::detail), else the one the views made before (RunCache::result), else
+    /// null (then the views analyse it once and keep it in the cache).
+    [[nodiscard]] std::shared_ptr<const core::RunResult> analysedRun(int row) const;
     /// The analysis result of run `row`, or null (not analysed, excluded, failed).
     [[nodiscard]] const core::CampaignRunResult *runResult(int row) const;
 
@@ -161,6 +174,7 @@ private:
     void adoptSingleRun(const QString &path, core::CampaignRun entry);
     [[nodiscard]] RunSource sourceOf(const core::CampaignRun &entry) const;
     void onRunRead(const std::string &key);
+    void rebuildFigures();
 
     core::Campaign m_campaign;
     QString m_path;

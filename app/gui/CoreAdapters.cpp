@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 
 namespace torsion::app {
@@ -176,112 +175,61 @@ RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &
     return v;
 }
 
-std::vector<double> resultOrders(const core::CampaignResult &result)
+std::vector<double> figureOrders(const core::FigureData &figure)
 {
     std::vector<double> out;
-    for (const core::CampaignRunResult &r : result.runs)
-        for (const core::CampaignOrderPoint &p : r.orders)
-            if (std::find(out.begin(), out.end(), p.order) == out.end())
-                out.push_back(p.order);
+    for (const core::AmplitudeCurve &c : figure.curves)
+        if (std::find(out.begin(), out.end(), c.order) == out.end())
+            out.push_back(c.order);
     std::sort(out.begin(), out.end());
     return out;
 }
 
-widgets::AmplitudeCurveData amplitudeCurves(const core::CampaignResult &result, double order)
+widgets::AmplitudeCurveData amplitudeCurves(const core::FigureData &figure, double order)
 {
     widgets::AmplitudeCurveData d;
     d.order = order;
-    for (const core::CampaignRunResult &r : result.runs) {
-        if (!r.ok)
+    for (const core::AmplitudeCurve &c : figure.curves) {
+        if (c.order != order)
             continue;
-        widgets::AmplitudeCurve c;
-        c.ring = qs(r.run.ring);
-        c.series = seriesLetter(r.run.series);
-        c.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
-        std::vector<const core::CampaignOrderPoint *> points;
-        for (const core::CampaignOrderPoint &p : r.orders)
-            if (p.order == order)
-                points.push_back(&p);
-        std::sort(points.begin(), points.end(),
-                  [](auto *a, auto *b) { return a->speed_rpm < b->speed_rpm; });
-        for (const core::CampaignOrderPoint *p : points) {
-            c.measuredSpeed_rpm.push_back(p->speed_rpm);
-            c.measuredAmplitude_rad.push_back(p->casingAmplitude_rad);
-            if (std::isfinite(p->computedCasingAmplitude_rad)) {
-                c.computedSpeed_rpm.push_back(p->speed_rpm);
-                c.computedAmplitude_rad.push_back(p->computedCasingAmplitude_rad);
+        widgets::AmplitudeCurve v;
+        v.ring = qs(c.ring);
+        v.series = seriesLetter(c.series);
+        v.viscosity_m2_per_s = c.kinematicViscosity_m2_s;
+        v.measuredSpeed_rpm = c.speed_rpm;
+        v.measuredAmplitude_rad = c.measured_rad;
+        // The prediction where the model gave one (NaN where it could not).
+        for (size_t i = 0; i < c.speed_rpm.size() && i < c.computed_rad.size(); ++i)
+            if (std::isfinite(c.computed_rad[i])) {
+                v.computedSpeed_rpm.push_back(c.speed_rpm[i]);
+                v.computedAmplitude_rad.push_back(c.computed_rad[i]);
             }
-        }
-        if (!c.measuredSpeed_rpm.empty())
-            d.curves.push_back(std::move(c));
+        d.curves.push_back(std::move(v));
     }
     return d;
 }
 
-widgets::DynamicCharacteristicsData figurePoints(const std::vector<core::FigurePoint> &points,
-                                                 const core::CampaignResult &result, bool stiffness,
-                                                 bool xIsFrequency)
+widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure)
 {
-    std::map<std::string, core::RingSeries> series;
-    for (const core::CampaignRunResult &r : result.runs)
-        series[r.run.ring] = r.run.series;
+    const bool stiffness = figure.spec.quantity != core::FigureQuantity::DampingVsViscosity;
+    const bool xIsFrequency = figure.spec.quantity == core::FigureQuantity::StiffnessVsFrequency;
     widgets::DynamicCharacteristicsData d;
-    for (const core::FigurePoint &f : points) {
+    for (const core::FigurePoint &f : figure.points) {
         widgets::DynamicPoint p;
-        p.ring = qs(f.ring);
-        // Fig. 5 has one ring and every fluid: one colour per fluid then.
-        if (xIsFrequency)
-            p.ring = QStringLiteral("%1 / %2").arg(qs(f.ring), qs(f.fluid));
-        p.series = series.count(f.ring) ? seriesLetter(series[f.ring]) : QStringLiteral("S");
+        // k vs frequency has one colour per run (ring / fluid), the others one per ring.
+        p.ring = xIsFrequency ? QStringLiteral("%1 / %2").arg(qs(f.ring), qs(f.fluid)) : qs(f.ring);
+        p.series = seriesLetter(f.series);
         p.order = f.order;
-        if (xIsFrequency) {
+        p.viscosity_m2_per_s = f.kinematicViscosity_m2_s;
+        if (xIsFrequency)
             p.frequency_Hz = f.x;
-            for (const core::CampaignRunResult &r : result.runs)
-                if (r.run.ring == f.ring && r.run.fluid == f.fluid)
-                    p.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
-        } else {
-            p.viscosity_m2_per_s = f.x;
-        }
         (stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad) = f.value;
-        (stiffness ? p.kStdErr_Nm_per_rad : p.cStdErr_Nms_per_rad) = f.uncertainty;
+        (stiffness ? p.kStdErr_Nm_per_rad : p.cStdErr_Nms_per_rad) = f.stdErr;
         p.illConditioned = f.illConditioned;
-        if (f.illConditioned)
-            p.reason = QCoreApplication::translate(
-                "torsion::app::CoreAdapters",
-                "the ring is nearly locked to the casing (amplitude ratio close to 1, "
-                "small phase lag): D = 1 - 2M cos θ + M² is small, so k and c react "
-                "strongly to small amplitude and phase errors");
+        p.tapeLimited = f.tapeLimited;
+        p.reason = qs(f.conditioningNote);
         d.points.push_back(std::move(p));
     }
-    return d;
-}
-
-widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result)
-{
-    widgets::DynamicCharacteristicsData d;
-    for (const core::CampaignRunResult &r : result.runs)
-        for (const core::CampaignOrderPoint &o : r.orders) {
-            widgets::DynamicPoint p;
-            p.ring = qs(r.run.ring);
-            p.series = seriesLetter(r.run.series);
-            p.viscosity_m2_per_s = r.kinematicViscosity_m2_s;
-            p.order = o.order;
-            p.frequency_Hz = o.frequency_Hz;
-            p.speed_rpm = o.speed_rpm;
-            p.k_Nm_per_rad = o.stiffness_Nm_per_rad;
-            p.kStdErr_Nm_per_rad = o.stiffnessStdErr_Nm_per_rad;
-            p.c_Nms_per_rad = o.damping_Nms_per_rad;
-            p.cStdErr_Nms_per_rad = o.dampingStdErr_Nms_per_rad;
-            p.illConditioned = o.illConditioned;
-            if (o.illConditioned)
-                p.reason = QCoreApplication::translate(
-                               "torsion::app::CoreAdapters",
-                               "M = %1, θ = %2°: the ring is nearly locked to the casing, so k "
-                               "and c are very sensitive to amplitude and phase errors")
-                               .arg(o.amplitudeRatio, 0, 'f', 4)
-                               .arg(o.phaseLag_rad * 180.0 / std::numbers::pi, 0, 'f', 2);
-            d.points.push_back(std::move(p));
-        }
     return d;
 }
 

@@ -63,21 +63,15 @@ struct CampbellOverlay
 /// "P", "L" or "S".
 [[nodiscard]] QString seriesLetter(core::RingSeries series);
 
-/// Casing amplitude curves of every analysed run for `order` (measured per block, computed
-/// with the run's identified k, c): the data behind Figs. 3/4 with any series and viscosity.
-[[nodiscard]] widgets::AmplitudeCurveData amplitudeCurves(const core::CampaignResult &result,
+/// The curves of `figure` at `order` (its FigureData::curves of that order), in core's order.
+[[nodiscard]] widgets::AmplitudeCurveData amplitudeCurves(const core::FigureData &figure,
                                                           double order);
-/// The orders present in the campaign result, ascending.
-[[nodiscard]] std::vector<double> resultOrders(const core::CampaignResult &result);
+/// The orders of the figure's curves, ascending.
+[[nodiscard]] std::vector<double> figureOrders(const core::FigureData &figure);
 
-/// Figure tables (Figs. 5-8) as points: value/uncertainty go to k or c per `stiffness`;
-/// x to frequency or viscosity per `xIsFrequency`. Series and ring inertia from the runs.
-[[nodiscard]] widgets::DynamicCharacteristicsData
-figurePoints(const std::vector<core::FigurePoint> &points, const core::CampaignResult &result,
-             bool stiffness, bool xIsFrequency);
-
-/// Every identified point of every run (all orders and blocks), for the free k/c explorer.
-[[nodiscard]] widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result);
+/// The points of a k/c figure: value and standard error go to k or c, x to frequency or
+/// viscosity, both by the figure's quantity; the reason shown is the point's conditioning note.
+[[nodiscard]] widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure);
 
 /// The shaft line of `model` with its modes (core computeModes, ring on its spring) and the
 /// receptance at the damper casing (core TransferMatrixSolver) from 10 to 1000 Hz.

@@ -3,6 +3,7 @@
 #include "CampaignDocument.h"
 #include "CoreAdapters.h"
 #include "PlotArea.h"
+#include "RunCache.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/widgets/Figure.h>
@@ -46,27 +47,27 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
     CampaignDocument document;
     document.openCampaign(campaignPath);
     say(QStringLiteral("analysing %1 (%2 runs)").arg(campaignPath).arg(document.runCount()));
-    auto result = std::make_shared<const core::CampaignResult>(
-        core::analyseCampaign(document.campaign(), document.path()));
+    // One analysis: the runs are read into the document's cache and keep what the per-run views
+    // draw, so the first included run is shown without reading or analysing it again.
+    core::CampaignAnalysisControl control;
+    control.loadRun = RunCache::campaignLoader(document.runCache(), document.path(), {});
+    control.viewOutputs = viewOutputs();
+    document.setResult(std::make_shared<const core::CampaignResult>(
+        core::analyseCampaign(document.campaign(), document.path(), control)));
 
     PlotArea area;
     area.resize(1200, 800);
-    area.setCampaignResult(result);
-    std::vector<double> orders{3.0, 4.5, 6.0, 7.5, 9.0, 12.0};
-    const CampbellOverlay overlay = campbellOverlay(document.model(), orders, 1000.0, 3000.0);
+    area.setCampaignResult(document.result());
+    const CampbellOverlay overlay =
+        campbellOverlay(document.model(), {3.0, 4.5, 6.0, 7.5, 9.0, 12.0}, 1000.0, 3000.0);
     for (int row = 0; row < document.runCount(); ++row) {
-        if (!document.run(row).included)
+        const std::shared_ptr<const core::RunResult> analysed = document.analysedRun(row);
+        if (!document.run(row).included || !analysed)
             continue;
-        core::RunAnalysisSettings s;
-        for (int i = 1; i <= 24; ++i)
-            s.orders.push_back(0.5 * i);
-        s.blockRevolutions = document.campaign().analysis.blockRevolutions;
-        s.overlap = document.campaign().analysis.overlap;
-        const LoadedRun loaded = document.runCache()->load(document.runSource(row));
+        const core::RunAnalysisSettings s =
+            core::runAnalysisSettings(document.campaign().analysis, &document.run(row));
         area.setRunViews(std::make_shared<const RunViews>(
-            runViews(std::make_shared<const core::RunResult>(
-                         core::analyseRun(*loaded.run, s, viewOutputs())),
-                     QFileInfo(document.runPath(row)).completeBaseName(), s.casingChannel,
+            runViews(analysed, QFileInfo(document.runPath(row)).completeBaseName(), s.casingChannel,
                      s.ringChannel, overlay)));
         break;
     }

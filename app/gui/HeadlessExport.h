@@ -22,9 +22,10 @@ struct HeadlessExportRequest
 };
 
 /// Renders every figure of the plot area and the model (per-run views of the first included
-/// run, Figs. 3-8 of the campaign analysis) offscreen into request.outputDir, one file per
-/// figure and format, plus CSV. Synchronous; `log` receives one line per step. Returns the
-/// files written. Throws std::runtime_error / core::InputError on failure.
+/// run, then one figure per FigureSpec of the campaign, named by its id) offscreen into
+/// request.outputDir, one file per figure and format, plus CSV. Synchronous; `log` receives one
+/// line per step. Returns the files written. Throws std::runtime_error / core::InputError on
+/// failure.
 QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
                                   const std::function<void(const QString &)> &log = {});
 

@@ -4,6 +4,7 @@
 #include "BrowserDock.h"
 #include "CampaignDocument.h"
 #include "DocumentSession.h"
+#include "FigureCommands.h"
 #include "LogDock.h"
 #include "ModelDock.h"
 #include "PlotArea.h"
@@ -38,23 +39,10 @@
 #include <QUndoStack>
 
 #include <algorithm>
-#include <atomic>
 
 namespace torsion::app {
 
 namespace {
-
-/// Per-run view settings from the campaign's: every half order up to 12 for spectra and maps.
-core::RunAnalysisSettings runViewSettings(const core::CampaignAnalysisSettings &c)
-{
-    core::RunAnalysisSettings s;
-    for (int i = 1; i <= 24; ++i)
-        s.orders.push_back(0.5 * i);
-    s.blockRevolutions = c.blockRevolutions;
-    s.overlap = c.overlap;
-    s.computeOrderMap = true;
-    return s;
-}
 
 QString demoDirectory()
 {
@@ -121,6 +109,17 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
+    connect(m_document, &CampaignDocument::resultChanged, this,
+            [this] { m_plots->setCampaignResult(m_document->result()); });
+    connect(m_plots, &PlotArea::figureRingsChosen, this,
+            [this](const QString &id, const std::vector<std::string> &rings) {
+                const core::FigureSpec *spec = m_document->figureSpec(id.toStdString());
+                if (!spec || spec->rings == rings)
+                    return;
+                if (!m_document->push(std::make_unique<SetFigureRingsCommand>(
+                        m_document, id.toStdString(), rings)))
+                    m_plots->setCampaignResult(m_document->result()); // read-only: undo the ticks
+            });
     connect(m_document, &CampaignDocument::modelChanged, this, &MainWindow::updateOverlay);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
             [this](bool clean) { setWindowModified(!clean); });
@@ -176,8 +175,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
                                                 .arg(r->runs.size())
                                                 .arg(r->elapsed_s, 0, 'f', 1)
                                                 .arg(failed));
-        m_document->setResult(r);
-        m_plots->setCampaignResult(r);
+        m_document->setResult(r); // the plot area follows resultChanged
         emit analysisFinished(true);
     });
     connect(m_campaignTask, &BackgroundTask::failed, this, [this](const QString &message) {
@@ -408,8 +406,6 @@ void MainWindow::openDemo()
     const core::DemoOptions options = m_demoOptions;
     m_demoTask->start(
         [dir, options](std::stop_token stop, const BackgroundTask::Progress &progress) {
-            std::atomic<bool> cancel{false};
-            const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
             const QString path = core::ensureDemoCampaign(
                 dir, options,
                 [&progress](int done, int total, const std::string &) {
@@ -419,7 +415,7 @@ void MainWindow::openDemo()
                                  .arg(done)
                                  .arg(total));
                 },
-                &cancel);
+                stop);
             if (path.isEmpty())
                 return std::any();
             return std::any(path);
@@ -454,7 +450,6 @@ bool MainWindow::openOrImport(const QString &path, bool forceImport)
         m_settings.setLastCampaign(absolute);
     updateRecentMenu();
     m_settingsDock->setSettings(m_document->campaign().analysis);
-    m_plots->setCampaignResult(nullptr);
     m_log->append(LogDock::Level::Info,
                   tr("Opened %1 (%2 runs)").arg(path).arg(m_document->runCount()));
     emit campaignShown();
@@ -537,10 +532,17 @@ void MainWindow::showRun(int row)
         statusBar()->showMessage(message, 8000);
         return;
     }
-    const core::RunAnalysisSettings settings = runViewSettings(m_document->campaign().analysis);
-    // The analysis the views made before of this run is drawn as it is; else the run is read
-    // through the cache and analysed once.
-    const std::shared_ptr<const core::RunResult> analysed = m_document->runCache()->result(source);
+    core::RunAnalysisSettings settings;
+    try {
+        settings =
+            core::runAnalysisSettings(m_document->campaign().analysis, &m_document->run(row));
+    } catch (const std::exception &e) {
+        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
+        return;
+    }
+    // The campaign analysis' result of the run (or the one the views made before): drawn as it
+    // is, no new analysis. Else the run is read through the cache and analysed once.
+    const std::shared_ptr<const core::RunResult> analysed = m_document->analysedRun(row);
     const CampbellOverlay overlay = m_overlay;
     const std::shared_ptr<RunCache> cache = m_document->runCache();
     const QString name = QFileInfo(source.path).completeBaseName();
@@ -574,15 +576,17 @@ void MainWindow::analyseCampaign()
     const QString path = m_document->path();
     setBusy(true, tr("Analysing..."));
     m_settingsDock->setAnalysisRunning(true);
-    m_campaignTask->start([campaign, path](std::stop_token stop,
-                                           const BackgroundTask::Progress &progress) {
-        std::atomic<bool> cancel{false};
-        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+    const std::shared_ptr<RunCache> cache = m_document->runCache();
+    m_campaignTask->start([campaign, path, cache](std::stop_token stop,
+                                                  const BackgroundTask::Progress &progress) {
         core::CampaignAnalysisControl control;
-        control.cancel = &cancel;
+        control.stop = stop;
         control.progress = [&progress](int done, int total, const std::string &item) {
             progress(total > 0 ? double(done) / total : 0.0, QString::fromStdString(item));
         };
+        // Runs come from the document's cache (read once) and keep what the views draw.
+        control.loadRun = RunCache::campaignLoader(cache, path, stop);
+        control.viewOutputs = viewOutputs();
         auto result =
             std::make_shared<core::CampaignResult>(core::analyseCampaign(campaign, path, control));
         if (result->cancelled)

@@ -8,10 +8,15 @@
 #include <torsion/widgets/PlotView.h>
 #include <torsion/widgets/WaveformView.h>
 
+#include <algorithm>
+#include <set>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace torsion::app {
@@ -41,7 +46,9 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         l->addWidget(axis);
         l->addStretch();
     }
-    addFigureTab(m_waveform, QStringLiteral("waveform"), tr("Waveform"), waveBar);
+    m_runFigures.push_back(
+        {QStringLiteral("waveform"), tr("Waveform"), m_waveform,
+         addFigureTab(m_waveform, QStringLiteral("waveform"), tr("Waveform"), waveBar)});
     connect(m_waveform, &WaveformView::pointerTextChanged, this, &PlotArea::pointerTextChanged);
 
     m_spectrum = new OrderSpectrumView;
@@ -55,7 +62,9 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         l->addWidget(phase);
         l->addStretch();
     }
-    addFigureTab(m_spectrum, QStringLiteral("order_spectrum"), tr("Order spectrum"), specBar);
+    m_runFigures.push_back({QStringLiteral("order_spectrum"), tr("Order spectrum"), m_spectrum,
+                            addFigureTab(m_spectrum, QStringLiteral("order_spectrum"),
+                                         tr("Order spectrum"), specBar)});
 
     m_tracks = new OrderTrackView;
     auto *trackBar = new QWidget;
@@ -82,44 +91,21 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         l->addWidget(ring);
         l->addStretch();
     }
-    addFigureTab(m_tracks, QStringLiteral("order_tracks"), tr("Order tracks"), trackBar);
+    m_runFigures.push_back(
+        {QStringLiteral("order_tracks"), tr("Order tracks"), m_tracks,
+         addFigureTab(m_tracks, QStringLiteral("order_tracks"), tr("Order tracks"), trackBar)});
 
     m_orderMap = new OrderMapView;
-    addFigureTab(m_orderMap, QStringLiteral("order_map"), tr("Order map"));
+    m_runFigures.push_back(
+        {QStringLiteral("order_map"), tr("Order map"), m_orderMap,
+         addFigureTab(m_orderMap, QStringLiteral("order_map"), tr("Order map"))});
     m_campbell = new OrderMapView;
-    addFigureTab(m_campbell, QStringLiteral("campbell"), tr("Campbell diagram"));
-
-    // --- campaign figures (paper Figs. 3-8)
-    m_fig3 = new AmplitudeCurveView;
-    m_fig3->setSeriesFilter(QStringLiteral("P"));
-    addFigureTab(m_fig3, QStringLiteral("fig3_amplitude_P"), tr("Fig. 3: amplitude, P series"),
-                 amplitudeToolBar(m_fig3, m_fig3Order, m_fig3Viscosity, QStringLiteral("P")));
-    m_fig4 = new AmplitudeCurveView;
-    m_fig4->setSeriesFilter(QStringLiteral("L"));
-    addFigureTab(m_fig4, QStringLiteral("fig4_amplitude_L"), tr("Fig. 4: amplitude, L series"),
-                 amplitudeToolBar(m_fig4, m_fig4Order, m_fig4Viscosity, QStringLiteral("L")));
-
-    using Q = DynamicCharacteristicsView::Quantity;
-    using A = DynamicCharacteristicsView::Abscissa;
-    const auto dynamicView = [](Q q, A a, const QString &title) {
-        auto *v = new DynamicCharacteristicsView;
-        v->setQuantity(q);
-        v->setAbscissa(a);
-        v->setTitle(title);
-        return v;
-    };
-    m_fig5 = dynamicView(Q::Stiffness, A::Frequency, tr("k vs frequency near resonance, No.03-L"));
-    addFigureTab(m_fig5, QStringLiteral("fig5_k_vs_frequency"), tr("Fig. 5: k vs frequency"));
-    m_fig6 = dynamicView(Q::Damping, A::Viscosity, tr("c vs viscosity, P series"));
-    addFigureTab(m_fig6, QStringLiteral("fig6_c_vs_viscosity_P"), tr("Fig. 6: c vs viscosity (P)"));
-    m_fig7 = dynamicView(Q::Stiffness, A::Viscosity, tr("k vs viscosity, every ring"));
-    addFigureTab(m_fig7, QStringLiteral("fig7_k_vs_viscosity"), tr("Fig. 7: k vs viscosity"));
-    m_fig8 = dynamicView(Q::Damping, A::Viscosity, tr("c vs viscosity, every ring"));
-    addFigureTab(m_fig8, QStringLiteral("fig8_c_vs_viscosity"), tr("Fig. 8: c vs viscosity"));
+    m_runFigures.push_back(
+        {QStringLiteral("campbell"), tr("Campbell diagram"), m_campbell,
+         addFigureTab(m_campbell, QStringLiteral("campbell"), tr("Campbell diagram"))});
 
     for (QWidget *w :
-         std::initializer_list<QWidget *>{m_spectrum, m_tracks, m_orderMap, m_campbell, m_fig3,
-                                          m_fig4, m_fig5, m_fig6, m_fig7, m_fig8})
+         std::initializer_list<QWidget *>{m_spectrum, m_tracks, m_orderMap, m_campbell})
         connect(static_cast<PlotView *>(w), &PlotView::pointerTextChanged, this,
                 &PlotArea::pointerTextChanged);
     setLogColourScale(true);
@@ -139,89 +125,155 @@ QWidget *PlotArea::addFigureTab(QWidget *view, const QString &name, const QStrin
     layout->addWidget(view, 1);
     view->setObjectName(name);
     addTab(tab, title);
-    m_figures.push_back({name, title, dynamic_cast<Figure *>(view), tab});
     return tab;
 }
 
-QWidget *PlotArea::amplitudeToolBar(AmplitudeCurveView *view, QComboBox *&order,
-                                    QComboBox *&viscosity, const QString &series)
+namespace {
+
+QString qs(const std::string &s)
 {
+    return QString::fromStdString(s);
+}
+
+/// The view of a k/c figure: quantity and abscissa from the figure's quantity.
+void configurePointsView(DynamicCharacteristicsView *view, core::FigureQuantity quantity)
+{
+    using Q = DynamicCharacteristicsView::Quantity;
+    using A = DynamicCharacteristicsView::Abscissa;
+    view->setQuantity(quantity == core::FigureQuantity::DampingVsViscosity ? Q::Damping
+                                                                           : Q::Stiffness);
+    view->setAbscissa(quantity == core::FigureQuantity::StiffnessVsFrequency ? A::Frequency
+                                                                             : A::Viscosity);
+}
+
+} // namespace
+
+PlotArea::CampaignTab PlotArea::makeCampaignTab(const core::FigureData &figure)
+{
+    CampaignTab t;
+    t.id = qs(figure.spec.id);
+    t.quantity = figure.spec.quantity;
     auto *bar = new QWidget;
     auto *l = new QHBoxLayout(bar);
     l->setContentsMargins(4, 2, 4, 2);
-    l->addWidget(new QLabel(tr("Series:")));
-    auto *seriesBox = new QComboBox;
-    seriesBox->addItem(tr("Peripheral gap (P)"), QStringLiteral("P"));
-    seriesBox->addItem(tr("Lateral gap (L)"), QStringLiteral("L"));
-    seriesBox->addItem(tr("All rings"), QString());
-    seriesBox->setCurrentIndex(series == QLatin1String("L") ? 1 : 0);
-    connect(seriesBox, &QComboBox::currentIndexChanged, view,
-            [view, seriesBox](int) { view->setSeriesFilter(seriesBox->currentData().toString()); });
-    l->addWidget(seriesBox);
-    l->addWidget(new QLabel(tr("Viscosity:")));
-    viscosity = new QComboBox;
-    viscosity->setObjectName(QStringLiteral("viscosity"));
-    QComboBox *v = viscosity;
-    connect(viscosity, &QComboBox::activated, view,
-            [view, v](int) { view->setViscosityFilter(v->currentData().toDouble()); });
-    l->addWidget(viscosity);
-    l->addWidget(new QLabel(tr("Order:")));
-    order = new QComboBox;
-    order->setObjectName(QStringLiteral("order"));
-    connect(order, &QComboBox::activated, this, [this](int) { refreshAmplitudeFigures(); });
-    l->addWidget(order);
+    QWidget *view = nullptr;
+    if (t.quantity == core::FigureQuantity::CasingAmplitudeVsSpeed) {
+        t.curves = new AmplitudeCurveView;
+        view = t.curves;
+        l->addWidget(new QLabel(tr("Order:")));
+        t.order = new QComboBox;
+        t.order->setObjectName(QStringLiteral("order"));
+        l->addWidget(t.order);
+        const QString id = t.id;
+        connect(t.order, &QComboBox::activated, this, [this, id](int) {
+            for (const CampaignTab &c : m_campaignTabs)
+                if (c.id == id)
+                    showAmplitudeOrder(c);
+        });
+    } else {
+        t.points = new DynamicCharacteristicsView;
+        configurePointsView(t.points, t.quantity);
+        view = t.points;
+    }
+    t.rings = new QToolButton;
+    t.rings->setObjectName(QStringLiteral("ringChooser"));
+    t.rings->setText(tr("Rings"));
+    t.rings->setToolTip(tr("Choose the rings this figure shows (saved with the campaign)"));
+    t.rings->setPopupMode(QToolButton::InstantPopup);
+    t.rings->setMenu(new QMenu(t.rings));
+    l->addWidget(t.rings);
     l->addStretch();
-    return bar;
+    connect(static_cast<PlotView *>(view), &PlotView::pointerTextChanged, this,
+            &PlotArea::pointerTextChanged);
+    t.tab = addFigureTab(view, t.id, qs(figure.spec.title), bar);
+    return t;
 }
 
-void PlotArea::refreshViscosityChoices(AmplitudeCurveView *view, QComboBox *combo)
+void PlotArea::fillRingChooser(const CampaignTab &tab, const core::FigureSpec &spec)
 {
-    const double current = view->viscosityFilter();
-    combo->clear();
-    combo->addItem(tr("All"), 0.0);
-    for (double nu : view->viscosities())
-        combo->addItem(tr("%1 m²/s").arg(nu, 0, 'g', 3), nu);
-    // The paper's Figs. 3/4 are at the standard fluid, 0.10 m^2/s.
-    const double wanted = current > 0.0 ? current : 0.1;
-    for (int i = 0; i < combo->count(); ++i)
-        if (std::abs(combo->itemData(i).toDouble() - wanted) < 1e-9) {
-            combo->setCurrentIndex(i);
-            view->setViscosityFilter(wanted);
-            return;
-        }
-    view->setViscosityFilter(0.0);
+    // Every ring of the campaign the figure's series filter lets in; checked = shown.
+    std::set<std::string> rings;
+    for (const core::CampaignRunResult &r : m_result->runs)
+        if (spec.series.empty() ||
+            std::find(spec.series.begin(), spec.series.end(), r.run.series) != spec.series.end())
+            rings.insert(r.run.ring);
+    QMenu *menu = tab.rings->menu();
+    menu->clear();
+    const QString id = tab.id;
+    for (const std::string &ring : rings) {
+        QAction *a = menu->addAction(qs(ring));
+        a->setCheckable(true);
+        a->setChecked(spec.rings.empty() ||
+                      std::find(spec.rings.begin(), spec.rings.end(), ring) != spec.rings.end());
+        // Queued: the figure is rebuilt (and this menu refilled, its actions deleted) after the
+        // action's own signal has returned.
+        connect(a, &QAction::toggled, this, [this, id] {
+            QMetaObject::invokeMethod(
+                this,
+                [this, id] {
+                    for (const CampaignTab &c : m_campaignTabs)
+                        if (c.id == id)
+                            return ringToggled(c);
+                },
+                Qt::QueuedConnection);
+        });
+    }
+    tab.rings->setText(spec.rings.empty()
+                           ? tr("Rings: all")
+                           : tr("Rings: %1 of %2").arg(spec.rings.size()).arg(rings.size()));
 }
 
-void PlotArea::refreshAmplitudeFigures()
+void PlotArea::ringToggled(const CampaignTab &tab)
 {
-    if (!m_result) {
-        m_fig3->setData({});
-        m_fig4->setData({});
+    std::vector<std::string> chosen;
+    const QList<QAction *> actions = tab.rings->menu()->actions();
+    for (const QAction *a : actions)
+        if (a->isChecked())
+            chosen.push_back(a->text().toStdString());
+    if (chosen.empty()) // a figure shows at least one ring: keep the spec as it is
+        return fillRingChooser(tab, figureData(tab.id)->spec);
+    if (chosen.size() == size_t(actions.size()))
+        chosen.clear(); // every ring, also those a later analysis adds
+    emit figureRingsChosen(tab.id, chosen);
+}
+
+void PlotArea::showAmplitudeOrder(const CampaignTab &tab)
+{
+    if (const core::FigureData *f = figureData(tab.id))
+        tab.curves->setData(amplitudeCurves(*f, tab.order->currentData().toDouble()));
+}
+
+void PlotArea::showFigure(CampaignTab &tab, const core::FigureData &figure)
+{
+    setTabText(indexOf(tab.tab), qs(figure.spec.title));
+    fillRingChooser(tab, figure.spec);
+    if (tab.points) {
+        tab.points->setTitle(qs(figure.spec.title));
+        tab.points->setData(figurePoints(figure));
         return;
     }
-    const std::vector<double> orders = resultOrders(*m_result);
-    for (auto [view, orderBox, viscosityBox] : {std::tuple{m_fig3, m_fig3Order, m_fig3Viscosity},
-                                                std::tuple{m_fig4, m_fig4Order, m_fig4Viscosity}}) {
-        double order = orderBox->currentData().toDouble();
-        if (orderBox->count() != int(orders.size())) {
-            orderBox->clear();
-            for (double o : orders)
-                orderBox->addItem(QString::number(o), o);
-            // Default: the order with the largest measured casing amplitude (the resonance the
-            // damper fights), like the paper's plots of the main order.
-            order = 0.0;
-            double largest = -1.0;
-            for (const core::CampaignRunResult &r : m_result->runs)
-                for (const core::CampaignOrderPoint &p : r.orders)
-                    if (p.casingAmplitude_rad > largest) {
-                        largest = p.casingAmplitude_rad;
-                        order = p.order;
-                    }
-            orderBox->setCurrentIndex(orderBox->findData(order));
-        }
-        view->setData(amplitudeCurves(*m_result, order));
-        refreshViscosityChoices(view, viscosityBox);
-    }
+    const std::vector<double> orders = figureOrders(figure);
+    const double current = tab.order->currentData().toDouble();
+    const QSignalBlocker block(tab.order);
+    tab.order->clear();
+    for (double o : orders)
+        tab.order->addItem(QString::number(o), o);
+    // Keep the order the user chose; else the spec's, else the lowest identified one.
+    const double wanted = tab.order->findData(current) >= 0 ? current
+                          : figure.spec.order               ? *figure.spec.order
+                                              : (orders.empty() ? 0.0 : orders.front());
+    tab.order->setCurrentIndex(std::max(0, tab.order->findData(wanted)));
+    showAmplitudeOrder(tab);
+}
+
+const core::FigureData *PlotArea::figureData(const QString &id) const
+{
+    if (!m_result)
+        return nullptr;
+    for (const core::FigureData &f : m_result->figures)
+        if (qs(f.spec.id) == id)
+            return &f;
+    return nullptr;
 }
 
 void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
@@ -246,17 +298,36 @@ void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
 void PlotArea::setCampaignResult(std::shared_ptr<const core::CampaignResult> result)
 {
     m_result = std::move(result);
-    refreshAmplitudeFigures();
-    if (!m_result) {
-        for (auto *v : {m_fig5, m_fig6, m_fig7, m_fig8})
-            v->setData({});
-        return;
+    QWidget *current = currentWidget();
+    std::vector<CampaignTab> kept;
+    const auto wanted = [this](const CampaignTab &t) -> const core::FigureData * {
+        const core::FigureData *f = figureData(t.id);
+        return f && f->spec.quantity == t.quantity ? f : nullptr;
+    };
+    for (CampaignTab &t : m_campaignTabs) {
+        if (wanted(t)) {
+            kept.push_back(t);
+        } else {
+            removeTab(indexOf(t.tab));
+            t.tab->deleteLater();
+        }
     }
-    const core::CampaignFigures &f = m_result->figures;
-    m_fig5->setData(figurePoints(f.fig5StiffnessVsFrequency, *m_result, true, true));
-    m_fig6->setData(figurePoints(f.fig6DampingVsViscosityP, *m_result, false, false));
-    m_fig7->setData(figurePoints(f.fig7StiffnessVsViscosity, *m_result, true, false));
-    m_fig8->setData(figurePoints(f.fig8DampingVsViscosity, *m_result, false, false));
+    m_campaignTabs.clear();
+    if (m_result) {
+        // In the result's order: kept tabs move to their figure's place.
+        for (const core::FigureData &f : m_result->figures) {
+            const QString id = qs(f.spec.id);
+            auto it = std::find_if(kept.begin(), kept.end(),
+                                   [&id](const CampaignTab &t) { return t.id == id; });
+            CampaignTab t = it != kept.end() ? *it : makeCampaignTab(f);
+            tabBar()->moveTab(indexOf(t.tab), int(m_runFigures.size() + m_campaignTabs.size()));
+            m_campaignTabs.push_back(t);
+        }
+        for (CampaignTab &t : m_campaignTabs)
+            showFigure(t, *figureData(t.id));
+    }
+    if (current && indexOf(current) >= 0)
+        setCurrentWidget(current);
 }
 
 void PlotArea::setLogColourScale(bool log)
@@ -267,12 +338,17 @@ void PlotArea::setLogColourScale(bool log)
 
 std::vector<PlotArea::FigureEntry> PlotArea::figures() const
 {
-    return m_figures;
+    std::vector<FigureEntry> out = m_runFigures;
+    for (const CampaignTab &t : m_campaignTabs) {
+        Figure *figure = t.curves ? static_cast<Figure *>(t.curves) : t.points;
+        out.push_back({t.id, tabText(indexOf(t.tab)), figure, t.tab});
+    }
+    return out;
 }
 
 Figure *PlotArea::currentFigure() const
 {
-    for (const FigureEntry &e : m_figures)
+    for (const FigureEntry &e : figures())
         if (e.tab == currentWidget())
             return e.figure;
     return nullptr;
@@ -280,10 +356,34 @@ Figure *PlotArea::currentFigure() const
 
 QString PlotArea::currentFigureName() const
 {
-    for (const FigureEntry &e : m_figures)
+    for (const FigureEntry &e : figures())
         if (e.tab == currentWidget())
             return e.name;
     return {};
+}
+
+AmplitudeCurveView *PlotArea::amplitudeView(const QString &id) const
+{
+    for (const CampaignTab &t : m_campaignTabs)
+        if (t.id == id)
+            return t.curves;
+    return nullptr;
+}
+
+DynamicCharacteristicsView *PlotArea::pointsView(const QString &id) const
+{
+    for (const CampaignTab &t : m_campaignTabs)
+        if (t.id == id)
+            return t.points;
+    return nullptr;
+}
+
+QToolButton *PlotArea::ringChooser(const QString &id) const
+{
+    for (const CampaignTab &t : m_campaignTabs)
+        if (t.id == id)
+            return t.rings;
+    return nullptr;
 }
 
 } // namespace torsion::app

@@ -7,8 +7,11 @@
 #include <QTabWidget>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 class QComboBox;
+class QToolButton;
 
 namespace torsion::widgets {
 class AmplitudeCurveView;
@@ -22,9 +25,11 @@ class WaveformView;
 
 namespace torsion::app {
 
-/// The central tabbed plot area: per-run views (waveform, spectrum, tracks, order map,
-/// Campbell) and the campaign figures of the paper (Figs. 3-8), each tab a view with its own
-/// small tool bar of selectors. Works without being shown (headless export builds one too).
+/// The central tabbed plot area: the per-run views (waveform, spectrum, tracks, order map,
+/// Campbell) and one tab per figure of the campaign result (CampaignResult::figures, the
+/// paper's Figs. 3-8 unless the campaign says otherwise), each with its own small tool bar.
+/// A figure's view is chosen by its FigureQuantity; nothing here knows a particular figure.
+/// Works without being shown (the headless export builds one too).
 class PlotArea final : public QTabWidget
 {
     Q_OBJECT
@@ -33,7 +38,7 @@ public:
     /// An exportable figure of the area: file base name, tab title, the view.
     struct FigureEntry
     {
-        QString name; ///< e.g. "fig3_amplitude_P"
+        QString name; ///< a per-run view's name ("waveform") or the FigureSpec id
         QString title;
         widgets::Figure *figure = nullptr;
         QWidget *tab = nullptr;
@@ -44,7 +49,8 @@ public:
 
     /// Shows the per-run views of one run.
     void setRunViews(std::shared_ptr<const RunViews> views);
-    /// Shows the campaign figures (null clears them).
+    /// Shows one tab per figure of `result` (null removes the figure tabs). A tab whose figure
+    /// id stays keeps its place and view options.
     void setCampaignResult(std::shared_ptr<const core::CampaignResult> result);
     void setLogColourScale(bool log);
 
@@ -56,42 +62,52 @@ public:
     [[nodiscard]] widgets::WaveformView *waveformView() const { return m_waveform; }
     [[nodiscard]] widgets::OrderSpectrumView *spectrumView() const { return m_spectrum; }
     [[nodiscard]] widgets::OrderMapView *orderMapView() const { return m_orderMap; }
-    [[nodiscard]] widgets::AmplitudeCurveView *amplitudeView(bool lateral) const
-    {
-        return lateral ? m_fig4 : m_fig3;
-    }
+    /// The amplitude-curve view of campaign figure `id`, null when there is none.
+    [[nodiscard]] widgets::AmplitudeCurveView *amplitudeView(const QString &id) const;
+    /// The k/c view of campaign figure `id`, null when there is none.
+    [[nodiscard]] widgets::DynamicCharacteristicsView *pointsView(const QString &id) const;
+    /// The ring chooser of campaign figure `id` (its menu holds one checkable action per ring).
+    [[nodiscard]] QToolButton *ringChooser(const QString &id) const;
     [[nodiscard]] std::shared_ptr<const RunViews> runViews() const { return m_runViews; }
 
 signals:
     void pointerTextChanged(const QString &text);
     /// The per-run views show a new run (after setRunViews).
     void runViewsShown(const QString &runName);
+    /// The user chose the rings of figure `id` in its ring chooser (empty = every ring).
+    void figureRingsChosen(const QString &id, const std::vector<std::string> &rings);
 
 private:
+    struct CampaignTab
+    {
+        QString id;
+        core::FigureQuantity quantity{};
+        QWidget *tab = nullptr;
+        widgets::AmplitudeCurveView *curves = nullptr;
+        widgets::DynamicCharacteristicsView *points = nullptr;
+        QComboBox *order = nullptr;
+        QToolButton *rings = nullptr;
+    };
+
     QWidget *addFigureTab(QWidget *view, const QString &name, const QString &title,
                           QWidget *toolBar = nullptr);
-    QWidget *amplitudeToolBar(widgets::AmplitudeCurveView *view, QComboBox *&order,
-                              QComboBox *&viscosity, const QString &series);
-    void refreshAmplitudeFigures();
-    void refreshViscosityChoices(widgets::AmplitudeCurveView *view, QComboBox *combo);
+    CampaignTab makeCampaignTab(const core::FigureData &figure);
+    void showFigure(CampaignTab &tab, const core::FigureData &figure);
+    void showAmplitudeOrder(const CampaignTab &tab);
+    void fillRingChooser(const CampaignTab &tab, const core::FigureSpec &spec);
+    void ringToggled(const CampaignTab &tab);
+    [[nodiscard]] const core::FigureData *figureData(const QString &id) const;
 
     std::shared_ptr<const RunViews> m_runViews;
     std::shared_ptr<const core::CampaignResult> m_result;
-    std::vector<FigureEntry> m_figures;
+    std::vector<FigureEntry> m_runFigures; ///< the per-run views, always there
+    std::vector<CampaignTab> m_campaignTabs;
 
     widgets::WaveformView *m_waveform = nullptr;
     widgets::OrderSpectrumView *m_spectrum = nullptr;
     widgets::OrderTrackView *m_tracks = nullptr;
     widgets::OrderMapView *m_orderMap = nullptr;
     widgets::OrderMapView *m_campbell = nullptr;
-    widgets::AmplitudeCurveView *m_fig3 = nullptr;
-    widgets::AmplitudeCurveView *m_fig4 = nullptr;
-    widgets::DynamicCharacteristicsView *m_fig5 = nullptr;
-    widgets::DynamicCharacteristicsView *m_fig6 = nullptr;
-    widgets::DynamicCharacteristicsView *m_fig7 = nullptr;
-    widgets::DynamicCharacteristicsView *m_fig8 = nullptr;
-    QComboBox *m_fig3Order = nullptr, *m_fig3Viscosity = nullptr;
-    QComboBox *m_fig4Order = nullptr, *m_fig4Viscosity = nullptr;
 };
 
 } // namespace torsion::app

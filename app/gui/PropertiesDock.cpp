@@ -137,6 +137,10 @@ void PropertiesDock::refresh()
     else
         m_result->setText(tr("not analysed"));
     QStringList warnings = m_warningsRow == m_row ? m_runWarnings : QStringList();
+    if (const core::CampaignRunResult *res = m_document->runResult(m_row))
+        for (const std::string &w : res->warnings)
+            if (!warnings.contains(QString::fromStdString(w)))
+                warnings.push_back(QString::fromStdString(w));
     m_warnings->setText(warnings.isEmpty()
                             ? tr("none")
                             : QStringLiteral("• ") + warnings.join(QStringLiteral("\n• ")));

@@ -113,22 +113,22 @@ private slots:
         // The spectrum is the tracks at the block where the casing responds most (summed over
         // the orders), found here independently of the core's peakBlock.
         const core::ChannelTracks &casing = tracks.channels.front();
-        size_t peak = 0;
-        double peakSum = -1.0;
+        size_t best = 0;
+        double bestSum = -1.0;
         for (size_t b = 0; b < casing.tracks.front().amplitude_rad.size(); ++b) {
             double sum = 0.0;
             for (const core::OrderTrack &t : casing.tracks)
                 sum += t.amplitude_rad[b];
-            if (sum > peakSum) {
-                peakSum = sum;
-                peak = b;
+            if (sum > bestSum) {
+                bestSum = sum;
+                best = b;
             }
         }
-        QCOMPARE(result->peakBlock, peak);
+        QCOMPARE(result->peakBlock, best);
         QCOMPARE(v.spectrum.order, s.orders);
         for (size_t k = 0; k < s.orders.size(); ++k)
-            QCOMPARE(v.spectrum.casingAmplitude_rad[k], casing.tracks[k].amplitude_rad[peak]);
-        QCOMPARE(v.spectrum.meanSpeed_rpm, casing.tracks.front().speed_rpm[peak]);
+            QCOMPARE(v.spectrum.casingAmplitude_rad[k], casing.tracks[k].amplitude_rad[best]);
+        QCOMPARE(v.spectrum.meanSpeed_rpm, casing.tracks.front().speed_rpm[best]);
 
         // Campbell cell (speed N, f) shows the order-map bin of order 60 f / N.
         const size_t b = map.blockCount() / 2;
@@ -172,28 +172,36 @@ private slots:
         app::CampaignDocument doc;
         doc.openCampaign(m_campaign);
         const core::CampaignResult r = core::analyseCampaign(doc.campaign(), doc.path());
-        QVERIFY(!r.figures.fig7StiffnessVsViscosity.empty());
-        const widgets::DynamicCharacteristicsData k =
-            app::figurePoints(r.figures.fig7StiffnessVsViscosity, r, true, false);
-        QCOMPARE(k.points.size(), r.figures.fig7StiffnessVsViscosity.size());
-        for (size_t i = 0; i < k.points.size(); ++i) {
-            const core::FigurePoint &f = r.figures.fig7StiffnessVsViscosity[i];
-            QCOMPARE(k.points[i].k_Nm_per_rad, f.value);
-            QCOMPARE(k.points[i].kStdErr_Nm_per_rad, f.uncertainty);
-            QCOMPARE(k.points[i].viscosity_m2_per_s, f.x);
-            QCOMPARE(k.points[i].illConditioned, f.illConditioned);
-            QCOMPARE(k.points[i].ring, QString::fromStdString(f.ring));
+        QCOMPARE(r.figures.size(), doc.campaign().figures.size());
+        for (const core::FigureData &figure : r.figures) {
+            if (figure.spec.quantity == core::FigureQuantity::CasingAmplitudeVsSpeed) {
+                const std::vector<double> orders = app::figureOrders(figure);
+                QVERIFY(!orders.empty());
+                QVERIFY(std::is_sorted(orders.begin(), orders.end()));
+                const widgets::AmplitudeCurveData a = app::amplitudeCurves(figure, orders.front());
+                size_t curves = 0;
+                for (const core::AmplitudeCurve &c : figure.curves)
+                    curves += c.order == orders.front();
+                QCOMPARE(a.curves.size(), curves);
+                QCOMPARE(a.curves.front().measuredAmplitude_rad,
+                         figure.curves.front().measured_rad);
+                continue;
+            }
+            const bool k = figure.spec.quantity != core::FigureQuantity::DampingVsViscosity;
+            const bool f = figure.spec.quantity == core::FigureQuantity::StiffnessVsFrequency;
+            const widgets::DynamicCharacteristicsData d = app::figurePoints(figure);
+            QCOMPARE(d.points.size(), figure.points.size());
+            for (size_t i = 0; i < d.points.size(); ++i) {
+                const core::FigurePoint &p = figure.points[i];
+                const widgets::DynamicPoint &v = d.points[i];
+                QCOMPARE(k ? v.k_Nm_per_rad : v.c_Nms_per_rad, p.value);
+                QCOMPARE(k ? v.kStdErr_Nm_per_rad : v.cStdErr_Nms_per_rad, p.stdErr);
+                QCOMPARE(f ? v.frequency_Hz : v.viscosity_m2_per_s, p.x);
+                QCOMPARE(v.illConditioned, p.illConditioned);
+                QCOMPARE(v.tapeLimited, p.tapeLimited);
+                QCOMPARE(v.reason, QString::fromStdString(p.conditioningNote));
+            }
         }
-        const std::vector<double> orders = app::resultOrders(r);
-        QCOMPARE(orders, doc.campaign().analysis.orders);
-        const widgets::AmplitudeCurveData a = app::amplitudeCurves(r, orders.front());
-        QCOMPARE(a.curves.size(), r.runs.size());
-        size_t points = 0;
-        for (const core::CampaignOrderPoint &p : r.runs.front().orders)
-            points += p.order == orders.front();
-        QCOMPARE(a.curves.front().measuredSpeed_rpm.size(), points);
-        QVERIFY(std::is_sorted(a.curves.front().measuredSpeed_rpm.begin(),
-                               a.curves.front().measuredSpeed_rpm.end()));
     }
 
     void shaftModelRoundTrip()

@@ -4,6 +4,8 @@
 
 #include "HeadlessExport.h"
 
+#include <torsion/core/campaign/Campaign.h>
+
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -48,18 +50,15 @@ private slots:
         request.campaignPath = m_campaign;
         request.options.dpi = 150;
         const QStringList files = app::exportFiguresHeadless(request);
-        const QStringList figures{QStringLiteral("waveform"),
-                                  QStringLiteral("order_spectrum"),
-                                  QStringLiteral("order_tracks"),
-                                  QStringLiteral("order_map"),
-                                  QStringLiteral("campbell"),
-                                  QStringLiteral("fig3_amplitude_P"),
-                                  QStringLiteral("fig4_amplitude_L"),
-                                  QStringLiteral("fig5_k_vs_frequency"),
-                                  QStringLiteral("fig6_c_vs_viscosity_P"),
-                                  QStringLiteral("fig7_k_vs_viscosity"),
-                                  QStringLiteral("fig8_c_vs_viscosity"),
-                                  QStringLiteral("model_modes_frf")};
+        // The per-run views, then one figure per FigureSpec of the campaign (named by its id),
+        // then the model.
+        QStringList figures{QStringLiteral("waveform"), QStringLiteral("order_spectrum"),
+                            QStringLiteral("order_tracks"), QStringLiteral("order_map"),
+                            QStringLiteral("campbell")};
+        for (const core::FigureSpec &spec : core::loadCampaign(m_campaign).figures)
+            figures.push_back(QString::fromStdString(spec.id));
+        figures.push_back(QStringLiteral("model_modes_frf"));
+        QCOMPARE(figures.size(), 12);
         QCOMPARE(files.size(), figures.size() * 4);
         const QDir out(request.outputDir);
         for (const QString &name : figures) {
@@ -90,8 +89,10 @@ private slots:
                       m_campaign, QStringLiteral("--formats"), QStringLiteral("svg")});
         QVERIFY(p.waitForFinished(120000));
         QCOMPARE(p.exitCode(), 0);
-        QVERIFY(QFile::exists(QDir(out).filePath(QStringLiteral("fig7_k_vs_viscosity.svg"))));
-        QVERIFY(!QFile::exists(QDir(out).filePath(QStringLiteral("fig7_k_vs_viscosity.png"))));
+        QVERIFY(
+            QFile::exists(QDir(out).filePath(QStringLiteral("fig7_stiffness_vs_viscosity.svg"))));
+        QVERIFY(
+            !QFile::exists(QDir(out).filePath(QStringLiteral("fig7_stiffness_vs_viscosity.png"))));
         // A bad format is an error with exit code 2, not a crash.
         QProcess bad;
         bad.start(exe, {QStringLiteral("--export-figures"), out, QStringLiteral("--campaign"),

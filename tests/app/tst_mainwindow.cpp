@@ -6,8 +6,10 @@
 #include "CampaignDocument.h"
 #include "MainWindow.h"
 #include "PlotArea.h"
+#include "RunCache.h"
 #include "Settings.h"
 
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/WaveformView.h>
 
@@ -67,8 +69,54 @@ private slots:
         QVERIFY(analysed.count() > 0 || analysed.wait(120000));
         QCOMPARE(analysed.takeFirst().at(0).toBool(), true);
         QVERIFY(window.document()->result());
-        QVERIFY(!window.plotArea()->amplitudeView(false)->visibleCurves().empty());
+        const QString fig3 = QString::fromStdString(core::paperFigures().front().id);
+        QVERIFY(window.plotArea()->amplitudeView(fig3));
+        QVERIFY(!window.plotArea()->amplitudeView(fig3)->visibleCurves().empty());
         QCOMPARE(settings.recentFiles().value(0), QFileInfo(m_campaign).absoluteFilePath());
+    }
+
+    void analysedRunsAreDrawnFromTheirResultWithoutANewRead()
+    {
+        app::Settings settings(m_dir.filePath(QStringLiteral("d.ini")));
+        app::MainWindow window(settings);
+        window.resize(1200, 800);
+        window.show();
+        QSignalSpy analysed(&window, &app::MainWindow::analysisFinished);
+        QSignalSpy runShown(&window, &app::MainWindow::runShown);
+        QVERIFY(window.openFile(m_campaign));
+        QVERIFY(runShown.count() > 0 || runShown.wait(60000)); // the first run, shown on opening
+        QVERIFY(analysed.count() > 0 || analysed.wait(120000));
+        QCOMPARE(analysed.takeFirst().at(0).toBool(), true);
+        // Each run was read once, by the first view or the campaign analysis, into the cache.
+        const std::shared_ptr<app::RunCache> cache = window.document()->runCache();
+        QCOMPARE(cache->reads(), window.document()->runCount());
+
+        for (int row : {1, 0, 1}) {
+            runShown.clear();
+            window.selectRun(row);
+            QVERIFY(runShown.wait(30000));
+            QCOMPARE(runShown.takeFirst().at(0).toInt(), row);
+            QCOMPARE(cache->reads(), window.document()->runCount()); // nothing read again
+            // The views map the campaign analysis' own result of the run (no new analysis).
+            const core::CampaignRunResult *r = window.document()->runResult(row);
+            QVERIFY(r && r->detail);
+            const auto views = window.plotArea()->runViews();
+            QCOMPARE(views->result.get(), r->detail.get());
+            // What is drawn is that result: the casing curve spans its casing displacement.
+            const std::vector<double> &casing = r->detail->waveform.casing_rad;
+            QVERIFY(casing.size() > 1000);
+            const auto [lo, hi] = std::minmax_element(casing.begin(), casing.end());
+            const QRectF drawn = window.plotArea()->waveformView()->casingCurve()->boundingRect();
+            QCOMPARE(drawn.top(), *lo);
+            QCOMPARE(drawn.bottom(), *hi);
+            // The spectrum bars are the result's tracks at its peak block.
+            const widgets::OrderSpectrumData &spectrum = views->spectrum;
+            QVERIFY(!spectrum.order.empty());
+            const core::ChannelTracks &tracks = r->detail->tracks.channels.front();
+            QCOMPARE(spectrum.casingAmplitude_rad.front(),
+                     tracks.tracks.front().amplitude_rad[r->detail->peakBlock]);
+        }
+        window.cancelAnalysis();
     }
 
     void longAnalysisCanBeCancelled()
