@@ -8,19 +8,37 @@
 #include <torsion/core/io/ImportProfile.h>
 #include <torsion/core/io/RunFile.h>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QPointer>
 
 #include <algorithm>
 #include <optional>
 
 namespace torsion::app {
 
-CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent) {}
+CampaignDocument::CampaignDocument(QObject *parent) : QObject(parent)
+{
+    // Reads finish on worker threads; the entry is completed on the GUI thread (the pointer is
+    // checked there, the cache may outlive the document in a background task).
+    m_cache->setReadCallback([self = QPointer<CampaignDocument>(this)](const std::string &key) {
+        QMetaObject::invokeMethod(
+            QCoreApplication::instance(),
+            [self, key] {
+                if (self)
+                    self->onRunRead(key);
+            },
+            Qt::QueuedConnection);
+    });
+}
 
-CampaignDocument::~CampaignDocument() = default;
+CampaignDocument::~CampaignDocument()
+{
+    m_cache->setReadCallback({});
+}
 
 namespace {
 
@@ -82,8 +100,8 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign,
     m_model = editedModel ? std::move(*editedModel) : std::move(model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
-    m_loadedRun.reset();
-    m_loadedKey.clear();
+    m_cache->clear();
+    m_describeKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
@@ -108,11 +126,30 @@ core::CampaignRun entryOf(const std::string &path, const core::Run &run)
 
 void CampaignDocument::openRun(const QString &path)
 {
-    // Validates the file before anything changes.
-    auto run = std::make_shared<const core::Run>(core::loadRunFile(path).run);
-    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), *run);
+    const QFileInfo file(path);
+    if (!file.isFile())
+        throw core::InputError({path.toStdString(), 0, 0, {}},
+                               "no such run file (expected a readable file)");
+    core::CampaignRun r;
+    r.path = file.absoluteFilePath().toStdString();
     adoptSingleRun(path, r);
-    keepLoadedRun(r, std::move(run));
+    m_describeKey = RunCache::keyOf(sourceOf(r));
+}
+
+void CampaignDocument::onRunRead(const std::string &key)
+{
+    if (key != m_describeKey || runCount() != 1)
+        return;
+    const std::shared_ptr<const core::Run> loaded = loadedRun(0);
+    if (!loaded)
+        return;
+    m_describeKey.clear();
+    const core::CampaignRun described = entryOf(m_campaign.runs.front().path, *loaded);
+    core::CampaignRun &entry = m_campaign.runs.front();
+    entry.ring = described.ring;
+    entry.fluid = described.fluid;
+    entry.series = described.series;
+    emit runChanged(0);
 }
 
 void CampaignDocument::openImportedRun(const QString &path, const core::ImportProfile &profile,
@@ -134,8 +171,8 @@ void CampaignDocument::adoptSingleRun(const QString &path, core::CampaignRun ent
     m_savedModel = core::modelToJson(m_model);
     m_path = QFileInfo(path).absoluteFilePath();
     m_result.reset();
-    m_loadedRun.reset();
-    m_loadedKey.clear();
+    m_cache->clear();
+    m_describeKey.clear();
     m_undo.clear();
     emit campaignOpened();
     emit modelChanged();
@@ -182,37 +219,41 @@ void CampaignDocument::removeRun(int row)
     emit runsChanged();
 }
 
-QString CampaignDocument::loadedKey(const core::CampaignRun &entry) const
+RunSource CampaignDocument::sourceOf(const core::CampaignRun &entry) const
 {
-    const QString path = core::resolveRunPath(m_path, entry);
-    if (entry.profile)
-        return path + QLatin1Char('\n') +
-               QString::fromUtf8(core::formatImportProfile(*entry.profile));
-    return path + QLatin1Char('\n') + QString::fromStdString(entry.profilePath);
+    return RunCache::sourceOf(m_path, entry);
+}
+
+RunSource CampaignDocument::runSource(int row) const
+{
+    return sourceOf(run(row));
 }
 
 void CampaignDocument::keepLoadedRun(const core::CampaignRun &entry,
                                      std::shared_ptr<const core::Run> run)
 {
-    m_loadedKey = loadedKey(entry);
-    m_loadedRun = std::move(run);
+    try {
+        m_cache->insert(sourceOf(entry), std::move(run));
+    } catch (const std::exception &) {
+        // The entry's profile file is unreadable: nothing to key the data by; the views report
+        // the profile error when they read the run.
+    }
 }
 
 std::shared_ptr<const core::Run> CampaignDocument::loadedRun(int row) const
 {
-    if (!m_loadedRun || row < 0 || row >= runCount())
+    if (row < 0 || row >= runCount())
         return nullptr;
-    return loadedKey(run(row)) == m_loadedKey ? m_loadedRun : nullptr;
+    try {
+        return m_cache->find(runSource(row));
+    } catch (const std::exception &) {
+        return nullptr; // an unreadable profile file: nothing was read with it
+    }
 }
 
 std::optional<core::ImportProfile> CampaignDocument::runProfile(int row) const
 {
-    const core::CampaignRun &r = run(row);
-    if (r.profile)
-        return r.profile;
-    if (r.profilePath.empty())
-        return std::nullopt;
-    return core::loadImportProfile(core::resolveProfilePath(m_path, r));
+    return runSource(row).profile;
 }
 
 void CampaignDocument::save(const QString &path)
@@ -358,11 +399,17 @@ void CampaignDocument::setRunField(int row, RunField field, const QVariant &valu
         r.ringInertia_kg_m2 = optionalNumber();
         break;
     }
+    if (field == RunField::ViscosityOverride || field == RunField::InertiaOverride)
+        m_cache->dropResults(); // the views' own analyses used the old overrides
     emit runChanged(row);
 }
 
 void CampaignDocument::setAnalysisSettings(const core::CampaignAnalysisSettings &settings)
 {
+    const core::CampaignAnalysisSettings &old = m_campaign.analysis;
+    if (settings.orders != old.orders || settings.blockRevolutions != old.blockRevolutions ||
+        settings.overlap != old.overlap || settings.window != old.window)
+        m_cache->dropResults(); // the views' own analyses used the old settings
     m_campaign.analysis = settings;
 }
 
@@ -384,10 +431,60 @@ void CampaignDocument::restoreDamper(std::optional<core::DamperModel> damper)
     emit modelChanged();
 }
 
+const core::FigureSpec *CampaignDocument::figureSpec(const std::string &id) const
+{
+    for (const core::FigureSpec &f : m_campaign.figures)
+        if (f.id == id)
+            return &f;
+    return nullptr;
+}
+
+void CampaignDocument::setFigureSpec(const core::FigureSpec &spec)
+{
+    for (core::FigureSpec &f : m_campaign.figures)
+        if (f.id == spec.id)
+            f = spec;
+    rebuildFigures();
+}
+
+void CampaignDocument::insertFigure(const core::FigureSpec &spec)
+{
+    m_campaign.figures.push_back(spec);
+    rebuildFigures();
+}
+
+void CampaignDocument::removeFigure(const std::string &id)
+{
+    std::erase_if(m_campaign.figures, [&id](const core::FigureSpec &f) { return f.id == id; });
+    rebuildFigures();
+}
+
+void CampaignDocument::rebuildFigures()
+{
+    if (!m_result)
+        return;
+    auto rebuilt = std::make_shared<core::CampaignResult>(*m_result);
+    rebuilt->figures = core::buildFigures(rebuilt->runs, m_campaign.figures);
+    setResult(std::move(rebuilt));
+}
+
 void CampaignDocument::setResult(std::shared_ptr<const core::CampaignResult> result)
 {
     m_result = std::move(result);
     emit resultChanged();
+}
+
+std::shared_ptr<const core::RunResult> CampaignDocument::analysedRun(int row) const
+{
+    if (const core::CampaignRunResult *r = runResult(row); r && r->detail)
+        return r->detail;
+    if (row < 0 || row >= runCount())
+        return nullptr;
+    try {
+        return m_cache->result(runSource(row));
+    } catch (const std::exception &) {
+        return nullptr; // an unreadable profile file: the views report it when they read
+    }
 }
 
 const core::CampaignRunResult *CampaignDocument::runResult(int row) const

@@ -1,9 +1,10 @@
 #pragma once
-// Thin adapters from core results to the view-side data of torsion::widgets. They rearrange and
-// relabel numbers (units, series letters, grids); every number comes from a core call.
+// Thin adapters from core results to the view-side data of torsion::widgets. They only map:
+// units, labels, the layout of arrays; every number comes from a core result.
 
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
 #include <torsion/core/crankshaft/Prediction.h>
 #include <torsion/core/io/ImportProfile.h>
@@ -13,16 +14,19 @@
 #include <QStringList>
 
 #include <memory>
-#include <optional>
+#include <string>
+#include <vector>
 
 namespace torsion::app {
 
-/// What the per-run views draw for one run.
+/// What the per-run views draw for one run: a mapping of its core::RunResult (the waveform and
+/// the grids share the result's vectors, no copy).
 struct RunViews
 {
     QString path;
+    std::shared_ptr<const core::RunResult> result; ///< what the views map
     widgets::WaveformData waveform;
-    widgets::OrderSpectrumData spectrum; ///< at the block of largest casing response
+    widgets::OrderSpectrumData spectrum; ///< the tracks at result->peakBlock
     widgets::OrderTrackData tracks;
     widgets::OrderMapData orderMap; ///< casing, y = order
     widgets::OrderMapData campbell; ///< casing, y = frequency, with the model's lines
@@ -43,28 +47,16 @@ struct CampbellOverlay
                                               const std::vector<double> &orders,
                                               double speedMin_rpm, double speedMax_rpm);
 
-/// Where a run's data come from: its file and import profile (nullopt = a native file), or
-/// the run itself when already read.
-struct RunSource
-{
-    QString path;
-    std::optional<core::ImportProfile> profile;
-    std::shared_ptr<const core::Run> loaded; ///< used instead of reading `path` when set
-};
+/// The outputs of core::analyseRun the per-run views draw (the campaign analysis keeps them
+/// per run as CampaignRunResult::detail, a run analysed for the views alone gets the same).
+[[nodiscard]] core::RunOutputs viewOutputs();
 
-/// Loads the run (`source.loaded`, else core::loadRunFile with the profile; its warnings join
-/// RunViews::warnings) and computes its waveform (both channels resampled on the casing's
-/// mean rotation), order tracks, order map and Campbell grid with core calls. Pure and
-/// thread-safe; cancellable through `control` (throws core::AnalysisCancelled).
-[[nodiscard]] RunViews analyseRunForViews(const RunSource &source,
-                                          const core::RunAnalysisSettings &settings,
-                                          const CampbellOverlay &overlay,
-                                          const core::AnalysisControl &control = {});
-/// analyseRunForViews of a native run file.
-[[nodiscard]] RunViews analyseRunForViews(const QString &path,
-                                          const core::RunAnalysisSettings &settings,
-                                          const CampbellOverlay &overlay,
-                                          const core::AnalysisControl &control = {});
+/// Maps an analysed run onto the per-run views (named `name`): waveform (crank angle in
+/// degrees), spectrum = the tracks of channels `casingChannel` / `ringChannel` at
+/// result->peakBlock, the tracks, the order-map and Campbell grids plus `overlay`. Only maps.
+[[nodiscard]] RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &name,
+                                const std::string &casingChannel, const std::string &ringChannel,
+                                const CampbellOverlay &overlay);
 
 /// "value ± sigma" with sigma to two significant digits and the value to the same decimal
 /// place (e.g. "53.2 ± 0.41", "10761 ± 19").
@@ -73,21 +65,15 @@ struct RunSource
 /// "P", "L" or "S".
 [[nodiscard]] QString seriesLetter(core::RingSeries series);
 
-/// Casing amplitude curves of every analysed run for `order` (measured per block, computed
-/// with the run's identified k, c): the data behind Figs. 3/4 with any series and viscosity.
-[[nodiscard]] widgets::AmplitudeCurveData amplitudeCurves(const core::CampaignResult &result,
+/// The curves of `figure` at `order` (its FigureData::curves of that order), in core's order.
+[[nodiscard]] widgets::AmplitudeCurveData amplitudeCurves(const core::FigureData &figure,
                                                           double order);
-/// The orders present in the campaign result, ascending.
-[[nodiscard]] std::vector<double> resultOrders(const core::CampaignResult &result);
+/// The orders of the figure's curves, ascending.
+[[nodiscard]] std::vector<double> figureOrders(const core::FigureData &figure);
 
-/// Figure tables (Figs. 5-8) as points: value/uncertainty go to k or c per `stiffness`;
-/// x to frequency or viscosity per `xIsFrequency`. Series and ring inertia from the runs.
-[[nodiscard]] widgets::DynamicCharacteristicsData
-figurePoints(const std::vector<core::FigurePoint> &points, const core::CampaignResult &result,
-             bool stiffness, bool xIsFrequency);
-
-/// Every identified point of every run (all orders and blocks), for the free k/c explorer.
-[[nodiscard]] widgets::DynamicCharacteristicsData allPoints(const core::CampaignResult &result);
+/// The points of a k/c figure: value and standard error go to k or c, x to frequency or
+/// viscosity, both by the figure's quantity; the reason shown is the point's conditioning note.
+[[nodiscard]] widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure);
 
 /// The shaft line of `model` (its editable values) with what core summariseModel computes: the
 /// modes (ring on its spring), the damper's k, c at the first natural frequency and the

@@ -3,12 +3,14 @@
 #include "CampaignDocument.h"
 #include "CoreAdapters.h"
 #include "PlotArea.h"
+#include "RunCache.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/ModelView.h>
 
 #include <QDir>
+#include <QFileInfo>
 #include <QStandardPaths>
 
 #include <stdexcept>
@@ -45,22 +47,28 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
     CampaignDocument document;
     document.openCampaign(campaignPath);
     say(QStringLiteral("analysing %1 (%2 runs)").arg(campaignPath).arg(document.runCount()));
-    auto result = std::make_shared<const core::CampaignResult>(
-        core::analyseCampaign(document.campaign(), document.path()));
+    // One analysis: the runs are read into the document's cache and keep what the per-run views
+    // draw, so the first included run is shown without reading or analysing it again.
+    core::CampaignAnalysisControl control;
+    control.loadRun = RunCache::campaignLoader(document.runCache(), document.path(), {});
+    control.viewOutputs = viewOutputs();
+    document.setResult(std::make_shared<const core::CampaignResult>(
+        core::analyseCampaign(document.campaign(), document.path(), control)));
 
     PlotArea area;
     area.resize(1200, 800);
-    area.setCampaignResult(result);
-    std::vector<double> orders{3.0, 4.5, 6.0, 7.5, 9.0, 12.0};
-    const CampbellOverlay overlay = campbellOverlay(document.model(), orders, 1000.0, 3000.0);
+    area.setCampaignResult(document.result());
+    const CampbellOverlay overlay =
+        campbellOverlay(document.model(), {3.0, 4.5, 6.0, 7.5, 9.0, 12.0}, 1000.0, 3000.0);
     for (int row = 0; row < document.runCount(); ++row) {
-        if (!document.run(row).included)
+        const std::shared_ptr<const core::RunResult> analysed = document.analysedRun(row);
+        if (!document.run(row).included || !analysed)
             continue;
         const core::RunAnalysisSettings s =
             core::runAnalysisSettings(document.campaign().analysis, &document.run(row));
-        area.setRunViews(std::make_shared<const RunViews>(analyseRunForViews(
-            RunSource{document.runPath(row), document.runProfile(row), document.loadedRun(row)}, s,
-            overlay)));
+        area.setRunViews(std::make_shared<const RunViews>(
+            runViews(analysed, QFileInfo(document.runPath(row)).completeBaseName(), s.casingChannel,
+                     s.ringChannel, overlay)));
         break;
     }
     widgets::ModelView model;

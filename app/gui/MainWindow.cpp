@@ -4,10 +4,12 @@
 #include "BrowserDock.h"
 #include "CampaignDocument.h"
 #include "DocumentSession.h"
+#include "FigureCommands.h"
 #include "LogDock.h"
 #include "ModelDock.h"
 #include "PlotArea.h"
 #include "PropertiesDock.h"
+#include "RunCache.h"
 #include "RunFileTypes.h"
 #include "Settings.h"
 #include "SettingsDock.h"
@@ -107,6 +109,17 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
+    connect(m_document, &CampaignDocument::resultChanged, this,
+            [this] { m_plots->setCampaignResult(m_document->result()); });
+    connect(m_plots, &PlotArea::figureRingsChosen, this,
+            [this](const QString &id, const std::vector<std::string> &rings) {
+                const core::FigureSpec *spec = m_document->figureSpec(id.toStdString());
+                if (!spec || spec->rings == rings)
+                    return;
+                if (!m_document->push(std::make_unique<SetFigureRingsCommand>(
+                        m_document, id.toStdString(), rings)))
+                    m_plots->setCampaignResult(m_document->result()); // read-only: undo the ticks
+            });
     connect(m_document, &CampaignDocument::modelChanged, this, &MainWindow::updateOverlay);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this,
             [this](bool clean) { setWindowModified(!clean); });
@@ -162,8 +175,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
                                                 .arg(r->runs.size())
                                                 .arg(r->elapsed_s, 0, 'f', 1)
                                                 .arg(failed));
-        m_document->setResult(r);
-        m_plots->setCampaignResult(r);
+        m_document->setResult(r); // the plot area follows resultChanged
         emit analysisFinished(true);
     });
     connect(m_campaignTask, &BackgroundTask::failed, this, [this](const QString &message) {
@@ -183,6 +195,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         auto views = std::any_cast<std::shared_ptr<const RunViews>>(result);
         for (const QString &w : views->warnings)
             m_log->append(LogDock::Level::Warning, w);
+        m_properties->setRunWarnings(m_pendingRun, views->warnings);
         m_plots->setRunViews(views);
         emit runShown(m_pendingRun);
     });
@@ -437,7 +450,6 @@ bool MainWindow::openOrImport(const QString &path, bool forceImport)
         m_settings.setLastCampaign(absolute);
     updateRecentMenu();
     m_settingsDock->setSettings(m_document->campaign().analysis);
-    m_plots->setCampaignResult(nullptr);
     m_log->append(LogDock::Level::Info,
                   tr("Opened %1 (%2 runs)").arg(path).arg(m_document->runCount()));
     emit campaignShown();
@@ -512,26 +524,45 @@ void MainWindow::showRun(int row)
         return;
     m_pendingRun = row;
     RunSource source;
-    source.path = m_document->runPath(row);
-    source.loaded = m_document->loadedRun(row);
     try {
-        source.profile = m_document->runProfile(row);
+        source = m_document->runSource(row);
     } catch (const std::exception &e) {
         const QString message = QString::fromUtf8(e.what());
         m_log->append(LogDock::Level::Error, message);
         statusBar()->showMessage(message, 8000);
         return;
     }
-    const core::RunAnalysisSettings settings =
-        core::runAnalysisSettings(m_document->campaign().analysis, &m_document->run(row));
+    core::RunAnalysisSettings settings;
+    try {
+        settings =
+            core::runAnalysisSettings(m_document->campaign().analysis, &m_document->run(row));
+    } catch (const std::exception &e) {
+        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
+        return;
+    }
+    // The campaign analysis' result of the run (or the one the views made before): drawn as it
+    // is, no new analysis. Else the run is read through the cache and analysed once.
+    const std::shared_ptr<const core::RunResult> analysed = m_document->analysedRun(row);
     const CampbellOverlay overlay = m_overlay;
-    m_runTask->start(
-        [source, settings, overlay](std::stop_token stop, const BackgroundTask::Progress &) {
+    const std::shared_ptr<RunCache> cache = m_document->runCache();
+    const QString name = QFileInfo(source.path).completeBaseName();
+    m_runTask->start([source, settings, overlay, cache, analysed,
+                      name](std::stop_token stop, const BackgroundTask::Progress &) {
+        const LoadedRun loaded = cache->load(source, stop); // read once, off the GUI thread
+        std::shared_ptr<const core::RunResult> result = analysed;
+        if (!result) {
             core::AnalysisControl control;
             control.stop = stop;
-            return std::any(std::make_shared<const RunViews>(
-                analyseRunForViews(source, settings, overlay, control)));
-        });
+            result = std::make_shared<const core::RunResult>(
+                core::analyseRun(*loaded.run, settings, viewOutputs(), control));
+            cache->keepResult(source, result);
+        }
+        RunViews views =
+            runViews(result, name, settings.casingChannel, settings.ringChannel, overlay);
+        for (auto w = loaded.warnings.rbegin(); w != loaded.warnings.rend(); ++w)
+            views.warnings.prepend(QString::fromStdString(*w));
+        return std::any(std::make_shared<const RunViews>(std::move(views)));
+    });
 }
 
 void MainWindow::analyseCampaign()
@@ -545,13 +576,17 @@ void MainWindow::analyseCampaign()
     const QString path = m_document->path();
     setBusy(true, tr("Analysing..."));
     m_settingsDock->setAnalysisRunning(true);
-    m_campaignTask->start([campaign, path](std::stop_token stop,
-                                           const BackgroundTask::Progress &progress) {
+    const std::shared_ptr<RunCache> cache = m_document->runCache();
+    m_campaignTask->start([campaign, path, cache](std::stop_token stop,
+                                                  const BackgroundTask::Progress &progress) {
         core::CampaignAnalysisControl control;
         control.stop = stop;
         control.progress = [&progress](int done, int total, const std::string &item) {
             progress(total > 0 ? double(done) / total : 0.0, QString::fromStdString(item));
         };
+        // Runs come from the document's cache (read once) and keep what the views draw.
+        control.loadRun = RunCache::campaignLoader(cache, path, stop);
+        control.viewOutputs = viewOutputs();
         auto result =
             std::make_shared<core::CampaignResult>(core::analyseCampaign(campaign, path, control));
         if (result->cancelled)

@@ -9,6 +9,7 @@
 #include "CoreAdapters.h"
 #include "ModelDock.h"
 
+#include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/OrderSweep.h>
 #include <torsion/core/crankshaft/Prediction.h>
@@ -89,19 +90,53 @@ private slots:
                     best = i;
             TORSION_COMPARE_NEAR(fine.speeds_rpm[best], peak.speed_rpm, 2.0, 0.0);
         }
-        const app::RunViews v = app::analyseRunForViews(doc.runPath(0), s, overlay);
+        const core::Run run = core::loadRun(doc.runPath(0));
+        const auto result =
+            std::make_shared<const core::RunResult>(core::analyseRun(run, s, app::viewOutputs()));
+        const app::RunViews v =
+            app::runViews(result, QStringLiteral("run"), s.casingChannel, s.ringChannel, overlay);
 
-        // The second, independent route: the core call itself.
-        const core::RunTracks tracks = core::trackRun(core::loadRun(doc.runPath(0)), s);
+        // The views share the result's vectors (mapped, not recomputed or copied).
+        QCOMPARE(v.orderMap.amplitude.get(), &result->orderMap.amplitude_rad);
+        QCOMPARE(v.campbell.amplitude.get(), &result->campbell.amplitude_rad);
+        QCOMPARE(v.waveform.casing_rad.get(), &result->waveform.casing_rad);
+        QCOMPARE(v.orderMap.speed_rpm, result->orderMap.speed_rpm);
+        QCOMPARE(v.orderMap.rows, result->orderMap.rows);
+        QCOMPARE(v.campbell.yMax, result->campbell.yMax);
+        QCOMPARE(v.campbell.naturalFrequencies_Hz, overlay.naturalFrequencies_Hz);
+
+        // The second, independent route: the order map of the core's track call itself,
+        // [block * bins + bin] in core, [bin * blocks + block] in the view.
+        const core::RunTracks tracks = core::trackRun(run, s);
         const core::OrderMap &map = tracks.channels.front().map;
         QCOMPARE(v.orderMap.speed_rpm, map.speed_rpm);
         QCOMPARE(v.orderMap.rows, map.binCount());
         for (size_t b : {size_t(0), map.blockCount() / 2, map.blockCount() - 1})
             for (size_t k : {size_t(0), map.binCount() / 3, map.binCount() - 1})
                 QCOMPARE((*v.orderMap.amplitude)[k * map.blockCount() + b], map.at(b, k));
-        QCOMPARE(v.tracks.tracks.size(), size_t(3));
+        QCOMPARE(v.tracks.tracks.size(), s.orders.size());
         QCOMPARE(v.tracks.tracks[2].casingAmplitude_rad,
                  tracks.channels.front().tracks[2].amplitude_rad);
+
+        // The spectrum is the tracks at the block where the casing responds most (summed over
+        // the orders), found here independently of the core's peakBlock.
+        const core::ChannelTracks &casing = tracks.channels.front();
+        size_t best = 0;
+        double bestSum = -1.0;
+        for (size_t b = 0; b < casing.tracks.front().amplitude_rad.size(); ++b) {
+            double sum = 0.0;
+            for (const core::OrderTrack &t : casing.tracks)
+                sum += t.amplitude_rad[b];
+            if (sum > bestSum) {
+                bestSum = sum;
+                best = b;
+            }
+        }
+        QCOMPARE(result->peakBlock, best);
+        QCOMPARE(v.spectrum.order, s.orders);
+        for (size_t k = 0; k < s.orders.size(); ++k)
+            QCOMPARE(v.spectrum.casingAmplitude_rad[k], casing.tracks[k].amplitude_rad[best]);
+        QCOMPARE(v.spectrum.meanSpeed_rpm, casing.tracks.front().speed_rpm[best]);
 
         // Campbell cell (speed N, f) shows the order-map bin of order 60 f / N.
         const size_t b = map.blockCount() / 2;
@@ -145,29 +180,36 @@ private slots:
         app::CampaignDocument doc;
         doc.openCampaign(m_campaign);
         const core::CampaignResult r = core::analyseCampaign(doc.campaign(), doc.path());
-        const core::FigureData *fig7 = r.figure("fig7_stiffness_vs_viscosity");
-        QVERIFY(fig7 && !fig7->points.empty());
-        const widgets::DynamicCharacteristicsData k =
-            app::figurePoints(fig7->points, r, true, false);
-        QCOMPARE(k.points.size(), fig7->points.size());
-        for (size_t i = 0; i < k.points.size(); ++i) {
-            const core::FigurePoint &f = fig7->points[i];
-            QCOMPARE(k.points[i].k_Nm_per_rad, f.value);
-            QCOMPARE(k.points[i].kStdErr_Nm_per_rad, f.stdErr);
-            QCOMPARE(k.points[i].viscosity_m2_per_s, f.x);
-            QCOMPARE(k.points[i].illConditioned, f.illConditioned);
-            QCOMPARE(k.points[i].ring, QString::fromStdString(f.ring));
+        QCOMPARE(r.figures.size(), doc.campaign().figures.size());
+        for (const core::FigureData &figure : r.figures) {
+            if (figure.spec.quantity == core::FigureQuantity::CasingAmplitudeVsSpeed) {
+                const std::vector<double> orders = app::figureOrders(figure);
+                QVERIFY(!orders.empty());
+                QVERIFY(std::is_sorted(orders.begin(), orders.end()));
+                const widgets::AmplitudeCurveData a = app::amplitudeCurves(figure, orders.front());
+                size_t curves = 0;
+                for (const core::AmplitudeCurve &c : figure.curves)
+                    curves += c.order == orders.front();
+                QCOMPARE(a.curves.size(), curves);
+                QCOMPARE(a.curves.front().measuredAmplitude_rad,
+                         figure.curves.front().measured_rad);
+                continue;
+            }
+            const bool k = figure.spec.quantity != core::FigureQuantity::DampingVsViscosity;
+            const bool f = figure.spec.quantity == core::FigureQuantity::StiffnessVsFrequency;
+            const widgets::DynamicCharacteristicsData d = app::figurePoints(figure);
+            QCOMPARE(d.points.size(), figure.points.size());
+            for (size_t i = 0; i < d.points.size(); ++i) {
+                const core::FigurePoint &p = figure.points[i];
+                const widgets::DynamicPoint &v = d.points[i];
+                QCOMPARE(k ? v.k_Nm_per_rad : v.c_Nms_per_rad, p.value);
+                QCOMPARE(k ? v.kStdErr_Nm_per_rad : v.cStdErr_Nms_per_rad, p.stdErr);
+                QCOMPARE(f ? v.frequency_Hz : v.viscosity_m2_per_s, p.x);
+                QCOMPARE(v.illConditioned, p.illConditioned);
+                QCOMPARE(v.tapeLimited, p.tapeLimited);
+                QCOMPARE(v.reason, QString::fromStdString(p.conditioningNote));
+            }
         }
-        const std::vector<double> orders = app::resultOrders(r);
-        QCOMPARE(orders, doc.campaign().analysis.orders);
-        const widgets::AmplitudeCurveData a = app::amplitudeCurves(r, orders.front());
-        QCOMPARE(a.curves.size(), r.runs.size());
-        size_t points = 0;
-        for (const core::CampaignOrderPoint &p : r.runs.front().orders)
-            points += p.order == orders.front();
-        QCOMPARE(a.curves.front().measuredSpeed_rpm.size(), points);
-        QVERIFY(std::is_sorted(a.curves.front().measuredSpeed_rpm.begin(),
-                               a.curves.front().measuredSpeed_rpm.end()));
     }
 
     void shaftLoadViewShowsTheCorePrediction()
