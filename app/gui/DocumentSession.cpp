@@ -85,6 +85,38 @@ bool DocumentSession::open(const QString &path)
     return openOrImport(path) != OpenOutcome::Failed;
 }
 
+/// Offers the autosave of a locked campaign newer than its file; true when it was opened.
+bool DocumentSession::restoreAutosave(core::DocumentAutosave &autosave, const QString &absolute)
+{
+    const std::optional<core::AutosaveRecovery> recovery = autosave.recovery();
+    if (!recovery)
+        return false;
+    const QString when =
+        QLocale().toString(recovery->autosaveTime.toLocalTime(), QLocale::LongFormat);
+    const auto answer =
+        ask(UserQuestion::Topic::RestoreAutosave, tr("Recover unsaved changes"),
+            tr("%1 has unsaved changes autosaved on %2 (TorsionBench was not closed "
+               "normally). Restore them?")
+                .arg(QDir::toNativeSeparators(absolute), when),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+        try {
+            m_document->openCampaign(absolute, autosave.readAutosave());
+            return true;
+        } catch (const core::InputError &e) {
+            // Keep the autosave: it may still be recovered by hand.
+            m_log->append(LogDock::Level::Error,
+                          tr("Cannot restore the autosave %1: %2. The saved file is "
+                             "opened instead.")
+                              .arg(autosave.autosavePath(), QString::fromUtf8(e.what())));
+        }
+    } else {
+        autosave.discardAutosave();
+        m_log->append(LogDock::Level::Info, tr("Autosaved changes of %1 discarded").arg(absolute));
+    }
+    return false;
+}
+
 DocumentSession::OpenOutcome DocumentSession::openOrImport(const QString &path, bool forceImport)
 {
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -161,36 +193,7 @@ DocumentSession::OpenOutcome DocumentSession::openOrImport(const QString &path, 
     try {
         if (isCampaign) {
             locked = autosave->lock();
-            std::optional<core::AutosaveRecovery> recovery;
-            if (locked)
-                recovery = autosave->recovery();
-            if (recovery) {
-                const QString when =
-                    QLocale().toString(recovery->autosaveTime.toLocalTime(), QLocale::LongFormat);
-                const auto answer =
-                    ask(UserQuestion::Topic::RestoreAutosave, tr("Recover unsaved changes"),
-                        tr("%1 has unsaved changes autosaved on %2 (TorsionBench was not closed "
-                           "normally). Restore them?")
-                            .arg(QDir::toNativeSeparators(absolute), when),
-                        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-                if (answer == QMessageBox::Yes) {
-                    try {
-                        m_document->openCampaign(absolute, autosave->readAutosave());
-                        restored = true;
-                    } catch (const core::InputError &e) {
-                        // Keep the autosave: it may still be recovered by hand.
-                        m_log->append(
-                            LogDock::Level::Error,
-                            tr("Cannot restore the autosave %1: %2. The saved file is "
-                               "opened instead.")
-                                .arg(autosave->autosavePath(), QString::fromUtf8(e.what())));
-                    }
-                } else {
-                    autosave->discardAutosave();
-                    m_log->append(LogDock::Level::Info,
-                                  tr("Autosaved changes of %1 discarded").arg(absolute));
-                }
-            }
+            restored = locked && restoreAutosave(*autosave, absolute);
             if (!restored)
                 m_document->openCampaign(absolute);
         } else if (import) {
@@ -221,25 +224,31 @@ DocumentSession::OpenOutcome DocumentSession::openOrImport(const QString &path, 
     }
     updateAutosaveTimer();
 
-    if (m_document->isReadOnly()) {
-        // No lock: another instance holds it, or the folder cannot hold a lock file at all (a
-        // read-only share); either way nothing may be written beside the file.
-        const bool folderWritable = QFileInfo(QFileInfo(absolute).absolutePath()).isWritable();
-        const QString text =
-            folderWritable
-                ? tr("%1 is being edited by another running TorsionBench (%2). It is opened "
-                     "read-only: edits are disabled and nothing is autosaved. Use \"Save campaign "
-                     "as\" to keep a copy under another name.")
-                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner())
-                : tr("The folder of %1 is not writable (%2). The campaign is opened read-only: "
-                     "edits are disabled and nothing is autosaved. Use \"Save campaign as\" to "
-                     "keep a copy elsewhere.")
-                      .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner());
-        m_log->append(LogDock::Level::Warning, text);
-        (void)ask(UserQuestion::Topic::LockedElsewhere, tr("Campaign opened read-only"), text,
-                  QMessageBox::Ok, QMessageBox::Ok);
-    }
+    if (m_document->isReadOnly())
+        warnReadOnly(absolute);
     return OpenOutcome::Opened;
+}
+
+/// Says why a campaign opened read-only (another instance holds its lock, or its folder is
+/// not writable).
+void DocumentSession::warnReadOnly(const QString &absolute)
+{
+    // No lock: another instance holds it, or the folder cannot hold a lock file at all (a
+    // read-only share); either way nothing may be written beside the file.
+    const bool folderWritable = QFileInfo(QFileInfo(absolute).absolutePath()).isWritable();
+    const QString text =
+        folderWritable
+            ? tr("%1 is being edited by another running TorsionBench (%2). It is opened "
+                 "read-only: edits are disabled and nothing is autosaved. Use \"Save campaign "
+                 "as\" to keep a copy under another name.")
+                  .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner())
+            : tr("The folder of %1 is not writable (%2). The campaign is opened read-only: "
+                 "edits are disabled and nothing is autosaved. Use \"Save campaign as\" to "
+                 "keep a copy elsewhere.")
+                  .arg(QDir::toNativeSeparators(absolute), m_autosave->lockOwner());
+    m_log->append(LogDock::Level::Warning, text);
+    (void)ask(UserQuestion::Topic::LockedElsewhere, tr("Campaign opened read-only"), text,
+              QMessageBox::Ok, QMessageBox::Ok);
 }
 
 bool DocumentSession::confirmLoad(const QStringList &files)

@@ -107,6 +107,8 @@ signals:
 
 private:
     [[nodiscard]] bool confirmLoad(const QStringList &files);
+    bool restoreAutosave(core::DocumentAutosave &autosave, const QString &absolute);
+    void warnReadOnly(const QString &absolute);
     [[nodiscard]] std::unique_ptr<core::DocumentAutosave> makeAutosave(const QString &path) const;
     void onCleanChanged(bool clean);
     void reportError(const QString &title, const QString &text);

@@ -8,6 +8,7 @@
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/ModelView.h>
+#include <torsion/widgets/ShaftLoadView.h>
 
 #include <QDir>
 #include <QFileInfo>
@@ -73,11 +74,15 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
     }
     widgets::ModelView model;
     model.setShaftModel(shaftModelData(document.model()));
+    widgets::ShaftLoadView loads;
+    loads.resize(1200, 800);
+    loads.setData(shaftLoadData(document.model()));
 
     std::vector<std::pair<QString, const widgets::Figure *>> figures;
     for (const PlotArea::FigureEntry &e : area.figures())
         figures.emplace_back(e.name, e.figure);
     figures.emplace_back(QStringLiteral("model_modes_frf"), &model);
+    figures.emplace_back(QStringLiteral("model_shaft_torque"), &loads);
 
     QStringList written;
     const QDir out(request.outputDir);

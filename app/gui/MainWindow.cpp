@@ -79,20 +79,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     m_campaignTask = new BackgroundTask(this);
     m_runTask = new BackgroundTask(this);
 
-    m_pointer = new QLabel;
-    m_progress = new QProgressBar;
-    m_progress->setRange(0, 1000);
-    m_progress->setMinimumWidth(260);
-    m_progress->setMaximumWidth(360);
-    m_progress->setTextVisible(true);
-    m_cancel = new QToolButton;
-    m_cancel->setObjectName(QStringLiteral("cancelButton"));
-    m_cancel->setText(tr("Cancel"));
-    m_cancel->setToolTip(tr("Stop the running analysis"));
-    statusBar()->addWidget(m_pointer, 1);
-    statusBar()->addPermanentWidget(m_progress);
-    statusBar()->addPermanentWidget(m_cancel);
-    setBusy(false);
+    createStatusBar();
     m_session = std::make_unique<DocumentSession>(m_document, m_settings, m_log, statusBar(), this);
     connect(m_cancel, &QToolButton::clicked, this, &MainWindow::cancelAnalysis);
     connect(m_plots, &PlotArea::pointerTextChanged, m_pointer, &QLabel::setText);
@@ -108,6 +95,37 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     });
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
+    connectDocument();
+    connectTasks();
+
+    resize(1500, 950);
+    restoreGeometry(m_settings.windowGeometry());
+    restoreState(m_settings.windowState());
+    m_plots->setCurrentIndex(std::clamp(m_settings.plotTab(), 0, m_plots->count() - 1));
+    updateTitle();
+}
+
+void MainWindow::createStatusBar()
+{
+    m_pointer = new QLabel;
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 1000);
+    m_progress->setMinimumWidth(260);
+    m_progress->setMaximumWidth(360);
+    m_progress->setTextVisible(true);
+    m_cancel = new QToolButton;
+    m_cancel->setObjectName(QStringLiteral("cancelButton"));
+    m_cancel->setText(tr("Cancel"));
+    m_cancel->setToolTip(tr("Stop the running analysis"));
+    statusBar()->addWidget(m_pointer, 1);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancel);
+    setBusy(false);
+}
+
+/// The document's signals: selection, results, figure edits, model, title.
+void MainWindow::connectDocument()
+{
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
     connect(m_document, &CampaignDocument::resultChanged, this,
             [this] { m_plots->setCampaignResult(m_document->result()); });
@@ -129,8 +147,11 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         updateRecentMenu();
         updateTitle();
     });
+}
 
-    // --- background tasks report on the GUI thread
+/// The background tasks report on the GUI thread.
+void MainWindow::connectTasks()
+{
     connect(m_demoTask, &BackgroundTask::progressChanged, this,
             [this](double f, const QString &text) {
                 m_progress->setValue(int(1000 * f));
@@ -203,12 +224,6 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         m_log->append(LogDock::Level::Error, message);
         statusBar()->showMessage(message, 8000);
     });
-
-    resize(1500, 950);
-    restoreGeometry(m_settings.windowGeometry());
-    restoreState(m_settings.windowState());
-    m_plots->setCurrentIndex(std::clamp(m_settings.plotTab(), 0, m_plots->count() - 1));
-    updateTitle();
 }
 
 // Destroying the window without closing it (a crash, a test) keeps the autosave: only an
@@ -277,6 +292,22 @@ void MainWindow::createMenus()
           static_cast<QDockWidget *>(m_log)})
         view->addAction(d->toggleViewAction());
 
+    createSettingsMenu();
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About TorsionBench"), this, [this] {
+        QMessageBox::about(
+            this, tr("About TorsionBench"),
+            tr("<b>TorsionBench %1</b><p>Torsional-vibration workbench for viscous crankshaft "
+               "dampers measured by the two-point method.</p><p>The demo campaign is synthetic "
+               "data generated from the paper's test matrix (Kodama &amp; Honda 2018).</p>")
+                .arg(QApplication::applicationVersion()));
+    });
+}
+
+/// Language, figure size and resolution, autosave interval, large-file threshold.
+void MainWindow::createSettingsMenu()
+{
     QMenu *settings = menuBar()->addMenu(tr("&Settings"));
     QMenu *language = settings->addMenu(tr("&Language"));
     auto *group = new QActionGroup(this);
@@ -346,16 +377,6 @@ void MainWindow::createMenus()
             &ok);
         if (ok)
             m_settings.setLargeFileThreshold_MiB(mib);
-    });
-
-    QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About TorsionBench"), this, [this] {
-        QMessageBox::about(
-            this, tr("About TorsionBench"),
-            tr("<b>TorsionBench %1</b><p>Torsional-vibration workbench for viscous crankshaft "
-               "dampers measured by the two-point method.</p><p>The demo campaign is synthetic "
-               "data generated from the paper's test matrix (Kodama &amp; Honda 2018).</p>")
-                .arg(QApplication::applicationVersion()));
     });
 }
 

@@ -110,6 +110,10 @@ protected:
 
 private:
     void createMenus();
+    void createSettingsMenu();
+    void createStatusBar();
+    void connectDocument();
+    void connectTasks();
     bool openOrImport(const QString &path, bool forceImport);
     void updateRecentMenu();
     void showRun(int row);

@@ -1,5 +1,6 @@
 #include "ModelDock.h"
 
+#include "BackgroundTask.h"
 #include "CampaignDocument.h"
 #include "Commands.h"
 #include "CoreAdapters.h"
@@ -35,6 +36,14 @@ ModelDock::ModelDock(CampaignDocument *document, QWidget *parent)
     layout->addWidget(m_tabs, 1);
     layout->addWidget(m_message);
     setWidget(content);
+    m_loadTask = new BackgroundTask(this);
+    connect(m_loadTask, &BackgroundTask::finished, this, [this](const std::any &result) {
+        m_loads->setData(std::any_cast<widgets::ShaftLoadData>(result));
+    });
+    connect(m_loadTask, &BackgroundTask::failed, this, [this](const QString &message) {
+        m_loads->setData({});
+        showMessage(tr("No shaft loads: %1").arg(message));
+    });
     m_view->tableModel()->setEditHandler(
         [this](core::ModelQuantity quantity, int index, double value) {
             return edit(quantity, index, value);
@@ -65,6 +74,11 @@ QWidget *ModelDock::createLoadsPage()
     connect(m_loads, &widgets::PlotView::pointerTextChanged, m_view,
             &widgets::ModelView::pointerTextChanged);
     return page;
+}
+
+void ModelDock::waitForLoads()
+{
+    m_loadTask->waitForFinished();
 }
 
 QString ModelDock::message() const
@@ -101,7 +115,9 @@ void ModelDock::showModel()
     }
     try {
         m_view->setShaftModel(shaftModelData(model));
-        m_loads->setData(shaftLoadData(model));
+        m_loadTask->start([model](std::stop_token, const BackgroundTask::Progress &) {
+            return std::any(shaftLoadData(model));
+        });
     } catch (const std::exception &e) { // InputError, ComputationError: say why, show nothing
         m_view->setShaftModel({});
         m_loads->setData({});

@@ -15,6 +15,7 @@ class ShaftLoadView;
 
 namespace torsion::app {
 
+class BackgroundTask;
 class CampaignDocument;
 
 /// The shaft-line model of the document: one tab with the table editor, mode shapes and FRF,
@@ -34,6 +35,9 @@ public:
     [[nodiscard]] QTabWidget *tabs() const { return m_tabs; }
     /// Why the last edit was refused or the model cannot be shown; empty when all is well.
     [[nodiscard]] QString message() const;
+    /// Blocks until the shaft-load prediction of the current model is drawn (tests, export):
+    /// it runs off the GUI thread (about half a second for the default engine in a debug build).
+    void waitForLoads();
 
 private:
     /// The table's edit: an undo command on the document. False when refused (read-only
@@ -50,6 +54,7 @@ private:
     QComboBox *m_loadQuantity = nullptr;
     QTabWidget *m_tabs;
     QLabel *m_message;
+    BackgroundTask *m_loadTask;
 };
 
 } // namespace torsion::app

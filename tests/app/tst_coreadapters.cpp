@@ -220,6 +220,7 @@ private slots:
         app::ModelDock dock(&doc);
         doc.openCampaign(m_campaign);
         const auto check = [&] {
+            dock.waitForLoads();
             const core::CrankshaftModel &model = doc.model();
             core::PredictionRequest request;
             for (int k = 1; k <= 24; ++k)
