@@ -229,17 +229,7 @@ SpectralGeometry spectralGeometry(const std::vector<double> &t, std::size_t j0, 
     return out;
 }
 
-} // namespace
-
-double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
-{
-    const auto n = static_cast<double>(geometry.width_rad.size());
-    if (!(order > 0.0) || std::abs(order - std::round(order)) > 1e-9 || !(order < 0.5 * n))
-        return 0.0;
-    return std::sqrt(2.0) * stripeWidthStd / (order * std::sqrt(n));
-}
-
-PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
+void validateDecoderInput(std::span<const double> edges_s, const PulseDecoderOptions &o)
 {
     const int N = o.stripesPerRevolution;
     if (N < 4)
@@ -263,24 +253,20 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                          std::to_string(edges_s.size()) +
                              " edges are fewer than 3 revolutions of " + std::to_string(N) +
                              " stripes");
+}
+
+// Step 3 of decodePulses: walks the raw intervals with their ratios q to the local expectation
+// and returns the repaired edge times (missing edges inserted, extra edges dropped); counts and
+// warnings go into `result`. `jointBig` / `qj`: the joint is itself an odd interval of ratio qj.
+std::vector<double> repairEdges(std::span<const double> edges_s, const std::vector<double> &q,
+                                const PulseDecoderOptions &o, bool jointBig, double qj,
+                                PulseDecodeResult &result)
+{
     const double thr = o.oddIntervalThreshold;
-
-    PulseDecodeResult result;
-    std::vector<SignalWarning> &warnings = result.track.warnings;
-
-    // --- 1. ratios to the local expectation on the raw train ---------------------------------
+    const std::size_t nStripes = static_cast<std::size_t>(o.stripesPerRevolution);
     const std::size_t nRaw = edges_s.size() - 1; // raw intervals
     auto d = [&](std::size_t i) { return edges_s[i + 1] - edges_s[i]; };
-    std::vector<double> q;
-    localRatios(edges_s, thr, q);
-
-    // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
-    const JointEstimate rawJoint =
-        findJoint(q, 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
-    const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
-    const double qj = rawJoint.ratio;
-
-    // --- 3. repair walk ---------------------------------------------------------------------
+    std::vector<SignalWarning> &warnings = result.track.warnings;
     std::vector<double> t;
     t.reserve(edges_s.size() + 16);
     t.push_back(edges_s[0]);
@@ -369,16 +355,24 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                                " x the local interval and cannot be explained by the butt joint, "
                                "a missing edge or an extra edge");
     }
-    if (t.size() < 3 * nStripes + 1)
-        throw ComputationError("pulse train: fewer than 3 revolutions left after repairs");
+    return t;
+}
 
-    // --- 4. the joint (stripe 0) on the repaired train --------------------------------------
+// Step 4 of decodePulses: the joint (stripe 0) on the repaired train `t`; `q` is the ratio
+// buffer, refilled here. Returns the joint estimate; fills result.jointFound and
+// jointRelativeWidth, or warns that there is no joint.
+JointEstimate locateJoint(const std::vector<double> &t, std::vector<double> &q,
+                          const PulseDecoderOptions &o, bool jointBig, double qj,
+                          PulseDecodeResult &result)
+{
+    const int N = o.stripesPerRevolution;
+    const std::size_t nStripes = static_cast<std::size_t>(N);
+    const double thr = o.oddIntervalThreshold;
     const std::size_t nInt = t.size() - 1;
     localRatios(t, thr, q); // reuses the buffer
     const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
-    std::size_t j0 = 0;
     if (joint.detected) {
-        j0 = joint.residue;
+        const std::size_t j0 = joint.residue;
         result.jointFound = true;
         result.jointRelativeWidth = joint.ratio;
         if (jointBig) {
@@ -391,16 +385,25 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
                         " (repaired numbering); the edge count between joints is wrong");
         }
     } else {
-        warnings.push_back(SignalWarning{
+        result.track.warnings.push_back(SignalWarning{
             -1, t[0],
             "pulse train: no butt joint recurring every " + std::to_string(N) +
                 " intervals was found; stripe 0 is the first edge's stripe, so the angle origin "
                 "(and order phases) refer to the first edge. If the tape has a joint, check "
                 "pulses_per_rev"});
     }
-    result.revolutions = static_cast<int>((nInt - j0) / nStripes);
+    return joint;
+}
 
-    // --- 5. stripe geometry -------------------------------------------------------------------
+// Step 5 of decodePulses: relative stripe widths (given, averaged per revolution, spectral or
+// equal) on the repaired train `t` with the joint at interval j0; sets result.stripeWidthStd.
+std::vector<double> relativeStripeWidths(const std::vector<double> &t, std::size_t j0,
+                                         const JointEstimate &joint, const PulseDecoderOptions &o,
+                                         PulseDecodeResult &result)
+{
+    const int N = o.stripesPerRevolution;
+    const std::size_t nStripes = static_cast<std::size_t>(N);
+    const std::size_t nInt = t.size() - 1;
     std::vector<double> g(nStripes, 1.0);
     if (o.geometry) {
         for (std::size_t s = 0; s < nStripes; ++s) {
@@ -425,7 +428,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
             }
             for (std::size_t s = 0; s < nStripes; ++s)
                 g[s] = sum[s] * static_cast<double>(N) / static_cast<double>(revs);
-            warnings.push_back(SignalWarning{
+            result.track.warnings.push_back(SignalWarning{
                 -1, t[0],
                 "stripe geometry averaged per revolution: this also removes the "
                 "revolution-synchronous (integer-order) part of the vibration averaged over "
@@ -443,6 +446,15 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     } else if (o.correction == StripeCorrection::None) {
         result.stripeWidthStd = std::numeric_limits<double>::quiet_NaN();
     }
+    return g;
+}
+
+// Normalises the relative widths g to result.geometry (sum 2 pi), warns about the tape
+// uncertainty of integer orders and returns the start angle of every stripe.
+std::vector<double> storeGeometry(const std::vector<double> &g, double firstEdge_s, int N,
+                                  PulseDecodeResult &result)
+{
+    const std::size_t nStripes = static_cast<std::size_t>(N);
     double total = 0.0;
     for (double gk : g)
         total += gk;
@@ -455,8 +467,8 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
         acc += result.geometry.width_rad[s];
     }
     if (result.tapeGeometryStdErr_rad(1.0) > 1e-6)
-        warnings.push_back(SignalWarning{
-            -1, t[0],
+        result.track.warnings.push_back(SignalWarning{
+            -1, firstEdge_s,
             "stripe widths scatter by " + fmt(100.0 * result.stripeWidthStd) +
                 " %; the slowly varying part of that scatter cannot be told apart from a "
                 "vibration that repeats every revolution, so integer orders n carry a tape "
@@ -468,6 +480,53 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     result.track.tapeStripesPerRevolution = N;
     result.track.tapeStdErrOrder1_rad =
         std::isfinite(result.stripeWidthStd) ? result.tapeGeometryStdErr_rad(1.0) : 0.0;
+    return startAngle;
+}
+
+} // namespace
+
+double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
+{
+    const auto n = static_cast<double>(geometry.width_rad.size());
+    if (!(order > 0.0) || std::abs(order - std::round(order)) > 1e-9 || !(order < 0.5 * n))
+        return 0.0;
+    return std::sqrt(2.0) * stripeWidthStd / (order * std::sqrt(n));
+}
+
+PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
+{
+    validateDecoderInput(edges_s, o);
+    const int N = o.stripesPerRevolution;
+    const std::size_t nStripes = static_cast<std::size_t>(N);
+    const double thr = o.oddIntervalThreshold;
+
+    PulseDecodeResult result;
+
+    // --- 1. ratios to the local expectation on the raw train ---------------------------------
+    const std::size_t nRaw = edges_s.size() - 1; // raw intervals
+    std::vector<double> q;
+    localRatios(edges_s, thr, q);
+
+    // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
+    const JointEstimate rawJoint =
+        findJoint(q, 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
+    const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
+    const double qj = rawJoint.ratio;
+
+    // --- 3. repair walk ---------------------------------------------------------------------
+    std::vector<double> t = repairEdges(edges_s, q, o, jointBig, qj, result);
+    if (t.size() < 3 * nStripes + 1)
+        throw ComputationError("pulse train: fewer than 3 revolutions left after repairs");
+
+    // --- 4. the joint (stripe 0) on the repaired train --------------------------------------
+    const std::size_t nInt = t.size() - 1;
+    const JointEstimate joint = locateJoint(t, q, o, jointBig, qj, result);
+    const std::size_t j0 = joint.detected ? joint.residue : 0;
+    result.revolutions = static_cast<int>((nInt - j0) / nStripes);
+
+    // --- 5. stripe geometry -------------------------------------------------------------------
+    const std::vector<double> g = relativeStripeWidths(t, j0, joint, o, result);
+    const std::vector<double> startAngle = storeGeometry(g, t[0], N, result);
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);
