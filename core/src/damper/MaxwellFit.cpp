@@ -249,8 +249,9 @@ DamperObservation toObservation(const DamperIdentification &identified) noexcept
     return o;
 }
 
-MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
-                            double damperConstant_m3, const MaxwellFitOptions &options)
+namespace {
+
+void validateFitOptions(double damperConstant_m3, const MaxwellFitOptions &options)
 {
     damper_detail::requirePositive(damperConstant_m3, "damper_constant_m3");
     if (options.modes < 1 || options.modes > kMaxModes)
@@ -264,9 +265,14 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         fail("initial_guess", "expected " + std::to_string(options.modes) +
                                   " modes in the initial guess, found " +
                                   std::to_string(options.initialGuess.size()));
+}
+
+// Checks every observation; returns whether all of them carry standard errors of k and c.
+bool validateObservations(std::span<const DamperObservation> observations,
+                          const MaxwellFitOptions &options)
+{
     if (observations.empty())
         throw ComputationError("Maxwell fit: no observations");
-
     bool allSigmas = true;
     for (std::size_t i = 0; i < observations.size(); ++i) {
         const auto &o = observations[i];
@@ -282,12 +288,16 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         const bool has = o.stiffnessStdErr_Nm_per_rad > 0.0 && o.dampingStdErr_Nms_per_rad > 0.0;
         if (!has && options.weighting == FitWeighting::FromStandardErrors)
             fail(base + (o.stiffnessStdErr_Nm_per_rad > 0.0 ? "damping_stderr_Nms_per_rad"
-                                                             : "stiffness_stderr_Nm_per_rad"),
+                                                            : "stiffness_stderr_Nm_per_rad"),
                  "weighting from standard errors needs stderrs > 0 for k and c");
         allSigmas = allSigmas && has;
     }
+    return allSigmas;
+}
 
-    // Distinct frequencies: each gives two equations (k and c), each mode two unknowns.
+// Distinct frequencies: each gives two equations (k and c), each mode two unknowns.
+void requireEnoughFrequencies(std::span<const DamperObservation> observations, int modes)
+{
     std::vector<double> ws;
     for (const auto &o : observations)
         ws.push_back(o.omega_rad_s);
@@ -295,28 +305,17 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     int distinct = 1;
     for (std::size_t i = 1; i < ws.size(); ++i)
         distinct += ws[i] > ws[i - 1] * (1.0 + 1e-9) ? 1 : 0;
-    if (distinct < options.modes)
-        throw ComputationError("Maxwell fit under-determined: " + std::to_string(options.modes) +
+    if (distinct < modes)
+        throw ComputationError("Maxwell fit under-determined: " + std::to_string(modes) +
                                " modes need at least as many distinct frequencies, found " +
                                std::to_string(distinct));
+}
 
-    MaxwellFitResult result;
-    result.weightingUsed =
-        options.weighting == FitWeighting::Automatic
-            ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Relative)
-            : options.weighting;
+// The residual scales sigma_k, sigma_c per observation for the chosen weighting.
+void setWeights(Problem &pb, FitWeighting weighting, bool scaleByChi2)
+{
+    const std::span<const DamperObservation> observations = pb.obs;
     const auto nObs = static_cast<int>(observations.size());
-    result.degreesOfFreedom = 2 * nObs - 2 * options.modes;
-    const bool scaleByChi2 = result.weightingUsed != FitWeighting::FromStandardErrors;
-    if (scaleByChi2 && result.degreesOfFreedom < 1)
-        throw ComputationError("Maxwell fit under-determined: without standard errors the scatter "
-                               "is estimated from the residuals, which needs more than " +
-                               std::to_string(options.modes) + " distinct frequencies");
-
-    Problem pb;
-    pb.obs = observations;
-    pb.kg = damperConstant_m3;
-    pb.modes = options.modes;
     if (scaleByChi2) {
         double sk = 0.0, sc = 0.0;
         for (const auto &o : observations) {
@@ -327,7 +326,7 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         sc = std::sqrt(sc / nObs);
         if (!(sk > 0.0) || !(sc > 0.0))
             throw ComputationError("Maxwell fit: all observed k or all observed c are zero");
-        if (result.weightingUsed == FitWeighting::Uniform) {
+        if (weighting == FitWeighting::Uniform) {
             pb.sigmaK.assign(observations.size(), sk);
             pb.sigmaC.assign(observations.size(), sc);
         } else {
@@ -342,12 +341,15 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
             pb.sigmaC.push_back(o.dampingStdErr_Nms_per_rad);
         }
     }
+}
 
+LmState bestFit(const Problem &pb, const MaxwellFitOptions &options)
+{
     LmState best = levenbergMarquardt(pb, initialGuess(pb, options), options);
     if (pb.modes > 1 && options.initialGuess.empty()) {
         // Several modes have local minima: restart from narrower and wider grids.
-        double wMin = observations.front().omega_rad_s, wMax = wMin;
-        for (const auto &o : observations) {
+        double wMin = pb.obs.front().omega_rad_s, wMax = wMin;
+        for (const auto &o : pb.obs) {
             wMin = std::min(wMin, o.omega_rad_s);
             wMax = std::max(wMax, o.omega_rad_s);
         }
@@ -357,15 +359,12 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                 best = std::move(trial);
         }
     }
-    const Eigen::VectorXd &p = best.p;
-    const Eigen::MatrixXd &jac = best.jac;
-    const double chi2 = best.chi2;
-    result.iterations = best.iterations;
-    result.converged = best.converged;
-    if (!p.allFinite() || !std::isfinite(chi2))
-        throw ComputationError("Maxwell fit did not produce finite parameters");
+    return best;
+}
 
-    // Parameter covariance in log space; singular normal matrix = parameters not determined.
+// Parameter covariance in log space; singular normal matrix = parameters not determined.
+Eigen::MatrixXd logParameterCovariance(const Eigen::MatrixXd &jac)
+{
     const Eigen::MatrixXd a = jac.transpose() * jac;
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a);
     const double eMax = eig.eigenvalues().maxCoeff();
@@ -375,21 +374,20 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
                                "matrix singular, eigenvalue ratio " +
                                number(eMin / eMax) +
                                "); use fewer modes or a wider frequency range");
-    Eigen::MatrixXd cov = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
-                          eig.eigenvectors().transpose();
+    return eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+           eig.eigenvectors().transpose();
+}
 
-    result.chiSquare = chi2;
-    result.reducedChiSquare =
-        result.degreesOfFreedom > 0 ? chi2 / result.degreesOfFreedom : 0.0;
-    if (scaleByChi2)
-        cov *= result.reducedChiSquare;
-
+// The fitted modes and their standard errors into `result`.
+void storeModes(MaxwellFitResult &result, const Eigen::VectorXd &p, const Eigen::MatrixXd &cov,
+                int nModes)
+{
     std::vector<MaxwellMode> modes;
-    for (int i = 0; i < options.modes; ++i) {
+    for (int i = 0; i < nModes; ++i) {
         MaxwellMode m{std::exp(p[2 * i]), std::exp(p[2 * i + 1])};
         modes.push_back(m);
         result.viscosityStdErr_Pa_s.push_back(m.viscosity_Pa_s *
-                                               std::sqrt(std::max(cov(2 * i, 2 * i), 0.0)));
+                                              std::sqrt(std::max(cov(2 * i, 2 * i), 0.0)));
         result.relaxationTimeStdErr_s.push_back(
             m.relaxationTime_s * std::sqrt(std::max(cov(2 * i + 1, 2 * i + 1), 0.0)));
     }
@@ -410,11 +408,16 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     result.fluid = MaxwellFluid(std::move(sorted));
     result.viscosityStdErr_Pa_s = std::move(sMu);
     result.relaxationTimeStdErr_s = std::move(sLambda);
+}
 
+// Residuals of the fitted fluid at every observation and their RMS relative size.
+void storeResiduals(MaxwellFitResult &result, std::span<const DamperObservation> observations,
+                    double kg)
+{
     double sumRel = 0.0;
     int terms = 0;
     for (const auto &o : observations) {
-        const DamperCoefficients m = damperCoefficients(result.fluid, pb.kg, o.omega_rad_s);
+        const DamperCoefficients m = damperCoefficients(result.fluid, kg, o.omega_rad_s);
         DamperCoefficients r{m.stiffness_Nm_per_rad - o.stiffness_Nm_per_rad,
                              m.damping_Nms_per_rad - o.damping_Nms_per_rad};
         result.residuals.push_back(r);
@@ -428,6 +431,52 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
         }
     }
     result.rmsRelativeResidual = terms > 0 ? std::sqrt(sumRel / terms) : 0.0;
+}
+
+} // namespace
+
+MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
+                            double damperConstant_m3, const MaxwellFitOptions &options)
+{
+    validateFitOptions(damperConstant_m3, options);
+    const bool allSigmas = validateObservations(observations, options);
+    requireEnoughFrequencies(observations, options.modes);
+
+    MaxwellFitResult result;
+    result.weightingUsed =
+        options.weighting == FitWeighting::Automatic
+            ? (allSigmas ? FitWeighting::FromStandardErrors : FitWeighting::Relative)
+            : options.weighting;
+    const auto nObs = static_cast<int>(observations.size());
+    result.degreesOfFreedom = 2 * nObs - 2 * options.modes;
+    const bool scaleByChi2 = result.weightingUsed != FitWeighting::FromStandardErrors;
+    if (scaleByChi2 && result.degreesOfFreedom < 1)
+        throw ComputationError("Maxwell fit under-determined: without standard errors the scatter "
+                               "is estimated from the residuals, which needs more than " +
+                               std::to_string(options.modes) + " distinct frequencies");
+
+    Problem pb;
+    pb.obs = observations;
+    pb.kg = damperConstant_m3;
+    pb.modes = options.modes;
+    setWeights(pb, result.weightingUsed, scaleByChi2);
+
+    const LmState best = bestFit(pb, options);
+    const Eigen::VectorXd &p = best.p;
+    const double chi2 = best.chi2;
+    result.iterations = best.iterations;
+    result.converged = best.converged;
+    if (!p.allFinite() || !std::isfinite(chi2))
+        throw ComputationError("Maxwell fit did not produce finite parameters");
+
+    Eigen::MatrixXd cov = logParameterCovariance(best.jac);
+    result.chiSquare = chi2;
+    result.reducedChiSquare = result.degreesOfFreedom > 0 ? chi2 / result.degreesOfFreedom : 0.0;
+    if (scaleByChi2)
+        cov *= result.reducedChiSquare;
+
+    storeModes(result, p, cov, options.modes);
+    storeResiduals(result, observations, pb.kg);
     return result;
 }
 
