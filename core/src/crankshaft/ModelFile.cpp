@@ -344,6 +344,146 @@ CrankshaftModel loadModel(const QString &pathOrDefault)
     return loadModelFile(pathOrDefault);
 }
 
+namespace {
+
+QJsonArray stationsToJson(const std::vector<Station> &stations)
+{
+    QJsonArray out;
+    for (const Station &s : stations) {
+        QJsonObject o;
+        o[QStringLiteral("name")] = QString::fromStdString(s.name);
+        o[QStringLiteral("inertia_kg_m2")] = s.inertia_kg_m2;
+        if (s.damping_Nms_per_rad != 0.0)
+            o[QStringLiteral("damping_Nms_per_rad")] = s.damping_Nms_per_rad;
+        if (s.cylinder > 0)
+            o[QStringLiteral("cylinder")] = s.cylinder;
+        if (!s.note.empty())
+            o[QStringLiteral("note")] = QString::fromStdString(s.note);
+        out.append(o);
+    }
+    return out;
+}
+
+QJsonArray shaftsToJson(const std::vector<Shaft> &shafts)
+{
+    QJsonArray out;
+    for (const Shaft &s : shafts) {
+        QJsonObject o;
+        o[QStringLiteral("stiffness_Nm_per_rad")] = s.stiffness_Nm_per_rad;
+        if (s.damping_Nms_per_rad != 0.0)
+            o[QStringLiteral("damping_Nms_per_rad")] = s.damping_Nms_per_rad;
+        if (s.lossFactor != 0.0)
+            o[QStringLiteral("loss_factor")] = s.lossFactor;
+        if (s.diameter_m > 0.0)
+            o[QStringLiteral("diameter_m")] = s.diameter_m;
+        if (!s.note.empty())
+            o[QStringLiteral("note")] = QString::fromStdString(s.note);
+        out.append(o);
+    }
+    return out;
+}
+
+QJsonObject fluidReferenceToJson(const DamperFluidReference &r)
+{
+    QJsonObject f;
+    f[QStringLiteral("ring")] = QString::fromStdString(r.ring);
+    f[QStringLiteral("fluid")] = QString::fromStdString(r.fluid);
+    if (r.relaxationTime_s > 0.0)
+        f[QStringLiteral("relaxation_time_s")] = r.relaxationTime_s;
+    if (r.lateralGap_m > 0.0)
+        f[QStringLiteral("lateral_gap_m")] = r.lateralGap_m;
+    if (r.outerGap_m > 0.0)
+        f[QStringLiteral("outer_gap_m")] = r.outerGap_m;
+    if (r.innerGap_m > 0.0)
+        f[QStringLiteral("inner_gap_m")] = r.innerGap_m;
+    if (!r.modes.empty()) {
+        QJsonArray modes;
+        for (const MaxwellMode &mm : r.modes)
+            modes.append(QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
+                                     {QStringLiteral("relaxation_time_s"), mm.relaxationTime_s}});
+        f[QStringLiteral("modes")] = modes;
+    }
+    return f;
+}
+
+QJsonObject damperToJson(const DamperModel &d)
+{
+    QJsonObject o;
+    o[QStringLiteral("station")] = QString::fromStdString(d.station);
+    o[QStringLiteral("ring_inertia_kg_m2")] = d.ringInertia_kg_m2;
+    if (d.fluidReference) {
+        o[QStringLiteral("fluid_model")] = fluidReferenceToJson(*d.fluidReference);
+    } else {
+        const DamperCoefficients c = d.constant; // a bare law cannot be stored
+        o[QStringLiteral("stiffness_Nm_per_rad")] = c.stiffness_Nm_per_rad;
+        o[QStringLiteral("damping_Nms_per_rad")] = c.damping_Nms_per_rad;
+    }
+    if (d.ringOuterRadius_m > 0.0)
+        o[QStringLiteral("ring_outer_radius_m")] = d.ringOuterRadius_m;
+    if (d.ringInnerRadius_m > 0.0)
+        o[QStringLiteral("ring_inner_radius_m")] = d.ringInnerRadius_m;
+    if (d.ringWidth_m > 0.0)
+        o[QStringLiteral("ring_width_m")] = d.ringWidth_m;
+    return o;
+}
+
+QJsonObject excitationToJson(const EngineData &e)
+{
+    QJsonObject x;
+    x[QStringLiteral("source")] = QLatin1String(sourceName(e.source));
+    if (e.imep_Pa > 0.0)
+        x[QStringLiteral("imep_Pa")] = e.imep_Pa;
+    if (!e.imepCurve.empty()) {
+        QJsonArray c;
+        for (const auto &[rpm, p] : e.imepCurve)
+            c.append(QJsonArray{rpm, p});
+        x[QStringLiteral("imep_curve")] = c;
+    }
+    if (e.source == ExcitationSource::Wiebe) {
+        const WiebeParameters &w = e.wiebe;
+        x[QStringLiteral("wiebe")] =
+            QJsonObject{{QStringLiteral("start_of_combustion_deg"), w.startOfCombustion_deg},
+                        {QStringLiteral("duration_deg"), w.duration_deg},
+                        {QStringLiteral("shape_factor"), w.shapeFactor},
+                        {QStringLiteral("efficiency_factor"), w.efficiencyFactor},
+                        {QStringLiteral("polytropic_exponent"), w.polytropicExponent},
+                        {QStringLiteral("intake_pressure_Pa"), w.intakePressure_Pa}};
+    }
+    if (e.source == ExcitationSource::PressureTrace)
+        x[QStringLiteral("file")] = QString::fromStdString(e.pressureTraceFile);
+    if (e.source == ExcitationSource::HarmonicTable)
+        x[QStringLiteral("file")] = QString::fromStdString(e.harmonicTableFile);
+    return x;
+}
+
+QJsonObject engineToJson(const EngineData &e)
+{
+    QJsonObject o;
+    o[QStringLiteral("cylinders")] = e.cylinders;
+    o[QStringLiteral("bore_m")] = e.bore_m;
+    o[QStringLiteral("stroke_m")] = e.stroke_m;
+    o[QStringLiteral("conrod_length_m")] = e.conrodLength_m;
+    o[QStringLiteral("compression_ratio")] = e.compressionRatio;
+    o[QStringLiteral("reciprocating_mass_kg")] = e.reciprocatingMass_kg;
+    o[QStringLiteral("crankcase_pressure_Pa")] = e.crankcasePressure_Pa;
+    o[QStringLiteral("strokes")] = e.strokes;
+    QJsonArray order;
+    for (int c : e.firingOrder)
+        order.append(c);
+    if (!order.isEmpty())
+        o[QStringLiteral("firing_order")] = order;
+    if (!e.firingAngles_deg.empty()) {
+        QJsonArray a;
+        for (double v : e.firingAngles_deg)
+            a.append(v);
+        o[QStringLiteral("firing_angles_deg")] = a;
+    }
+    o[QStringLiteral("excitation")] = excitationToJson(e);
+    return o;
+}
+
+} // namespace
+
 QByteArray modelToJson(const CrankshaftModel &m)
 {
     QJsonObject root;
@@ -359,124 +499,12 @@ QByteArray modelToJson(const CrankshaftModel &m)
             a.append(QString::fromStdString(s));
         root[QStringLiteral("assumptions")] = a;
     }
-    QJsonArray stations;
-    for (const Station &s : m.stations) {
-        QJsonObject o;
-        o[QStringLiteral("name")] = QString::fromStdString(s.name);
-        o[QStringLiteral("inertia_kg_m2")] = s.inertia_kg_m2;
-        if (s.damping_Nms_per_rad != 0.0)
-            o[QStringLiteral("damping_Nms_per_rad")] = s.damping_Nms_per_rad;
-        if (s.cylinder > 0)
-            o[QStringLiteral("cylinder")] = s.cylinder;
-        if (!s.note.empty())
-            o[QStringLiteral("note")] = QString::fromStdString(s.note);
-        stations.append(o);
-    }
-    root[QStringLiteral("stations")] = stations;
-    QJsonArray shafts;
-    for (const Shaft &s : m.shafts) {
-        QJsonObject o;
-        o[QStringLiteral("stiffness_Nm_per_rad")] = s.stiffness_Nm_per_rad;
-        if (s.damping_Nms_per_rad != 0.0)
-            o[QStringLiteral("damping_Nms_per_rad")] = s.damping_Nms_per_rad;
-        if (s.lossFactor != 0.0)
-            o[QStringLiteral("loss_factor")] = s.lossFactor;
-        if (s.diameter_m > 0.0)
-            o[QStringLiteral("diameter_m")] = s.diameter_m;
-        if (!s.note.empty())
-            o[QStringLiteral("note")] = QString::fromStdString(s.note);
-        shafts.append(o);
-    }
-    root[QStringLiteral("shafts")] = shafts;
-    if (m.damper) {
-        const DamperModel &d = *m.damper;
-        QJsonObject o;
-        o[QStringLiteral("station")] = QString::fromStdString(d.station);
-        o[QStringLiteral("ring_inertia_kg_m2")] = d.ringInertia_kg_m2;
-        if (d.fluidReference) {
-            const DamperFluidReference &r = *d.fluidReference;
-            QJsonObject f;
-            f[QStringLiteral("ring")] = QString::fromStdString(r.ring);
-            f[QStringLiteral("fluid")] = QString::fromStdString(r.fluid);
-            if (r.relaxationTime_s > 0.0)
-                f[QStringLiteral("relaxation_time_s")] = r.relaxationTime_s;
-            if (r.lateralGap_m > 0.0)
-                f[QStringLiteral("lateral_gap_m")] = r.lateralGap_m;
-            if (r.outerGap_m > 0.0)
-                f[QStringLiteral("outer_gap_m")] = r.outerGap_m;
-            if (r.innerGap_m > 0.0)
-                f[QStringLiteral("inner_gap_m")] = r.innerGap_m;
-            if (!r.modes.empty()) {
-                QJsonArray modes;
-                for (const MaxwellMode &mm : r.modes)
-                    modes.append(
-                        QJsonObject{{QStringLiteral("viscosity_Pa_s"), mm.viscosity_Pa_s},
-                                    {QStringLiteral("relaxation_time_s"), mm.relaxationTime_s}});
-                f[QStringLiteral("modes")] = modes;
-            }
-            o[QStringLiteral("fluid_model")] = f;
-        } else {
-            const DamperCoefficients c = d.constant; // a bare law cannot be stored
-            o[QStringLiteral("stiffness_Nm_per_rad")] = c.stiffness_Nm_per_rad;
-            o[QStringLiteral("damping_Nms_per_rad")] = c.damping_Nms_per_rad;
-        }
-        if (d.ringOuterRadius_m > 0.0)
-            o[QStringLiteral("ring_outer_radius_m")] = d.ringOuterRadius_m;
-        if (d.ringInnerRadius_m > 0.0)
-            o[QStringLiteral("ring_inner_radius_m")] = d.ringInnerRadius_m;
-        if (d.ringWidth_m > 0.0)
-            o[QStringLiteral("ring_width_m")] = d.ringWidth_m;
-        root[QStringLiteral("damper")] = o;
-    }
-    if (m.engine) {
-        const EngineData &e = *m.engine;
-        QJsonObject o;
-        o[QStringLiteral("cylinders")] = e.cylinders;
-        o[QStringLiteral("bore_m")] = e.bore_m;
-        o[QStringLiteral("stroke_m")] = e.stroke_m;
-        o[QStringLiteral("conrod_length_m")] = e.conrodLength_m;
-        o[QStringLiteral("compression_ratio")] = e.compressionRatio;
-        o[QStringLiteral("reciprocating_mass_kg")] = e.reciprocatingMass_kg;
-        o[QStringLiteral("crankcase_pressure_Pa")] = e.crankcasePressure_Pa;
-        o[QStringLiteral("strokes")] = e.strokes;
-        QJsonArray order;
-        for (int c : e.firingOrder)
-            order.append(c);
-        if (!order.isEmpty())
-            o[QStringLiteral("firing_order")] = order;
-        if (!e.firingAngles_deg.empty()) {
-            QJsonArray a;
-            for (double v : e.firingAngles_deg)
-                a.append(v);
-            o[QStringLiteral("firing_angles_deg")] = a;
-        }
-        QJsonObject x;
-        x[QStringLiteral("source")] = QLatin1String(sourceName(e.source));
-        if (e.imep_Pa > 0.0)
-            x[QStringLiteral("imep_Pa")] = e.imep_Pa;
-        if (!e.imepCurve.empty()) {
-            QJsonArray c;
-            for (const auto &[rpm, p] : e.imepCurve)
-                c.append(QJsonArray{rpm, p});
-            x[QStringLiteral("imep_curve")] = c;
-        }
-        if (e.source == ExcitationSource::Wiebe) {
-            const WiebeParameters &w = e.wiebe;
-            x[QStringLiteral("wiebe")] =
-                QJsonObject{{QStringLiteral("start_of_combustion_deg"), w.startOfCombustion_deg},
-                            {QStringLiteral("duration_deg"), w.duration_deg},
-                            {QStringLiteral("shape_factor"), w.shapeFactor},
-                            {QStringLiteral("efficiency_factor"), w.efficiencyFactor},
-                            {QStringLiteral("polytropic_exponent"), w.polytropicExponent},
-                            {QStringLiteral("intake_pressure_Pa"), w.intakePressure_Pa}};
-        }
-        if (e.source == ExcitationSource::PressureTrace)
-            x[QStringLiteral("file")] = QString::fromStdString(e.pressureTraceFile);
-        if (e.source == ExcitationSource::HarmonicTable)
-            x[QStringLiteral("file")] = QString::fromStdString(e.harmonicTableFile);
-        o[QStringLiteral("excitation")] = x;
-        root[QStringLiteral("engine")] = o;
-    }
+    root[QStringLiteral("stations")] = stationsToJson(m.stations);
+    root[QStringLiteral("shafts")] = shaftsToJson(m.shafts);
+    if (m.damper)
+        root[QStringLiteral("damper")] = damperToJson(*m.damper);
+    if (m.engine)
+        root[QStringLiteral("engine")] = engineToJson(*m.engine);
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
