@@ -99,7 +99,7 @@ RatioEstimate ratioEstimate(const PhasorEstimate &casing, const PhasorEstimate &
     r.phaseLag_rad = lagOf(ratio);
     // ln r = ln|Phi_d| - ln|Phi_p| + j(arg Phi_d - arg Phi_p): independent channels add variances.
     r.amplitudeRatioStdErr = r.amplitudeRatio * std::hypot(ring.magnitudeStdErr_rad / ad,
-                                                              casing.magnitudeStdErr_rad / ap);
+                                                           casing.magnitudeStdErr_rad / ap);
     r.phaseLagStdErr_rad = std::hypot(ring.phaseStdErr_rad, casing.phaseStdErr_rad);
     r.ratioLagCovariance_rad = 0.0;
     return r;
@@ -161,8 +161,10 @@ RatioEstimate ratioEstimateFromBlocks(std::span<const std::complex<double>> casi
     return r;
 }
 
-DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad_s,
-                                    double ringInertia_kg_m2, const IdentificationOptions &options)
+namespace {
+
+void validateIdentificationInputs(const RatioEstimate &ratio, double omega_rad_s,
+                                  double ringInertia_kg_m2, const IdentificationOptions &options)
 {
     requirePositive(omega_rad_s, "omega_rad_s");
     requirePositive(ringInertia_kg_m2, "ring_inertia_kg_m2");
@@ -176,46 +178,15 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
     requireNonNegative(options.minRelativeMotion, "min_relative_motion");
     requireNonNegative(options.significanceSigmas, "significance_sigmas");
     requirePositive(options.minSnr, "min_snr");
+}
 
-    const double m = ratio.amplitudeRatio;
-    const double theta = ratio.phaseLag_rad;
-    const double cs = std::cos(theta);
-    const double sn = std::sin(theta);
-    const double aK = ringInertia_kg_m2 * omega_rad_s * omega_rad_s; // I omega^2
-    const double aC = ringInertia_kg_m2 * omega_rad_s;               // I omega
-
-    // D = |r - 1|^2 from the components of r - 1: near lock (M -> 1, theta -> 0) this keeps a
-    // relative rounding error of order eps / sqrt(D) instead of eps / D for 1 - 2 M cos + M^2.
-    const double ux = m * cs - 1.0;
-    const double uy = -m * sn;
-    const double d = ux * ux + uy * uy;
-    if (!(d > 0.0) || !std::isfinite(aK / d))
-        throw ComputationError("damper identification: the ring moves exactly with the casing "
-                               "(D = |r - 1|^2 = " +
-                               number(d) + "), so k and c cannot be identified");
-
-    const double nk = m * m - m * cs;
-    const double nc = m * sn;
-    const double dD_dM = 2.0 * (m - cs);
-    const double dD_dT = 2.0 * m * sn;
-
-    DamperIdentification out;
-    out.omega_rad_s = omega_rad_s;
-    out.ringInertia_kg_m2 = ringInertia_kg_m2;
-    out.ratio = ratio;
-    out.denominator = d;
-    out.relativeMotion = std::sqrt(d);
-    out.stiffness_Nm_per_rad = aK * nk / d;
-    out.damping_Nms_per_rad = aC * nc / d;
-    out.dk_dM = aK * ((2.0 * m - cs) * d - nk * dD_dM) / (d * d);
-    out.dk_dtheta = aK * (m * sn * d - nk * dD_dT) / (d * d);
-    out.dc_dM = aC * (sn * d - nc * dD_dM) / (d * d);
-    out.dc_dtheta = aC * (m * cs * d - nc * dD_dT) / (d * d);
-
+// Standard errors and covariance of k and c: the sensitivities to (M, theta) applied to the
+// ratio's covariance, plus the relative ring-inertia uncertainty u (k and c scale with I).
+void propagateUncertainty(DamperIdentification &out, const RatioEstimate &ratio, double u)
+{
     const double sM = ratio.amplitudeRatioStdErr;
     const double sT = ratio.phaseLagStdErr_rad;
     const double cMT = ratio.ratioLagCovariance_rad;
-    const double u = options.ringInertiaRelStdErr;
     const double k = out.stiffness_Nm_per_rad;
     const double c = out.damping_Nms_per_rad;
     auto quad = [&](double gM, double gT, double hM, double hT) {
@@ -227,7 +198,10 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
     out.dampingStdErr_Nms_per_rad = std::sqrt(std::max(varC, 0.0));
     out.stiffnessDampingCovariance =
         quad(out.dk_dM, out.dk_dtheta, out.dc_dM, out.dc_dtheta) + k * c * u * u;
+}
 
+void requireFiniteResults(const DamperIdentification &out, double d)
+{
     for (double v : {out.stiffness_Nm_per_rad, out.damping_Nms_per_rad, out.dk_dM, out.dk_dtheta,
                      out.dc_dM, out.dc_dtheta, out.stiffnessStdErr_Nm_per_rad,
                      out.dampingStdErr_Nms_per_rad, out.stiffnessDampingCovariance}) {
@@ -236,7 +210,19 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
                                    "(D = " +
                                    number(d) + "); the ring is effectively locked");
     }
+}
 
+// Conditioning flags and their note. (ux, uy) = r - 1; cs, sn = cos, sin of the phase lag.
+void flagConditioning(DamperIdentification &out, const IdentificationOptions &options, double ux,
+                      double uy, double cs, double sn)
+{
+    const RatioEstimate &ratio = out.ratio;
+    const double m = ratio.amplitudeRatio;
+    const double sM = ratio.amplitudeRatioStdErr;
+    const double sT = ratio.phaseLagStdErr_rad;
+    const double cMT = ratio.ratioLagCovariance_rad;
+    const double k = out.stiffness_Nm_per_rad;
+    const double c = out.damping_Nms_per_rad;
     out.uncertaintySupplied = sM > 0.0 || sT > 0.0;
     std::string &note = out.conditioningNote;
     const double thr = options.maxRelativeUncertainty;
@@ -280,8 +266,54 @@ DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad
         }
     }
     out.illConditioned = out.flags.uncertaintyExceeded || out.flags.relativeMotionTooSmall ||
-                          out.flags.relativeMotionNotSignificant ||
-                          out.flags.ratioNotSignificant;
+                         out.flags.relativeMotionNotSignificant || out.flags.ratioNotSignificant;
+}
+
+} // namespace
+
+DamperIdentification identifyDamper(const RatioEstimate &ratio, double omega_rad_s,
+                                    double ringInertia_kg_m2, const IdentificationOptions &options)
+{
+    validateIdentificationInputs(ratio, omega_rad_s, ringInertia_kg_m2, options);
+
+    const double m = ratio.amplitudeRatio;
+    const double theta = ratio.phaseLag_rad;
+    const double cs = std::cos(theta);
+    const double sn = std::sin(theta);
+    const double aK = ringInertia_kg_m2 * omega_rad_s * omega_rad_s; // I omega^2
+    const double aC = ringInertia_kg_m2 * omega_rad_s;               // I omega
+
+    // D = |r - 1|^2 from the components of r - 1: near lock (M -> 1, theta -> 0) this keeps a
+    // relative rounding error of order eps / sqrt(D) instead of eps / D for 1 - 2 M cos + M^2.
+    const double ux = m * cs - 1.0;
+    const double uy = -m * sn;
+    const double d = ux * ux + uy * uy;
+    if (!(d > 0.0) || !std::isfinite(aK / d))
+        throw ComputationError("damper identification: the ring moves exactly with the casing "
+                               "(D = |r - 1|^2 = " +
+                               number(d) + "), so k and c cannot be identified");
+
+    const double nk = m * m - m * cs;
+    const double nc = m * sn;
+    const double dD_dM = 2.0 * (m - cs);
+    const double dD_dT = 2.0 * m * sn;
+
+    DamperIdentification out;
+    out.omega_rad_s = omega_rad_s;
+    out.ringInertia_kg_m2 = ringInertia_kg_m2;
+    out.ratio = ratio;
+    out.denominator = d;
+    out.relativeMotion = std::sqrt(d);
+    out.stiffness_Nm_per_rad = aK * nk / d;
+    out.damping_Nms_per_rad = aC * nc / d;
+    out.dk_dM = aK * ((2.0 * m - cs) * d - nk * dD_dM) / (d * d);
+    out.dk_dtheta = aK * (m * sn * d - nk * dD_dT) / (d * d);
+    out.dc_dM = aC * (sn * d - nc * dD_dM) / (d * d);
+    out.dc_dtheta = aC * (m * cs * d - nc * dD_dT) / (d * d);
+
+    propagateUncertainty(out, ratio, options.ringInertiaRelStdErr);
+    requireFiniteResults(out, d);
+    flagConditioning(out, options, ux, uy, cs, sn);
     return out;
 }
 
