@@ -37,9 +37,10 @@ target_sources(torsion_widgets PRIVATE
     src/WidgetsInfo.cpp
 )
 target_include_directories(torsion_widgets PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-# Only what the views use: Qt Widgets (QtGui's QPdfWriter comes with it), Qt Svg (SVG export)
-# and Qwt. The views know no core type (app/gui/CoreAdapters maps core results onto ViewData).
+# Only what the views use: Qt Widgets (QtGui's QPdfWriter comes with it), Qt Svg (SVG export),
+# Qwt, and core for one type: the model table names the core::ModelQuantity each cell edits.
+# The views take no core results (app/gui/CoreAdapters maps them onto ViewData).
 target_link_libraries(torsion_widgets
-    PUBLIC Qt6::Widgets Qt6::Svg Qwt::Qwt
+    PUBLIC torsion::core Qt6::Widgets Qt6::Svg Qwt::Qwt
     PRIVATE torsion::options)
 set_target_properties(torsion_widgets PROPERTIES AUTOMOC ON)
