@@ -75,7 +75,10 @@ RunHarmonics harmonicsOf(const Run &run, const DecodedRun &decoded, const Resamp
         appendWarnings(result.warnings, casing, two.warnings, {casing, ring});
         speedSet = true;
     }
-    for (const auto &[name, signal] : resampled.singles) {
+    // Named references, not a structured binding: clang 14 cannot capture bindings in lambdas.
+    for (const auto &single : resampled.singles) {
+        const std::string &name = single.first;
+        const AngleDomainSignal &signal = single.second;
         checkStop(control);
         const OrderSpectrum s =
             inChannel(run, name, [&] { return analyseOrders(signal, options); });
@@ -116,7 +119,9 @@ RunTracks tracksOf(const Run &run, const DecodedRun &decoded, const ResampledRun
         done += 2.0;
         progress.at(done / channels);
     }
-    for (const auto &[name, signal] : resampled.singles) {
+    for (const auto &single : resampled.singles) {
+        const std::string &name = single.first;
+        const AngleDomainSignal &signal = single.second;
         checkStop(control);
         OrderTracks t = inChannel(run, name, [&] { return trackOrders(signal, options); });
         result.channels.push_back(
