@@ -89,9 +89,10 @@ target_sources(torsionbench-cli PRIVATE
 target_sources(torsionbench-cli PRIVATE
     cli/CrankshaftCommands.cpp
 )
-# --- campaign (demo, campaign)
+# --- campaign (demo, campaign, fit-fluid)
 target_sources(torsionbench-cli PRIVATE
     cli/CampaignCommands.cpp
+    cli/FluidCommands.cpp
 )
 target_include_directories(torsionbench-cli PRIVATE cli)
 target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)

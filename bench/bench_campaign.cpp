@@ -1,10 +1,12 @@
-// The built-in demo campaign: generation (first GUI start) and the whole campaign analysis
-// (target < 5 s on the 2-core machine). Run: ./build/release/bench/bench_campaign
+// The built-in demo campaign: generation (first GUI start), the whole campaign analysis
+// (target < 5 s on the 2-core machine) and the fluid-law fit of its result (target < 1 s). Run:
+// ./build/release/bench/bench_campaign
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/core/campaign/FluidFit.h>
 
 #include <benchmark/benchmark.h>
 
@@ -71,6 +73,28 @@ BENCHMARK(BM_AnalyseDemoCampaign)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
+
+/// fit-fluid's own work on the analysed demo: one law per fluid (33 runs, 3 fluids).
+void BM_FitFluidDemo(benchmark::State &state)
+{
+    DemoOnDisk &d = demo();
+    static const CampaignResult analysed = analyseCampaign(d.campaign, d.path);
+    FluidFitSettings settings;
+    settings.modes = int(state.range(0));
+    std::size_t points = 0;
+    for (auto _ : state) {
+        const FluidFitResult fit = fitFluidLaws(d.campaign, analysed, settings);
+        points = 0;
+        for (const FluidLawFit &f : fit.fluids) {
+            if (!f.ok)
+                state.SkipWithError(f.error.c_str());
+            points += f.points.size();
+        }
+        benchmark::DoNotOptimize(fit.fluids.data());
+    }
+    state.counters["points"] = double(points);
+}
+BENCHMARK(BM_FitFluidDemo)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -159,18 +159,21 @@ qt_add_resources(torsion_core "torsion_crankshaft_resources"
         "${PROJECT_SOURCE_DIR}/resources/excitation/gas_harmonics_synthetic.csv"
 )
 
-# --- campaign: campaign file, synthetic measurement generator, campaign analysis -----------------
+# --- campaign: campaign file, synthetic measurement generator, analysis, fluid-law fit ------------
 target_sources(torsion_core PRIVATE
     include/torsion/core/campaign/Campaign.h
     include/torsion/core/campaign/CampaignAnalysis.h
     include/torsion/core/campaign/DemoCampaign.h
     include/torsion/core/campaign/FigureSpec.h
+    include/torsion/core/campaign/FluidFit.h
     src/campaign/Campaign.cpp
     src/campaign/CampaignAnalysis.cpp
     src/campaign/CampaignFigures.cpp
     src/campaign/CampaignFigures.h
     src/campaign/DemoCampaign.cpp
     src/campaign/FigureSpec.cpp
+    src/campaign/FluidFit.cpp
+    src/campaign/FluidFitJson.cpp
     src/campaign/ParallelFor.h
 )
 

@@ -79,6 +79,7 @@ torsion_add_test(tst_democampaign SOURCES core/tst_democampaign.cpp LIBS torsion
 torsion_add_test(tst_campaignfigures SOURCES core/tst_campaignfigures.cpp LIBS torsion::core)
 torsion_add_test(tst_campaignanalysis SOURCES core/tst_campaignanalysis.cpp LIBS torsion::core
     TIMEOUT 300)
+torsion_add_test(tst_fluidfit SOURCES core/tst_fluidfit.cpp LIBS torsion::core TIMEOUT 300)
 
 # --- reliability: crash-safe saves, autosave, hostile inputs ---------------------------------
 add_executable(save_helper core/save_helper.cpp)

@@ -23,19 +23,6 @@ std::vector<std::string> idList(const QString &text)
     return ids;
 }
 
-int positiveInteger(const Arguments &a, const QString &option, int fallback)
-{
-    if (!a.has(option))
-        return fallback;
-    bool ok = false;
-    const qlonglong v = a.value(option).toLongLong(&ok);
-    if (!ok || v < 1 || v > 1000000000)
-        throw UsageError(QStringLiteral("%1: expected a positive integer, found '%2'")
-                             .arg(option, a.value(option))
-                             .toStdString());
-    return int(v);
-}
-
 int runDemo(const QStringList &args)
 {
     const Arguments a(args,

@@ -99,6 +99,19 @@ void Arguments::expectPositionals(int count) const
             QStringLiteral("unexpected argument '%1'").arg(m_positionals.at(count)).toStdString());
 }
 
+int positiveInteger(const Arguments &a, const QString &option, int fallback)
+{
+    if (!a.has(option))
+        return fallback;
+    bool ok = false;
+    const qlonglong v = a.value(option).toLongLong(&ok);
+    if (!ok || v < 1 || v > 1000000000)
+        throw UsageError(QStringLiteral("%1: expected a positive integer, found '%2'")
+                             .arg(option, a.value(option))
+                             .toStdString());
+    return int(v);
+}
+
 std::vector<double> parseNumberList(const QString &text, const QString &option)
 {
     std::vector<double> out;

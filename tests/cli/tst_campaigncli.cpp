@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 namespace {
 
 struct Result
@@ -99,6 +101,43 @@ private slots:
         QVERIFY(table.out.contains("SYNTHETIC"));
     }
 
+    // fit-fluid as a user runs it: a demo of two rings with one fluid, the JSON's documented
+    // keys, the generator's truth within two standard errors, and the text table.
+    void fitFluidEndToEnd()
+    {
+        QTemporaryDir dir;
+        const Result demo = cli(demoArgs(dir.path(), "1"));
+        QCOMPARE(demo.exitCode, 0);
+        const QString campaign = QString::fromUtf8(demo.out).trimmed();
+        const Result r = cli({"fit-fluid", campaign, "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(j.value("format").toString(), QStringLiteral("torsionbench-fluid-fit"));
+        const QJsonArray fluids = j.value("fluids").toArray();
+        QCOMPARE(fluids.size(), 1);
+        const QJsonObject f = fluids.at(0).toObject();
+        QCOMPARE(f.value("fluid").toString(), QStringLiteral("No.02"));
+        QVERIFY(f.value("temperature_K").toDouble() > 300.0);
+        QVERIFY(f.value("reduced_chi2").isDouble());
+        const QJsonObject mode = f.value("modes").toArray().at(0).toObject();
+        const QJsonObject truth =
+            f.value("truth").toObject().value("modes").toArray().at(0).toObject();
+        for (const char *key : {"viscosity_Pa_s", "relaxation_time_s"}) {
+            const QString err = QString::fromLatin1(key)
+                                    .replace("_Pa_s", "_stderr_Pa_s")
+                                    .replace("_time_s", "_time_stderr_s");
+            const double pull = (mode.value(key).toDouble() - truth.value(key).toDouble()) /
+                                mode.value(err).toDouble();
+            QVERIFY2(std::abs(pull) < 2.0,
+                     qPrintable(QStringLiteral("%1 pull %2").arg(key).arg(pull)));
+        }
+        QCOMPARE(f.value("rings").toArray().size(), 2);
+        const Result table = cli({"fit-fluid", campaign, "--modes", "1", "--shift", "none"});
+        QCOMPARE(table.exitCode, 0);
+        QVERIFY(table.out.contains("SYNTHETIC"));
+        QVERIFY(table.out.contains("plateau modulus G"));
+    }
+
     void badInputExitsWithTwo_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -108,6 +147,12 @@ private slots:
             << QStringList{"demo", "--out", "/tmp/tb-x", "--rings", "No.99"};
         QTest::newRow("missing campaign") << QStringList{"campaign", "/nonexistent.json"};
         QTest::newRow("no campaign") << QStringList{"campaign"};
+        QTest::newRow("fit-fluid bad shift")
+            << QStringList{"fit-fluid", "/nonexistent.json", "--shift", "vogel"};
+        QTest::newRow("fit-fluid four modes")
+            << QStringList{"fit-fluid", "/nonexistent.json", "--modes", "4"};
+        QTest::newRow("fit-fluid missing campaign")
+            << QStringList{"fit-fluid", "/nonexistent.json"};
     }
 
     void badInputExitsWithTwo()

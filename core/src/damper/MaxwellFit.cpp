@@ -26,37 +26,55 @@ struct Problem
     std::vector<double> sigmaK; // per observation
     std::vector<double> sigmaC;
     int modes = 1;
+    std::vector<double> groupU; // relative prior uncertainty of each group factor
+
+    [[nodiscard]] int groups() const noexcept { return static_cast<int>(groupU.size()); }
+
+    /// K_g of observation `o` (its own, else the fit's).
+    [[nodiscard]] double kgOf(const DamperObservation &o) const noexcept
+    {
+        return o.damperConstant_m3 > 0.0 ? o.damperConstant_m3 : kg;
+    }
 };
 
-// Parameters p = [ln mu_0, ln lambda_0, ln mu_1, ln lambda_1, ...].
-// Residuals (model - observed) / sigma: rows 2n (k) and 2n + 1 (c).
+// Parameters p = [ln mu_0, ln lambda_0, ln mu_1, ln lambda_1, ..., ln beta_0, ln beta_1, ...].
+// Residuals (model - observed) / sigma: rows 2n (k) and 2n + 1 (c); then one prior row
+// ln(beta_g) / u_g per group.
 void evaluate(const Problem &pb, const Eigen::VectorXd &p, Eigen::VectorXd &res,
               Eigen::MatrixXd *jac)
 {
     const auto n = static_cast<Eigen::Index>(pb.obs.size());
-    res.resize(2 * n);
+    const int g0 = 2 * pb.modes;
+    res.resize(2 * n + pb.groups());
     if (jac)
-        jac->resize(2 * n, 2 * pb.modes);
+        jac->setZero(2 * n + pb.groups(), g0 + pb.groups());
     for (Eigen::Index row = 0; row < n; ++row) {
         const auto &o = pb.obs[static_cast<std::size_t>(row)];
         const double w = o.omega_rad_s;
+        const double kg = pb.kgOf(o);
+        const double a = o.shiftFactor; // d ln(a mu) / d ln mu = 1: the Jacobian keeps its form
+        const double beta = o.group >= 0 ? std::exp(p[g0 + o.group]) : 1.0;
         double k = 0.0;
         double c = 0.0;
         for (int i = 0; i < pb.modes; ++i) {
-            const double mu = std::exp(p[2 * i]);
-            const double lambda = std::exp(p[2 * i + 1]);
+            const double mu = a * std::exp(p[2 * i]);
+            const double lambda = a * std::exp(p[2 * i + 1]);
             const double x = w * lambda;
             const double q = 1.0 + x * x;
-            const double ci = pb.kg * mu / q;
-            const double ki = pb.kg * mu * w * x / q;
+            const double ci = beta * kg * mu / q;
+            const double ki = beta * kg * mu * w * x / q;
             c += ci;
             k += ki;
             if (jac) {
                 (*jac)(2 * row, 2 * i) = ki;
                 (*jac)(2 * row + 1, 2 * i) = ci;
-                (*jac)(2 * row, 2 * i + 1) = pb.kg * mu * w * x * (1.0 - x * x) / (q * q);
-                (*jac)(2 * row + 1, 2 * i + 1) = -2.0 * x * x * pb.kg * mu / (q * q);
+                (*jac)(2 * row, 2 * i + 1) = beta * kg * mu * w * x * (1.0 - x * x) / (q * q);
+                (*jac)(2 * row + 1, 2 * i + 1) = -2.0 * x * x * beta * kg * mu / (q * q);
             }
+        }
+        if (jac && o.group >= 0) { // d model / d ln beta = model
+            (*jac)(2 * row, g0 + o.group) = k;
+            (*jac)(2 * row + 1, g0 + o.group) = c;
         }
         const auto s = static_cast<std::size_t>(row);
         res[2 * row] = (k - o.stiffness_Nm_per_rad) / pb.sigmaK[s];
@@ -66,6 +84,20 @@ void evaluate(const Problem &pb, const Eigen::VectorXd &p, Eigen::VectorXd &res,
             jac->row(2 * row + 1) /= pb.sigmaC[s];
         }
     }
+    for (int g = 0; g < pb.groups(); ++g) {
+        const auto u = pb.groupU[static_cast<std::size_t>(g)];
+        res[2 * n + g] = p[g0 + g] / u;
+        if (jac)
+            (*jac)(2 * n + g, g0 + g) = 1.0 / u;
+    }
+}
+
+// A start of the law's parameters extended by the group factors at their prior (ln beta = 0).
+Eigen::VectorXd withGroups(const Problem &pb, const Eigen::VectorXd &p)
+{
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(2 * pb.modes + pb.groups());
+    out.head(2 * pb.modes) = p;
+    return out;
 }
 
 double median(std::vector<double> v)
@@ -94,18 +126,19 @@ Eigen::VectorXd gridGuess(const Problem &pb, double wMin, double wMax, double sp
     for (Eigen::Index row = 0; row < n; ++row) {
         const auto s = static_cast<std::size_t>(row);
         const auto &o = pb.obs[s];
-        cMax = std::max(cMax, std::abs(o.damping_Nms_per_rad));
+        const double kgA = pb.kgOf(o) * o.shiftFactor;
+        cMax = std::max(cMax, std::abs(o.damping_Nms_per_rad) / kgA);
         for (int i = 0; i < pb.modes; ++i) {
-            const double x = o.omega_rad_s * lambdas[static_cast<std::size_t>(i)];
+            const double x = o.omega_rad_s * o.shiftFactor * lambdas[static_cast<std::size_t>(i)];
             const double q = 1.0 + x * x;
-            a(2 * row, i) = pb.kg * o.omega_rad_s * x / q / pb.sigmaK[s];
-            a(2 * row + 1, i) = pb.kg / q / pb.sigmaC[s];
+            a(2 * row, i) = kgA * o.omega_rad_s * x / q / pb.sigmaK[s];
+            a(2 * row + 1, i) = kgA / q / pb.sigmaC[s];
         }
         b[2 * row] = o.stiffness_Nm_per_rad / pb.sigmaK[s];
         b[2 * row + 1] = o.damping_Nms_per_rad / pb.sigmaC[s];
     }
     const Eigen::VectorXd mu = a.colPivHouseholderQr().solve(b);
-    const double muScale = std::max(cMax / pb.kg, 1e-300);
+    const double muScale = std::max(cMax, 1e-300);
     for (int i = 0; i < pb.modes; ++i) {
         const double v = std::isfinite(mu[i]) && mu[i] > 0.0 ? mu[i] : 1e-3 * muScale / pb.modes;
         p[2 * i] = std::log(std::max(v, 1e-6 * muScale));
@@ -135,12 +168,13 @@ Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options
     for (const auto &o : pb.obs) {
         wMin = std::min(wMin, o.omega_rad_s);
         wMax = std::max(wMax, o.omega_rad_s);
-        cs.push_back(std::abs(o.damping_Nms_per_rad));
+        // Viscosity scale and single-point inversions, mapped to the reference temperature.
+        cs.push_back(std::abs(o.damping_Nms_per_rad) / (pb.kgOf(o) * o.shiftFactor));
         if (o.stiffness_Nm_per_rad > 0.0 && o.damping_Nms_per_rad > 0.0) {
             const MaxwellMode m = maxwellModeFromPoint(
-                {o.stiffness_Nm_per_rad, o.damping_Nms_per_rad}, o.omega_rad_s, pb.kg);
-            logMu.push_back(std::log(m.viscosity_Pa_s));
-            logLambda.push_back(std::log(m.relaxationTime_s));
+                {o.stiffness_Nm_per_rad, o.damping_Nms_per_rad}, o.omega_rad_s, pb.kgOf(o));
+            logMu.push_back(std::log(m.viscosity_Pa_s / o.shiftFactor));
+            logLambda.push_back(std::log(m.relaxationTime_s / o.shiftFactor));
         }
     }
     if (pb.modes == 1) {
@@ -149,7 +183,7 @@ Eigen::VectorXd initialGuess(const Problem &pb, const MaxwellFitOptions &options
             p[0] = median(logMu);
             p[1] = median(logLambda);
         } else {
-            p[0] = std::log(std::max(median(cs), 1e-300) / pb.kg);
+            p[0] = std::log(std::max(median(cs), 1e-300));
             p[1] = -std::log(std::sqrt(wMin * wMax));
         }
         return p;
@@ -171,11 +205,11 @@ struct LmState
 LmState levenbergMarquardt(const Problem &pb, Eigen::VectorXd p0, const MaxwellFitOptions &options)
 {
     LmState st;
-    st.p = std::move(p0);
+    st.p = withGroups(pb, p0);
     evaluate(pb, st.p, st.res, &st.jac);
     st.chi2 = st.res.squaredNorm();
     double damping = 1e-3;
-    const int np = 2 * pb.modes;
+    const auto np = static_cast<int>(st.p.size());
     for (int iter = 1; iter <= options.maxIterations; ++iter) {
         st.iterations = iter;
         const Eigen::MatrixXd a = st.jac.transpose() * st.jac;
@@ -260,6 +294,9 @@ void validateFitOptions(double damperConstant_m3, const MaxwellFitOptions &optio
     if (options.maxIterations < 1)
         fail("max_iterations", "expected at least 1 iteration");
     damper_detail::requirePositive(options.tolerance, "tolerance");
+    for (std::size_t g = 0; g < options.groupScaleRelStdErr.size(); ++g)
+        damper_detail::requirePositive(options.groupScaleRelStdErr[g],
+                                       ("/group_scale_rel_stderr/" + std::to_string(g)).c_str());
     if (!options.initialGuess.empty() &&
         options.initialGuess.size() != static_cast<std::size_t>(options.modes))
         fail("initial_guess", "expected " + std::to_string(options.modes) +
@@ -285,6 +322,13 @@ bool validateObservations(std::span<const DamperObservation> observations,
                                           (base + "stiffness_stderr_Nm_per_rad").c_str());
         damper_detail::requireNonNegative(o.dampingStdErr_Nms_per_rad,
                                           (base + "damping_stderr_Nms_per_rad").c_str());
+        damper_detail::requireNonNegative(o.damperConstant_m3,
+                                          (base + "damper_constant_m3").c_str());
+        damper_detail::requirePositive(o.shiftFactor, (base + "shift_factor").c_str());
+        if (o.group < -1 || o.group >= static_cast<int>(options.groupScaleRelStdErr.size()))
+            fail(base + "group", "expected -1 or a group index below " +
+                                     std::to_string(options.groupScaleRelStdErr.size()) +
+                                     ", found " + std::to_string(o.group));
         const bool has = o.stiffnessStdErr_Nm_per_rad > 0.0 && o.dampingStdErr_Nms_per_rad > 0.0;
         if (!has && options.weighting == FitWeighting::FromStandardErrors)
             fail(base + (o.stiffnessStdErr_Nm_per_rad > 0.0 ? "damping_stderr_Nms_per_rad"
@@ -379,45 +423,52 @@ Eigen::MatrixXd logParameterCovariance(const Eigen::MatrixXd &jac)
 }
 
 // The fitted modes and their standard errors into `result`.
-void storeModes(MaxwellFitResult &result, const Eigen::VectorXd &p, const Eigen::MatrixXd &cov,
+// The fitted modes, longest relaxation time first (a stable presentation), their standard errors
+// and the covariance in SI units: d theta = theta d ln theta, so cov_ij = theta_i theta_j
+// cov(ln theta)_ij.
+void storeModes(MaxwellFitResult &result, const Eigen::VectorXd &p, const Eigen::MatrixXd &logCov,
                 int nModes)
 {
+    std::vector<int> order(static_cast<std::size_t>(nModes));
+    for (int i = 0; i < nModes; ++i)
+        order[static_cast<std::size_t>(i)] = i;
+    std::sort(order.begin(), order.end(),
+              [&](int l, int r) { return p[2 * l + 1] > p[2 * r + 1]; });
+    const int np = 2 * nModes;
+    Eigen::VectorXi index(np); // sorted parameter -> fitted parameter
+    for (int j = 0; j < nModes; ++j) {
+        index[2 * j] = 2 * order[static_cast<std::size_t>(j)];
+        index[2 * j + 1] = 2 * order[static_cast<std::size_t>(j)] + 1;
+    }
+    Eigen::VectorXd theta(np);
+    for (int j = 0; j < np; ++j)
+        theta[j] = std::exp(p[index[j]]);
     std::vector<MaxwellMode> modes;
-    for (int i = 0; i < nModes; ++i) {
-        MaxwellMode m{std::exp(p[2 * i]), std::exp(p[2 * i + 1])};
-        modes.push_back(m);
-        result.viscosityStdErr_Pa_s.push_back(m.viscosity_Pa_s *
-                                              std::sqrt(std::max(cov(2 * i, 2 * i), 0.0)));
-        result.relaxationTimeStdErr_s.push_back(
-            m.relaxationTime_s * std::sqrt(std::max(cov(2 * i + 1, 2 * i + 1), 0.0)));
+    result.covariance.assign(static_cast<std::size_t>(np * np), 0.0);
+    for (int a = 0; a < np; ++a)
+        for (int b = 0; b < np; ++b)
+            result.covariance[static_cast<std::size_t>(a * np + b)] =
+                theta[a] * theta[b] * logCov(index[a], index[b]);
+    for (int j = 0; j < nModes; ++j) {
+        modes.push_back({theta[2 * j], theta[2 * j + 1]});
+        result.viscosityStdErr_Pa_s.push_back(std::sqrt(
+            std::max(result.covariance[static_cast<std::size_t>(2 * j * np + 2 * j)], 0.0)));
+        result.relaxationTimeStdErr_s.push_back(std::sqrt(std::max(
+            result.covariance[static_cast<std::size_t>((2 * j + 1) * np + 2 * j + 1)], 0.0)));
     }
-    // Longest relaxation time first, for a stable presentation.
-    std::vector<std::size_t> order(modes.size());
-    for (std::size_t i = 0; i < order.size(); ++i)
-        order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) {
-        return modes[l].relaxationTime_s > modes[r].relaxationTime_s;
-    });
-    std::vector<MaxwellMode> sorted;
-    std::vector<double> sMu, sLambda;
-    for (std::size_t i : order) {
-        sorted.push_back(modes[i]);
-        sMu.push_back(result.viscosityStdErr_Pa_s[i]);
-        sLambda.push_back(result.relaxationTimeStdErr_s[i]);
-    }
-    result.fluid = MaxwellFluid(std::move(sorted));
-    result.viscosityStdErr_Pa_s = std::move(sMu);
-    result.relaxationTimeStdErr_s = std::move(sLambda);
+    result.fluid = MaxwellFluid(std::move(modes));
 }
 
 // Residuals of the fitted fluid at every observation and their RMS relative size.
-void storeResiduals(MaxwellFitResult &result, std::span<const DamperObservation> observations,
-                    double kg)
+void storeResiduals(MaxwellFitResult &result, const Problem &pb, const Eigen::VectorXd &p)
 {
     double sumRel = 0.0;
     int terms = 0;
-    for (const auto &o : observations) {
-        const DamperCoefficients m = damperCoefficients(result.fluid, kg, o.omega_rad_s);
+    for (const auto &o : pb.obs) {
+        const MaxwellFluid atPoint =
+            o.shiftFactor == 1.0 ? result.fluid : result.fluid.shifted(o.shiftFactor);
+        const double beta = o.group >= 0 ? std::exp(p[2 * pb.modes + o.group]) : 1.0;
+        const DamperCoefficients m = damperCoefficients(atPoint, beta * pb.kgOf(o), o.omega_rad_s);
         DamperCoefficients r{m.stiffness_Nm_per_rad - o.stiffness_Nm_per_rad,
                              m.damping_Nms_per_rad - o.damping_Nms_per_rad};
         result.residuals.push_back(r);
@@ -459,6 +510,7 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     pb.obs = observations;
     pb.kg = damperConstant_m3;
     pb.modes = options.modes;
+    pb.groupU = options.groupScaleRelStdErr;
     setWeights(pb, result.weightingUsed, scaleByChi2);
 
     const LmState best = bestFit(pb, options);
@@ -473,10 +525,18 @@ MaxwellFitResult fitMaxwell(std::span<const DamperObservation> observations,
     result.chiSquare = chi2;
     result.reducedChiSquare = result.degreesOfFreedom > 0 ? chi2 / result.degreesOfFreedom : 0.0;
     if (scaleByChi2)
-        cov *= result.reducedChiSquare;
+        result.covarianceScale = result.reducedChiSquare;
+    else if (options.inflateByReducedChiSquare)
+        result.covarianceScale = std::max(1.0, result.reducedChiSquare);
+    cov *= result.covarianceScale;
 
     storeModes(result, p, cov, options.modes);
-    storeResiduals(result, observations, pb.kg);
+    for (int g = 0; g < pb.groups(); ++g) {
+        const int j = 2 * options.modes + g;
+        result.groupScale.push_back(std::exp(p[j]));
+        result.groupScaleStdErr.push_back(std::exp(p[j]) * std::sqrt(std::max(cov(j, j), 0.0)));
+    }
+    storeResiduals(result, pb, p);
     return result;
 }
 

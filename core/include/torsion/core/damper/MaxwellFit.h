@@ -22,6 +22,17 @@ struct DamperObservation
     double damping_Nms_per_rad = 0.0;
     double stiffnessStdErr_Nm_per_rad = 0.0; ///< > 0 for FromStandardErrors weighting
     double dampingStdErr_Nms_per_rad = 0.0;  ///< > 0 for FromStandardErrors weighting
+    /// K_g [m^3] of the damper the point was measured in; 0 = the damperConstant_m3 passed to
+    /// fitMaxwell. Points of several rings with one fluid share one fitted law this way.
+    double damperConstant_m3 = 0.0;
+    /// Time-temperature shift factor a_T of the point's temperature relative to the fit's
+    /// reference temperature (> 0): the fitted modes hold at the reference, at the point every
+    /// mu_i and lambda_i is multiplied by a_T (MaxwellFluid::shifted). 1 = at the reference.
+    double shiftFactor = 1.0;
+    /// Index into MaxwellFitOptions::groupScaleRelStdErr of the group whose common systematic
+    /// factor multiplies this point's k and c (one ring: k and c are both proportional to its
+    /// inertia); -1 = none. The stated stderrs above must then leave that factor out.
+    int group = -1;
 };
 
 enum class FitWeighting {
@@ -45,20 +56,41 @@ struct MaxwellFitOptions
     int modes = 1; ///< number of Maxwell elements (1..6)
     FitWeighting weighting = FitWeighting::Automatic;
     int maxIterations = 200;
-    double tolerance = 1e-12;               ///< relative change of chi-square / step to stop
+    double tolerance = 1e-12;              ///< relative change of chi-square / step to stop
     std::vector<MaxwellMode> initialGuess; ///< optional start (size == modes), else automatic
+    /// FromStandardErrors only: when the reduced chi-square exceeds 1 (the stated errors
+    /// understate the scatter about the fitted law), multiply the covariance by it, i.e. the
+    /// standard errors by sqrt(chi^2 / dof) (Birge ratio). Never shrinks the errors.
+    bool inflateByReducedChiSquare = false;
+    /// Per group g, the relative standard uncertainty u_g > 0 of a factor beta_g that multiplies
+    /// k and c of every observation of the group (fully correlated within it, e.g. a ring's
+    /// inertia). Each group is a nuisance parameter with prior beta_g = 1 +- u_g (a residual
+    /// ln(beta_g) / u_g); the law's standard errors include it, the degrees of freedom do not
+    /// change.
+    std::vector<double> groupScaleRelStdErr;
 };
 
 struct MaxwellFitResult
 {
     MaxwellFluid fluid{std::vector<MaxwellMode>{{1.0, 0.0}}}; ///< fitted fluid
-    std::vector<double> viscosityStdErr_Pa_s;                ///< per mode, first order
-    std::vector<double> relaxationTimeStdErr_s;             ///< per mode, first order
-    double chiSquare = 0.0;                                  ///< sum of squared weighted residuals
-    int degreesOfFreedom = 0;                               ///< 2 * points - 2 * modes
-    double reducedChiSquare = 0.0;                          ///< chiSquare / dof (0 when dof = 0)
+    std::vector<double> viscosityStdErr_Pa_s;                 ///< per mode, first order
+    std::vector<double> relaxationTimeStdErr_s;               ///< per mode, first order
+    /// Covariance of the parameters [mu_0, lambda_0, mu_1, lambda_1, ...] in SI units, in the
+    /// order of fluid.modes() (longest relaxation time first), row-major, (2 modes)^2 entries;
+    /// first order (linearised about the minimum), scaled as the stderrs are.
+    std::vector<double> covariance;
+    /// The fitted group factors beta_g and their standard errors (MaxwellFitOptions::
+    /// groupScaleRelStdErr; empty without groups).
+    std::vector<double> groupScale;
+    std::vector<double> groupScaleStdErr;
+    /// The factor the covariance was multiplied by (reduced chi-square for Uniform / Relative,
+    /// max(1, reduced chi-square) with inflateByReducedChiSquare, else 1).
+    double covarianceScale = 1.0;
+    double chiSquare = 0.0;           ///< sum of squared weighted residuals
+    int degreesOfFreedom = 0;         ///< 2 * points - 2 * modes
+    double reducedChiSquare = 0.0;    ///< chiSquare / dof (0 when dof = 0)
     double rmsRelativeResidual = 0.0; ///< RMS over k and c of (model - observed) / |observed|
-    std::vector<DamperCoefficients> residuals; ///< model - observed per observation
+    std::vector<DamperCoefficients> residuals; ///< model (x group factor) - observed
     int iterations = 0;
     bool converged = false;
     FitWeighting weightingUsed = FitWeighting::FromStandardErrors;
@@ -70,7 +102,8 @@ struct MaxwellFitResult
 [[nodiscard]] DamperObservation toObservation(const DamperIdentification &identified) noexcept;
 
 /// Fits `options.modes` Maxwell elements to `observations` in a damper of constant K_g [m^3]
-/// (pass K_g = 1 to fit "damper" viscosities K_g mu_i directly).
+/// (pass K_g = 1 to fit "damper" viscosities K_g mu_i directly; an observation's own
+/// damperConstant_m3 > 0 wins over it, so points of several rings fit one law).
 /// Throws InputError for invalid observations (field "/observations/<i>/<name>"), and
 /// ComputationError when the problem is under-determined (fewer distinct frequencies than modes,
 /// fewer equations than parameters, Uniform/Relative weighting with zero degrees of freedom), when
