@@ -174,6 +174,7 @@ target_sources(torsion_core PRIVATE
     src/campaign/FigureSpec.cpp
     src/campaign/FluidFit.cpp
     src/campaign/FluidFitJson.cpp
+    src/campaign/FluidLawCurves.cpp
     src/campaign/ParallelFor.h
 )
 

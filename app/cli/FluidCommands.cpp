@@ -103,11 +103,11 @@ int runFitFluid(const QStringList &args)
                        QStringLiteral("--activation-energy"),
                        QStringLiteral("--reference-temperature"), QStringLiteral("--threads")},
                       {QStringLiteral("--json"), QStringLiteral("--include-tape-limited"),
-                       QStringLiteral("--all-points")});
+                       QStringLiteral("--all-points"), QStringLiteral("--apply")});
     a.expectPositionals(1);
     const core::FluidFitSettings settings = fitSettings(a);
     const QString path = a.positional(0, "CAMPAIGN");
-    const core::Campaign campaign = core::loadCampaign(path);
+    core::Campaign campaign = core::loadCampaign(path);
     core::CampaignAnalysisControl control;
     control.threads = positiveInteger(a, QStringLiteral("--threads"), 0);
     const core::CampaignResult analysed = core::analyseCampaign(campaign, path, control);
@@ -135,17 +135,26 @@ int runFitFluid(const QStringList &args)
     int failed = 0;
     for (const core::FluidLawFit &f : fit.fluids)
         failed += f.ok ? 0 : 1;
+    if (a.flag(QStringLiteral("--apply"))) {
+        // The predictions of the campaign (Figs. 3-4) then use these laws (atomic save).
+        campaign.fluidLaws = core::campaignFluidLaws(fit);
+        core::saveCampaign(campaign, path);
+        std::fprintf(stderr, "%zu fluid law(s) written to %s\n", campaign.fluidLaws.size(),
+                     qPrintable(path));
+    }
     return failed == 0 && !fit.fluids.empty() ? 0 : 1;
 }
 
 } // namespace
 
-TORSION_CLI_COMMAND("fit-fluid",
-                    "fit-fluid CAMPAIGN [--modes 1|2|3] [--shift none|arrhenius|wlf] "
-                    "[--activation-energy J_PER_MOL] [--reference-temperature K] "
-                    "[--all-points] [--include-tape-limited] [--threads N] [--json]   fit one "
-                    "viscoelastic "
-                    "(Maxwell) law per fluid to the campaign's k, c (exit 1 when a fluid has none)",
-                    &runFitFluid);
+TORSION_CLI_COMMAND(
+    "fit-fluid",
+    "fit-fluid CAMPAIGN [--modes 1|2|3] [--shift none|arrhenius|wlf] "
+    "[--activation-energy J_PER_MOL] [--reference-temperature K] "
+    "[--all-points] [--include-tape-limited] [--threads N] [--json] [--apply]   fit one "
+    "viscoelastic "
+    "(Maxwell) law per fluid to the campaign's k, c; --apply saves them in the campaign for "
+    "its predictions (exit 1 when a fluid has none)",
+    &runFitFluid);
 
 } // namespace torsion::cli

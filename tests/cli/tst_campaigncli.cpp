@@ -136,6 +136,17 @@ private slots:
         QCOMPARE(table.exitCode, 0);
         QVERIFY(table.out.contains("SYNTHETIC"));
         QVERIFY(table.out.contains("plateau modulus G"));
+        // --apply: the laws go into the campaign file and drive its predictions.
+        QVERIFY(cli({"campaign", campaign, "--json"}).out.contains("\"representative_k_c\""));
+        const Result apply = cli({"fit-fluid", campaign, "--apply"});
+        QVERIFY2(apply.exitCode == 0, apply.err.constData());
+        QFile file(campaign);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.readAll().contains("\"fluid_laws\""));
+        const Result after = cli({"campaign", campaign, "--json"});
+        QCOMPARE(after.exitCode, 0);
+        QVERIFY(after.out.contains("\"fluid_law\""));
+        QVERIFY(!after.out.contains("\"representative_k_c\""));
     }
 
     void badInputExitsWithTwo_data()

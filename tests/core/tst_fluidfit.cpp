@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -116,6 +117,32 @@ std::vector<RunSpec> threeRings(const Law &law = kLaw, const std::string &fluid 
 bool near(double a, double b, double rel)
 {
     return std::abs(a - b) <= rel * std::abs(b);
+}
+
+// The reduced synthetic demo (3 rings x 3 fluids, 8 s run-ups), analysed once with the fit.
+struct Demo
+{
+    QTemporaryDir dir;
+    QString path;
+    Campaign campaign;
+    CampaignResult analysed;
+    Demo()
+    {
+        DemoOptions o;
+        o.duration_s = 8.0;
+        o.rings = {"No.02-S", "No.03-L", "No.04-P"};
+        path = writeDemoCampaign(dir.path(), o);
+        campaign = loadCampaign(path);
+        CampaignAnalysisControl control;
+        control.fitFluidLaws = true;
+        analysed = analyseCampaign(campaign, path, control);
+    }
+};
+
+const Demo &demo()
+{
+    static const Demo d;
+    return d;
 }
 
 } // namespace
@@ -410,15 +437,8 @@ private slots:
     // the generator's truth (one Maxwell mode per fluid, one modulus for all).
     void demoTruthRecovered()
     {
-        QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        DemoOptions o;
-        o.duration_s = 8.0;
-        o.rings = {"No.02-S", "No.03-L", "No.04-P"};
-        const QString path = writeDemoCampaign(dir.path(), o);
-        const Campaign campaign = loadCampaign(path);
-        const CampaignResult analysed = analyseCampaign(campaign, path);
-        const FluidFitResult fit = fitFluidLaws(campaign, analysed);
+        const Demo &d = demo();
+        const FluidFitResult &fit = *d.analysed.fluidFit;
         QCOMPARE(fit.fluids.size(), std::size_t(3));
         for (const FluidLawFit &f : fit.fluids) {
             QVERIFY2(f.ok, f.error.c_str());
@@ -434,6 +454,102 @@ private slots:
         }
         QVERIFY(fit.commonModulus.has_value());
         QVERIFY(fit.commonModulus->consistent);
+    }
+
+    // The lines over Figs. 5-8 are the fitted law itself: closed form at every sample.
+    void lawCurvesFollowTheFit()
+    {
+        const Demo &d = demo();
+        const FluidFitResult &fit = *d.analysed.fluidFit;
+        auto lawOf = [&](const std::string &fluid) {
+            for (const FluidLawFit &f : fit.fluids)
+                if (f.fluid == fluid)
+                    return Law{f.fit.fluid.modes()[0].viscosity_Pa_s,
+                               f.fit.fluid.modes()[0].relaxationTime_s};
+            return Law{};
+        };
+        int checked = 0;
+        for (const FigureData &figure : d.analysed.figures) {
+            if (figure.spec.quantity == FigureQuantity::CasingAmplitudeVsSpeed) {
+                QVERIFY(figure.lawCurves.empty());
+                continue;
+            }
+            QVERIFY2(!figure.lawCurves.empty(), figure.spec.id.c_str());
+            for (const LawCurve &c : figure.lawCurves) {
+                const double kg = catalogueKg(c.ring);
+                QCOMPARE(c.x.size(), c.value.size());
+                if (c.newtonian) { // c = K_g rho nu through the origin
+                    QCOMPARE(figure.spec.quantity, FigureQuantity::DampingVsViscosity);
+                    QVERIFY(near(c.value.back() / c.x.back(), kg * 970.0, 1e-12));
+                    QCOMPARE(c.value.front(), 0.0);
+                    continue;
+                }
+                if (figure.spec.quantity == FigureQuantity::StiffnessVsFrequency) {
+                    QCOMPARE(c.x.size(), std::size_t(60));
+                    for (std::size_t i = 0; i < c.x.size(); ++i)
+                        QVERIFY(
+                            near(c.value[i], maxwellKC(lawOf(c.fluid), kg, c.x[i]).first, 1e-12));
+                    ++checked;
+                    continue;
+                }
+                // Viscosity figures: one value per fluid at the nominal viscosity of the points.
+                QCOMPARE(c.x.size(), std::size_t(3));
+                QVERIFY(std::is_sorted(c.x.begin(), c.x.end()));
+                for (double x : c.x)
+                    QVERIFY(std::any_of(
+                        figure.points.begin(), figure.points.end(),
+                        [&](const FigurePoint &p) { return p.ring == c.ring && p.x == x; }));
+                ++checked;
+            }
+        }
+        QVERIFY(checked > 5);
+    }
+
+    // With the laws applied to the campaign, Figs. 3-4's computed amplitudes come from k(omega),
+    // c(omega): checked against the generator's truth laws (the data were made with them) and
+    // against the constant k, c they replace.
+    void appliedLawsDriveThePrediction()
+    {
+        const Demo &d = demo();
+        Campaign withFit = d.campaign;
+        withFit.fluidLaws = campaignFluidLaws(*d.analysed.fluidFit);
+        QCOMPARE(withFit.fluidLaws.size(), std::size_t(3));
+        // The file keeps them (and a campaign without laws writes no key).
+        QVERIFY(!serializeCampaign(d.campaign).contains("fluid_laws"));
+        const Campaign reread = parseCampaign(serializeCampaign(withFit), d.path, false);
+        QVERIFY(reread.fluidLaws == withFit.fluidLaws);
+
+        Campaign withTruth = d.campaign;
+        for (const FluidTruth &t : d.campaign.truth->fluids)
+            withTruth.fluidLaws.push_back({t.fluid, d.campaign.truth->temperature_K, t.modes});
+        const CampaignResult fitted = analyseCampaign(withFit, d.path);
+        const CampaignResult truth = analyseCampaign(withTruth, d.path);
+        QCOMPARE(fitted.runs.size(), d.analysed.runs.size());
+        for (std::size_t i = 0; i < fitted.runs.size(); ++i) {
+            const CampaignRunResult &constant = d.analysed.runs[i];
+            const CampaignRunResult &law = fitted.runs[i];
+            const CampaignRunResult &exact = truth.runs[i];
+            QVERIFY(!constant.computedFromFluidLaw);
+            QVERIFY(law.computedFromFluidLaw);
+            // The fitted law predicts the measured casing amplitude as well as the truth does
+            // (within 10 % of its misfit), and no worse than one constant pair.
+            QVERIFY2(law.fitRmsRelative <= 1.1 * exact.fitRmsRelative + 1e-3,
+                     qPrintable(QStringLiteral("%1: %2 vs truth %3")
+                                    .arg(QString::fromStdString(law.run.ring))
+                                    .arg(law.fitRmsRelative)
+                                    .arg(exact.fitRmsRelative)));
+            QVERIFY(law.fitRmsRelative <= constant.fitRmsRelative * 1.02 + 1e-3);
+            QVERIFY(exact.fitRmsRelative < 0.05);
+        }
+        // A second law for one fluid is an error that names the field.
+        Campaign twice = withFit;
+        twice.fluidLaws.push_back(twice.fluidLaws.front());
+        try {
+            (void)parseCampaign(serializeCampaign(twice), d.path, false);
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(e.location().field, std::string("/fluid_laws/3/fluid"));
+        }
     }
 };
 

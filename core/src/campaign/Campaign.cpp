@@ -273,6 +273,46 @@ std::vector<FigureSpec> parseFigures(const Reader &root, const std::string &file
     return figures;
 }
 
+std::vector<CampaignFluidLaw> parseFluidLaws(const Reader &root)
+{
+    std::vector<CampaignFluidLaw> laws;
+    const QJsonArray a = root.array("fluid_laws");
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        const Reader f = root.element(a, "fluid_laws", i);
+        CampaignFluidLaw law;
+        law.fluid = f.string("fluid");
+        for (const CampaignFluidLaw &other : laws)
+            if (other.fluid == law.fluid)
+                f.fail(f.at("fluid"), "a second law for fluid \"" + law.fluid + "\"");
+        law.temperature_K = f.number("temperature_K", 0.0, false, true);
+        const QJsonArray modes = f.array("modes");
+        if (modes.isEmpty())
+            f.fail(f.at("modes"), "expected at least one Maxwell mode");
+        for (qsizetype m = 0; m < modes.size(); ++m) {
+            const Reader mode = f.element(modes, "modes", m);
+            law.modes.push_back(
+                {mode.number("viscosity_Pa_s"), mode.number("relaxation_time_s", false, true)});
+        }
+        laws.push_back(std::move(law));
+    }
+    return laws;
+}
+
+QJsonArray fluidLawsToJson(const std::vector<CampaignFluidLaw> &laws)
+{
+    QJsonArray a;
+    for (const CampaignFluidLaw &law : laws) {
+        QJsonArray modes;
+        for (const MaxwellMode &m : law.modes)
+            modes.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
+                                     {"relaxation_time_s", m.relaxationTime_s}});
+        a.append(QJsonObject{{"fluid", QString::fromStdString(law.fluid)},
+                             {"temperature_K", law.temperature_K},
+                             {"modes", modes}});
+    }
+    return a;
+}
+
 QJsonArray toArray(const std::vector<double> &v)
 {
     QJsonArray a;
@@ -345,6 +385,25 @@ double FluidTruth::zeroShearViscosity_Pa_s() const
     for (const MaxwellMode &m : modes)
         mu0 += m.viscosity_Pa_s;
     return mu0;
+}
+
+std::optional<double> ringDamperConstant_m3(const Campaign &campaign, const std::string &ring)
+{
+    if (campaign.truth)
+        if (const RingTruth *t = campaign.truth->findRing(ring))
+            return t->damperConstant_m3;
+    const DamperCatalogue &cat = DamperCatalogue::builtIn();
+    if (const RingSpec *spec = cat.findRing(ring))
+        return cat.damperConstant_m3(*spec);
+    return std::nullopt;
+}
+
+const CampaignFluidLaw *Campaign::fluidLaw(const std::string &fluid) const
+{
+    for (const CampaignFluidLaw &law : fluidLaws)
+        if (law.fluid == fluid)
+            return &law;
+    return nullptr;
 }
 
 const FluidTruth *GeneratorTruth::findFluid(const std::string &id) const
@@ -486,6 +545,8 @@ Campaign parseCampaign(const QByteArray &json, const QString &fileForErrors, boo
         c.truth = parseTruth(root.object("truth"));
     if (root.has("figures"))
         c.figures = parseFigures(root, file);
+    if (root.has("fluid_laws"))
+        c.fluidLaws = parseFluidLaws(root);
     if (c.truth) {
         for (std::size_t i = 0; i < c.runs.size(); ++i) {
             const std::string p = "/runs/" + std::to_string(i);
@@ -555,6 +616,8 @@ QByteArray serializeCampaign(const Campaign &c)
             figures.append(figureSpecToJson(f));
         root.insert("figures", figures);
     }
+    if (!c.fluidLaws.empty())
+        root.insert("fluid_laws", fluidLawsToJson(c.fluidLaws));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

@@ -4,6 +4,7 @@
 #include <torsion/core/analysis/AnalysisJson.h>
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
+#include <torsion/core/campaign/FluidFit.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/Error.h>
@@ -24,6 +25,8 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <numeric>
+#include <optional>
 
 namespace torsion::core {
 
@@ -179,27 +182,52 @@ void representativeValues(const CampaignAnalysisSettings &settings, CampaignRunR
                        : p.casingAmplitude_rad >= kHalfPower * peak[p.order];
 
     std::vector<std::pair<double, double>> ks, cs;
+    std::vector<double> fs;
     for (const bool allowTapeLimited : {false, true}) {
         for (const CampaignOrderPoint &p : r.orders) {
             if (p.illConditioned || (p.tapeLimited && !allowTapeLimited) || !p.nearNaturalFrequency)
                 continue;
             ks.emplace_back(p.stiffness_Nm_per_rad, p.stiffnessStdErr_Nm_per_rad);
             cs.emplace_back(p.damping_Nms_per_rad, p.dampingStdErr_Nms_per_rad);
+            fs.push_back(p.frequency_Hz);
         }
         if (!ks.empty())
             break;
     }
     r.wellConditionedPoints = int(ks.size());
+    r.representativeFrequency_Hz =
+        fs.empty() ? 0.0 : std::accumulate(fs.begin(), fs.end(), 0.0) / double(fs.size());
     std::tie(r.stiffness_Nm_per_rad, r.stiffnessStdErr_Nm_per_rad) = weightedMean(ks);
     std::tie(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad) = weightedMean(cs);
 }
 
-/// Computed casing amplitude: the prediction model with this run's ring inertia and its
-/// representative (constant) k, c, as the paper does for Figs. 3-4.
-void computedAmplitudes(const Predictor &predictor, CampaignRunResult &r)
+/// The campaign's fluid law for run `r` at the run's temperature in its ring's K_g, or nullopt
+/// (no law for the fluid, or the ring's K_g unknown). A law at another temperature than the run
+/// is shifted with the Arrhenius factor of the default activation energy (*assumption*).
+std::optional<std::pair<MaxwellFluid, double>> runFluidLaw(const Campaign &campaign,
+                                                           const CampaignRunResult &r)
 {
-    if (!predictor.excitation || r.wellConditionedPoints == 0)
+    const CampaignFluidLaw *law = campaign.fluidLaw(r.run.fluid);
+    const std::optional<double> kg = ringDamperConstant_m3(campaign, r.run.ring);
+    if (!law || !kg)
+        return std::nullopt;
+    MaxwellFluid fluid(law->modes);
+    if (law->temperature_K > 0.0 && r.temperature_K > 0.0 &&
+        std::abs(law->temperature_K - r.temperature_K) > 1e-9)
+        fluid = fluid.shifted(arrheniusShiftFactor(r.temperature_K, law->temperature_K,
+                                                   kSiliconeActivationEnergy_J_per_mol));
+    return std::pair{std::move(fluid), *kg};
+}
+
+/// Computed casing amplitude: the prediction model with this run's ring inertia and either the
+/// campaign's fluid law for its fluid, k(omega) and c(omega) (Campaign::fluidLaws), or its
+/// representative (constant) k, c, as the paper does for Figs. 3-4.
+void computedAmplitudes(const Campaign &campaign, const Predictor &predictor, CampaignRunResult &r)
+{
+    const auto law = runFluidLaw(campaign, r);
+    if (!predictor.excitation || (!law && r.wellConditionedPoints == 0))
         return;
+    r.computedFromFluidLaw = law.has_value();
     CrankshaftModel model = predictor.model;
     model.damper->ringInertia_kg_m2 = r.ringInertia_kg_m2;
     model.damper->law = {};
@@ -212,8 +240,9 @@ void computedAmplitudes(const Predictor &predictor, CampaignRunResult &r)
         predictor.excitation->stationTorques(p.order, p.speed_rpm, torques);
         Complex angle;
         const double omega = 2.0 * std::numbers::pi * p.frequency_Hz;
-        if (solver.solveAt(omega, model.damper->constant, torques, predictor.station, angle,
-                           nullptr)) {
+        const DamperCoefficients kc =
+            law ? damperCoefficients(law->first, law->second, omega) : model.damper->constant;
+        if (solver.solveAt(omega, kc, torques, predictor.station, angle, nullptr)) {
             p.computedCasingAmplitude_rad = std::abs(angle);
             const double d = p.casingAmplitude_rad - p.computedCasingAmplitude_rad;
             sumSq += d * d;
@@ -265,7 +294,7 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
     r.resolvedPath = path.toStdString();
     analyseRunOnce(campaign, campaignPath, path, control, r);
     representativeValues(campaign.analysis, r);
-    computedAmplitudes(predictor, r);
+    computedAmplitudes(campaign, predictor, r);
     if (campaign.truth)
         recovery(r);
     r.ok = true;
@@ -324,6 +353,7 @@ QJsonObject runToJson(const CampaignRunResult &r)
                   {"well_conditioned_points", r.wellConditionedPoints},
                   {"fit_rms_rad", r.fitRms_rad},
                   {"fit_rms_relative", r.fitRmsRelative},
+                  {"computed_from", r.computedFromFluidLaw ? "fluid_law" : "representative_k_c"},
                   {"warnings", jsonStrings(r.warnings)},
                   {"orders", orders}};
     if (!r.ok)
@@ -424,6 +454,11 @@ CampaignResult analyseCampaign(const Campaign &campaign, const QString &campaign
         result.runs = std::move(kept);
     }
     result.figures = buildFigures(result.runs, campaign.figures);
+    if (control.fitFluidLaws) {
+        auto fit = std::make_shared<FluidFitResult>(fitFluidLaws(campaign, result));
+        addFluidLawCurves(result.figures, campaign, result.runs, *fit);
+        result.fluidFit = std::move(fit);
+    }
     result.elapsed_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -191,7 +191,7 @@ std::vector<FigureData> buildFigures(const std::vector<CampaignRunResult> &runs,
     std::vector<FigureData> figures;
     figures.reserve(specs.size());
     for (const FigureSpec &spec : specs) {
-        FigureData f{spec, {}, {}};
+        FigureData f{spec, {}, {}, {}};
         for (const CampaignRunResult &r : runs) {
             if (!selects(spec, r))
                 continue;

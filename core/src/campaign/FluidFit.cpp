@@ -1,6 +1,5 @@
 #include <torsion/core/campaign/FluidFit.h>
 
-#include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
 
 #include <unsupported/Eigen/SpecialFunctions>
@@ -57,18 +56,6 @@ double shiftFactor(const FluidFitSettings &s, double temperature_K, double refer
                wlfShiftFactor(reference_K, s.wlfReferenceTemperature_K, s.wlfC1, s.wlfC2_K);
     }
     return 1.0;
-}
-
-// K_g of a ring: the generator truth's (synthetic campaigns), else the built-in catalogue's.
-std::optional<double> damperConstantOf(const Campaign &campaign, const std::string &ring)
-{
-    if (campaign.truth)
-        if (const RingTruth *t = campaign.truth->findRing(ring))
-            return t->damperConstant_m3;
-    const DamperCatalogue &cat = DamperCatalogue::builtIn();
-    if (const RingSpec *spec = cat.findRing(ring))
-        return cat.damperConstant_m3(*spec);
-    return std::nullopt;
 }
 
 bool usable(const CampaignOrderPoint &p, const FluidFitSettings &s)
@@ -134,7 +121,7 @@ std::vector<DamperObservation> collectPoints(const Campaign &campaign,
 {
     std::vector<DamperObservation> obs;
     for (const CampaignRunResult *r : runs) {
-        const std::optional<double> kg = damperConstantOf(campaign, r->run.ring);
+        const std::optional<double> kg = ringDamperConstant_m3(campaign, r->run.ring);
         if (!kg) {
             law.warnings.push_back("ring " + r->run.ring +
                                    " is neither in the built-in catalogue nor in the campaign's "

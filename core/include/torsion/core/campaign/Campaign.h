@@ -122,6 +122,17 @@ struct GeneratorTruth
     damperImpedance(const std::string &ring, const std::string &fluid, double omega_rad_s) const;
 };
 
+/// A viscoelastic law of one fluid that the campaign's predictions use (typically the result of
+/// fit-fluid, FluidFit.h): at `temperature_K`, mu*(omega) = sum mu_i / (1 + j omega lambda_i).
+struct CampaignFluidLaw
+{
+    std::string fluid;          ///< catalogue id, e.g. "No.02"
+    double temperature_K = 0.0; ///< where the modes hold; 0 = unknown (never shifted)
+    std::vector<MaxwellMode> modes;
+
+    friend bool operator==(const CampaignFluidLaw &, const CampaignFluidLaw &) = default;
+};
+
 /// A campaign: what the file holds.
 struct Campaign
 {
@@ -136,6 +147,14 @@ struct Campaign
     /// figures; written only when it differs from paperFigures(), so files without it round-trip
     /// byte-identically.
     std::vector<FigureSpec> figures = paperFigures();
+    /// Fluid laws for the predictions (file key "fluid_laws", written only when not empty). A run
+    /// whose fluid has a law gets its computed casing amplitude (Figs. 3-4) from k(omega),
+    /// c(omega) of that law in its ring's K_g; the others from their representative constant
+    /// k, c.
+    std::vector<CampaignFluidLaw> fluidLaws;
+
+    /// The law of `fluid`, or null.
+    [[nodiscard]] const CampaignFluidLaw *fluidLaw(const std::string &fluid) const;
 };
 
 /// Reads a campaign file (JSON, "format": "torsionbench-campaign", "version": 1).
@@ -155,6 +174,11 @@ struct Campaign
 /// Atomically writes the campaign (QSaveFile): on any failure the previous file is left
 /// byte-identical and InputError (file = path) is thrown.
 void saveCampaign(const Campaign &campaign, const QString &path);
+
+/// K_g (Eq. 3) of a campaign's ring: the generator truth's when the campaign has one for it, else
+/// the built-in catalogue's (assumed casing); nullopt for a ring in neither.
+[[nodiscard]] std::optional<double> ringDamperConstant_m3(const Campaign &campaign,
+                                                          const std::string &ring);
 
 /// Absolute path of a run file: `run.path` resolved against the campaign file's folder.
 [[nodiscard]] QString resolveRunPath(const QString &campaignPath, const CampaignRun &run);

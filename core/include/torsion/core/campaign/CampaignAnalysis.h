@@ -28,7 +28,7 @@ struct CampaignOrderPoint : DamperPoint
     static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     double truthStiffness_Nm_per_rad = nan; ///< generator truth; NaN when the campaign has none
     double truthDamping_Nms_per_rad = nan;
-    double computedCasingAmplitude_rad = nan; ///< model with the run's representative k, c
+    double computedCasingAmplitude_rad = nan; ///< model with the run's fluid law or constant k, c
     /// Near the natural frequency of its order in the run (CampaignAnalysisSettings::
     /// nearNaturalBand_Hz): the points behind the run's representative k, c and the
     /// StiffnessVsFrequency figures.
@@ -59,6 +59,11 @@ struct CampaignRunResult
     double damping_Nms_per_rad = 0.0;
     double dampingStdErr_Nms_per_rad = 0.0;
     int wellConditionedPoints = 0;
+    /// Mean frequency of the points behind the representative k, c [Hz] (0 = none).
+    double representativeFrequency_Hz = 0.0;
+    /// The computed casing amplitudes come from the campaign's fluid law of this run's fluid
+    /// (Campaign::fluidLaws) rather than from the representative constant k, c.
+    bool computedFromFluidLaw = false;
 
     /// Fit quality: RMS over points of (measured - computed casing amplitude) [rad], and the same
     /// relative to the RMS measured amplitude.
@@ -113,13 +118,31 @@ struct FigurePoint
     std::string conditioningNote; ///< why it is ill-conditioned ("" otherwise)
 };
 
-/// The data of one figure: curves (CasingAmplitudeVsSpeed) or points (the others).
+/// A line of a fitted fluid law in a k or c figure (FluidFit.h, addFluidLawCurves), or the
+/// Newtonian reference c = K_g rho nu. StiffnessVsFrequency: k of one ring and fluid over
+/// frequency; the viscosity figures: one ring's k or c at each fluid's representative frequency,
+/// over the fluids' nominal kinematic viscosity (the x of the points).
+struct LawCurve
+{
+    std::string ring;
+    std::string fluid; ///< StiffnessVsFrequency only ("" across fluids)
+    RingSeries series = RingSeries::Standard;
+    bool newtonian = false; ///< c = K_g rho nu with the nominal viscosity (Damping figures only)
+    std::vector<double> x;
+    std::vector<double> value; ///< k [N m/rad] or c [N m s/rad]
+};
+
+/// The data of one figure: curves (CasingAmplitudeVsSpeed) or points (the others), and the
+/// fitted fluid laws' lines over the points (when the analysis fitted them).
 struct FigureData
 {
     FigureSpec spec;
     std::vector<AmplitudeCurve> curves;
     std::vector<FigurePoint> points;
+    std::vector<LawCurve> lawCurves;
 };
+
+struct FluidFitResult;
 
 /// Whole result.
 struct CampaignResult
@@ -129,6 +152,9 @@ struct CampaignResult
     std::string syntheticLabel;
     std::vector<CampaignRunResult> runs; ///< included runs, in campaign order
     std::vector<FigureData> figures;     ///< one per Campaign::figures entry, in its order
+    /// The fluid-law fit of the runs (default FluidFitSettings) when CampaignAnalysisControl::
+    /// fitFluidLaws asked for it; its lines are then in the k, c figures' lawCurves.
+    std::shared_ptr<const FluidFitResult> fluidFit;
     bool cancelled = false;
     double elapsed_s = 0.0;
 
@@ -154,6 +180,9 @@ struct CampaignAnalysisControl
     /// custom loader reports its own).
     std::function<std::shared_ptr<const Run>(const CampaignRun &entry, const QString &resolvedPath)>
         loadRun;
+    /// Also fit one fluid law per fluid (fitFluidLaws, default settings; a few ms) into
+    /// CampaignResult::fluidFit and draw it in the k, c figures.
+    bool fitFluidLaws = false;
 };
 
 /// The one mapping of campaign settings to run settings: block, overlap and window of

@@ -181,6 +181,16 @@ struct FluidFitResult
 [[nodiscard]] FluidFitResult fitFluidLaws(const Campaign &campaign, const CampaignResult &result,
                                           const FluidFitSettings &settings = {});
 
+/// Adds the fitted laws' lines to the k and c figures of `figures` (FigureData::lawCurves, see
+/// LawCurve): for every ring (and, over frequency, fluid) with points in the figure and an ok fit
+/// of its fluid; damping-vs-viscosity figures also get each ring's Newtonian line. The laws are
+/// drawn at their reference temperature. `runs` gives each run's representative frequency.
+void addFluidLawCurves(std::vector<FigureData> &figures, const Campaign &campaign,
+                       const std::vector<CampaignRunResult> &runs, const FluidFitResult &fit);
+
+/// The ok laws of a fit as campaign fluid laws (Campaign::fluidLaws), in the fit's fluid order.
+[[nodiscard]] std::vector<CampaignFluidLaw> campaignFluidLaws(const FluidFitResult &fit);
+
 /// The `fit-fluid --json` document ("format": "torsionbench-fluid-fit", "version": 1); keys are
 /// listed in the README (section "Fluid-law fit").
 [[nodiscard]] QJsonObject fluidFitToJson(const FluidFitResult &fit);

@@ -21,8 +21,10 @@ namespace torsion::core {
 /// One Maxwell element: a dashpot of viscosity mu_i in series with a spring mu_i / lambda_i.
 struct MaxwellMode
 {
-    double viscosity_Pa_s = 0.0;    ///< mu_i, the mode's share of the zero-shear viscosity [Pa s]
+    double viscosity_Pa_s = 0.0;   ///< mu_i, the mode's share of the zero-shear viscosity [Pa s]
     double relaxationTime_s = 0.0; ///< lambda_i [s]; 0 = purely viscous (Newtonian) element
+
+    friend bool operator==(const MaxwellMode &, const MaxwellMode &) = default;
 };
 
 /// k and c of the damper at one angular frequency.
