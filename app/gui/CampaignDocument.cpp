@@ -1,5 +1,7 @@
 #include "CampaignDocument.h"
 
+#include <torsion/core/campaign/FluidFit.h>
+
 #include "RunFileTypes.h"
 
 #include <torsion/core/crankshaft/ModelFile.h>
@@ -459,12 +461,20 @@ void CampaignDocument::removeFigure(const std::string &id)
     rebuildFigures();
 }
 
+void CampaignDocument::setFluidLaws(std::vector<core::CampaignFluidLaw> laws)
+{
+    m_campaign.fluidLaws = std::move(laws);
+    emit fluidLawsChanged();
+}
+
 void CampaignDocument::rebuildFigures()
 {
     if (!m_result)
         return;
     auto rebuilt = std::make_shared<core::CampaignResult>(*m_result);
     rebuilt->figures = core::buildFigures(rebuilt->runs, m_campaign.figures);
+    if (rebuilt->fluidFit) // the fitted laws' lines over the k, c figures
+        core::addFluidLawCurves(rebuilt->figures, m_campaign, rebuilt->runs, *rebuilt->fluidFit);
     setResult(std::move(rebuilt));
 }
 

@@ -146,6 +146,10 @@ public:
     /// damper edit. No undo. Emits modelChanged.
     void restoreDamper(std::optional<core::DamperModel> damper);
 
+    /// Replaces the campaign's fluid laws (Campaign::fluidLaws; no undo: UseFluidLawsCommand
+    /// calls it) and emits fluidLawsChanged: the predictions of Figs. 3-4 need a new analysis.
+    void setFluidLaws(std::vector<core::CampaignFluidLaw> laws);
+
     /// The figure of Campaign::figures with this id, null when none.
     [[nodiscard]] const core::FigureSpec *figureSpec(const std::string &id) const;
     /// Replace the figure with spec.id, add one at the end, remove one (no undo:
@@ -173,6 +177,7 @@ signals:
     void runChanged(int row);
     void modelChanged();
     void resultChanged();
+    void fluidLawsChanged();
     void readOnlyChanged(bool readOnly);
 
 private:

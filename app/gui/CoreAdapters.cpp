@@ -229,6 +229,17 @@ widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure)
         p.reason = qs(f.conditioningNote);
         d.points.push_back(std::move(p));
     }
+    for (const core::LawCurve &c : figure.lawCurves) {
+        widgets::LawLine l;
+        l.ring = xIsFrequency ? QStringLiteral("%1 / %2").arg(qs(c.ring), qs(c.fluid)) : qs(c.ring);
+        l.series = seriesLetter(c.series);
+        l.stiffness = stiffness;
+        l.overFrequency = xIsFrequency;
+        l.newtonian = c.newtonian;
+        l.x = c.x;
+        l.y = c.value;
+        d.lines.push_back(std::move(l));
+    }
     return d;
 }
 

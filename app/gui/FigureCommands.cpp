@@ -1,5 +1,7 @@
 #include "FigureCommands.h"
 
+#include <torsion/core/crankshaft/ModelEdit.h>
+
 #include <QCoreApplication>
 
 namespace torsion::app {
@@ -20,6 +22,34 @@ void SetFigureRingsCommand::swap()
     core::FigureSpec spec = *current;
     std::swap(spec.rings, m_rings);
     m_document->setFigureSpec(spec);
+}
+
+UseFluidLawsCommand::UseFluidLawsCommand(CampaignDocument *document,
+                                         std::vector<core::CampaignFluidLaw> laws)
+    : m_document(document), m_laws(std::move(laws))
+{
+    setText(QCoreApplication::translate("torsion::app::Commands", "Use the fitted fluid laws"));
+}
+
+void UseFluidLawsCommand::swap()
+{
+    if (m_first) { // the model's damper with the fitted modes of its fluid, if it names one
+        m_first = false;
+        core::CrankshaftModel model = m_document->model();
+        bool changed = false;
+        for (const core::CampaignFluidLaw &law : m_laws)
+            changed = core::setDamperFluidModes(model, law.fluid, law.modes) || changed;
+        if (changed)
+            m_damper = model.damper;
+        else
+            m_damper = m_document->model().damper;
+    }
+    std::optional<core::DamperModel> damper = m_document->model().damper;
+    m_document->restoreDamper(std::move(m_damper));
+    m_damper = std::move(damper);
+    std::vector<core::CampaignFluidLaw> laws = m_document->campaign().fluidLaws;
+    m_document->setFluidLaws(std::move(m_laws));
+    m_laws = std::move(laws);
 }
 
 AddFigureCommand::AddFigureCommand(CampaignDocument *document, core::FigureSpec spec)

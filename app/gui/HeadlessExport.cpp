@@ -53,6 +53,7 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
     core::CampaignAnalysisControl control;
     control.loadRun = RunCache::campaignLoader(document.runCache(), document.path(), {});
     control.viewOutputs = viewOutputs();
+    control.fitFluidLaws = true;
     document.setResult(std::make_shared<const core::CampaignResult>(
         core::analyseCampaign(document.campaign(), document.path(), control)));
 

@@ -15,6 +15,7 @@
 #include "SettingsDock.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
+#include <torsion/core/campaign/FluidFit.h>
 #include <torsion/core/Error.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/FigureExporter.h>
@@ -127,8 +128,20 @@ void MainWindow::createStatusBar()
 void MainWindow::connectDocument()
 {
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
-    connect(m_document, &CampaignDocument::resultChanged, this,
-            [this] { m_plots->setCampaignResult(m_document->result()); });
+    connect(m_document, &CampaignDocument::resultChanged, this, [this] {
+        const auto result = m_document->result();
+        m_plots->setCampaignResult(result);
+        bool fitted = false;
+        if (result && result->fluidFit)
+            for (const core::FluidLawFit &f : result->fluidFit->fluids)
+                fitted = fitted || f.ok;
+        m_useFluidLaws->setEnabled(fitted);
+    });
+    // New fluid laws change the predictions of Figs. 3-4: analyse again (runs are cached).
+    connect(m_document, &CampaignDocument::fluidLawsChanged, this, [this] {
+        if (m_document->isOpen() && m_document->isCampaignFile())
+            analyseCampaign();
+    });
     connect(m_plots, &PlotArea::figureRingsChosen, this,
             [this](const QString &id, const std::vector<std::string> &rings) {
                 const core::FigureSpec *spec = m_document->figureSpec(id.toStdString());
@@ -284,6 +297,17 @@ void MainWindow::createMenus()
     analysis->addAction(tr("&Analyse campaign"), QKeySequence(tr("F5")), this,
                         &MainWindow::analyseCampaign);
     analysis->addAction(tr("&Cancel"), QKeySequence(tr("Esc")), this, &MainWindow::cancelAnalysis);
+    analysis->addSeparator();
+    m_useFluidLaws = analysis->addAction(tr("&Use fitted fluid laws in the model"), this, [this] {
+        const auto result = m_document->result();
+        if (!result || !result->fluidFit)
+            return;
+        m_document->push(std::make_unique<UseFluidLawsCommand>(
+            m_document, core::campaignFluidLaws(*result->fluidFit)));
+    });
+    m_useFluidLaws->setToolTip(tr("Figs. 3-4 then compute the casing amplitude from the fitted "
+                                  "k(f), c(f) of each run's fluid instead of one constant pair"));
+    m_useFluidLaws->setEnabled(false);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget *d :
@@ -608,6 +632,7 @@ void MainWindow::analyseCampaign()
         // Runs come from the document's cache (read once) and keep what the views draw.
         control.loadRun = RunCache::campaignLoader(cache, path, stop);
         control.viewOutputs = viewOutputs();
+        control.fitFluidLaws = true;
         auto result =
             std::make_shared<core::CampaignResult>(core::analyseCampaign(campaign, path, control));
         if (result->cancelled)

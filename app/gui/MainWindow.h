@@ -10,6 +10,7 @@
 
 #include <memory>
 
+class QAction;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -93,6 +94,8 @@ public:
     [[nodiscard]] BrowserDock *browser() const { return m_browser; }
     [[nodiscard]] ModelDock *modelDock() const { return m_modelDock; }
     [[nodiscard]] LogDock *log() const { return m_log; }
+    /// Analysis > Use fitted fluid laws (enabled when the result holds an ok fit).
+    [[nodiscard]] QAction *useFluidLawsAction() const { return m_useFluidLaws; }
     [[nodiscard]] bool isAnalysing() const;
 
 signals:
@@ -140,6 +143,7 @@ private:
     QToolButton *m_cancel;
     QLabel *m_pointer;
     QMenu *m_recentMenu = nullptr;
+    QAction *m_useFluidLaws = nullptr;
     CampbellOverlay m_overlay;
     core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;

@@ -7,6 +7,7 @@
 
 #include "CampaignDocument.h"
 #include "Commands.h"
+#include "FigureCommands.h"
 #include "ModelDock.h"
 
 #include <torsion/core/crankshaft/ModelFile.h>
@@ -291,6 +292,37 @@ private slots:
         // The table still shows the document's values.
         TORSION_COMPARE_NEAR(table->value(2, widgets::ShaftModelTableModel::InertiaColumn),
                              doc.model().stations[1].inertia_kg_m2, 0.0, 0.0);
+    }
+
+    // Analysis > Use fitted fluid laws: the campaign's laws and the model damper's modes of the
+    // same fluid change together, one undo step restores both.
+    void useFluidLawsUndoesAsOneStep()
+    {
+        app::CampaignDocument doc;
+        doc.openCampaign(m_fluidCampaign);
+        const core::DamperModel before = *doc.model().damper;
+        QVERIFY(doc.campaign().fluidLaws.empty());
+        const std::vector<core::CampaignFluidLaw> laws{{"No.02", 333.0, {{50.0, 2.5e-4}}},
+                                                       {"No.01", 333.0, {{25.0, 1.25e-4}}}};
+        QSignalSpy changed(&doc, &app::CampaignDocument::fluidLawsChanged);
+        QVERIFY(doc.push(std::make_unique<app::UseFluidLawsCommand>(&doc, laws)));
+        QCOMPARE(changed.size(), 1);
+        QVERIFY(doc.campaign().fluidLaws == laws);
+        QCOMPARE(doc.model().damper->fluidReference->modes, laws[0].modes);
+        const double w = 2.0 * M_PI * 300.0;
+        QVERIFY(doc.model().damper->coefficients(w).damping_Nms_per_rad !=
+                before.coefficients(w).damping_Nms_per_rad);
+        QVERIFY(doc.serialized().contains("fluid_laws"));
+
+        doc.undoStack()->undo();
+        QCOMPARE(changed.size(), 2);
+        QVERIFY(doc.campaign().fluidLaws.empty());
+        QCOMPARE(doc.model().damper->fluidReference->modes, before.fluidReference->modes);
+        TORSION_COMPARE_NEAR(doc.model().damper->coefficients(w).damping_Nms_per_rad,
+                             before.coefficients(w).damping_Nms_per_rad, 0.0, 0.0);
+        doc.undoStack()->redo();
+        QVERIFY(doc.campaign().fluidLaws == laws);
+        QCOMPARE(doc.model().damper->fluidReference->modes, laws[0].modes);
     }
 };
 

@@ -14,6 +14,7 @@
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/DynamicCharacteristicsView.h>
 
+#include <QAction>
 #include <QMenu>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -121,6 +122,55 @@ private slots:
                             [](const core::FigureSpec &s) { return s.id == "custom_k_one_ring"; }));
         window.document()->undoStack()->undo();
         QVERIFY(!window.plotArea()->pointsView(QStringLiteral("custom_k_one_ring")));
+        window.cancelAnalysis();
+    }
+
+    // The result's fluid-law fit is drawn over the k, c figures (the core's lines, sample for
+    // sample), and Analysis > Use fitted fluid laws re-analyses with them: Figs. 3-4's computed
+    // amplitudes then come from the law; undo brings the constant pairs back.
+    void fittedLawsOverTheFiguresAndInThePrediction()
+    {
+        app::Settings settings(m_dir.filePath(QStringLiteral("law.ini")));
+        app::MainWindow window(settings);
+        window.resize(1200, 800);
+        QSignalSpy analysed(&window, &app::MainWindow::analysisFinished);
+        QVERIFY(window.openFile(m_campaign));
+        QVERIFY(analysed.wait(120000));
+        const auto result = window.document()->result();
+        QVERIFY(result && result->fluidFit);
+        QVERIFY(window.useFluidLawsAction()->isEnabled());
+        int drawn = 0;
+        for (const core::FigureData &figure : result->figures) {
+            widgets::DynamicCharacteristicsView *view =
+                window.plotArea()->pointsView(qs(figure.spec.id));
+            if (!view)
+                continue;
+            // One fluid: k over frequency has its law, the viscosity figures only the Newtonian
+            // line of c (a law across viscosity needs two fluids).
+            if (figure.spec.quantity != core::FigureQuantity::StiffnessVsViscosity)
+                QVERIFY2(!figure.lawCurves.empty(), figure.spec.id.c_str());
+            const std::vector<const widgets::LawLine *> lines = view->visibleLines();
+            QCOMPARE(lines.size(), figure.lawCurves.size());
+            for (std::size_t i = 0; i < lines.size(); ++i) {
+                QVERIFY(lines[i]->x == figure.lawCurves[i].x);
+                QVERIFY(lines[i]->y == figure.lawCurves[i].value);
+            }
+            drawn += int(lines.size());
+        }
+        QVERIFY(drawn >= 3);
+        for (const core::CampaignRunResult &r : result->runs)
+            QVERIFY(!r.computedFromFluidLaw);
+
+        window.useFluidLawsAction()->trigger();
+        QVERIFY(analysed.wait(120000));
+        QCOMPARE(window.document()->campaign().fluidLaws.size(), std::size_t(1));
+        for (const core::CampaignRunResult &r : window.document()->result()->runs)
+            QVERIFY(r.computedFromFluidLaw);
+        window.document()->undoStack()->undo();
+        QVERIFY(analysed.wait(120000));
+        QVERIFY(window.document()->campaign().fluidLaws.empty());
+        for (const core::CampaignRunResult &r : window.document()->result()->runs)
+            QVERIFY(!r.computedFromFluidLaw);
         window.cancelAnalysis();
     }
 

@@ -282,6 +282,39 @@ private slots:
         if (std::isfinite(value) && value > 0.0) // the index (or the damper) is what is wrong
             QVERIFY_THROWS_EXCEPTION(InputError, (void)modelValue(m, quantity, index));
     }
+
+    // A fitted law replaces the referenced fluid's modes: k(omega), c(omega) then follow the new
+    // modes in closed form (Eq. 2 with Eq. 3's K_g); other fluids and constant dampers are left.
+    void fittedModesReplaceTheFluidLaw()
+    {
+        CrankshaftModel m = fluidModel();
+        const std::vector<MaxwellMode> fitted{{60.0, 5.0e-4}, {10.0, 2.0e-5}};
+        QVERIFY(!setDamperFluidModes(m, "No.03", fitted));
+        QVERIFY(setDamperFluidModes(m, "No.02", fitted));
+        QCOMPARE(m.damper->fluidReference->modes, fitted);
+        const double ro = 0.1205, ri = 0.0904, b = 0.019, h = 0.0005;
+        const double kg = kPi * ((std::pow(ro, 4) - std::pow(ri, 4)) / h +
+                                 2 * b * (std::pow(ro, 3) / h + std::pow(ri, 3) / h));
+        for (double f : {50.0, 300.0, 900.0}) {
+            const double w = 2 * kPi * f;
+            double k = 0.0, c = 0.0;
+            for (const MaxwellMode &mode : fitted) {
+                const double x = w * mode.relaxationTime_s;
+                c += kg * mode.viscosity_Pa_s / (1 + x * x);
+                k += kg * mode.viscosity_Pa_s * w * x / (1 + x * x);
+            }
+            const DamperCoefficients kc = m.damper->coefficients(w);
+            QVERIFY(std::abs(kc.stiffness_Nm_per_rad - k) <= 1e-9 * k);
+            QVERIFY(std::abs(kc.damping_Nms_per_rad - c) <= 1e-9 * c);
+        }
+        // Invalid modes: InputError, model unchanged.
+        const CrankshaftModel before = m;
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 setDamperFluidModes(m, "No.02", {MaxwellMode{-1.0, 1e-4}}));
+        QCOMPARE(m.damper->fluidReference->modes, before.damper->fluidReference->modes);
+        CrankshaftModel constant = defaultCrankshaftModel();
+        QVERIFY(!setDamperFluidModes(constant, "No.02", fitted));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestModelEdit)

@@ -5,8 +5,11 @@
 #include <torsion/widgets/DynamicCharacteristicsView.h>
 #include <torsion/widgets/ViewStyle.h>
 
+#include <cmath>
 #include <QTest>
+#include <QwtPlotCurve>
 #include <QwtPlotIntervalCurve>
+#include <QwtSymbol>
 
 using namespace torsion::widgets;
 using torsion::test::closeTo;
@@ -106,6 +109,68 @@ private slots:
         QCOMPARE(view.visiblePoints().size(), size_t(1));
         QCOMPARE(view.visiblePoints().front()->ring, QStringLiteral("No.01-P"));
         QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size(), 1);
+    }
+
+    // Fitted-law lines in their ring's colour along the data, the Newtonian line dashed, only in
+    // the quantity and abscissa they were computed for.
+    void lawLinesDrawnAlongTheData()
+    {
+        DynamicCharacteristicsData d;
+        d.points = {point(QStringLiteral("No.01-P"), 0.05, 2.0e4, 1.0e3, 1.0e3),
+                    point(QStringLiteral("No.03-L"), 0.10, 2.8e4, 0.5e3, 1.2e3)};
+        LawLine fitted;
+        fitted.ring = QStringLiteral("No.03-L");
+        fitted.series = QStringLiteral("L");
+        fitted.stiffness = false;
+        fitted.x = {0.05, 0.30};
+        fitted.y = {800.0, 2400.0};
+        LawLine newtonian = fitted;
+        newtonian.newtonian = true;
+        newtonian.x = {0.0, 0.30};
+        newtonian.y = {0.0, 3000.0};
+        LawLine otherQuantity = fitted;
+        otherQuantity.stiffness = true;
+        d.lines = {fitted, newtonian, otherQuantity};
+        DynamicCharacteristicsView view;
+        view.setData(d);
+        view.setQuantity(DynamicCharacteristicsView::Quantity::Damping);
+        view.setAbscissa(DynamicCharacteristicsView::Abscissa::Viscosity);
+        QCOMPARE(view.visibleLines().size(), std::size_t(2));
+        view.setAxisScale(QwtAxis::XBottom, 0.0, 0.35);
+        view.setAxisScale(QwtAxis::YLeft, 0.0, 3500.0);
+        const QImage img = torsion::test::renderCanvas(view);
+        const QColor ringL = style::seriesColour(1); // the second ring of the points
+        // Midpoints of both lines, and a point on neither.
+        QVERIFY(colourAtData(view, img, 0.20, 800.0 + (0.15 / 0.25) * 1600.0, 2, closeTo(ringL)));
+        // The Newtonian line is the ring's colour at 55 % opacity over the white canvas.
+        const auto blend = [&](int c) { return int(std::lround(0.55 * c + 0.45 * 255)); };
+        const QColor lighter(blend(ringL.red()), blend(ringL.green()), blend(ringL.blue()));
+        QVERIFY(colourAtData(view, img, 0.15, 1500.0, 2, closeTo(lighter, 30)));
+        QVERIFY(!colourAtData(view, img, 0.20, 3300.0, 3, closeTo(ringL)));
+        // The Newtonian one is dashed, the fitted one solid, both off the legend, which has one
+        // neutral entry per kind instead.
+        int dashed = 0, solid = 0, legendOnly = 0;
+        for (QwtPlotItem *item : view.itemList(QwtPlotItem::Rtti_PlotCurve)) {
+            auto *c = static_cast<QwtPlotCurve *>(item);
+            if (c->style() != QwtPlotCurve::Lines || c->symbol())
+                continue;
+            if (c->dataSize() == 0) {
+                QVERIFY(c->testItemAttribute(QwtPlotItem::Legend));
+                ++legendOnly;
+                continue;
+            }
+            QVERIFY(!c->testItemAttribute(QwtPlotItem::Legend));
+            (c->pen().style() == Qt::DashLine ? dashed : solid) += 1;
+        }
+        QCOMPARE(dashed, 1);
+        QCOMPARE(solid, 1);
+        QCOMPARE(legendOnly, 2);
+        // Filters apply to lines as to points; the other abscissa shows none.
+        view.setRingFilter({QStringLiteral("No.01-P")});
+        QVERIFY(view.visibleLines().empty());
+        view.setRingFilter({});
+        view.setAbscissa(DynamicCharacteristicsView::Abscissa::Frequency);
+        QVERIFY(view.visibleLines().empty());
     }
 };
 

@@ -76,6 +76,23 @@ std::vector<const DynamicPoint *> DynamicCharacteristicsView::visiblePoints() co
     return out;
 }
 
+std::vector<const LawLine *> DynamicCharacteristicsView::visibleLines() const
+{
+    std::vector<const LawLine *> out;
+    const bool stiffness = m_quantity == Quantity::Stiffness;
+    const bool overFrequency = m_abscissa == Abscissa::Frequency;
+    for (const LawLine &l : m_data.lines) {
+        if (l.stiffness != stiffness || l.overFrequency != overFrequency || l.x.size() < 2)
+            continue;
+        if (!m_rings.isEmpty() && !m_rings.contains(l.ring))
+            continue;
+        if (!m_series.isEmpty() && l.series != m_series && l.series != QLatin1String("S"))
+            continue;
+        out.push_back(&l);
+    }
+    return out;
+}
+
 void DynamicCharacteristicsView::rebuild()
 {
     const bool stiffness = m_quantity == Quantity::Stiffness;
@@ -96,8 +113,10 @@ void DynamicCharacteristicsView::rebuild()
         byRing[p->ring].push_back(p);
     }
     int colourIndex = 0;
+    std::map<QString, QColor> colours;
     for (const QString &ring : rings) {
         const QColor colour = style::seriesColour(colourIndex++);
+        colours[ring] = colour;
         QVector<QPointF> good;
         QVector<QwtIntervalSample> bars;
         for (const DynamicPoint *p : byRing[ring]) {
@@ -149,10 +168,48 @@ void DynamicCharacteristicsView::rebuild()
         points->setSamples(illPoints);
         points->attach(this);
     }
+    addLawLines(colours, colourIndex);
     setAxisAutoScale(QwtAxis::XBottom, true);
     setAxisAutoScale(QwtAxis::YLeft, true);
     replot();
     resetZoomBase();
+}
+
+void DynamicCharacteristicsView::addLawLines(std::map<QString, QColor> &colours, int colourIndex)
+{
+    bool fitted = false, newtonian = false;
+    for (const LawLine *l : visibleLines()) {
+        if (!colours.count(l->ring))
+            colours[l->ring] = style::seriesColour(colourIndex++);
+        QVector<QPointF> xy;
+        for (std::size_t i = 0; i < l->x.size() && i < l->y.size(); ++i)
+            xy.push_back({l->x[i], l->y[i]});
+        auto *curve = new QwtPlotCurve(
+            tr("%1: %2").arg(l->ring, l->newtonian ? tr("Newtonian") : tr("fitted fluid law")));
+        // The reference lines are lighter so that many rings stay readable.
+        QColor colour = colours[l->ring];
+        if (l->newtonian)
+            colour.setAlphaF(0.55);
+        curve->setPen(
+            QPen(colour, l->newtonian ? 1.0 : 1.6, l->newtonian ? Qt::DashLine : Qt::SolidLine));
+        curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+        curve->setItemAttribute(QwtPlotItem::Legend, false);
+        curve->setSamples(xy);
+        curve->setZ(5.0); // under the points (Qwt's curves default to z = 20)
+        curve->attach(this);
+        (l->newtonian ? newtonian : fitted) = true;
+    }
+    // One neutral legend entry per kind of line (the colours are the rings').
+    const auto legendEntry = [this](const QString &title, Qt::PenStyle style) {
+        auto *entry = new QwtPlotCurve(title);
+        entry->setPen(QPen(QColor(60, 60, 60), 1.6, style));
+        entry->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+        entry->attach(this);
+    };
+    if (fitted)
+        legendEntry(tr("fitted fluid law"), Qt::SolidLine);
+    if (newtonian)
+        legendEntry(tr("Newtonian c = K_g ρ ν (nominal ν)"), Qt::DashLine);
 }
 
 QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const

@@ -106,7 +106,7 @@ void overViscosity(FigureData &figure, const Campaign &campaign,
                                 lawValue(*law, *kg, run->representativeFrequency_Hz, stiffness));
         }
         std::sort(xy.begin(), xy.end());
-        if (!xy.empty()) {
+        if (xy.size() >= 2) { // a line needs two fluids
             LawCurve c;
             c.ring = ring;
             c.series = series;

@@ -2,6 +2,8 @@
 #include <torsion/core/crankshaft/ModelEdit.h>
 #include <torsion/core/Error.h>
 
+#include "crankshaft/DamperFluidLaw.h"
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -191,6 +193,20 @@ void setModelValue(CrankshaftModel &model, ModelQuantity quantity, int index, do
         return;
     }
     }
+}
+
+bool setDamperFluidModes(CrankshaftModel &model, const std::string &fluid,
+                         const std::vector<MaxwellMode> &modes)
+{
+    if (!model.damper || !model.damper->fluidReference ||
+        model.damper->fluidReference->fluid != fluid)
+        return false;
+    (void)MaxwellFluid(modes); // validates (InputError names the mode)
+    DamperModel d = *model.damper;
+    d.fluidReference->modes = modes;
+    resolveFluidLaw(d, "/damper/fluid_model", {});
+    model.damper = std::move(d);
+    return true;
 }
 
 } // namespace torsion::core

@@ -4,14 +4,18 @@
 #include <torsion/widgets/PlotView.h>
 #include <torsion/widgets/ViewData.h>
 
+#include <QColor>
 #include <QStringList>
+
+#include <map>
 
 namespace torsion::widgets {
 
 /// Identified dynamic characteristics of the damper (paper Figs. 5-8): stiffness k or damping
 /// c against frequency or viscosity, one colour per ring, each point with a +/- 1 sigma error
 /// bar (QwtPlotIntervalCurve). Ill-conditioned points (ring nearly locked, DOMAIN.md section 3)
-/// are drawn as hollow red crosses and explained in the canvas tooltip.
+/// are drawn as hollow red crosses and explained in the canvas tooltip. Fitted fluid laws are
+/// solid lines in their ring's colour, the Newtonian reference c = K_g rho nu dashed.
 class DynamicCharacteristicsView final : public PlotView, public Figure
 {
     Q_OBJECT
@@ -39,6 +43,8 @@ public:
     /// Tooltip text for the point nearest to canvas pixel `pos` within 8 px; empty if none.
     [[nodiscard]] QString toolTipAt(const QPoint &canvasPos) const;
     [[nodiscard]] std::vector<const DynamicPoint *> visiblePoints() const;
+    /// The law lines drawn now: those of the current quantity and abscissa, rings and series.
+    [[nodiscard]] std::vector<const LawLine *> visibleLines() const;
 
     [[nodiscard]] QList<QwtPlot *> figurePlots() override;
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
@@ -49,6 +55,7 @@ protected:
 
 private:
     void rebuild();
+    void addLawLines(std::map<QString, QColor> &colours, int colourIndex);
 
     DynamicCharacteristicsData m_data;
     Quantity m_quantity = Quantity::Stiffness;

@@ -119,9 +119,23 @@ struct DynamicPoint
     bool tapeLimited = false;
 };
 
+/// A line of a fitted fluid law over the points (or the Newtonian reference c = K_g rho nu), in
+/// the quantity and abscissa it was computed for; drawn in the colour of its ring.
+struct LawLine
+{
+    QString ring;               ///< the DynamicPoint::ring it belongs to (same colour, same filter)
+    QString series;             ///< "P", "L" or "S"
+    bool stiffness = true;      ///< y is k [N m/rad], else c [N m s/rad]
+    bool overFrequency = false; ///< x is frequency [Hz], else kinematic viscosity [m^2/s]
+    bool newtonian = false;
+    std::vector<double> x;
+    std::vector<double> y;
+};
+
 struct DynamicCharacteristicsData
 {
     std::vector<DynamicPoint> points;
+    std::vector<LawLine> lines;
 };
 
 /// The shaft line for the model editor: stations joined by shafts, the damper on station 0.

@@ -183,7 +183,8 @@ struct FluidFitResult
 
 /// Adds the fitted laws' lines to the k and c figures of `figures` (FigureData::lawCurves, see
 /// LawCurve): for every ring (and, over frequency, fluid) with points in the figure and an ok fit
-/// of its fluid; damping-vs-viscosity figures also get each ring's Newtonian line. The laws are
+/// of its fluid (over viscosity: rings with at least two fitted fluids); damping-vs-viscosity
+/// figures also get each ring's Newtonian line. The laws are
 /// drawn at their reference temperature. `runs` gives each run's representative frequency.
 void addFluidLawCurves(std::vector<FigureData> &figures, const Campaign &campaign,
                        const std::vector<CampaignRunResult> &runs, const FluidFitResult &fit);

@@ -4,7 +4,9 @@
 
 #include <torsion/core/crankshaft/CrankshaftModel.h>
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace torsion::core {
 
@@ -49,5 +51,13 @@ enum class ModelQuantity {
 /// model is unchanged then (strong guarantee, also when the reference frequency cannot be
 /// computed).
 void setModelValue(CrankshaftModel &model, ModelQuantity quantity, int index, double value);
+
+/// When the damper refers to catalogue fluid `fluid` (a model file's "fluid_model"), replaces
+/// that reference's Maxwell modes by `modes` (e.g. a law fitted to a campaign, FluidFit.h),
+/// rebuilds k(omega), c(omega) and returns true. Returns false and changes nothing when the
+/// damper has no reference to that fluid. Throws InputError for invalid modes (model
+/// unchanged).
+bool setDamperFluidModes(CrankshaftModel &model, const std::string &fluid,
+                         const std::vector<MaxwellMode> &modes);
 
 } // namespace torsion::core
