@@ -113,6 +113,7 @@ add_dependencies(tst_campaigncli torsionbench-cli)
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
 foreach(_view levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
+        fitresidualview
         modelview figureexporter)
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
         LIBS torsion::widgets GUI)

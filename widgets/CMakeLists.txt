@@ -7,6 +7,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/DynamicCharacteristicsView.h
     include/torsion/widgets/Figure.h
     include/torsion/widgets/FigureExporter.h
+    include/torsion/widgets/FitResidualView.h
     include/torsion/widgets/GridRasterData.h
     include/torsion/widgets/LevelOfDetailSeries.h
     include/torsion/widgets/ModelView.h
@@ -23,6 +24,7 @@ target_sources(torsion_widgets PRIVATE
     src/AmplitudeCurveView.cpp
     src/DynamicCharacteristicsView.cpp
     src/FigureExporter.cpp
+    src/FitResidualView.cpp
     src/GridRasterData.cpp
     src/LevelOfDetailSeries.cpp
     src/ModelView.cpp

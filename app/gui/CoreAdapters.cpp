@@ -243,6 +243,20 @@ widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure)
     return d;
 }
 
+widgets::FitResidualData fitResiduals(const core::FluidFitResult &fit)
+{
+    widgets::FitResidualData d;
+    for (const core::FluidLawFit &f : fit.fluids) {
+        if (!f.ok)
+            continue;
+        d.fluids << qs(f.fluid);
+        for (const core::FluidFitPoint &p : f.points)
+            d.points.push_back({qs(f.fluid), qs(p.ring), p.order, p.frequency_Hz, p.stiffnessPull(),
+                                p.dampingPull()});
+    }
+    return d;
+}
+
 widgets::ShaftModelData shaftModelData(const core::CrankshaftModel &model)
 {
     const core::ModelSummary summary = core::summariseModel(model);

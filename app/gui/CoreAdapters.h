@@ -5,6 +5,7 @@
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/campaign/FigureSpec.h>
+#include <torsion/core/campaign/FluidFit.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
 #include <torsion/core/crankshaft/Prediction.h>
 #include <torsion/core/io/ImportProfile.h>
@@ -74,6 +75,8 @@ struct CampbellOverlay
 /// The points of a k/c figure: value and standard error go to k or c, x to frequency or
 /// viscosity, both by the figure's quantity; the reason shown is the point's conditioning note.
 [[nodiscard]] widgets::DynamicCharacteristicsData figurePoints(const core::FigureData &figure);
+/// The normalised residuals of every fitted fluid (ok fits only), in the fit's fluid order.
+[[nodiscard]] widgets::FitResidualData fitResiduals(const core::FluidFitResult &fit);
 
 /// The shaft line of `model` (its editable values) with what core summariseModel computes: the
 /// modes (ring on its spring), the damper's k, c at the first natural frequency and the

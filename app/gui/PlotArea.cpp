@@ -1,7 +1,9 @@
 #include "PlotArea.h"
 
+#include <torsion/core/campaign/FluidFit.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/DynamicCharacteristicsView.h>
+#include <torsion/widgets/FitResidualView.h>
 #include <torsion/widgets/OrderMapView.h>
 #include <torsion/widgets/OrderSpectrumView.h>
 #include <torsion/widgets/OrderTrackView.h>
@@ -326,8 +328,37 @@ void PlotArea::setCampaignResult(std::shared_ptr<const core::CampaignResult> res
         for (CampaignTab &t : m_campaignTabs)
             showFigure(t, *figureData(t.id));
     }
+    showFitResiduals();
     if (current && indexOf(current) >= 0)
         setCurrentWidget(current);
+}
+
+void PlotArea::showFitResiduals()
+{
+    bool fitted = false;
+    if (m_result && m_result->fluidFit)
+        for (const core::FluidLawFit &f : m_result->fluidFit->fluids)
+            fitted = fitted || f.ok;
+    if (!fitted) {
+        if (m_residualTab) {
+            removeTab(indexOf(m_residualTab));
+            m_residualTab->deleteLater();
+            m_residualTab = nullptr;
+            m_residuals = nullptr;
+        }
+        return;
+    }
+    if (!m_residualTab) {
+        m_residuals = new widgets::FitResidualView;
+        connect(m_residuals, &widgets::PlotView::pointerTextChanged, this,
+                &PlotArea::pointerTextChanged);
+        m_residualTab =
+            addFigureTab(m_residuals, QStringLiteral("fluid_law_residuals"), tr("Fluid-law fit"));
+        m_residualTab->setToolTip(tr("Residuals of the fitted fluid laws: (observed - fitted) / "
+                                     "stated error of k and c"));
+    }
+    tabBar()->moveTab(indexOf(m_residualTab), count() - 1);
+    m_residuals->setData(fitResiduals(*m_result->fluidFit));
 }
 
 void PlotArea::setLogColourScale(bool log)
@@ -343,6 +374,9 @@ std::vector<PlotArea::FigureEntry> PlotArea::figures() const
         Figure *figure = t.curves ? static_cast<Figure *>(t.curves) : t.points;
         out.push_back({t.id, tabText(indexOf(t.tab)), figure, t.tab});
     }
+    if (m_residualTab)
+        out.push_back({QStringLiteral("fluid_law_residuals"), tabText(indexOf(m_residualTab)),
+                       m_residuals, m_residualTab});
     return out;
 }
 

@@ -17,6 +17,7 @@ namespace torsion::widgets {
 class AmplitudeCurveView;
 class DynamicCharacteristicsView;
 class Figure;
+class FitResidualView;
 class OrderMapView;
 class OrderSpectrumView;
 class OrderTrackView;
@@ -68,6 +69,9 @@ public:
     [[nodiscard]] widgets::DynamicCharacteristicsView *pointsView(const QString &id) const;
     /// The ring chooser of campaign figure `id` (its menu holds one checkable action per ring).
     [[nodiscard]] QToolButton *ringChooser(const QString &id) const;
+    /// The residual plot of the result's fluid-law fit (tab "fluid_law_residuals", after the
+    /// figures); null when the result has no fitted law.
+    [[nodiscard]] widgets::FitResidualView *residualView() const { return m_residuals; }
     [[nodiscard]] std::shared_ptr<const RunViews> runViews() const { return m_runViews; }
 
 signals:
@@ -97,6 +101,7 @@ private:
     void fillRingChooser(const CampaignTab &tab, const core::FigureSpec &spec);
     void ringToggled(const CampaignTab &tab);
     [[nodiscard]] const core::FigureData *figureData(const QString &id) const;
+    void showFitResiduals();
 
     std::shared_ptr<const RunViews> m_runViews;
     std::shared_ptr<const core::CampaignResult> m_result;
@@ -108,6 +113,8 @@ private:
     widgets::OrderTrackView *m_tracks = nullptr;
     widgets::OrderMapView *m_orderMap = nullptr;
     widgets::OrderMapView *m_campbell = nullptr;
+    widgets::FitResidualView *m_residuals = nullptr;
+    QWidget *m_residualTab = nullptr;
 };
 
 } // namespace torsion::app

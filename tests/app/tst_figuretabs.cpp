@@ -11,8 +11,10 @@
 #include "Settings.h"
 
 #include <torsion/core/campaign/FigureSpec.h>
+#include <torsion/core/campaign/FluidFit.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/DynamicCharacteristicsView.h>
+#include <torsion/widgets/FitResidualView.h>
 
 #include <QAction>
 #include <QMenu>
@@ -88,7 +90,9 @@ private slots:
 
         // One tab per figure after the per-run views, named and titled by its spec.
         const std::vector<app::PlotArea::FigureEntry> entries = window.plotArea()->figures();
-        QCOMPARE(entries.size(), size_t(5) + result->figures.size());
+        // ... and the fluid-law residuals last (the small campaign's fluid is fitted).
+        QCOMPARE(entries.size(), size_t(5) + result->figures.size() + 1);
+        QCOMPARE(entries.back().name, QStringLiteral("fluid_law_residuals"));
         for (size_t i = 0; i < result->figures.size(); ++i) {
             const core::FigureSpec &spec = result->figures[i].spec;
             const app::PlotArea::FigureEntry &e = entries[5 + i];
@@ -158,6 +162,12 @@ private slots:
             drawn += int(lines.size());
         }
         QVERIFY(drawn >= 3);
+        // The residual tab holds every fitted point.
+        QVERIFY(window.plotArea()->residualView());
+        std::size_t points = 0;
+        for (const core::FluidLawFit &f : result->fluidFit->fluids)
+            points += f.points.size();
+        QCOMPARE(window.plotArea()->residualView()->data().points.size(), points);
         for (const core::CampaignRunResult &r : result->runs)
             QVERIFY(!r.computedFromFluidLaw);
 

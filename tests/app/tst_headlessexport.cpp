@@ -51,15 +51,17 @@ private slots:
         request.options.dpi = 150;
         const QStringList files = app::exportFiguresHeadless(request);
         // The per-run views, then one figure per FigureSpec of the campaign (named by its id),
-        // then the model (modes and FRF, shaft torque vs speed).
+        // the residuals of the fitted fluid laws, then the model (modes and FRF, shaft torque vs
+        // speed).
         QStringList figures{QStringLiteral("waveform"), QStringLiteral("order_spectrum"),
                             QStringLiteral("order_tracks"), QStringLiteral("order_map"),
                             QStringLiteral("campbell")};
         for (const core::FigureSpec &spec : core::loadCampaign(m_campaign).figures)
             figures.push_back(QString::fromStdString(spec.id));
+        figures.push_back(QStringLiteral("fluid_law_residuals"));
         figures.push_back(QStringLiteral("model_modes_frf"));
         figures.push_back(QStringLiteral("model_shaft_torque"));
-        QCOMPARE(figures.size(), 13);
+        QCOMPARE(figures.size(), 14);
         QCOMPARE(files.size(), figures.size() * 4);
         const QDir out(request.outputDir);
         for (const QString &name : figures) {

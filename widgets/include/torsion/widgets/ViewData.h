@@ -3,6 +3,7 @@
 // map onto these one to one (app/gui/CoreAdapters does it); the views never compute physics.
 
 #include <QString>
+#include <QStringList>
 
 #include <limits>
 #include <memory>
@@ -136,6 +137,23 @@ struct DynamicCharacteristicsData
 {
     std::vector<DynamicPoint> points;
     std::vector<LawLine> lines;
+};
+
+/// Normalised residuals of a fluid-law fit: per point, (observed - fitted) / stated error of k
+/// and of c, against frequency (FluidFit.h).
+struct FitResidualData
+{
+    struct Point
+    {
+        QString fluid;
+        QString ring;
+        double order = 0.0;
+        double frequency_Hz = 0.0;
+        double stiffnessPull = 0.0;
+        double dampingPull = 0.0;
+    };
+    std::vector<Point> points;
+    QStringList fluids; ///< legend order (one colour each)
 };
 
 /// The shaft line for the model editor: stations joined by shafts, the damper on station 0.
