@@ -185,6 +185,21 @@ CampaignAnalysisSettings parseAnalysis(const Reader &r)
     return a;
 }
 
+/// The "modes" array of a fluid: at least one {viscosity_Pa_s > 0, relaxation_time_s >= 0}.
+std::vector<MaxwellMode> parseModes(const Reader &f)
+{
+    const QJsonArray modes = f.array("modes");
+    if (modes.isEmpty())
+        f.fail(f.at("modes"), "expected at least one Maxwell mode");
+    std::vector<MaxwellMode> out;
+    for (qsizetype m = 0; m < modes.size(); ++m) {
+        const Reader mode = f.element(modes, "modes", m);
+        out.push_back(
+            {mode.number("viscosity_Pa_s"), mode.number("relaxation_time_s", false, true)});
+    }
+    return out;
+}
+
 GeneratorTruth parseTruth(const Reader &r)
 {
     GeneratorTruth t;
@@ -210,14 +225,7 @@ GeneratorTruth parseTruth(const Reader &r)
         ft.activationEnergy_J_per_mol = f.number("activation_energy_J_per_mol", false, true);
         ft.shiftFactor = f.number("shift_factor");
         ft.plateauModulus_Pa = f.number("plateau_modulus_Pa", 0.0, false, true);
-        const QJsonArray modes = f.array("modes");
-        if (modes.isEmpty())
-            f.fail(f.at("modes"), "expected at least one Maxwell mode");
-        for (qsizetype m = 0; m < modes.size(); ++m) {
-            const Reader mode = f.element(modes, "modes", m);
-            ft.modes.push_back(
-                {mode.number("viscosity_Pa_s"), mode.number("relaxation_time_s", false, true)});
-        }
+        ft.modes = parseModes(f);
         t.fluids.push_back(std::move(ft));
     }
     const QJsonArray rings = r.array("rings");
@@ -285,30 +293,28 @@ std::vector<CampaignFluidLaw> parseFluidLaws(const Reader &root)
             if (other.fluid == law.fluid)
                 f.fail(f.at("fluid"), "a second law for fluid \"" + law.fluid + "\"");
         law.temperature_K = f.number("temperature_K", 0.0, false, true);
-        const QJsonArray modes = f.array("modes");
-        if (modes.isEmpty())
-            f.fail(f.at("modes"), "expected at least one Maxwell mode");
-        for (qsizetype m = 0; m < modes.size(); ++m) {
-            const Reader mode = f.element(modes, "modes", m);
-            law.modes.push_back(
-                {mode.number("viscosity_Pa_s"), mode.number("relaxation_time_s", false, true)});
-        }
+        law.modes = parseModes(f);
         laws.push_back(std::move(law));
     }
     return laws;
+}
+
+QJsonArray modesToJson(const std::vector<MaxwellMode> &modes)
+{
+    QJsonArray a;
+    for (const MaxwellMode &m : modes)
+        a.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
+                             {"relaxation_time_s", m.relaxationTime_s}});
+    return a;
 }
 
 QJsonArray fluidLawsToJson(const std::vector<CampaignFluidLaw> &laws)
 {
     QJsonArray a;
     for (const CampaignFluidLaw &law : laws) {
-        QJsonArray modes;
-        for (const MaxwellMode &m : law.modes)
-            modes.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
-                                     {"relaxation_time_s", m.relaxationTime_s}});
         a.append(QJsonObject{{"fluid", QString::fromStdString(law.fluid)},
                              {"temperature_K", law.temperature_K},
-                             {"modes", modes}});
+                             {"modes", modesToJson(law.modes)}});
     }
     return a;
 }
@@ -335,10 +341,7 @@ QJsonObject truthToJson(const GeneratorTruth &t)
                             "= a_T, Arrhenius); K_g from Eq. 3 with the ring's gaps"));
     QJsonArray fluids;
     for (const FluidTruth &f : t.fluids) {
-        QJsonArray modes;
-        for (const MaxwellMode &m : f.modes)
-            modes.append(QJsonObject{{"viscosity_Pa_s", m.viscosity_Pa_s},
-                                     {"relaxation_time_s", m.relaxationTime_s}});
+        const QJsonArray modes = modesToJson(f.modes);
         fluids.append(QJsonObject{{"fluid", QString::fromStdString(f.fluid)},
                                   {"kinematic_viscosity_m2_s", f.kinematicViscosity_m2_s},
                                   {"density_kg_m3", f.density_kg_m3},
