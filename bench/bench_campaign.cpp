@@ -94,7 +94,7 @@ void BM_FitFluidDemo(benchmark::State &state)
     }
     state.counters["points"] = double(points);
 }
-BENCHMARK(BM_FitFluidDemo)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FitFluidDemo)->Arg(1)->Unit(benchmark::kMillisecond); // the truth has one mode
 
 } // namespace
 

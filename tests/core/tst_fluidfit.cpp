@@ -391,6 +391,14 @@ private slots:
             QVERIFY(QString::fromStdString(e.message()).contains(QStringLiteral("arrhenius")));
         }
         QCOMPARE(parseTemperatureShift("wlf"), TemperatureShift::Wlf);
+        FluidFitSettings unshifted; // a reference temperature means nothing without a shift
+        unshifted.referenceTemperature_K = 300.0;
+        try {
+            (void)fitFluidLaws(Campaign{}, makeResult(threeRings()), unshifted);
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(e.location().field, std::string("reference_temperature_K"));
+        }
     }
 
     void jsonHoldsTheDocumentedKeys()

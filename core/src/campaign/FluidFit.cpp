@@ -38,6 +38,10 @@ void validate(const FluidFitSettings &s)
     if (s.referenceTemperature_K &&
         (!std::isfinite(*s.referenceTemperature_K) || !(*s.referenceTemperature_K > 0.0)))
         fail("reference_temperature_K", "expected a temperature > 0 K");
+    if (s.referenceTemperature_K && s.shift == TemperatureShift::None)
+        fail("reference_temperature_K",
+             "a reference temperature needs a temperature shift (arrhenius or wlf): without one "
+             "the law holds at the runs' own temperatures");
     if (!(s.significance > 0.0 && s.significance < 1.0))
         fail("significance", "expected a probability in (0, 1)");
 }

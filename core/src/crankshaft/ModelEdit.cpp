@@ -202,8 +202,10 @@ bool setDamperFluidModes(CrankshaftModel &model, const std::string &fluid,
         model.damper->fluidReference->fluid != fluid)
         return false;
     (void)MaxwellFluid(modes); // validates (InputError names the mode)
+    DamperFluidReference reference = *model.damper->fluidReference;
+    reference.modes = modes;
     DamperModel d = *model.damper;
-    d.fluidReference->modes = modes;
+    d.fluidReference = std::move(reference);
     resolveFluidLaw(d, "/damper/fluid_model", {});
     model.damper = std::move(d);
     return true;

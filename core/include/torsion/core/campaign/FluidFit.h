@@ -42,8 +42,8 @@ struct FluidFitSettings
     double wlfC1 = 1.90;
     double wlfC2_K = 222.0;
     double wlfReferenceTemperature_K = 303.0;
-    /// Temperature at which the fitted parameters hold; unset = the mean temperature of the
-    /// fluid's runs.
+    /// Temperature at which the fitted parameters hold (with a shift only); unset = the mean
+    /// temperature of the fluid's runs.
     std::optional<double> referenceTemperature_K;
     /// Integer orders of striped tapes carry a stripe-width error that is not in their stated
     /// uncertainty (DamperPoint::tapeLimited): left out unless this is set.
