@@ -202,6 +202,8 @@ widgets::AmplitudeCurveData amplitudeCurves(const core::FigureData &figure, doub
             if (std::isfinite(c.computed_rad[i])) {
                 v.computedSpeed_rpm.push_back(c.speed_rpm[i]);
                 v.computedAmplitude_rad.push_back(c.computed_rad[i]);
+                v.computedStdErr_rad.push_back(
+                    i < c.computedStdErr_rad.size() ? c.computedStdErr_rad[i] : std::nan(""));
             }
         d.curves.push_back(std::move(v));
     }

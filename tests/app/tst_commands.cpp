@@ -302,8 +302,8 @@ private slots:
         doc.openCampaign(m_fluidCampaign);
         const core::DamperModel before = *doc.model().damper;
         QVERIFY(doc.campaign().fluidLaws.empty());
-        const std::vector<core::CampaignFluidLaw> laws{{"No.02", 333.0, {{50.0, 2.5e-4}}},
-                                                       {"No.01", 333.0, {{25.0, 1.25e-4}}}};
+        const std::vector<core::CampaignFluidLaw> laws{{"No.02", 333.0, {{50.0, 2.5e-4}}, {}},
+                                                       {"No.01", 333.0, {{25.0, 1.25e-4}}, {}}};
         QSignalSpy changed(&doc, &app::CampaignDocument::fluidLawsChanged);
         QVERIFY(doc.push(std::make_unique<app::UseFluidLawsCommand>(&doc, laws)));
         QCOMPARE(changed.size(), 1);

@@ -529,7 +529,7 @@ private slots:
 
         Campaign withTruth = d.campaign;
         for (const FluidTruth &t : d.campaign.truth->fluids)
-            withTruth.fluidLaws.push_back({t.fluid, d.campaign.truth->temperature_K, t.modes});
+            withTruth.fluidLaws.push_back({t.fluid, d.campaign.truth->temperature_K, t.modes, {}});
         const CampaignResult fitted = analyseCampaign(withFit, d.path);
         const CampaignResult truth = analyseCampaign(withTruth, d.path);
         QCOMPARE(fitted.runs.size(), d.analysed.runs.size());
@@ -548,6 +548,18 @@ private slots:
                                     .arg(exact.fitRmsRelative)));
             QVERIFY(law.fitRmsRelative <= constant.fitRmsRelative * 1.02 + 1e-3);
             QVERIFY(exact.fitRmsRelative < 0.05);
+            // Each computed point carries its first-order sigma: from the constant pair's errors,
+            // from the fitted law's covariance; the truth laws come without one.
+            for (std::size_t j = 0; j < law.orders.size(); ++j) {
+                const CampaignOrderPoint &withLaw = law.orders[j];
+                if (!std::isfinite(withLaw.computedCasingAmplitude_rad))
+                    continue;
+                QVERIFY(withLaw.computedCasingAmplitudeStdErr_rad > 0.0);
+                QVERIFY(withLaw.computedCasingAmplitudeStdErr_rad <
+                        0.5 * withLaw.computedCasingAmplitude_rad);
+                QVERIFY(constant.orders[j].computedCasingAmplitudeStdErr_rad > 0.0);
+                QVERIFY(std::isnan(exact.orders[j].computedCasingAmplitudeStdErr_rad));
+            }
         }
         // A second law for one fluid is an error that names the field.
         Campaign twice = withFit;

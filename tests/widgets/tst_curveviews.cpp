@@ -122,6 +122,41 @@ private slots:
         QCOMPARE(csv.count(QStringLiteral("measured")), 2 * 11);
         QCOMPARE(csv.count(QStringLiteral("computed")), 2 * 201);
     }
+
+    // The computed line's 1- and 2-sigma bands: shaded in the ring's colour, 1 sigma darker,
+    // nothing outside 2 sigma.
+    void computedCurveCarriesItsBands()
+    {
+        AmplitudeCurveData d;
+        d.order = 6.0;
+        AmplitudeCurve c =
+            makeCurve(QStringLiteral("No.01-P"), QStringLiteral("P"), 0.1, 2000.0, 1e-4);
+        c.measuredSpeed_rpm.clear();
+        c.measuredAmplitude_rad.clear();
+        for (double a : c.computedAmplitude_rad)
+            c.computedStdErr_rad.push_back(0.1 * a);
+        d.curves.push_back(c);
+        AmplitudeCurveView view;
+        view.setData(d);
+        QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotIntervalCurve).size(), 2);
+        view.setAxisScale(QwtAxis::XBottom, 1000.0, 3000.0);
+        view.setAxisScale(QwtAxis::YLeft, 0.0, 3e-4);
+        const QImage img = torsion::test::renderCanvas(view);
+        const QColor p = style::seriesColour(0);
+        const auto blend = [&](double alpha) {
+            const auto mix = [alpha](int v) {
+                return int(std::lround(alpha * v + (1 - alpha) * 255));
+            };
+            return QColor(mix(p.red()), mix(p.green()), mix(p.blue()));
+        };
+        const double n = 1400.0, a = resonance(n, 2000.0, 1e-4);
+        // Inside 1 sigma: both bands over white (0.30 over 0.15); between 1 and 2 sigma: 0.15.
+        const double both = 1.0 - (1.0 - 0.30) * (1.0 - 0.15);
+        QVERIFY(colourAtData(view, img, n, a * 1.05, 1, closeTo(blend(both), 20)));
+        QVERIFY(colourAtData(view, img, n, a * 1.15, 1, closeTo(blend(0.15), 20)));
+        QVERIFY(colourAtData(view, img, n, a * 0.85, 1, closeTo(blend(0.15), 20)));
+        QVERIFY(!colourAtData(view, img, n, a * 1.30, 1, closeTo(blend(0.15), 20)));
+    }
 };
 
 QTEST_MAIN(TestCurveViews)

@@ -4,6 +4,7 @@
 #include <torsion/widgets/ViewStyle.h>
 
 #include <QwtPlotCurve>
+#include <QwtPlotIntervalCurve>
 #include <QwtSymbol>
 
 #include <algorithm>
@@ -84,12 +85,40 @@ std::vector<const AmplitudeCurve *> AmplitudeCurveView::visibleCurves() const
     return out;
 }
 
+void AmplitudeCurveView::addBands(const AmplitudeCurve &c, const QColor &colour)
+{
+    // 2 sigma lighter under 1 sigma, both under the lines; points without a sigma are left out.
+    for (const double k : {2.0, 1.0}) {
+        QVector<QwtIntervalSample> band;
+        for (std::size_t j = 0; j < c.computedSpeed_rpm.size() && j < c.computedStdErr_rad.size() &&
+                                j < c.computedAmplitude_rad.size();
+             ++j)
+            if (std::isfinite(c.computedStdErr_rad[j]))
+                band.push_back(
+                    {c.computedSpeed_rpm[j],
+                     std::max(c.computedAmplitude_rad[j] - k * c.computedStdErr_rad[j], 0.0),
+                     c.computedAmplitude_rad[j] + k * c.computedStdErr_rad[j]});
+        if (band.isEmpty())
+            continue;
+        auto *tube = new QwtPlotIntervalCurve(tr("%1 computed ±%2σ").arg(c.ring).arg(k));
+        QColor fill = colour;
+        fill.setAlphaF(k == 1.0 ? 0.30 : 0.15);
+        tube->setBrush(fill);
+        tube->setPen(QPen(Qt::NoPen));
+        tube->setItemAttribute(QwtPlotItem::Legend, false);
+        tube->setZ(1.0);
+        tube->setSamples(band);
+        tube->attach(this);
+    }
+}
+
 void AmplitudeCurveView::rebuild()
 {
     const QString orderText =
         m_data.order > 0.0 ? tr("order %1").arg(m_data.order) : tr("all orders");
     setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude [rad]"));
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
     const bool showViscosity = m_viscosity <= 0.0;
     int i = 0;
     for (const AmplitudeCurve *c : visibleCurves()) {
@@ -118,6 +147,7 @@ void AmplitudeCurveView::rebuild()
             computed->setSamples(head(c->computedSpeed_rpm, c->computedAmplitude_rad.size()),
                                  head(c->computedAmplitude_rad, c->computedSpeed_rpm.size()));
             computed->attach(this);
+            addBands(*c, colour);
         }
         ++i;
     }

@@ -294,9 +294,25 @@ std::vector<CampaignFluidLaw> parseFluidLaws(const Reader &root)
                 f.fail(f.at("fluid"), "a second law for fluid \"" + law.fluid + "\"");
         law.temperature_K = f.number("temperature_K", 0.0, false, true);
         law.modes = parseModes(f);
+        if (f.has("covariance")) {
+            const std::size_t n = 2 * law.modes.size();
+            law.covariance = f.numbers("covariance", false);
+            if (law.covariance.size() != n * n)
+                f.fail(f.at("covariance"), "expected " + std::to_string(n * n) +
+                                               " numbers (2 per mode, squared), found " +
+                                               std::to_string(law.covariance.size()));
+        }
         laws.push_back(std::move(law));
     }
     return laws;
+}
+
+QJsonArray toArray(const std::vector<double> &v)
+{
+    QJsonArray a;
+    for (double x : v)
+        a.append(x);
+    return a;
 }
 
 QJsonArray modesToJson(const std::vector<MaxwellMode> &modes)
@@ -312,18 +328,13 @@ QJsonArray fluidLawsToJson(const std::vector<CampaignFluidLaw> &laws)
 {
     QJsonArray a;
     for (const CampaignFluidLaw &law : laws) {
-        a.append(QJsonObject{{"fluid", QString::fromStdString(law.fluid)},
-                             {"temperature_K", law.temperature_K},
-                             {"modes", modesToJson(law.modes)}});
+        QJsonObject o{{"fluid", QString::fromStdString(law.fluid)},
+                      {"temperature_K", law.temperature_K},
+                      {"modes", modesToJson(law.modes)}};
+        if (!law.covariance.empty())
+            o.insert("covariance", toArray(law.covariance));
+        a.append(o);
     }
-    return a;
-}
-
-QJsonArray toArray(const std::vector<double> &v)
-{
-    QJsonArray a;
-    for (double x : v)
-        a.append(x);
     return a;
 }
 

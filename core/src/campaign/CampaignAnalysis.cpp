@@ -7,6 +7,7 @@
 #include <torsion/core/campaign/FluidFit.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ModelFile.h>
+#include <torsion/core/crankshaft/ResponseUncertainty.h>
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunFile.h>
 #include <torsion/core/signal/AngleResampler.h>
@@ -201,30 +202,43 @@ void representativeValues(const CampaignAnalysisSettings &settings, CampaignRunR
     std::tie(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad) = weightedMean(cs);
 }
 
-/// The campaign's fluid law for run `r` at the run's temperature in its ring's K_g, or nullopt
-/// (no law for the fluid, or the ring's K_g unknown). A law at another temperature than the run
-/// is shifted with the Arrhenius factor of the default activation energy (*assumption*).
-std::optional<std::pair<MaxwellFluid, double>> runFluidLaw(const Campaign &campaign,
-                                                           const CampaignRunResult &r)
+/// The campaign's fluid law for one run: at the run's temperature, in its ring's K_g.
+struct RunLaw
+{
+    MaxwellFluid fluid;
+    double damperConstant_m3 = 0.0;
+    std::vector<double> covariance; ///< of the shifted parameters; empty = unknown
+};
+
+/// The law of run `r`'s fluid, or nullopt (no law for the fluid, or the ring's K_g unknown). A
+/// law at another temperature than the run is shifted with the Arrhenius factor a_T of the
+/// default activation energy (*assumption*); every parameter scales by a_T, its covariance by
+/// a_T^2.
+std::optional<RunLaw> runFluidLaw(const Campaign &campaign, const CampaignRunResult &r)
 {
     const CampaignFluidLaw *law = campaign.fluidLaw(r.run.fluid);
     const std::optional<double> kg = ringDamperConstant_m3(campaign, r.run.ring);
     if (!law || !kg)
         return std::nullopt;
-    MaxwellFluid fluid(law->modes);
+    RunLaw out{MaxwellFluid(law->modes), *kg, law->covariance};
     if (law->temperature_K > 0.0 && r.temperature_K > 0.0 &&
-        std::abs(law->temperature_K - r.temperature_K) > 1e-9)
-        fluid = fluid.shifted(arrheniusShiftFactor(r.temperature_K, law->temperature_K,
-                                                   kSiliconeActivationEnergy_J_per_mol));
-    return std::pair{std::move(fluid), *kg};
+        std::abs(law->temperature_K - r.temperature_K) > 1e-9) {
+        const double a = arrheniusShiftFactor(r.temperature_K, law->temperature_K,
+                                              kSiliconeActivationEnergy_J_per_mol);
+        out.fluid = out.fluid.shifted(a);
+        for (double &v : out.covariance)
+            v *= a * a;
+    }
+    return out;
 }
 
-/// Computed casing amplitude: the prediction model with this run's ring inertia and either the
-/// campaign's fluid law for its fluid, k(omega) and c(omega) (Campaign::fluidLaws), or its
-/// representative (constant) k, c, as the paper does for Figs. 3-4.
+/// Computed casing amplitude and its first-order 1-sigma: the prediction model with this run's
+/// ring inertia and either the campaign's fluid law for its fluid, k(omega) and c(omega)
+/// (Campaign::fluidLaws, sigma from the law's covariance), or its representative (constant)
+/// k, c with their standard errors, as the paper does for Figs. 3-4.
 void computedAmplitudes(const Campaign &campaign, const Predictor &predictor, CampaignRunResult &r)
 {
-    const auto law = runFluidLaw(campaign, r);
+    const std::optional<RunLaw> law = runFluidLaw(campaign, r);
     if (!predictor.excitation || (!law && r.wellConditionedPoints == 0))
         return;
     r.computedFromFluidLaw = law.has_value();
@@ -238,17 +252,24 @@ void computedAmplitudes(const Campaign &campaign, const Predictor &predictor, Ca
     int n = 0;
     for (CampaignOrderPoint &p : r.orders) {
         predictor.excitation->stationTorques(p.order, p.speed_rpm, torques);
-        Complex angle;
         const double omega = 2.0 * std::numbers::pi * p.frequency_Hz;
         const DamperCoefficients kc =
-            law ? damperCoefficients(law->first, law->second, omega) : model.damper->constant;
-        if (solver.solveAt(omega, kc, torques, predictor.station, angle, nullptr)) {
-            p.computedCasingAmplitude_rad = std::abs(angle);
-            const double d = p.casingAmplitude_rad - p.computedCasingAmplitude_rad;
-            sumSq += d * d;
-            sumMeasSq += p.casingAmplitude_rad * p.casingAmplitude_rad;
-            ++n;
-        }
+            law ? damperCoefficients(law->fluid, law->damperConstant_m3, omega)
+                : model.damper->constant;
+        ResponseSensitivity s;
+        if (!responseSensitivity(solver, omega, kc, torques, predictor.station, s))
+            continue;
+        p.computedCasingAmplitude_rad = s.amplitude_rad;
+        if (!law)
+            p.computedCasingAmplitudeStdErr_rad =
+                amplitudeStdErr(s, r.stiffnessStdErr_Nm_per_rad, r.dampingStdErr_Nms_per_rad);
+        else if (!law->covariance.empty())
+            p.computedCasingAmplitudeStdErr_rad =
+                amplitudeStdErr(s, law->fluid, law->damperConstant_m3, omega, law->covariance);
+        const double d = p.casingAmplitude_rad - p.computedCasingAmplitude_rad;
+        sumSq += d * d;
+        sumMeasSq += p.casingAmplitude_rad * p.casingAmplitude_rad;
+        ++n;
     }
     if (n > 0) {
         r.fitRms_rad = std::sqrt(sumSq / n);
@@ -325,6 +346,8 @@ QJsonObject pointToJson(const CampaignOrderPoint &p)
 {
     QJsonObject o = damperPointToJson(p);
     o.insert("computed_casing_amplitude_rad", jsonNumber(p.computedCasingAmplitude_rad));
+    o.insert("computed_casing_amplitude_uncertainty_rad",
+             jsonNumber(p.computedCasingAmplitudeStdErr_rad));
     if (std::isfinite(p.truthStiffness_Nm_per_rad)) {
         o.insert("truth_stiffness_Nm_per_rad", p.truthStiffness_Nm_per_rad);
         o.insert("truth_damping_Nms_per_rad", p.truthDamping_Nms_per_rad);

@@ -52,6 +52,7 @@ void addCurves(const CampaignRunResult &r, std::vector<AmplitudeCurve> &out)
         c.speed_rpm.push_back(p.speed_rpm);
         c.measured_rad.push_back(p.casingAmplitude_rad);
         c.computed_rad.push_back(p.computedCasingAmplitude_rad);
+        c.computedStdErr_rad.push_back(p.computedCasingAmplitudeStdErr_rad);
     }
     for (auto &[order, curve] : curves)
         out.push_back(std::move(curve));
@@ -148,12 +149,14 @@ QJsonArray curvesToJson(const std::vector<AmplitudeCurve> &curves)
 {
     QJsonArray a;
     for (const AmplitudeCurve &c : curves)
-        a.append(QJsonObject{{"ring", qs(c.ring)},
-                             {"fluid", qs(c.fluid)},
-                             {"order", c.order},
-                             {"speed_rpm", numbers(c.speed_rpm)},
-                             {"measured_amplitude_rad", numbers(c.measured_rad)},
-                             {"computed_amplitude_rad", numbers(c.computed_rad)}});
+        a.append(
+            QJsonObject{{"ring", qs(c.ring)},
+                        {"fluid", qs(c.fluid)},
+                        {"order", c.order},
+                        {"speed_rpm", numbers(c.speed_rpm)},
+                        {"measured_amplitude_rad", numbers(c.measured_rad)},
+                        {"computed_amplitude_rad", numbers(c.computed_rad)},
+                        {"computed_amplitude_uncertainty_rad", numbers(c.computedStdErr_rad)}});
     return a;
 }
 

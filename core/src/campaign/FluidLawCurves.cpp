@@ -154,7 +154,7 @@ std::vector<CampaignFluidLaw> campaignFluidLaws(const FluidFitResult &fit)
     for (const FluidLawFit &f : fit.fluids)
         if (f.ok)
             laws.push_back({f.fluid, std::isfinite(f.temperature_K) ? f.temperature_K : 0.0,
-                            f.fit.fluid.modes()});
+                            f.fit.fluid.modes(), f.fit.covariance});
     return laws;
 }
 

@@ -4,6 +4,8 @@
 #include <torsion/widgets/PlotView.h>
 #include <torsion/widgets/ViewData.h>
 
+#include <QColor>
+
 #include <QStringList>
 
 namespace torsion::widgets {
@@ -40,6 +42,7 @@ public:
 
 private:
     void rebuild();
+    void addBands(const AmplitudeCurve &curve, const QColor &colour);
 
     AmplitudeCurveData m_data;
     QString m_series;

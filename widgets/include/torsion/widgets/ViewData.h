@@ -92,6 +92,9 @@ struct AmplitudeCurve
     std::vector<double> measuredAmplitude_rad; ///< casing amplitude, measured
     std::vector<double> computedSpeed_rpm;
     std::vector<double> computedAmplitude_rad; ///< casing amplitude, transfer-matrix prediction
+    /// 1-sigma of each computed amplitude (same size, NaN = unknown): drawn as 1- and 2-sigma
+    /// bands around the computed line.
+    std::vector<double> computedStdErr_rad;
 };
 
 struct AmplitudeCurveData

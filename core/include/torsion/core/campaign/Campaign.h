@@ -129,6 +129,9 @@ struct CampaignFluidLaw
     std::string fluid;          ///< catalogue id, e.g. "No.02"
     double temperature_K = 0.0; ///< where the modes hold; 0 = unknown (never shifted)
     std::vector<MaxwellMode> modes;
+    /// Covariance of [mu_0, lambda_0, mu_1, ...] in SI units, row-major ((2 modes)^2 entries,
+    /// MaxwellFitResult::covariance); empty = unknown (the predictions then carry no band).
+    std::vector<double> covariance;
 
     friend bool operator==(const CampaignFluidLaw &, const CampaignFluidLaw &) = default;
 };

@@ -29,6 +29,9 @@ struct CampaignOrderPoint : DamperPoint
     double truthStiffness_Nm_per_rad = nan; ///< generator truth; NaN when the campaign has none
     double truthDamping_Nms_per_rad = nan;
     double computedCasingAmplitude_rad = nan; ///< model with the run's fluid law or constant k, c
+    /// Its 1-sigma, first order (ResponseUncertainty.h) from the run's representative k, c
+    /// errors, or from the fluid law's parameter covariance; NaN when unknown.
+    double computedCasingAmplitudeStdErr_rad = nan;
     /// Near the natural frequency of its order in the run (CampaignAnalysisSettings::
     /// nearNaturalBand_Hz): the points behind the run's representative k, c and the
     /// StiffnessVsFrequency figures.
@@ -94,7 +97,8 @@ struct AmplitudeCurve
     double order = 0.0;
     std::vector<double> speed_rpm;
     std::vector<double> measured_rad;
-    std::vector<double> computed_rad; ///< same speeds, model with the run's k, c (NaN = none)
+    std::vector<double> computed_rad;       ///< same speeds, model with the run's k, c (NaN = none)
+    std::vector<double> computedStdErr_rad; ///< 1-sigma of computed_rad (NaN = unknown)
 };
 
 /// One point of a k or c figure. StiffnessVsFrequency: one identified block, x = frequency

@@ -46,6 +46,8 @@ public:
     [[nodiscard]] int stationCount() const { return static_cast<int>(m_inertia.size()); }
     [[nodiscard]] bool hasRing() const { return m_damperStation >= 0; }
     [[nodiscard]] int damperStation() const { return m_damperStation; }
+    /// Polar moment of inertia of the damper ring [kg m^2] (0 without damper).
+    [[nodiscard]] double ringInertia() const { return m_ringInertia; }
 
     /// Full solution at omega > 0 [rad/s] for external torques per station [N m]
     /// (size = stationCount()). Throws ComputationError when the system is singular at omega
