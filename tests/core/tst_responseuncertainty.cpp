@@ -60,6 +60,18 @@ double stdDev(const std::vector<double> &v)
     return std::sqrt(s / double(v.size() - 1));
 }
 
+// Empty when the first-order sigma is within 5 % of the samples' standard deviation, else why.
+QString withinFivePercent(double firstOrder, const std::vector<double> &samples, double f_Hz)
+{
+    const double mc = stdDev(samples);
+    if (std::abs(firstOrder - mc) <= 0.05 * mc)
+        return {};
+    return QStringLiteral("f %1 Hz: first order %2, Monte Carlo %3")
+        .arg(f_Hz)
+        .arg(firstOrder)
+        .arg(mc);
+}
+
 } // namespace
 
 class TestResponseUncertainty : public QObject
@@ -121,12 +133,8 @@ private slots:
                                             {kc.stiffness_Nm_per_rad + sk * gauss(rng),
                                              kc.damping_Nms_per_rad + sc * gauss(rng)},
                                             c.torques, c.casing));
-            const double mc = stdDev(samples);
-            QVERIFY2(std::abs(firstOrder - mc) <= 0.05 * mc,
-                     qPrintable(QStringLiteral("f %1: first order %2, Monte Carlo %3")
-                                    .arg(f)
-                                    .arg(firstOrder)
-                                    .arg(mc)));
+            const QString failure = withinFivePercent(firstOrder, samples, f);
+            QVERIFY2(failure.isEmpty(), qPrintable(failure));
         }
     }
 
@@ -167,12 +175,8 @@ private slots:
                 samples.push_back(
                     amplitude(solver, w, damperCoefficients(drawn, kg, w), c.torques, c.casing));
             }
-            const double mc = stdDev(samples);
-            QVERIFY2(std::abs(firstOrder - mc) <= 0.05 * mc,
-                     qPrintable(QStringLiteral("f %1: first order %2, Monte Carlo %3")
-                                    .arg(f)
-                                    .arg(firstOrder)
-                                    .arg(mc)));
+            const QString failure = withinFivePercent(firstOrder, samples, f);
+            QVERIFY2(failure.isEmpty(), qPrintable(failure));
         }
         // The covariance must fit the law.
         ResponseSensitivity s;
