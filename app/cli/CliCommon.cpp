@@ -14,6 +14,8 @@ std::vector<Command> &registry()
     return r;
 }
 
+} // namespace
+
 double parseNumber(const QString &text, const QString &option)
 {
     bool ok = false;
@@ -23,8 +25,6 @@ double parseNumber(const QString &text, const QString &option)
             QStringLiteral("%1: expected a number, found '%2'").arg(option, text).toStdString());
     return v;
 }
-
-} // namespace
 
 const std::vector<Command> &commands()
 {

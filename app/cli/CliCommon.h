@@ -73,6 +73,9 @@ private:
 /// The value of `option` as an integer in [1, 1e9], `fallback` when absent; UsageError otherwise.
 [[nodiscard]] int positiveInteger(const Arguments &a, const QString &option, int fallback);
 
+/// One finite number; throws UsageError naming `option` for anything else.
+[[nodiscard]] double parseNumber(const QString &text, const QString &option);
+
 /// "3,4.5,6" -> {3, 4.5, 6}; throws UsageError naming `option` for anything else.
 [[nodiscard]] std::vector<double> parseNumberList(const QString &text, const QString &option);
 

@@ -14,14 +14,6 @@ namespace torsion::cli {
 
 namespace {
 
-double singleNumber(const Arguments &a, const QString &option)
-{
-    const std::vector<double> v = parseNumberList(a.value(option), option);
-    if (v.size() != 1)
-        throw UsageError(option.toStdString() + ": expected one number");
-    return v[0];
-}
-
 core::FluidFitSettings fitSettings(const Arguments &a)
 {
     core::FluidFitSettings s;
@@ -31,9 +23,11 @@ core::FluidFitSettings fitSettings(const Arguments &a)
     if (a.has(QStringLiteral("--shift")))
         s.shift = core::parseTemperatureShift(a.value(QStringLiteral("--shift")).toStdString());
     if (a.has(QStringLiteral("--activation-energy")))
-        s.activationEnergy_J_per_mol = singleNumber(a, QStringLiteral("--activation-energy"));
+        s.activationEnergy_J_per_mol = parseNumber(a.value(QStringLiteral("--activation-energy")),
+                                                   QStringLiteral("--activation-energy"));
     if (a.has(QStringLiteral("--reference-temperature")))
-        s.referenceTemperature_K = singleNumber(a, QStringLiteral("--reference-temperature"));
+        s.referenceTemperature_K = parseNumber(a.value(QStringLiteral("--reference-temperature")),
+                                               QStringLiteral("--reference-temperature"));
     s.includeTapeLimited = a.flag(QStringLiteral("--include-tape-limited"));
     s.nearNaturalOnly = !a.flag(QStringLiteral("--all-points"));
     return s;

@@ -29,21 +29,15 @@ UseFluidLawsCommand::UseFluidLawsCommand(CampaignDocument *document,
     : m_document(document), m_laws(std::move(laws))
 {
     setText(QCoreApplication::translate("torsion::app::Commands", "Use the fitted fluid laws"));
+    // The model's damper with the fitted modes of its fluid, if it names one (else unchanged).
+    core::CrankshaftModel model = m_document->model();
+    for (const core::CampaignFluidLaw &law : m_laws)
+        (void)core::setDamperFluidModes(model, law.fluid, law.modes);
+    m_damper = model.damper;
 }
 
 void UseFluidLawsCommand::swap()
 {
-    if (m_first) { // the model's damper with the fitted modes of its fluid, if it names one
-        m_first = false;
-        core::CrankshaftModel model = m_document->model();
-        bool changed = false;
-        for (const core::CampaignFluidLaw &law : m_laws)
-            changed = core::setDamperFluidModes(model, law.fluid, law.modes) || changed;
-        if (changed)
-            m_damper = model.damper;
-        else
-            m_damper = m_document->model().damper;
-    }
     std::optional<core::DamperModel> damper = m_document->model().damper;
     m_document->restoreDamper(std::move(m_damper));
     m_damper = std::move(damper);

@@ -50,7 +50,6 @@ private:
     CampaignDocument *m_document;
     std::vector<core::CampaignFluidLaw> m_laws;
     std::optional<core::DamperModel> m_damper; ///< the other state of the model's damper
-    bool m_first = true;
 };
 
 /// Adds a figure at the end of the campaign's figures (its id must be new).

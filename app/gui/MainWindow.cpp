@@ -131,11 +131,7 @@ void MainWindow::connectDocument()
     connect(m_document, &CampaignDocument::resultChanged, this, [this] {
         const auto result = m_document->result();
         m_plots->setCampaignResult(result);
-        bool fitted = false;
-        if (result && result->fluidFit)
-            for (const core::FluidLawFit &f : result->fluidFit->fluids)
-                fitted = fitted || f.ok;
-        m_useFluidLaws->setEnabled(fitted);
+        m_useFluidLaws->setEnabled(result && result->fluidFit && result->fluidFit->anyFitted());
     });
     // New fluid laws change the predictions of Figs. 3-4: analyse again (runs are cached).
     connect(m_document, &CampaignDocument::fluidLawsChanged, this, [this] {

@@ -335,11 +335,7 @@ void PlotArea::setCampaignResult(std::shared_ptr<const core::CampaignResult> res
 
 void PlotArea::showFitResiduals()
 {
-    bool fitted = false;
-    if (m_result && m_result->fluidFit)
-        for (const core::FluidLawFit &f : m_result->fluidFit->fluids)
-            fitted = fitted || f.ok;
-    if (!fitted) {
+    if (!m_result || !m_result->fluidFit || !m_result->fluidFit->anyFitted()) {
         if (m_residualTab) {
             removeTab(indexOf(m_residualTab));
             m_residualTab->deleteLater();

@@ -173,17 +173,6 @@ std::vector<DamperObservation> collectPoints(const Campaign &campaign,
     return obs;
 }
 
-// gradient' C gradient for a function of the parameters [mu_0, lambda_0, ...].
-double propagate(const std::vector<double> &cov, const std::vector<double> &gradient)
-{
-    const std::size_t n = gradient.size();
-    double v = 0.0;
-    for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = 0; b < n; ++b)
-            v += gradient[a] * cov[a * n + b] * gradient[b];
-    return std::sqrt(std::max(v, 0.0));
-}
-
 void deriveModuli(FluidLawFit &law)
 {
     const std::vector<MaxwellMode> &modes = law.fit.fluid.modes();
@@ -195,8 +184,8 @@ void deriveModuli(FluidLawFit &law)
         gG.insert(gG.end(), {1.0 / m.relaxationTime_s,
                              -m.viscosity_Pa_s / (m.relaxationTime_s * m.relaxationTime_s)});
     }
-    law.zeroShearViscosityStdErr_Pa_s = propagate(law.fit.covariance, gMu);
-    law.plateauModulusStdErr_Pa = propagate(law.fit.covariance, gG);
+    law.zeroShearViscosityStdErr_Pa_s = propagatedStdErr(law.fit.covariance, gMu);
+    law.plateauModulusStdErr_Pa = propagatedStdErr(law.fit.covariance, gG);
 }
 
 // Weighted least-squares factor s in y ~ s m over (y, m, sigma) triples.

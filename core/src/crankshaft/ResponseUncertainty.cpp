@@ -1,6 +1,6 @@
 #include <torsion/core/crankshaft/ResponseUncertainty.h>
 
-#include <torsion/core/Error.h>
+#include <torsion/core/damper/MaxwellFit.h>
 
 #include <cmath>
 #include <string>
@@ -16,8 +16,11 @@ bool responseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
     if (s < 0)
         return false;
     Complex angle, casing;
-    if (!solver.solveAt(omega_rad_s, damper, stationTorques_Nm, station, angle, nullptr) ||
-        !solver.solveAt(omega_rad_s, damper, stationTorques_Nm, s, casing, nullptr))
+    if (!solver.solveAt(omega_rad_s, damper, stationTorques_Nm, station, angle, nullptr))
+        return false;
+    if (station == s)
+        casing = angle; // the usual case: the casing's own amplitude (Figs. 3-4)
+    else if (!solver.solveAt(omega_rad_s, damper, stationTorques_Nm, s, casing, nullptr))
         return false;
     // G(station, s): the response of `station` to a unit torque at the casing.
     std::vector<Complex> unit(static_cast<std::size_t>(solver.stationCount()), Complex{0.0, 0.0});
@@ -74,20 +77,10 @@ double amplitudeStdErr(const ResponseSensitivity &s, const MaxwellFluid &fluid,
 {
     std::vector<double> dk, dc;
     lawParameterDerivatives(fluid, damperConstant_m3, omega_rad_s, dk, dc);
-    const std::size_t n = dk.size();
-    if (covariance.size() != n * n)
-        throw InputError(InputLocation{{}, 0, 0, "covariance"},
-                         "expected " + std::to_string(n * n) + " covariance entries for " +
-                             std::to_string(n / 2) + " Maxwell modes, found " +
-                             std::to_string(covariance.size()));
-    std::vector<double> g(n);
-    for (std::size_t i = 0; i < n; ++i)
+    std::vector<double> g(dk.size());
+    for (std::size_t i = 0; i < g.size(); ++i)
         g[i] = s.dAmplitude_dStiffness * dk[i] + s.dAmplitude_dDamping * dc[i];
-    double v = 0.0;
-    for (std::size_t a = 0; a < n; ++a)
-        for (std::size_t b = 0; b < n; ++b)
-            v += g[a] * covariance[a * n + b] * g[b];
-    return std::sqrt(std::max(v, 0.0));
+    return propagatedStdErr(covariance, g);
 }
 
 } // namespace torsion::core

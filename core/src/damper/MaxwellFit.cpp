@@ -272,6 +272,20 @@ LmState levenbergMarquardt(const Problem &pb, Eigen::VectorXd p0, const MaxwellF
 
 } // namespace
 
+double propagatedStdErr(std::span<const double> covariance, std::span<const double> gradient)
+{
+    const std::size_t n = gradient.size();
+    if (covariance.size() != n * n)
+        fail("covariance", "expected " + std::to_string(n * n) + " covariance entries for " +
+                               std::to_string(n) + " parameters, found " +
+                               std::to_string(covariance.size()));
+    double v = 0.0;
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b)
+            v += gradient[a] * covariance[a * n + b] * gradient[b];
+    return std::sqrt(std::max(v, 0.0));
+}
+
 DamperObservation toObservation(const DamperIdentification &identified) noexcept
 {
     DamperObservation o;

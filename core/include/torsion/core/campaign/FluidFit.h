@@ -167,6 +167,15 @@ struct FluidFitResult
     std::optional<ConsistencyTest> commonModulus;
     double commonModulus_Pa = 0.0;
     double commonModulusStdErr_Pa = 0.0;
+
+    /// At least one fluid has a fitted law.
+    [[nodiscard]] bool anyFitted() const noexcept
+    {
+        for (const FluidLawFit &f : fluids)
+            if (f.ok)
+                return true;
+        return false;
+    }
 };
 
 /// Fits one law per fluid to the analysed runs of `result` (ok runs only). Points used: finite

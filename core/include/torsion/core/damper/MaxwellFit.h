@@ -96,6 +96,12 @@ struct MaxwellFitResult
     FitWeighting weightingUsed = FitWeighting::FromStandardErrors;
 };
 
+/// First-order standard error sqrt(g' C g) of a function of the fitted parameters with gradient
+/// `gradient` (d f / d [mu_0, lambda_0, ...]) and covariance `covariance` (row-major, as
+/// MaxwellFitResult::covariance). Throws InputError (field "covariance") when the sizes differ.
+[[nodiscard]] double propagatedStdErr(std::span<const double> covariance,
+                                      std::span<const double> gradient);
+
 /// The observation of one identified point: omega, k, c and their propagated standard errors.
 /// Ill-conditioned points keep their (large) error bars, so a FromStandardErrors fit weights them
 /// down by itself; callers who prefer to drop them test DamperIdentification::illConditioned.
