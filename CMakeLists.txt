@@ -27,6 +27,7 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_package(Qwt 6.2 REQUIRED)
 
 include(TorsionCompilerOptions)
+include(TorsionAllocator)
 
 add_subdirectory(core)
 add_subdirectory(widgets)

@@ -74,7 +74,7 @@ qt_add_translations(torsion_app
     LUPDATE_OPTIONS -no-obsolete -locations none)
 
 add_executable(torsionbench gui/main.cpp)
-target_link_libraries(torsionbench PRIVATE torsion::app torsion::options)
+target_link_libraries(torsionbench PRIVATE torsion::app torsion::allocator torsion::options)
 
 add_executable(torsionbench-cli
     cli/main.cpp
@@ -104,6 +104,6 @@ target_sources(torsionbench-cli PRIVATE
     cli/FluidCommands.cpp
 )
 target_include_directories(torsionbench-cli PRIVATE cli)
-target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::options)
+target_link_libraries(torsionbench-cli PRIVATE torsion::core torsion::allocator torsion::options)
 
 install(TARGETS torsionbench torsionbench-cli RUNTIME DESTINATION bin)

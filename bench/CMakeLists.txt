@@ -39,3 +39,9 @@ target_link_libraries(bench_tdms PRIVATE torsion::core Qt6::Core benchmark::benc
 add_executable(bench_audiohdf5 bench_audiohdf5.cpp)
 target_link_libraries(bench_audiohdf5 PRIVATE torsion::core PkgConfig::HDF5 benchmark::benchmark
     torsion::options)
+
+# Every benchmark runs on the executables' allocator, so in-process figures match the tools.
+get_property(_bench_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(_target IN LISTS _bench_targets)
+    target_link_libraries(${_target} PRIVATE torsion::allocator)
+endforeach()

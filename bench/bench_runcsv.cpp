@@ -1,7 +1,12 @@
 // Run CSV v1 load time: the 60 s two-channel run-up at 360 stripes (1000 -> 3000 r/min, about
-// 720 000 edges per channel, ~35 MB) and a 10-million-row file; and file -> order tracks.
+// 720 000 edges per channel, ~28 MB) and a 10-million-row file; file -> order tracks in this
+// process, and the whole `torsionbench-cli track FILE --json` process (start to JSON written).
 // Run: ./build/release/bench/bench_runcsv --benchmark_repetitions=5
 //      --benchmark_report_aggregates_only=true
+// Write the run-up file for other measurements (e.g. /usr/bin/time -v of the CLI):
+//      ./build/release/bench/bench_runcsv --write-run-up=FILE [--duration=SECONDS]
+// (--duration stretches the same 1000 -> 3000 r/min ramp over SECONDS: 3600 gives the hour-long
+// recording of 2 x 43 M edges, about 1.7 GB.)
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/SyntheticPulses.h>
@@ -12,7 +17,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <numbers>
+#include <string>
+#include <string_view>
 
 using namespace torsion::core;
 
@@ -20,11 +29,12 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-/// theta(t) of a linear run-up 1000 -> 3000 r/min in 60 s, plus a small order-6 vibration.
-RotationFunction runUpRotation(double amplitude_rad, double phase_rad)
+/// theta(t) of a linear run-up 1000 -> 3000 r/min in `duration_s`, plus a small order-6
+/// vibration.
+RotationFunction runUpRotation(double amplitude_rad, double phase_rad, double duration_s)
 {
     const double w0 = 1000.0 / 60.0 * kTwoPi;
-    const double a = (3000.0 - 1000.0) / 60.0 / 60.0 * kTwoPi;
+    const double a = (3000.0 - 1000.0) / 60.0 / duration_s * kTwoPi;
     return {[=](double t) {
                 const double mean = w0 * t + 0.5 * a * t * t;
                 return mean + amplitude_rad * std::sin(6.0 * mean + phase_rad);
@@ -36,6 +46,27 @@ RotationFunction runUpRotation(double amplitude_rad, double phase_rad)
             }};
 }
 
+/// The two-channel run-up at 360 stripes (tape errors, joint, timing jitter) as run CSV v1.
+void writeRunUp(const QString &path, double duration_s)
+{
+    SyntheticTapeOptions tape;
+    tape.stripesPerRevolution = 360;
+    tape.buttJointError = 0.3;
+    tape.stripeWidthStd = 0.002;
+    tape.timingJitter_s = 2e-8;
+    Run run;
+    run.metadata.set("pulses_per_rev_casing", "360");
+    run.metadata.set("pulses_per_rev_ring", "360");
+    run.pulses.push_back(
+        {"casing",
+         synthesizePulses(runUpRotation(1e-3, 0.0, duration_s), 0.0, duration_s, tape).edges_s});
+    tape.seed = 2;
+    run.pulses.push_back(
+        {"ring",
+         synthesizePulses(runUpRotation(1.1e-3, -0.1, duration_s), 0.0, duration_s, tape).edges_s});
+    writeRunCsv(run, path);
+}
+
 struct Files
 {
     QTemporaryDir dir;
@@ -43,21 +74,8 @@ struct Files
     QString tenMillion;
     Files()
     {
-        SyntheticTapeOptions tape;
-        tape.stripesPerRevolution = 360;
-        tape.buttJointError = 0.3;
-        tape.stripeWidthStd = 0.002;
-        tape.timingJitter_s = 2e-8;
-        Run run;
-        run.metadata.set("pulses_per_rev_casing", "360");
-        run.metadata.set("pulses_per_rev_ring", "360");
-        run.pulses.push_back(
-            {"casing", synthesizePulses(runUpRotation(1e-3, 0.0), 0.0, 60.0, tape).edges_s});
-        tape.seed = 2;
-        run.pulses.push_back(
-            {"ring", synthesizePulses(runUpRotation(1.1e-3, -0.1), 0.0, 60.0, tape).edges_s});
         runUp = dir.filePath(QStringLiteral("runup.csv"));
-        writeRunCsv(run, runUp);
+        writeRunUp(runUp, 60.0);
 
         Run big;
         constexpr std::size_t rows = 10'000'000;
@@ -125,6 +143,40 @@ void BM_ReadTenMillionRows(benchmark::State &state)
 }
 BENCHMARK(BM_ReadTenMillionRows)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
+/// Handles --write-run-up=FILE [--duration=SECONDS]; false when not asked.
+bool writeRequested(int argc, char **argv, int &status)
+{
+    QString path;
+    double duration_s = 60.0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a(argv[i]);
+        if (a.starts_with("--write-run-up="))
+            path = QString::fromUtf8(a.substr(15));
+        else if (a.starts_with("--duration="))
+            duration_s = std::stod(std::string(a.substr(11)));
+    }
+    if (path.isEmpty())
+        return false;
+    try {
+        writeRunUp(path, duration_s);
+        status = 0;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "bench_runcsv: %s\n", e.what());
+        status = 2;
+    }
+    return true;
+}
+
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    if (int status = 0; writeRequested(argc, argv, status))
+        return status;
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
