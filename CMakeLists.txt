@@ -28,6 +28,7 @@ find_package(Qwt 6.2 REQUIRED)
 
 include(TorsionCompilerOptions)
 include(TorsionAllocator)
+include(TorsionFormatLibs)
 
 add_subdirectory(core)
 add_subdirectory(widgets)

@@ -37,7 +37,7 @@ target_include_directories(bench_tdms PRIVATE "${PROJECT_SOURCE_DIR}/tests/commo
 target_link_libraries(bench_tdms PRIVATE torsion::core Qt6::Core benchmark::benchmark torsion::options)
 # --- io: audio (libsndfile) and HDF5 read throughput, MB/s (target >= 300 MB/s) -----------------
 add_executable(bench_audiohdf5 bench_audiohdf5.cpp)
-target_link_libraries(bench_audiohdf5 PRIVATE torsion::core PkgConfig::HDF5 benchmark::benchmark
+target_link_libraries(bench_audiohdf5 PRIVATE torsion::core torsion::hdf5 benchmark::benchmark
     torsion::options)
 
 # Every benchmark runs on the executables' allocator, so in-process figures match the tools.

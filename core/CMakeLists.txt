@@ -206,5 +206,5 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 PkgConfig::MATIO PkgConfig::SNDFILE PkgConfig::HDF5 torsion::options)
+    PRIVATE PkgConfig::FFTW3 torsion::matio PkgConfig::SNDFILE torsion::hdf5 torsion::options)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

@@ -35,7 +35,7 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
 torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cpp LIBS torsion::core)
-torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core PkgConfig::MATIO)
+torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core torsion::matio)
 torsion_add_test(tst_units SOURCES core/tst_units.cpp LIBS torsion::core)
 torsion_add_test(tst_runimport SOURCES core/tst_runimport.cpp LIBS torsion::core)
 torsion_add_test(tst_uff58reader SOURCES core/tst_uff58reader.cpp common/Uff58TestWriter.h LIBS torsion::core)
