@@ -13,10 +13,12 @@ target_sources(torsion_core PRIVATE
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
 target_sources(torsion_core PRIVATE
+    include/torsion/core/io/JsonText.h
     include/torsion/core/io/Run.h
     include/torsion/core/io/RunCsv.h
     include/torsion/core/io/RunFile.h
     include/torsion/core/io/RunMat.h
+    src/io/JsonText.cpp
     src/io/NumberText.h
     src/io/Run.cpp
     src/io/RunCsv.cpp

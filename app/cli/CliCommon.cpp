@@ -1,6 +1,7 @@
 #include "CliCommon.h"
 
 #include <torsion/core/crankshaft/CrankshaftModel.h>
+#include <torsion/core/io/JsonText.h>
 
 #include <QFileInfo>
 
@@ -165,8 +166,10 @@ std::vector<double> parseRange(const QString &text, const QString &option)
 
 void printJson(const QJsonObject &object)
 {
-    const QByteArray bytes = QJsonDocument(object).toJson(QJsonDocument::Indented);
-    std::fwrite(bytes.constData(), 1, static_cast<size_t>(bytes.size()), stdout);
+    // The text of QJsonDocument::toJson(Indented), written as it is produced.
+    core::JsonTextWriter out(stdout);
+    out.value(object);
+    out.finish();
 }
 
 TextTable::TextTable(QStringList headers) : m_headers(std::move(headers)) {}

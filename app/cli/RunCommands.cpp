@@ -251,15 +251,17 @@ int runTrack(const QStringList &args)
     outputs.requireIdentification = o.identify;
     const core::RunResult r = core::analyseRun(run, o.settings, outputs);
     if (o.json) {
-        QJsonObject json = core::tracksToJson(r.tracks);
-        json.insert(QStringLiteral("file"), o.path);
+        QJsonObject extra{{QStringLiteral("file"), o.path}};
         if (o.identify) {
-            json.insert(QStringLiteral("ring_inertia_kg_m2"), r.ringInertia->inertia_kg_m2);
-            json.insert(QStringLiteral("ring_inertia_source"), sourceOf(*r.ringInertia));
-            json.insert(QStringLiteral("identification"),
-                        core::identifiedTracksToJson(r.identified));
+            extra.insert(QStringLiteral("ring_inertia_kg_m2"), r.ringInertia->inertia_kg_m2);
+            extra.insert(QStringLiteral("ring_inertia_source"), sourceOf(*r.ringInertia));
+            extra.insert(QStringLiteral("identification"),
+                         core::identifiedTracksToJson(r.identified));
         }
-        printJson(json);
+        // Streamed: the tracks of a long run-up are ~10^5 numbers.
+        core::JsonTextWriter out(stdout);
+        core::writeTracksJson(out, r.tracks, std::move(extra));
+        out.finish();
         return 0;
     }
     std::printf("%s: order tracks, %g-revolution blocks, %g %% overlap\n", qPrintable(o.path),

@@ -3,6 +3,7 @@
 
 #include <QString>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -13,14 +14,6 @@ namespace {
 QString qs(const std::string &s)
 {
     return QString::fromStdString(s);
-}
-
-QJsonArray jsonNumbers(const std::vector<double> &values)
-{
-    QJsonArray a;
-    for (double v : values)
-        a.append(jsonNumber(v));
-    return a;
 }
 
 } // namespace
@@ -163,23 +156,38 @@ QJsonObject harmonicsToJson(const RunHarmonics &h)
     };
 }
 
-QJsonObject tracksToJson(const RunTracks &t)
+void writeTracksJson(JsonTextWriter &out, const RunTracks &t, QJsonObject extra)
 {
-    QJsonObject channels;
-    for (const ChannelTracks &c : t.channels) {
-        QJsonArray tracks;
-        for (const OrderTrack &track : c.tracks)
-            tracks.append(QJsonObject{
-                {QStringLiteral("order"), jsonNumber(track.order)},
-                {QStringLiteral("speed_rpm"), jsonNumbers(track.speed_rpm)},
-                {QStringLiteral("amplitude_rad"), jsonNumbers(track.amplitude_rad)},
-                {QStringLiteral("phase_rad"), jsonNumbers(track.phase_rad)},
-                {QStringLiteral("amplitude_stderr_rad"), jsonNumbers(track.amplitudeStdErr_rad)},
-            });
-        channels.insert(qs(c.channel), tracks);
-    }
-    return QJsonObject{{QStringLiteral("channels"), channels},
-                       {QStringLiteral("warnings"), jsonStrings(t.warnings)}};
+    extra.insert(QStringLiteral("warnings"), jsonStrings(t.warnings));
+    std::vector<const ChannelTracks *> channels;
+    for (const ChannelTracks &c : t.channels)
+        channels.push_back(&c);
+    std::sort(channels.begin(), channels.end(), [](const ChannelTracks *a, const ChannelTracks *b) {
+        return qs(a->channel) < qs(b->channel); // QJsonObject's key order
+    });
+    out.objectWith(extra, "channels", [&] {
+        out.beginObject();
+        for (const ChannelTracks *c : channels) {
+            out.key(c->channel);
+            out.beginArray();
+            for (const OrderTrack &track : c->tracks) {
+                out.beginObject();
+                out.key("amplitude_rad");
+                out.numbers(track.amplitude_rad);
+                out.key("amplitude_stderr_rad");
+                out.numbers(track.amplitudeStdErr_rad);
+                out.key("order");
+                out.number(track.order);
+                out.key("phase_rad");
+                out.numbers(track.phase_rad);
+                out.key("speed_rpm");
+                out.numbers(track.speed_rpm);
+                out.endObject();
+            }
+            out.endArray();
+        }
+        out.endObject();
+    });
 }
 
 } // namespace torsion::core

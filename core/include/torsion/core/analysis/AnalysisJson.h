@@ -5,6 +5,7 @@
 // error, k of an exactly locked ring) is written as null. Thread-safe (pure functions).
 
 #include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/io/JsonText.h>
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -46,8 +47,10 @@ namespace torsion::core {
 /// phase_rad, amplitude_stderr_rad, phase_stderr_rad}]}, warnings}.
 [[nodiscard]] QJsonObject harmonicsToJson(const RunHarmonics &harmonics);
 
-/// {channels: {<channel>: [{order, speed_rpm: [...], amplitude_rad: [...], phase_rad: [...],
-/// amplitude_stderr_rad: [...]}]}, warnings}. The order maps are not written.
-[[nodiscard]] QJsonObject tracksToJson(const RunTracks &tracks);
+/// Writes {channels: {<channel>: [{order, speed_rpm: [...], amplitude_rad: [...], phase_rad:
+/// [...], amplitude_stderr_rad: [...]}]}, warnings} with the members of `extra` added, as the
+/// QJsonObject of these members would print (keys sorted, JsonText.h), without building the
+/// arrays as JSON values first. The order maps are not written.
+void writeTracksJson(JsonTextWriter &out, const RunTracks &tracks, QJsonObject extra = {});
 
 } // namespace torsion::core
