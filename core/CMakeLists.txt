@@ -192,7 +192,7 @@ target_sources(torsion_core PRIVATE
     src/campaign/FluidFitJson.cpp
     src/campaign/FluidLawFile.cpp
     src/campaign/FluidLawCurves.cpp
-    src/campaign/ParallelFor.h
+    src/ParallelFor.h
 )
 
 # --- project (reliability): crash-safe saves, autosave and crash recovery -------------------------

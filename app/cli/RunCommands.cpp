@@ -21,6 +21,14 @@ namespace torsion::cli {
 
 namespace {
 
+/// One run at a time: its channels may use every core.
+core::AnalysisControl allCores()
+{
+    core::AnalysisControl control;
+    control.threads = 0;
+    return control;
+}
+
 using core::RunAnalysisSettings;
 
 QString cell(double v, int digits = 6)
@@ -162,7 +170,7 @@ int runOrders(const QStringList &args)
     outputs.requireSteady = true;
     outputs.tracks = false;
     outputs.identification = false;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
     const core::RunHarmonics &h = *r.harmonics;
     if (o.json) {
         QJsonObject json = core::harmonicsToJson(h);
@@ -194,7 +202,7 @@ int runIdentify(const QStringList &args)
     outputs.requireSteady = true;
     outputs.tracks = false;
     outputs.requireIdentification = true;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
     const core::ResolvedRingInertia &inertia = *r.ringInertia;
     if (o.json) {
         printJson(QJsonObject{
@@ -249,7 +257,7 @@ int runTrack(const QStringList &args)
     outputs.harmonics = false;
     outputs.identification = o.identify;
     outputs.requireIdentification = o.identify;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs);
+    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
     if (o.json) {
         QJsonObject extra{{QStringLiteral("file"), o.path}};
         if (o.identify) {

@@ -596,6 +596,7 @@ void MainWindow::showRun(int row)
         if (!result) {
             core::AnalysisControl control;
             control.stop = stop;
+            control.threads = 0; // the one run on screen: its channels on every core
             result = std::make_shared<const core::RunResult>(
                 core::analyseRun(*loaded.run, settings, viewOutputs(), control));
             cache->keepResult(source, result);

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <numbers>
 #include <random>
 #include <stop_token>
@@ -42,6 +43,7 @@ private slots:
     void missingInputs();
     void cancelAndProgress();
     void concurrentRuns();
+    void channelThreadsChangeNothing();
 };
 
 void TestRunAnalysis::steadyPulseRun_data()
@@ -314,6 +316,61 @@ void TestRunAnalysis::concurrentRuns()
                                  serial.orders[k].stiffness_Nm_per_rad, 0.0, 0.0);
         TORSION_COMPARE_NEAR(serial.speed_rpm, speeds[i], 0.0, 1e-6);
     }
+}
+
+void TestRunAnalysis::channelThreadsChangeNothing()
+{
+    // One run with its channels on several threads (the CLI and the run on screen) gives the
+    // same numbers to the last bit as on one thread, and the same warnings in the same order,
+    // including a further channel that cannot be decoded.
+    const RunUpTruth truth;
+    Run run = truth.run();
+    run.metadata.setNumber("pulses_per_rev_spare", 120);
+    run.pulses.push_back({"spare", {0.0, 0.001, 0.002, 0.003}}); // far too short: not analysed
+    RunAnalysisSettings settings;
+    settings.orders = {4.5, 6.0};
+    RunOutputs outputs;
+    outputs.harmonics = false;
+    outputs.orderMap = true;
+    outputs.waveform = true;
+    AnalysisControl one, all;
+    all.threads = 0;
+    const RunResult a = analyseRun(run, settings, outputs, one);
+    const RunResult b = analyseRun(run, settings, outputs, all);
+    QCOMPARE(b.warnings, a.warnings);
+    QVERIFY(std::any_of(a.warnings.begin(), a.warnings.end(), [](const std::string &w) {
+        return w.find("channel 'spare' not analysed") != std::string::npos;
+    }));
+    QCOMPARE(b.tracks.channels.size(), a.tracks.channels.size());
+    for (std::size_t c = 0; c < a.tracks.channels.size(); ++c) {
+        const ChannelTracks &x = a.tracks.channels[c], &y = b.tracks.channels[c];
+        QCOMPARE(y.channel, x.channel);
+        for (std::size_t k = 0; k < x.tracks.size(); ++k) {
+            QCOMPARE(y.tracks[k].speed_rpm, x.tracks[k].speed_rpm); // exact: operator==
+            QCOMPARE(y.tracks[k].amplitude_rad, x.tracks[k].amplitude_rad);
+            QCOMPARE(y.tracks[k].phase_rad, x.tracks[k].phase_rad);
+            QCOMPARE(y.tracks[k].amplitudeStdErr_rad, x.tracks[k].amplitudeStdErr_rad);
+        }
+    }
+    QCOMPARE(b.identified.size(), a.identified.size());
+    for (std::size_t k = 0; k < a.identified.size(); ++k)
+        for (std::size_t p = 0; p < a.identified[k].points.size(); ++p) {
+            const DamperPoint &x = a.identified[k].points[p], &y = b.identified[k].points[p];
+            QCOMPARE(y.stiffness_Nm_per_rad, x.stiffness_Nm_per_rad);
+            QCOMPARE(y.damping_Nms_per_rad, x.damping_Nms_per_rad);
+        }
+    // Bit for bit (the grids hold NaN where the data does not reach).
+    const auto sameBits = [](const std::vector<double> &x, const std::vector<double> &y) {
+        return x.size() == y.size() &&
+               std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0;
+    };
+    QVERIFY(!a.orderMap.empty());
+    QVERIFY(sameBits(b.orderMap.amplitude_rad, a.orderMap.amplitude_rad));
+    QVERIFY(sameBits(b.orderMap.speed_rpm, a.orderMap.speed_rpm));
+    QVERIFY(!a.waveform.casing_rad.empty());
+    QVERIFY(sameBits(b.waveform.casing_rad, a.waveform.casing_rad));
+    QVERIFY(sameBits(b.waveform.ring_rad, a.waveform.ring_rad));
+    QVERIFY(sameBits(b.waveform.time_s, a.waveform.time_s));
 }
 
 QTEST_GUILESS_MAIN(TestRunAnalysis)

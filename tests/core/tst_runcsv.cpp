@@ -15,6 +15,7 @@
 
 #include <clocale>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -63,6 +64,8 @@ private slots:
     void missingFile();
     void mutatedInputNeverCrashes();
     void largeFile();
+    void pulseRowsInChunks();
+    void pulseRowsInChunksErrors();
 };
 
 void TestRunCsv::sampledLayout_data()
@@ -425,6 +428,99 @@ void TestRunCsv::largeFile()
             if (!torsion::test::closeTo(got[i], run.pulses[k].edges_s[i], 0.0, 0.0))
                 QFAIL(qPrintable(QStringLiteral("edge %1 of %2 differs").arg(i).arg(k)));
     }
+}
+
+namespace {
+
+/// A pulse file of about 24 MB (parsed in chunks on a machine with two or more cores): casing and
+/// ring alternate, a third channel first appears three quarters in. Edge k of a channel is
+/// k * 1e-5 s plus an offset, written with 17 digits so that it reads back exactly.
+struct ChunkedPulses
+{
+    static constexpr std::size_t rows = 900000;
+    static constexpr std::size_t headerLines = 3; // two metadata lines and the header
+    std::string text = "# pulses_per_rev_casing: 360\n# pulses_per_rev_ring: 360\nchannel,edge_s\n";
+
+    static double edge(std::size_t k, double offset)
+    {
+        return 1e-5 * static_cast<double>(k) + offset;
+    }
+    /// The channel of row r and its edge index.
+    static std::pair<int, std::size_t> slot(std::size_t r)
+    {
+        if (r >= 3 * rows / 4 && r % 4 == 3)
+            return {2, (r - 3 * rows / 4) / 4};
+        return {static_cast<int>(r % 2), r / 2};
+    }
+    static double offset(int channel) { return channel == 0 ? 1e-9 : channel == 1 ? 3e-6 : 7e-6; }
+
+    /// Row r as text; `bad` replaces the edge time of that row.
+    static std::string row(std::size_t r, const char *bad = nullptr)
+    {
+        static const char *names[] = {"casing", "ring", "tacho"};
+        const auto [c, k] = slot(r);
+        char buf[64];
+        if (bad)
+            std::snprintf(buf, sizeof buf, "%s,%s\n", names[c], bad);
+        else
+            std::snprintf(buf, sizeof buf, "%s,%.17g\n", names[c], edge(k, offset(c)));
+        return buf;
+    }
+    std::string build(std::size_t badRow = rows, const char *bad = nullptr) const
+    {
+        std::string out = text;
+        out.reserve(rows * 28);
+        for (std::size_t r = 0; r < rows; ++r)
+            out += row(r, r == badRow ? bad : nullptr);
+        return out;
+    }
+};
+
+} // namespace
+
+void TestRunCsv::pulseRowsInChunks()
+{
+    const ChunkedPulses f;
+    const std::string text = f.build();
+    QVERIFY(text.size() > 20u << 20);
+    const Run run = parseRunCsv(text, "chunks.csv");
+    QCOMPARE(run.channelNames(), (std::vector<std::string>{"casing", "ring", "tacho"}));
+    std::vector<std::vector<double>> expected(3);
+    for (std::size_t r = 0; r < ChunkedPulses::rows; ++r) {
+        const auto [c, k] = ChunkedPulses::slot(r);
+        expected[static_cast<std::size_t>(c)].push_back(
+            ChunkedPulses::edge(k, ChunkedPulses::offset(c)));
+    }
+    for (std::size_t c = 0; c < 3; ++c) {
+        const std::vector<double> &got = run.pulses[c].edges_s;
+        QCOMPARE(got.size(), expected[c].size());
+        for (std::size_t k = 0; k < got.size(); ++k)
+            if (got[k] != expected[c][k])
+                QFAIL(qPrintable(QStringLiteral("channel %1 edge %2 differs").arg(c).arg(k)));
+    }
+}
+
+void TestRunCsv::pulseRowsInChunksErrors()
+{
+    // Problems far into the file (in a later chunk) and a time that goes back across the middle
+    // (a chunk seam) are reported with the file's own line numbers.
+    const ChunkedPulses f;
+    const std::size_t late = 3 * ChunkedPulses::rows / 4 + 10; // a casing row
+    QCOMPARE(ChunkedPulses::slot(late).first, 0);
+    const auto lineOf = [](std::size_t row) { return ChunkedPulses::headerLines + row + 1; };
+    QString e = QString::fromStdString(errorOf(f.build(late, "1.2.3"), "chunks.csv"));
+    QVERIFY2(e.startsWith(QStringLiteral("chunks.csv:%1:2").arg(lineOf(late))), qPrintable(e));
+    QVERIFY2(e.contains(QStringLiteral("expected a number")), qPrintable(e));
+
+    e = QString::fromStdString(errorOf(f.build(late, "0.5e-5"), "chunks.csv"));
+    QVERIFY2(e.startsWith(QStringLiteral("chunks.csv:%1:2").arg(lineOf(late))), qPrintable(e));
+    QVERIFY2(e.contains(QStringLiteral("on line %1").arg(lineOf(late - 2))), qPrintable(e));
+
+    // The casing row in the middle goes back to t = 0: found whichever chunk holds it.
+    const std::size_t middle = ChunkedPulses::rows / 2;
+    e = QString::fromStdString(errorOf(f.build(middle, "0"), "chunks.csv"));
+    QVERIFY2(e.startsWith(QStringLiteral("chunks.csv:%1:2").arg(lineOf(middle))), qPrintable(e));
+    QVERIFY2(e.contains(QStringLiteral("on line %1").arg(lineOf(middle - 2))), qPrintable(e));
 }
 
 QTEST_GUILESS_MAIN(TestRunCsv)

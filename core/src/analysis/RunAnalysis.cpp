@@ -95,8 +95,9 @@ void addTracks(RunResult &result, const Run &run, const RunAnalysisSettings &set
                const StageProgress &progress)
 {
     std::optional<TwoChannelOrderTracks> pair;
-    result.tracks = detail::tracksOf(
-        run, decoded, resampled, trackOptions(settings, outputs, orders), control, progress, pair);
+    TrackOptions options = trackOptions(settings, outputs, orders);
+    options.parallel = control.threads != 1;
+    result.tracks = detail::tracksOf(run, decoded, resampled, options, control, progress, pair);
     detail::mergeWarnings(result.warnings, result.tracks.warnings);
     if (id && outputs.tracks && pair)
         result.identified = detail::trackPointsOf(*pair, *id);

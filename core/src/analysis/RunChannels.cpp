@@ -4,9 +4,13 @@
 
 #include <torsion/core/signal/PulseDecoder.h>
 
+#include "ParallelFor.h"
+
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numbers>
+#include <optional>
 
 namespace torsion::core::detail {
 
@@ -126,19 +130,35 @@ DecodedRun decodeRun(const Run &run, const RunAnalysisSettings &settings,
             names.push_back(name);
 
     progress.at(0.0);
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        checkStop(control);
-        if (i < fatal) {
-            out.channels.push_back(angleTrackOf(run, names[i], settings));
-        } else {
+    // The channels are independent: decoded on up to control.threads threads, then taken in
+    // their order, so that errors and warnings are the same as one after the other.
+    std::vector<std::optional<ChannelAngle>> angles(names.size());
+    std::vector<std::exception_ptr> failures(names.size());
+    parallelFor(
+        names.size(), control.threads,
+        [&](std::size_t i) {
             try {
-                out.channels.push_back(angleTrackOf(run, names[i], settings));
+                angles[i] = angleTrackOf(run, names[i], settings);
+            } catch (...) {
+                failures[i] = std::current_exception();
+            }
+        },
+        control.stop);
+    checkStop(control);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (failures[i]) {
+            if (i < fatal)
+                std::rethrow_exception(failures[i]);
+            try {
+                std::rethrow_exception(failures[i]);
             } catch (const std::exception &e) {
                 out.warnings.push_back("channel '" + names[i] + "' not analysed: " + e.what());
             }
+        } else {
+            out.channels.push_back(std::move(*angles[i]));
         }
-        progress.at(static_cast<double>(i + 1) / static_cast<double>(names.size()));
     }
+    progress.at(1.0);
     if (out.channels.empty())
         throw InputError({run.sourceFile(), 0, 0, {}}, "no channel to analyse (expected '" +
                                                            settings.casingChannel + "' and '" +
@@ -157,8 +177,10 @@ ResampledRun resampleRun(const Run &run, const DecodedRun &decoded, const MeanRo
     ResampledRun out;
     out.options = options;
     if (decoded.hasPair()) {
+        ResampleOptions twoChannel = options;
+        twoChannel.parallel = control.threads != 1;
         out.pair = inChannel(run, decoded.casing->name + "+" + decoded.ring->name, [&] {
-            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, options);
+            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, twoChannel);
         });
     }
     for (const ChannelAngle &c : decoded.channels) {

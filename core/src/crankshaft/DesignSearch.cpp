@@ -6,7 +6,7 @@
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
 
-#include "campaign/ParallelFor.h"
+#include "ParallelFor.h"
 #include "crankshaft/DamperFluidLaw.h"
 #include "crankshaft/PeakSynthesis.h"
 

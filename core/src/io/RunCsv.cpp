@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <queue>
+#include <thread>
 
 namespace torsion::core {
 
@@ -502,7 +504,101 @@ private:
         return q;
     }
 
+    /// Pulse rows of a large file are parsed in chunks on several threads (about 8 MB each, at
+    /// most one per core), split at line ends. Any problem a chunk finds after the first (whose
+    /// line numbers it cannot know), or edge times that do not increase across a chunk seam,
+    /// sends the file through the one-thread parse, which reports it with its line exactly.
     void readPulseRows()
+    {
+        constexpr std::size_t kChunkBytes = 8u << 20;
+        const std::size_t data = m_text.size() - m_pos;
+        const std::size_t chunks = std::min<std::size_t>(
+            {data / kChunkBytes, std::max(1u, std::thread::hardware_concurrency()), 8});
+        if (chunks < 2) {
+            readPulseRowsOneThread();
+            return;
+        }
+        std::vector<std::size_t> bounds{m_pos};
+        for (std::size_t c = 1; c < chunks; ++c) {
+            const std::size_t target = m_pos + data * c / chunks;
+            const void *nl = std::memchr(m_text.data() + target, '\n', m_text.size() - target);
+            if (!nl)
+                break;
+            const auto at = static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data());
+            if (at + 1 > bounds.back() && at + 1 < m_text.size())
+                bounds.push_back(at + 1);
+        }
+        bounds.push_back(m_text.size());
+        std::vector<CsvParser> parts;
+        parts.reserve(bounds.size() - 1);
+        for (std::size_t c = 0; c + 1 < bounds.size(); ++c) {
+            parts.emplace_back(m_text.substr(0, bounds[c + 1]), m_source);
+            CsvParser &part = parts.back();
+            part.m_pos = bounds[c];
+            part.m_line = c == 0 ? m_line : 0;
+            part.m_header = m_header;
+            part.m_headerLine = m_headerLine;
+        }
+        std::vector<std::exception_ptr> failures(parts.size());
+        {
+            std::vector<std::jthread> threads;
+            for (std::size_t c = 1; c < parts.size(); ++c)
+                threads.emplace_back([&, c] {
+                    try {
+                        parts[c].readPulseRowsOneThread(false);
+                    } catch (...) {
+                        failures[c] = std::current_exception();
+                    }
+                });
+            try {
+                parts[0].readPulseRowsOneThread(false);
+            } catch (...) {
+                failures[0] = std::current_exception();
+            }
+        }
+        if (failures[0])
+            std::rethrow_exception(failures[0]);
+        if (!joinPulseChunks(parts, failures)) {
+            m_run.pulses.clear();
+            readPulseRowsOneThread(); // reports the problem with its line
+            return;
+        }
+        if (m_run.pulses.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+    }
+
+    /// Appends the chunks' channels in file order (a channel first seen in a later chunk comes
+    /// after the earlier ones); false when a chunk failed or a channel's times do not increase
+    /// across a seam.
+    bool joinPulseChunks(std::vector<CsvParser> &parts,
+                         const std::vector<std::exception_ptr> &failures)
+    {
+        for (const std::exception_ptr &f : failures)
+            if (f)
+                return false;
+        std::vector<PulseChannel> &out = m_run.pulses;
+        out = std::move(parts[0].m_run.pulses);
+        for (std::size_t c = 1; c < parts.size(); ++c) {
+            for (PulseChannel &channel : parts[c].m_run.pulses) {
+                auto it = std::find_if(out.begin(), out.end(), [&](const PulseChannel &o) {
+                    return o.name == channel.name;
+                });
+                if (it == out.end()) {
+                    out.push_back(std::move(channel));
+                    continue;
+                }
+                if (!it->edges_s.empty() && !channel.edges_s.empty() &&
+                    !(channel.edges_s.front() > it->edges_s.back()))
+                    return false;
+                it->edges_s.insert(it->edges_s.end(), channel.edges_s.begin(),
+                                   channel.edges_s.end());
+            }
+        }
+        return true;
+    }
+
+    void readPulseRowsOneThread(bool requireRows = true)
     {
         std::vector<LastEdge> last;
         const std::size_t rows = estimateRows();
@@ -546,7 +642,7 @@ private:
             current->edges_s.push_back(t);
             endRow(2);
         }
-        if (m_run.pulses.empty())
+        if (requireRows && m_run.pulses.empty())
             throw InputError({m_source, m_headerLine, 0, {}},
                              "header only: no data rows after the header");
     }

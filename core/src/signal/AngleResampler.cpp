@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <thread>
 
 namespace torsion::core {
 
@@ -181,8 +182,13 @@ TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTr
     out.ring.startAngle_rad = out.casing.startAngle_rad;
     out.ring.time_s = out.casing.time_s;
     out.ring.endTime_s = out.casing.endTime_s;
-    fillDisplacement(casing, out.casing);
-    fillDisplacement(ring, out.ring);
+    if (options.parallel) {
+        std::jthread second([&] { fillDisplacement(ring, out.ring); });
+        fillDisplacement(casing, out.casing);
+    } else {
+        fillDisplacement(casing, out.casing);
+        fillDisplacement(ring, out.ring);
+    }
     noteTruncation(casing, reference, kEnd, out.casing);
     noteTruncation(ring, reference, kEnd, out.ring);
     out.casing.warnings.insert(out.casing.warnings.begin(), casing.warnings.begin(),

@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <thread>
 
 namespace torsion::core {
 
@@ -468,11 +470,29 @@ TwoChannelOrderTracks trackOrdersTwoChannel(const TwoChannelAngleSignal &signal,
     if (out.orders.empty())
         throw InputError(InputLocation{{}, 0, 0, "orders"}, "no order to track");
     BlockPlan plan = planBlocks(signal.casing, options, out.warnings);
-    trackChannel(signal.casing, plan, out.orders, options, out.casing,
-                 options.computeMap ? &out.casingMap : nullptr, out.warnings);
-    std::vector<SignalWarning> ringWarnings;
-    trackChannel(signal.ring, plan, out.orders, options, out.ring,
-                 options.computeMap ? &out.ringMap : nullptr, ringWarnings);
+    std::vector<SignalWarning> ringWarnings; // the casing's again (same layout)
+    auto ring = [&] {
+        trackChannel(signal.ring, plan, out.orders, options, out.ring,
+                     options.computeMap ? &out.ringMap : nullptr, ringWarnings);
+    };
+    std::exception_ptr ringFailure;
+    {
+        std::jthread second;
+        if (options.parallel)
+            second = std::jthread([&] {
+                try {
+                    ring();
+                } catch (...) {
+                    ringFailure = std::current_exception();
+                }
+            });
+        trackChannel(signal.casing, plan, out.orders, options, out.casing,
+                     options.computeMap ? &out.casingMap : nullptr, out.warnings);
+        if (!options.parallel)
+            ring();
+    }
+    if (ringFailure)
+        std::rethrow_exception(ringFailure);
     out.blocks = std::move(plan.blocks);
     return out;
 }

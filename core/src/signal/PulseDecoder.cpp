@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -30,16 +31,36 @@ std::string where(std::size_t edge, double t)
     return "edge " + std::to_string(edge) + " (t = " + fmt(t) + " s)";
 }
 
+// The ratios q of the intervals to their local expectation: written once, so never zero-filled.
+struct Ratios
+{
+    std::unique_ptr<double[]> data;
+    std::size_t size = 0;
+    std::size_t capacity = 0;
+
+    void resize(std::size_t n)
+    {
+        if (n > capacity) {
+            data = std::make_unique_for_overwrite<double[]>(n);
+            capacity = n;
+        }
+        size = n;
+    }
+    [[nodiscard]] std::span<const double> view() const { return {data.get(), size}; }
+};
+
 // Ratio of every interval to its local expectation. Fast path: mean of the two intervals either
 // side; where that is not clearly normal, or next to an odd interval, the median of the three
 // either side (robust to one or two anomalies in the neighbourhood).
 // Intervals are formed on the fly from the edge times (no interval array: fewer pages to touch
-// on a 10^6-edge record).
-void localRatios(std::span<const double> edges, double threshold, std::vector<double> &q)
+// on a 10^6-edge record). The fast path is one branch-free loop the compiler vectorises; the
+// rare intervals that need the median are found by a scan afterwards (same values).
+void localRatios(std::span<const double> edges, double threshold, Ratios &out)
 {
     const std::size_t n = edges.size() - 1;
     auto d = [&](std::size_t i) { return edges[i + 1] - edges[i]; };
-    q.resize(n);
+    out.resize(n);
+    double *const q = out.data.get();
     auto median = [&](std::size_t i) {
         std::array<double, 6> v{};
         std::size_t m = 0;
@@ -54,17 +75,20 @@ void localRatios(std::span<const double> edges, double threshold, std::vector<do
                 std::swap(v[b - 1], v[b]);
         return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
     };
-    for (std::size_t i = 0; i < n; ++i) {
-        double e;
-        if (i >= 2 && i + 2 < n)
-            e = 0.25 * (d(i - 2) + d(i - 1) + d(i + 1) + d(i + 2));
-        else
-            e = median(i);
-        double r = d(i) / e;
-        if (std::abs(r - 1.0) > 0.5 * threshold)
-            r = d(i) / median(i);
-        q[i] = r;
+    const double *const t = edges.data();
+    for (std::size_t i = 2; i + 2 < n; ++i) {
+        const double e = 0.25 * ((t[i - 1] - t[i - 2]) + (t[i] - t[i - 1]) + (t[i + 2] - t[i + 1]) +
+                                 (t[i + 3] - t[i + 2]));
+        q[i] = (t[i + 1] - t[i]) / e;
     }
+    // The record's first and last two intervals have no neighbours on one side.
+    for (std::size_t i = 0; i < std::min<std::size_t>(2, n); ++i)
+        q[i] = d(i) / median(i);
+    for (std::size_t i = std::max<std::size_t>(2, n - std::min<std::size_t>(2, n)); i < n; ++i)
+        q[i] = d(i) / median(i);
+    for (std::size_t i = 2; i + 2 < n; ++i)
+        if (std::abs(q[i] - 1.0) > 0.5 * threshold)
+            q[i] = d(i) / median(i);
     // Next to an odd interval the fast path may have been fooled: redo with the median.
     for (std::size_t i = 0; i < n; ++i) {
         if (std::abs(q[i] - 1.0) <= threshold)
@@ -85,25 +109,30 @@ struct JointEstimate
 
 // Residue class (mod N) whose median ratio deviates most from 1, over up to `maxRevs`
 // revolutions spread across the record; a joint when it stands out of the other residues.
-JointEstimate findJoint(const std::vector<double> &q, std::size_t firstInterval,
-                        std::size_t intervals, int N, std::size_t maxRevs)
+JointEstimate findJoint(std::span<const double> q, std::size_t firstInterval, std::size_t intervals,
+                        int N, std::size_t maxRevs)
 {
     JointEstimate j;
-    const std::size_t revs = intervals / static_cast<std::size_t>(N);
+    const auto nStripes = static_cast<std::size_t>(N);
+    const std::size_t revs = intervals / nStripes;
     if (revs < 2)
         return j;
     const std::size_t use = std::min(revs, maxRevs);
-    std::vector<double> med(static_cast<std::size_t>(N));
-    std::vector<double> vals(use);
-    for (int r = 0; r < N; ++r) {
-        for (std::size_t k = 0; k < use; ++k) {
-            const std::size_t rev = use == revs ? k : k * revs / use;
-            vals[k] =
-                q[firstInterval + rev * static_cast<std::size_t>(N) + static_cast<std::size_t>(r)];
-        }
-        std::nth_element(vals.begin(), vals.begin() + static_cast<std::ptrdiff_t>(use / 2),
-                         vals.end());
-        med[static_cast<std::size_t>(r)] = vals[use / 2];
+    // The chosen revolutions read one after the other (whole cache lines), each residue's
+    // values gathered into a row of its own; the median of a row does not depend on the order.
+    std::vector<double> rows(nStripes * use);
+    for (std::size_t k = 0; k < use; ++k) {
+        const std::size_t rev = use == revs ? k : k * revs / use;
+        const double *revolution = q.data() + firstInterval + rev * nStripes;
+        for (std::size_t r = 0; r < nStripes; ++r)
+            rows[r * use + k] = revolution[r];
+    }
+    std::vector<double> med(nStripes);
+    for (std::size_t r = 0; r < nStripes; ++r) {
+        const auto row = rows.begin() + static_cast<std::ptrdiff_t>(r * use);
+        std::nth_element(row, row + static_cast<std::ptrdiff_t>(use / 2),
+                         row + static_cast<std::ptrdiff_t>(use));
+        med[r] = row[static_cast<std::ptrdiff_t>(use / 2)];
     }
     std::size_t best = 0;
     for (std::size_t r = 1; r < med.size(); ++r)
@@ -258,7 +287,7 @@ void validateDecoderInput(std::span<const double> edges_s, const PulseDecoderOpt
 // Step 3 of decodePulses: walks the raw intervals with their ratios q to the local expectation
 // and returns the repaired edge times (missing edges inserted, extra edges dropped); counts and
 // warnings go into `result`. `jointBig` / `qj`: the joint is itself an odd interval of ratio qj.
-std::vector<double> repairEdges(std::span<const double> edges_s, const std::vector<double> &q,
+std::vector<double> repairEdges(std::span<const double> edges_s, std::span<const double> q,
                                 const PulseDecoderOptions &o, bool jointBig, double qj,
                                 PulseDecodeResult &result)
 {
@@ -291,8 +320,14 @@ std::vector<double> repairEdges(std::span<const double> edges_s, const std::vect
         return std::string::npos;
     };
     for (std::size_t i = 0; i < nRaw; ++i) {
-        if (!isOdd(i) || jointLike(q[i])) {
-            t.push_back(edges_s[i + 1]);
+        // Normal intervals (and the joint) keep their edges: copied a run at a time.
+        std::size_t runEnd = i;
+        while (runEnd < nRaw && (!isOdd(runEnd) || jointLike(q[runEnd])))
+            ++runEnd;
+        if (runEnd > i) {
+            t.insert(t.end(), edges_s.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                     edges_s.begin() + static_cast<std::ptrdiff_t>(runEnd + 1));
+            i = runEnd - 1;
             continue;
         }
         const double r = q[i];
@@ -361,7 +396,7 @@ std::vector<double> repairEdges(std::span<const double> edges_s, const std::vect
 // Step 4 of decodePulses: the joint (stripe 0) on the repaired train `t`; `q` is the ratio
 // buffer, refilled here. Returns the joint estimate; fills result.jointFound and
 // jointRelativeWidth, or warns that there is no joint.
-JointEstimate locateJoint(const std::vector<double> &t, std::vector<double> &q,
+JointEstimate locateJoint(const std::vector<double> &t, Ratios &ratios,
                           const PulseDecoderOptions &o, bool jointBig, double qj,
                           PulseDecodeResult &result)
 {
@@ -369,7 +404,10 @@ JointEstimate locateJoint(const std::vector<double> &t, std::vector<double> &q,
     const std::size_t nStripes = static_cast<std::size_t>(N);
     const double thr = o.oddIntervalThreshold;
     const std::size_t nInt = t.size() - 1;
-    localRatios(t, thr, q); // reuses the buffer
+    // Unrepaired, the train is the raw one and its ratios are those already at hand.
+    if (result.missingEdgesInserted > 0 || result.extraEdgesRemoved > 0)
+        localRatios(t, thr, ratios); // reuses the buffer
+    const std::span<const double> q = ratios.view();
     const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
     if (joint.detected) {
         const std::size_t j0 = joint.residue;
@@ -505,17 +543,17 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
 
     // --- 1. ratios to the local expectation on the raw train ---------------------------------
     const std::size_t nRaw = edges_s.size() - 1; // raw intervals
-    std::vector<double> q;
+    Ratios q;
     localRatios(edges_s, thr, q);
 
     // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
     const JointEstimate rawJoint =
-        findJoint(q, 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
+        findJoint(q.view(), 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
     const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
     const double qj = rawJoint.ratio;
 
     // --- 3. repair walk ---------------------------------------------------------------------
-    std::vector<double> t = repairEdges(edges_s, q, o, jointBig, qj, result);
+    std::vector<double> t = repairEdges(edges_s, q.view(), o, jointBig, qj, result);
     if (t.size() < 3 * nStripes + 1)
         throw ComputationError("pulse train: fewer than 3 revolutions left after repairs");
 
@@ -531,14 +569,18 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);
-    result.track.angle_rad.resize(result.track.time_s.size());
     // Revolution of edge e: floor((e - j0) / N) + 1 when edges precede the first joint, so that
-    // the first edge's angle lies in [0, 2 pi).
+    // the first edge's angle lies in [0, 2 pi). Stripe and revolution counted, not divided.
     const std::size_t shift = j0 % nStripes == 0 ? 0 : nStripes - j0 % nStripes;
+    std::vector<double> &angle = result.track.angle_rad;
+    angle.reserve(result.track.time_s.size());
+    std::size_t rev = shift / nStripes, stripe = shift % nStripes;
     for (std::size_t e = 0; e < result.track.time_s.size(); ++e) {
-        const std::size_t k = e + shift;
-        const std::size_t rev = k / nStripes;
-        result.track.angle_rad[e] = kTwoPi * static_cast<double>(rev) + startAngle[k % nStripes];
+        angle.push_back(kTwoPi * static_cast<double>(rev) + startAngle[stripe]);
+        if (++stripe == nStripes) {
+            stripe = 0;
+            ++rev;
+        }
     }
     return result;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -20,6 +21,13 @@ namespace torsion::core::detail {
 /// Throws InputError unless t is finite and strictly increasing.
 inline void requireIncreasing(std::span<const double> t, const char *field)
 {
+    // One branch-free pass (vectorised) decides; the offending index is looked for only when
+    // there is one. A NaN fails every comparison; an infinity is caught by the finite bound.
+    bool ok = t.empty() || std::abs(t[0]) <= std::numeric_limits<double>::max();
+    for (std::size_t i = 1; i < t.size(); ++i)
+        ok &= (t[i] > t[i - 1]) & (std::abs(t[i]) <= std::numeric_limits<double>::max());
+    if (ok)
+        return;
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (!std::isfinite(t[i]))
             throw badInput(field, i, "expected a finite number, found " + std::to_string(t[i]));

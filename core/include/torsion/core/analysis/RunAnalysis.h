@@ -90,6 +90,10 @@ struct AnalysisControl
     /// Called with a fraction 0..1 from the calling thread; may be empty. Must be thread-safe if
     /// the same callback is shared by concurrent analyses.
     std::function<void(double fraction)> progress;
+    /// Threads one run's analysis may use for its channels (decoding, resampling, tracks):
+    /// 1 = the calling thread only (campaigns, which analyse several runs at once); 0 = one per
+    /// core. The results do not depend on it.
+    int threads = 1;
 };
 
 /// Thrown when AnalysisControl::stop was requested.

@@ -31,6 +31,8 @@ struct ResampleOptions
     /// be a power of two with Nyquist above maxOrder.
     int samplesPerCycle = 0;
     double maxOrder = 24.0; ///< highest order the caller will ask for (per revolution)
+    /// resampleTwoChannel: interpolate the ring on a second thread (results identical).
+    bool parallel = false;
 };
 
 /// One channel in the angle domain.

@@ -117,7 +117,9 @@ struct TrackOptions
     double overlap = 0.5;          ///< fraction of a block shared with the next, [0, 1)
     SpectralWindow window = SpectralWindow::Hann;
     double noiseHalfBand_orders = 2.0;
-    bool computeMap = true;   ///< also fill the order map
+    bool computeMap = true; ///< also fill the order map
+    /// trackOrdersTwoChannel: track the ring on a second thread (results identical).
+    bool parallel = false;
     double mapMaxOrder = 0.0; ///< highest order of the map; 0 = max(orders)
 };
 
