@@ -8,6 +8,10 @@ target_link_libraries(bench_signal PRIVATE torsion::core benchmark::benchmark to
 # --- io: run CSV v1 load time
 add_executable(bench_runcsv bench_runcsv.cpp)
 target_link_libraries(bench_runcsv PRIVATE torsion::core benchmark::benchmark torsion::options)
+# BM_TrackCliProcess runs the command-line tool as a user does.
+target_compile_definitions(bench_runcsv PRIVATE
+    TORSION_CLI_PATH="$<TARGET_FILE:torsionbench-cli>")
+add_dependencies(bench_runcsv torsionbench-cli)
 
 # --- gui: start to first plot, 10 M-point redraw, run switching
 add_executable(bench_gui bench_gui.cpp)

@@ -16,12 +16,18 @@
 
 #include <benchmark/benchmark.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <numbers>
 #include <string>
 #include <string_view>
+#include <vector>
 
 using namespace torsion::core;
 
@@ -114,21 +120,56 @@ void BM_ReadRunUpCsv(benchmark::State &state)
 BENCHMARK(BM_ReadRunUpCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// File to results, as `torsionbench-cli track RUN` does it: load the run-up, decode both tapes,
-/// resample on the common reference and track all half orders 0.5-12 (no order map).
+/// resample on the common reference and track all half orders 0.5-12 (no order map). Arg: the
+/// analysis' threads (1: as in a campaign; 0: every core, as the CLI).
 void BM_TrackRunUpFromFile(benchmark::State &state)
 {
     const QString path = files().runUp;
     RunAnalysisSettings settings;
     settings.computeOrderMap = false;
+    AnalysisControl control;
+    control.threads = static_cast<int>(state.range(0));
     std::size_t blocks = 0;
     for (auto _ : state) {
-        const RunTracks tracks = trackRun(readRunCsv(path), settings);
+        const RunTracks tracks = trackRun(readRunCsv(path), settings, control);
         blocks = tracks.channels.front().tracks.front().speed_rpm.size();
         benchmark::DoNotOptimize(tracks.channels.data());
     }
     state.counters["blocks"] = static_cast<double>(blocks);
 }
-BENCHMARK(BM_TrackRunUpFromFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackRunUpFromFile)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The whole `torsionbench-cli track FILE --json` process, from its start to the JSON written
+/// (to a file), as a user runs it: process start, Qt, reading, analysis on both cores, output.
+void BM_TrackCliProcess(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    const std::string in = path.toStdString();
+    const std::string out = files().dir.filePath(QStringLiteral("track.json")).toStdString();
+    std::vector<std::string> args = {TORSION_CLI_PATH, "track", in, "--json"};
+    std::vector<char *> argv;
+    for (std::string &a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    for (auto _ : state) {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        pid_t pid = 0;
+        const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        int status = 0;
+        if (rc != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) ||
+            WEXITSTATUS(status) != 0) {
+            state.SkipWithError("torsionbench-cli track failed");
+            return;
+        }
+    }
+    state.counters["json_MB"] =
+        static_cast<double>(QFileInfo(QString::fromStdString(out)).size()) / 1e6;
+}
+BENCHMARK(BM_TrackCliProcess)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ReadTenMillionRows(benchmark::State &state)
 {
