@@ -259,7 +259,7 @@ TORSION_CLI_COMMAND("batch",
                     "[--quiet] | batch CAMPAIGN --slurm [--out DIR] [--runs-per-task M] "
                     "[--array-throttle N] [--jobs N] [--partition P] [--time T] "
                     "[--max-requeue R] [--submit]",
-                    &runBatchCommand);
+                    &runBatchCommand, NeedsApplication::Yes);
 TORSION_CLI_COMMAND("merge", "merge DIR [--out FILE]", &runMerge);
 
 } // namespace torsion::cli

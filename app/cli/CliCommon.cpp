@@ -36,10 +36,11 @@ const std::vector<Command> &commands()
     return registry();
 }
 
-CommandRegistrar::CommandRegistrar(QString name, QString synopsis, CommandFunction run)
+CommandRegistrar::CommandRegistrar(QString name, QString synopsis, CommandFunction run,
+                                   NeedsApplication application)
 {
     auto &r = registry();
-    r.push_back({std::move(name), std::move(synopsis), std::move(run)});
+    r.push_back({std::move(name), std::move(synopsis), std::move(run), application});
     std::sort(r.begin(), r.end(),
               [](const Command &a, const Command &b) { return a.name < b.name; });
 }

@@ -29,11 +29,16 @@ public:
 /// ComputationError makes main print the message to stderr and exit with 2.
 using CommandFunction = std::function<int(const QStringList &args)>;
 
+/// Whether a command needs a QCoreApplication (its own path, QProcess). The others run on
+/// QtCore's types alone: constructing the application is left out of their start-up.
+enum class NeedsApplication { No, Yes };
+
 struct Command
 {
     QString name;
     QString synopsis; ///< one line for --help, e.g. "orders RUN [--orders LIST] [--json]"
     CommandFunction run;
+    NeedsApplication application = NeedsApplication::No;
 };
 
 /// All registered commands in name order.
@@ -43,14 +48,15 @@ struct Command
 /// torsionbench-cli executable itself, not of a library, so the linker keeps it).
 struct CommandRegistrar
 {
-    CommandRegistrar(QString name, QString synopsis, CommandFunction run);
+    CommandRegistrar(QString name, QString synopsis, CommandFunction run,
+                     NeedsApplication application = NeedsApplication::No);
 };
 
 #define TORSION_CLI_CONCAT2(a, b) a##b
 #define TORSION_CLI_CONCAT(a, b) TORSION_CLI_CONCAT2(a, b)
-#define TORSION_CLI_COMMAND(name, synopsis, function)                                              \
+#define TORSION_CLI_COMMAND(name, synopsis, ...)                                                   \
     static const ::torsion::cli::CommandRegistrar TORSION_CLI_CONCAT(tbCliRegistrar_, __LINE__)(   \
-        QStringLiteral(name), QStringLiteral(synopsis), function)
+        QStringLiteral(name), QStringLiteral(synopsis), __VA_ARGS__)
 
 /// Simple option parser for "--flag", "--key VALUE" and positionals.
 class Arguments

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 
 namespace {
 
@@ -26,11 +27,11 @@ int usage(std::FILE *out)
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
-    QCoreApplication::setApplicationName(QStringLiteral("torsionbench-cli"));
-    QCoreApplication::setApplicationVersion(
-        QString::fromStdString(torsion::core::buildInfo().application));
-    const QStringList args = QCoreApplication::arguments();
+    // The arguments as QCoreApplication::arguments() gives them on Unix (local 8-bit encoding);
+    // the application object itself only for the commands that need one.
+    QStringList args;
+    for (int i = 0; i < argc; ++i)
+        args << QString::fromLocal8Bit(argv[i]);
     if (args.size() < 2)
         return usage(stderr);
     const QString name = args.at(1);
@@ -45,6 +46,13 @@ int main(int argc, char *argv[])
     for (const auto &command : torsion::cli::commands()) {
         if (command.name != name)
             continue;
+        std::optional<QCoreApplication> app;
+        if (command.application == torsion::cli::NeedsApplication::Yes) {
+            app.emplace(argc, argv);
+            QCoreApplication::setApplicationName(QStringLiteral("torsionbench-cli"));
+            QCoreApplication::setApplicationVersion(
+                QString::fromStdString(torsion::core::buildInfo().application));
+        }
         try {
             return command.run(args.mid(2));
         } catch (const torsion::cli::UsageError &e) {
