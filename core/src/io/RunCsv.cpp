@@ -6,6 +6,8 @@
 #include <QFile>
 #include <QSaveFile>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cstring>
@@ -30,6 +32,10 @@ std::string quoted(std::string_view s)
     out.append(s.size() > maxShown ? "...'" : "'");
     return out;
 }
+
+/// Pulse rows and the line-end check of a file larger than twice this are split into ranges of
+/// at least this size, one per core.
+constexpr std::size_t kChunkBytes = 8u << 20;
 
 bool isBlank(char c)
 {
@@ -85,19 +91,39 @@ private:
     }
 
     /// A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
-    /// line) would otherwise be read as part of a cell or a metadata value.
+    /// line) would otherwise be read as part of a cell or a metadata value. A large file is
+    /// scanned in ranges on several threads; the first lone CR in the file is reported.
     void checkLineEnds() const
     {
         const char *const begin = m_text.data();
         const char *const end = begin + m_text.size();
-        for (const char *p = begin + m_pos; p < end; ++p) {
-            p = static_cast<const char *>(std::memchr(p, '\r', static_cast<std::size_t>(end - p)));
+        const std::size_t bytes = m_text.size() - m_pos;
+        const std::size_t ranges = std::clamp<std::size_t>(
+            bytes / kChunkBytes, 1, std::max(1u, std::thread::hardware_concurrency()));
+        std::vector<const char *> found(ranges, nullptr);
+        const auto scan = [&](std::size_t r) {
+            const char *from = begin + m_pos + bytes * r / ranges;
+            const char *to = begin + m_pos + bytes * (r + 1) / ranges;
+            for (const char *p = from; p < to; ++p) {
+                p = static_cast<const char *>(
+                    std::memchr(p, '\r', static_cast<std::size_t>(to - p)));
+                if (!p)
+                    return;
+                if (p + 1 < end && p[1] != '\n') { // a final CR is harmless
+                    found[r] = p;
+                    return;
+                }
+            }
+        };
+        {
+            std::vector<std::jthread> threads;
+            for (std::size_t r = 1; r < ranges; ++r)
+                threads.emplace_back(scan, r);
+            scan(0);
+        }
+        for (const char *p : found) {
             if (!p)
-                return;
-            if (p + 1 < end && p[1] == '\n')
                 continue;
-            if (p + 1 == end)
-                return; // a final CR is harmless
             const auto line = 1 + std::count(begin, p, '\n');
             const char *lineStart = p;
             while (lineStart > begin && lineStart[-1] != '\n')
@@ -510,7 +536,6 @@ private:
     /// sends the file through the one-thread parse, which reports it with its line exactly.
     void readPulseRows()
     {
-        constexpr std::size_t kChunkBytes = 8u << 20;
         const std::size_t data = m_text.size() - m_pos;
         const std::size_t chunks = std::min<std::size_t>(
             {data / kChunkBytes, std::max(1u, std::thread::hardware_concurrency()), 8});
@@ -539,6 +564,9 @@ private:
             part.m_header = m_header;
             part.m_headerLine = m_headerLine;
         }
+        // The first chunk's channels hold the whole file's edges in the end: reserved for all
+        // (address space only until written), the others' are appended without reallocating.
+        parts[0].m_rowsHint = estimateRows();
         std::vector<std::exception_ptr> failures(parts.size());
         {
             std::vector<std::jthread> threads;
@@ -601,7 +629,7 @@ private:
     void readPulseRowsOneThread(bool requireRows = true)
     {
         std::vector<LastEdge> last;
-        const std::size_t rows = estimateRows();
+        const std::size_t rows = m_rowsHint > 0 ? m_rowsHint : estimateRows();
         std::size_t currentIndex = 0;
         while (startRow()) {
             const char *const end = m_text.data() + m_text.size();
@@ -654,6 +682,7 @@ private:
     std::int64_t m_headerLine = 0;
     std::vector<std::string> m_header;
     Run m_run;
+    std::size_t m_rowsHint = 0; ///< rows to reserve for; 0 = estimated from the text
 };
 
 void appendMetadata(std::string &out, const RunMetadata &meta)
@@ -689,6 +718,11 @@ Run readRunCsv(const QString &path)
     // Memory-mapping avoids copying a 10-million-row file; fall back to reading for devices
     // that cannot be mapped.
     if (uchar *mapped = file.map(0, size)) {
+#ifdef MADV_POPULATE_READ
+        // Map the cached pages in one call instead of faulting on each (Linux >= 5.14; on older
+        // kernels the call fails and the pages fault in as they are read).
+        (void)madvise(mapped, static_cast<std::size_t>(size), MADV_POPULATE_READ);
+#endif
         Run run = parseRunCsv(
             std::string_view(reinterpret_cast<const char *>(mapped), static_cast<size_t>(size)),
             source);

@@ -566,6 +566,7 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     // --- 5. stripe geometry -------------------------------------------------------------------
     const std::vector<double> g = relativeStripeWidths(t, j0, joint, o, result);
     const std::vector<double> startAngle = storeGeometry(g, t[0], N, result);
+    q = {}; // no longer needed: the angles below can take its memory
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);
