@@ -25,8 +25,10 @@ if(TORSION_STATIC_HDF5 AND TORSION_HDF5_ARCHIVE AND TORSION_MATIO_ARCHIVE)
     target_link_libraries(torsion_hdf5 INTERFACE "${TORSION_HDF5_ARCHIVE}" ZLIB::ZLIB
         $<$<BOOL:${TORSION_SZIP_LIBRARY}>:${TORSION_SZIP_LIBRARY}> ${CMAKE_DL_LIBS} m)
     target_include_directories(torsion_matio SYSTEM INTERFACE ${MATIO_INCLUDE_DIRS})
-    # matio's archive first: its HDF5 calls resolve in the same static copy.
-    target_link_libraries(torsion_matio INTERFACE "${TORSION_MATIO_ARCHIVE}" torsion::hdf5)
+    # matio's archive, then HDF5's again: its HDF5 calls resolve in the same static copy, even
+    # when a target also links torsion::hdf5 itself (the linker reads archives in order).
+    target_link_libraries(torsion_matio INTERFACE
+        "$<LINK_GROUP:RESCAN,${TORSION_MATIO_ARCHIVE},${TORSION_HDF5_ARCHIVE}>" torsion::hdf5)
     message(STATUS "TorsionBench: HDF5 and matio linked statically (${TORSION_HDF5_ARCHIVE})")
 else()
     target_link_libraries(torsion_hdf5 INTERFACE PkgConfig::HDF5)
