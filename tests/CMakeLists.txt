@@ -120,7 +120,7 @@ add_dependencies(tst_batchcli torsionbench-cli)
 
 # --- widgets and app ----------------------------------------------------------------------------
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
-foreach(_view levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
+foreach(_view displayunits levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
         fitresidualview designview
         modelview figureexporter)
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h

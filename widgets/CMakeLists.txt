@@ -5,6 +5,7 @@ add_library(torsion::widgets ALIAS torsion_widgets)
 target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/AmplitudeCurveView.h
     include/torsion/widgets/DesignView.h
+    include/torsion/widgets/DisplayUnits.h
     include/torsion/widgets/DynamicCharacteristicsView.h
     include/torsion/widgets/Figure.h
     include/torsion/widgets/FigureExporter.h
@@ -24,6 +25,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/WidgetsInfo.h
     src/AmplitudeCurveView.cpp
     src/DesignView.cpp
+    src/DisplayUnits.cpp
     src/DynamicCharacteristicsView.cpp
     src/FigureExporter.cpp
     src/FitResidualView.cpp

@@ -14,12 +14,6 @@ namespace torsion::widgets {
 
 namespace {
 
-QVector<double> head(const std::vector<double> &v, size_t n)
-{
-    return QVector<double>(v.begin(),
-                           v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
-}
-
 bool sameViscosity(double a, double b)
 {
     return std::abs(a - b) <= 1e-9 + 1e-6 * std::abs(b);
@@ -29,22 +23,23 @@ bool sameViscosity(double a, double b)
 /// markers that close hide the computed line under them (every point stays in the CSV).
 constexpr std::size_t kMaxMarkers = 40;
 
-/// Every stride-th sample of x, y (the last one included), for at most kMaxMarkers markers.
-std::pair<QVector<double>, QVector<double>> thinned(const std::vector<double> &x,
-                                                    const std::vector<double> &y)
+/// Every stride-th sample of x, y (the last one included), for at most kMaxMarkers markers,
+/// times the display scales xs, ys.
+std::pair<QVector<double>, QVector<double>>
+thinned(const std::vector<double> &x, const std::vector<double> &y, double xs, double ys)
 {
     const std::size_t n = std::min(x.size(), y.size());
     const std::size_t stride = std::max<std::size_t>(1, (n + kMaxMarkers - 1) / kMaxMarkers);
-    QVector<double> xs, ys;
+    QVector<double> xOut, yOut;
     for (std::size_t i = 0; i < n; i += stride) {
-        xs.push_back(x[i]);
-        ys.push_back(y[i]);
+        xOut.push_back(x[i] * xs);
+        yOut.push_back(y[i] * ys);
     }
     if (n > 0 && (n - 1) % stride != 0) {
-        xs.push_back(x[n - 1]);
-        ys.push_back(y[n - 1]);
+        xOut.push_back(x[n - 1] * xs);
+        yOut.push_back(y[n - 1] * ys);
     }
-    return {xs, ys};
+    return {xOut, yOut};
 }
 
 } // namespace
@@ -102,6 +97,7 @@ std::vector<const AmplitudeCurve *> AmplitudeCurveView::visibleCurves() const
 void AmplitudeCurveView::addBands(const AmplitudeCurve &c, const QColor &colour)
 {
     // 2 sigma lighter under 1 sigma, both under the lines; points without a sigma are left out.
+    const double xs = displayUnits().speedScale(), ys = displayUnits().angleScale();
     for (const double k : {2.0, 1.0}) {
         QVector<QwtIntervalSample> band;
         for (std::size_t j = 0; j < c.computedSpeed_rpm.size() && j < c.computedStdErr_rad.size() &&
@@ -109,9 +105,9 @@ void AmplitudeCurveView::addBands(const AmplitudeCurve &c, const QColor &colour)
              ++j)
             if (std::isfinite(c.computedStdErr_rad[j]))
                 band.push_back(
-                    {c.computedSpeed_rpm[j],
-                     std::max(c.computedAmplitude_rad[j] - k * c.computedStdErr_rad[j], 0.0),
-                     c.computedAmplitude_rad[j] + k * c.computedStdErr_rad[j]});
+                    {c.computedSpeed_rpm[j] * xs,
+                     ys * std::max(c.computedAmplitude_rad[j] - k * c.computedStdErr_rad[j], 0.0),
+                     ys * (c.computedAmplitude_rad[j] + k * c.computedStdErr_rad[j])});
         if (band.isEmpty())
             continue;
         auto *tube = new QwtPlotIntervalCurve(tr("%1 computed ±%2σ").arg(c.ring).arg(k));
@@ -130,7 +126,10 @@ void AmplitudeCurveView::rebuild()
 {
     const QString orderText =
         m_data.order > 0.0 ? tr("order %1").arg(m_data.order) : tr("all orders");
-    setAxisTitles(tr("Engine speed [r/min]"), tr("Casing amplitude [rad]"));
+    const DisplayUnits &units = displayUnits();
+    setAxisTitles(tr("Engine speed [%1]").arg(units.speedUnit()),
+                  tr("Casing amplitude [%1]").arg(units.angleUnit()));
+    const double xs = units.speedScale(), ys = units.angleScale();
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
     const bool showViscosity = m_viscosity <= 0.0;
@@ -150,7 +149,7 @@ void AmplitudeCurveView::rebuild()
             measured->setSymbol(
                 new QwtSymbol(look.marker, QBrush(colour), QPen(colour), QSize(6, 6)));
             measured->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
-            const auto [x, y] = thinned(c->measuredSpeed_rpm, c->measuredAmplitude_rad);
+            const auto [x, y] = thinned(c->measuredSpeed_rpm, c->measuredAmplitude_rad, xs, ys);
             measured->setSamples(x, y);
             measured->attach(this);
         }
@@ -160,8 +159,9 @@ void AmplitudeCurveView::rebuild()
             computed->setPen(QPen(colour, 1.5, look.line));
             computed->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             computed->setZ(25.0); // over the markers (curves default to z = 20)
-            computed->setSamples(head(c->computedSpeed_rpm, c->computedAmplitude_rad.size()),
-                                 head(c->computedAmplitude_rad, c->computedSpeed_rpm.size()));
+            computed->setSamples(
+                DisplayUnits::scaled(c->computedSpeed_rpm, xs, c->computedAmplitude_rad.size()),
+                DisplayUnits::scaled(c->computedAmplitude_rad, ys, c->computedSpeed_rpm.size()));
             computed->attach(this);
             addBands(*c, colour);
         }
@@ -187,6 +187,7 @@ QList<QwtPlot *> AmplitudeCurveView::figurePlots()
 std::unique_ptr<QWidget> AmplitudeCurveView::createPrintCopy() const
 {
     auto copy = std::make_unique<AmplitudeCurveView>();
+    copy->setDisplayUnits(displayUnits());
     copy->m_series = m_series;
     copy->m_viscosity = m_viscosity;
     copy->setData(m_data);
@@ -196,8 +197,10 @@ std::unique_ptr<QWidget> AmplitudeCurveView::createPrintCopy() const
 
 QString AmplitudeCurveView::dataCsv() const
 {
+    const DisplayUnits &units = displayUnits();
     QString out =
-        QStringLiteral("ring,series,viscosity [m^2/s],kind,speed [r/min],casing amplitude [rad]\n");
+        QStringLiteral("ring,series,viscosity [m^2/s],kind,speed [%1],casing amplitude [%2]\n")
+            .arg(units.speedUnit(), units.angleUnit());
     for (const AmplitudeCurve *c : visibleCurves()) {
         const QString prefix = QStringLiteral("%1,%2,%3,")
                                    .arg(c->ring, c->series)
@@ -205,13 +208,13 @@ QString AmplitudeCurveView::dataCsv() const
         for (size_t i = 0;
              i < std::min(c->measuredSpeed_rpm.size(), c->measuredAmplitude_rad.size()); ++i)
             out += prefix + QStringLiteral("measured,%1,%2\n")
-                                .arg(c->measuredSpeed_rpm[i], 0, 'g', 8)
-                                .arg(c->measuredAmplitude_rad[i], 0, 'g', 8);
+                                .arg(units.speedFrom_rpm(c->measuredSpeed_rpm[i]), 0, 'g', 8)
+                                .arg(units.angleFrom_rad(c->measuredAmplitude_rad[i]), 0, 'g', 8);
         for (size_t i = 0;
              i < std::min(c->computedSpeed_rpm.size(), c->computedAmplitude_rad.size()); ++i)
             out += prefix + QStringLiteral("computed,%1,%2\n")
-                                .arg(c->computedSpeed_rpm[i], 0, 'g', 8)
-                                .arg(c->computedAmplitude_rad[i], 0, 'g', 8);
+                                .arg(units.speedFrom_rpm(c->computedSpeed_rpm[i]), 0, 'g', 8)
+                                .arg(units.angleFrom_rad(c->computedAmplitude_rad[i]), 0, 'g', 8);
     }
     return out;
 }

@@ -71,7 +71,9 @@ void DynamicCharacteristicsView::setSeriesFilter(const QString &series)
 
 QPointF DynamicCharacteristicsView::position(const DynamicPoint &p) const
 {
-    const double x = m_abscissa == Abscissa::Frequency ? p.frequency_Hz : p.viscosity_m2_per_s;
+    const double x = m_abscissa == Abscissa::Frequency
+                         ? displayUnits().frequencyFrom_Hz(p.frequency_Hz)
+                         : p.viscosity_m2_per_s;
     const double y = m_quantity == Quantity::Stiffness ? p.k_Nm_per_rad : p.c_Nms_per_rad;
     return {x, y};
 }
@@ -112,7 +114,8 @@ void DynamicCharacteristicsView::rebuild()
 {
     const bool stiffness = m_quantity == Quantity::Stiffness;
     setAxisTitles(
-        m_abscissa == Abscissa::Frequency ? tr("Frequency [Hz]") : tr("Kinematic viscosity [m²/s]"),
+        m_abscissa == Abscissa::Frequency ? tr("Frequency [%1]").arg(displayUnits().frequencyUnit())
+                                          : tr("Kinematic viscosity [m²/s]"),
         stiffness ? tr("Torsional stiffness k [N m/rad]") : tr("Torsional damping c [N m s/rad]"));
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     detachItems(QwtPlotItem::Rtti_PlotIntervalCurve, true);
@@ -209,8 +212,9 @@ void DynamicCharacteristicsView::addLawLines(std::map<QString, QColor> &colours,
         if (!colours.count(l->ring))
             colours[l->ring] = style::seriesColour(colourIndex++);
         QVector<QPointF> xy;
+        const double xs = l->overFrequency ? displayUnits().frequencyScale() : 1.0;
         for (std::size_t i = 0; i < l->x.size() && i < l->y.size(); ++i)
-            xy.push_back({l->x[i], l->y[i]});
+            xy.push_back({l->x[i] * xs, l->y[i]});
         auto *curve = new QwtPlotCurve(
             tr("%1: %2").arg(l->ring, l->newtonian ? tr("Newtonian") : tr("fitted fluid law")));
         // The laws are broad light lines behind the points and their thin joining lines; the
@@ -258,17 +262,25 @@ QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
     }
     if (!best)
         return {};
-    QString text = tr("<b>%1</b> (series %2), ν = %3 m²/s<br>order %4, f = %5 Hz, N = %6 r/min"
-                      "<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad")
-                       .arg(best->ring.toHtmlEscaped(), best->series.toHtmlEscaped())
-                       .arg(best->viscosity_m2_per_s, 0, 'g', 3)
-                       .arg(best->order)
-                       .arg(best->frequency_Hz, 0, 'f', 1)
-                       .arg(best->speed_rpm, 0, 'f', 0)
-                       .arg(best->k_Nm_per_rad, 0, 'g', 4)
-                       .arg(best->kStdErr_Nm_per_rad, 0, 'g', 2)
-                       .arg(best->c_Nms_per_rad, 0, 'g', 4)
-                       .arg(best->cStdErr_Nms_per_rad, 0, 'g', 2);
+    const DisplayUnits &units = displayUnits();
+    const bool cpm = units.frequency == DisplayUnits::Frequency::CyclesPerMinute;
+    const bool hz = units.speed == DisplayUnits::Speed::Hertz;
+    QString text =
+        tr("<b>%1</b> (series %2), ν = %3 m²/s<br>order %4, f = %5, N = %6"
+           "<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad")
+            .arg(best->ring.toHtmlEscaped(), best->series.toHtmlEscaped())
+            .arg(best->viscosity_m2_per_s, 0, 'g', 3)
+            .arg(best->order)
+            .arg(QStringLiteral("%1 %2")
+                     .arg(units.frequencyFrom_Hz(best->frequency_Hz), 0, 'f', cpm ? 0 : 1)
+                     .arg(units.frequencyUnit()),
+                 QStringLiteral("%1 %2")
+                     .arg(units.speedFrom_rpm(best->speed_rpm), 0, 'f', hz ? 2 : 0)
+                     .arg(units.speedUnit()))
+            .arg(best->k_Nm_per_rad, 0, 'g', 4)
+            .arg(best->kStdErr_Nm_per_rad, 0, 'g', 2)
+            .arg(best->c_Nms_per_rad, 0, 'g', 4)
+            .arg(best->cStdErr_Nms_per_rad, 0, 'g', 2);
     // The reason is the core's (the conditioning note of the identification); the view never
     // supplies one of its own.
     if (best->illConditioned)
@@ -304,6 +316,7 @@ QList<QwtPlot *> DynamicCharacteristicsView::figurePlots()
 std::unique_ptr<QWidget> DynamicCharacteristicsView::createPrintCopy() const
 {
     auto copy = std::make_unique<DynamicCharacteristicsView>();
+    copy->setDisplayUnits(displayUnits());
     copy->m_quantity = m_quantity;
     copy->m_abscissa = m_abscissa;
     copy->m_rings = m_rings;
@@ -315,9 +328,11 @@ std::unique_ptr<QWidget> DynamicCharacteristicsView::createPrintCopy() const
 
 QString DynamicCharacteristicsView::dataCsv() const
 {
-    QString out = QStringLiteral(
-        "ring,series,viscosity [m^2/s],order [-],frequency [Hz],speed [r/min],k [N m/rad],"
-        "k sigma [N m/rad],c [N m s/rad],c sigma [N m s/rad],ill-conditioned,reason\n");
+    const DisplayUnits &units = displayUnits();
+    QString out = QStringLiteral("ring,series,viscosity [m^2/s],order [-],frequency [%1],"
+                                 "speed [%2],k [N m/rad],k sigma [N m/rad],c [N m s/rad],"
+                                 "c sigma [N m s/rad],ill-conditioned,reason\n")
+                      .arg(units.frequencyUnit(), units.speedUnit());
     for (const DynamicPoint *p : visiblePoints()) {
         QString reason = p->reason;
         reason.replace(QLatin1Char('"'), QStringLiteral("\"\""));
@@ -325,8 +340,8 @@ QString DynamicCharacteristicsView::dataCsv() const
                    .arg(p->ring, p->series)
                    .arg(p->viscosity_m2_per_s, 0, 'g', 6)
                    .arg(p->order, 0, 'g', 6)
-                   .arg(p->frequency_Hz, 0, 'g', 8)
-                   .arg(p->speed_rpm, 0, 'g', 8)
+                   .arg(units.frequencyFrom_Hz(p->frequency_Hz), 0, 'g', 8)
+                   .arg(units.speedFrom_rpm(p->speed_rpm), 0, 'g', 8)
                    .arg(p->k_Nm_per_rad, 0, 'g', 8)
                    .arg(p->kStdErr_Nm_per_rad, 0, 'g', 4)
                    .arg(p->c_Nms_per_rad, 0, 'g', 8)

@@ -26,7 +26,9 @@ void FitResidualView::setData(const FitResidualData &data)
 
 void FitResidualView::rebuild()
 {
-    setAxisTitles(tr("Frequency [Hz]"), tr("(observed - fitted) / stated error [-]"));
+    const DisplayUnits &units = displayUnits();
+    setAxisTitles(tr("Frequency [%1]").arg(units.frequencyUnit()),
+                  tr("(observed - fitted) / stated error [-]"));
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     detachItems(QwtPlotItem::Rtti_PlotMarker, true);
     for (const double y : {0.0, -2.0, 2.0}) {
@@ -42,8 +44,8 @@ void FitResidualView::rebuild()
         QVector<QPointF> k, c;
         for (const FitResidualData::Point &p : m_data.points)
             if (p.fluid == fluid) {
-                k.push_back({p.frequency_Hz, p.stiffnessPull});
-                c.push_back({p.frequency_Hz, p.dampingPull});
+                k.push_back({units.frequencyFrom_Hz(p.frequency_Hz), p.stiffnessPull});
+                c.push_back({units.frequencyFrom_Hz(p.frequency_Hz), p.dampingPull});
             }
         auto *kc = new QwtPlotCurve(tr("%1: k").arg(fluid));
         kc->setStyle(QwtPlotCurve::NoCurve);
@@ -81,6 +83,7 @@ QList<QwtPlot *> FitResidualView::figurePlots()
 std::unique_ptr<QWidget> FitResidualView::createPrintCopy() const
 {
     auto copy = std::make_unique<FitResidualView>();
+    copy->setDisplayUnits(displayUnits());
     copy->setData(m_data);
     copy->copyViewStateFrom(*this);
     return copy;
@@ -89,12 +92,13 @@ std::unique_ptr<QWidget> FitResidualView::createPrintCopy() const
 QString FitResidualView::dataCsv() const
 {
     QString out = QStringLiteral(
-        "fluid,ring,order [-],frequency [Hz],k residual [sigma],c residual [sigma]\n");
+                      "fluid,ring,order [-],frequency [%1],k residual [sigma],c residual [sigma]\n")
+                      .arg(displayUnits().frequencyUnit());
     for (const FitResidualData::Point &p : m_data.points)
         out += QStringLiteral("%1,%2,%3,%4,%5,%6\n")
                    .arg(p.fluid, p.ring)
                    .arg(p.order, 0, 'g', 6)
-                   .arg(p.frequency_Hz, 0, 'g', 8)
+                   .arg(displayUnits().frequencyFrom_Hz(p.frequency_Hz), 0, 'g', 8)
                    .arg(p.stiffnessPull, 0, 'g', 6)
                    .arg(p.dampingPull, 0, 'g', 6);
     return out;

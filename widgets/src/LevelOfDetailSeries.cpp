@@ -232,12 +232,19 @@ size_t LevelOfDetailSeries::size() const
 QPointF LevelOfDetailSeries::sample(size_t i) const
 {
     const size_t j = m_levels.empty() ? i : m_view[i];
-    return {(*m_x)[j], (*m_y)[j]};
+    return {(*m_x)[j], (*m_y)[j] * m_yScale};
 }
 
 QRectF LevelOfDetailSeries::boundingRect() const
 {
-    return m_bounds;
+    return QRectF(QPointF(m_bounds.left(), m_bounds.top() * m_yScale),
+                  QPointF(m_bounds.right(), m_bounds.bottom() * m_yScale));
+}
+
+void LevelOfDetailSeries::setYScale(double scale)
+{
+    if (scale > 0.0)
+        m_yScale = scale;
 }
 
 void LevelOfDetailCurve::drawSeries(QPainter *painter, const QwtScaleMap &xMap,

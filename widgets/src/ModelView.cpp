@@ -68,7 +68,6 @@ ModelView::ModelView(QWidget *parent) : QWidget(parent)
     m_frfPlot = new PlotView(splitter);
     m_frfPlot->setObjectName(QStringLiteral("frfPlot"));
     m_frfPlot->setTitle(tr("Receptance at the pulley"));
-    m_frfPlot->setAxisTitles(tr("Frequency [Hz]"), tr("|Θ/T| [rad/(N m)]"));
     m_frfPlot->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine);
     for (PlotView *p : {m_modePlot, m_frfPlot})
         connect(p, &PlotView::pointerTextChanged, this, &ModelView::pointerTextChanged);
@@ -95,8 +94,21 @@ void ModelView::setResults(const ShaftModelData &model)
     rebuildPlots();
 }
 
+void ModelView::setDisplayUnits(const DisplayUnits &units)
+{
+    if (units == m_units)
+        return;
+    m_units = units;
+    m_table->setDisplayUnits(units);
+    for (PlotView *p : {m_modePlot, m_frfPlot})
+        p->setDisplayUnits(units);
+    rebuildPlots();
+}
+
 void ModelView::rebuildPlots()
 {
+    m_frfPlot->setAxisTitles(tr("Frequency [%1]").arg(m_units.frequencyUnit()),
+                             tr("|Θ/T| [%1/(N m)]").arg(m_units.angleUnit()));
     m_modePlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     m_modePlot->detachItems(QwtPlotItem::Rtti_PlotMarker, true);
     m_frfPlot->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
@@ -115,7 +127,10 @@ void ModelView::rebuildPlots()
         const auto &mode = m_results.modes[m];
         const QColor c = style::seriesColour(static_cast<int>(m));
         auto *curve =
-            new QwtPlotCurve(tr("Mode %1: %2 Hz").arg(m + 1).arg(mode.frequency_Hz, 0, 'f', 1));
+            new QwtPlotCurve(tr("Mode %1: %2 %3")
+                                 .arg(m + 1)
+                                 .arg(m_units.frequencyFrom_Hz(mode.frequency_Hz), 0, 'f', 1)
+                                 .arg(m_units.frequencyUnit()));
         curve->setPen(c, 1.5);
         curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(c), QPen(c), QSize(6, 6)));
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
@@ -161,8 +176,8 @@ void ModelView::rebuildPlots()
          i < std::min(m_results.frfFrequency_Hz.size(), m_results.frfAmplitude_rad_per_Nm.size());
          ++i)
         if (m_results.frfAmplitude_rad_per_Nm[i] > 0.0) { // log axis: positive values only
-            f.push_back(m_results.frfFrequency_Hz[i]);
-            a.push_back(m_results.frfAmplitude_rad_per_Nm[i]);
+            f.push_back(m_units.frequencyFrom_Hz(m_results.frfFrequency_Hz[i]));
+            a.push_back(m_units.angleFrom_rad(m_results.frfAmplitude_rad_per_Nm[i]));
         }
     auto *frf = new QwtPlotCurve(tr("Pulley receptance"));
     frf->setPen(style::casingColour(), 1.5);
@@ -185,6 +200,7 @@ QList<QwtPlot *> ModelView::figurePlots()
 std::unique_ptr<QWidget> ModelView::createPrintCopy() const
 {
     auto copy = std::make_unique<ModelView>();
+    copy->setDisplayUnits(m_units);
     copy->setResults(m_results);
     copy->m_modePlot->copyViewStateFrom(*m_modePlot);
     copy->m_frfPlot->copyViewStateFrom(*m_frfPlot);
@@ -194,12 +210,13 @@ std::unique_ptr<QWidget> ModelView::createPrintCopy() const
 QString ModelView::dataCsv() const
 {
     QString out =
-        QStringLiteral("# mode shapes\nmode,frequency [Hz],station,relative amplitude [-]\n");
+        QStringLiteral("# mode shapes\nmode,frequency [%1],station,relative amplitude [-]\n")
+            .arg(m_units.frequencyUnit());
     for (size_t m = 0; m < m_results.modes.size(); ++m)
         for (size_t i = 0; i < m_results.modes[m].shape.size(); ++i)
             out += QStringLiteral("%1,%2,%3,%4\n")
                        .arg(m + 1)
-                       .arg(m_results.modes[m].frequency_Hz, 0, 'g', 8)
+                       .arg(m_units.frequencyFrom_Hz(m_results.modes[m].frequency_Hz), 0, 'g', 8)
                        .arg(i < m_results.stations.size() ? m_results.stations[i].name
                                                           : QString::number(i))
                        .arg(m_results.modes[m].shape[i], 0, 'g', 8);
@@ -207,7 +224,7 @@ QString ModelView::dataCsv() const
         if (std::isfinite(m_results.modes[m].ringAmplitude))
             out += QStringLiteral("%1,%2,damper ring,%3\n")
                        .arg(m + 1)
-                       .arg(m_results.modes[m].frequency_Hz, 0, 'g', 8)
+                       .arg(m_units.frequencyFrom_Hz(m_results.modes[m].frequency_Hz), 0, 'g', 8)
                        .arg(m_results.modes[m].ringAmplitude, 0, 'g', 8);
     out += FigureExporter::curvesToCsv(*m_frfPlot);
     return out;

@@ -59,10 +59,41 @@ private:
     bool m_log;
 };
 
-QString yTitle(OrderMapData::YKind kind)
+QString yTitle(OrderMapData::YKind kind, const DisplayUnits &units)
 {
-    return kind == OrderMapData::YKind::Order ? OrderMapView::tr("Engine order [-]")
-                                              : OrderMapView::tr("Frequency [Hz]");
+    return kind == OrderMapData::YKind::Order
+               ? OrderMapView::tr("Engine order [-]")
+               : OrderMapView::tr("Frequency [%1]").arg(units.frequencyUnit());
+}
+
+/// `data` in the shown units: speeds, frequencies (rows, natural frequencies, resonances) and
+/// amplitudes in rad scaled (the grid copied only when its scale is not 1).
+OrderMapData shown(const OrderMapData &data, const DisplayUnits &units)
+{
+    OrderMapData out = data;
+    const double xs = units.speedScale(), fs = units.frequencyScale();
+    for (double &x : out.speed_rpm)
+        x *= xs;
+    if (data.yKind == OrderMapData::YKind::Frequency_Hz) {
+        out.yMin *= fs;
+        out.yMax *= fs;
+    }
+    for (double &f : out.naturalFrequencies_Hz)
+        f *= fs;
+    for (ResonanceMarker &r : out.resonances) {
+        r.speed_rpm *= xs;
+        r.frequency_Hz *= fs;
+    }
+    if (data.amplitudeUnit == QLatin1String("rad")) {
+        out.amplitudeUnit = units.angleUnit();
+        if (data.amplitude && units.angleScale() != 1.0) {
+            auto values = std::make_shared<std::vector<double>>(*data.amplitude);
+            for (double &v : *values)
+                v *= units.angleScale();
+            out.amplitude = std::move(values);
+        }
+    }
+    return out;
 }
 
 } // namespace
@@ -117,17 +148,66 @@ void OrderMapView::clearOverlays()
     m_overlays.clear();
 }
 
+void OrderMapView::addNaturalFrequencies(const OrderMapData &data, double x0, double x1, double y1)
+{
+    const DisplayUnits &units = displayUnits();
+    const bool byOrder = data.yKind == OrderMapData::YKind::Order;
+    const double perSpeed = units.frequencyPerSpeed();
+    const QPen naturalPen(QColor(255, 80, 80), 1.5, Qt::DashDotLine);
+    for (size_t i = 0; i < data.naturalFrequencies_Hz.size(); ++i) {
+        const double f = data.naturalFrequencies_Hz[i]; // shown unit
+        const QString title =
+            tr("Mode %1: %2 %3").arg(i + 1).arg(f, 0, 'f', 1).arg(units.frequencyUnit());
+        if (byOrder) {
+            // n = 60 f / N (in shown units n = f / (perSpeed N)), sampled densely enough to
+            // look smooth.
+            QVector<double> xs, ys;
+            const int steps = 200;
+            for (int k = 0; k <= steps; ++k) {
+                const double speed = x0 + (x1 - x0) * k / steps;
+                if (speed > 0.0 && f / (perSpeed * speed) <= y1) {
+                    xs.push_back(speed);
+                    ys.push_back(f / (perSpeed * speed));
+                }
+            }
+            auto *curve = new QwtPlotCurve(title);
+            curve->setItemAttribute(QwtPlotItem::Legend, false);
+            curve->setPen(naturalPen);
+            curve->setSamples(xs, ys);
+            curve->attach(this);
+            m_overlays.push_back(curve);
+        } else {
+            auto *marker = new QwtPlotMarker(title);
+            marker->setLineStyle(QwtPlotMarker::HLine);
+            marker->setLinePen(naturalPen);
+            marker->setYValue(f);
+            QwtText text(tr("f%1 = %2 %3").arg(i + 1).arg(f, 0, 'f', 0).arg(units.frequencyUnit()));
+            QFont font = text.font();
+            font.setPointSizeF(font.pointSizeF() * 0.85);
+            text.setFont(font);
+            text.setColor(QColor(255, 170, 170));
+            onDarkBox(text);
+            marker->setLabel(text);
+            marker->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
+            marker->attach(this);
+            m_overlays.push_back(marker);
+        }
+    }
+}
+
 void OrderMapView::rebuild()
 {
     clearOverlays();
-    auto *raster = new GridRasterData(m_data);
+    const DisplayUnits &units = displayUnits();
+    const OrderMapData data = shown(m_data, units); // what is drawn, in the shown units
+    auto *raster = new GridRasterData(data);
     const QwtInterval range = raster->valueRange(m_log);
     raster->setValueRange(range);
     m_spectrogram->setData(raster);
     m_spectrogram->setColorMap(new AmplitudeColourMap(m_log));
 
-    const QString unit = m_data.amplitudeUnit;
-    setAxisTitles(tr("Engine speed [r/min]"), yTitle(m_data.yKind));
+    const QString unit = data.amplitudeUnit;
+    setAxisTitles(tr("Engine speed [%1]").arg(units.speedUnit()), yTitle(data.yKind, units));
     setAxisTitle(QwtAxis::YRight, tr("Amplitude [%1]").arg(unit));
     axisWidget(QwtAxis::YRight)->setColorMap(range, new AmplitudeColourMap(m_log));
     if (m_log)
@@ -137,15 +217,19 @@ void OrderMapView::rebuild()
     setAxisScale(QwtAxis::YRight, range.minValue(), range.maxValue());
 
     const QwtInterval xr = raster->interval(Qt::XAxis), yr = raster->interval(Qt::YAxis);
-    const bool haveGrid = !m_data.speed_rpm.empty() && m_data.rows > 0;
-    const double x0 = haveGrid ? xr.minValue() : 0.0, x1 = haveGrid ? xr.maxValue() : 3000.0;
-    const double y0 = haveGrid ? yr.minValue() : 0.0, y1 = haveGrid ? yr.maxValue() : 500.0;
-    const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
+    const bool haveGrid = !data.speed_rpm.empty() && data.rows > 0;
+    const bool byOrder = data.yKind == OrderMapData::YKind::Order;
+    const double x0 = haveGrid ? xr.minValue() : 0.0;
+    const double x1 = haveGrid ? xr.maxValue() : units.speedFrom_rpm(3000.0);
+    const double y0 = haveGrid ? yr.minValue() : 0.0;
+    const double y1 = haveGrid ? yr.maxValue() : units.frequencyFrom_Hz(500.0);
+    // Shown frequency per shown speed of order 1 (f = n N / 60 in Hz and r/min).
+    const double perSpeed = units.frequencyPerSpeed();
 
     // White order lines with a dark edge: readable on both ends of the colour map.
     const QPen orderPen(QColor(255, 255, 255, 220), 1.0);
     const QPen orderEdgePen(QColor(10, 10, 30, 120), 3.0);
-    for (double n : byOrder ? std::vector<double>{} : m_data.orders) {
+    for (double n : byOrder ? std::vector<double>{} : data.orders) {
         QVector<double> xs, ys;
         QPointF labelAt;
         // The label sits above the line just before its visible end, inside the canvas.
@@ -155,11 +239,11 @@ void OrderMapView::rebuild()
             labelAt = {x0 + 0.97 * (x1 - x0), n};
         } else {
             // f = n N / 60, clipped to the visible frequency range.
-            const double xEnd = std::min(x1, y1 * 60.0 / n);
+            const double xEnd = std::min(x1, y1 / (n * perSpeed));
             xs = {x0, xEnd};
-            ys = {n * x0 / 60.0, n * xEnd / 60.0};
+            ys = {n * perSpeed * x0, n * perSpeed * xEnd};
             const double xLabel = x0 + 0.93 * (xEnd - x0);
-            labelAt = {xLabel, n * xLabel / 60.0};
+            labelAt = {xLabel, n * perSpeed * xLabel};
         }
         for (const bool edge : {true, false}) {
             auto *line = new QwtPlotCurve(tr("Order %1").arg(n));
@@ -183,46 +267,9 @@ void OrderMapView::rebuild()
         m_overlays.push_back(label);
     }
 
-    const QPen naturalPen(QColor(255, 80, 80), 1.5, Qt::DashDotLine);
-    for (size_t i = 0; i < m_data.naturalFrequencies_Hz.size(); ++i) {
-        const double f = m_data.naturalFrequencies_Hz[i];
-        const QString title = tr("Mode %1: %2 Hz").arg(i + 1).arg(f, 0, 'f', 1);
-        if (byOrder) {
-            // n = 60 f / N, sampled densely enough to look smooth.
-            QVector<double> xs, ys;
-            const int steps = 200;
-            for (int k = 0; k <= steps; ++k) {
-                const double speed = x0 + (x1 - x0) * k / steps;
-                if (speed > 0.0 && 60.0 * f / speed <= y1) {
-                    xs.push_back(speed);
-                    ys.push_back(60.0 * f / speed);
-                }
-            }
-            auto *curve = new QwtPlotCurve(title);
-            curve->setItemAttribute(QwtPlotItem::Legend, false);
-            curve->setPen(naturalPen);
-            curve->setSamples(xs, ys);
-            curve->attach(this);
-            m_overlays.push_back(curve);
-        } else {
-            auto *marker = new QwtPlotMarker(title);
-            marker->setLineStyle(QwtPlotMarker::HLine);
-            marker->setLinePen(naturalPen);
-            marker->setYValue(f);
-            QwtText text(tr("f%1 = %2 Hz").arg(i + 1).arg(f, 0, 'f', 0));
-            QFont font = text.font();
-            font.setPointSizeF(font.pointSizeF() * 0.85);
-            text.setFont(font);
-            text.setColor(QColor(255, 170, 170));
-            onDarkBox(text);
-            marker->setLabel(text);
-            marker->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
-            marker->attach(this);
-            m_overlays.push_back(marker);
-        }
-    }
+    addNaturalFrequencies(data, x0, x1, y1);
 
-    for (const ResonanceMarker &r : m_data.resonances) {
+    for (const ResonanceMarker &r : data.resonances) {
         auto *marker = new QwtPlotMarker(r.label);
         marker->setSymbol(
             new QwtSymbol(QwtSymbol::Ellipse, Qt::NoBrush, QPen(Qt::red, 2.0), QSize(12, 12)));
@@ -245,6 +292,7 @@ QList<QwtPlot *> OrderMapView::figurePlots()
 std::unique_ptr<QWidget> OrderMapView::createPrintCopy() const
 {
     auto copy = std::make_unique<OrderMapView>();
+    copy->setDisplayUnits(displayUnits());
     copy->setData(m_data);
     copy->setLogScale(m_log);
     const QwtScaleDiv colourDiv = copy->axisScaleDiv(QwtAxis::YRight);
@@ -256,19 +304,27 @@ std::unique_ptr<QWidget> OrderMapView::createPrintCopy() const
 
 QString OrderMapView::dataCsv() const
 {
+    const DisplayUnits &units = displayUnits();
     const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
-    QString out = QStringLiteral("speed [r/min],%1,amplitude [%2]\n")
-                      .arg(byOrder ? QStringLiteral("order [-]") : QStringLiteral("frequency [Hz]"),
-                           m_data.amplitudeUnit);
+    const bool angle = m_data.amplitudeUnit == QLatin1String("rad");
+    const double ys = byOrder ? 1.0 : units.frequencyScale();
+    const double zs = angle ? units.angleScale() : 1.0;
+    QString out = QStringLiteral("speed [%1],%2,amplitude [%3]\n")
+                      .arg(units.speedUnit(),
+                           byOrder ? QStringLiteral("order [-]")
+                                   : QStringLiteral("frequency [%1]").arg(units.frequencyUnit()),
+                           angle ? units.angleUnit() : m_data.amplitudeUnit);
     const size_t columns = m_data.speed_rpm.size();
     if (!m_data.amplitude || m_data.amplitude->size() < m_data.rows * columns)
         return out;
     const double dy = m_data.rows > 1 ? (m_data.yMax - m_data.yMin) / double(m_data.rows - 1) : 0.0;
     for (size_t iy = 0; iy < m_data.rows; ++iy)
         for (size_t ix = 0; ix < columns; ++ix)
-            out += QString::number(m_data.speed_rpm[ix], 'g', 8) + QLatin1Char(',') +
-                   QString::number(m_data.yMin + dy * double(iy), 'g', 8) + QLatin1Char(',') +
-                   QString::number((*m_data.amplitude)[iy * columns + ix], 'g', 8) +
+            out += QString::number(units.speedFrom_rpm(m_data.speed_rpm[ix]), 'g', 8) +
+                   QLatin1Char(',') +
+                   QString::number((m_data.yMin + dy * double(iy)) * ys, 'g', 8) +
+                   QLatin1Char(',') +
+                   QString::number((*m_data.amplitude)[iy * columns + ix] * zs, 'g', 8) +
                    QLatin1Char('\n');
     return out;
 }
@@ -277,13 +333,23 @@ QString OrderMapView::formatPosition(const QPointF &pos) const
 {
     const double a =
         m_spectrogram->data() ? m_spectrogram->data()->value(pos.x(), pos.y()) : std::nan("");
+    const DisplayUnits &units = displayUnits();
     const bool byOrder = m_data.yKind == OrderMapData::YKind::Order;
-    return tr("Speed %1 r/min, %2 %3, amplitude %4 %5")
-        .arg(pos.x(), 0, 'f', 0)
-        .arg(byOrder ? tr("order") : tr("frequency"))
-        .arg(byOrder ? QString::number(pos.y(), 'f', 2) : tr("%1 Hz").arg(pos.y(), 0, 'f', 1))
+    const QString amplitudeUnit =
+        m_data.amplitudeUnit == QLatin1String("rad") ? units.angleUnit() : m_data.amplitudeUnit;
+    // Whole r/min or cpm; a speed in Hz (or cpm / Hz ratio) keeps two decimals.
+    const int speedDecimals = units.speed == DisplayUnits::Speed::Hertz ? 2 : 0;
+    const int frequencyDecimals =
+        units.frequency == DisplayUnits::Frequency::CyclesPerMinute ? 0 : 1;
+    return tr("Speed %1 %2, %3 %4, amplitude %5 %6")
+        .arg(pos.x(), 0, 'f', speedDecimals)
+        .arg(units.speedUnit(), byOrder ? tr("order") : tr("frequency"),
+             byOrder ? QString::number(pos.y(), 'f', 2)
+                     : QStringLiteral("%1 %2")
+                           .arg(pos.y(), 0, 'f', frequencyDecimals)
+                           .arg(units.frequencyUnit()))
         .arg(a, 0, 'g', 4)
-        .arg(m_data.amplitudeUnit);
+        .arg(amplitudeUnit);
 }
 
 } // namespace torsion::widgets

@@ -42,10 +42,9 @@ QwtPlotCurve *makePhase(const QString &title, const QColor &colour, QwtPlot *plo
 
 OrderSpectrumView::OrderSpectrumView(QWidget *parent) : PlotView(parent)
 {
-    setAxisTitles(tr("Engine order [-]"), tr("Amplitude [rad]"));
-    setAxisTitle(QwtAxis::YRight, tr("Phase [deg]"));
     m_casing = makeSticks(tr("Casing"), style::casingColour(), this);
     m_ring = makeSticks(tr("Ring"), style::ringColour(), this);
+    setAxisTitle(QwtAxis::YRight, tr("Phase [deg]"));
     m_casingPhase = makePhase(tr("Casing phase"), style::casingColour(), this);
     m_ringPhase = makePhase(tr("Ring phase"), style::ringColour(), this);
     rebuild();
@@ -74,23 +73,21 @@ void OrderSpectrumView::rebuild()
             out.push_back(o + dx);
         return out;
     };
-    const auto toVector = [](const std::vector<double> &v, size_t n, double scale) {
-        QVector<double> out;
-        for (size_t i = 0; i < std::min(n, v.size()); ++i)
-            out.push_back(v[i] * scale);
-        return out;
-    };
+    const DisplayUnits &units = displayUnits();
+    setAxisTitles(tr("Engine order [-]"), tr("Amplitude [%1]").arg(units.angleUnit()));
+    const double scale = units.angleScale();
     const size_t n = m_data.order.size();
     const QVector<double> xc = shifted(m_data.order, -stickOffset);
     const QVector<double> xr = shifted(m_data.order, +stickOffset);
-    const QVector<double> yc = toVector(m_data.casingAmplitude_rad, n, 1.0);
-    const QVector<double> yr = toVector(m_data.ringAmplitude_rad, n, 1.0);
+    const QVector<double> yc = DisplayUnits::scaled(m_data.casingAmplitude_rad, scale, n);
+    const QVector<double> yr = DisplayUnits::scaled(m_data.ringAmplitude_rad, scale, n);
     m_casing->setSamples(xc.first(yc.size()), yc);
     m_ring->setSamples(xr.first(yr.size()), yr);
 
+    // Phases keep degrees, +-180 (a position on the cycle, like the crank angle).
     const double toDeg = 180.0 / std::numbers::pi;
-    const QVector<double> pc = toVector(m_data.casingPhase_rad, n, toDeg);
-    const QVector<double> pr = toVector(m_data.ringPhase_rad, n, toDeg);
+    const QVector<double> pc = DisplayUnits::scaled(m_data.casingPhase_rad, toDeg, n);
+    const QVector<double> pr = DisplayUnits::scaled(m_data.ringPhase_rad, toDeg, n);
     m_casingPhase->setSamples(xc.first(pc.size()), pc);
     m_ringPhase->setSamples(xr.first(pr.size()), pr);
     m_casingPhase->setVisible(m_phaseVisible);
@@ -121,6 +118,7 @@ QList<QwtPlot *> OrderSpectrumView::figurePlots()
 std::unique_ptr<QWidget> OrderSpectrumView::createPrintCopy() const
 {
     auto copy = std::make_unique<OrderSpectrumView>();
+    copy->setDisplayUnits(displayUnits());
     copy->setData(m_data);
     copy->setPhaseVisible(m_phaseVisible);
     copy->copyViewStateFrom(*this);
@@ -129,16 +127,19 @@ std::unique_ptr<QWidget> OrderSpectrumView::createPrintCopy() const
 
 QString OrderSpectrumView::dataCsv() const
 {
-    QString out = QStringLiteral("order [-],casing amplitude [rad],ring amplitude [rad],"
-                                 "casing phase [rad],ring phase [rad]\n");
-    const auto at = [](const std::vector<double> &v, size_t i) {
-        return i < v.size() ? QString::number(v[i], 'g', 10) : QString();
+    const double scale = displayUnits().angleScale();
+    QString out = QStringLiteral("order [-],casing amplitude [%1],ring amplitude [%1],"
+                                 "casing phase [rad],ring phase [rad]\n")
+                      .arg(displayUnits().angleUnit());
+    const auto at = [](const std::vector<double> &v, size_t i, double factor) {
+        return i < v.size() ? QString::number(v[i] * factor, 'g', 10) : QString();
     };
     for (size_t i = 0; i < m_data.order.size(); ++i)
         out += QString::number(m_data.order[i], 'g', 6) + QLatin1Char(',') +
-               at(m_data.casingAmplitude_rad, i) + QLatin1Char(',') +
-               at(m_data.ringAmplitude_rad, i) + QLatin1Char(',') + at(m_data.casingPhase_rad, i) +
-               QLatin1Char(',') + at(m_data.ringPhase_rad, i) + QLatin1Char('\n');
+               at(m_data.casingAmplitude_rad, i, scale) + QLatin1Char(',') +
+               at(m_data.ringAmplitude_rad, i, scale) + QLatin1Char(',') +
+               at(m_data.casingPhase_rad, i, 1.0) + QLatin1Char(',') +
+               at(m_data.ringPhase_rad, i, 1.0) + QLatin1Char('\n');
     return out;
 }
 

@@ -11,19 +11,8 @@
 
 namespace torsion::widgets {
 
-namespace {
-
-QVector<double> toQVector(const std::vector<double> &v, size_t n)
-{
-    return QVector<double>(v.begin(),
-                           v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
-}
-
-} // namespace
-
 OrderTrackView::OrderTrackView(QWidget *parent) : PlotView(parent)
 {
-    setAxisTitles(tr("Engine speed [r/min]"), tr("Amplitude [rad]"));
     rebuild();
 }
 
@@ -49,6 +38,10 @@ void OrderTrackView::setRingVisible(bool visible)
 
 void OrderTrackView::rebuild()
 {
+    const DisplayUnits &units = displayUnits();
+    setAxisTitles(tr("Engine speed [%1]").arg(units.speedUnit()),
+                  tr("Amplitude [%1]").arg(units.angleUnit()));
+    const double xs = units.speedScale(), ys = units.angleScale();
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
     int colour = 0;
     for (const OrderTrackData::Track &t : m_data.tracks) {
@@ -64,16 +57,16 @@ void OrderTrackView::rebuild()
         casing->setPen(c, 1.5);
         casing->setSymbol(new QwtSymbol(look.marker, QBrush(c), QPen(c), QSize(5, 5)));
         casing->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-        casing->setSamples(toQVector(t.speed_rpm, t.casingAmplitude_rad.size()),
-                           toQVector(t.casingAmplitude_rad, n));
+        casing->setSamples(DisplayUnits::scaled(t.speed_rpm, xs, t.casingAmplitude_rad.size()),
+                           DisplayUnits::scaled(t.casingAmplitude_rad, ys, n));
         casing->attach(this);
         if (m_ringVisible && !t.ringAmplitude_rad.empty()) {
             auto *ring = new QwtPlotCurve(tr("Order %1 ring").arg(t.order));
             ring->setItemAttribute(QwtPlotItem::Legend, false); // same colour as its casing
             ring->setPen(QPen(c, 1.5, Qt::DashLine));
             ring->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-            ring->setSamples(toQVector(t.speed_rpm, t.ringAmplitude_rad.size()),
-                             toQVector(t.ringAmplitude_rad, n));
+            ring->setSamples(DisplayUnits::scaled(t.speed_rpm, xs, t.ringAmplitude_rad.size()),
+                             DisplayUnits::scaled(t.ringAmplitude_rad, ys, n));
             ring->attach(this);
         }
     }
@@ -92,6 +85,7 @@ QList<QwtPlot *> OrderTrackView::figurePlots()
 std::unique_ptr<QWidget> OrderTrackView::createPrintCopy() const
 {
     auto copy = std::make_unique<OrderTrackView>();
+    copy->setDisplayUnits(displayUnits());
     copy->m_visibleOrders = m_visibleOrders;
     copy->m_ringVisible = m_ringVisible;
     copy->setData(m_data);

@@ -161,13 +161,29 @@ QString PlotView::cursorText() const
             .arg(withUnit(a.x(), xUnit), withUnit(a.y(), yUnit), withUnit(b.x(), xUnit),
                  withUnit(b.y(), yUnit), withUnit(dx, xUnit), withUnit(b.y() - a.y(), yUnit));
     // What the difference means on the common abscissae: a period, or a speed step.
+    // (A speed shown like its rotation frequency, r/min with cpm or Hz with Hz, needs no line.)
     if (xUnit == QLatin1String("s") && dx != 0.0)
-        text += tr("\n1/Δx = %1").arg(withUnit(1.0 / std::abs(dx), QStringLiteral("Hz")));
-    else if (xUnit == QLatin1String("r/min"))
-        text += tr("\nΔx = %1").arg(withUnit(dx / 60.0, QStringLiteral("Hz")));
+        text += tr("\n1/Δx = %1")
+                    .arg(withUnit(m_units.frequencyFrom_Hz(1.0 / std::abs(dx)),
+                                  m_units.frequencyUnit()));
+    else if (xUnit == m_units.speedUnit() && std::abs(m_units.frequencyPerSpeed() - 1.0) > 1e-12)
+        text += tr("\nΔx = %1")
+                    .arg(withUnit(dx * m_units.frequencyPerSpeed(), m_units.frequencyUnit()));
     if (a.y() != 0.0 && yUnit != QLatin1String("dB"))
         text += tr("\nB/A = %1").arg(b.y() / a.y(), 0, 'g', 4);
     return text;
+}
+
+void PlotView::setDisplayUnits(const DisplayUnits &units)
+{
+    if (units == m_units)
+        return;
+    m_units = units;
+    const bool hadCursors = m_cursors[0] || m_cursors[1];
+    m_cursors = {};
+    displayUnitsChanged();
+    if (hadCursors)
+        updateCursors();
 }
 
 void PlotView::updateCursors()

@@ -36,7 +36,8 @@ const std::vector<double> &ShaftLoadView::valuesOf(const ShaftLoadData::Shaft &s
 void ShaftLoadView::rebuild()
 {
     const bool torque = m_quantity == Quantity::Torque;
-    setAxisTitles(tr("Engine speed [r/min]"),
+    const double xs = displayUnits().speedScale();
+    setAxisTitles(tr("Engine speed [%1]").arg(displayUnits().speedUnit()),
                   torque ? tr("Vibratory torque [N m]") : tr("Nominal shear stress [MPa]"));
     setTitle(torque ? tr("Shaft vibratory torque") : tr("Shaft nominal shear stress"));
     detachItems(QwtPlotItem::Rtti_PlotCurve, true);
@@ -53,7 +54,7 @@ void ShaftLoadView::rebuild()
         const style::SeriesStyle look = style::seriesStyle(k);
         curve->setPen(QPen(look.colour, 1.5, look.line));
         curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
-        curve->setSamples(QVector<double>(m_data.speed_rpm.begin(), m_data.speed_rpm.begin() + n),
+        curve->setSamples(DisplayUnits::scaled(m_data.speed_rpm, xs, size_t(n)),
                           QVector<double>(values.begin(), values.begin() + n));
         curve->attach(this);
         ++drawn;
@@ -76,6 +77,7 @@ QList<QwtPlot *> ShaftLoadView::figurePlots()
 std::unique_ptr<QWidget> ShaftLoadView::createPrintCopy() const
 {
     auto copy = std::make_unique<ShaftLoadView>();
+    copy->setDisplayUnits(displayUnits());
     copy->m_quantity = m_quantity;
     copy->setData(m_data);
     copy->copyViewStateFrom(*this);
@@ -86,7 +88,7 @@ QString ShaftLoadView::dataCsv() const
 {
     const QString unit = m_quantity == Quantity::Torque ? QStringLiteral("vibratory torque [N m]")
                                                         : QStringLiteral("shear stress [MPa]");
-    QString out = QStringLiteral("speed [r/min]");
+    QString out = QStringLiteral("speed [%1]").arg(displayUnits().speedUnit());
     std::vector<const std::vector<double> *> columns;
     for (const ShaftLoadData::Shaft &shaft : m_data.shafts)
         if (!valuesOf(shaft).empty()) {
@@ -95,7 +97,7 @@ QString ShaftLoadView::dataCsv() const
         }
     out += QLatin1Char('\n');
     for (size_t s = 0; s < m_data.speed_rpm.size(); ++s) {
-        out += QString::number(m_data.speed_rpm[s], 'g', 8);
+        out += QString::number(displayUnits().speedFrom_rpm(m_data.speed_rpm[s]), 'g', 8);
         for (const std::vector<double> *c : columns)
             out +=
                 QLatin1Char(',') + (s < c->size() ? QString::number((*c)[s], 'g', 8) : QString());

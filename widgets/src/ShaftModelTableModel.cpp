@@ -109,10 +109,11 @@ QVariant ShaftModelTableModel::data(const QModelIndex &index, int role) const
         if (!m_model.damperFromFluidLaw)
             return tr("Damper between ring and casing: the complex spring k + jωc (constants)");
         return tr("Damper between ring and casing: the complex spring k + jωc of the fluid "
-                  "law, shown at %1 Hz (first natural frequency with the ring locked). Editing "
+                  "law, shown at %1 %2 (first natural frequency with the ring locked). Editing "
                   "k or c replaces the frequency-dependent law by these constants; Undo "
                   "restores it.")
-            .arg(m_model.damperFrequency_Hz, 0, 'f', 1);
+            .arg(m_units.frequencyFrom_Hz(m_model.damperFrequency_Hz), 0, 'f', 1)
+            .arg(m_units.frequencyUnit());
     }
     return {};
 }

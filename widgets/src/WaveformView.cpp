@@ -86,19 +86,34 @@ void WaveformView::setXAxis(XAxis axis)
     rebuild();
 }
 
+void WaveformView::setDisplayUnits(const DisplayUnits &units)
+{
+    if (units == m_units)
+        return;
+    m_units = units;
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->setDisplayUnits(units);
+    rebuild();
+}
+
 void WaveformView::rebuild()
 {
     const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
     const SharedVector x = angle ? m_data.crankAngle_deg : m_data.time_s;
     const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
-    m_casingPlot->setAxisTitles(xTitle, tr("φ casing [rad]"));
-    m_ringPlot->setAxisTitles(xTitle, tr("φ ring [rad]"));
+    const QString unit = m_units.angleUnit();
+    m_casingPlot->setAxisTitles(xTitle, tr("φ casing [%1]").arg(unit));
+    m_ringPlot->setAxisTitles(xTitle, tr("φ ring [%1]").arg(unit));
     m_casingPlot->setTitle(m_data.cycleMeanRemoved ? tr("Casing (cycle mean removed)")
                                                    : tr("Casing"));
     m_ringPlot->setTitle(m_data.cycleMeanRemoved ? tr("Inertia ring (cycle mean removed)")
                                                  : tr("Inertia ring"));
-    m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
-    m_ringCurve->setData(new LevelOfDetailSeries(x, m_data.ring_rad));
+    for (auto [curve, y] :
+         {std::pair{m_casingCurve, m_data.casing_rad}, std::pair{m_ringCurve, m_data.ring_rad}}) {
+        auto *series = new LevelOfDetailSeries(x, y);
+        series->setYScale(m_units.angleScale());
+        curve->setData(series);
+    }
     m_syncing = true;
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setAxisAutoScale(QwtAxis::XBottom, true);
@@ -117,6 +132,7 @@ QList<QwtPlot *> WaveformView::figurePlots()
 std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
 {
     auto copy = std::make_unique<WaveformView>();
+    copy->setDisplayUnits(m_units);
     copy->setData(m_data);
     copy->setXAxis(m_xAxis);
     copy->m_syncing = true;
@@ -130,8 +146,9 @@ QString WaveformView::dataCsv() const
 {
     QString out;
     const bool hasAngle = m_data.crankAngle_deg != nullptr;
-    out += hasAngle ? QStringLiteral("time [s],crank angle [deg],casing [rad],ring [rad]\n")
-                    : QStringLiteral("time [s],casing [rad],ring [rad]\n");
+    out += (hasAngle ? QStringLiteral("time [s],crank angle [deg],casing [%1],ring [%1]\n")
+                     : QStringLiteral("time [s],casing [%1],ring [%1]\n"))
+               .arg(m_units.angleUnit());
     if (!m_data.time_s || !m_data.casing_rad || !m_data.ring_rad)
         return out;
     const size_t n =
@@ -141,8 +158,10 @@ QString WaveformView::dataCsv() const
         out += QString::number((*m_data.time_s)[i], 'g', 10) + QLatin1Char(',');
         if (hasAngle && i < m_data.crankAngle_deg->size())
             out += QString::number((*m_data.crankAngle_deg)[i], 'g', 8) + QLatin1Char(',');
-        out += QString::number((*m_data.casing_rad)[i], 'g', 8) + QLatin1Char(',') +
-               QString::number((*m_data.ring_rad)[i], 'g', 8) + QLatin1Char('\n');
+        out += QString::number(m_units.angleFrom_rad((*m_data.casing_rad)[i]), 'g', 8) +
+               QLatin1Char(',') +
+               QString::number(m_units.angleFrom_rad((*m_data.ring_rad)[i]), 'g', 8) +
+               QLatin1Char('\n');
     }
     return out;
 }

@@ -40,6 +40,9 @@ public:
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
     [[nodiscard]] QString dataCsv() const override;
 
+protected:
+    void displayUnitsChanged() override { rebuild(); }
+
 private:
     void rebuild();
     void addBands(const AmplitudeCurve &curve, const QColor &colour);

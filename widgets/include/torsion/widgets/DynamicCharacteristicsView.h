@@ -38,7 +38,8 @@ public:
     void setRingFilter(const QStringList &rings);
     void setSeriesFilter(const QString &series);
 
-    /// Plot position (x, y) of a point in the current quantity/abscissa.
+    /// Plot position (x, y) of a point in the current quantity/abscissa (a frequency in the
+    /// frequency unit of displayUnits()).
     [[nodiscard]] QPointF position(const DynamicPoint &p) const;
     /// Tooltip text for the point nearest to canvas pixel `pos` within 8 px; empty if none.
     [[nodiscard]] QString toolTipAt(const QPoint &canvasPos) const;
@@ -52,6 +53,7 @@ public:
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
+    void displayUnitsChanged() override { rebuild(); }
 
 private:
     void rebuild();

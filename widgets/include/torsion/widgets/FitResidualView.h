@@ -24,6 +24,9 @@ public:
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
     [[nodiscard]] QString dataCsv() const override;
 
+protected:
+    void displayUnitsChanged() override { rebuild(); }
+
 private:
     void rebuild();
 

@@ -46,6 +46,11 @@ public:
     void prepareForPaint(const QwtScaleMap &xMap, const QRectF &canvasRect,
                          int bucketsPerUnit) const;
 
+    /// Multiplies every y by `scale` (> 0, so the lowest and highest samples stay the same;
+    /// display units: rad to deg, say) without copying the record. Default 1.
+    void setYScale(double scale);
+    [[nodiscard]] double yScale() const { return m_yScale; }
+
     [[nodiscard]] size_t sourceSize() const { return m_size; }
     /// False when x is not sorted: then every sample is exposed.
     [[nodiscard]] bool hasLevelOfDetail() const { return !m_levels.empty(); }
@@ -70,7 +75,8 @@ private:
     std::shared_ptr<const std::vector<double>> m_y;
     size_t m_size = 0;
     size_t m_bucketsWithoutMap = 4096;
-    QRectF m_bounds;
+    QRectF m_bounds; ///< of the unscaled samples
+    double m_yScale = 1.0;
     std::vector<Level> m_levels;
     mutable std::vector<std::uint32_t> m_view; ///< exposed sample indices, ascending
 };

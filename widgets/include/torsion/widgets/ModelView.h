@@ -1,5 +1,6 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/ViewData.h>
 
@@ -29,6 +30,11 @@ public:
     /// Updates only the plots (modes and FRF of `model`), keeping the table as edited.
     void setResults(const ShaftModelData &model);
 
+    /// Frequencies (receptance axis, mode legends, CSV) in `units.frequency`, the receptance
+    /// in `units.angle` per N m; rebuilds the plots.
+    void setDisplayUnits(const DisplayUnits &units);
+    [[nodiscard]] const DisplayUnits &displayUnits() const { return m_units; }
+
     [[nodiscard]] ShaftModelTableModel *tableModel() const { return m_table; }
     [[nodiscard]] QTableView *tableView() const { return m_tableView; }
     [[nodiscard]] PlotView *modeShapePlot() const { return m_modePlot; }
@@ -49,6 +55,7 @@ private:
     QTableView *m_tableView = nullptr;
     PlotView *m_modePlot = nullptr;
     PlotView *m_frfPlot = nullptr;
+    DisplayUnits m_units;
 };
 
 } // namespace torsion::widgets

@@ -32,7 +32,8 @@ public:
     void setLogScale(bool log);
     [[nodiscard]] bool isLogScale() const { return m_log; }
 
-    /// The colour range currently mapped (amplitude unit of the data).
+    /// The colour range currently mapped (shown amplitude unit: the angle unit of
+    /// displayUnits() for amplitudes in rad, else the data's unit).
     [[nodiscard]] QwtInterval colourRange() const;
 
     [[nodiscard]] QwtPlotSpectrogram *spectrogram() const { return m_spectrogram; }
@@ -45,10 +46,13 @@ public:
 
 protected:
     [[nodiscard]] QString formatPosition(const QPointF &pos) const override;
+    void displayUnitsChanged() override { rebuild(); }
 
 private:
     void rebuild();
     void clearOverlays();
+    /// The natural frequencies of `data` (shown units) over speeds x0..x1 up to y1.
+    void addNaturalFrequencies(const OrderMapData &data, double x0, double x1, double y1);
 
     OrderMapData m_data;
     bool m_log = false;

@@ -10,7 +10,7 @@ namespace torsion::widgets {
 
 /// Amplitude per engine order of casing and ring as sticks with a symbol on top (casing drawn
 /// a little left of the order, ring a little right, so both stay visible); the phase of both
-/// channels on demand on the right axis [deg].
+/// channels on demand on the right axis [deg]; amplitudes in the angle unit of displayUnits().
 class OrderSpectrumView final : public PlotView, public Figure
 {
     Q_OBJECT
@@ -35,6 +35,9 @@ public:
     [[nodiscard]] QList<QwtPlot *> figurePlots() override;
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
     [[nodiscard]] QString dataCsv() const override;
+
+protected:
+    void displayUnitsChanged() override { rebuild(); }
 
 private:
     void rebuild();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
+
 #include <QPointF>
 #include <QString>
 #include <QwtPlot>
@@ -22,8 +24,9 @@ namespace torsion::widgets {
 /// read-out is emitted as text for the status bar. Axis titles always carry units.
 /// A/B cursors: Shift + left click sets cursor A, Ctrl + left click cursor B at the clicked point
 /// (a vertical line with its letter); with both set, a read-out in the canvas corner gives both
-/// points and their differences (and 1/dx in Hz on a time axis, dx in Hz on a speed axis). Esc
-/// on the canvas clears them. Print copies have no cursors.
+/// points and their differences (and 1/dx as a frequency on a time axis, dx as a rotation
+/// frequency on a speed axis, both in the frequency unit of displayUnits()). Esc on the canvas
+/// clears them. Print copies have no cursors.
 class PlotView : public QwtPlot
 {
     Q_OBJECT
@@ -51,6 +54,12 @@ public:
     /// The cursors' read-out (empty unless both are set).
     [[nodiscard]] QString cursorText() const;
 
+    /// The units the plot shows angles, speeds and frequencies in. Setting new units clears the
+    /// A/B cursors (they sit at shown values) and calls displayUnitsChanged(), where a view
+    /// rebuilds its series and axis titles.
+    void setDisplayUnits(const DisplayUnits &units);
+    [[nodiscard]] const DisplayUnits &displayUnits() const { return m_units; }
+
     [[nodiscard]] QwtPlotGrid *grid() const { return m_grid; }
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
     [[nodiscard]] QwtPlotPicker *picker() const { return m_picker; }
@@ -63,6 +72,8 @@ protected:
     /// Formats a plot position for the status bar; views override it to add their own units.
     [[nodiscard]] virtual QString formatPosition(const QPointF &pos) const;
     bool eventFilter(QObject *watched, QEvent *event) override;
+    /// Called by setDisplayUnits after the units changed; the default does nothing.
+    virtual void displayUnitsChanged() {}
 
 private:
     void updateCursors();
@@ -75,6 +86,7 @@ private:
     std::array<std::optional<QPointF>, 2> m_cursors;
     std::array<QwtPlotMarker *, 2> m_cursorLines{};
     QwtPlotTextLabel *m_cursorLabel = nullptr;
+    DisplayUnits m_units;
 };
 
 } // namespace torsion::widgets

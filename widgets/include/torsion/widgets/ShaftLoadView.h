@@ -33,6 +33,9 @@ public:
     /// speed and one column per drawn shaft, in the unit of the quantity shown.
     [[nodiscard]] QString dataCsv() const override;
 
+protected:
+    void displayUnitsChanged() override { rebuild(); }
+
 private:
     void rebuild();
     /// The values of `shaft` for the current quantity (may be empty).

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
+
 #include <torsion/core/crankshaft/ModelEdit.h>
 #include <torsion/widgets/ViewData.h>
 
@@ -46,6 +48,8 @@ public:
     void setShaftModel(const ShaftModelData &model);
     [[nodiscard]] const ShaftModelData &shaftModel() const { return m_model; }
     void setEditHandler(EditHandler handler) { m_editHandler = std::move(handler); }
+    /// The frequency unit of the damper's tooltip (the table's coefficients stay per radian).
+    void setDisplayUnits(const DisplayUnits &units) { m_units = units; }
 
     /// The quantity and index of the value in (row, column); nullopt for the name column and
     /// cells without a value (the ring's absolute damping, the last station's shaft, a ring row
@@ -67,6 +71,7 @@ public:
 private:
     ShaftModelData m_model;
     EditHandler m_editHandler;
+    DisplayUnits m_units;
 };
 
 } // namespace torsion::widgets

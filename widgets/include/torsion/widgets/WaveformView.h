@@ -1,5 +1,6 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/ViewData.h>
 
@@ -33,6 +34,11 @@ public:
     void setXAxis(XAxis axis);
     [[nodiscard]] XAxis xAxis() const { return m_xAxis; }
 
+    /// Shows the displacements in `units.angle` (the crank angle stays in degrees of crank
+    /// angle) and rebuilds; the CSV follows.
+    void setDisplayUnits(const DisplayUnits &units);
+    [[nodiscard]] const DisplayUnits &displayUnits() const { return m_units; }
+
     [[nodiscard]] PlotView *casingPlot() const { return m_casingPlot; }
     [[nodiscard]] PlotView *ringPlot() const { return m_ringPlot; }
     [[nodiscard]] QwtPlotCurve *casingCurve() const { return m_casingCurve; }
@@ -51,6 +57,7 @@ private:
 
     WaveformData m_data;
     XAxis m_xAxis = XAxis::Time;
+    DisplayUnits m_units;
     PlotView *m_casingPlot = nullptr;
     PlotView *m_ringPlot = nullptr;
     QwtPlotCurve *m_casingCurve = nullptr;
