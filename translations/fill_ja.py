@@ -589,6 +589,37 @@ JA = {
     "\nΔx = %1": "\nΔx = %1",
     "\nB/A = %1": "\nB/A = %1",
     "%1 designs, %2 feasible, %3 on the Pareto front; heat-load limit %4 W/m^2": "設計 %1 件、成立 %2 件、パレートフロント上 %3 件、熱負荷の上限 %4 W/m^2",
+    # display units
+    "φ casing [%1]": "φ ケーシング [%1]",
+    "φ ring [%1]": "φ リング [%1]",
+    "Engine speed [%1]": "エンジン回転速度 [%1]",
+    "Casing amplitude [%1]": "ケーシング振幅 [%1]",
+    "Frequency [%1]": "周波数 [%1]",
+    "Mode %1: %2 %3": "%1 次モード: %2 %3",
+    "f%1 = %2 %3": "f%1 = %2 %3",
+    "Speed %1 %2, %3 %4, amplitude %5 %6": "回転速度 %1 %2、%3 %4、振幅 %5 %6",
+    "<b>%1</b> (series %2), ν = %3 m²/s<br>order %4, f = %5, N = %6<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad":
+        "<b>%1</b>（シリーズ %2）、ν = %3 m²/s<br>%4 次、f = %5、N = %6<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad",
+    "|Θ/T| [%1/(N m)]": "|Θ/T| [%1/(N m)]",
+    "Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 %2 (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.":
+        "慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 %2（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。",
+    "%1 at %2 %3": "%1（%2 %3）",
+    "f [%1]": "f [%1]",
+    "rad": "rad",
+    "mrad": "mrad",
+    "deg": "deg",
+    "r/min": "r/min",
+    "Hz (rev/s)": "Hz（rev/s）",
+    "Hz": "Hz",
+    "cycles/min (cpm)": "cycles/min（cpm）",
+    "Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)": "ねじれ角・振幅の単位（位相とクランク角は度のまま）",
+    "Unit of engine speed": "エンジン回転速度の単位",
+    "Unit of frequencies (natural frequencies, spectra, k(f))": "周波数の単位（固有振動数、スペクトル、k(f)）",
+    "Angles in:": "角度の単位:",
+    "Speeds in:": "回転速度の単位:",
+    "Frequencies in:": "周波数の単位:",
+    "Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).":
+        "出力する図の表示単位: 角度,回転速度,周波数（例: deg,Hz,cpm。rad|mrad|deg、r/min|Hz、Hz|cpm）。",
 }
 
 

@@ -43,6 +43,10 @@
         <source>Figure size: single (90 mm) or double (190 mm).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app</name>
@@ -207,10 +211,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>f [Hz]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>k [N m/rad]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -320,6 +320,10 @@
     </message>
     <message>
         <source>page %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1573,10 +1577,6 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 at %2 r/min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Order map, casing: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1606,6 +1606,10 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at %2 %3</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1724,6 +1728,58 @@ fit RMS %3 %</source>
         <source>Band around f₁:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mrad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hz (rev/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of engine speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cycles/min (cpm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angles in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speeds in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequencies in:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::SourceChannelModel</name>
@@ -1803,10 +1859,6 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Engine speed [r/min]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>, %1 m²/s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1831,15 +1883,19 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Casing amplitude [rad]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1, %2 (markers measured, lines computed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 computed ±%2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Casing amplitude [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1912,10 +1968,6 @@ fit RMS %3 %</source>
 <context>
     <name>torsion::widgets::DynamicCharacteristicsView</name>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Kinematic viscosity [m²/s]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1933,10 +1985,6 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>ill-conditioned ±1σ</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5 Hz, N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1971,13 +2019,17 @@ fit RMS %3 %</source>
         <source>Newtonian c = K_g ρ ν (nominal ν)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Frequency [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5, N = %6&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::FitResidualView</name>
-    <message>
-        <source>Frequency [Hz]</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>(observed - fitted) / stated error [-]</source>
         <translation type="unfinished"></translation>
@@ -1988,6 +2040,10 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>%1: c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequency [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2006,18 +2062,6 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>|Θ/T| [rad/(N m)]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Mode %1: %2 Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Pulley receptance</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2033,6 +2077,18 @@ fit RMS %3 %</source>
         <source>ring</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Frequency [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|Θ/T| [%1/(N m)]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>
@@ -2041,15 +2097,7 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Amplitude</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Engine speed [r/min]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2061,14 +2109,6 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Mode %1: %2 Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>order</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2077,11 +2117,23 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 Hz</source>
+        <source>Frequency [%1]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>f%1 = %2 Hz</source>
+        <source>Mode %1: %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>f%1 = %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed %1 %2, %3 %4, amplitude %5 %6</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2089,10 +2141,6 @@ fit RMS %3 %</source>
     <name>torsion::widgets::OrderSpectrumView</name>
     <message>
         <source>Engine order [-]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Amplitude [rad]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2115,17 +2163,13 @@ fit RMS %3 %</source>
         <source>Ring phase</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
-    <message>
-        <source>Engine speed [r/min]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Amplitude [rad]</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message>
         <source>Order %1 ring</source>
         <translation type="unfinished"></translation>
@@ -2136,6 +2180,14 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>solid with markers: casing, dashed: ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2174,10 +2226,6 @@ B/A = %1</source>
 <context>
     <name>torsion::widgets::ShaftLoadView</name>
     <message>
-        <source>Engine speed [r/min]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Vibratory torque [N m]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2195,6 +2243,10 @@ B/A = %1</source>
     </message>
     <message>
         <source>No shaft of the model has a diameter: no nominal shear stress.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2229,7 +2281,7 @@ B/A = %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 %2 (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2256,19 +2308,19 @@ B/A = %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>φ casing [rad]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>φ ring [rad]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Casing (cycle mean removed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Inertia ring (cycle mean removed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ casing [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>φ ring [%1]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

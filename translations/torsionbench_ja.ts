@@ -43,6 +43,10 @@
         <source>Figure size: single (90 mm) or double (190 mm).</source>
         <translation>図の大きさ: single（90 mm）または double（190 mm）。</translation>
     </message>
+    <message>
+        <source>Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).</source>
+        <translation>出力する図の表示単位: 角度,回転速度,周波数（例: deg,Hz,cpm。rad|mrad|deg、r/min|Hz、Hz|cpm）。</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app</name>
@@ -207,10 +211,6 @@
         <translation>次数</translation>
     </message>
     <message>
-        <source>f [Hz]</source>
-        <translation>f [Hz]</translation>
-    </message>
-    <message>
         <source>k [N m/rad]</source>
         <translation>k [N m/rad]</translation>
     </message>
@@ -321,6 +321,10 @@
     <message>
         <source>page %1</source>
         <translation>%1 ページ</translation>
+    </message>
+    <message>
+        <source>f [%1]</source>
+        <translation>f [%1]</translation>
     </message>
 </context>
 <context>
@@ -1577,10 +1581,6 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation>次数:</translation>
     </message>
     <message>
-        <source>%1 at %2 r/min</source>
-        <translation>%1（%2 r/min）</translation>
-    </message>
-    <message>
         <source>Order map, casing: %1</source>
         <translation>次数マップ、ケーシング: %1</translation>
     </message>
@@ -1611,6 +1611,10 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
         <translation>当てはめた流体則の残差: k と c の（観測値 - 当てはめ値）/ 表示誤差</translation>
+    </message>
+    <message>
+        <source>%1 at %2 %3</source>
+        <translation>%1（%2 %3）</translation>
     </message>
 </context>
 <context>
@@ -1730,6 +1734,58 @@ c = %2 N m s/rad
         <source>Band around f₁:</source>
         <translation>f₁ 周辺の帯域:</translation>
     </message>
+    <message>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>mrad</source>
+        <translation>mrad</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
+        <translation>ねじれ角・振幅の単位（位相とクランク角は度のまま）</translation>
+    </message>
+    <message>
+        <source>r/min</source>
+        <translation>r/min</translation>
+    </message>
+    <message>
+        <source>Hz (rev/s)</source>
+        <translation>Hz（rev/s）</translation>
+    </message>
+    <message>
+        <source>Unit of engine speed</source>
+        <translation>エンジン回転速度の単位</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>cycles/min (cpm)</source>
+        <translation>cycles/min（cpm）</translation>
+    </message>
+    <message>
+        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
+        <translation>周波数の単位（固有振動数、スペクトル、k(f)）</translation>
+    </message>
+    <message>
+        <source>Angles in:</source>
+        <translation>角度の単位:</translation>
+    </message>
+    <message>
+        <source>Speeds in:</source>
+        <translation>回転速度の単位:</translation>
+    </message>
+    <message>
+        <source>Frequencies in:</source>
+        <translation>周波数の単位:</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::SourceChannelModel</name>
@@ -1809,10 +1865,6 @@ c = %2 N m s/rad
         <translation>全次数</translation>
     </message>
     <message>
-        <source>Engine speed [r/min]</source>
-        <translation>エンジン回転速度 [r/min]</translation>
-    </message>
-    <message>
         <source>, %1 m²/s</source>
         <translation>、%1 m²/s</translation>
     </message>
@@ -1837,16 +1889,20 @@ c = %2 N m s/rad
         <translation>%1、%2 m²/s</translation>
     </message>
     <message>
-        <source>Casing amplitude [rad]</source>
-        <translation>ケーシング振幅 [rad]</translation>
-    </message>
-    <message>
         <source>%1, %2 (markers measured, lines computed)</source>
         <translation>%1、%2（記号: 計測、線: 計算）</translation>
     </message>
     <message>
         <source>%1 computed ±%2σ</source>
         <translation>%1 計算値 ±%2σ</translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation>エンジン回転速度 [%1]</translation>
+    </message>
+    <message>
+        <source>Casing amplitude [%1]</source>
+        <translation>ケーシング振幅 [%1]</translation>
     </message>
 </context>
 <context>
@@ -1918,10 +1974,6 @@ c = %2 N m s/rad
 <context>
     <name>torsion::widgets::DynamicCharacteristicsView</name>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation>周波数 [Hz]</translation>
-    </message>
-    <message>
         <source>Kinematic viscosity [m²/s]</source>
         <translation>動粘度 [m²/s]</translation>
     </message>
@@ -1940,10 +1992,6 @@ c = %2 N m s/rad
     <message>
         <source>ill-conditioned ±1σ</source>
         <translation>悪条件 ±1σ</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5 Hz, N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;（シリーズ %2）、ν = %3 m²/s&lt;br&gt;%4 次、f = %5 Hz、N = %6 r/min&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</translation>
     </message>
     <message>
         <source>&lt;br&gt;&lt;font color=&apos;#c00000&apos;&gt;&lt;b&gt;Ill-conditioned:&lt;/b&gt; %1&lt;/font&gt;</source>
@@ -1977,13 +2025,17 @@ c = %2 N m s/rad
         <source>Newtonian c = K_g ρ ν (nominal ν)</source>
         <translation>ニュートン流体 c = K_g ρ ν（公称 ν）</translation>
     </message>
+    <message>
+        <source>Frequency [%1]</source>
+        <translation>周波数 [%1]</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (series %2), ν = %3 m²/s&lt;br&gt;order %4, f = %5, N = %6&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;（シリーズ %2）、ν = %3 m²/s&lt;br&gt;%4 次、f = %5、N = %6&lt;br&gt;k = %7 ± %8 N m/rad&lt;br&gt;c = %9 ± %10 N m s/rad</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::FitResidualView</name>
-    <message>
-        <source>Frequency [Hz]</source>
-        <translation>周波数 [Hz]</translation>
-    </message>
     <message>
         <source>(observed - fitted) / stated error [-]</source>
         <translation>（観測値 - 当てはめ値）/ 表示誤差 [-]</translation>
@@ -1995,6 +2047,10 @@ c = %2 N m s/rad
     <message>
         <source>%1: c</source>
         <translation>%1: c</translation>
+    </message>
+    <message>
+        <source>Frequency [%1]</source>
+        <translation>周波数 [%1]</translation>
     </message>
 </context>
 <context>
@@ -2012,18 +2068,6 @@ c = %2 N m s/rad
         <translation>プーリ位置のレセプタンス</translation>
     </message>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation>周波数 [Hz]</translation>
-    </message>
-    <message>
-        <source>|Θ/T| [rad/(N m)]</source>
-        <translation>|Θ/T| [rad/(N m)]</translation>
-    </message>
-    <message>
-        <source>Mode %1: %2 Hz</source>
-        <translation>%1 次モード: %2 Hz</translation>
-    </message>
-    <message>
         <source>Pulley receptance</source>
         <translation>プーリのレセプタンス</translation>
     </message>
@@ -2039,6 +2083,18 @@ c = %2 N m s/rad
         <source>ring</source>
         <translation>リング</translation>
     </message>
+    <message>
+        <source>Frequency [%1]</source>
+        <translation>周波数 [%1]</translation>
+    </message>
+    <message>
+        <source>|Θ/T| [%1/(N m)]</source>
+        <translation>|Θ/T| [%1/(N m)]</translation>
+    </message>
+    <message>
+        <source>Mode %1: %2 %3</source>
+        <translation>%1 次モード: %2 %3</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderMapView</name>
@@ -2047,16 +2103,8 @@ c = %2 N m s/rad
         <translation>エンジン次数 [-]</translation>
     </message>
     <message>
-        <source>Frequency [Hz]</source>
-        <translation>周波数 [Hz]</translation>
-    </message>
-    <message>
         <source>Amplitude</source>
         <translation>振幅</translation>
-    </message>
-    <message>
-        <source>Engine speed [r/min]</source>
-        <translation>エンジン回転速度 [r/min]</translation>
     </message>
     <message>
         <source>Amplitude [%1]</source>
@@ -2067,14 +2115,6 @@ c = %2 N m s/rad
         <translation>%1 次</translation>
     </message>
     <message>
-        <source>Mode %1: %2 Hz</source>
-        <translation>%1 次モード: %2 Hz</translation>
-    </message>
-    <message>
-        <source>Speed %1 r/min, %2 %3, amplitude %4 %5</source>
-        <translation>回転速度 %1 r/min、%2 %3、振幅 %4 %5</translation>
-    </message>
-    <message>
         <source>order</source>
         <translation>次数</translation>
     </message>
@@ -2083,12 +2123,24 @@ c = %2 N m s/rad
         <translation>周波数</translation>
     </message>
     <message>
-        <source>%1 Hz</source>
-        <translation>%1 Hz</translation>
+        <source>Frequency [%1]</source>
+        <translation>周波数 [%1]</translation>
     </message>
     <message>
-        <source>f%1 = %2 Hz</source>
-        <translation>f%1 = %2 Hz</translation>
+        <source>Mode %1: %2 %3</source>
+        <translation>%1 次モード: %2 %3</translation>
+    </message>
+    <message>
+        <source>f%1 = %2 %3</source>
+        <translation>f%1 = %2 %3</translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation>エンジン回転速度 [%1]</translation>
+    </message>
+    <message>
+        <source>Speed %1 %2, %3 %4, amplitude %5 %6</source>
+        <translation>回転速度 %1 %2、%3 %4、振幅 %5 %6</translation>
     </message>
 </context>
 <context>
@@ -2096,10 +2148,6 @@ c = %2 N m s/rad
     <message>
         <source>Engine order [-]</source>
         <translation>エンジン次数 [-]</translation>
-    </message>
-    <message>
-        <source>Amplitude [rad]</source>
-        <translation>振幅 [rad]</translation>
     </message>
     <message>
         <source>Phase [deg]</source>
@@ -2121,17 +2169,13 @@ c = %2 N m s/rad
         <source>Ring phase</source>
         <translation>リング位相</translation>
     </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation>振幅 [%1]</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
-    <message>
-        <source>Engine speed [r/min]</source>
-        <translation>エンジン回転速度 [r/min]</translation>
-    </message>
-    <message>
-        <source>Amplitude [rad]</source>
-        <translation>振幅 [rad]</translation>
-    </message>
     <message>
         <source>Order %1 ring</source>
         <translation>%1 次 リング</translation>
@@ -2143,6 +2187,14 @@ c = %2 N m s/rad
     <message>
         <source>solid with markers: casing, dashed: ring</source>
         <translation>実線と記号: ケーシング、破線: リング</translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation>エンジン回転速度 [%1]</translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation>振幅 [%1]</translation>
     </message>
 </context>
 <context>
@@ -2185,10 +2237,6 @@ B/A = %1</translation>
 <context>
     <name>torsion::widgets::ShaftLoadView</name>
     <message>
-        <source>Engine speed [r/min]</source>
-        <translation>エンジン回転速度 [r/min]</translation>
-    </message>
-    <message>
         <source>Vibratory torque [N m]</source>
         <translation>振動トルク [N m]</translation>
     </message>
@@ -2207,6 +2255,10 @@ B/A = %1</translation>
     <message>
         <source>No shaft of the model has a diameter: no nominal shear stress.</source>
         <translation>モデルのどの軸にも直径がないため、公称せん断応力は求められません。</translation>
+    </message>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation>エンジン回転速度 [%1]</translation>
     </message>
 </context>
 <context>
@@ -2240,8 +2292,8 @@ B/A = %1</translation>
         <translation>慣性リングとケーシングの間のダンパ: 複素ばね k + jωc（定数）</translation>
     </message>
     <message>
-        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 Hz (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
-        <translation>慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 Hz（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。</translation>
+        <source>Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 %2 (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.</source>
+        <translation>慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 %2（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。</translation>
     </message>
 </context>
 <context>
@@ -2267,20 +2319,20 @@ B/A = %1</translation>
         <translation>時間 [s]</translation>
     </message>
     <message>
-        <source>φ casing [rad]</source>
-        <translation>φ ケーシング [rad]</translation>
-    </message>
-    <message>
-        <source>φ ring [rad]</source>
-        <translation>φ リング [rad]</translation>
-    </message>
-    <message>
         <source>Casing (cycle mean removed)</source>
         <translation>ケーシング（サイクル平均を除去）</translation>
     </message>
     <message>
         <source>Inertia ring (cycle mean removed)</source>
         <translation>慣性リング（サイクル平均を除去）</translation>
+    </message>
+    <message>
+        <source>φ casing [%1]</source>
+        <translation>φ ケーシング [%1]</translation>
+    </message>
+    <message>
+        <source>φ ring [%1]</source>
+        <translation>φ リング [%1]</translation>
     </message>
 </context>
 </TS>

@@ -281,7 +281,8 @@ void titlePage(ReportPages &pages, const CampaignDocument &document, const QStri
     }
 }
 
-void kcTables(ReportPages &pages, const core::CampaignResult &result)
+void kcTables(ReportPages &pages, const core::CampaignResult &result,
+              const widgets::DisplayUnits &units)
 {
     pages.newPage();
     pages.heading(tr("Identified dynamic spring constant k and damping c"));
@@ -294,6 +295,9 @@ void kcTables(ReportPages &pages, const core::CampaignResult &result)
     for (const core::CampaignRunResult &r : result.runs)
         if (std::find(rings.begin(), rings.end(), r.run.ring) == rings.end())
             rings.push_back(r.run.ring);
+    // Four digits in Hz are five in cycles per minute (192.0 Hz = 11520 cpm).
+    const int fDigits =
+        units.frequency == widgets::DisplayUnits::Frequency::CyclesPerMinute ? 5 : 4;
     for (const std::string &ring : rings) {
         std::vector<QStringList> rows;
         core::RingSeries series = core::RingSeries::Standard;
@@ -317,7 +321,8 @@ void kcTables(ReportPages &pages, const core::CampaignResult &result)
                     note << tr("%1 ill-conditioned left out").arg(s.illConditionedPoints);
                 rows.push_back(
                     {QString::fromStdString(r.run.fluid), number(r.kinematicViscosity_m2_s, 3),
-                     number(s.order, 3), s.points ? number(s.frequency_Hz, 4) : QString(),
+                     number(s.order, 3),
+                     s.points ? number(units.frequencyFrom_Hz(s.frequency_Hz), fDigits) : QString(),
                      s.points ? plusMinus(s.stiffness_Nm_per_rad, s.stiffnessStdErr_Nm_per_rad)
                               : QString(),
                      s.points ? plusMinus(s.damping_Nms_per_rad, s.dampingStdErr_Nms_per_rad)
@@ -330,8 +335,9 @@ void kcTables(ReportPages &pages, const core::CampaignResult &result)
                           .arg(QString::fromUtf8(core::seriesCode(series).data(),
                                                  qsizetype(core::seriesCode(series).size()))),
                       11.0);
-        pages.table({tr("Fluid"), tr("\u03bd [m\u00b2/s]"), tr("Order"), tr("f [Hz]"),
-                     tr("k [N m/rad]"), tr("c [N m s/rad]"), tr("Points"), tr("Note")},
+        pages.table({tr("Fluid"), tr("\u03bd [m\u00b2/s]"), tr("Order"),
+                     tr("f [%1]").arg(units.frequencyUnit()), tr("k [N m/rad]"),
+                     tr("c [N m s/rad]"), tr("Points"), tr("Note")},
                     rows, {0.08, 0.09, 0.07, 0.08, 0.19, 0.17, 0.07, 0.25});
     }
 }
@@ -429,7 +435,7 @@ int writeCampaignReport(const CampaignDocument &document, const ReportRequest &r
         throw std::runtime_error(QStringLiteral("%1: the campaign has not been analysed")
                                      .arg(request.outputPdf)
                                      .toStdString());
-    OffscreenViews views(document, request.run);
+    OffscreenViews views(document, request.run, request.units);
     const QString runName =
         views.run >= 0 ? QFileInfo(document.runPath(views.run)).completeBaseName() : QString();
 
@@ -482,7 +488,7 @@ int writeCampaignReport(const CampaignDocument &document, const ReportRequest &r
                      tr("Figure %1: mode shapes (the inertia ring as its own degree of freedom "
                         "on the fluid's k(f)) and receptance at the pulley")
                          .arg(++n));
-        kcTables(pages, *result);
+        kcTables(pages, *result, request.units);
         conditioningNotes(pages, *result);
         if (result->fluidFit)
             fluidFit(pages, *result->fluidFit);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
+
 #include <QString>
 
 #include <functional>
@@ -14,6 +16,7 @@ struct ReportRequest
     QString outputPdf;
     int run = -1; ///< document row of the run whose Campbell diagram and order map are shown
                   ///< (-1 = the first included analysed run)
+    widgets::DisplayUnits units; ///< of the figures and the k/c tables' frequencies
 };
 
 /// Writes the campaign report of an analysed document as one multi-page vector PDF (QPdfWriter,

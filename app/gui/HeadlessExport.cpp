@@ -47,9 +47,13 @@ void openAndAnalyse(CampaignDocument &document, const QString &campaignPathIn,
         core::analyseCampaign(document.campaign(), document.path(), control)));
 }
 
-OffscreenViews::OffscreenViews(const CampaignDocument &document, int row)
+OffscreenViews::OffscreenViews(const CampaignDocument &document, int row,
+                               const widgets::DisplayUnits &units)
 {
     area.resize(1200, 800);
+    area.setDisplayUnits(units);
+    model.setDisplayUnits(units);
+    loads.setDisplayUnits(units);
     area.setCampaignResult(document.result());
     const CampbellOverlay overlay =
         campbellOverlay(document.model(), {3.0, 4.5, 6.0, 7.5, 9.0, 12.0}, 1000.0, 3000.0);
@@ -92,7 +96,7 @@ QStringList exportFiguresHeadless(const HeadlessExportRequest &request,
 
     CampaignDocument document;
     openAndAnalyse(document, request.campaignPath, request.demoDir, log);
-    OffscreenViews views(document);
+    OffscreenViews views(document, -1, request.units);
     PlotArea &area = views.area;
     widgets::ModelView &model = views.model;
     widgets::ShaftLoadView &loads = views.loads;

@@ -24,10 +24,11 @@ void openAndAnalyse(CampaignDocument &document, const QString &campaignPath, con
 
 /// The views of an analysed document, offscreen: the plot area with the campaign's figures and
 /// the per-run views of run `row` (-1 = the first included analysed run), the model's modes and
-/// its shaft loads. What the figure export and the report draw.
+/// its shaft loads, all in `units`. What the figure export and the report draw.
 struct OffscreenViews
 {
-    explicit OffscreenViews(const CampaignDocument &document, int row = -1);
+    explicit OffscreenViews(const CampaignDocument &document, int row = -1,
+                            const widgets::DisplayUnits &units = {});
     PlotArea area;
     widgets::ModelView model;
     widgets::ShaftLoadView loads;
@@ -43,7 +44,8 @@ struct HeadlessExportRequest
     QStringList formats{QStringLiteral("png"), QStringLiteral("svg"), QStringLiteral("pdf")};
     widgets::ExportOptions options = widgets::ExportOptions::preset(
         widgets::ExportOptions::SizePreset::SingleColumn, QStringLiteral("png"), 300);
-    bool csv = true; ///< also write the data behind every figure
+    bool csv = true;             ///< also write the data behind every figure
+    widgets::DisplayUnits units; ///< of the figures and their CSV (default SI)
 };
 
 /// Renders every figure of the plot area and the model (per-run views of the first included

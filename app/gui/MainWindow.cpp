@@ -95,6 +95,17 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         m_settings.setLogColourScale(log);
         m_plots->setLogColourScale(log);
     });
+    const auto showUnits = [this](const widgets::DisplayUnits &units) {
+        m_plots->setDisplayUnits(units);
+        m_modelDock->setDisplayUnits(units);
+    };
+    m_settingsDock->setDisplayUnits(m_settings.displayUnits());
+    showUnits(m_settings.displayUnits());
+    connect(m_settingsDock, &SettingsDock::displayUnitsChanged, this,
+            [this, showUnits](const widgets::DisplayUnits &units) {
+                m_settings.setDisplayUnits(units);
+                showUnits(units);
+            });
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
     connectDocument();

@@ -113,7 +113,8 @@ bool MainWindow::exportReport(const QString &file)
         m_settings.setLastExportDirectory(QFileInfo(path).absolutePath());
     }
     try {
-        const int pages = writeCampaignReport(*m_document, ReportRequest{path, m_pendingRun});
+        const int pages = writeCampaignReport(
+            *m_document, ReportRequest{path, m_pendingRun, m_settings.displayUnits()});
         m_log->append(LogDock::Level::Info,
                       tr("Report of %1 pages written to %2").arg(pages).arg(path));
         return true;

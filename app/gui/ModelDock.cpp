@@ -79,6 +79,12 @@ QWidget *ModelDock::createLoadsPage()
     return page;
 }
 
+void ModelDock::setDisplayUnits(const widgets::DisplayUnits &units)
+{
+    m_view->setDisplayUnits(units);
+    m_loads->setDisplayUnits(units);
+}
+
 void ModelDock::waitForLoads()
 {
     m_loadTask->waitForFinished();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <torsion/core/crankshaft/ModelEdit.h>
+#include <torsion/widgets/DisplayUnits.h>
 
 #include <QDockWidget>
 
@@ -38,6 +39,8 @@ public:
     [[nodiscard]] DesignPanel *designPanel() const { return m_design; }
     /// Why the last edit was refused or the model cannot be shown; empty when all is well.
     [[nodiscard]] QString message() const;
+    /// Shows the model's plots and the shaft loads in `units`.
+    void setDisplayUnits(const widgets::DisplayUnits &units);
     /// Blocks until the shaft-load prediction of the current model is drawn (tests, export):
     /// it runs off the GUI thread (about half a second for the default engine in a debug build).
     void waitForLoads();

@@ -161,6 +161,7 @@ PlotArea::CampaignTab PlotArea::makeCampaignTab(const core::FigureData &figure)
     QWidget *view = nullptr;
     if (t.quantity == core::FigureQuantity::CasingAmplitudeVsSpeed) {
         t.curves = new AmplitudeCurveView;
+        t.curves->setDisplayUnits(m_units);
         view = t.curves;
         l->addWidget(new QLabel(tr("Order:")));
         t.order = new QComboBox;
@@ -174,6 +175,7 @@ PlotArea::CampaignTab PlotArea::makeCampaignTab(const core::FigureData &figure)
         });
     } else {
         t.points = new DynamicCharacteristicsView;
+        t.points->setDisplayUnits(m_units);
         configurePointsView(t.points, t.quantity);
         view = t.points;
     }
@@ -285,9 +287,7 @@ void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
         return;
     m_waveform->setData(m_runViews->waveform);
     m_spectrum->setData(m_runViews->spectrum);
-    m_spectrum->setTitle(tr("%1 at %2 r/min")
-                             .arg(m_runViews->spectrum.runName)
-                             .arg(m_runViews->spectrum.meanSpeed_rpm, 0, 'f', 0));
+    showSpectrumTitle();
     m_tracks->setData(m_runViews->tracks);
     m_tracks->setTitle(m_runViews->tracks.runName);
     m_orderMap->setData(m_runViews->orderMap);
@@ -346,6 +346,7 @@ void PlotArea::showFitResiduals()
     }
     if (!m_residualTab) {
         m_residuals = new widgets::FitResidualView;
+        m_residuals->setDisplayUnits(m_units);
         connect(m_residuals, &widgets::PlotView::pointerTextChanged, this,
                 &PlotArea::pointerTextChanged);
         m_residualTab =
@@ -361,6 +362,31 @@ void PlotArea::setLogColourScale(bool log)
 {
     m_orderMap->setLogScale(log);
     m_campbell->setLogScale(log);
+}
+
+void PlotArea::showSpectrumTitle()
+{
+    if (!m_runViews)
+        return;
+    const bool hz = m_units.speed == widgets::DisplayUnits::Speed::Hertz;
+    m_spectrum->setTitle(
+        tr("%1 at %2 %3")
+            .arg(m_runViews->spectrum.runName)
+            .arg(m_units.speedFrom_rpm(m_runViews->spectrum.meanSpeed_rpm), 0, 'f', hz ? 2 : 0)
+            .arg(m_units.speedUnit()));
+}
+
+void PlotArea::setDisplayUnits(const widgets::DisplayUnits &units)
+{
+    m_units = units;
+    m_waveform->setDisplayUnits(units);
+    for (PlotView *view : std::initializer_list<PlotView *>{m_spectrum, m_tracks, m_orderMap,
+                                                            m_campbell, m_residuals})
+        if (view)
+            view->setDisplayUnits(units);
+    for (const CampaignTab &t : m_campaignTabs)
+        (t.curves ? static_cast<PlotView *>(t.curves) : t.points)->setDisplayUnits(units);
+    showSpectrumTitle();
 }
 
 std::vector<PlotArea::FigureEntry> PlotArea::figures() const

@@ -3,6 +3,7 @@
 #include "CoreAdapters.h"
 
 #include <torsion/core/campaign/CampaignAnalysis.h>
+#include <torsion/widgets/DisplayUnits.h>
 
 #include <QTabWidget>
 
@@ -54,6 +55,9 @@ public:
     /// id stays keeps its place and view options.
     void setCampaignResult(std::shared_ptr<const core::CampaignResult> result);
     void setLogColourScale(bool log);
+    /// Shows every view of the area (and those it makes later) in `units`; redraws at once.
+    void setDisplayUnits(const widgets::DisplayUnits &units);
+    [[nodiscard]] const widgets::DisplayUnits &displayUnits() const { return m_units; }
 
     [[nodiscard]] std::vector<FigureEntry> figures() const;
     /// The figure of the current tab (null when the tab has none).
@@ -102,6 +106,7 @@ private:
     void ringToggled(const CampaignTab &tab);
     [[nodiscard]] const core::FigureData *figureData(const QString &id) const;
     void showFitResiduals();
+    void showSpectrumTitle();
 
     std::shared_ptr<const RunViews> m_runViews;
     std::shared_ptr<const core::CampaignResult> m_result;
@@ -115,6 +120,7 @@ private:
     widgets::OrderMapView *m_campbell = nullptr;
     widgets::FitResidualView *m_residuals = nullptr;
     QWidget *m_residualTab = nullptr;
+    widgets::DisplayUnits m_units;
 };
 
 } // namespace torsion::app

@@ -20,6 +20,9 @@ const QString keyExportDir = QStringLiteral("export/directory");
 const QString keyLanguage = QStringLiteral("ui/language");
 const QString keyPlotTab = QStringLiteral("ui/plotTab");
 const QString keyLogColour = QStringLiteral("plots/logColourScale");
+const QString keyAngleUnit = QStringLiteral("plots/angleUnit");
+const QString keySpeedUnit = QStringLiteral("plots/speedUnit");
+const QString keyFrequencyUnit = QStringLiteral("plots/frequencyUnit");
 const QString keyAutosaveInterval = QStringLiteral("files/autosaveInterval_s");
 const QString keyLargeFile = QStringLiteral("files/largeFileThreshold_MiB");
 const QString keyImportDir = QStringLiteral("import/directory");
@@ -145,6 +148,20 @@ bool Settings::logColourScale() const
 void Settings::setLogColourScale(bool log)
 {
     m_settings.setValue(keyLogColour, log);
+}
+
+widgets::DisplayUnits Settings::displayUnits() const
+{
+    const auto text = [this](const QString &key) { return m_settings.value(key).toString(); };
+    return widgets::DisplayUnits::fromUnits(text(keyAngleUnit), text(keySpeedUnit),
+                                            text(keyFrequencyUnit));
+}
+
+void Settings::setDisplayUnits(const widgets::DisplayUnits &units)
+{
+    m_settings.setValue(keyAngleUnit, units.angleUnit());
+    m_settings.setValue(keySpeedUnit, units.speedUnit());
+    m_settings.setValue(keyFrequencyUnit, units.frequencyUnit());
 }
 
 int Settings::autosaveInterval_s() const

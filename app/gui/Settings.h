@@ -1,5 +1,6 @@
 #pragma once
 
+#include <torsion/widgets/DisplayUnits.h>
 #include <torsion/widgets/FigureExporter.h>
 
 #include <QByteArray>
@@ -54,6 +55,11 @@ public:
     /// Log colour scale of order maps and Campbell diagrams.
     [[nodiscard]] bool logColourScale() const;
     void setLogColourScale(bool log);
+
+    /// The units the views show angles, speeds and frequencies in (default SI: rad, r/min,
+    /// Hz); stored as the unit labels, an unknown stored label reads as the default.
+    [[nodiscard]] widgets::DisplayUnits displayUnits() const;
+    void setDisplayUnits(const widgets::DisplayUnits &units);
 
     /// Seconds between autosaves of an edited campaign (default 60; 0 = no periodic autosave).
     /// Negative stored values read as the default.

@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 
 namespace {
@@ -44,7 +45,35 @@ struct Options
         QStringLiteral("size"),
         QCoreApplication::translate("main", "Figure size: single (90 mm) or double (190 mm)."),
         QStringLiteral("PRESET"), QStringLiteral("single")};
+    QCommandLineOption units{
+        QStringLiteral("units"),
+        QCoreApplication::translate(
+            "main", "Display units of the exported figures: angle,speed,frequency, e.g. "
+                    "deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm)."),
+        QStringLiteral("LIST"), QStringLiteral("rad,r/min,Hz")};
 };
+
+/// The units of --units; nullopt (with a message on stderr) for a list that does not parse.
+std::optional<torsion::widgets::DisplayUnits> headlessUnits(const QCommandLineParser &parser,
+                                                            const Options &o)
+{
+    using torsion::widgets::DisplayUnits;
+    QStringList parts = parser.value(o.units).split(QLatin1Char(','));
+    for (QString &p : parts)
+        p = p.trimmed();
+    if (parts.size() == 3) {
+        const auto angle = DisplayUnits::parseAngle(parts[0]);
+        const auto speed = DisplayUnits::parseSpeed(parts[1]);
+        const auto frequency = DisplayUnits::parseFrequency(parts[2]);
+        if (angle && speed && frequency)
+            return DisplayUnits{*angle, *speed, *frequency};
+    }
+    std::fprintf(stderr,
+                 "torsionbench: --units: '%s' is not angle,speed,frequency (rad|mrad|deg, "
+                 "r/min|Hz, Hz|cpm)\n",
+                 qPrintable(parser.value(o.units)));
+    return std::nullopt;
+}
 
 /// The campaign the headless modes read: --campaign FILE, or empty for the demo.
 QString headlessCampaign(const QCommandLineParser &parser, const Options &o)
@@ -61,6 +90,10 @@ int writeReport(const QCommandLineParser &parser, const Options &o)
 {
     torsion::app::ReportRequest request;
     request.outputPdf = parser.value(o.report);
+    const auto units = headlessUnits(parser, o);
+    if (!units)
+        return 2;
+    request.units = *units;
     try {
         const int pages =
             torsion::app::exportReportHeadless(headlessCampaign(parser, o), {}, request, logLine);
@@ -76,6 +109,10 @@ int writeFigures(const QCommandLineParser &parser, const Options &o)
 {
     torsion::app::HeadlessExportRequest request;
     request.outputDir = parser.value(o.exportFigures);
+    const auto units = headlessUnits(parser, o);
+    if (!units)
+        return 2;
+    request.units = *units;
     request.campaignPath = headlessCampaign(parser, o);
     request.formats = parser.value(o.formats).toLower().split(QLatin1Char(','), Qt::SkipEmptyParts);
     bool ok = false;
@@ -133,7 +170,8 @@ int main(int argc, char *argv[])
                       QCoreApplication::translate(
                           "main", "Print the versions of TorsionBench and its libraries.")});
     const Options o;
-    parser.addOptions({o.exportFigures, o.report, o.campaign, o.demo, o.formats, o.dpi, o.size});
+    parser.addOptions(
+        {o.exportFigures, o.report, o.campaign, o.demo, o.formats, o.dpi, o.size, o.units});
     parser.addPositionalArgument(QStringLiteral("file"),
                                  QCoreApplication::translate("main", "Campaign or run to open."),
                                  QStringLiteral("[file]"));

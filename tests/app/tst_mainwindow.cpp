@@ -1,6 +1,7 @@
 // MainWindow: first start opens the demo campaign, selecting a run updates the views, the
 // campaign analysis fills Figs. 3-8 and can be cancelled, files open from the recent list; the
-// first start is maximised and later starts restore the window as it was closed.
+// first start is maximised and later starts restore the window as it was closed; display units
+// chosen in the settings dock redraw the open views and come back on the next start.
 #include "AppTestSupport.h"
 
 #include "BrowserDock.h"
@@ -14,12 +15,17 @@
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/WaveformView.h>
 
+#include <QComboBox>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeView>
 #include <QwtPlotCurve>
+#include <QwtText>
+
+#include <cmath>
+#include <numbers>
 
 using namespace torsion;
 
@@ -74,6 +80,59 @@ private slots:
         QVERIFY(window.plotArea()->amplitudeView(fig3));
         QVERIFY(!window.plotArea()->amplitudeView(fig3)->visibleCurves().empty());
         QCOMPARE(settings.recentFiles().value(0), QFileInfo(m_campaign).absoluteFilePath());
+    }
+
+    void displayUnitsChosenInTheSettingsDockRedrawAndSurviveARestart()
+    {
+        const QString file = m_dir.filePath(QStringLiteral("units.ini"));
+        const auto titleOf = [](app::MainWindow &w, const QString &name, QwtAxisId axis) {
+            for (const app::PlotArea::FigureEntry &e : w.plotArea()->figures())
+                if (e.name == name)
+                    return e.figure->figurePlots().front()->axisTitle(axis).text();
+            return QString();
+        };
+        {
+            app::Settings settings(file);
+            app::MainWindow window(settings);
+            window.show();
+            QSignalSpy runShown(&window, &app::MainWindow::runShown);
+            QVERIFY(window.openFile(m_campaign));
+            QVERIFY(runShown.wait(30000));
+            const auto *wave = window.plotArea()->waveformView();
+            const double peak_rad = wave->casingCurve()->boundingRect().bottom();
+            QCOMPARE(titleOf(window, QStringLiteral("waveform"), QwtAxis::YLeft),
+                     QStringLiteral("φ casing [rad]"));
+            const auto choose = [&window](const QString &name, const QString &unit) {
+                auto *box = window.findChild<QComboBox *>(name);
+                QVERIFY(box);
+                box->setCurrentIndex(box->findData(unit));
+                QVERIFY(box->currentIndex() >= 0);
+                emit box->activated(box->currentIndex());
+            };
+            choose(QStringLiteral("angleUnit"), QStringLiteral("deg"));
+            choose(QStringLiteral("speedUnit"), QStringLiteral("Hz"));
+            // The open views are redrawn at once: titles and the plotted values.
+            QCOMPARE(titleOf(window, QStringLiteral("waveform"), QwtAxis::YLeft),
+                     QStringLiteral("φ casing [deg]"));
+            QCOMPARE(titleOf(window, QStringLiteral("order_tracks"), QwtAxis::XBottom),
+                     QStringLiteral("Engine speed [Hz]"));
+            QCOMPARE(titleOf(window, QStringLiteral("campbell"), QwtAxis::XBottom),
+                     QStringLiteral("Engine speed [Hz]"));
+            QVERIFY(std::abs(wave->casingCurve()->boundingRect().bottom() -
+                             peak_rad * 180.0 / std::numbers::pi) <=
+                    1e-9 * std::abs(peak_rad * 180.0 / std::numbers::pi));
+            QCOMPARE(settings.displayUnits().angle, widgets::DisplayUnits::Angle::Degree);
+            QCOMPARE(settings.displayUnits().speed, widgets::DisplayUnits::Speed::Hertz);
+        }
+        // A new start shows the chosen units before any data arrive.
+        app::Settings settings(file);
+        app::MainWindow window(settings);
+        QCOMPARE(titleOf(window, QStringLiteral("waveform"), QwtAxis::YLeft),
+                 QStringLiteral("φ casing [deg]"));
+        QCOMPARE(titleOf(window, QStringLiteral("order_tracks"), QwtAxis::XBottom),
+                 QStringLiteral("Engine speed [Hz]"));
+        QCOMPARE(window.findChild<QComboBox *>(QStringLiteral("angleUnit"))->currentData(),
+                 QVariant(QStringLiteral("deg")));
     }
 
     void analysedRunsAreDrawnFromTheirResultWithoutANewRead()

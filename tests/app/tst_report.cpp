@@ -82,7 +82,7 @@ private slots:
         app::CampaignDocument document;
         app::openAndAnalyse(document, m_campaign, {});
         const QString pdf = m_dir.filePath(QStringLiteral("report.pdf"));
-        const int pages = app::writeCampaignReport(document, {pdf, -1});
+        const int pages = app::writeCampaignReport(document, {pdf, -1, {}});
         QVERIFY(pages >= 6);
         QCOMPARE(pdfPages(pdf), pages);
         QFile file(pdf);
@@ -134,18 +134,43 @@ private slots:
         }
     }
 
+    void reportUsesTheChosenUnits()
+    {
+        app::CampaignDocument document;
+        app::openAndAnalyse(document, m_campaign, {});
+        const QString pdf = m_dir.filePath(QStringLiteral("report-units.pdf"));
+        using widgets::DisplayUnits;
+        const DisplayUnits units{DisplayUnits::Angle::Degree, DisplayUnits::Speed::Hertz,
+                                 DisplayUnits::Frequency::CyclesPerMinute};
+        QVERIFY(app::writeCampaignReport(document, {pdf, -1, units}) >= 6);
+        const QString text = pdfText(pdf);
+        // The figures' axes and the k/c tables' frequency column.
+        QVERIFY(text.contains(QStringLiteral("Engine speed [Hz]")));
+        QVERIFY(text.contains(QStringLiteral("Frequency [cpm]")));
+        QVERIFY(text.contains(QStringLiteral("f [cpm]")));
+        QVERIFY(!text.contains(QStringLiteral("Engine speed [r/min]")));
+        // A table frequency: the order summary's f [Hz] times 60, to 5 digits (4 in Hz).
+        const core::CampaignRunResult &run = document.result()->runs.front();
+        bool found = false;
+        for (const core::OrderSummary &s : core::orderSummaries(run))
+            if (s.points > 0)
+                found = found || text.contains(QString::number(s.frequency_Hz * 60.0, 'g', 5));
+        QVERIFY(found);
+    }
+
     void unwritableTargetLeavesNothing()
     {
         app::CampaignDocument document;
         app::openAndAnalyse(document, m_campaign, {});
         const QString pdf = m_dir.filePath(QStringLiteral("no/such/folder/report.pdf"));
-        QVERIFY_THROWS_EXCEPTION(std::runtime_error, app::writeCampaignReport(document, {pdf, -1}));
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error,
+                                 app::writeCampaignReport(document, {pdf, -1, {}}));
         QVERIFY(!QFile::exists(pdf));
         app::CampaignDocument unanalysed;
         unanalysed.openCampaign(m_campaign);
         QVERIFY_THROWS_EXCEPTION(
             std::runtime_error,
-            app::writeCampaignReport(unanalysed, {m_dir.filePath("x.pdf"), -1}));
+            app::writeCampaignReport(unanalysed, {m_dir.filePath("x.pdf"), -1, {}}));
     }
 
     void windowExportsTheReport()

@@ -106,6 +106,32 @@ private slots:
         QCOMPARE(Settings(file).autosaveInterval_s(), 7);
         QCOMPARE(Settings(file).largeFileThreshold_MiB(), qint64(3));
     }
+
+    void displayUnitsPersist()
+    {
+        using torsion::widgets::DisplayUnits;
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("s.ini"));
+        QCOMPARE(Settings(file).displayUnits(), DisplayUnits{}); // SI by default
+        const DisplayUnits chosen{DisplayUnits::Angle::Degree, DisplayUnits::Speed::Hertz,
+                                  DisplayUnits::Frequency::CyclesPerMinute};
+        Settings(file).setDisplayUnits(chosen);
+        QCOMPARE(Settings(file).displayUnits(), chosen);
+        {
+            QSettings raw(file, QSettings::IniFormat);
+            QCOMPARE(raw.value(QStringLiteral("plots/angleUnit")).toString(),
+                     QStringLiteral("deg"));
+            QCOMPARE(raw.value(QStringLiteral("plots/speedUnit")).toString(), QStringLiteral("Hz"));
+            QCOMPARE(raw.value(QStringLiteral("plots/frequencyUnit")).toString(),
+                     QStringLiteral("cpm"));
+            raw.setValue(QStringLiteral("plots/angleUnit"), QStringLiteral("gradians"));
+        }
+        // An unknown stored unit reads as SI, the others stay.
+        const DisplayUnits read = Settings(file).displayUnits();
+        QCOMPARE(read.angle, DisplayUnits::Angle::Radian);
+        QCOMPARE(read.speed, DisplayUnits::Speed::Hertz);
+        QCOMPARE(read.frequency, DisplayUnits::Frequency::CyclesPerMinute);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSettings)
