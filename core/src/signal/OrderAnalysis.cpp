@@ -147,6 +147,15 @@ public:
     }
 
     /// Amplitude of DFT bin b after transform() (bin 0: |mean|).
+    /// Phase of DFT bin b after transform(), referenced like phasor(): the bin's order is
+    /// b / binsPerOrder.
+    [[nodiscard]] double binPhase(std::size_t b, double startAngle_rad) const
+    {
+        const double order = static_cast<double>(b) / m_binsPerOrder;
+        const double rot = -std::fmod(order * startAngle_rad, 2.0 * std::numbers::pi);
+        return std::arg(m_spectrum[b] * std::polar(1.0, rot));
+    }
+
     [[nodiscard]] double binAmplitude(std::size_t b) const
     {
         const double a = m_gain * std::abs(m_spectrum[b]);
@@ -369,6 +378,8 @@ void trackChannel(const AngleDomainSignal &s, const BlockPlan &plan,
         map->time_s.clear();
         map->amplitude_rad.clear();
         map->amplitude_rad.reserve(plan.blocks.size() * analyser.mapBins());
+        map->phase_rad.clear();
+        map->phase_rad.reserve(plan.blocks.size() * analyser.mapBins());
     }
     for (const TrackBlock &block : plan.blocks) {
         analyser.transform(s.displacement_rad, block.firstSample);
@@ -380,8 +391,10 @@ void trackChannel(const AngleDomainSignal &s, const BlockPlan &plan,
         if (map) {
             map->speed_rpm.push_back(block.speed_rpm);
             map->time_s.push_back(block.centreTime_s);
-            for (std::size_t b = 0; b < analyser.mapBins(); ++b)
+            for (std::size_t b = 0; b < analyser.mapBins(); ++b) {
                 map->amplitude_rad.push_back(analyser.binAmplitude(b));
+                map->phase_rad.push_back(analyser.binPhase(b, a0));
+            }
         }
     }
 }

@@ -134,19 +134,27 @@ struct TrackBlock
 };
 
 /// Order x speed amplitude grid (Campbell / waterfall): every DFT bin 0 .. mapMaxOrder of every
-/// block. amplitude_rad[block * orders.size() + bin] = |2 X_bin / sum w| [rad].
+/// block. amplitude_rad[block * orders.size() + bin] = |2 X_bin / sum w| [rad]; phase_rad, same
+/// layout, the bin's psi referenced to the absolute mean angle like OrderEstimate (the block's
+/// start angle times the bin's order removed), so a bin's phase is comparable between blocks
+/// for any bin order, not only for the half orders that fall on cycle boundaries.
 struct OrderMap
 {
     std::vector<double> orders;    ///< bin orders 0, 1/B, 2/B, ... (B revolutions per block)
     std::vector<double> speed_rpm; ///< per block
     std::vector<double> time_s;    ///< per block (centre)
     std::vector<double> amplitude_rad;
+    std::vector<double> phase_rad; ///< in (-pi, pi]
 
     [[nodiscard]] std::size_t blockCount() const noexcept { return speed_rpm.size(); }
     [[nodiscard]] std::size_t binCount() const noexcept { return orders.size(); }
     [[nodiscard]] double at(std::size_t block, std::size_t bin) const
     {
         return amplitude_rad[block * orders.size() + bin];
+    }
+    [[nodiscard]] double phaseAt(std::size_t block, std::size_t bin) const
+    {
+        return phase_rad[block * orders.size() + bin];
     }
 };
 
