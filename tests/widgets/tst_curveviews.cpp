@@ -1,6 +1,7 @@
 // OrderTrackView and AmplitudeCurveView (Figs. 3/4): curves and markers where the data says,
 // series and viscosity filters.
 #include "PlotTestSupport.h"
+#include "TestCompare.h"
 
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/OrderTrackView.h>
@@ -10,6 +11,7 @@
 #include <QwtPlotCurve>
 
 #include <cmath>
+#include <numbers>
 
 using namespace torsion::widgets;
 using torsion::test::closeTo;
@@ -79,6 +81,46 @@ private slots:
         QVERIFY(!colourAtData(view, img, 1467.0, resonance(1467.0, 1467.0, 1e-4), 3,
                               closeTo(style::seriesColour(1))));
         QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotCurve).size(), 2); // casing + ring, order 6
+    }
+
+    void orderTrackPhasesOnTheRightAxis()
+    {
+        // Phase rising linearly from -90 to +90 deg over the run-up.
+        OrderTrackData d;
+        OrderTrackData::Track t;
+        t.order = 5.25;
+        for (double n = 1000.0; n <= 3000.0; n += 100.0) {
+            t.speed_rpm.push_back(n);
+            t.casingAmplitude_rad.push_back(1e-4);
+            t.ringAmplitude_rad.push_back(2e-4);
+            const double deg = -90.0 + 180.0 * (n - 1000.0) / 2000.0;
+            t.casingPhase_rad.push_back(deg * std::numbers::pi / 180.0);
+            t.ringPhase_rad.push_back(-deg * std::numbers::pi / 180.0);
+        }
+        d.tracks.push_back(t);
+        OrderTrackView view;
+        view.setData(d);
+        QCOMPARE(view.itemList(QwtPlotItem::Rtti_PlotCurve).size(), 2);
+        QVERIFY(!view.isAxisVisible(QwtAxis::YRight));
+        view.setPhaseVisible(true);
+        QVERIFY(view.isAxisVisible(QwtAxis::YRight));
+        QCOMPARE(view.axisTitle(QwtAxis::YRight).text(), QStringLiteral("Phase [deg]"));
+        const QwtPlotItemList curves = view.itemList(QwtPlotItem::Rtti_PlotCurve);
+        QCOMPARE(curves.size(), 4);
+        const auto *phase = static_cast<const QwtPlotCurve *>(curves[2]);
+        QCOMPARE(phase->title().text(), QStringLiteral("Order 5.25 phase [deg]"));
+        QCOMPARE(phase->yAxis(), QwtAxisId(QwtAxis::YRight));
+        QCOMPARE(phase->dataSize(), t.speed_rpm.size());
+        for (size_t i : {size_t(0), size_t(10), size_t(20)}) {
+            const double deg = -90.0 + 180.0 * (t.speed_rpm[i] - 1000.0) / 2000.0;
+            TORSION_COMPARE_NEAR(phase->sample(i).y(), deg, 1e-9, 0.0);
+        }
+        view.setAxisScale(QwtAxis::YLeft, 0.0, 1e-3);
+        const QImage img = torsion::test::renderCanvas(view);
+        QVERIFY(colourAtData(view, img, 2000.0, 0.0, 4, closeTo(style::seriesColour(0)),
+                             QwtAxis::YRight));
+        QVERIFY(colourAtData(view, img, 3000.0, -90.0, 4, closeTo(style::seriesColour(0)),
+                             QwtAxis::YRight));
     }
 
     void amplitudeCurvesFilteredBySeriesAndViscosity()

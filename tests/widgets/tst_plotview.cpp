@@ -5,10 +5,12 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QSignalSpy>
 #include <QTest>
 #include <QwtPlotCanvas>
 #include <QwtPlotCurve>
 #include <QwtPlotMarker>
+#include <QwtPlotZoomer>
 #include <QwtScaleMap>
 
 #include <cmath>
@@ -34,6 +36,18 @@ bool curveNear(const QImage &img, double x, double y, int radius)
                 return true;
         }
     return false;
+}
+
+/// Titles, fixed axis ranges, 500 x 400 pixels, shown (offscreen) and replotted.
+void showPlot(PlotView &plot, const QString &xTitle, const QString &yTitle,
+              std::pair<double, double> x, std::pair<double, double> y)
+{
+    plot.setAxisTitles(xTitle, yTitle);
+    plot.setAxisScale(QwtAxis::XBottom, x.first, x.second);
+    plot.setAxisScale(QwtAxis::YLeft, y.first, y.second);
+    plot.resize(500, 400);
+    plot.show();
+    plot.replot();
 }
 
 } // namespace
@@ -88,12 +102,8 @@ private slots:
     void cursorsReadOutDifferences()
     {
         PlotView plot;
-        plot.setAxisTitles(QStringLiteral("Time [s]"), QStringLiteral("Angle [rad]"));
-        plot.setAxisScale(QwtAxis::XBottom, 0.0, 1.0);
-        plot.setAxisScale(QwtAxis::YLeft, 0.0, 2.0);
-        plot.resize(500, 400);
-        plot.show();
-        plot.replot();
+        showPlot(plot, QStringLiteral("Time [s]"), QStringLiteral("Angle [rad]"), {0.0, 1.0},
+                 {0.0, 2.0});
         QVERIFY(plot.cursorText().isEmpty());
 
         // Shift + click at the pixel of (0.2 s, 0.5 rad) sets A there, Ctrl + click B.
@@ -153,6 +163,64 @@ private slots:
         QVERIFY2(text.contains(QStringLiteral("Δx = 300 r/min")), qPrintable(text));
         QVERIFY(text.contains(QStringLiteral("Δx = 5 Hz")));
         QVERIFY(text.contains(QStringLiteral("Δy = 10000 N m/rad")));
+    }
+
+    void plainClickPicksTheSyncCursor()
+    {
+        PlotView plot;
+        showPlot(plot, QStringLiteral("Engine speed [r/min]"), QStringLiteral("A [rad]"),
+                 {1000.0, 3000.0}, {0.0, 1.0});
+        const QwtScaleMap xMap = plot.canvasMap(QwtAxis::XBottom);
+        const QwtScaleMap yMap = plot.canvasMap(QwtAxis::YLeft);
+        const auto pixel = [&](double x, double y) {
+            return QPoint(int(std::lround(xMap.transform(x))), int(std::lround(yMap.transform(y))));
+        };
+        QSignalSpy picked(&plot, &PlotView::syncCursorPicked);
+        QSignalSpy doubled(&plot, &PlotView::canvasDoubleClicked);
+        // Not enabled: a click picks nothing.
+        QTest::mouseClick(plot.canvas(), Qt::LeftButton, Qt::NoModifier, pixel(1800.0, 0.5));
+        QCOMPARE(picked.count(), 0);
+        plot.setSyncCursorEnabled(true);
+        QTest::mouseClick(plot.canvas(), Qt::LeftButton, Qt::NoModifier, pixel(1800.0, 0.5));
+        QCOMPARE(picked.count(), 1);
+        // One pixel is 2000 / ~450 r/min.
+        QVERIFY(std::abs(picked.at(0).at(0).toDouble() - 1800.0) < 10.0);
+        // Shift + click is cursor A, a drag is a zoom: neither picks.
+        QTest::mouseClick(plot.canvas(), Qt::LeftButton, Qt::ShiftModifier, pixel(2000.0, 0.5));
+        QTest::mousePress(plot.canvas(), Qt::LeftButton, Qt::NoModifier, pixel(1500.0, 0.8));
+        QTest::mouseMove(plot.canvas(), pixel(2500.0, 0.2));
+        QTest::mouseRelease(plot.canvas(), Qt::LeftButton, Qt::NoModifier, pixel(2500.0, 0.2));
+        QCOMPARE(picked.count(), 1);
+        QVERIFY(plot.cursorPosition(PlotView::Cursor::A));
+        plot.zoomer()->zoom(0);
+        plot.setAxisScale(QwtAxis::XBottom, 1000.0, 3000.0);
+        plot.setAxisScale(QwtAxis::YLeft, 0.0, 1.0);
+        plot.replot();
+        // A double-click says where.
+        QTest::mouseDClick(plot.canvas(), Qt::LeftButton, Qt::NoModifier, pixel(2200.0, 0.25));
+        QCOMPARE(doubled.count(), 1);
+        const QPointF at = doubled.at(0).at(0).toPointF();
+        QVERIFY(std::abs(at.x() - 2200.0) < 10.0 && std::abs(at.y() - 0.25) < 0.01);
+
+        // The cursor the application shows: a green line at its x, over the full height.
+        plot.showSyncCursor({2400.0}, QStringLiteral("2400 r/min"));
+        QCOMPARE(plot.syncCursor(), std::vector<double>{2400.0});
+        const QImage img = plot.canvas()->grab().toImage();
+        const auto green = [](QRgb c) { return qGreen(c) > 90 && qRed(c) < 60 && qBlue(c) < 110; };
+        for (double y : {0.1, 0.5, 0.9}) {
+            const QPoint p = pixel(2400.0, y);
+            bool found = false;
+            for (int dx = -1; dx <= 1; ++dx)
+                found = found || green(img.pixel(p.x() + dx, p.y()));
+            QVERIFY2(found, qPrintable(QStringLiteral("no speed cursor at y = %1").arg(y)));
+        }
+        QVERIFY(!green(img.pixel(pixel(2100.0, 0.5))));
+        // Esc says the cursors went (the application removes the synchronised one everywhere).
+        QSignalSpy cleared(&plot, &PlotView::cursorsCleared);
+        QTest::keyClick(plot.canvas(), Qt::Key_Escape);
+        QCOMPARE(cleared.count(), 1);
+        plot.showSyncCursor({});
+        QVERIFY(plot.syncCursor().empty());
     }
 };
 

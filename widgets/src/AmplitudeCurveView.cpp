@@ -51,6 +51,7 @@ std::pair<QVector<double>, QVector<double>> thinned(const std::vector<double> &x
 
 AmplitudeCurveView::AmplitudeCurveView(QWidget *parent) : PlotView(parent)
 {
+    setSyncCursorEnabled(true); // x is engine speed
     rebuild();
 }
 

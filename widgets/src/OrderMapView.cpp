@@ -81,6 +81,8 @@ OrderMapView::OrderMapView(QWidget *parent) : PlotView(parent)
     if (auto *legend = this->legend())
         legend->hide();
     grid()->hide(); // the cells are the picture; the order lines give orientation
+    setSyncCursorEnabled(true);
+    setSyncCursorPen(QPen(QColor(255, 70, 200), 2.0)); // magenta: not in the colour map
     rebuild();
 }
 

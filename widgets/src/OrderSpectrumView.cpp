@@ -3,11 +3,17 @@
 #include <torsion/widgets/ViewStyle.h>
 
 #include <QwtPlotCurve>
+#include <QwtPlotMarker>
+#include <QwtPlotTextLabel>
 #include <QwtScaleDiv>
+#include <QwtScaleWidget>
 #include <QwtSymbol>
+#include <QwtText>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace torsion::widgets {
 
@@ -38,6 +44,25 @@ QwtPlotCurve *makePhase(const QString &title, const QColor &colour, QwtPlot *plo
     return c;
 }
 
+/// Green: apart from the blue casing, the orange ring and the violet A/B cursors.
+const QColor kHarmonicColour(20, 140, 60);
+
+/// Index of the data order equal to `order` (to rounding), or -1.
+qsizetype indexOfOrder(const std::vector<double> &orders, double order)
+{
+    for (std::size_t i = 0; i < orders.size(); ++i)
+        if (std::abs(orders[i] - order) <= 1e-6 * std::max(1.0, std::abs(order)))
+            return qsizetype(i);
+    return -1;
+}
+
+QString amplitudeAt(const std::vector<double> &values, qsizetype i)
+{
+    return i >= 0 && std::size_t(i) < values.size()
+               ? QString::number(values[size_t(i)], 'g', 3) + QStringLiteral(" rad")
+               : QStringLiteral("-");
+}
+
 } // namespace
 
 OrderSpectrumView::OrderSpectrumView(QWidget *parent) : PlotView(parent)
@@ -48,6 +73,20 @@ OrderSpectrumView::OrderSpectrumView(QWidget *parent) : PlotView(parent)
     m_ring = makeSticks(tr("Ring"), style::ringColour(), this);
     m_casingPhase = makePhase(tr("Casing phase"), style::casingColour(), this);
     m_ringPhase = makePhase(tr("Ring phase"), style::ringColour(), this);
+    m_harmonicLabel = new QwtPlotTextLabel;
+    m_harmonicLabel->setZ(41.0);
+    m_harmonicLabel->attach(this);
+    connect(this, &PlotView::canvasDoubleClicked, this, [this](QPointF pos) {
+        // Snap to the nearest analysed order: the spectrum has values only there.
+        std::optional<double> nearest;
+        for (double o : m_data.order)
+            if (o > 0.0 && (!nearest || std::abs(o - pos.x()) < std::abs(*nearest - pos.x())))
+                nearest = o;
+        setHarmonicCursor(nearest.value_or(pos.x()));
+    });
+    // The lines span the visible range: follow zoom and pan.
+    connect(axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+            &OrderSpectrumView::updateHarmonicLines);
     rebuild();
 }
 
@@ -109,8 +148,97 @@ void OrderSpectrumView::rebuild()
     // Amplitudes start at zero: the sticks stand on the axis.
     const QwtScaleDiv &yDiv = axisScaleDiv(QwtAxis::YLeft);
     setAxisScale(QwtAxis::YLeft, 0.0, std::max(yDiv.upperBound(), 1e-12));
+    updateHarmonicText();
     replot();
     resetZoomBase();
+}
+
+void OrderSpectrumView::setHarmonicCursor(double fundamental)
+{
+    if (!(fundamental > 0.0) || !std::isfinite(fundamental))
+        return;
+    m_fundamental = fundamental;
+    updateHarmonicLines();
+    updateHarmonicText();
+    replot();
+}
+
+void OrderSpectrumView::clearHarmonicCursor()
+{
+    m_fundamental.reset();
+    updateHarmonicLines();
+    updateHarmonicText();
+    replot();
+}
+
+bool OrderSpectrumView::clearViewCursors()
+{
+    const bool had = m_fundamental.has_value();
+    clearHarmonicCursor();
+    return PlotView::clearViewCursors() || had;
+}
+
+std::vector<double> OrderSpectrumView::harmonicLineOrders() const
+{
+    std::vector<double> out;
+    if (!m_fundamental)
+        return out;
+    const QwtScaleDiv &div = axisScaleDiv(QwtAxis::XBottom);
+    const double lo = std::min(div.lowerBound(), div.upperBound());
+    const double hi = std::max(div.lowerBound(), div.upperBound());
+    const double f = *m_fundamental;
+    for (double n = std::max(1.0, std::ceil(lo / f - 1e-9)); n * f <= hi * (1.0 + 1e-12); ++n)
+        out.push_back(n * f);
+    return out;
+}
+
+void OrderSpectrumView::updateHarmonicLines()
+{
+    const std::vector<double> orders = harmonicLineOrders();
+    placeVerticalLines(m_harmonicLines, orders, tr("Harmonic cursor"),
+                       QPen(kHarmonicColour, 1.0, Qt::DashLine), 38.0);
+    for (std::size_t i = 0; i < orders.size(); ++i) {
+        QwtText label(tr("%1×").arg(std::lround(orders[i] / *m_fundamental)));
+        label.setColor(kHarmonicColour);
+        m_harmonicLines[i]->setLabel(label);
+    }
+}
+
+QString OrderSpectrumView::harmonicText() const
+{
+    if (!m_fundamental)
+        return {};
+    const double f = *m_fundamental;
+    QString text = tr("Harmonic cursor: fundamental order %1").arg(f, 0, 'g', 6);
+    double maxOrder = 0.0;
+    for (double o : m_data.order)
+        maxOrder = std::max(maxOrder, o);
+    int listed = 0;
+    for (int n = 1; n * f <= maxOrder * (1.0 + 1e-12); ++n) {
+        if (listed == maxListedHarmonics) {
+            text += tr("\n…");
+            break;
+        }
+        const qsizetype i = indexOfOrder(m_data.order, n * f);
+        text += tr("\n%1× (order %2): casing %3, ring %4")
+                    .arg(n)
+                    .arg(n * f, 0, 'g', 6)
+                    .arg(amplitudeAt(m_data.casingAmplitude_rad, i),
+                         amplitudeAt(m_data.ringAmplitude_rad, i));
+        ++listed;
+    }
+    return text;
+}
+
+void OrderSpectrumView::updateHarmonicText()
+{
+    QwtText text(harmonicText());
+    text.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
+    text.setColor(kHarmonicColour.darker(150));
+    text.setBackgroundBrush(QColor(255, 255, 255, 215));
+    text.setBorderPen(QPen(kHarmonicColour, 0.8));
+    text.setBorderRadius(2.0);
+    m_harmonicLabel->setText(text);
 }
 
 QList<QwtPlot *> OrderSpectrumView::figurePlots()

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace torsion::widgets {
 
@@ -19,11 +20,39 @@ QVector<double> toQVector(const std::vector<double> &v, size_t n)
                            v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
 }
 
+/// Phase [rad] -> [deg] of the first `n` values.
+QVector<double> degrees(const std::vector<double> &phase_rad, size_t n)
+{
+    QVector<double> out;
+    for (size_t i = 0; i < std::min(n, phase_rad.size()); ++i)
+        out.push_back(phase_rad[i] * 180.0 / std::numbers::pi);
+    return out;
+}
+
+void addPhase(QwtPlot *plot, const QString &title, const std::vector<double> &speed_rpm,
+              const std::vector<double> &phase_rad, const QColor &colour, QwtSymbol::Style shape,
+              bool legend)
+{
+    if (phase_rad.empty())
+        return;
+    auto *c = new QwtPlotCurve(title);
+    c->setStyle(QwtPlotCurve::NoCurve);
+    c->setSymbol(new QwtSymbol(shape, QBrush(Qt::white), QPen(colour, 1.2), QSize(6, 6)));
+    c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+    c->setItemAttribute(QwtPlotItem::Legend, legend);
+    c->setYAxis(QwtAxis::YRight);
+    const QVector<double> y = degrees(phase_rad, speed_rpm.size());
+    c->setSamples(toQVector(speed_rpm, size_t(y.size())), y);
+    c->attach(plot);
+}
+
 } // namespace
 
 OrderTrackView::OrderTrackView(QWidget *parent) : PlotView(parent)
 {
     setAxisTitles(tr("Engine speed [r/min]"), tr("Amplitude [rad]"));
+    setAxisTitle(QwtAxis::YRight, tr("Phase [deg]"));
+    setSyncCursorEnabled(true);
     rebuild();
 }
 
@@ -44,6 +73,12 @@ void OrderTrackView::setVisibleOrders(const std::vector<double> &orders)
 void OrderTrackView::setRingVisible(bool visible)
 {
     m_ringVisible = visible;
+    rebuild();
+}
+
+void OrderTrackView::setPhaseVisible(bool visible)
+{
+    m_phaseVisible = visible;
     rebuild();
 }
 
@@ -76,7 +111,16 @@ void OrderTrackView::rebuild()
                              toQVector(t.ringAmplitude_rad, n));
             ring->attach(this);
         }
+        if (m_phaseVisible) {
+            addPhase(this, tr("Order %1 phase [deg]").arg(t.order), t.speed_rpm, t.casingPhase_rad,
+                     c, QwtSymbol::Ellipse, true);
+            if (m_ringVisible)
+                addPhase(this, tr("Order %1 ring phase [deg]").arg(t.order), t.speed_rpm,
+                         t.ringPhase_rad, c, QwtSymbol::Triangle, false);
+        }
     }
+    setAxisVisible(QwtAxis::YRight, m_phaseVisible);
+    setAxisScale(QwtAxis::YRight, -180.0, 180.0, 90.0);
     setFooter(m_ringVisible ? tr("solid with markers: casing, dashed: ring") : QString());
     setAxisAutoScale(QwtAxis::XBottom, true);
     setAxisAutoScale(QwtAxis::YLeft, true);
@@ -94,6 +138,7 @@ std::unique_ptr<QWidget> OrderTrackView::createPrintCopy() const
     auto copy = std::make_unique<OrderTrackView>();
     copy->m_visibleOrders = m_visibleOrders;
     copy->m_ringVisible = m_ringVisible;
+    copy->m_phaseVisible = m_phaseVisible;
     copy->setData(m_data);
     copy->copyViewStateFrom(*this);
     return copy;

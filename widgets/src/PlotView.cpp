@@ -46,6 +46,12 @@ public:
     [[nodiscard]] int rtti() const override { return QwtPlotItem::Rtti_PlotUserItem + 1; }
 };
 
+/// The synchronised cursor's colour (dark green: apart from the violet A/B lines).
+const QColor kSyncColour(0, 120, 70);
+
+/// A press and release this close [pixels] are a click, not a zoom drag.
+constexpr double kClickSlack = 3.0;
+
 /// Picker that forwards its tracker position as text without drawing it on the canvas.
 class StatusPicker final : public QwtPlotPicker
 {
@@ -60,7 +66,7 @@ public:
 
 } // namespace
 
-PlotView::PlotView(QWidget *parent) : QwtPlot(parent)
+PlotView::PlotView(QWidget *parent) : QwtPlot(parent), m_syncPen(kSyncColour, 1.5)
 {
     setAutoReplot(false);
     setCanvasBackground(Qt::white);
@@ -170,6 +176,59 @@ QString PlotView::cursorText() const
     return text;
 }
 
+void PlotView::placeVerticalLines(std::vector<QwtPlotMarker *> &lines, const std::vector<double> &x,
+                                  const QString &title, const QPen &pen, double z)
+{
+    while (lines.size() > x.size()) {
+        lines.back()->detach();
+        delete lines.back();
+        lines.pop_back();
+    }
+    while (lines.size() < x.size()) {
+        auto *line = new CursorLine(title);
+        line->setLineStyle(QwtPlotMarker::VLine);
+        line->setLinePen(pen);
+        line->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
+        line->setZ(z);
+        line->attach(this);
+        lines.push_back(line);
+    }
+    for (std::size_t i = 0; i < x.size(); ++i)
+        lines[i]->setXValue(x[i]);
+}
+
+void PlotView::showSyncCursor(const std::vector<double> &x, const QString &label)
+{
+    m_syncX = x;
+    placeVerticalLines(m_syncLines, x, tr("Speed cursor"), m_syncPen, 39.0);
+    QwtText text(label);
+    text.setColor(m_syncPen.color().darker(130));
+    text.setBackgroundBrush(QColor(255, 255, 255, 200));
+    for (QwtPlotMarker *line : m_syncLines)
+        line->setLabel(text);
+    replot();
+}
+
+void PlotView::setSyncCursorPen(const QPen &pen)
+{
+    m_syncPen = pen;
+    for (QwtPlotMarker *line : m_syncLines)
+        line->setLinePen(pen);
+}
+
+QPointF PlotView::plotPosition(QPointF canvasPixel) const
+{
+    return {invTransform(QwtAxis::XBottom, int(std::lround(canvasPixel.x()))),
+            invTransform(QwtAxis::YLeft, int(std::lround(canvasPixel.y())))};
+}
+
+bool PlotView::clearViewCursors()
+{
+    const bool any = m_cursors[0] || m_cursors[1] || !m_syncX.empty();
+    clearCursors();
+    return any;
+}
+
 void PlotView::updateCursors()
 {
     for (std::size_t i = 0; i < m_cursors.size(); ++i) {
@@ -187,25 +246,47 @@ void PlotView::updateCursors()
     replot();
 }
 
+bool PlotView::canvasMouseEvent(QMouseEvent *mouse, QEvent::Type type)
+{
+    const Qt::KeyboardModifiers mods = mouse->modifiers() & Qt::KeyboardModifierMask;
+    const QPointF p = mouse->position();
+    if (mouse->button() != Qt::LeftButton)
+        return false;
+    if (type == QEvent::MouseButtonPress &&
+        (mods == Qt::ShiftModifier || mods == Qt::ControlModifier)) {
+        setCursorAt(mods == Qt::ShiftModifier ? Cursor::A : Cursor::B, plotPosition(p));
+        return true;
+    }
+    if (type == QEvent::MouseButtonPress) {
+        m_pressAt = mods == Qt::NoModifier ? std::optional<QPointF>(p) : std::nullopt;
+    } else if (type == QEvent::MouseButtonRelease) {
+        // Not consumed: the zoomer ends its (empty) rubber band and zooms nowhere.
+        const bool click = m_pressAt && (p - *m_pressAt).manhattanLength() <= kClickSlack;
+        m_pressAt.reset();
+        if (click && m_syncEnabled)
+            emit syncCursorPicked(plotPosition(p).x());
+    } else if (type == QEvent::MouseButtonDblClick) {
+        m_pressAt.reset();
+        emit canvasDoubleClicked(plotPosition(p));
+        return true;
+    }
+    return false;
+}
+
 bool PlotView::eventFilter(QObject *watched, QEvent *event)
 {
     if (watched == canvas()) {
-        if (event->type() == QEvent::MouseButtonPress) {
-            auto *mouse = static_cast<QMouseEvent *>(event);
-            const Qt::KeyboardModifiers mods = mouse->modifiers() & Qt::KeyboardModifierMask;
-            if (mouse->button() == Qt::LeftButton &&
-                (mods == Qt::ShiftModifier || mods == Qt::ControlModifier)) {
-                const QPointF p = mouse->position();
-                setCursorAt(mods == Qt::ShiftModifier ? Cursor::A : Cursor::B,
-                            {invTransform(QwtAxis::XBottom, int(std::lround(p.x()))),
-                             invTransform(QwtAxis::YLeft, int(std::lround(p.y())))});
+        const QEvent::Type type = event->type();
+        if (type == QEvent::MouseButtonPress || type == QEvent::MouseButtonRelease ||
+            type == QEvent::MouseButtonDblClick) {
+            if (canvasMouseEvent(static_cast<QMouseEvent *>(event), type))
+                return true;
+        } else if (type == QEvent::KeyPress &&
+                   static_cast<QKeyEvent *>(event)->key() == Qt::Key_Escape) {
+            if (clearViewCursors()) {
+                emit cursorsCleared();
                 return true;
             }
-        } else if (event->type() == QEvent::KeyPress &&
-                   static_cast<QKeyEvent *>(event)->key() == Qt::Key_Escape &&
-                   (m_cursors[0] || m_cursors[1])) {
-            clearCursors();
-            return true;
         }
     }
     return QwtPlot::eventFilter(watched, event);

@@ -29,6 +29,22 @@ QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView
     return curve;
 }
 
+/// y at x by linear interpolation in the ascending samples xs (the ends beyond them).
+double lookUp(const std::vector<double> &xs, const std::vector<double> &ys, double x)
+{
+    const size_t n = std::min(xs.size(), ys.size());
+    if (n == 0)
+        return x;
+    const auto hi =
+        size_t(std::upper_bound(xs.begin(), xs.begin() + std::ptrdiff_t(n), x) - xs.begin());
+    if (hi == 0)
+        return ys.front();
+    if (hi == n)
+        return ys[n - 1];
+    const double f = (x - xs[hi - 1]) / (xs[hi] - xs[hi - 1]);
+    return ys[hi - 1] + f * (ys[hi] - ys[hi - 1]);
+}
+
 } // namespace
 
 WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
@@ -53,6 +69,14 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
         connect(p, &PlotView::pointerTextChanged, this, &WaveformView::pointerTextChanged);
     linkXAxis(m_casingPlot, m_ringPlot);
     linkXAxis(m_ringPlot, m_casingPlot);
+    for (PlotView *p : {m_casingPlot, m_ringPlot}) {
+        p->setSyncCursorEnabled(true);
+        connect(p, &PlotView::syncCursorPicked, this, [this](double x) {
+            emit timeCursorPicked(onCrankAngle() ? lookUp(*m_data.crankAngle_deg, *m_data.time_s, x)
+                                                 : x);
+        });
+        connect(p, &PlotView::cursorsCleared, this, &WaveformView::cursorsCleared);
+    }
     rebuild();
 }
 
@@ -86,6 +110,28 @@ void WaveformView::setXAxis(XAxis axis)
     rebuild();
 }
 
+bool WaveformView::onCrankAngle() const
+{
+    return m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg && m_data.time_s;
+}
+
+void WaveformView::showTimeCursor(const std::vector<double> &times_s, const QString &label)
+{
+    m_cursorTimes = times_s;
+    m_cursorLabel = label;
+    drawTimeCursor();
+}
+
+void WaveformView::drawTimeCursor()
+{
+    std::vector<double> x = m_cursorTimes;
+    if (onCrankAngle())
+        for (double &v : x)
+            v = lookUp(*m_data.time_s, *m_data.crankAngle_deg, v);
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->showSyncCursor(x, m_cursorLabel);
+}
+
 void WaveformView::rebuild()
 {
     const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
@@ -107,6 +153,7 @@ void WaveformView::rebuild()
         p->resetZoomBase();
     }
     m_syncing = false;
+    drawTimeCursor();
 }
 
 QList<QwtPlot *> WaveformView::figurePlots()

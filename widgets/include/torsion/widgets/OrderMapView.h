@@ -16,7 +16,9 @@ namespace torsion::widgets {
 /// (y) as a QwtPlotSpectrogram, colour bar on the right axis with a linear or logarithmic
 /// scale, the order lines (f = n * N / 60), the model's natural frequencies and resonance
 /// markers. With y = frequency it is a Campbell diagram; with y = order the order lines are
-/// horizontal and each natural frequency f_n draws the curve n = 60 f_n / N.
+/// horizontal and each natural frequency f_n draws the curve n = 60 f_n / N. Plain clicks pick
+/// the synchronised speed cursor; a double-click emits PlotView::canvasDoubleClicked (the
+/// application cuts the order or the speed slice there).
 class OrderMapView final : public PlotView, public Figure
 {
     Q_OBJECT

@@ -5,12 +5,20 @@
 #include <torsion/widgets/ViewData.h>
 
 class QwtPlotCurve;
+class QwtPlotMarker;
+class QwtPlotTextLabel;
 
 namespace torsion::widgets {
 
 /// Amplitude per engine order of casing and ring as sticks with a symbol on top (casing drawn
 /// a little left of the order, ring a little right, so both stay visible); the phase of both
 /// channels on demand on the right axis [deg].
+/// Harmonic cursor (an order family): a double-click sets the fundamental at the data's order
+/// nearest the click; lines are drawn at n x fundamental (n = 1, 2, ...) across the visible
+/// order range, and a read-out in the upper left corner gives the fundamental and the casing and
+/// ring amplitudes of the data at each harmonic ("-" where the data has no such order). Esc
+/// clears it with the A/B cursors; it stays through new data (the read-out then shows the new
+/// data's values). Print copies have none.
 class OrderSpectrumView final : public PlotView, public Figure
 {
     Q_OBJECT
@@ -29,6 +37,17 @@ public:
     void setPhaseVisible(bool visible);
     [[nodiscard]] bool isPhaseVisible() const { return m_phaseVisible; }
 
+    /// Sets the harmonic cursor's fundamental order (> 0) as it is (the double-click snaps).
+    void setHarmonicCursor(double fundamental);
+    void clearHarmonicCursor();
+    [[nodiscard]] std::optional<double> harmonicFundamental() const { return m_fundamental; }
+    /// Orders of the harmonic lines drawn (those in the visible order range), ascending.
+    [[nodiscard]] std::vector<double> harmonicLineOrders() const;
+    /// The harmonic cursor's read-out (empty without one).
+    [[nodiscard]] QString harmonicText() const;
+    /// The read-out lists at most this many harmonics (the lines go on).
+    static constexpr int maxListedHarmonics = 12;
+
     [[nodiscard]] QwtPlotCurve *casingCurve() const { return m_casing; }
     [[nodiscard]] QwtPlotCurve *ringCurve() const { return m_ring; }
 
@@ -36,8 +55,13 @@ public:
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
     [[nodiscard]] QString dataCsv() const override;
 
+protected:
+    bool clearViewCursors() override;
+
 private:
     void rebuild();
+    void updateHarmonicLines();
+    void updateHarmonicText();
 
     OrderSpectrumData m_data;
     bool m_phaseVisible = false;
@@ -45,6 +69,9 @@ private:
     QwtPlotCurve *m_ring = nullptr;
     QwtPlotCurve *m_casingPhase = nullptr;
     QwtPlotCurve *m_ringPhase = nullptr;
+    std::optional<double> m_fundamental;
+    std::vector<QwtPlotMarker *> m_harmonicLines;
+    QwtPlotTextLabel *m_harmonicLabel = nullptr;
 };
 
 } // namespace torsion::widgets

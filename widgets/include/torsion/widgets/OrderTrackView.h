@@ -7,7 +7,9 @@
 namespace torsion::widgets {
 
 /// Amplitude of chosen engine orders against mean engine speed: one colour per order, casing
-/// solid with markers, ring dashed.
+/// solid with markers, ring dashed; on demand the phases [deg] on the right axis (casing open
+/// circles, ring open triangles, in the colour of their order). Plain clicks pick the
+/// synchronised speed cursor (PlotView).
 class OrderTrackView final : public PlotView, public Figure
 {
     Q_OBJECT
@@ -22,6 +24,9 @@ public:
     /// Only these orders are drawn; empty = all tracks of the data.
     void setVisibleOrders(const std::vector<double> &orders);
     void setRingVisible(bool visible);
+    /// Shows the phases of the tracks that carry them on the right axis [deg].
+    void setPhaseVisible(bool visible);
+    [[nodiscard]] bool isPhaseVisible() const { return m_phaseVisible; }
 
     [[nodiscard]] QList<QwtPlot *> figurePlots() override;
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
@@ -33,6 +38,7 @@ private:
     OrderTrackData m_data;
     std::vector<double> m_visibleOrders;
     bool m_ringVisible = true;
+    bool m_phaseVisible = false;
 };
 
 } // namespace torsion::widgets

@@ -1,11 +1,16 @@
 #pragma once
 
+#include <QEvent>
+#include <QPen>
 #include <QPointF>
 #include <QString>
 #include <QwtPlot>
 
 #include <array>
 #include <optional>
+#include <vector>
+
+class QMouseEvent;
 
 class QwtPlotGrid;
 class QwtPlotMarker;
@@ -24,6 +29,10 @@ namespace torsion::widgets {
 /// (a vertical line with its letter); with both set, a read-out in the canvas corner gives both
 /// points and their differences (and 1/dx in Hz on a time axis, dx in Hz on a speed axis). Esc
 /// on the canvas clears them. Print copies have no cursors.
+/// Synchronised cursor: with setSyncCursorEnabled(), a plain left click (no modifier, no drag:
+/// the zoomer ignores it) emits syncCursorPicked() with the clicked x; showSyncCursor() draws
+/// solid vertical lines at given x values (the application keeps the views in step). A left
+/// double-click emits canvasDoubleClicked() for the views' own actions.
 class PlotView : public QwtPlot
 {
     Q_OBJECT
@@ -51,6 +60,14 @@ public:
     /// The cursors' read-out (empty unless both are set).
     [[nodiscard]] QString cursorText() const;
 
+    /// Plain clicks pick the synchronised cursor (views whose x-axis is engine speed or time).
+    void setSyncCursorEnabled(bool enabled) { m_syncEnabled = enabled; }
+    [[nodiscard]] bool isSyncCursorEnabled() const { return m_syncEnabled; }
+    /// Draws the synchronised cursor as vertical lines at `x` (bottom-axis coordinates, one line
+    /// a value, labelled `label`); empty removes it. Emits nothing.
+    void showSyncCursor(const std::vector<double> &x, const QString &label = {});
+    [[nodiscard]] const std::vector<double> &syncCursor() const { return m_syncX; }
+
     [[nodiscard]] QwtPlotGrid *grid() const { return m_grid; }
     [[nodiscard]] QwtPlotZoomer *zoomer() const { return m_zoomer; }
     [[nodiscard]] QwtPlotPicker *picker() const { return m_picker; }
@@ -58,14 +75,35 @@ public:
 signals:
     /// Read-out of the point under the mouse in plot coordinates, formatted with axis units.
     void pointerTextChanged(const QString &text);
+    /// The user placed the synchronised cursor at bottom-axis coordinate `x` (plain click).
+    void syncCursorPicked(double x);
+    /// Esc on the canvas: the user removed the cursors (the synchronised one too).
+    void cursorsCleared();
+    /// A left double-click at `pos` (bottom and left axis coordinates).
+    void canvasDoubleClicked(QPointF pos);
 
 protected:
     /// Formats a plot position for the status bar; views override it to add their own units.
     [[nodiscard]] virtual QString formatPosition(const QPointF &pos) const;
     bool eventFilter(QObject *watched, QEvent *event) override;
 
+    /// Esc on the canvas: clears the A/B cursors and says whether there was any cursor (the
+    /// synchronised one included: the application removes that through cursorsCleared()).
+    /// Views with cursors of their own override it and call the base.
+    virtual bool clearViewCursors();
+    /// The pen of the synchronised cursor's lines (a view on a colour map wants another).
+    void setSyncCursorPen(const QPen &pen);
+    /// Makes `lines` one vertical cursor line (own run-time type, kept when a view clears its
+    /// markers; label at the bottom right) per value of `x`, at those x, creating or deleting
+    /// lines as needed. Does not replot.
+    void placeVerticalLines(std::vector<QwtPlotMarker *> &lines, const std::vector<double> &x,
+                            const QString &title, const QPen &pen, double z);
+    /// Plot coordinates of a canvas pixel.
+    [[nodiscard]] QPointF plotPosition(QPointF canvasPixel) const;
+
 private:
     void updateCursors();
+    bool canvasMouseEvent(QMouseEvent *mouse, QEvent::Type type);
 
     QwtPlotGrid *m_grid = nullptr;
     QwtPlotZoomer *m_zoomer = nullptr;
@@ -75,6 +113,11 @@ private:
     std::array<std::optional<QPointF>, 2> m_cursors;
     std::array<QwtPlotMarker *, 2> m_cursorLines{};
     QwtPlotTextLabel *m_cursorLabel = nullptr;
+    bool m_syncEnabled = false;
+    std::vector<double> m_syncX;
+    std::vector<QwtPlotMarker *> m_syncLines;
+    QPen m_syncPen;
+    std::optional<QPointF> m_pressAt; ///< canvas pixel of a plain left press
 };
 
 } // namespace torsion::widgets

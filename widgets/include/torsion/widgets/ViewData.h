@@ -78,6 +78,8 @@ struct OrderTrackData
         std::vector<double> speed_rpm;
         std::vector<double> casingAmplitude_rad;
         std::vector<double> ringAmplitude_rad; ///< may be empty
+        std::vector<double> casingPhase_rad;   ///< psi per speed [rad]; may be empty
+        std::vector<double> ringPhase_rad;     ///< may be empty
     };
     QString runName;
     std::vector<Track> tracks;

@@ -15,6 +15,9 @@ class PlotView;
 /// linked (zooming or panning one moves the other). Draws tens of millions of samples smoothly:
 /// a LevelOfDetailCurve shows, per pixel column, the four samples Qwt's aggressive point filter
 /// would keep, found in a min/max pyramid instead of by mapping every sample.
+/// Synchronised cursor: a plain click on either plot emits timeCursorPicked() with the time of
+/// the clicked sample; showTimeCursor() draws lines at given times on both plots (at the
+/// crank angles of those times when the x-axis is the crank angle, read from the data).
 class WaveformView final : public QWidget, public Figure
 {
     Q_OBJECT
@@ -33,6 +36,10 @@ public:
     void setXAxis(XAxis axis);
     [[nodiscard]] XAxis xAxis() const { return m_xAxis; }
 
+    /// Lines at `times_s` [s] on both plots (empty removes them), labelled `label`.
+    void showTimeCursor(const std::vector<double> &times_s, const QString &label = {});
+    [[nodiscard]] const std::vector<double> &timeCursor() const { return m_cursorTimes; }
+
     [[nodiscard]] PlotView *casingPlot() const { return m_casingPlot; }
     [[nodiscard]] PlotView *ringPlot() const { return m_ringPlot; }
     [[nodiscard]] QwtPlotCurve *casingCurve() const { return m_casingCurve; }
@@ -44,10 +51,16 @@ public:
 
 signals:
     void pointerTextChanged(const QString &text);
+    /// The user placed the synchronised cursor at `time_s` [s].
+    void timeCursorPicked(double time_s);
+    /// Esc on a plot removed the cursors.
+    void cursorsCleared();
 
 private:
     void rebuild();
     void linkXAxis(PlotView *from, PlotView *to);
+    void drawTimeCursor();
+    [[nodiscard]] bool onCrankAngle() const;
 
     WaveformData m_data;
     XAxis m_xAxis = XAxis::Time;
@@ -56,6 +69,8 @@ private:
     QwtPlotCurve *m_casingCurve = nullptr;
     QwtPlotCurve *m_ringCurve = nullptr;
     bool m_syncing = false;
+    std::vector<double> m_cursorTimes;
+    QString m_cursorLabel;
 };
 
 } // namespace torsion::widgets
