@@ -43,6 +43,8 @@ set(TORSION_APP_SOURCES
     gui/RunCache.h
     gui/RunFileTypes.cpp
     gui/RunFileTypes.h
+    gui/SpeedCursor.cpp
+    gui/SpeedCursor.h
     gui/Settings.cpp
     gui/Settings.h
     gui/SettingsDock.cpp

@@ -137,6 +137,8 @@ torsion_add_test(tst_coreadapters SOURCES app/tst_coreadapters.cpp app/AppTestSu
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_designpanel SOURCES app/tst_designpanel.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_cursors SOURCES app/tst_cursors.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_figuretabs SOURCES app/tst_figuretabs.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_runcache SOURCES app/tst_runcache.cpp app/AppTestSupport.h

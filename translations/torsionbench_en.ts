@@ -1608,6 +1608,46 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Double-click: harmonic cursor, Esc clears</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double-click cuts:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the order (amplitude and phase vs speed) into Order tracks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the speed (order spectrum of that block) into Order spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click: speed cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at %2 r/min (cut from the %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cut: order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 cut from the %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to cut there: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -1789,6 +1829,13 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Quantity (guess)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SpeedCursor</name>
+    <message>
+        <source>%1 r/min</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2115,6 +2162,28 @@ fit RMS %3 %</source>
         <source>Ring phase</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Harmonic cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Harmonic cursor: fundamental order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+%1× (order %2): casing %3, ring %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2136,6 +2205,18 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>solid with markers: casing, dashed: ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 ring phase [deg]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2168,6 +2249,10 @@ B: %3, %4
     <message>
         <source>
 B/A = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed cursor</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

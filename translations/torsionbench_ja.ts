@@ -1612,6 +1612,46 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
         <translation>当てはめた流体則の残差: k と c の（観測値 - 当てはめ値）/ 表示誤差</translation>
     </message>
+    <message>
+        <source>Double-click: harmonic cursor, Esc clears</source>
+        <translation>ダブルクリック: 高調波カーソル、Esc で消去</translation>
+    </message>
+    <message>
+        <source>Double-click cuts:</source>
+        <translation>ダブルクリックで切り出し:</translation>
+    </message>
+    <message>
+        <source>the order (amplitude and phase vs speed) into Order tracks</source>
+        <translation>次数（回転数に対する振幅と位相）を次数トラックへ</translation>
+    </message>
+    <message>
+        <source>the speed (order spectrum of that block) into Order spectrum</source>
+        <translation>回転数（そのブロックの次数スペクトル）を次数スペクトルへ</translation>
+    </message>
+    <message>
+        <source>Click: speed cursor</source>
+        <translation>クリック: 回転数カーソル</translation>
+    </message>
+    <message>
+        <source>order map</source>
+        <translation>次数マップ</translation>
+    </message>
+    <message>
+        <source>%1 at %2 r/min (cut from the %3)</source>
+        <translation>%1、%2 r/min（%3 から切り出し）</translation>
+    </message>
+    <message>
+        <source>Cut: order %1</source>
+        <translation>切り出し: %1 次</translation>
+    </message>
+    <message>
+        <source>Order %1 cut from the %2: %3</source>
+        <translation>%2 から切り出した %1 次: %3</translation>
+    </message>
+    <message>
+        <source>Nothing to cut there: %1</source>
+        <translation>そこでは切り出せません: %1</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -1796,6 +1836,13 @@ c = %2 N m s/rad
     <message>
         <source>Quantity (guess)</source>
         <translation>物理量（推定）</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::SpeedCursor</name>
+    <message>
+        <source>%1 r/min</source>
+        <translation>%1 r/min</translation>
     </message>
 </context>
 <context>
@@ -2121,6 +2168,30 @@ c = %2 N m s/rad
         <source>Ring phase</source>
         <translation>リング位相</translation>
     </message>
+    <message>
+        <source>Harmonic cursor</source>
+        <translation>高調波カーソル</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Harmonic cursor: fundamental order %1</source>
+        <translation>高調波カーソル: 基本次数 %1</translation>
+    </message>
+    <message>
+        <source>
+…</source>
+        <translation>
+…</translation>
+    </message>
+    <message>
+        <source>
+%1× (order %2): casing %3, ring %4</source>
+        <translation>
+%1× (次数 %2): ケーシング %3、リング %4</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2143,6 +2214,18 @@ c = %2 N m s/rad
     <message>
         <source>solid with markers: casing, dashed: ring</source>
         <translation>実線と記号: ケーシング、破線: リング</translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation>位相 [deg]</translation>
+    </message>
+    <message>
+        <source>Order %1 phase [deg]</source>
+        <translation>%1 次 位相 [deg]</translation>
+    </message>
+    <message>
+        <source>Order %1 ring phase [deg]</source>
+        <translation>%1 次 リング位相 [deg]</translation>
     </message>
 </context>
 <context>
@@ -2180,6 +2263,10 @@ B: %3, %4
 B/A = %1</source>
         <translation>
 B/A = %1</translation>
+    </message>
+    <message>
+        <source>Speed cursor</source>
+        <translation>回転数カーソル</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,6 @@
 #include "CoreAdapters.h"
 
+#include <torsion/core/analysis/RunCuts.h>
 #include <torsion/core/crankshaft/Campbell.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ModelSummary.h>
@@ -131,6 +132,32 @@ core::RunOutputs viewOutputs()
     return o;
 }
 
+widgets::OrderSpectrumData spectrumAtBlock(const core::RunResult &result,
+                                           const std::string &casingChannel,
+                                           const std::string &ringChannel, size_t block)
+{
+    widgets::OrderSpectrumData d;
+    const core::ChannelTracks *casing = channel(result.tracks, casingChannel);
+    const core::ChannelTracks *ring = channel(result.tracks, ringChannel);
+    if (!casing)
+        return d;
+    for (size_t k = 0; k < casing->tracks.size(); ++k) {
+        const core::OrderTrack &c = casing->tracks[k];
+        const core::OrderTrack *r = ring && k < ring->tracks.size() ? &ring->tracks[k] : nullptr;
+        if (block >= c.amplitude_rad.size())
+            continue;
+        d.meanSpeed_rpm = c.speed_rpm[block];
+        d.order.push_back(c.order);
+        d.casingAmplitude_rad.push_back(c.amplitude_rad[block]);
+        d.casingPhase_rad.push_back(c.phase_rad[block]);
+        if (r && block < r->amplitude_rad.size()) {
+            d.ringAmplitude_rad.push_back(r->amplitude_rad[block]);
+            d.ringPhase_rad.push_back(r->phase_rad[block]);
+        }
+    }
+    return d;
+}
+
 RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &name,
                   const std::string &casingChannel, const std::string &ringChannel,
                   const CampbellOverlay &overlay)
@@ -138,6 +165,8 @@ RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &
     RunViews v;
     v.path = qs(result->file);
     v.result = result;
+    v.casingChannel = casingChannel;
+    v.ringChannel = ringChannel;
     for (const std::string &w : result->warnings)
         v.warnings.push_back(qs(w));
     v.waveform = waveformOf(result, name);
@@ -145,33 +174,71 @@ RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &
         gridOf(result, result->orderMap, widgets::OrderMapData::YKind::Order, name, overlay);
     v.campbell =
         gridOf(result, result->campbell, widgets::OrderMapData::YKind::Frequency_Hz, name, overlay);
+    v.spectrum = spectrumAtBlock(*result, casingChannel, ringChannel, result->peakBlock);
+    v.spectrum.runName = name;
+    v.tracks.runName = name;
     const core::ChannelTracks *casing = channel(result->tracks, casingChannel);
     const core::ChannelTracks *ring = channel(result->tracks, ringChannel);
-    v.tracks.runName = name;
-    v.spectrum.runName = name;
     if (!casing)
         return v;
-    const auto ringTrack = [ring](size_t k) -> const core::OrderTrack * {
-        return ring && k < ring->tracks.size() ? &ring->tracks[k] : nullptr;
-    };
-    const size_t b = result->peakBlock;
     for (size_t k = 0; k < casing->tracks.size(); ++k) {
         const core::OrderTrack &c = casing->tracks[k];
-        const core::OrderTrack *r = ringTrack(k);
-        v.tracks.tracks.push_back(
-            {c.order, c.speed_rpm, c.amplitude_rad, r ? r->amplitude_rad : std::vector<double>()});
-        if (b >= c.amplitude_rad.size())
-            continue;
-        v.spectrum.meanSpeed_rpm = c.speed_rpm[b];
-        v.spectrum.order.push_back(c.order);
-        v.spectrum.casingAmplitude_rad.push_back(c.amplitude_rad[b]);
-        v.spectrum.casingPhase_rad.push_back(c.phase_rad[b]);
-        if (r && b < r->amplitude_rad.size()) {
-            v.spectrum.ringAmplitude_rad.push_back(r->amplitude_rad[b]);
-            v.spectrum.ringPhase_rad.push_back(r->phase_rad[b]);
-        }
+        const core::OrderTrack *r = ring && k < ring->tracks.size() ? &ring->tracks[k] : nullptr;
+        v.tracks.tracks.push_back({c.order, c.speed_rpm, c.amplitude_rad,
+                                   r ? r->amplitude_rad : std::vector<double>(), c.phase_rad,
+                                   r ? r->phase_rad : std::vector<double>()});
     }
     return v;
+}
+
+namespace {
+
+/// The casing's order map (blocks, speeds, bins) of the run, or InputError.
+const core::OrderMap &casingMapOf(const RunViews &views)
+{
+    const core::OrderMap *map = core::channelMap(*views.result, views.casingChannel);
+    if (!map)
+        throw core::InputError({views.result->file, 0, 0, views.casingChannel},
+                               "the run has no order map (no analysis blocks) to cut from");
+    return *map;
+}
+
+} // namespace
+
+widgets::OrderSpectrumData spectrumAtSpeed(const RunViews &views, double speed_rpm)
+{
+    widgets::OrderSpectrumData d =
+        spectrumAtBlock(*views.result, views.casingChannel, views.ringChannel,
+                        core::nearestBlock(casingMapOf(views).speed_rpm, speed_rpm));
+    d.runName = views.spectrum.runName;
+    return d;
+}
+
+widgets::OrderTrackData orderCut(const RunViews &views, double order)
+{
+    const core::OrderTrack c = core::cutOrder(casingMapOf(views), order);
+    widgets::OrderTrackData d;
+    d.runName = views.tracks.runName;
+    widgets::OrderTrackData::Track t{c.order, c.speed_rpm, c.amplitude_rad, {}, c.phase_rad, {}};
+    if (const core::OrderMap *ring = core::channelMap(*views.result, views.ringChannel)) {
+        const core::OrderTrack r = core::cutOrder(*ring, order);
+        t.ringAmplitude_rad = r.amplitude_rad;
+        t.ringPhase_rad = r.phase_rad;
+    }
+    d.tracks.push_back(std::move(t));
+    return d;
+}
+
+double speedAtTime(const RunViews &views, double time_s)
+{
+    const core::OrderMap *map = core::channelMap(*views.result, views.casingChannel);
+    return map ? core::speedAtTime(*map, time_s) : std::nan("");
+}
+
+std::vector<double> timesAtSpeed(const RunViews &views, double speed_rpm)
+{
+    const core::OrderMap *map = core::channelMap(*views.result, views.casingChannel);
+    return map ? core::timesAtSpeed(*map, speed_rpm) : std::vector<double>();
 }
 
 std::vector<double> figureOrders(const core::FigureData &figure)

@@ -27,6 +27,8 @@ struct RunViews
 {
     QString path;
     std::shared_ptr<const core::RunResult> result; ///< what the views map
+    std::string casingChannel;                     ///< the channels the views show
+    std::string ringChannel;
     widgets::WaveformData waveform;
     widgets::OrderSpectrumData spectrum; ///< the tracks at result->peakBlock
     widgets::OrderTrackData tracks;
@@ -59,6 +61,23 @@ struct CampbellOverlay
 [[nodiscard]] RunViews runViews(std::shared_ptr<const core::RunResult> result, const QString &name,
                                 const std::string &casingChannel, const std::string &ringChannel,
                                 const CampbellOverlay &overlay);
+
+/// The order spectrum of both channels at analysis block `block`: the tracks of every tracked
+/// order there (nothing when the casing was not tracked). runName is left empty.
+[[nodiscard]] widgets::OrderSpectrumData spectrumAtBlock(const core::RunResult &result,
+                                                         const std::string &casingChannel,
+                                                         const std::string &ringChannel,
+                                                         size_t block);
+/// The spectrum of `views`' run at the block whose speed is nearest `speed_rpm` (core
+/// nearestBlock over the casing's blocks). Throws InputError when the run has no blocks.
+[[nodiscard]] widgets::OrderSpectrumData spectrumAtSpeed(const RunViews &views, double speed_rpm);
+/// One track: amplitude and phase of the order-map bin nearest `order` against speed, casing
+/// and (when its map is there) ring, from core cutOrder. Throws what core throws.
+[[nodiscard]] widgets::OrderTrackData orderCut(const RunViews &views, double order);
+/// The run's speed [r/min] at `time_s` and the instants [s] it passes `speed_rpm` (core
+/// speedAtTime / timesAtSpeed on the casing's speed trace); NaN / none without blocks.
+[[nodiscard]] double speedAtTime(const RunViews &views, double time_s);
+[[nodiscard]] std::vector<double> timesAtSpeed(const RunViews &views, double speed_rpm);
 
 /// "value ± sigma" with sigma to two significant digits and the value to the same decimal
 /// place (e.g. "53.2 ± 0.41", "10761 ± 19").

@@ -1,6 +1,9 @@
 #include "PlotArea.h"
 
+#include "SpeedCursor.h"
+
 #include <torsion/core/campaign/FluidFit.h>
+#include <torsion/core/Error.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/DynamicCharacteristicsView.h>
 #include <torsion/widgets/FitResidualView.h>
@@ -63,6 +66,7 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         connect(phase, &QCheckBox::toggled, m_spectrum, &OrderSpectrumView::setPhaseVisible);
         l->addWidget(phase);
         l->addStretch();
+        l->addWidget(new QLabel(tr("Double-click: harmonic cursor, Esc clears")));
     }
     m_runFigures.push_back({QStringLiteral("order_spectrum"), tr("Order spectrum"), m_spectrum,
                             addFigureTab(m_spectrum, QStringLiteral("order_spectrum"),
@@ -81,7 +85,12 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         orders->addItem(tr("Orders 4.5-9 (first mode)"),
                         QVariant::fromValue(QList<double>{4.5, 6.0, 7.5, 9.0}));
         orders->addItem(tr("All orders"), QVariant::fromValue(QList<double>{}));
+        m_trackOrders = orders;
         connect(orders, &QComboBox::currentIndexChanged, this, [this, orders](int) {
+            if (!orders->currentData().isValid())
+                return; // the entry of a cut
+            if (m_tracksShowCut)
+                return showRunTracks();
             const QList<double> o = orders->currentData().value<QList<double>>();
             m_tracks->setVisibleOrders(std::vector<double>(o.begin(), o.end()));
         });
@@ -91,6 +100,10 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         ring->setChecked(true);
         connect(ring, &QCheckBox::toggled, m_tracks, &OrderTrackView::setRingVisible);
         l->addWidget(ring);
+        auto *phase = new QCheckBox(tr("Show phase"));
+        phase->setObjectName(QStringLiteral("trackPhase"));
+        connect(phase, &QCheckBox::toggled, m_tracks, &OrderTrackView::setPhaseVisible);
+        l->addWidget(phase);
         l->addStretch();
     }
     m_runFigures.push_back(
@@ -98,13 +111,19 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
          addFigureTab(m_tracks, QStringLiteral("order_tracks"), tr("Order tracks"), trackBar)});
 
     m_orderMap = new OrderMapView;
-    m_runFigures.push_back(
-        {QStringLiteral("order_map"), tr("Order map"), m_orderMap,
-         addFigureTab(m_orderMap, QStringLiteral("order_map"), tr("Order map"))});
+    m_runFigures.push_back({QStringLiteral("order_map"), tr("Order map"), m_orderMap,
+                            addFigureTab(m_orderMap, QStringLiteral("order_map"), tr("Order map"),
+                                         cutBar(m_orderMap, QStringLiteral("orderMapCut")))});
     m_campbell = new OrderMapView;
     m_runFigures.push_back(
         {QStringLiteral("campbell"), tr("Campbell diagram"), m_campbell,
-         addFigureTab(m_campbell, QStringLiteral("campbell"), tr("Campbell diagram"))});
+         addFigureTab(m_campbell, QStringLiteral("campbell"), tr("Campbell diagram"),
+                      cutBar(m_campbell, QStringLiteral("campbellCut")))});
+
+    m_speedCursor = new SpeedCursor(this);
+    m_speedCursor->setWaveform(m_waveform);
+    for (PlotView *v : std::initializer_list<PlotView *>{m_tracks, m_orderMap, m_campbell})
+        m_speedCursor->addSpeedView(v);
 
     for (QWidget *w :
          std::initializer_list<QWidget *>{m_spectrum, m_tracks, m_orderMap, m_campbell})
@@ -114,6 +133,93 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
 }
 
 PlotArea::~PlotArea() = default;
+
+QWidget *PlotArea::cutBar(OrderMapView *view, const QString &name)
+{
+    auto *bar = new QWidget;
+    auto *l = new QHBoxLayout(bar);
+    l->setContentsMargins(4, 2, 4, 2);
+    l->addWidget(new QLabel(tr("Double-click cuts:")));
+    auto *mode = new QComboBox;
+    mode->setObjectName(name);
+    mode->addItem(tr("the order (amplitude and phase vs speed) into Order tracks"),
+                  int(Cut::Order));
+    mode->addItem(tr("the speed (order spectrum of that block) into Order spectrum"),
+                  int(Cut::Speed));
+    l->addWidget(mode);
+    l->addStretch();
+    l->addWidget(new QLabel(tr("Click: speed cursor")));
+    connect(view, &PlotView::canvasDoubleClicked, this, [this, view, mode](QPointF pos) {
+        cutAt(view, pos, Cut(mode->currentData().toInt()));
+    });
+    return bar;
+}
+
+void PlotArea::cutAt(OrderMapView *view, QPointF pos, Cut cut)
+{
+    if (!m_runViews || !m_runViews->result)
+        return;
+    const bool campbell = view == m_campbell;
+    const QString source = campbell ? tr("Campbell diagram") : tr("order map");
+    const auto tabOf = [this](const QString &name) {
+        for (const FigureEntry &e : m_runFigures)
+            if (e.name == name)
+                return e.tab;
+        return static_cast<QWidget *>(nullptr);
+    };
+    try {
+        if (cut == Cut::Speed) {
+            const OrderSpectrumData d = spectrumAtSpeed(*m_runViews, pos.x());
+            m_spectrum->setData(d);
+            m_spectrum->setTitle(tr("%1 at %2 r/min (cut from the %3)")
+                                     .arg(d.runName)
+                                     .arg(d.meanSpeed_rpm, 0, 'f', 0)
+                                     .arg(source));
+            setCurrentWidget(tabOf(QStringLiteral("order_spectrum")));
+            return;
+        }
+        // On the Campbell diagram the point (N, f) lies on order n = 60 f / N.
+        const double order = campbell ? 60.0 * pos.y() / pos.x() : pos.y();
+        const OrderTrackData d = orderCut(*m_runViews, order);
+        {
+            const QSignalBlocker block(m_trackOrders);
+            if (m_tracksShowCut)
+                m_trackOrders->removeItem(m_trackOrders->count() - 1);
+            else
+                m_tracksChoiceBeforeCut = m_trackOrders->currentIndex();
+            m_trackOrders->addItem(tr("Cut: order %1").arg(d.tracks.front().order));
+            m_trackOrders->setCurrentIndex(m_trackOrders->count() - 1);
+        }
+        m_tracksShowCut = true;
+        m_tracks->setVisibleOrders({});
+        m_tracks->setData(d);
+        if (auto *phase = findChild<QCheckBox *>(QStringLiteral("trackPhase")))
+            phase->setChecked(true);
+        m_tracks->setTitle(
+            tr("Order %1 cut from the %2: %3").arg(d.tracks.front().order).arg(source, d.runName));
+        setCurrentWidget(tabOf(QStringLiteral("order_tracks")));
+    } catch (const core::InputError &e) {
+        emit pointerTextChanged(tr("Nothing to cut there: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
+void PlotArea::showRunTracks()
+{
+    if (m_tracksShowCut) {
+        const QSignalBlocker block(m_trackOrders);
+        const int cutItem = m_trackOrders->count() - 1;
+        if (m_trackOrders->currentIndex() == cutItem) // a new run: back to the choice before
+            m_trackOrders->setCurrentIndex(m_tracksChoiceBeforeCut);
+        m_trackOrders->removeItem(cutItem);
+        m_tracksShowCut = false;
+    }
+    const QList<double> o = m_trackOrders->currentData().value<QList<double>>();
+    m_tracks->setVisibleOrders(std::vector<double>(o.begin(), o.end()));
+    if (!m_runViews)
+        return;
+    m_tracks->setData(m_runViews->tracks);
+    m_tracks->setTitle(m_runViews->tracks.runName);
+}
 
 QWidget *PlotArea::addFigureTab(QWidget *view, const QString &name, const QString &title,
                                 QWidget *toolBar)
@@ -187,6 +293,8 @@ PlotArea::CampaignTab PlotArea::makeCampaignTab(const core::FigureData &figure)
     l->addStretch();
     connect(static_cast<PlotView *>(view), &PlotView::pointerTextChanged, this,
             &PlotArea::pointerTextChanged);
+    if (t.curves)
+        m_speedCursor->addSpeedView(t.curves);
     t.tab = addFigureTab(view, t.id, qs(figure.spec.title), bar);
     return t;
 }
@@ -288,8 +396,8 @@ void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
     m_spectrum->setTitle(tr("%1 at %2 r/min")
                              .arg(m_runViews->spectrum.runName)
                              .arg(m_runViews->spectrum.meanSpeed_rpm, 0, 'f', 0));
-    m_tracks->setData(m_runViews->tracks);
-    m_tracks->setTitle(m_runViews->tracks.runName);
+    showRunTracks();
+    m_speedCursor->setRunViews(m_runViews);
     m_orderMap->setData(m_runViews->orderMap);
     m_orderMap->setTitle(tr("Order map, casing: %1").arg(m_runViews->orderMap.runName));
     m_campbell->setData(m_runViews->campbell);

@@ -11,6 +11,7 @@
 #include <vector>
 
 class QComboBox;
+class QPointF;
 class QToolButton;
 
 namespace torsion::widgets {
@@ -26,11 +27,18 @@ class WaveformView;
 
 namespace torsion::app {
 
+class SpeedCursor;
+
 /// The central tabbed plot area: the per-run views (waveform, spectrum, tracks, order map,
 /// Campbell) and one tab per figure of the campaign result (CampaignResult::figures, the
 /// paper's Figs. 3-8 unless the campaign says otherwise), each with its own small tool bar.
 /// A figure's view is chosen by its FigureQuantity; nothing here knows a particular figure.
 /// Works without being shown (the headless export builds one too).
+/// Cursors beyond each plot's own (PlotView's A/B, the spectrum's harmonic cursor): one engine
+/// speed cursor shared by the speed views and the waveform (SpeedCursor), and cuts: a
+/// double-click on the order map or the Campbell diagram shows the order there (amplitude and
+/// phase against speed, core cutOrder) in the order-tracks tab, or the order spectrum of the
+/// block at that speed in the spectrum tab, as the tab's "Double-click cuts" chooser says.
 class PlotArea final : public QTabWidget
 {
     Q_OBJECT
@@ -63,6 +71,15 @@ public:
     [[nodiscard]] widgets::WaveformView *waveformView() const { return m_waveform; }
     [[nodiscard]] widgets::OrderSpectrumView *spectrumView() const { return m_spectrum; }
     [[nodiscard]] widgets::OrderMapView *orderMapView() const { return m_orderMap; }
+    [[nodiscard]] widgets::OrderMapView *campbellView() const { return m_campbell; }
+    [[nodiscard]] widgets::OrderTrackView *trackView() const { return m_tracks; }
+    [[nodiscard]] SpeedCursor *speedCursor() const { return m_speedCursor; }
+
+    /// What a double-click on the order map / Campbell diagram cuts.
+    enum class Cut { Order, Speed };
+    /// Cuts `view` (the order map or the Campbell diagram) at `pos` (speed [r/min], order or
+    /// frequency [Hz]) as `cut` says and shows the result's tab; what the mouse does.
+    void cutAt(widgets::OrderMapView *view, QPointF pos, Cut cut);
     /// The amplitude-curve view of campaign figure `id`, null when there is none.
     [[nodiscard]] widgets::AmplitudeCurveView *amplitudeView(const QString &id) const;
     /// The k/c view of campaign figure `id`, null when there is none.
@@ -102,6 +119,8 @@ private:
     void ringToggled(const CampaignTab &tab);
     [[nodiscard]] const core::FigureData *figureData(const QString &id) const;
     void showFitResiduals();
+    QWidget *cutBar(widgets::OrderMapView *view, const QString &name);
+    void showRunTracks();
 
     std::shared_ptr<const RunViews> m_runViews;
     std::shared_ptr<const core::CampaignResult> m_result;
@@ -115,6 +134,10 @@ private:
     widgets::OrderMapView *m_campbell = nullptr;
     widgets::FitResidualView *m_residuals = nullptr;
     QWidget *m_residualTab = nullptr;
+    QComboBox *m_trackOrders = nullptr;
+    bool m_tracksShowCut = false; ///< the tracks view shows a cut, not the run's tracks
+    int m_tracksChoiceBeforeCut = 0;
+    SpeedCursor *m_speedCursor = nullptr;
 };
 
 } // namespace torsion::app
