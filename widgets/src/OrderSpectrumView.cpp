@@ -232,6 +232,10 @@ QString OrderSpectrumView::harmonicText() const
 
 void OrderSpectrumView::updateHarmonicText()
 {
+    if (!m_fundamental) {
+        m_harmonicLabel->setText(QwtText()); // no empty box with a border
+        return;
+    }
     QwtText text(harmonicText());
     text.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
     text.setColor(kHarmonicColour.darker(150));
