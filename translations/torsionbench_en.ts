@@ -1609,23 +1609,7 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Double-click: harmonic cursor, Esc clears</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Double-click cuts:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the order (amplitude and phase vs speed) into Order tracks</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the speed (order spectrum of that block) into Order spectrum</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Click: speed cursor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1646,6 +1630,26 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>Nothing to cut there: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double-click: harmonic cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lines at the multiples of the order double-clicked and their amplitudes; Esc clears them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the order → Order tracks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the speed → Order spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A double-click on the map cuts the order there (amplitude and phase vs speed) into Order tracks, or the order spectrum of the analysis block at that speed into Order spectrum. A click sets the speed cursor.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1613,24 +1613,8 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation>当てはめた流体則の残差: k と c の（観測値 - 当てはめ値）/ 表示誤差</translation>
     </message>
     <message>
-        <source>Double-click: harmonic cursor, Esc clears</source>
-        <translation>ダブルクリック: 高調波カーソル、Esc で消去</translation>
-    </message>
-    <message>
         <source>Double-click cuts:</source>
         <translation>ダブルクリックで切り出し:</translation>
-    </message>
-    <message>
-        <source>the order (amplitude and phase vs speed) into Order tracks</source>
-        <translation>次数（回転数に対する振幅と位相）を次数トラックへ</translation>
-    </message>
-    <message>
-        <source>the speed (order spectrum of that block) into Order spectrum</source>
-        <translation>回転数（そのブロックの次数スペクトル）を次数スペクトルへ</translation>
-    </message>
-    <message>
-        <source>Click: speed cursor</source>
-        <translation>クリック: 回転数カーソル</translation>
     </message>
     <message>
         <source>order map</source>
@@ -1651,6 +1635,26 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>Nothing to cut there: %1</source>
         <translation>そこでは切り出せません: %1</translation>
+    </message>
+    <message>
+        <source>Double-click: harmonic cursor</source>
+        <translation>ダブルクリック: 高調波カーソル</translation>
+    </message>
+    <message>
+        <source>Lines at the multiples of the order double-clicked and their amplitudes; Esc clears them</source>
+        <translation>ダブルクリックした次数の整数倍に線とその振幅を表示します。Esc で消去します</translation>
+    </message>
+    <message>
+        <source>the order → Order tracks</source>
+        <translation>次数 → 次数トラック</translation>
+    </message>
+    <message>
+        <source>the speed → Order spectrum</source>
+        <translation>回転数 → 次数スペクトル</translation>
+    </message>
+    <message>
+        <source>A double-click on the map cuts the order there (amplitude and phase vs speed) into Order tracks, or the order spectrum of the analysis block at that speed into Order spectrum. A click sets the speed cursor.</source>
+        <translation>マップをダブルクリックすると、その位置の次数（回転数に対する振幅と位相）を次数トラックへ、またはその回転数の解析ブロックの次数スペクトルを次数スペクトルへ切り出します。クリックで回転数カーソルを置きます。</translation>
     </message>
 </context>
 <context>

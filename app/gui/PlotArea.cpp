@@ -66,7 +66,10 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         connect(phase, &QCheckBox::toggled, m_spectrum, &OrderSpectrumView::setPhaseVisible);
         l->addWidget(phase);
         l->addStretch();
-        l->addWidget(new QLabel(tr("Double-click: harmonic cursor, Esc clears")));
+        auto *hint = new QLabel(tr("Double-click: harmonic cursor"));
+        hint->setToolTip(tr("Lines at the multiples of the order double-clicked and their "
+                            "amplitudes; Esc clears them"));
+        l->addWidget(hint);
     }
     m_runFigures.push_back({QStringLiteral("order_spectrum"), tr("Order spectrum"), m_spectrum,
                             addFigureTab(m_spectrum, QStringLiteral("order_spectrum"),
@@ -142,13 +145,13 @@ QWidget *PlotArea::cutBar(OrderMapView *view, const QString &name)
     l->addWidget(new QLabel(tr("Double-click cuts:")));
     auto *mode = new QComboBox;
     mode->setObjectName(name);
-    mode->addItem(tr("the order (amplitude and phase vs speed) into Order tracks"),
-                  int(Cut::Order));
-    mode->addItem(tr("the speed (order spectrum of that block) into Order spectrum"),
-                  int(Cut::Speed));
+    mode->addItem(tr("the order → Order tracks"), int(Cut::Order));
+    mode->addItem(tr("the speed → Order spectrum"), int(Cut::Speed));
+    mode->setToolTip(tr("A double-click on the map cuts the order there (amplitude and phase vs "
+                        "speed) into Order tracks, or the order spectrum of the analysis block "
+                        "at that speed into Order spectrum. A click sets the speed cursor."));
     l->addWidget(mode);
     l->addStretch();
-    l->addWidget(new QLabel(tr("Click: speed cursor")));
     connect(view, &PlotView::canvasDoubleClicked, this, [this, view, mode](QPointF pos) {
         cutAt(view, pos, Cut(mode->currentData().toInt()));
     });
