@@ -10,6 +10,10 @@
 option(TORSION_STATIC_HDF5 "Link HDF5 and libmatio statically when the archives exist" ON)
 add_library(torsion_hdf5 INTERFACE)
 add_library(torsion::hdf5 ALIAS torsion_hdf5)
+add_library(torsion_hdf5_headers INTERFACE)
+add_library(torsion::hdf5_headers ALIAS torsion_hdf5_headers)
+target_include_directories(torsion_hdf5_headers SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_compile_options(torsion_hdf5_headers INTERFACE ${HDF5_CFLAGS_OTHER})
 add_library(torsion_matio INTERFACE)
 add_library(torsion::matio ALIAS torsion_matio)
 if(TORSION_STATIC_HDF5)
@@ -25,10 +29,10 @@ if(TORSION_STATIC_HDF5 AND TORSION_HDF5_ARCHIVE AND TORSION_MATIO_ARCHIVE)
     target_link_libraries(torsion_hdf5 INTERFACE "${TORSION_HDF5_ARCHIVE}" ZLIB::ZLIB
         $<$<BOOL:${TORSION_SZIP_LIBRARY}>:${TORSION_SZIP_LIBRARY}> ${CMAKE_DL_LIBS} m)
     target_include_directories(torsion_matio SYSTEM INTERFACE ${MATIO_INCLUDE_DIRS})
-    # matio's archive, then HDF5's again: its HDF5 calls resolve in the same static copy, even
-    # when a target also links torsion::hdf5 itself (the linker reads archives in order).
-    target_link_libraries(torsion_matio INTERFACE
-        "$<LINK_GROUP:RESCAN,${TORSION_MATIO_ARCHIVE},${TORSION_HDF5_ARCHIVE}>" torsion::hdf5)
+    # matio's archive first: its HDF5 calls resolve in the same static copy. (The linker reads
+    # archives in order: a target that links core needs no torsion::hdf5 of its own, only
+    # torsion::hdf5_headers for HDF5's headers.)
+    target_link_libraries(torsion_matio INTERFACE "${TORSION_MATIO_ARCHIVE}" torsion::hdf5)
     message(STATUS "TorsionBench: HDF5 and matio linked statically (${TORSION_HDF5_ARCHIVE})")
 else()
     target_link_libraries(torsion_hdf5 INTERFACE PkgConfig::HDF5)

@@ -57,6 +57,7 @@ torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
+torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
 foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit
@@ -136,6 +137,8 @@ torsion_add_test(tst_commands SOURCES app/tst_commands.cpp app/AppTestSupport.h
 torsion_add_test(tst_coreadapters SOURCES app/tst_coreadapters.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_designpanel SOURCES app/tst_designpanel.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_cursors SOURCES app/tst_cursors.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_figuretabs SOURCES app/tst_figuretabs.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)

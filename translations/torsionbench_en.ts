@@ -1612,6 +1612,50 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>%1 at %2 %3</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Double-click: harmonic cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lines at the multiples of the order double-clicked and their amplitudes; Esc clears them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Double-click cuts:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the order → Order tracks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the speed → Order spectrum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A double-click on the map cuts the order there (amplitude and phase vs speed) into Order tracks, or the order spectrum of the analysis block at that speed into Order spectrum. A click sets the speed cursor.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cut: order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 cut from the %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing to cut there: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (cut from the %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -2167,6 +2211,28 @@ fit RMS %3 %</source>
         <source>Amplitude [%1]</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Harmonic cursor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Harmonic cursor: fundamental order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+%1× (order %2): casing %3, ring %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2188,6 +2254,18 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Amplitude [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 ring phase [deg]</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2220,6 +2298,10 @@ B: %3, %4
     <message>
         <source>
 B/A = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed cursor</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

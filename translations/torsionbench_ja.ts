@@ -1616,6 +1616,50 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>%1 at %2 %3</source>
         <translation>%1（%2 %3）</translation>
     </message>
+    <message>
+        <source>Double-click: harmonic cursor</source>
+        <translation>ダブルクリック: 高調波カーソル</translation>
+    </message>
+    <message>
+        <source>Lines at the multiples of the order double-clicked and their amplitudes; Esc clears them</source>
+        <translation>ダブルクリックした次数の整数倍に線とその振幅を表示します。Esc で消去します</translation>
+    </message>
+    <message>
+        <source>Double-click cuts:</source>
+        <translation>ダブルクリックで切り出し:</translation>
+    </message>
+    <message>
+        <source>the order → Order tracks</source>
+        <translation>次数 → 次数トラック</translation>
+    </message>
+    <message>
+        <source>the speed → Order spectrum</source>
+        <translation>回転数 → 次数スペクトル</translation>
+    </message>
+    <message>
+        <source>A double-click on the map cuts the order there (amplitude and phase vs speed) into Order tracks, or the order spectrum of the analysis block at that speed into Order spectrum. A click sets the speed cursor.</source>
+        <translation>マップをダブルクリックすると、その位置の次数（回転数に対する振幅と位相）を次数トラックへ、またはその回転数の解析ブロックの次数スペクトルを次数スペクトルへ切り出します。クリックで回転数カーソルを置きます。</translation>
+    </message>
+    <message>
+        <source>order map</source>
+        <translation>次数マップ</translation>
+    </message>
+    <message>
+        <source>Cut: order %1</source>
+        <translation>切り出し: %1 次</translation>
+    </message>
+    <message>
+        <source>Order %1 cut from the %2: %3</source>
+        <translation>%2 から切り出した %1 次: %3</translation>
+    </message>
+    <message>
+        <source>Nothing to cut there: %1</source>
+        <translation>そこでは切り出せません: %1</translation>
+    </message>
+    <message>
+        <source>%1 (cut from the %2)</source>
+        <translation>%1（%2 から切り出し）</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -2173,6 +2217,30 @@ c = %2 N m s/rad
         <source>Amplitude [%1]</source>
         <translation>振幅 [%1]</translation>
     </message>
+    <message>
+        <source>Harmonic cursor</source>
+        <translation>高調波カーソル</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Harmonic cursor: fundamental order %1</source>
+        <translation>高調波カーソル: 基本次数 %1</translation>
+    </message>
+    <message>
+        <source>
+…</source>
+        <translation>
+…</translation>
+    </message>
+    <message>
+        <source>
+%1× (order %2): casing %3, ring %4</source>
+        <translation>
+%1× (次数 %2): ケーシング %3、リング %4</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2195,6 +2263,18 @@ c = %2 N m s/rad
     <message>
         <source>Amplitude [%1]</source>
         <translation>振幅 [%1]</translation>
+    </message>
+    <message>
+        <source>Phase [deg]</source>
+        <translation>位相 [deg]</translation>
+    </message>
+    <message>
+        <source>Order %1 phase [deg]</source>
+        <translation>%1 次 位相 [deg]</translation>
+    </message>
+    <message>
+        <source>Order %1 ring phase [deg]</source>
+        <translation>%1 次 リング位相 [deg]</translation>
     </message>
 </context>
 <context>
@@ -2232,6 +2312,10 @@ B: %3, %4
 B/A = %1</source>
         <translation>
 B/A = %1</translation>
+    </message>
+    <message>
+        <source>Speed cursor</source>
+        <translation>回転数カーソル</translation>
     </message>
 </context>
 <context>

@@ -254,7 +254,7 @@ private slots:
     void trackAndFig3SpeedInHertz()
     {
         OrderTrackData tracks;
-        tracks.tracks.push_back({6.0, {1200.0, 1500.0, 2400.0}, {1e-3, 4e-3, 2e-3}, {}});
+        tracks.tracks.push_back({6.0, {1200.0, 1500.0, 2400.0}, {1e-3, 4e-3, 2e-3}, {}, {}, {}});
         OrderTrackView trackView;
         trackView.setDisplayUnits(degHzCpm());
         trackView.setData(tracks);

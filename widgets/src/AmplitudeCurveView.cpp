@@ -46,6 +46,7 @@ thinned(const std::vector<double> &x, const std::vector<double> &y, double xs, d
 
 AmplitudeCurveView::AmplitudeCurveView(QWidget *parent) : PlotView(parent)
 {
+    setSyncCursorEnabled(true); // x is engine speed
     rebuild();
 }
 

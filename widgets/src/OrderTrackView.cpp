@@ -8,11 +8,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace torsion::widgets {
 
+namespace {
+
+/// Phase [rad] -> [deg] of the first `n` values (phases stay in degrees whatever the units).
+QVector<double> degrees(const std::vector<double> &phase_rad, size_t n)
+{
+    QVector<double> out;
+    for (size_t i = 0; i < std::min(n, phase_rad.size()); ++i)
+        out.push_back(phase_rad[i] * 180.0 / std::numbers::pi);
+    return out;
+}
+
+/// A phase curve on the right axis; `speedScale` converts r/min to the shown speed unit.
+void addPhase(QwtPlot *plot, const QString &title, const std::vector<double> &speed_rpm,
+              double speedScale, const std::vector<double> &phase_rad, const QColor &colour,
+              QwtSymbol::Style shape, bool legend)
+{
+    if (phase_rad.empty())
+        return;
+    auto *c = new QwtPlotCurve(title);
+    c->setStyle(QwtPlotCurve::NoCurve);
+    c->setSymbol(new QwtSymbol(shape, QBrush(Qt::white), QPen(colour, 1.2), QSize(6, 6)));
+    c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+    c->setItemAttribute(QwtPlotItem::Legend, legend);
+    c->setYAxis(QwtAxis::YRight);
+    const QVector<double> y = degrees(phase_rad, speed_rpm.size());
+    c->setSamples(DisplayUnits::scaled(speed_rpm, speedScale, size_t(y.size())), y);
+    c->attach(plot);
+}
+
+} // namespace
+
 OrderTrackView::OrderTrackView(QWidget *parent) : PlotView(parent)
 {
+    setAxisTitle(QwtAxis::YRight, tr("Phase [deg]"));
+    setSyncCursorEnabled(true);
     rebuild();
 }
 
@@ -33,6 +67,12 @@ void OrderTrackView::setVisibleOrders(const std::vector<double> &orders)
 void OrderTrackView::setRingVisible(bool visible)
 {
     m_ringVisible = visible;
+    rebuild();
+}
+
+void OrderTrackView::setPhaseVisible(bool visible)
+{
+    m_phaseVisible = visible;
     rebuild();
 }
 
@@ -69,7 +109,16 @@ void OrderTrackView::rebuild()
                              DisplayUnits::scaled(t.ringAmplitude_rad, ys, n));
             ring->attach(this);
         }
+        if (m_phaseVisible) {
+            addPhase(this, tr("Order %1 phase [deg]").arg(t.order), t.speed_rpm, xs,
+                     t.casingPhase_rad, c, QwtSymbol::Ellipse, true);
+            if (m_ringVisible)
+                addPhase(this, tr("Order %1 ring phase [deg]").arg(t.order), t.speed_rpm, xs,
+                         t.ringPhase_rad, c, QwtSymbol::Triangle, false);
+        }
     }
+    setAxisVisible(QwtAxis::YRight, m_phaseVisible);
+    setAxisScale(QwtAxis::YRight, -180.0, 180.0, 90.0);
     setFooter(m_ringVisible ? tr("solid with markers: casing, dashed: ring") : QString());
     setAxisAutoScale(QwtAxis::XBottom, true);
     setAxisAutoScale(QwtAxis::YLeft, true);
@@ -88,6 +137,7 @@ std::unique_ptr<QWidget> OrderTrackView::createPrintCopy() const
     copy->setDisplayUnits(displayUnits());
     copy->m_visibleOrders = m_visibleOrders;
     copy->m_ringVisible = m_ringVisible;
+    copy->m_phaseVisible = m_phaseVisible;
     copy->setData(m_data);
     copy->copyViewStateFrom(*this);
     return copy;
