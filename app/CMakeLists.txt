@@ -41,6 +41,8 @@ set(TORSION_APP_SOURCES
     gui/PropertiesDock.h
     gui/RunCache.cpp
     gui/RunCache.h
+    gui/RunViewsLoader.cpp
+    gui/RunViewsLoader.h
     gui/RunFileTypes.cpp
     gui/RunFileTypes.h
     gui/Settings.cpp

@@ -122,11 +122,13 @@ add_dependencies(tst_batchcli torsionbench-cli)
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
 foreach(_view levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
         fitresidualview designview
-        modelview figureexporter)
+        modelview figureexporter overlayviews)
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
         LIBS torsion::widgets GUI)
 endforeach()
 torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_runoverlay SOURCES app/tst_runoverlay.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_dragdropclipboard SOURCES app/tst_dragdropclipboard.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)

@@ -589,6 +589,17 @@ JA = {
     "\nΔx = %1": "\nΔx = %1",
     "\nB/A = %1": "\nB/A = %1",
     "%1 designs, %2 feasible, %3 on the Pareto front; heat-load limit %4 W/m^2": "設計 %1 件、成立 %2 件、パレートフロント上 %3 件、熱負荷の上限 %4 W/m^2",
+    # run overlays
+    "%1 casing, %2 r/min": "%1 ケーシング、%2 r/min",
+    "%1 ring, %2 r/min": "%1 リング、%2 r/min",
+    "%1 casing": "%1 ケーシング",
+    "%1 ring": "%1 リング",
+    "Order %1 of %2 runs overlaid": "%2 ランの %1 次を重ね描き",
+    "None of the overlaid runs has a track of the chosen orders": "重ね描きしたランには選択した次数のトラックがありません",
+    "%1 runs, each at its peak speed": "%1 ラン（各ランのピーク回転数）",
+    "%1 runs overlaid": "%1 ランを重ね描き",
+    "%1 runs overlaid in %2 ms": "%1 ランを %2 ms で重ね描きしました",
+    "Overlay: %1": "重ね描き: %1",
 }
 
 

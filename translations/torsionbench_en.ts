@@ -1466,6 +1466,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Report of %1 pages written to %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 runs overlaid in %2 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Overlay: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>
@@ -1606,6 +1614,18 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 runs, each at its peak speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 runs overlaid</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2115,6 +2135,14 @@ fit RMS %3 %</source>
         <source>Ring phase</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 casing, %2 r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ring, %2 r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2136,6 +2164,22 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>solid with markers: casing, dashed: ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 of %2 runs overlaid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None of the overlaid runs has a track of the chosen orders</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1470,6 +1470,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Report of %1 pages written to %2</source>
         <translation>%1 ページのレポートを %2 に書き出しました</translation>
     </message>
+    <message>
+        <source>%1 runs overlaid in %2 ms</source>
+        <translation>%1 ランを %2 ms で重ね描きしました</translation>
+    </message>
+    <message>
+        <source>Overlay: %1</source>
+        <translation>重ね描き: %1</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>
@@ -1611,6 +1619,18 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>Residuals of the fitted fluid laws: (observed - fitted) / stated error of k and c</source>
         <translation>当てはめた流体則の残差: k と c の（観測値 - 当てはめ値）/ 表示誤差</translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <source>%1 runs, each at its peak speed</source>
+        <translation>%1 ラン（各ランのピーク回転数）</translation>
+    </message>
+    <message>
+        <source>%1 runs overlaid</source>
+        <translation>%1 ランを重ね描き</translation>
     </message>
 </context>
 <context>
@@ -2121,6 +2141,14 @@ c = %2 N m s/rad
         <source>Ring phase</source>
         <translation>リング位相</translation>
     </message>
+    <message>
+        <source>%1 casing, %2 r/min</source>
+        <translation>%1 ケーシング、%2 r/min</translation>
+    </message>
+    <message>
+        <source>%1 ring, %2 r/min</source>
+        <translation>%1 リング、%2 r/min</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2143,6 +2171,22 @@ c = %2 N m s/rad
     <message>
         <source>solid with markers: casing, dashed: ring</source>
         <translation>実線と記号: ケーシング、破線: リング</translation>
+    </message>
+    <message>
+        <source>%1 casing</source>
+        <translation>%1 ケーシング</translation>
+    </message>
+    <message>
+        <source>%1 ring</source>
+        <translation>%1 リング</translation>
+    </message>
+    <message>
+        <source>Order %1 of %2 runs overlaid</source>
+        <translation>%2 ランの %1 次を重ね描き</translation>
+    </message>
+    <message>
+        <source>None of the overlaid runs has a track of the chosen orders</source>
+        <translation>重ね描きしたランには選択した次数のトラックがありません</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/OrderSpectrumView.h
     include/torsion/widgets/OrderTrackView.h
     include/torsion/widgets/PlotView.h
+    include/torsion/widgets/SeriesLegend.h
     include/torsion/widgets/ShaftLoadView.h
     include/torsion/widgets/ShaftModelTableModel.h
     include/torsion/widgets/ViewData.h
@@ -34,6 +35,7 @@ target_sources(torsion_widgets PRIVATE
     src/OrderSpectrumView.cpp
     src/OrderTrackView.cpp
     src/PlotView.cpp
+    src/SeriesLegend.cpp
     src/ShaftLoadView.cpp
     src/ShaftModelTableModel.cpp
     src/ViewStyle.cpp

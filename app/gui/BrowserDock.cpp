@@ -9,6 +9,7 @@
 #include <QStandardItemModel>
 #include <QTreeView>
 
+#include <algorithm>
 #include <map>
 
 namespace torsion::app {
@@ -38,7 +39,7 @@ BrowserDock::BrowserDock(CampaignDocument *document, QWidget *parent)
     m_view->setModel(m_model);
     m_view->setAlternatingRowColors(true);
     m_view->setUniformRowHeights(true);
-    m_view->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
     setWidget(m_view);
 
     connect(m_document, &CampaignDocument::campaignOpened, this, &BrowserDock::rebuild);
@@ -66,6 +67,33 @@ BrowserDock::BrowserDock(CampaignDocument *document, QWidget *parent)
                 if (row.isValid())
                     emit runSelected(row.toInt());
             });
+    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            [this] { emit runsSelected(selectedRuns()); });
+}
+
+QList<int> BrowserDock::selectedRuns() const
+{
+    QList<int> rows;
+    for (const QModelIndex &index : m_view->selectionModel()->selectedRows())
+        if (const QVariant row = index.data(RowRole); row.isValid())
+            rows.push_back(row.toInt());
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    return rows;
+}
+
+void BrowserDock::selectRuns(const QList<int> &rows)
+{
+    QItemSelection selection;
+    for (int row : rows)
+        if (QStandardItem *item = runItem(row))
+            selection.select(item->index(), item->index());
+    if (!rows.isEmpty())
+        if (QStandardItem *first = runItem(rows.front()))
+            m_view->selectionModel()->setCurrentIndex(first->index(),
+                                                      QItemSelectionModel::NoUpdate);
+    m_view->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect |
+                                                    QItemSelectionModel::Rows);
 }
 
 void BrowserDock::rebuild()
@@ -110,6 +138,7 @@ void BrowserDock::rebuild()
         updateRun(row);
     m_view->expandAll();
     m_view->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    emit runsSelected({}); // the model's reset dropped the selection without a signal
 }
 
 QStandardItem *BrowserDock::runItem(int row) const

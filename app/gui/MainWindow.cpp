@@ -11,6 +11,7 @@
 #include "PropertiesDock.h"
 #include "RunCache.h"
 #include "RunFileTypes.h"
+#include "RunViewsLoader.h"
 #include "Settings.h"
 #include "SettingsDock.h"
 
@@ -80,6 +81,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     m_demoTask = new BackgroundTask(this);
     m_campaignTask = new BackgroundTask(this);
     m_runTask = new BackgroundTask(this);
+    m_overlayTask = new BackgroundTask(this);
 
     createStatusBar();
     m_session = std::make_unique<DocumentSession>(m_document, m_settings, m_log, statusBar(), this);
@@ -129,9 +131,12 @@ void MainWindow::createStatusBar()
 void MainWindow::connectDocument()
 {
     connect(m_browser, &BrowserDock::runSelected, this, &MainWindow::showRun);
+    connect(m_browser, &BrowserDock::runsSelected, this, &MainWindow::showRunOverlay);
     connect(m_document, &CampaignDocument::resultChanged, this, [this] {
         const auto result = m_document->result();
         m_plots->setCampaignResult(result);
+        if (const QList<int> rows = m_browser->selectedRuns(); rows.size() >= 2)
+            showRunOverlay(rows); // from the new analysis
         m_useFluidLaws->setEnabled(result && result->fluidFit && result->fluidFit->anyFitted());
     });
     // New fluid laws change the predictions of Figs. 3-4: analyse again (runs are cached).
@@ -229,6 +234,18 @@ void MainWindow::connectTasks()
         m_properties->setRunWarnings(m_pendingRun, views->warnings);
         m_plots->setRunViews(views);
         emit runShown(m_pendingRun);
+    });
+    connect(m_overlayTask, &BackgroundTask::finished, this, [this](const std::any &result) {
+        const auto views = std::any_cast<std::vector<std::shared_ptr<const RunViews>>>(result);
+        m_plots->setOverlayRuns(views);
+        m_log->append(
+            LogDock::Level::Info,
+            tr("%1 runs overlaid in %2 ms").arg(views.size()).arg(m_overlayClock.elapsed()));
+        emit overlayShown(static_cast<int>(views.size()));
+    });
+    connect(m_overlayTask, &BackgroundTask::failed, this, [this](const QString &message) {
+        m_log->append(LogDock::Level::Error, tr("Overlay: %1").arg(message));
+        statusBar()->showMessage(message, 8000);
     });
     connect(m_runTask, &BackgroundTask::failed, this, [this](const QString &message) {
         m_log->append(LogDock::Level::Error, message);
@@ -566,46 +583,54 @@ void MainWindow::showRun(int row)
     if (row < 0 || row >= m_document->runCount())
         return;
     m_pendingRun = row;
-    RunSource source;
+    RunViewsRequest request;
     try {
-        source = m_document->runSource(row);
+        request = runViewsRequest(*m_document, row);
     } catch (const std::exception &e) {
         const QString message = QString::fromUtf8(e.what());
         m_log->append(LogDock::Level::Error, message);
         statusBar()->showMessage(message, 8000);
         return;
     }
-    core::RunAnalysisSettings settings;
-    try {
-        settings =
-            core::runAnalysisSettings(m_document->campaign().analysis, &m_document->run(row));
-    } catch (const std::exception &e) {
-        m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
-        return;
-    }
     // The campaign analysis' result of the run (or the one the views made before): drawn as it
     // is, no new analysis. Else the run is read through the cache and analysed once.
-    const std::shared_ptr<const core::RunResult> analysed = m_document->analysedRun(row);
     const CampbellOverlay overlay = m_overlay;
     const std::shared_ptr<RunCache> cache = m_document->runCache();
-    const QString name = QFileInfo(source.path).completeBaseName();
-    m_runTask->start([source, settings, overlay, cache, analysed,
-                      name](std::stop_token stop, const BackgroundTask::Progress &) {
-        const LoadedRun loaded = cache->load(source, stop); // read once, off the GUI thread
-        std::shared_ptr<const core::RunResult> result = analysed;
-        if (!result) {
-            core::AnalysisControl control;
-            control.stop = stop;
-            result = std::make_shared<const core::RunResult>(
-                core::analyseRun(*loaded.run, settings, viewOutputs(), control));
-            cache->keepResult(source, result);
+    m_runTask->start(
+        [request, overlay, cache](std::stop_token stop, const BackgroundTask::Progress &) {
+            return std::any(
+                std::make_shared<const RunViews>(loadRunViews(request, *cache, overlay, stop)));
+        });
+}
+
+void MainWindow::showRunOverlay(const QList<int> &rows)
+{
+    m_overlayClock.start();
+    if (rows.size() < 2) {
+        m_overlayTask->cancel();
+        m_plots->setOverlayRuns({});
+        return;
+    }
+    std::vector<RunViewsRequest> requests;
+    for (int row : rows) {
+        try {
+            requests.push_back(runViewsRequest(*m_document, row));
+        } catch (const std::exception &e) {
+            m_log->append(LogDock::Level::Error, QString::fromUtf8(e.what()));
         }
-        RunViews views =
-            runViews(result, name, settings.casingChannel, settings.ringChannel, overlay);
-        for (auto w = loaded.warnings.rbegin(); w != loaded.warnings.rend(); ++w)
-            views.warnings.prepend(QString::fromStdString(*w));
-        return std::any(std::make_shared<const RunViews>(std::move(views)));
-    });
+    }
+    // Analysed runs are only mapped (the campaign kept their results); others are read and
+    // analysed once, off the GUI thread, like a run shown alone.
+    const CampbellOverlay overlay = m_overlay;
+    const std::shared_ptr<RunCache> cache = m_document->runCache();
+    m_overlayTask->start(
+        [requests, overlay, cache](std::stop_token stop, const BackgroundTask::Progress &) {
+            std::vector<std::shared_ptr<const RunViews>> views;
+            for (const RunViewsRequest &r : requests)
+                views.push_back(
+                    std::make_shared<const RunViews>(loadRunViews(r, *cache, overlay, stop)));
+            return std::any(std::move(views));
+        });
 }
 
 void MainWindow::analyseCampaign()

@@ -6,6 +6,7 @@
 
 #include <torsion/core/campaign/DemoCampaign.h>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <memory>
@@ -34,8 +35,8 @@ class Settings;
 class SettingsDock;
 
 /// The workbench window. It only composes: the document, the docks (browser, properties,
-/// settings, model, log), the plot area and three background tasks (demo generation, campaign
-/// analysis, per-run views); menus and the status bar with progress and cancel.
+/// settings, model, log), the plot area and four background tasks (demo generation, campaign
+/// analysis, per-run views, overlaid runs); menus and the status bar with progress and cancel.
 ///
 /// Never losing work (lock, autosave, recovery, saving, the questions before a campaign is
 /// replaced or a large file is loaded) is the DocumentSession's; the window forwards to it.
@@ -110,6 +111,9 @@ signals:
     void campaignShown();
     /// The per-run views show run `row`.
     void runShown(int row);
+    /// The waveform, spectrum and order-track views overlay `runs` runs (after a selection of
+    /// two or more runs in the browser).
+    void overlayShown(int runs);
     /// The campaign analysis finished (figures updated), failed or was cancelled.
     void analysisFinished(bool completed);
 
@@ -127,6 +131,9 @@ private:
     bool openOrImport(const QString &path, bool forceImport);
     void updateRecentMenu();
     void showRun(int row);
+    /// Overlays the browser's selected runs (two or more) in the waveform, spectrum and
+    /// order-track views; fewer clears the overlay.
+    void showRunOverlay(const QList<int> &rows);
     void updateOverlay();
     void exportCurrentFigure();
     void exportCurrentData();
@@ -146,6 +153,8 @@ private:
     BackgroundTask *m_demoTask;
     BackgroundTask *m_campaignTask;
     BackgroundTask *m_runTask;
+    BackgroundTask *m_overlayTask; ///< the views of the runs overlaid
+    QElapsedTimer m_overlayClock;  ///< since the selection changed (logged when drawn)
     QProgressBar *m_progress;
     QToolButton *m_cancel;
     QLabel *m_pointer;

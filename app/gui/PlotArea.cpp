@@ -81,6 +81,9 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
         orders->addItem(tr("Orders 4.5-9 (first mode)"),
                         QVariant::fromValue(QList<double>{4.5, 6.0, 7.5, 9.0}));
         orders->addItem(tr("All orders"), QVariant::fromValue(QList<double>{}));
+        // One order at a time: what overlaid runs are compared at.
+        for (double o : {3.0, 4.5, 6.0, 7.5, 9.0})
+            orders->addItem(tr("Order %1").arg(o), QVariant::fromValue(QList<double>{o}));
         connect(orders, &QComboBox::currentIndexChanged, this, [this, orders](int) {
             const QList<double> o = orders->currentData().value<QList<double>>();
             m_tracks->setVisibleOrders(std::vector<double>(o.begin(), o.end()));
@@ -285,16 +288,48 @@ void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
         return;
     m_waveform->setData(m_runViews->waveform);
     m_spectrum->setData(m_runViews->spectrum);
-    m_spectrum->setTitle(tr("%1 at %2 r/min")
-                             .arg(m_runViews->spectrum.runName)
-                             .arg(m_runViews->spectrum.meanSpeed_rpm, 0, 'f', 0));
     m_tracks->setData(m_runViews->tracks);
-    m_tracks->setTitle(m_runViews->tracks.runName);
+    updateRunTitles();
     m_orderMap->setData(m_runViews->orderMap);
     m_orderMap->setTitle(tr("Order map, casing: %1").arg(m_runViews->orderMap.runName));
     m_campbell->setData(m_runViews->campbell);
     m_campbell->setTitle(tr("Campbell diagram, casing: %1").arg(m_runViews->campbell.runName));
     emit runViewsShown(m_runViews->waveform.runName);
+}
+
+void PlotArea::setOverlayRuns(std::vector<std::shared_ptr<const RunViews>> runs)
+{
+    if (runs.size() < 2 && m_overlayRuns.empty())
+        return; // nothing overlaid, nothing to take away
+    m_overlayRuns = runs.size() >= 2 ? std::move(runs) : decltype(runs){};
+    std::vector<WaveformData> waveforms;
+    std::vector<OrderSpectrumData> spectra;
+    std::vector<OrderTrackData> tracks;
+    for (const std::shared_ptr<const RunViews> &v : m_overlayRuns) {
+        waveforms.push_back(v->waveform);
+        spectra.push_back(v->spectrum);
+        tracks.push_back(v->tracks);
+    }
+    m_waveform->setOverlay(std::move(waveforms));
+    m_spectrum->setOverlay(std::move(spectra));
+    m_tracks->setOverlay(std::move(tracks));
+    updateRunTitles();
+}
+
+void PlotArea::updateRunTitles()
+{
+    if (!m_overlayRuns.empty()) {
+        const auto n = static_cast<int>(m_overlayRuns.size());
+        m_spectrum->setTitle(tr("%1 runs, each at its peak speed").arg(n));
+        m_tracks->setTitle(tr("%1 runs overlaid").arg(n));
+        return;
+    }
+    if (!m_runViews)
+        return;
+    m_spectrum->setTitle(tr("%1 at %2 r/min")
+                             .arg(m_runViews->spectrum.runName)
+                             .arg(m_runViews->spectrum.meanSpeed_rpm, 0, 'f', 0));
+    m_tracks->setTitle(m_runViews->tracks.runName);
 }
 
 void PlotArea::setCampaignResult(std::shared_ptr<const core::CampaignResult> result)

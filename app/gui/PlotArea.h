@@ -48,8 +48,16 @@ public:
     explicit PlotArea(QWidget *parent = nullptr);
     ~PlotArea() override;
 
-    /// Shows the per-run views of one run.
+    /// Shows the per-run views of one run (the current run: order map and Campbell always
+    /// show it, the other views when no overlay is set).
     void setRunViews(std::shared_ptr<const RunViews> views);
+    /// Overlays `runs` (two or more) in the waveform, spectrum and order-track views, in this
+    /// order (seriesStyle by position); fewer runs show the current run alone again.
+    void setOverlayRuns(std::vector<std::shared_ptr<const RunViews>> runs);
+    [[nodiscard]] const std::vector<std::shared_ptr<const RunViews>> &overlayRuns() const
+    {
+        return m_overlayRuns;
+    }
     /// Shows one tab per figure of `result` (null removes the figure tabs). A tab whose figure
     /// id stays keeps its place and view options.
     void setCampaignResult(std::shared_ptr<const core::CampaignResult> result);
@@ -62,6 +70,7 @@ public:
 
     [[nodiscard]] widgets::WaveformView *waveformView() const { return m_waveform; }
     [[nodiscard]] widgets::OrderSpectrumView *spectrumView() const { return m_spectrum; }
+    [[nodiscard]] widgets::OrderTrackView *trackView() const { return m_tracks; }
     [[nodiscard]] widgets::OrderMapView *orderMapView() const { return m_orderMap; }
     /// The amplitude-curve view of campaign figure `id`, null when there is none.
     [[nodiscard]] widgets::AmplitudeCurveView *amplitudeView(const QString &id) const;
@@ -102,8 +111,10 @@ private:
     void ringToggled(const CampaignTab &tab);
     [[nodiscard]] const core::FigureData *figureData(const QString &id) const;
     void showFitResiduals();
+    void updateRunTitles();
 
     std::shared_ptr<const RunViews> m_runViews;
+    std::vector<std::shared_ptr<const RunViews>> m_overlayRuns;
     std::shared_ptr<const core::CampaignResult> m_result;
     std::vector<FigureEntry> m_runFigures; ///< the per-run views, always there
     std::vector<CampaignTab> m_campaignTabs;

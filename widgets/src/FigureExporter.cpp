@@ -161,6 +161,10 @@ void FigureExporter::applyPrintStyle(QwtPlot &plot, const ExportOptions &options
         // legend: entries that do not fit are not drawn at all.
         plot.plotLayout()->setLegendPosition(plot.plotLayout()->legendPosition(), 0.5);
     }
+    // A series hidden in the view (its legend entry unchecked) is neither drawn nor listed.
+    for (QwtPlotItem *item : plot.itemList())
+        if (!item->isVisible() && item->testItemAttribute(QwtPlotItem::Legend))
+            item->setItemAttribute(QwtPlotItem::Legend, false);
     // The renderer lays the plot out in points: screen-sized markers (in pixels) would become
     // as large as the lettering, hairlines would vanish at 600 dpi.
     for (QwtPlotItem *item : plot.itemList(QwtPlotItem::Rtti_PlotCurve)) {

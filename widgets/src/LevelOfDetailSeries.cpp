@@ -2,6 +2,7 @@
 
 #include <QwtPainter>
 #include <QwtScaleMap>
+#include <QwtSymbol>
 
 #include <algorithm>
 #include <array>
@@ -251,6 +252,38 @@ void LevelOfDetailCurve::drawSeries(QPainter *painter, const QwtScaleMap &xMap,
         series->prepareForPaint(xMap, canvasRect, QwtPainter::roundingAlignment(painter) ? 0 : 2);
     }
     QwtPlotCurve::drawSeries(painter, xMap, yMap, canvasRect, from, to);
+}
+
+void LevelOfDetailCurve::setSymbolSpacing(double spacing, double phase)
+{
+    m_symbolSpacing = spacing;
+    m_symbolPhase = phase;
+    itemChanged();
+}
+
+void LevelOfDetailCurve::drawSymbols(QPainter *painter, const QwtSymbol &symbol,
+                                     const QwtScaleMap &xMap, const QwtScaleMap &yMap,
+                                     const QRectF &canvasRect, int from, int to) const
+{
+    if (!(m_symbolSpacing > 0.0)) {
+        QwtPlotCurve::drawSymbols(painter, symbol, xMap, yMap, canvasRect, from, to);
+        return;
+    }
+    const int last = to < 0 ? int(dataSize()) - 1 : to;
+    // The first sample at or right of each grid position (phase + k * spacing) gets a symbol.
+    double next = canvasRect.left() + m_symbolPhase;
+    QPolygonF points;
+    for (int i = std::max(from, 0); i <= last; ++i) {
+        const QPointF s = sample(static_cast<size_t>(i));
+        const double px = xMap.transform(s.x());
+        if (px < next)
+            continue;
+        if (px > canvasRect.right())
+            break;
+        points.push_back({px, yMap.transform(s.y())});
+        next += m_symbolSpacing * (std::floor((px - next) / m_symbolSpacing) + 1.0);
+    }
+    symbol.drawSymbols(painter, points);
 }
 
 } // namespace torsion::widgets

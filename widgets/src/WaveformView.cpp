@@ -8,8 +8,10 @@
 #include <QwtPlotCurve>
 #include <QwtScaleDiv>
 #include <QwtScaleWidget>
+#include <QwtSymbol>
 
 #include <algorithm>
+#include <cmath>
 
 namespace torsion::widgets {
 
@@ -28,6 +30,10 @@ QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView
     curve->attach(plot);
     return curve;
 }
+
+/// Pixels between two markers of an overlaid record; runs start their markers at different
+/// offsets so that markers of neighbouring runs do not sit on each other.
+constexpr double markerSpacing_px = 120.0;
 
 } // namespace
 
@@ -56,7 +62,12 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
     rebuild();
 }
 
-WaveformView::~WaveformView() = default;
+WaveformView::~WaveformView()
+{
+    for (QwtPlotCurve *c : {m_casingCurve, m_ringCurve})
+        if (!c->plot())
+            delete c; // detached while overlaid
+}
 
 void WaveformView::linkXAxis(PlotView *from, PlotView *to)
 {
@@ -75,6 +86,12 @@ void WaveformView::linkXAxis(PlotView *from, PlotView *to)
 void WaveformView::setData(const WaveformData &data)
 {
     m_data = data;
+    rebuild();
+}
+
+void WaveformView::setOverlay(std::vector<WaveformData> runs)
+{
+    m_overlay = std::move(runs);
     rebuild();
 }
 
@@ -97,8 +114,20 @@ void WaveformView::rebuild()
                                                    : tr("Casing"));
     m_ringPlot->setTitle(m_data.cycleMeanRemoved ? tr("Inertia ring (cycle mean removed)")
                                                  : tr("Inertia ring"));
-    m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
-    m_ringCurve->setData(new LevelOfDetailSeries(x, m_data.ring_rad));
+    // The single-run curves stay the view's; the overlay's are rebuilt.
+    m_casingCurve->detach();
+    m_ringCurve->detach();
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    if (isOverlaid()) {
+        rebuildOverlay(angle);
+    } else {
+        m_ringPlot->insertLegend(nullptr);
+        m_casingCurve->attach(m_casingPlot);
+        m_ringCurve->attach(m_ringPlot);
+        m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
+        m_ringCurve->setData(new LevelOfDetailSeries(x, m_data.ring_rad));
+    }
     m_syncing = true;
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setAxisAutoScale(QwtAxis::XBottom, true);
@@ -109,6 +138,42 @@ void WaveformView::rebuild()
     m_syncing = false;
 }
 
+void WaveformView::rebuildOverlay(bool angle)
+{
+    installSeriesLegend(
+        *m_ringPlot, QwtPlot::BottomLegend, m_hidden, [this](const QString &title, bool visible) {
+            for (QwtPlotItem *item : m_casingPlot->itemList(QwtPlotItem::Rtti_PlotCurve))
+                if (item->title().text() == title)
+                    item->setVisible(visible);
+            m_casingPlot->replot();
+        });
+    for (size_t r = 0; r < m_overlay.size(); ++r) {
+        const WaveformData &run = m_overlay[r];
+        const SharedVector x = angle && run.crankAngle_deg ? run.crankAngle_deg : run.time_s;
+        const int i = static_cast<int>(r);
+        for (int channel = 0; channel < 2; ++channel) {
+            const style::SeriesStyle look = style::seriesStyle(2 * i + channel);
+            auto *curve = new LevelOfDetailCurve(run.runName);
+            curve->setPen(QPen(look.colour, 0.0, look.line));
+            curve->setSymbol(
+                new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
+            curve->setSymbolSpacing(markerSpacing_px, std::fmod(i * 23.0, markerSpacing_px));
+            curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+            curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+            curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+            curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+            curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+            curve->setData(
+                new LevelOfDetailSeries(x, channel == 0 ? run.casing_rad : run.ring_rad));
+            // One legend (under the ring plot) for both plots.
+            curve->setItemAttribute(QwtPlotItem::Legend, channel == 1);
+            curve->attach(channel == 0 ? m_casingPlot : m_ringPlot);
+        }
+    }
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        applyHiddenSeries(*p, m_hidden);
+}
+
 QList<QwtPlot *> WaveformView::figurePlots()
 {
     return {m_casingPlot, m_ringPlot};
@@ -117,6 +182,8 @@ QList<QwtPlot *> WaveformView::figurePlots()
 std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
 {
     auto copy = std::make_unique<WaveformView>();
+    copy->m_hidden = m_hidden;
+    copy->m_overlay = m_overlay;
     copy->setData(m_data);
     copy->setXAxis(m_xAxis);
     copy->m_syncing = true;

@@ -55,7 +55,8 @@ public:
     /// Puts the rendered image (at `options` size and DPI) and the CSV text on the clipboard.
     static void copyToClipboard(const Figure &figure, const ExportOptions &options);
 
-    /// Print styling applied to a copy: white background, no canvas frame, fonts in points.
+    /// Print styling applied to a copy: white background, no canvas frame, fonts in points;
+    /// items hidden in the view lose their legend entry.
     static void applyPrintStyle(QwtPlot &plot, const ExportOptions &options);
 
     /// Default CSV of a plot: every curve and interval curve in long format

@@ -77,14 +77,29 @@ private:
 
 /// A QwtPlotCurve that gives its LevelOfDetailSeries the scale map of every paint (screen, image
 /// or vector export) before drawing; with any other series it is a plain QwtPlotCurve.
+/// With a symbol spacing set, the curve's symbol is drawn at one sample every `spacing` device
+/// units along x (from `phase` on) instead of at every sample: a marker that tells overlaid
+/// records apart without covering a dense record.
 class LevelOfDetailCurve final : public QwtPlotCurve
 {
 public:
     using QwtPlotCurve::QwtPlotCurve;
 
+    /// Symbols at most every `spacing` device units, the first at `phase` (0 <= phase <
+    /// spacing) from the canvas' left edge; spacing <= 0 draws one at every sample (Qwt's way).
+    void setSymbolSpacing(double spacing, double phase = 0.0);
+    [[nodiscard]] double symbolSpacing() const { return m_symbolSpacing; }
+
 protected:
     void drawSeries(QPainter *painter, const QwtScaleMap &xMap, const QwtScaleMap &yMap,
                     const QRectF &canvasRect, int from, int to) const override;
+    void drawSymbols(QPainter *painter, const QwtSymbol &symbol, const QwtScaleMap &xMap,
+                     const QwtScaleMap &yMap, const QRectF &canvasRect, int from,
+                     int to) const override;
+
+private:
+    double m_symbolSpacing = 0.0;
+    double m_symbolPhase = 0.0;
 };
 
 } // namespace torsion::widgets

@@ -2,6 +2,7 @@
 
 #include <torsion/widgets/Figure.h>
 #include <torsion/widgets/PlotView.h>
+#include <torsion/widgets/SeriesLegend.h>
 #include <torsion/widgets/ViewData.h>
 
 class QwtPlotCurve;
@@ -11,6 +12,9 @@ namespace torsion::widgets {
 /// Amplitude per engine order of casing and ring as sticks with a symbol on top (casing drawn
 /// a little left of the order, ring a little right, so both stay visible); the phase of both
 /// channels on demand on the right axis [deg].
+/// Overlay: several runs at once, each channel of run i a line through its orders with markers
+/// in style::seriesStyle(2 i) (casing) and seriesStyle(2 i + 1) (ring). The legend's check boxes
+/// show or hide a series (and its phase), also in print copies.
 class OrderSpectrumView final : public PlotView, public Figure
 {
     Q_OBJECT
@@ -25,6 +29,12 @@ public:
     void setData(const OrderSpectrumData &data);
     [[nodiscard]] const OrderSpectrumData &data() const { return m_data; }
 
+    /// Draws the spectra of `runs` together instead of data() (two or more; fewer = data()).
+    void setOverlay(std::vector<OrderSpectrumData> runs);
+    [[nodiscard]] const std::vector<OrderSpectrumData> &overlay() const { return m_overlay; }
+    [[nodiscard]] bool isOverlaid() const { return m_overlay.size() >= 2; }
+    [[nodiscard]] const HiddenSeries &hiddenSeries() const { return m_hidden; }
+
     /// Shows the phases [deg] on the right axis.
     void setPhaseVisible(bool visible);
     [[nodiscard]] bool isPhaseVisible() const { return m_phaseVisible; }
@@ -38,8 +48,12 @@ public:
 
 private:
     void rebuild();
+    void rebuildSingle();
+    void rebuildOverlay();
 
     OrderSpectrumData m_data;
+    std::vector<OrderSpectrumData> m_overlay;
+    HiddenSeries m_hidden;
     bool m_phaseVisible = false;
     QwtPlotCurve *m_casing = nullptr;
     QwtPlotCurve *m_ring = nullptr;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <torsion/widgets/Figure.h>
+#include <torsion/widgets/SeriesLegend.h>
 #include <torsion/widgets/ViewData.h>
 
 #include <QWidget>
@@ -15,6 +16,9 @@ class PlotView;
 /// linked (zooming or panning one moves the other). Draws tens of millions of samples smoothly:
 /// a LevelOfDetailCurve shows, per pixel column, the four samples Qwt's aggressive point filter
 /// would keep, found in a min/max pyramid instead of by mapping every sample.
+/// Overlay: several runs at once, run i's casing in style::seriesStyle(2 i), its ring in
+/// seriesStyle(2 i + 1) (colour, dash pattern, a marker every 120 pixels), with a legend under
+/// the ring plot whose check boxes show or hide a run in both plots.
 class WaveformView final : public QWidget, public Figure
 {
     Q_OBJECT
@@ -28,6 +32,13 @@ public:
     /// Shows `data` (shared, not copied). Vectors must have equal length and finite values.
     void setData(const WaveformData &data);
     [[nodiscard]] const WaveformData &data() const { return m_data; }
+
+    /// Draws `runs` together instead of data() (two or more; fewer = data() alone). Shared.
+    void setOverlay(std::vector<WaveformData> runs);
+    [[nodiscard]] const std::vector<WaveformData> &overlay() const { return m_overlay; }
+    [[nodiscard]] bool isOverlaid() const { return m_overlay.size() >= 2; }
+    /// Titles of the runs hidden through the legend.
+    [[nodiscard]] const HiddenSeries &hiddenSeries() const { return m_hidden; }
 
     /// Time [s] or crank angle [deg] on the x-axes (crank angle falls back to time if absent).
     void setXAxis(XAxis axis);
@@ -47,9 +58,12 @@ signals:
 
 private:
     void rebuild();
+    void rebuildOverlay(bool angle);
     void linkXAxis(PlotView *from, PlotView *to);
 
     WaveformData m_data;
+    std::vector<WaveformData> m_overlay;
+    HiddenSeries m_hidden;
     XAxis m_xAxis = XAxis::Time;
     PlotView *m_casingPlot = nullptr;
     PlotView *m_ringPlot = nullptr;
