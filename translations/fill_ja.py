@@ -598,7 +598,7 @@ JA = {
     "None of the overlaid runs has a track of the chosen orders": "重ね描きしたランには選択した次数のトラックがありません",
     "%1 runs, each at its peak speed": "%1 ラン（各ランのピーク回転数）",
     "%1 runs overlaid": "%1 ランを重ね描き",
-    "%1 runs overlaid in %2 ms": "%1 ランを %2 ms で重ね描きしました",
+    "%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)": "%1 ランを %2 ms で重ね描きしました（GUI スレッドでの描画: %3 ms）",
     "Overlay: %1": "重ね描き: %1",
 }
 

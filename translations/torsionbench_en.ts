@@ -1467,11 +1467,11 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 runs overlaid in %2 ms</source>
+        <source>Overlay: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Overlay: %1</source>
+        <source>%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

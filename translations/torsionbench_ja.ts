@@ -1471,12 +1471,12 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation>%1 ページのレポートを %2 に書き出しました</translation>
     </message>
     <message>
-        <source>%1 runs overlaid in %2 ms</source>
-        <translation>%1 ランを %2 ms で重ね描きしました</translation>
-    </message>
-    <message>
         <source>Overlay: %1</source>
         <translation>重ね描き: %1</translation>
+    </message>
+    <message>
+        <source>%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)</source>
+        <translation>%1 ランを %2 ms で重ね描きしました（GUI スレッドでの描画: %3 ms）</translation>
     </message>
 </context>
 <context>

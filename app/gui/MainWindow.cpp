@@ -237,10 +237,14 @@ void MainWindow::connectTasks()
     });
     connect(m_overlayTask, &BackgroundTask::finished, this, [this](const std::any &result) {
         const auto views = std::any_cast<std::vector<std::shared_ptr<const RunViews>>>(result);
+        const qint64 mapped_ms = m_overlayClock.elapsed();
         m_plots->setOverlayRuns(views);
-        m_log->append(
-            LogDock::Level::Info,
-            tr("%1 runs overlaid in %2 ms").arg(views.size()).arg(m_overlayClock.elapsed()));
+        const qint64 total_ms = m_overlayClock.elapsed();
+        m_log->append(LogDock::Level::Info,
+                      tr("%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)")
+                          .arg(views.size())
+                          .arg(total_ms)
+                          .arg(total_ms - mapped_ms));
         emit overlayShown(static_cast<int>(views.size()));
     });
     connect(m_overlayTask, &BackgroundTask::failed, this, [this](const QString &message) {

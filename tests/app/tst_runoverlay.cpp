@@ -104,7 +104,7 @@ private slots:
         app::PlotArea *area = window.plotArea();
         QCOMPARE(area->overlayRuns().size(), size_t(3));
         const widgets::WaveformView *wave = area->waveformView();
-        QCOMPARE(wave->casingPlot()->itemList(QwtPlotItem::Rtti_PlotCurve).size(), 3);
+        QCOMPARE(legendCurves(*wave->casingPlot()).size(), 3);
         const QList<QwtPlotCurve *> waveCurves = legendCurves(*wave->ringPlot());
         QCOMPARE(waveCurves.size(), 3);
         const QList<QwtPlotCurve *> specCurves = legendCurves(*area->spectrumView());
@@ -114,8 +114,7 @@ private slots:
         QCOMPARE(trackCurves.size(), 6);
         QCOMPARE(distinctStyles(trackCurves), size_t(6));
         QList<QwtPlotCurve *> allWave = waveCurves;
-        for (QwtPlotItem *item : wave->casingPlot()->itemList(QwtPlotItem::Rtti_PlotCurve))
-            allWave.push_back(static_cast<QwtPlotCurve *>(item));
+        allWave.append(legendCurves(*wave->casingPlot()));
         QCOMPARE(distinctStyles(allWave), size_t(6));
 
         // Each run's series is its own campaign result: the casing spectrum of run r is the

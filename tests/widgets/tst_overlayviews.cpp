@@ -57,7 +57,7 @@ WaveformData waveform(int r)
     return d;
 }
 
-/// Run r: orders 1..6, casing (r + 1) * order mrad, ring half that.
+/// Run r: orders 1..6, casing (r + 1) * order mrad, ring 0.3 times that (no two series coincide).
 OrderSpectrumData spectrum(int r)
 {
     OrderSpectrumData d;
@@ -66,7 +66,7 @@ OrderSpectrumData spectrum(int r)
     for (int k = 1; k <= 6; ++k) {
         d.order.push_back(k);
         d.casingAmplitude_rad.push_back((r + 1) * k * 1e-3);
-        d.ringAmplitude_rad.push_back((r + 1) * k * 0.5e-3);
+        d.ringAmplitude_rad.push_back((r + 1) * k * 0.3e-3);
         d.casingPhase_rad.push_back(0.1 * k);
         d.ringPhase_rad.push_back(-0.1 * k);
     }
@@ -200,13 +200,22 @@ private slots:
         wave.setData(w.front());
         wave.setOverlay(w);
         QVERIFY(wave.isOverlaid());
+        // Per run a record and its 24 markers (drawn above every line, no legend entry).
         const auto casing = wave.casingPlot()->itemList(QwtPlotItem::Rtti_PlotCurve);
-        QCOMPARE(casing.size(), runs);
-        QCOMPARE(legendCurves(*wave.ringPlot()).size(), runs); // one legend, under the ring plot
-        QVERIFY(legendCurves(*wave.casingPlot()).isEmpty());
+        QCOMPARE(casing.size(), 2 * runs);
+        int markers = 0;
+        for (const QwtPlotItem *item : casing)
+            if (static_cast<const QwtPlotCurve *>(item)->style() == QwtPlotCurve::NoCurve) {
+                ++markers;
+                QCOMPARE(static_cast<const QwtPlotCurve *>(item)->dataSize(), size_t(24));
+                QVERIFY(item->z() > legendCurves(*wave.casingPlot()).front()->z());
+            }
+        QCOMPARE(markers, runs);
+        // A legend under each plot, one entry per run.
+        QCOMPARE(legendCurves(*wave.ringPlot()).size(), runs);
+        QCOMPARE(legendCurves(*wave.casingPlot()).size(), runs);
         QList<QwtPlotCurve *> all = legendCurves(*wave.ringPlot());
-        for (QwtPlotItem *item : casing)
-            all.push_back(static_cast<QwtPlotCurve *>(item));
+        all.append(legendCurves(*wave.casingPlot()));
         verifyDistinctStyles(all);
         // Each run's record itself, not a copy of the first.
         QCOMPARE(all.front()->title().text(), runName(0));
@@ -312,10 +321,7 @@ private slots:
         QwtPlotCurve *ring1 = curveTitled(*wave.ringPlot(), runName(1));
         QVERIFY(ring1);
         const QColor ringColour = ring1->pen().color();
-        QwtPlotCurve *casing1 = nullptr;
-        for (QwtPlotItem *item : wave.casingPlot()->itemList(QwtPlotItem::Rtti_PlotCurve))
-            if (item->title().text() == runName(1))
-                casing1 = static_cast<QwtPlotCurve *>(item);
+        QwtPlotCurve *casing1 = curveTitled(*wave.casingPlot(), runName(1));
         QVERIFY(casing1);
         const QColor casingColour = casing1->pen().color();
         QVERIFY(casingColour != ringColour);
@@ -326,6 +332,15 @@ private slots:
         clickLegend(*wave.ringPlot(), ring1);
         QVERIFY(!ring1->isVisible());
         QVERIFY(!casing1->isVisible());
+        for (const QwtPlot *plot : wave.figurePlots()) // its markers too
+            for (const QwtPlotItem *item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
+                QCOMPARE(item->isVisible(), item->title().text() != runName(1));
+        // The casing plot's legend entry of the run is unchecked too.
+        auto *casingLegend = qobject_cast<QwtLegend *>(wave.casingPlot()->legend());
+        QVERIFY(casingLegend);
+        auto *casingLabel = qobject_cast<QwtLegendLabel *>(
+            casingLegend->legendWidgets(wave.casingPlot()->itemToInfo(casing1)).value(0));
+        QVERIFY(casingLabel && !casingLabel->isChecked());
         const QImage after = FigureExporter::renderImage(wave, pngOptions());
         QCOMPARE(pixelsOf(after, ringColour), 0);
         QCOMPARE(pixelsOf(after, casingColour), 0);

@@ -265,6 +265,8 @@ void LevelOfDetailCurve::drawSymbols(QPainter *painter, const QwtSymbol &symbol,
                                      const QwtScaleMap &xMap, const QwtScaleMap &yMap,
                                      const QRectF &canvasRect, int from, int to) const
 {
+    if (std::isinf(m_symbolSpacing))
+        return; // the symbol shows in the legend only
     if (!(m_symbolSpacing > 0.0)) {
         QwtPlotCurve::drawSymbols(painter, symbol, xMap, yMap, canvasRect, from, to);
         return;

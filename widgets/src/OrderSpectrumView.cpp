@@ -169,10 +169,13 @@ void OrderSpectrumView::rebuildOverlay()
             amplitude->setPen(QPen(look.colour, 1.5, look.line));
             amplitude->setSymbol(
                 new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
+            amplitude->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
             amplitude->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
             amplitude->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             amplitude->setSamples(x.first(y.size()), y);
             amplitude->attach(this);
+            if (!m_phaseVisible)
+                continue;
             // The phase: same title (the legend entry hides both), no entry of its own.
             const QVector<double> p =
                 scaled(channel == 0 ? run.casingPhase_rad : run.ringPhase_rad, n, toDeg);
@@ -183,7 +186,6 @@ void OrderSpectrumView::rebuildOverlay()
             phase->setYAxis(QwtAxis::YRight);
             phase->setItemAttribute(QwtPlotItem::Legend, false);
             phase->setSamples(x.first(p.size()), p);
-            phase->setVisible(m_phaseVisible);
             phase->attach(this);
         }
     }

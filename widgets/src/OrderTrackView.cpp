@@ -1,6 +1,7 @@
 #include <torsion/widgets/OrderTrackView.h>
 
 #include <torsion/widgets/FigureExporter.h>
+#include <torsion/widgets/LevelOfDetailSeries.h>
 #include <torsion/widgets/ViewStyle.h>
 
 #include <QwtPlotCurve>
@@ -136,12 +137,17 @@ void OrderTrackView::rebuildOverlay()
                 channel == 0 ? track->casingAmplitude_rad : track->ringAmplitude_rad;
             if (y.empty())
                 continue;
-            const style::SeriesStyle look = style::seriesStyle(2 * static_cast<int>(r) + channel);
-            auto *curve =
-                new QwtPlotCurve((channel == 0 ? tr("%1 casing") : tr("%1 ring")).arg(run.runName));
+            const int series = 2 * static_cast<int>(r) + channel;
+            const style::SeriesStyle look = style::seriesStyle(series);
+            auto *curve = new LevelOfDetailCurve(
+                (channel == 0 ? tr("%1 casing") : tr("%1 ring")).arg(run.runName));
             curve->setPen(QPen(look.colour, 1.5, look.line));
             curve->setSymbol(
-                new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(6, 6)));
+                new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
+            // A run-up has a point every few r/min: markers every 40 pixels keep the dash
+            // patterns visible, each series starting elsewhere so that markers do not stack.
+            curve->setSymbolSpacing(40.0, std::fmod(series * 7.0, 40.0));
+            curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
             curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
             curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             curve->setSamples(toQVector(track->speed_rpm, y.size()),

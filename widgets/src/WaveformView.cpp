@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace torsion::widgets {
 
@@ -33,7 +34,30 @@ QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView
 
 /// Pixels between two markers of an overlaid record; runs start their markers at different
 /// offsets so that markers of neighbouring runs do not sit on each other.
-constexpr double markerSpacing_px = 120.0;
+constexpr int markersPerRecord = 24;
+
+/// Markers of an overlaid record: `markersPerRecord` of its samples, evenly spaced in index and
+/// shifted by a fraction of a spacing per run (`phase` in [0, 1)) so that runs' markers do not
+/// sit on each other. Drawn above every record's line (a dense record hides the lines below).
+QwtPlotCurve *makeMarkers(const QString &title, const SharedVector &x, const SharedVector &y,
+                          const QwtSymbol &symbol, double phase)
+{
+    QVector<double> mx, my;
+    const size_t n = x && y ? std::min(x->size(), y->size()) : 0;
+    for (int k = 0; k < markersPerRecord && n > 0; ++k) {
+        const auto i = static_cast<size_t>((k + phase) * double(n) / markersPerRecord);
+        mx.push_back((*x)[std::min(i, n - 1)]);
+        my.push_back((*y)[std::min(i, n - 1)]);
+    }
+    auto *markers = new QwtPlotCurve(title); // same title: hidden with its record (SeriesLegend)
+    markers->setStyle(QwtPlotCurve::NoCurve);
+    markers->setSymbol(new QwtSymbol(symbol.style(), symbol.brush(), symbol.pen(), symbol.size()));
+    markers->setItemAttribute(QwtPlotItem::Legend, false);
+    markers->setItemAttribute(QwtPlotItem::AutoScale, false);
+    markers->setZ(30.0);
+    markers->setSamples(mx, my);
+    return markers;
+}
 
 } // namespace
 
@@ -122,7 +146,8 @@ void WaveformView::rebuild()
     if (isOverlaid()) {
         rebuildOverlay(angle);
     } else {
-        m_ringPlot->insertLegend(nullptr);
+        for (PlotView *p : {m_casingPlot, m_ringPlot})
+            p->insertLegend(nullptr);
         m_casingCurve->attach(m_casingPlot);
         m_ringCurve->attach(m_ringPlot);
         m_casingCurve->setData(new LevelOfDetailSeries(x, m_data.casing_rad));
@@ -140,13 +165,18 @@ void WaveformView::rebuild()
 
 void WaveformView::rebuildOverlay(bool angle)
 {
-    installSeriesLegend(
-        *m_ringPlot, QwtPlot::BottomLegend, m_hidden, [this](const QString &title, bool visible) {
-            for (QwtPlotItem *item : m_casingPlot->itemList(QwtPlotItem::Rtti_PlotCurve))
-                if (item->title().text() == title)
-                    item->setVisible(visible);
-            m_casingPlot->replot();
-        });
+    // A legend under each plot (each shows its channel's styles); a click hides the run in both.
+    for (PlotView *p : {m_casingPlot, m_ringPlot}) {
+        PlotView *other = p == m_casingPlot ? m_ringPlot : m_casingPlot;
+        installSeriesLegend(
+            *p, QwtPlot::BottomLegend, m_hidden, [this, other](const QString &title, bool visible) {
+                for (QwtPlotItem *item : other->itemList(QwtPlotItem::Rtti_PlotCurve))
+                    if (item->title().text() == title)
+                        item->setVisible(visible);
+                applyHiddenSeries(*other, m_hidden); // its check marks
+                other->replot();
+            });
+    }
     for (size_t r = 0; r < m_overlay.size(); ++r) {
         const WaveformData &run = m_overlay[r];
         const SharedVector x = angle && run.crankAngle_deg ? run.crankAngle_deg : run.time_s;
@@ -157,17 +187,18 @@ void WaveformView::rebuildOverlay(bool angle)
             curve->setPen(QPen(look.colour, 0.0, look.line));
             curve->setSymbol(
                 new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
-            curve->setSymbolSpacing(markerSpacing_px, std::fmod(i * 23.0, markerSpacing_px));
+            curve->setSymbolSpacing(std::numeric_limits<double>::infinity()); // legend only
             curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
             curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
             curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
             curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
             curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
-            curve->setData(
-                new LevelOfDetailSeries(x, channel == 0 ? run.casing_rad : run.ring_rad));
-            // One legend (under the ring plot) for both plots.
-            curve->setItemAttribute(QwtPlotItem::Legend, channel == 1);
-            curve->attach(channel == 0 ? m_casingPlot : m_ringPlot);
+            const SharedVector &y = channel == 0 ? run.casing_rad : run.ring_rad;
+            curve->setData(new LevelOfDetailSeries(x, y));
+            PlotView *plot = channel == 0 ? m_casingPlot : m_ringPlot;
+            curve->attach(plot);
+            makeMarkers(run.runName, x, y, *curve->symbol(), std::fmod(i * 0.37, 1.0))
+                ->attach(plot);
         }
     }
     for (PlotView *p : {m_casingPlot, m_ringPlot})

@@ -86,7 +86,8 @@ public:
     using QwtPlotCurve::QwtPlotCurve;
 
     /// Symbols at most every `spacing` device units, the first at `phase` (0 <= phase <
-    /// spacing) from the canvas' left edge; spacing <= 0 draws one at every sample (Qwt's way).
+    /// spacing) from the canvas' left edge; spacing <= 0 draws one at every sample (Qwt's way),
+    /// an infinite spacing none (the symbol shows in the legend only).
     void setSymbolSpacing(double spacing, double phase = 0.0);
     [[nodiscard]] double symbolSpacing() const { return m_symbolSpacing; }
 

@@ -17,8 +17,8 @@ class PlotView;
 /// a LevelOfDetailCurve shows, per pixel column, the four samples Qwt's aggressive point filter
 /// would keep, found in a min/max pyramid instead of by mapping every sample.
 /// Overlay: several runs at once, run i's casing in style::seriesStyle(2 i), its ring in
-/// seriesStyle(2 i + 1) (colour, dash pattern, a marker every 120 pixels), with a legend under
-/// the ring plot whose check boxes show or hide a run in both plots.
+/// seriesStyle(2 i + 1) (colour, dash pattern, 24 markers along the record above all lines), with a
+/// legend under each plot whose check boxes show or hide a run in both plots.
 class WaveformView final : public QWidget, public Figure
 {
     Q_OBJECT
