@@ -4,6 +4,7 @@
 // read; the current run stays the one of the order map; a legend entry hides its series;
 // selecting one run again removes the overlay.
 #include "AppTestSupport.h"
+#include "LegendTestSupport.h"
 #include "TestCompare.h"
 
 #include "BrowserDock.h"
@@ -34,17 +35,9 @@
 #include <tuple>
 
 using namespace torsion;
+using torsion::test::legendCurves;
 
 namespace {
-
-QList<QwtPlotCurve *> legendCurves(const QwtPlot &plot)
-{
-    QList<QwtPlotCurve *> out;
-    for (QwtPlotItem *item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
-        if (item->testItemAttribute(QwtPlotItem::Legend))
-            out.push_back(static_cast<QwtPlotCurve *>(item));
-    return out;
-}
 
 /// Number of distinct (colour, marker, pen style) combinations of `curves`.
 size_t distinctStyles(const QList<QwtPlotCurve *> &curves)

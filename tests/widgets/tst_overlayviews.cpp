@@ -3,6 +3,7 @@
 // the colour-blind-safe palette; a legend entry's check box hides its series (not drawn on
 // screen nor in the export, no legend entry in the export); hidden stays hidden in print copies
 // and rebuilds; an empty overlay brings back the single run; the waveform's markers are sparse.
+#include "LegendTestSupport.h"
 #include "PlotTestSupport.h"
 #include "TestCompare.h"
 
@@ -26,6 +27,7 @@
 #include <tuple>
 
 using namespace torsion;
+using torsion::test::legendCurves;
 using namespace torsion::widgets;
 
 namespace {
@@ -89,16 +91,6 @@ OrderTrackData tracks(int r, std::vector<double> orders = {3.0, 4.5, 6.0})
         d.tracks.push_back(t);
     }
     return d;
-}
-
-/// Curves of `plot` that have a legend entry.
-QList<QwtPlotCurve *> legendCurves(const QwtPlot &plot)
-{
-    QList<QwtPlotCurve *> out;
-    for (QwtPlotItem *item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
-        if (item->testItemAttribute(QwtPlotItem::Legend))
-            out.push_back(static_cast<QwtPlotCurve *>(item));
-    return out;
 }
 
 QwtPlotCurve *curveTitled(const QwtPlot &plot, const QString &title)
