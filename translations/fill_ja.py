@@ -640,6 +640,17 @@ JA = {
     "Frequencies in:": "周波数の単位:",
     "Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).":
         "出力する図の表示単位: 角度,回転速度,周波数（例: deg,Hz,cpm。rad|mrad|deg、r/min|Hz、Hz|cpm）。",
+    # run overlays
+    "%1 casing, %2 %3": "%1 ケーシング、%2 %3",
+    "%1 ring, %2 %3": "%1 リング、%2 %3",
+    "%1 casing": "%1 ケーシング",
+    "%1 ring": "%1 リング",
+    "Order %1 of %2 runs overlaid": "%2 ランの %1 次を重ね描き",
+    "None of the overlaid runs has a track of the chosen orders": "重ね描きしたランには選択した次数のトラックがありません",
+    "%1 runs, each at its peak speed": "%1 ラン（各ランのピーク回転数）",
+    "%1 runs overlaid": "%1 ランを重ね描き",
+    "%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)": "%1 ランを %2 ms で重ね描きしました（GUI スレッドでの描画: %3 ms）",
+    "Overlay: %1": "重ね描き: %1",
 }
 
 

@@ -1470,6 +1470,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Report of %1 pages written to %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Overlay: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>
@@ -1654,6 +1662,18 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>%1 (cut from the %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 runs, each at its peak speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 runs overlaid</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2233,6 +2253,14 @@ fit RMS %3 %</source>
 %1× (order %2): casing %3, ring %4</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 casing, %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ring, %2 %3</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2266,6 +2294,22 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Order %1 ring phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 casing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order %1 of %2 runs overlaid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>None of the overlaid runs has a track of the chosen orders</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

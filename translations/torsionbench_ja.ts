@@ -1474,6 +1474,14 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>Report of %1 pages written to %2</source>
         <translation>%1 ページのレポートを %2 に書き出しました</translation>
     </message>
+    <message>
+        <source>%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)</source>
+        <translation>%1 ランを %2 ms で重ね描きしました（GUI スレッドでの描画: %3 ms）</translation>
+    </message>
+    <message>
+        <source>Overlay: %1</source>
+        <translation>重ね描き: %1</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::ModelDock</name>
@@ -1659,6 +1667,18 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>%1 (cut from the %2)</source>
         <translation>%1（%2 から切り出し）</translation>
+    </message>
+    <message>
+        <source>Order %1</source>
+        <translation>%1 次</translation>
+    </message>
+    <message>
+        <source>%1 runs, each at its peak speed</source>
+        <translation>%1 ラン（各ランのピーク回転数）</translation>
+    </message>
+    <message>
+        <source>%1 runs overlaid</source>
+        <translation>%1 ランを重ね描き</translation>
     </message>
 </context>
 <context>
@@ -2241,6 +2261,14 @@ c = %2 N m s/rad
         <translation>
 %1× (次数 %2): ケーシング %3、リング %4</translation>
     </message>
+    <message>
+        <source>%1 casing, %2 %3</source>
+        <translation>%1 ケーシング、%2 %3</translation>
+    </message>
+    <message>
+        <source>%1 ring, %2 %3</source>
+        <translation>%1 リング、%2 %3</translation>
+    </message>
 </context>
 <context>
     <name>torsion::widgets::OrderTrackView</name>
@@ -2275,6 +2303,22 @@ c = %2 N m s/rad
     <message>
         <source>Order %1 ring phase [deg]</source>
         <translation>%1 次 リング位相 [deg]</translation>
+    </message>
+    <message>
+        <source>%1 casing</source>
+        <translation>%1 ケーシング</translation>
+    </message>
+    <message>
+        <source>%1 ring</source>
+        <translation>%1 リング</translation>
+    </message>
+    <message>
+        <source>Order %1 of %2 runs overlaid</source>
+        <translation>%2 ランの %1 次を重ね描き</translation>
+    </message>
+    <message>
+        <source>None of the overlaid runs has a track of the chosen orders</source>
+        <translation>重ね描きしたランには選択した次数のトラックがありません</translation>
     </message>
 </context>
 <context>

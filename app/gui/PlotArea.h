@@ -57,8 +57,16 @@ public:
     explicit PlotArea(QWidget *parent = nullptr);
     ~PlotArea() override;
 
-    /// Shows the per-run views of one run.
+    /// Shows the per-run views of one run (the current run: order map and Campbell always
+    /// show it, the other views when no overlay is set).
     void setRunViews(std::shared_ptr<const RunViews> views);
+    /// Overlays `runs` (two or more) in the waveform, spectrum and order-track views, in this
+    /// order (seriesStyle by position); fewer runs show the current run alone again.
+    void setOverlayRuns(std::vector<std::shared_ptr<const RunViews>> runs);
+    [[nodiscard]] const std::vector<std::shared_ptr<const RunViews>> &overlayRuns() const
+    {
+        return m_overlayRuns;
+    }
     /// Shows one tab per figure of `result` (null removes the figure tabs). A tab whose figure
     /// id stays keeps its place and view options.
     void setCampaignResult(std::shared_ptr<const core::CampaignResult> result);
@@ -74,9 +82,9 @@ public:
 
     [[nodiscard]] widgets::WaveformView *waveformView() const { return m_waveform; }
     [[nodiscard]] widgets::OrderSpectrumView *spectrumView() const { return m_spectrum; }
+    [[nodiscard]] widgets::OrderTrackView *trackView() const { return m_tracks; }
     [[nodiscard]] widgets::OrderMapView *orderMapView() const { return m_orderMap; }
     [[nodiscard]] widgets::OrderMapView *campbellView() const { return m_campbell; }
-    [[nodiscard]] widgets::OrderTrackView *trackView() const { return m_tracks; }
     [[nodiscard]] SpeedCursor *speedCursor() const { return m_speedCursor; }
 
     /// What a double-click on the order map / Campbell diagram cuts.
@@ -126,8 +134,10 @@ private:
     void showSpectrumTitle();
     QWidget *cutBar(widgets::OrderMapView *view, const QString &name);
     void showRunTracks();
+    void updateRunTitles();
 
     std::shared_ptr<const RunViews> m_runViews;
+    std::vector<std::shared_ptr<const RunViews>> m_overlayRuns;
     std::shared_ptr<const core::CampaignResult> m_result;
     std::vector<FigureEntry> m_runFigures; ///< the per-run views, always there
     std::vector<CampaignTab> m_campaignTabs;

@@ -65,6 +65,17 @@ QString amplitudeAt(const std::vector<double> &values_rad, qsizetype i, const Di
                : QStringLiteral("-");
 }
 
+QVector<double> shifted(const std::vector<double> &orders, double dx)
+{
+    QVector<double> out;
+    out.reserve(static_cast<qsizetype>(orders.size()));
+    for (double o : orders)
+        out.push_back(o + dx);
+    return out;
+}
+
+constexpr double toDeg = 180.0 / std::numbers::pi;
+
 } // namespace
 
 OrderSpectrumView::OrderSpectrumView(QWidget *parent) : PlotView(parent)
@@ -88,10 +99,16 @@ OrderSpectrumView::OrderSpectrumView(QWidget *parent) : PlotView(parent)
     // The lines span the visible range: follow zoom and pan.
     connect(axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
             &OrderSpectrumView::updateHarmonicLines);
+    installSeriesLegend(*this, QwtPlot::BottomLegend, m_hidden);
     rebuild();
 }
 
-OrderSpectrumView::~OrderSpectrumView() = default;
+OrderSpectrumView::~OrderSpectrumView()
+{
+    for (QwtPlotCurve *c : {m_casing, m_ring, m_casingPhase, m_ringPhase})
+        if (!c->plot())
+            delete c; // detached while overlaid
+}
 
 void OrderSpectrumView::setData(const OrderSpectrumData &data)
 {
@@ -105,42 +122,34 @@ void OrderSpectrumView::setPhaseVisible(bool visible)
     rebuild();
 }
 
+void OrderSpectrumView::setOverlay(std::vector<OrderSpectrumData> runs)
+{
+    m_overlay = std::move(runs);
+    rebuild();
+}
+
 void OrderSpectrumView::rebuild()
 {
-    const auto shifted = [](const std::vector<double> &orders, double dx) {
-        QVector<double> out;
-        out.reserve(static_cast<qsizetype>(orders.size()));
-        for (double o : orders)
-            out.push_back(o + dx);
-        return out;
-    };
     const DisplayUnits &units = displayUnits();
     setAxisTitles(tr("Engine order [-]"), tr("Amplitude [%1]").arg(units.angleUnit()));
-    const double scale = units.angleScale();
-    const size_t n = m_data.order.size();
-    const QVector<double> xc = shifted(m_data.order, -stickOffset);
-    const QVector<double> xr = shifted(m_data.order, +stickOffset);
-    const QVector<double> yc = DisplayUnits::scaled(m_data.casingAmplitude_rad, scale, n);
-    const QVector<double> yr = DisplayUnits::scaled(m_data.ringAmplitude_rad, scale, n);
-    m_casing->setSamples(xc.first(yc.size()), yc);
-    m_ring->setSamples(xr.first(yr.size()), yr);
-
-    // Phases keep degrees, +-180 (a position on the cycle, like the crank angle).
-    const double toDeg = 180.0 / std::numbers::pi;
-    const QVector<double> pc = DisplayUnits::scaled(m_data.casingPhase_rad, toDeg, n);
-    const QVector<double> pr = DisplayUnits::scaled(m_data.ringPhase_rad, toDeg, n);
-    m_casingPhase->setSamples(xc.first(pc.size()), pc);
-    m_ringPhase->setSamples(xr.first(pr.size()), pr);
-    m_casingPhase->setVisible(m_phaseVisible);
-    m_ringPhase->setVisible(m_phaseVisible);
-    m_casingPhase->setItemAttribute(QwtPlotItem::Legend, m_phaseVisible);
-    m_ringPhase->setItemAttribute(QwtPlotItem::Legend, m_phaseVisible);
+    // The single-run curves stay the view's; the overlay's are rebuilt.
+    for (QwtPlotCurve *c : {m_casing, m_ring, m_casingPhase, m_ringPhase})
+        c->detach();
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    if (isOverlaid())
+        rebuildOverlay();
+    else
+        rebuildSingle();
+    applyHiddenSeries(*this, m_hidden);
     setAxisVisible(QwtAxis::YRight, m_phaseVisible);
     setAxisScale(QwtAxis::YRight, -180.0, 180.0, 90.0);
 
     double maxOrder = 1.0;
     for (double o : m_data.order)
         maxOrder = std::max(maxOrder, o);
+    for (const OrderSpectrumData &run : m_overlay)
+        for (double o : run.order)
+            maxOrder = std::max(maxOrder, o);
     setAxisScale(QwtAxis::XBottom, 0.0, std::ceil(maxOrder) + 0.5);
     setAxisAutoScale(QwtAxis::YLeft, true);
     replot();
@@ -244,6 +253,76 @@ void OrderSpectrumView::updateHarmonicText()
     m_harmonicLabel->setText(text);
 }
 
+void OrderSpectrumView::rebuildSingle()
+{
+    for (QwtPlotCurve *c : {m_casing, m_ring, m_casingPhase, m_ringPhase})
+        c->attach(this);
+    const double scale = displayUnits().angleScale();
+    const size_t n = m_data.order.size();
+    const QVector<double> xc = shifted(m_data.order, -stickOffset);
+    const QVector<double> xr = shifted(m_data.order, +stickOffset);
+    const QVector<double> yc = DisplayUnits::scaled(m_data.casingAmplitude_rad, scale, n);
+    const QVector<double> yr = DisplayUnits::scaled(m_data.ringAmplitude_rad, scale, n);
+    m_casing->setSamples(xc.first(yc.size()), yc);
+    m_ring->setSamples(xr.first(yr.size()), yr);
+
+    // Phases keep degrees, +-180 (a position on the cycle, like the crank angle).
+    const QVector<double> pc = DisplayUnits::scaled(m_data.casingPhase_rad, toDeg, n);
+    const QVector<double> pr = DisplayUnits::scaled(m_data.ringPhase_rad, toDeg, n);
+    m_casingPhase->setSamples(xc.first(pc.size()), pc);
+    m_ringPhase->setSamples(xr.first(pr.size()), pr);
+    m_casing->setVisible(true);
+    m_ring->setVisible(true);
+    m_casingPhase->setVisible(m_phaseVisible);
+    m_ringPhase->setVisible(m_phaseVisible);
+    m_casingPhase->setItemAttribute(QwtPlotItem::Legend, m_phaseVisible);
+    m_ringPhase->setItemAttribute(QwtPlotItem::Legend, m_phaseVisible);
+}
+
+void OrderSpectrumView::rebuildOverlay()
+{
+    const DisplayUnits &units = displayUnits();
+    const bool hz = units.speed == DisplayUnits::Speed::Hertz;
+    for (size_t r = 0; r < m_overlay.size(); ++r) {
+        const OrderSpectrumData &run = m_overlay[r];
+        const size_t n = run.order.size();
+        const QVector<double> x = shifted(run.order, 0.0);
+        for (int channel = 0; channel < 2; ++channel) {
+            const style::SeriesStyle look = style::seriesStyle(2 * static_cast<int>(r) + channel);
+            const QString title =
+                (channel == 0 ? tr("%1 casing, %2 %3") : tr("%1 ring, %2 %3"))
+                    .arg(run.runName)
+                    .arg(units.speedFrom_rpm(run.meanSpeed_rpm), 0, 'f', hz ? 2 : 0)
+                    .arg(units.speedUnit());
+            const QVector<double> y =
+                DisplayUnits::scaled(channel == 0 ? run.casingAmplitude_rad : run.ringAmplitude_rad,
+                                     units.angleScale(), n);
+            auto *amplitude = new QwtPlotCurve(title);
+            amplitude->setPen(QPen(look.colour, 1.5, look.line));
+            amplitude->setSymbol(
+                new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
+            amplitude->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+            amplitude->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+            amplitude->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+            amplitude->setSamples(x.first(y.size()), y);
+            amplitude->attach(this);
+            if (!m_phaseVisible)
+                continue;
+            // The phase: same title (the legend entry hides both), no entry of its own.
+            const QVector<double> p = DisplayUnits::scaled(
+                channel == 0 ? run.casingPhase_rad : run.ringPhase_rad, toDeg, n);
+            auto *phase = new QwtPlotCurve(title);
+            phase->setStyle(QwtPlotCurve::NoCurve);
+            phase->setSymbol(
+                new QwtSymbol(look.marker, QBrush(Qt::white), QPen(look.colour, 1.5), QSize(7, 7)));
+            phase->setYAxis(QwtAxis::YRight);
+            phase->setItemAttribute(QwtPlotItem::Legend, false);
+            phase->setSamples(x.first(p.size()), p);
+            phase->attach(this);
+        }
+    }
+}
+
 QList<QwtPlot *> OrderSpectrumView::figurePlots()
 {
     return {this};
@@ -253,6 +332,8 @@ std::unique_ptr<QWidget> OrderSpectrumView::createPrintCopy() const
 {
     auto copy = std::make_unique<OrderSpectrumView>();
     copy->setDisplayUnits(displayUnits());
+    copy->m_hidden = m_hidden;
+    copy->m_overlay = m_overlay;
     copy->setData(m_data);
     copy->setPhaseVisible(m_phaseVisible);
     copy->copyViewStateFrom(*this);
@@ -261,19 +342,33 @@ std::unique_ptr<QWidget> OrderSpectrumView::createPrintCopy() const
 
 QString OrderSpectrumView::dataCsv() const
 {
-    const double scale = displayUnits().angleScale();
+    // Overlaid: every run's rows, after its name and speed.
+    const bool overlaid = isOverlaid();
+    const DisplayUnits &units = displayUnits();
+    const double scale = units.angleScale();
     QString out = QStringLiteral("order [-],casing amplitude [%1],ring amplitude [%1],"
                                  "casing phase [rad],ring phase [rad]\n")
-                      .arg(displayUnits().angleUnit());
+                      .arg(units.angleUnit());
+    if (overlaid)
+        out.prepend(QStringLiteral("run,mean speed [%1],").arg(units.speedUnit()));
     const auto at = [](const std::vector<double> &v, size_t i, double factor) {
         return i < v.size() ? QString::number(v[i] * factor, 'g', 10) : QString();
     };
-    for (size_t i = 0; i < m_data.order.size(); ++i)
-        out += QString::number(m_data.order[i], 'g', 6) + QLatin1Char(',') +
-               at(m_data.casingAmplitude_rad, i, scale) + QLatin1Char(',') +
-               at(m_data.ringAmplitude_rad, i, scale) + QLatin1Char(',') +
-               at(m_data.casingPhase_rad, i, 1.0) + QLatin1Char(',') +
-               at(m_data.ringPhase_rad, i, 1.0) + QLatin1Char('\n');
+    for (const OrderSpectrumData &run : overlaid ? m_overlay : std::vector{m_data}) {
+        QString name = run.runName;
+        name.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+        const QString prefix = overlaid
+                                   ? QStringLiteral("\"%1\",%2,")
+                                         .arg(name)
+                                         .arg(units.speedFrom_rpm(run.meanSpeed_rpm), 0, 'g', 8)
+                                   : QString();
+        for (size_t i = 0; i < run.order.size(); ++i)
+            out += prefix + QString::number(run.order[i], 'g', 6) + QLatin1Char(',') +
+                   at(run.casingAmplitude_rad, i, scale) + QLatin1Char(',') +
+                   at(run.ringAmplitude_rad, i, scale) + QLatin1Char(',') +
+                   at(run.casingPhase_rad, i, 1.0) + QLatin1Char(',') +
+                   at(run.ringPhase_rad, i, 1.0) + QLatin1Char('\n');
+    }
     return out;
 }
 

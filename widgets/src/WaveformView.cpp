@@ -8,8 +8,11 @@
 #include <QwtPlotCurve>
 #include <QwtScaleDiv>
 #include <QwtScaleWidget>
+#include <QwtSymbol>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace torsion::widgets {
 
@@ -43,6 +46,33 @@ double lookUp(const std::vector<double> &xs, const std::vector<double> &ys, doub
         return ys[n - 1];
     const double f = (x - xs[hi - 1]) / (xs[hi] - xs[hi - 1]);
     return ys[hi - 1] + f * (ys[hi] - ys[hi - 1]);
+}
+
+/// Pixels between two markers of an overlaid record; runs start their markers at different
+/// offsets so that markers of neighbouring runs do not sit on each other.
+constexpr int markersPerRecord = 24;
+
+/// Markers of an overlaid record: `markersPerRecord` of its samples, evenly spaced in index and
+/// shifted by a fraction of a spacing per run (`phase` in [0, 1)) so that runs' markers do not
+/// sit on each other. Drawn above every record's line (a dense record hides the lines below).
+QwtPlotCurve *makeMarkers(const QString &title, const SharedVector &x, const SharedVector &y,
+                          double yScale, const QwtSymbol &symbol, double phase)
+{
+    QVector<double> mx, my;
+    const size_t n = x && y ? std::min(x->size(), y->size()) : 0;
+    for (int k = 0; k < markersPerRecord && n > 0; ++k) {
+        const auto i = static_cast<size_t>((k + phase) * double(n) / markersPerRecord);
+        mx.push_back((*x)[std::min(i, n - 1)]);
+        my.push_back((*y)[std::min(i, n - 1)] * yScale);
+    }
+    auto *markers = new QwtPlotCurve(title); // same title: hidden with its record (SeriesLegend)
+    markers->setStyle(QwtPlotCurve::NoCurve);
+    markers->setSymbol(new QwtSymbol(symbol.style(), symbol.brush(), symbol.pen(), symbol.size()));
+    markers->setItemAttribute(QwtPlotItem::Legend, false);
+    markers->setItemAttribute(QwtPlotItem::AutoScale, false);
+    markers->setZ(30.0);
+    markers->setSamples(mx, my);
+    return markers;
 }
 
 } // namespace
@@ -80,7 +110,12 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
     rebuild();
 }
 
-WaveformView::~WaveformView() = default;
+WaveformView::~WaveformView()
+{
+    for (QwtPlotCurve *c : {m_casingCurve, m_ringCurve})
+        if (!c->plot())
+            delete c; // detached while overlaid
+}
 
 void WaveformView::linkXAxis(PlotView *from, PlotView *to)
 {
@@ -99,6 +134,12 @@ void WaveformView::linkXAxis(PlotView *from, PlotView *to)
 void WaveformView::setData(const WaveformData &data)
 {
     m_data = data;
+    rebuild();
+}
+
+void WaveformView::setOverlay(std::vector<WaveformData> runs)
+{
+    m_overlay = std::move(runs);
     rebuild();
 }
 
@@ -154,11 +195,24 @@ void WaveformView::rebuild()
                                                    : tr("Casing"));
     m_ringPlot->setTitle(m_data.cycleMeanRemoved ? tr("Inertia ring (cycle mean removed)")
                                                  : tr("Inertia ring"));
-    for (auto [curve, y] :
-         {std::pair{m_casingCurve, m_data.casing_rad}, std::pair{m_ringCurve, m_data.ring_rad}}) {
-        auto *series = new LevelOfDetailSeries(x, y);
-        series->setYScale(m_units.angleScale());
-        curve->setData(series);
+    // The single-run curves stay the view's; the overlay's are rebuilt.
+    m_casingCurve->detach();
+    m_ringCurve->detach();
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    if (isOverlaid()) {
+        rebuildOverlay(angle);
+    } else {
+        for (PlotView *p : {m_casingPlot, m_ringPlot})
+            p->insertLegend(nullptr);
+        m_casingCurve->attach(m_casingPlot);
+        m_ringCurve->attach(m_ringPlot);
+        for (auto [curve, y] : {std::pair{m_casingCurve, m_data.casing_rad},
+                                std::pair{m_ringCurve, m_data.ring_rad}}) {
+            auto *series = new LevelOfDetailSeries(x, y);
+            series->setYScale(m_units.angleScale());
+            curve->setData(series);
+        }
     }
     m_syncing = true;
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
@@ -171,6 +225,51 @@ void WaveformView::rebuild()
     drawTimeCursor();
 }
 
+void WaveformView::rebuildOverlay(bool angle)
+{
+    // A legend under each plot (each shows its channel's styles); a click hides the run in both.
+    for (PlotView *p : {m_casingPlot, m_ringPlot}) {
+        PlotView *other = p == m_casingPlot ? m_ringPlot : m_casingPlot;
+        installSeriesLegend(
+            *p, QwtPlot::BottomLegend, m_hidden, [this, other](const QString &title, bool visible) {
+                for (QwtPlotItem *item : other->itemList(QwtPlotItem::Rtti_PlotCurve))
+                    if (item->title().text() == title)
+                        item->setVisible(visible);
+                applyHiddenSeries(*other, m_hidden); // its check marks
+                other->replot();
+            });
+    }
+    for (size_t r = 0; r < m_overlay.size(); ++r) {
+        const WaveformData &run = m_overlay[r];
+        const SharedVector x = angle && run.crankAngle_deg ? run.crankAngle_deg : run.time_s;
+        const int i = static_cast<int>(r);
+        for (int channel = 0; channel < 2; ++channel) {
+            const style::SeriesStyle look = style::seriesStyle(2 * i + channel);
+            auto *curve = new LevelOfDetailCurve(run.runName);
+            curve->setPen(QPen(look.colour, 0.0, look.line));
+            curve->setSymbol(
+                new QwtSymbol(look.marker, QBrush(look.colour), QPen(look.colour), QSize(7, 7)));
+            curve->setSymbolSpacing(std::numeric_limits<double>::infinity()); // legend only
+            curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
+            curve->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+            curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+            curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+            curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
+            const SharedVector &y = channel == 0 ? run.casing_rad : run.ring_rad;
+            auto *series = new LevelOfDetailSeries(x, y);
+            series->setYScale(m_units.angleScale());
+            curve->setData(series);
+            PlotView *plot = channel == 0 ? m_casingPlot : m_ringPlot;
+            curve->attach(plot);
+            makeMarkers(run.runName, x, y, m_units.angleScale(), *curve->symbol(),
+                        std::fmod(i * 0.37, 1.0))
+                ->attach(plot);
+        }
+    }
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        applyHiddenSeries(*p, m_hidden);
+}
+
 QList<QwtPlot *> WaveformView::figurePlots()
 {
     return {m_casingPlot, m_ringPlot};
@@ -180,6 +279,8 @@ std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
 {
     auto copy = std::make_unique<WaveformView>();
     copy->setDisplayUnits(m_units);
+    copy->m_hidden = m_hidden;
+    copy->m_overlay = m_overlay;
     copy->setData(m_data);
     copy->setXAxis(m_xAxis);
     copy->m_syncing = true;

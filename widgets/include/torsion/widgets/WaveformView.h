@@ -2,6 +2,7 @@
 
 #include <torsion/widgets/DisplayUnits.h>
 #include <torsion/widgets/Figure.h>
+#include <torsion/widgets/SeriesLegend.h>
 #include <torsion/widgets/ViewData.h>
 
 #include <QWidget>
@@ -19,6 +20,9 @@ class PlotView;
 /// Synchronised cursor: a plain click on either plot emits timeCursorPicked() with the time of
 /// the clicked sample; showTimeCursor() draws lines at given times on both plots (at the
 /// crank angles of those times when the x-axis is the crank angle, read from the data).
+/// Overlay: several runs at once, run i's casing in style::seriesStyle(2 i), its ring in
+/// seriesStyle(2 i + 1) (colour, dash pattern, 24 markers along the record above all lines), with a
+/// legend under each plot whose check boxes show or hide a run in both plots.
 class WaveformView final : public QWidget, public Figure
 {
     Q_OBJECT
@@ -32,6 +36,13 @@ public:
     /// Shows `data` (shared, not copied). Vectors must have equal length and finite values.
     void setData(const WaveformData &data);
     [[nodiscard]] const WaveformData &data() const { return m_data; }
+
+    /// Draws `runs` together instead of data() (two or more; fewer = data() alone). Shared.
+    void setOverlay(std::vector<WaveformData> runs);
+    [[nodiscard]] const std::vector<WaveformData> &overlay() const { return m_overlay; }
+    [[nodiscard]] bool isOverlaid() const { return m_overlay.size() >= 2; }
+    /// Titles of the runs hidden through the legend.
+    [[nodiscard]] const HiddenSeries &hiddenSeries() const { return m_hidden; }
 
     /// Time [s] or crank angle [deg] on the x-axes (crank angle falls back to time if absent).
     void setXAxis(XAxis axis);
@@ -63,11 +74,14 @@ signals:
 
 private:
     void rebuild();
+    void rebuildOverlay(bool angle);
     void linkXAxis(PlotView *from, PlotView *to);
     void drawTimeCursor();
     [[nodiscard]] bool onCrankAngle() const;
 
     WaveformData m_data;
+    std::vector<WaveformData> m_overlay;
+    HiddenSeries m_hidden;
     XAxis m_xAxis = XAxis::Time;
     DisplayUnits m_units;
     PlotView *m_casingPlot = nullptr;
