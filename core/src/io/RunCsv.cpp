@@ -546,11 +546,8 @@ private:
         std::vector<std::size_t> bounds{m_pos};
         for (std::size_t c = 1; c < chunks; ++c) {
             const std::size_t target = m_pos + data * c / chunks;
-            const void *nl = std::memchr(m_text.data() + target, '\n', m_text.size() - target);
-            if (!nl)
-                break;
-            const auto at = static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data());
-            if (at + 1 > bounds.back() && at + 1 < m_text.size())
+            const std::size_t at = m_text.find('\n', target); // the chunk starts after it
+            if (at != std::string_view::npos && at + 1 > bounds.back() && at + 1 < m_text.size())
                 bounds.push_back(at + 1);
         }
         bounds.push_back(m_text.size());
