@@ -19,6 +19,8 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <torsion/widgets/PlotView.h>
+
 #include <QTest>
 #include <QTreeView>
 #include <QwtPlotCurve>
@@ -80,6 +82,29 @@ private slots:
         QVERIFY(window.plotArea()->amplitudeView(fig3));
         QVERIFY(!window.plotArea()->amplitudeView(fig3)->visibleCurves().empty());
         QCOMPARE(settings.recentFiles().value(0), QFileInfo(m_campaign).absoluteFilePath());
+
+        // At rest the plots stay at rest: no layout request after layout request (wrapping
+        // axis titles once kept Figs. 5-8 and the order maps re-laying out, a core at idle).
+        struct LayoutRequests : QObject
+        {
+            int count = 0;
+            bool eventFilter(QObject *, QEvent *e) override
+            {
+                count += e->type() == QEvent::LayoutRequest;
+                return false;
+            }
+        } requests;
+        window.resize(1600, 1000);
+        QTest::qWait(300);
+        const QList<widgets::PlotView *> plots = window.findChildren<widgets::PlotView *>();
+        QVERIFY(plots.size() > 8);
+        for (widgets::PlotView *p : plots)
+            p->installEventFilter(&requests);
+        QTest::qWait(500);
+        QVERIFY2(requests.count < 5 * plots.size(),
+                 qPrintable(QStringLiteral("%1 layout requests in 0.5 s of %2 idle plots")
+                                .arg(requests.count)
+                                .arg(plots.size())));
     }
 
     void displayUnitsChosenInTheSettingsDockRedrawAndSurviveARestart()

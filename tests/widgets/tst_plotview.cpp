@@ -12,7 +12,9 @@
 #include <QwtPlotMarker>
 #include <QwtPlotZoomer>
 #include <QwtScaleMap>
+#include <QwtText>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -58,6 +60,42 @@ class TestPlotView : public QObject
 
 private slots:
     void initTestCase() { QApplication::setStyle(QStringLiteral("Fusion")); }
+
+    void layoutSettlesWithLongTitles()
+    {
+        // Long axis titles on a small plot: if a title wrapped, its height would depend on the
+        // axis length and Qwt's layout could swing between two layouts for ever (it did: a
+        // full core at idle in Figs. 5-8 and the order maps). The layout must come to rest.
+        struct LayoutRequests : QObject
+        {
+            int count = 0;
+            bool eventFilter(QObject *, QEvent *e) override
+            {
+                count += e->type() == QEvent::LayoutRequest;
+                return false;
+            }
+        };
+        int worst = 0;
+        for (int height = 180; height <= 420; height += 12) {
+            PlotView plot;
+            plot.setAxisTitles(QStringLiteral("Kinematic viscosity of the silicone fluid "
+                                              "nu [m^2/s]"),
+                               QStringLiteral("Dynamic spring constant of the damper k [N m/rad]"));
+            plot.setAxisTitle(QwtAxis::YRight, QStringLiteral("Amplitude of the casing [rad]"));
+            plot.setAxisVisible(QwtAxis::YRight, true);
+            plot.setAxisScale(QwtAxis::XBottom, 0.01, 1000.0);
+            plot.resize(260, height);
+            plot.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&plot));
+            LayoutRequests spy;
+            plot.installEventFilter(&spy);
+            for (int i = 0; i < 20; ++i)
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+            worst = std::max(worst, spy.count);
+            QVERIFY(!(plot.axisTitle(QwtAxis::YLeft).renderFlags() & Qt::TextWordWrap));
+        }
+        QVERIFY2(worst <= 2, qPrintable(QStringLiteral("%1 layout requests").arg(worst)));
+    }
 
     void curvePixelsFollowData()
     {

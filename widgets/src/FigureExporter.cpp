@@ -146,6 +146,7 @@ void FigureExporter::applyPrintStyle(QwtPlot &plot, const ExportOptions &options
         plot.setAxisFont(axis, tickFont);
         QwtText t = plot.axisTitle(axis);
         t.setText(unbreakableUnits(t.text()));
+        t.setRenderFlags(t.renderFlags() | Qt::TextWordWrap); // a 90 mm figure wraps long titles
         t.setFont(titleFont);
         plot.setAxisTitle(axis, t);
     }

@@ -11,6 +11,7 @@
 #include <QwtPlotTextLabel>
 #include <QwtPlotZoomer>
 #include <QwtScaleDiv>
+#include <QwtScaleWidget>
 #include <QwtText>
 
 #include <QKeyEvent>
@@ -78,6 +79,14 @@ PlotView::PlotView(QWidget *parent) : QwtPlot(parent), m_syncPen(kSyncColour, 1.
     m_grid->attach(this);
 
     insertLegend(new QwtLegend, QwtPlot::BottomLegend);
+    // On screen the axis titles do not wrap: a wrapped title's height depends on the axis
+    // length, which depends on the other axis' title, and Qwt's layout could then swing between
+    // two layouts for ever (a full core at idle). Print copies wrap them again (FigureExporter).
+    for (QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::XTop, QwtAxis::YLeft, QwtAxis::YRight}) {
+        QwtText title = axisWidget(axis)->title();
+        title.setRenderFlags(title.renderFlags() & ~Qt::TextWordWrap);
+        axisWidget(axis)->setTitle(title);
+    }
 
     m_zoomer = new QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas());
     m_zoomer->setTrackerMode(QwtPicker::AlwaysOff);
