@@ -178,6 +178,7 @@ void PlotArea::cutAt(OrderMapView *view, QPointF pos, Cut cut)
         const double speed_rpm = m_units.speedTo_rpm(pos.x());
         if (cut == Cut::Speed) {
             const OrderSpectrumData d = spectrumAtSpeed(*m_runViews, speed_rpm);
+            m_spectrum->setOverlay({}); // a cut is of the current run: it replaces an overlay
             m_spectrum->setData(d);
             m_spectrumCutSource = source;
             showSpectrumTitle();
@@ -198,6 +199,7 @@ void PlotArea::cutAt(OrderMapView *view, QPointF pos, Cut cut)
             m_trackOrders->setCurrentIndex(m_trackOrders->count() - 1);
         }
         m_tracksShowCut = true;
+        m_tracks->setOverlay({}); // a cut is of the current run: it replaces an overlay
         m_tracks->setVisibleOrders({});
         m_tracks->setData(d);
         if (auto *phase = findChild<QCheckBox *>(QStringLiteral("trackPhase")))
