@@ -189,6 +189,14 @@ private slots:
         QTest::keyClick(plot.canvas(), Qt::Key_Escape);
         QVERIFY(!plot.cursorPosition(PlotView::Cursor::A));
         QVERIFY(plot.cursorText().isEmpty());
+        // Nothing of the read-out stays: no empty framed box in the canvas corner.
+        plot.replot();
+        const QImage after = plot.canvas()->grab().toImage();
+        int boxPixels = 0;
+        for (int x = after.width() - 200; x < after.width(); ++x)
+            for (int y = 0; y < 60; ++y)
+                boxPixels += violet(after.pixel(x, y)) ? 1 : 0;
+        QCOMPARE(boxPixels, 0);
     }
 
     void cursorsOnASpeedAxisGiveHertz()

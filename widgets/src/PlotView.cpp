@@ -261,7 +261,13 @@ void PlotView::updateCursors()
         if (m_cursors[i])
             m_cursorLines[i]->setValue(*m_cursors[i]);
     }
-    QwtText text(cursorText());
+    const QString readOut = cursorText();
+    if (readOut.isEmpty()) { // no cursor: no empty framed box in the corner
+        m_cursorLabel->setText(QwtText());
+        replot();
+        return;
+    }
+    QwtText text(readOut);
     text.setRenderFlags(Qt::AlignRight | Qt::AlignTop);
     text.setColor(QColor(60, 10, 90));
     text.setBackgroundBrush(QColor(255, 255, 255, 215));
