@@ -13,6 +13,7 @@
 
 #include <torsion/core/io/RunFile.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
+#include <torsion/widgets/DisplayUnits.h>
 #include <torsion/widgets/OrderMapView.h>
 #include <torsion/widgets/OrderSpectrumView.h>
 #include <torsion/widgets/OrderTrackView.h>
@@ -157,6 +158,40 @@ private slots:
                 std::remainder(t.casingPhase_rad[b] - truth.phase_rad[b], 2.0 * std::numbers::pi),
                 0.0, 1e-9, 0.0);
         }
+    }
+
+    void cutsReplaceAnOverlayAndReadShownUnits()
+    {
+        // Speeds shown in Hz and frequencies in cpm: a click at 2000 r/min = 33.33 Hz on the
+        // order map still cuts at 2000 r/min, and on the Campbell diagram the point
+        // (33.33 Hz, 12000 cpm = 200 Hz) lies on order 6. With two runs overlaid, the cut
+        // replaces the overlay in its view (the cut is of the current run).
+        app::PlotArea area;
+        showOn(area, area.orderMapView());
+        widgets::DisplayUnits units;
+        units.speed = widgets::DisplayUnits::Speed::Hertz;
+        units.frequency = widgets::DisplayUnits::Frequency::CyclesPerMinute;
+        area.setDisplayUnits(units);
+        area.setOverlayRuns({m_views, m_views});
+        QVERIFY(area.trackView()->isOverlaid());
+        QVERIFY(area.spectrumView()->isOverlaid());
+
+        area.cutAt(area.campbellView(), {2000.0 / 60.0, 12000.0}, app::PlotArea::Cut::Order);
+        QVERIFY(!area.trackView()->isOverlaid());
+        const widgets::OrderTrackData::Track &t = area.trackView()->data().tracks.front();
+        TORSION_COMPARE_NEAR(t.order, 6.0, 0.0, 1e-9);
+        const QwtPlotItemList curves = area.trackView()->itemList(QwtPlotItem::Rtti_PlotCurve);
+        QVERIFY(!curves.empty());
+        // Drawn against speed in Hz: the first sample at the track's first speed / 60.
+        const auto *first = static_cast<const QwtPlotCurve *>(curves.front());
+        TORSION_COMPARE_NEAR(first->sample(0).x(), t.speed_rpm.front() / 60.0, 0.0, 1e-12);
+
+        area.cutAt(area.orderMapView(), {2000.0 / 60.0, 4.5}, app::PlotArea::Cut::Speed);
+        QVERIFY(!area.spectrumView()->isOverlaid());
+        const double cutSpeed_rpm = area.spectrumView()->data().meanSpeed_rpm;
+        TORSION_COMPARE_NEAR(cutSpeed_rpm, 2000.0, 0.0, 0.02); // the block nearest 2000 r/min
+        QVERIFY2(area.spectrumView()->title().text().contains(QStringLiteral(" Hz (cut from")),
+                 qPrintable(area.spectrumView()->title().text()));
     }
 
     void campbellCutsOrderAndSpeed()
