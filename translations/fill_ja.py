@@ -623,7 +623,7 @@ JA = {
     "|Θ/T| [%1/(N m)]": "|Θ/T| [%1/(N m)]",
     "Damper between ring and casing: the complex spring k + jωc of the fluid law, shown at %1 %2 (first natural frequency with the ring locked). Editing k or c replaces the frequency-dependent law by these constants; Undo restores it.":
         "慣性リングとケーシングの間のダンパ: 封入油の特性による複素ばね k + jωc を %1 %2（リング固定時の 1 次固有振動数）で表示しています。k または c を編集すると、周波数依存の特性がこの定数に置き換わります。元に戻すで復元できます。",
-    "%1 at %2 %3": "%1（%2 %3）",
+    "%1 at %2": "%1（%2）",
     "f [%1]": "f [%1]",
     "rad": "rad",
     "mrad": "mrad",
@@ -641,8 +641,8 @@ JA = {
     "Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).":
         "出力する図の表示単位: 角度,回転速度,周波数（例: deg,Hz,cpm。rad|mrad|deg、r/min|Hz、Hz|cpm）。",
     # run overlays
-    "%1 casing, %2 %3": "%1 ケーシング、%2 %3",
-    "%1 ring, %2 %3": "%1 リング、%2 %3",
+    "%1 casing, %2": "%1 ケーシング、%2",
+    "%1 ring, %2": "%1 リング、%2",
     "%1 casing": "%1 ケーシング",
     "%1 ring": "%1 リング",
     "Order %1 of %2 runs overlaid": "%2 ランの %1 次を重ね描き",

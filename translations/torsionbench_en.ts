@@ -1617,10 +1617,6 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 at %2 %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Double-click: harmonic cursor</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1674,6 +1670,10 @@ Loading them can take long and use much memory. Load anyway?</source>
     </message>
     <message>
         <source>%1 runs overlaid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2254,11 +2254,11 @@ fit RMS %3 %</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 casing, %2 %3</source>
+        <source>%1 casing, %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 ring, %2 %3</source>
+        <source>%1 ring, %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1621,10 +1621,6 @@ Loading them can take long and use much memory. Load anyway?</source>
         <translation>当てはめた流体則の残差: k と c の（観測値 - 当てはめ値）/ 表示誤差</translation>
     </message>
     <message>
-        <source>%1 at %2 %3</source>
-        <translation>%1（%2 %3）</translation>
-    </message>
-    <message>
         <source>Double-click: harmonic cursor</source>
         <translation>ダブルクリック: 高調波カーソル</translation>
     </message>
@@ -1679,6 +1675,10 @@ Loading them can take long and use much memory. Load anyway?</source>
     <message>
         <source>%1 runs overlaid</source>
         <translation>%1 ランを重ね描き</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1（%2）</translation>
     </message>
 </context>
 <context>
@@ -2262,12 +2262,12 @@ c = %2 N m s/rad
 %1× (次数 %2): ケーシング %3、リング %4</translation>
     </message>
     <message>
-        <source>%1 casing, %2 %3</source>
-        <translation>%1 ケーシング、%2 %3</translation>
+        <source>%1 casing, %2</source>
+        <translation>%1 ケーシング、%2</translation>
     </message>
     <message>
-        <source>%1 ring, %2 %3</source>
-        <translation>%1 リング、%2 %3</translation>
+        <source>%1 ring, %2</source>
+        <translation>%1 リング、%2</translation>
     </message>
 </context>
 <context>

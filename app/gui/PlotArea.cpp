@@ -519,11 +519,7 @@ void PlotArea::showSpectrumTitle()
     if (!m_runViews)
         return;
     const OrderSpectrumData &d = m_spectrum->data();
-    const bool hz = m_units.speed == widgets::DisplayUnits::Speed::Hertz;
-    const QString title = tr("%1 at %2 %3")
-                              .arg(d.runName)
-                              .arg(m_units.speedFrom_rpm(d.meanSpeed_rpm), 0, 'f', hz ? 2 : 0)
-                              .arg(m_units.speedUnit());
+    const QString title = tr("%1 at %2").arg(d.runName, m_units.speedText(d.meanSpeed_rpm));
     m_spectrum->setTitle(m_spectrumCutSource.isEmpty()
                              ? title
                              : tr("%1 (cut from the %2)").arg(title, m_spectrumCutSource));

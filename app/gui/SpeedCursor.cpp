@@ -49,21 +49,6 @@ void SpeedCursor::setSpeed(std::optional<double> speed_rpm)
     emit speedChanged(m_speed);
 }
 
-namespace {
-
-/// The cursor's label in `units` ("2000 r/min", "33.33 Hz"); empty without a cursor.
-QString speedLabel(const std::optional<double> &speed_rpm, const widgets::DisplayUnits &units)
-{
-    if (!speed_rpm)
-        return {};
-    const bool hz = units.speed == widgets::DisplayUnits::Speed::Hertz;
-    return QStringLiteral("%1 %2")
-        .arg(units.speedFrom_rpm(*speed_rpm), 0, 'f', hz ? 2 : 0)
-        .arg(units.speedUnit());
-}
-
-} // namespace
-
 void SpeedCursor::show()
 {
     for (const QPointer<widgets::PlotView> &v : m_views) {
@@ -72,12 +57,12 @@ void SpeedCursor::show()
         const widgets::DisplayUnits &units = v->displayUnits();
         v->showSyncCursor(m_speed ? std::vector<double>{units.speedFrom_rpm(*m_speed)}
                                   : std::vector<double>{},
-                          speedLabel(m_speed, units));
+                          m_speed ? units.speedText(*m_speed) : QString());
     }
     if (m_waveform)
-        m_waveform->showTimeCursor(m_speed && m_run ? timesAtSpeed(*m_run, *m_speed)
-                                                    : std::vector<double>(),
-                                   speedLabel(m_speed, m_waveform->displayUnits()));
+        m_waveform->showTimeCursor(
+            m_speed && m_run ? timesAtSpeed(*m_run, *m_speed) : std::vector<double>(),
+            m_speed ? m_waveform->displayUnits().speedText(*m_speed) : QString());
 }
 
 } // namespace torsion::app

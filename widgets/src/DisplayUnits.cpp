@@ -46,6 +46,13 @@ QString DisplayUnits::speedUnit() const
     return speed == Speed::Hertz ? QStringLiteral("Hz") : QStringLiteral("r/min");
 }
 
+QString DisplayUnits::speedText(double speed_rpm) const
+{
+    return QStringLiteral("%1 %2")
+        .arg(speedFrom_rpm(speed_rpm), 0, 'f', speed == Speed::Hertz ? 2 : 0)
+        .arg(speedUnit());
+}
+
 QString DisplayUnits::frequencyUnit() const
 {
     return frequency == Frequency::CyclesPerMinute ? QStringLiteral("cpm") : QStringLiteral("Hz");

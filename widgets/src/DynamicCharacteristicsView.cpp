@@ -264,7 +264,6 @@ QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
         return {};
     const DisplayUnits &units = displayUnits();
     const bool cpm = units.frequency == DisplayUnits::Frequency::CyclesPerMinute;
-    const bool hz = units.speed == DisplayUnits::Speed::Hertz;
     QString text =
         tr("<b>%1</b> (series %2), ν = %3 m²/s<br>order %4, f = %5, N = %6"
            "<br>k = %7 ± %8 N m/rad<br>c = %9 ± %10 N m s/rad")
@@ -274,9 +273,7 @@ QString DynamicCharacteristicsView::toolTipAt(const QPoint &canvasPos) const
             .arg(QStringLiteral("%1 %2")
                      .arg(units.frequencyFrom_Hz(best->frequency_Hz), 0, 'f', cpm ? 0 : 1)
                      .arg(units.frequencyUnit()),
-                 QStringLiteral("%1 %2")
-                     .arg(units.speedFrom_rpm(best->speed_rpm), 0, 'f', hz ? 2 : 0)
-                     .arg(units.speedUnit()))
+                 units.speedText(best->speed_rpm))
             .arg(best->k_Nm_per_rad, 0, 'g', 4)
             .arg(best->kStdErr_Nm_per_rad, 0, 'g', 2)
             .arg(best->c_Nms_per_rad, 0, 'g', 4)

@@ -282,18 +282,14 @@ void OrderSpectrumView::rebuildSingle()
 void OrderSpectrumView::rebuildOverlay()
 {
     const DisplayUnits &units = displayUnits();
-    const bool hz = units.speed == DisplayUnits::Speed::Hertz;
     for (size_t r = 0; r < m_overlay.size(); ++r) {
         const OrderSpectrumData &run = m_overlay[r];
         const size_t n = run.order.size();
         const QVector<double> x = shifted(run.order, 0.0);
         for (int channel = 0; channel < 2; ++channel) {
             const style::SeriesStyle look = style::seriesStyle(2 * static_cast<int>(r) + channel);
-            const QString title =
-                (channel == 0 ? tr("%1 casing, %2 %3") : tr("%1 ring, %2 %3"))
-                    .arg(run.runName)
-                    .arg(units.speedFrom_rpm(run.meanSpeed_rpm), 0, 'f', hz ? 2 : 0)
-                    .arg(units.speedUnit());
+            const QString title = (channel == 0 ? tr("%1 casing, %2") : tr("%1 ring, %2"))
+                                      .arg(run.runName, units.speedText(run.meanSpeed_rpm));
             const QVector<double> y =
                 DisplayUnits::scaled(channel == 0 ? run.casingAmplitude_rad : run.ringAmplitude_rad,
                                      units.angleScale(), n);

@@ -6,9 +6,9 @@
 #include <torsion/core/damper/DamperCatalogue.h>
 #include <torsion/core/Error.h>
 
-#include "ParallelFor.h"
 #include "crankshaft/DamperFluidLaw.h"
 #include "crankshaft/PeakSynthesis.h"
+#include "ParallelFor.h"
 
 #include <algorithm>
 #include <atomic>

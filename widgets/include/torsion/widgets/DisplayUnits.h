@@ -44,6 +44,9 @@ struct DisplayUnits
     [[nodiscard]] QString angleUnit() const;
     [[nodiscard]] QString speedUnit() const;
     [[nodiscard]] QString frequencyUnit() const;
+    /// A speed [r/min] as shown, with its unit: "2000 r/min", "33.33 Hz" (whole r/min, Hz to
+    /// two decimals).
+    [[nodiscard]] QString speedText(double speed_rpm) const;
 
     /// Shown frequency of a speed difference of one shown speed unit (the rotation frequency:
     /// 1 r/min = 1/60 Hz); 1 when speed and frequency are shown alike (r/min and cpm, Hz and
