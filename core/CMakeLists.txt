@@ -181,6 +181,7 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/campaign/FigureSpec.h
     include/torsion/core/campaign/FluidFit.h
     include/torsion/core/campaign/FluidLawFile.h
+    include/torsion/core/campaign/MeasuredVsComputed.h
     src/campaign/Campaign.cpp
     src/campaign/CampaignJsonReader.h
     src/campaign/CampaignAnalysis.cpp
@@ -193,6 +194,7 @@ target_sources(torsion_core PRIVATE
     src/campaign/FluidFit.cpp
     src/campaign/FluidFitJson.cpp
     src/campaign/FluidLawFile.cpp
+    src/campaign/MeasuredVsComputed.cpp
     src/campaign/FluidLawCurves.cpp
     src/ParallelFor.h
 )

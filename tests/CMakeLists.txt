@@ -58,6 +58,7 @@ torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsi
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
+torsion_add_test(tst_measuredvscomputed SOURCES core/tst_measuredvscomputed.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
 foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit

@@ -279,6 +279,37 @@ private slots:
         }
     }
 
+    // The ring's angle and its derivatives against the dynamic-stiffness solve (the ring its own
+    // degree of freedom there) and central differences of it.
+    void ringDerivativesMatchCentralDifferences()
+    {
+        const Case c;
+        const TransferMatrixSolver solver(c.model);
+        const DamperCoefficients kc = c.model.damper->constant;
+        const auto ring = [&](double w, DamperCoefficients d) {
+            return solveDynamicStiffness(c.model, w, c.torques, &d).ring_rad;
+        };
+        for (double f : {80.0, 190.0, 230.0, 320.0}) {
+            const double w = 2.0 * std::numbers::pi * f;
+            ResponseSensitivity s;
+            QVERIFY(ringResponseSensitivity(solver, w, kc, c.torques, s));
+            const Complex direct = ring(w, kc);
+            const QString what = QStringLiteral("f %1 Hz").arg(f);
+            QVERIFY2(std::abs(s.angle_rad - direct) <= 1e-9 * std::abs(direct), qPrintable(what));
+            const double hk = 1e-5 * kc.stiffness_Nm_per_rad;
+            const double hc = 1e-5 * kc.damping_Nms_per_rad;
+            const double k = kc.stiffness_Nm_per_rad, cc = kc.damping_Nms_per_rad;
+            const Complex fdk = (ring(w, {k + hk, cc}) - ring(w, {k - hk, cc})) / (2.0 * hk);
+            const Complex fdc = (ring(w, {k, cc + hc}) - ring(w, {k, cc - hc})) / (2.0 * hc);
+            QVERIFY2(std::abs(s.dAngle_dStiffness - fdk) <= 1e-6 * std::abs(fdk), qPrintable(what));
+            QVERIFY2(std::abs(s.dAngle_dDamping - fdc) <= 1e-6 * std::abs(fdc), qPrintable(what));
+            const double fdAk =
+                (std::abs(ring(w, {k + hk, cc})) - std::abs(ring(w, {k - hk, cc}))) / (2.0 * hk);
+            QVERIFY2(std::abs(s.dAmplitude_dStiffness - fdAk) <= 1e-6 * std::abs(fdAk),
+                     qPrintable(what));
+        }
+    }
+
     // Independent 2 % errors of k and c: the first-order sigma of the casing amplitude against
     // the spread of 1000 solutions with k, c drawn from them.
     void monteCarloMatchesFirstOrderForKc()

@@ -5,6 +5,7 @@
 #include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/campaign/FluidFit.h>
+#include <torsion/core/campaign/MeasuredVsComputed.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ModelFile.h>
 #include <torsion/core/crankshaft/ResponseUncertainty.h>
@@ -203,46 +204,16 @@ void representativeValues(const CampaignAnalysisSettings &settings, CampaignRunR
     std::tie(r.damping_Nms_per_rad, r.dampingStdErr_Nms_per_rad) = weightedMean(cs);
 }
 
-/// The campaign's fluid law for one run: at the run's temperature, in its ring's K_g.
-struct RunLaw
-{
-    MaxwellFluid fluid;
-    double damperConstant_m3 = 0.0;
-    std::vector<double> covariance; ///< of the shifted parameters; empty = unknown
-};
-
-/// The law of run `r`'s fluid, or nullopt (no law for the fluid, or the ring's K_g unknown). A
-/// law at another temperature than the run is shifted with the Arrhenius factor a_T of the
-/// default activation energy (*assumption*); every parameter scales by a_T, its covariance by
-/// a_T^2.
-std::optional<RunLaw> runFluidLaw(const Campaign &campaign, const CampaignRunResult &r)
-{
-    const CampaignFluidLaw *law = campaign.fluidLaw(r.run.fluid);
-    const std::optional<double> kg = ringDamperConstant_m3(campaign, r.run.ring);
-    if (!law || !kg)
-        return std::nullopt;
-    RunLaw out{MaxwellFluid(law->modes), *kg, law->covariance};
-    if (law->temperature_K > 0.0 && r.temperature_K > 0.0 &&
-        std::abs(law->temperature_K - r.temperature_K) > 1e-9) {
-        const double a = arrheniusShiftFactor(r.temperature_K, law->temperature_K,
-                                              kSiliconeActivationEnergy_J_per_mol);
-        out.fluid = out.fluid.shifted(a);
-        for (double &v : out.covariance)
-            v *= a * a;
-    }
-    return out;
-}
-
 /// Computed casing amplitude and its first-order 1-sigma: the prediction model with this run's
 /// ring inertia and either the campaign's fluid law for its fluid, k(omega) and c(omega)
 /// (Campaign::fluidLaws, sigma from the law's covariance), or its representative (constant)
 /// k, c with their standard errors, as the paper does for Figs. 3-4.
 void computedAmplitudes(const Campaign &campaign, const Predictor &predictor, CampaignRunResult &r)
 {
-    const std::optional<RunLaw> law = runFluidLaw(campaign, r);
-    if (!predictor.excitation || (!law && r.wellConditionedPoints == 0))
+    const std::optional<RunDamperModel> damper = runDamperModel(campaign, r);
+    if (!predictor.excitation || !damper)
         return;
-    r.computedFromFluidLaw = law.has_value();
+    r.computedFromFluidLaw = damper->fromFluidLaw;
     CrankshaftModel model = predictor.model;
     model.damper->ringInertia_kg_m2 = r.ringInertia_kg_m2;
     model.damper->law = {};
@@ -254,19 +225,12 @@ void computedAmplitudes(const Campaign &campaign, const Predictor &predictor, Ca
     for (CampaignOrderPoint &p : r.orders) {
         predictor.excitation->stationTorques(p.order, p.speed_rpm, torques);
         const double omega = 2.0 * std::numbers::pi * p.frequency_Hz;
-        const DamperCoefficients kc =
-            law ? damperCoefficients(law->fluid, law->damperConstant_m3, omega)
-                : model.damper->constant;
         ResponseSensitivity s;
-        if (!responseSensitivity(solver, omega, kc, torques, predictor.station, s))
+        if (!responseSensitivity(solver, omega, damper->damper.coefficients(omega), torques,
+                                 predictor.station, s))
             continue;
         p.computedCasingAmplitude_rad = s.amplitude_rad;
-        if (!law)
-            p.computedCasingAmplitudeStdErr_rad =
-                amplitudeStdErr(s, r.stiffnessStdErr_Nm_per_rad, r.dampingStdErr_Nms_per_rad);
-        else if (!law->covariance.empty())
-            p.computedCasingAmplitudeStdErr_rad =
-                amplitudeStdErr(s, law->fluid, law->damperConstant_m3, omega, law->covariance);
+        p.computedCasingAmplitudeStdErr_rad = computedAmplitudeStdErr(s, *damper, omega);
         const double d = p.casingAmplitude_rad - p.computedCasingAmplitude_rad;
         sumSq += d * d;
         sumMeasSq += p.casingAmplitude_rad * p.casingAmplitude_rad;
@@ -316,10 +280,10 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
     r.resolvedPath = path.toStdString();
     analyseRunOnce(campaign, campaignPath, path, control, r);
     representativeValues(campaign.analysis, r);
+    r.ok = true; // analysed: runDamperModel takes its k, c (a throw below fails the run)
     computedAmplitudes(campaign, predictor, r);
     if (campaign.truth)
         recovery(r);
-    r.ok = true;
     return r;
 }
 

@@ -7,6 +7,25 @@
 
 namespace torsion::core {
 
+namespace {
+
+/// |theta| and its derivatives d|theta|/dx = Re(conj(theta) d theta/dx) / |theta| from the
+/// complex angle and its derivatives.
+void setAmplitude(ResponseSensitivity &out)
+{
+    out.amplitude_rad = std::abs(out.angle_rad);
+    if (out.amplitude_rad > 0.0) {
+        out.dAmplitude_dStiffness =
+            std::real(std::conj(out.angle_rad) * out.dAngle_dStiffness) / out.amplitude_rad;
+        out.dAmplitude_dDamping =
+            std::real(std::conj(out.angle_rad) * out.dAngle_dDamping) / out.amplitude_rad;
+    } else {
+        out.dAmplitude_dStiffness = out.dAmplitude_dDamping = 0.0;
+    }
+}
+
+} // namespace
+
 bool responseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
                          const DamperCoefficients &damper,
                          std::span<const Complex> stationTorques_Nm, int station,
@@ -35,15 +54,27 @@ bool responseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
     out.angle_rad = angle;
     out.dAngle_dStiffness = dThetadD;
     out.dAngle_dDamping = Complex{0.0, omega_rad_s} * dThetadD;
-    out.amplitude_rad = std::abs(angle);
-    if (out.amplitude_rad > 0.0) {
-        out.dAmplitude_dStiffness =
-            std::real(std::conj(angle) * out.dAngle_dStiffness) / out.amplitude_rad;
-        out.dAmplitude_dDamping =
-            std::real(std::conj(angle) * out.dAngle_dDamping) / out.amplitude_rad;
-    } else {
-        out.dAmplitude_dStiffness = out.dAmplitude_dDamping = 0.0;
-    }
+    setAmplitude(out);
+    return true;
+}
+
+bool ringResponseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
+                             const DamperCoefficients &damper,
+                             std::span<const Complex> stationTorques_Nm, ResponseSensitivity &out)
+{
+    ResponseSensitivity casing;
+    if (!responseSensitivity(solver, omega_rad_s, damper, stationTorques_Nm, solver.damperStation(),
+                             casing))
+        return false;
+    const double w2i = omega_rad_s * omega_rad_s * solver.ringInertia();
+    const Complex d{damper.stiffness_Nm_per_rad, omega_rad_s * damper.damping_Nms_per_rad};
+    const Complex follow = d / (d - w2i);
+    const Complex dRingdD =
+        -w2i * casing.angle_rad / ((d - w2i) * (d - w2i)) + follow * casing.dAngle_dStiffness;
+    out.angle_rad = follow * casing.angle_rad;
+    out.dAngle_dStiffness = dRingdD;
+    out.dAngle_dDamping = Complex{0.0, omega_rad_s} * dRingdD;
+    setAmplitude(out);
     return true;
 }
 

@@ -39,6 +39,14 @@ bool responseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
                          std::span<const Complex> stationTorques_Nm, int station,
                          ResponseSensitivity &out);
 
+/// The same for the damper's inertia ring. The ring follows its casing s as
+///     theta_r = D theta_s / (D - omega^2 I),   D = k + j omega c,
+/// so d theta_r / dD = -omega^2 I theta_s / (D - omega^2 I)^2 + D / (D - omega^2 I) d theta_s / dD,
+/// with d theta_s / dD from responseSensitivity at s. Returns false as responseSensitivity does.
+bool ringResponseSensitivity(const TransferMatrixSolver &solver, double omega_rad_s,
+                             const DamperCoefficients &damper,
+                             std::span<const Complex> stationTorques_Nm, ResponseSensitivity &out);
+
 /// 1-sigma of |theta| for independent standard errors of k and c (first order).
 [[nodiscard]] double amplitudeStdErr(const ResponseSensitivity &s, double stiffnessStdErr,
                                      double dampingStdErr);
