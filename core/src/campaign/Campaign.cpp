@@ -280,6 +280,14 @@ std::complex<double> GeneratorTruth::damperImpedance(const std::string &ring,
     return {kc.stiffness_Nm_per_rad, omega_rad_s * kc.damping_Nms_per_rad};
 }
 
+QString resolveModelPath(const QString &campaignPath, const Campaign &campaign)
+{
+    const QString model = QString::fromStdString(campaign.model);
+    if (model == QLatin1String("default") || QFileInfo(model).isAbsolute())
+        return model;
+    return QFileInfo(campaignPath).absoluteDir().filePath(model);
+}
+
 QString resolveRunPath(const QString &campaignPath, const CampaignRun &run)
 {
     const QString p = QString::fromStdString(run.path);

@@ -290,9 +290,7 @@ CampaignRunResult analyseOne(const Campaign &campaign, const QString &campaignPa
 Predictor makePredictor(const Campaign &campaign, const QString &campaignPath)
 {
     Predictor predictor;
-    QString model = QString::fromStdString(campaign.model);
-    if (model != QLatin1String("default") && QFileInfo(model).isRelative())
-        model = QFileInfo(campaignPath).absoluteDir().filePath(model);
+    const QString model = resolveModelPath(campaignPath, campaign);
     predictor.model = loadModel(model);
     if (predictor.model.damper && predictor.model.engine) {
         predictor.excitation =
@@ -421,6 +419,28 @@ CampaignRunResult CampaignRunAnalyser::analyse(const CampaignRun &run,
         failed.error = e.what();
         return failed;
     }
+}
+
+MeasuredVsComputed CampaignRunAnalyser::compare(const CampaignRunResult &run,
+                                                const MeasuredVsComputedRequest &request) const
+{
+    const InputLocation where{run.resolvedPath, 0, 0, {}};
+    if (!run.ok)
+        throw InputError(where, "the run could not be analysed: " + run.error);
+    if (!run.detail)
+        throw InputError(where, "the run was analysed without its order tracks (view outputs)");
+    const std::optional<RunDamperModel> damper = runDamperModel(m_impl->campaign, run);
+    if (!damper)
+        throw InputError(where, "the run has no well-conditioned k, c near a natural frequency "
+                                "and its fluid has no law: there is no damper to compute with");
+    const Predictor &p = m_impl->predictor;
+    if (!p.excitation)
+        throw InputError(InputLocation{m_impl->campaign.model, 0, 0, "/engine"},
+                         "the shaft-line model has no engine data or no damper: nothing to "
+                         "compute the run with");
+    const RunAnalysisSettings settings = runAnalysisSettings(m_impl->campaign.analysis, &run.run);
+    return measuredVsComputed(p.model, *p.excitation, *damper, *run.detail, settings.casingChannel,
+                              settings.ringChannel, request);
 }
 
 CampaignResult assembleCampaignResult(const Campaign &campaign, std::vector<CampaignRunResult> runs)

@@ -50,11 +50,8 @@ void hashFile(QCryptographicHash &hash, const QString &path, const char *what)
 
 QString modelPath(const Campaign &campaign, const QString &campaignPath)
 {
-    const QString model = QString::fromStdString(campaign.model);
-    if (model == QLatin1String("default"))
-        return {};
-    return QFileInfo(model).isRelative() ? QFileInfo(campaignPath).absoluteDir().filePath(model)
-                                         : model;
+    const QString model = resolveModelPath(campaignPath, campaign);
+    return model == QLatin1String("default") ? QString() : model;
 }
 
 QString unitPath(const QString &dir, const std::string &key)

@@ -183,6 +183,9 @@ void saveCampaign(const Campaign &campaign, const QString &path);
 [[nodiscard]] std::optional<double> ringDamperConstant_m3(const Campaign &campaign,
                                                           const std::string &ring);
 
+/// The campaign's shaft-line model for loadModel(): "default" (the built-in engine) as it is,
+/// a model file resolved against the campaign file's folder.
+[[nodiscard]] QString resolveModelPath(const QString &campaignPath, const Campaign &campaign);
 /// Absolute path of a run file: `run.path` resolved against the campaign file's folder.
 [[nodiscard]] QString resolveRunPath(const QString &campaignPath, const CampaignRun &run);
 /// Absolute path of a run's import profile file (`run.profilePath` resolved the same way);

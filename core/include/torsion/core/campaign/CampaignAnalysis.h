@@ -167,6 +167,8 @@ struct FigureData
 };
 
 struct FluidFitResult;
+struct MeasuredVsComputed;        // MeasuredVsComputed.h
+struct MeasuredVsComputedRequest; // MeasuredVsComputed.h
 
 /// Whole result.
 struct CampaignResult
@@ -240,6 +242,13 @@ public:
     /// AnalysisCancelled when control.stop is requested during the run.
     [[nodiscard]] CampaignRunResult analyse(const CampaignRun &run,
                                             const CampaignAnalysisControl &control = {}) const;
+    /// measuredVsComputed (MeasuredVsComputed.h) of `run`, analysed with view outputs (its
+    /// detail tracks every order), with the campaign's shaft-line model and the run's damper
+    /// (runDamperModel). Throws InputError when the run was not analysed (its error), has no
+    /// detail or no k, c, or the model has no engine data or damper; what measuredVsComputed
+    /// throws.
+    [[nodiscard]] MeasuredVsComputed compare(const CampaignRunResult &run,
+                                             const MeasuredVsComputedRequest &request) const;
 
 private:
     struct Impl;
