@@ -80,17 +80,34 @@ QString writeSlurmScripts(const SlurmPlan &p)
         QString::number(tasks == 0 ? 0 : tasks - 1) + throttle +
         QStringLiteral("\n#SBATCH --cpus-per-task=") + QString::number(p.cpusPerTask) +
         QStringLiteral("\n#SBATCH --output=") + logs +
-        QStringLiteral("/task-%A_%a.out\n#SBATCH --requeue\n");
+        QStringLiteral("/task-%A_%a.out\n"
+                       // A requeued task opens its log again; appending keeps the failed
+                       // attempt's lines (Slurm truncates by default, JobFileAppend=0).
+                       "#SBATCH --open-mode=append\n"
+                       "#SBATCH --requeue\n");
     array += options;
     array += QStringLiteral(
-                 "\n%1 batch %2 --out %3 --task \"$SLURM_ARRAY_TASK_ID\" --runs-per-task %4 "
+                 "\n"
+                 "# The log is appended to (--open-mode above): say which attempt this is.\n"
+                 "echo \"task $SLURM_ARRAY_TASK_ID of job $SLURM_ARRAY_JOB_ID, attempt "
+                 "$((${SLURM_RESTART_COUNT:-0} + 1)) on $(hostname)\" >&2\n"
+                 "%1 batch %2 --out %3 --task \"$SLURM_ARRAY_TASK_ID\" --runs-per-task %4 "
                  "--jobs \"${SLURM_CPUS_PER_TASK:-1}\"\n"
                  "rc=$?\n"
                  "# A task that failed (not a run whose analysis failed: that is a result) is\n"
-                 "# requeued up to %5 times.\n"
+                 "# requeued up to %5 times. `scontrol requeue` returns once the controller has\n"
+                 "# put the task back to pending (it starts again after AuthInfo's cred_expire,\n"
+                 "# 120 s by default) and kills this attempt, so the exit below may not run and\n"
+                 "# its code is not recorded: the merge's afterok waits for the next attempt. A\n"
+                 "# task that fails once more ends failed, and the merge is cancelled\n"
+                 "# (--kill-on-invalid-dep=yes in submit.sh).\n"
                  "if [ \"$rc\" -ne 0 ] && [ \"${SLURM_RESTART_COUNT:-0}\" -lt %5 ]; then\n"
-                 "    echo \"task failed (exit $rc), requeued\" >&2\n"
+                 "    echo \"task failed (exit $rc), requeued (restart "
+                 "$((${SLURM_RESTART_COUNT:-0} + 1)) of at most %5)\" >&2\n"
                  "    scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n"
+                 "elif [ \"$rc\" -ne 0 ]; then\n"
+                 "    echo \"task failed (exit $rc), not requeued: restarted "
+                 "${SLURM_RESTART_COUNT:-0} time(s) already (--max-requeue %5)\" >&2\n"
                  "fi\n"
                  "exit \"$rc\"\n")
                  .arg(shellWord(p.cli), shellWord(p.campaign), shellWord(p.dir),
@@ -132,6 +149,15 @@ int runSlurm(const Arguments &a, const core::Campaign &campaign, const QString &
     p.campaign = QFileInfo(campaignPath).absoluteFilePath();
     p.dir = QFileInfo(dir).absoluteFilePath();
     p.cli = QCoreApplication::applicationFilePath();
+    if (a.has(QStringLiteral("--cli"))) {
+        // Another program in place of this binary (a wrapper that loads modules or enters a
+        // container; ci-slurm's one that makes a task fail): it takes this CLI's arguments.
+        const QFileInfo cli(a.value(QStringLiteral("--cli")));
+        if (!cli.isFile() || !cli.isExecutable())
+            throw UsageError("--cli: " + cli.filePath().toStdString() +
+                             " is not an executable file");
+        p.cli = cli.absoluteFilePath();
+    }
     p.runs = core::includedRunIndices(campaign).size();
     p.runsPerTask =
         static_cast<std::size_t>(positiveInteger(a, QStringLiteral("--runs-per-task"), 1));
@@ -175,14 +201,16 @@ int runBatchCommand(const QStringList &args)
         args,
         {QStringLiteral("--out"), QStringLiteral("--jobs"), QStringLiteral("--task"),
          QStringLiteral("--runs-per-task"), QStringLiteral("--array-throttle"),
-         QStringLiteral("--partition"), QStringLiteral("--time"), QStringLiteral("--max-requeue")},
+         QStringLiteral("--partition"), QStringLiteral("--time"), QStringLiteral("--max-requeue"),
+         QStringLiteral("--cli")},
         {QStringLiteral("--slurm"), QStringLiteral("--submit"), QStringLiteral("--quiet")});
     a.expectPositionals(1);
     const QString path = a.positional(0, "CAMPAIGN");
     const QString dir = a.value(QStringLiteral("--out"), defaultBatchDir(path));
     const core::Campaign campaign = core::loadCampaign(path);
     const bool slurm = a.flag(QStringLiteral("--slurm"));
-    for (const char *option : {"--array-throttle", "--partition", "--time", "--max-requeue"})
+    for (const char *option :
+         {"--array-throttle", "--partition", "--time", "--max-requeue", "--cli"})
         if (!slurm && a.has(QLatin1String(option)))
             throw UsageError(std::string(option) + " is an option of --slurm");
     if (!slurm && a.flag(QStringLiteral("--submit")))
@@ -258,7 +286,7 @@ TORSION_CLI_COMMAND("batch",
                     "batch CAMPAIGN [--out DIR] [--jobs N] [--task I --runs-per-task M] "
                     "[--quiet] | batch CAMPAIGN --slurm [--out DIR] [--runs-per-task M] "
                     "[--array-throttle N] [--jobs N] [--partition P] [--time T] "
-                    "[--max-requeue R] [--submit]",
+                    "[--max-requeue R] [--cli PATH] [--submit]",
                     &runBatchCommand, NeedsApplication::Yes);
 TORSION_CLI_COMMAND("merge", "merge DIR [--out FILE]", &runMerge);
 

@@ -250,6 +250,7 @@ private slots:
         const QByteArray array = readAll(QDir(dir).filePath("array.sbatch"));
         QVERIFY(array.contains("#SBATCH --array=0-1%3\n"));
         QVERIFY(array.contains("#SBATCH --requeue\n"));
+        QVERIFY(array.contains("#SBATCH --open-mode=append\n"));
         QVERIFY(array.contains("--task \"$SLURM_ARRAY_TASK_ID\" --runs-per-task 4"));
         QVERIFY(array.contains("scontrol requeue"));
         const QByteArray submit = readAll(QDir(dir).filePath("submit.sh"));
@@ -266,6 +267,90 @@ private slots:
         QVERIFY2(merge.exitCode == 0, merge.err.constData());
         QCOMPARE(withoutTiming(readAll(QDir(out).filePath("campaign-result.json"))),
                  withoutTiming(m_reference));
+    }
+
+    // What the array script does after a failed batch command, for each SLURM_RESTART_COUNT
+    // (empty: unset, as in a first attempt). The task's CLI is a --cli stand-in that exits with
+    // `cliExit`; scontrol is a stand-in on PATH that records its arguments. (.ci/run makes a task
+    // fail on a real cluster: scripts/ci-slurm.)
+    void failedTaskRequeuesItselfAtMostMaxRequeueTimes_data()
+    {
+        QTest::addColumn<QString>("restartCount");
+        QTest::addColumn<int>("cliExit");
+        QTest::addColumn<QString>("scontrolArgs");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("succeeded") << "" << 0 << ""
+                                   << "";
+        QTest::newRow("failed, first attempt")
+            << "" << 5 << "requeue 77_1\n"
+            << "task failed (exit 5), requeued (restart 1 of at most 2)";
+        QTest::newRow("failed, first restart")
+            << "1" << 137 << "requeue 77_1\n"
+            << "task failed (exit 137), requeued (restart 2 of at most 2)";
+        QTest::newRow("failed, last restart")
+            << "2" << 5 << ""
+            << "task failed (exit 5), not requeued: restarted 2 time(s) already (--max-requeue 2)";
+    }
+
+    void failedTaskRequeuesItselfAtMostMaxRequeueTimes()
+    {
+        QFETCH(QString, restartCount);
+        QFETCH(int, cliExit);
+        QFETCH(QString, scontrolArgs);
+        QFETCH(QString, message);
+        QTemporaryDir tmp;
+        QVERIFY(tmp.isValid());
+        const auto script = [&](const QString &name, const QByteArray &text) {
+            const QString path = tmp.filePath(name);
+            QVERIFY(writeAll(path, text));
+            QVERIFY(QFile::setPermissions(path, QFile::permissions(path) | QFileDevice::ExeOwner));
+        };
+        QDir().mkpath(tmp.filePath("bin"));
+        const QString calls = tmp.filePath("scontrol-calls");
+        script("bin/scontrol", "#!/bin/sh\necho \"$*\" >>'" + calls.toUtf8() + "'\n");
+        script("cli", "#!/bin/sh\necho \"cli $*\" >&2\nexit " + QByteArray::number(cliExit) + "\n");
+        const QString out = tmp.filePath("batch");
+        const Result written = cli({"batch", m_campaign, "--slurm", "--out", out, "--runs-per-task",
+                                    "3", "--max-requeue", "2", "--cli", tmp.filePath("cli")});
+        QVERIFY2(written.exitCode == 0, written.err.constData());
+        const QString dir = QDir(out).filePath("slurm");
+        QVERIFY(readAll(QDir(dir).filePath("merge.sbatch"))
+                    .contains("\n'" + tmp.filePath("cli").toUtf8() + "' merge "));
+
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("PATH", tmp.filePath("bin") + ":" + env.value("PATH"));
+        env.insert("SLURM_ARRAY_JOB_ID", "77");
+        env.insert("SLURM_ARRAY_TASK_ID", "1");
+        env.remove("SLURM_RESTART_COUNT");
+        env.remove("SLURM_CPUS_PER_TASK");
+        if (!restartCount.isEmpty())
+            env.insert("SLURM_RESTART_COUNT", restartCount);
+        const Result t = run("bash", {QDir(dir).filePath("array.sbatch")}, env);
+        QCOMPARE(t.exitCode, cliExit);
+        const int attempt = restartCount.toInt() + 1;
+        QVERIFY2(t.err.startsWith(
+                     QStringLiteral("task 1 of job 77, attempt %1 on ").arg(attempt).toUtf8()),
+                 t.err.constData());
+        QVERIFY2(t.err.contains("\ncli batch " + m_campaign.toUtf8() + " --out " + out.toUtf8() +
+                                " --task 1 --runs-per-task 3 --jobs 1\n"),
+                 t.err.constData());
+        QCOMPARE(QString::fromUtf8(readAll(calls)), scontrolArgs);
+        if (message.isEmpty())
+            QVERIFY2(!t.err.contains("task failed"), t.err.constData());
+        else
+            QVERIFY2(t.err.contains(message.toUtf8() + "\n"), t.err.constData());
+    }
+
+    void cliOptionNamesAnExecutable()
+    {
+        const QString out = m_dir.filePath("cli-option");
+        QCOMPARE(cli({"batch", m_campaign, "--out", out, "--cli", TORSION_CLI_PATH}).exitCode, 2);
+        const Result missing = cli(
+            {"batch", m_campaign, "--slurm", "--out", out, "--cli", m_dir.filePath("no-such-cli")});
+        QCOMPARE(missing.exitCode, 2);
+        QVERIFY2(missing.err.contains("is not an executable file"), missing.err.constData());
+        QCOMPARE(cli({"batch", m_campaign, "--slurm", "--out", out, "--cli", m_campaign}).exitCode,
+                 2);
     }
 };
 
