@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -147,6 +148,79 @@ private slots:
         QCOMPARE(after.exitCode, 0);
         QVERIFY(after.out.contains("\"fluid_law\""));
         QVERIFY(!after.out.contains("\"representative_k_c\""));
+    }
+
+    // compare as a user runs it: its blocks are the campaign's points of the order (measured
+    // casing and ring amplitudes, computed casing amplitude: the campaign analysis is the second
+    // path to them), the residual is measured - computed, and bad choices exit with 2.
+    void compareEndToEnd()
+    {
+        QTemporaryDir dir;
+        const Result demo = cli(demoArgs(dir.path(), "1"));
+        QCOMPARE(demo.exitCode, 0);
+        const QString campaign = QString::fromUtf8(demo.out).trimmed();
+        const Result whole = cli({"campaign", campaign, "--json"});
+        QCOMPARE(whole.exitCode, 0);
+        QJsonArray points;
+        for (const QJsonValue &v : QJsonDocument::fromJson(whole.out)["runs"].toArray())
+            if (v["ring"].toString() == QLatin1String("No.05-P"))
+                for (const QJsonValue &p : v["orders"].toArray())
+                    if (p["order"].toDouble() == 4.5)
+                        points.append(p);
+        QVERIFY(points.size() > 5);
+
+        const Result r =
+            cli({"compare", campaign, "--run", "No.05-P/No.02", "--order", "4.5", "--json"});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(j["place"].toString(), QStringLiteral("damper casing"));
+        QCOMPARE(j["measured_channel"].toString(), QStringLiteral("casing"));
+        QCOMPARE(j["computed_from"].toString(), QStringLiteral("representative_k_c"));
+        const QJsonObject blocks = j["blocks"].toObject();
+        const QJsonArray speeds = blocks["speed_rpm"].toArray();
+        QCOMPARE(speeds.size(), points.size());
+        for (const QJsonValue &p : points) {
+            // The block of this point (compare sorts the blocks by speed).
+            int b = 0;
+            while (b < speeds.size() && speeds[b].toDouble() != p["speed_rpm"].toDouble())
+                ++b;
+            QVERIFY2(b < speeds.size(), "a campaign point's speed is not among the blocks");
+            const double measured = blocks["measured_amplitude_rad"][b].toDouble();
+            const double computed = blocks["computed_amplitude_rad"][b].toDouble();
+            QCOMPARE(measured, p["casing_amplitude_rad"].toDouble());
+            QVERIFY(std::abs(computed - p["computed_casing_amplitude_rad"].toDouble()) <=
+                    1e-9 * computed);
+            QCOMPARE(blocks["residual_rad"][b].toDouble(), measured - computed);
+        }
+        QVERIFY(j["residual_rms_relative"].toDouble() < 0.1);
+        QVERIFY(j["shafts"].toArray().size() > 5);
+
+        const Result ring = cli({"compare", campaign, "--run", "No.05-P/No.02", "--order", "4.5",
+                                 "--station", "ring", "--json"});
+        QVERIFY2(ring.exitCode == 0, ring.err.constData());
+        const QJsonObject rj = QJsonDocument::fromJson(ring.out).object();
+        QCOMPARE(rj["measured_channel"].toString(), QStringLiteral("ring"));
+        const QJsonArray ringMeasured = rj["blocks"]["measured_amplitude_rad"].toArray();
+        QCOMPARE(ringMeasured.size(), points.size());
+        QVERIFY(std::any_of(points.begin(), points.end(), [&](const QJsonValue &p) {
+            return p["ring_amplitude_rad"].toDouble() == ringMeasured[0].toDouble();
+        }));
+
+        const Result table =
+            cli({"compare", campaign, "--run", "1", "--order", "4.5", "--station", "flywheel"});
+        QVERIFY2(table.exitCode == 0, table.err.constData());
+        QVERIFY(table.out.contains("SYNTHETIC"));
+        QVERIFY(table.out.contains("not measured here: computed only"));
+
+        const Result badOrder = cli({"compare", campaign, "--run", "1", "--order", "99"});
+        QCOMPARE(badOrder.exitCode, 2);
+        QVERIFY2(badOrder.err.contains("order 99 was not tracked"), badOrder.err.constData());
+        const Result badStation =
+            cli({"compare", campaign, "--run", "1", "--order", "4.5", "--station", "nowhere"});
+        QCOMPARE(badStation.exitCode, 2);
+        QVERIFY2(badStation.err.contains("damper casing"), badStation.err.constData());
+        QCOMPARE(cli({"compare", campaign, "--run", "7", "--order", "4.5"}).exitCode, 2);
+        QCOMPARE(cli({"compare", campaign, "--order", "4.5"}).exitCode, 2);
     }
 
     void badInputExitsWithTwo_data()
