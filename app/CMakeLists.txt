@@ -14,6 +14,8 @@ set(TORSION_APP_SOURCES
     gui/FigureCommands.cpp
     gui/FigureCommands.h
     gui/DocumentSession.h
+    gui/ComparisonTab.cpp
+    gui/ComparisonTab.h
     gui/CoreAdapters.cpp
     gui/CoreAdapters.h
     gui/DesignPanel.cpp

@@ -125,13 +125,15 @@ add_dependencies(tst_batchcli torsionbench-cli)
 torsion_add_test(tst_plotview SOURCES widgets/tst_plotview.cpp LIBS torsion::widgets GUI)
 foreach(_view displayunits levelofdetailseries waveformview orderspectrumview ordermapview curveviews dynamiccharacteristicsview
         fitresidualview designview
-        modelview figureexporter overlayviews)
+        modelview figureexporter overlayviews measuredcomputedview)
     torsion_add_test(tst_${_view} SOURCES widgets/tst_${_view}.cpp widgets/PlotTestSupport.h
         LIBS torsion::widgets GUI)
 endforeach()
 torsion_add_test(tst_mainwindow SOURCES app/tst_mainwindow.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_runoverlay SOURCES app/tst_runoverlay.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI TIMEOUT 300)
+torsion_add_test(tst_comparisontab SOURCES app/tst_comparisontab.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_dragdropclipboard SOURCES app/tst_dragdropclipboard.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)

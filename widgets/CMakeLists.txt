@@ -12,6 +12,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/FitResidualView.h
     include/torsion/widgets/GridRasterData.h
     include/torsion/widgets/LevelOfDetailSeries.h
+    include/torsion/widgets/MeasuredComputedView.h
     include/torsion/widgets/ModelView.h
     include/torsion/widgets/OrderMapView.h
     include/torsion/widgets/OrderSpectrumView.h
@@ -32,6 +33,7 @@ target_sources(torsion_widgets PRIVATE
     src/FitResidualView.cpp
     src/GridRasterData.cpp
     src/LevelOfDetailSeries.cpp
+    src/MeasuredComputedView.cpp
     src/ModelView.cpp
     src/OrderMapView.cpp
     src/OrderSpectrumView.cpp

@@ -388,6 +388,77 @@ widgets::ShaftLoadData shaftLoadData(const core::CrankshaftModel &model)
     return shaftLoadData(core::predictResponse(model, excitation, shaftLoadRequest()));
 }
 
+widgets::MeasuredComputedData
+measuredComputedData(const core::Campaign &campaign, const core::CrankshaftModel &model,
+                     const QString &modelDir, const core::CampaignRunResult *run,
+                     const RunViews *views, const core::MeasuredVsComputedRequest &request)
+{
+    const auto tr = [](const char *text) {
+        return QCoreApplication::translate("torsion::app::CoreAdapters", text);
+    };
+    widgets::MeasuredComputedData d;
+    d.order = request.order;
+    if (!views || !views->result) {
+        d.note = tr("Choose a run in the browser.");
+        return d;
+    }
+    d.runName = views->tracks.runName;
+    if (!run || !run->ok) {
+        d.note = tr("Analyse the campaign (Analysis > Analyse campaign) first: the computed "
+                    "curve uses this run's identified k, c.");
+        return d;
+    }
+    const std::optional<core::RunDamperModel> damper = core::runDamperModel(campaign, *run);
+    if (!damper) {
+        d.note = tr("This run has no well-conditioned k, c near a natural frequency and its fluid "
+                    "has no law: there is no damper to compute with.");
+        return d;
+    }
+    if (!model.engine || !model.damper) {
+        d.note = tr("The shaft-line model has no engine data or no damper: nothing to compute.");
+        return d;
+    }
+    core::MeasuredVsComputed c;
+    try {
+        const core::EngineExcitation excitation(model, modelDir);
+        c = core::measuredVsComputed(model, excitation, *damper, *views->result,
+                                     views->casingChannel, views->ringChannel, request);
+    } catch (const std::exception &e) {
+        d.note = QString::fromUtf8(e.what());
+        return d;
+    }
+    d.place = c.ring ? tr("inertia ring") : qs(c.place);
+    d.measuredChannel = qs(c.measuredChannel);
+    d.computedFrom = c.fromFluidLaw
+                         ? tr("the fluid law of %1").arg(qs(run->run.fluid))
+                         : tr("k = %1 N m/rad, c = %2 N m s/rad")
+                               .arg(formatWithUncertainty(run->stiffness_Nm_per_rad,
+                                                          run->stiffnessStdErr_Nm_per_rad),
+                                    formatWithUncertainty(run->damping_Nms_per_rad,
+                                                          run->dampingStdErr_Nms_per_rad));
+    d.speed_rpm = c.speed_rpm;
+    d.measured_rad = c.measured_rad;
+    d.measuredStdErr_rad = c.measuredStdErr_rad;
+    d.computed_rad = c.computed_rad;
+    d.computedStdErr_rad = c.computedStdErr_rad;
+    d.residual_rad = c.residual_rad;
+    d.residualStdErr_rad = c.residualStdErr_rad;
+    d.residualRms_rad = c.residualRms_rad;
+    d.residualRmsRelative = c.residualRmsRelative;
+    d.curveSpeed_rpm = c.curveSpeed_rpm;
+    d.curve_rad = c.curve_rad;
+    d.curveStdErr_rad = c.curveStdErr_rad;
+    d.loads.speed_rpm = c.curveSpeed_rpm;
+    for (const core::ShaftOrderLoad &s : c.shafts) {
+        widgets::ShaftLoadData::Shaft shaft{qs(s.name), s.torque_Nm, {}};
+        for (double stress_Pa : s.shearStress_Pa)
+            shaft.shearStress_MPa.push_back(stress_Pa * 1e-6);
+        d.loads.shafts.push_back(std::move(shaft));
+    }
+    d.loads.note = tr("order %1 alone, with this run's damper").arg(c.order);
+    return d;
+}
+
 widgets::DesignPlotData designPlotData(const core::DesignResult &result)
 {
     widgets::DesignPlotData d;

@@ -6,6 +6,7 @@
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/core/campaign/FluidFit.h>
+#include <torsion/core/campaign/MeasuredVsComputed.h>
 #include <torsion/core/crankshaft/CrankshaftModel.h>
 #include <torsion/core/crankshaft/DesignSearch.h>
 #include <torsion/core/crankshaft/Prediction.h>
@@ -115,6 +116,15 @@ struct CampbellOverlay
 /// shaftLoadRequest(); without engine data no shafts and a note saying why. Throws what core
 /// throws.
 [[nodiscard]] widgets::ShaftLoadData shaftLoadData(const core::CrankshaftModel &model);
+
+/// The "Measured vs computed" tab's data: core measuredVsComputed of the run of `views` with
+/// `model` (its excitation files relative to `modelDir`) and the damper core runDamperModel gives
+/// `run` (its campaign analysis result; null when it has none) in `campaign`, mapped (Pa -> MPa).
+/// When it cannot be made, only runName and a note saying why (and what to do). Never throws.
+[[nodiscard]] widgets::MeasuredComputedData
+measuredComputedData(const core::Campaign &campaign, const core::CrankshaftModel &model,
+                     const QString &modelDir, const core::CampaignRunResult *run,
+                     const RunViews *views, const core::MeasuredVsComputedRequest &request);
 
 /// The design search's result for the Design tab: objective in display units (MPa, mrad, W/m^2,
 /// rad/(N m)), ring mass (or inertia without ring geometry), feasibility and the Pareto front.

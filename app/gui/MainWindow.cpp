@@ -3,6 +3,7 @@
 #include "BackgroundTask.h"
 #include "BrowserDock.h"
 #include "CampaignDocument.h"
+#include "ComparisonTab.h"
 #include "DocumentSession.h"
 #include "FigureCommands.h"
 #include "LogDock.h"
@@ -111,6 +112,7 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
     connectDocument();
+    connectComparison();
     connectTasks();
 
     resize(1500, 950);
@@ -118,6 +120,34 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
     restoreState(m_settings.windowState());
     m_plots->setCurrentIndex(std::clamp(m_settings.plotTab(), 0, m_plots->count() - 1));
     updateTitle();
+}
+
+void MainWindow::connectComparison()
+{
+    ComparisonTab *tab = m_plots->comparisonTab();
+    tab->setSource([this](const core::MeasuredVsComputedRequest &request) {
+        const std::shared_ptr<const RunViews> views = m_plots->runViews();
+        const bool shown = m_shownRun >= 0 && m_shownRun < m_document->runCount();
+        const QString model = core::resolveModelPath(m_document->path(), m_document->campaign());
+        return measuredComputedData(
+            m_document->campaign(), m_document->model(),
+            model == QLatin1String("default") ? QString() : QFileInfo(model).absolutePath(),
+            shown ? m_document->runResult(m_shownRun) : nullptr, views.get(), request);
+    });
+    const auto places = [this, tab] {
+        const core::CrankshaftModel &model = m_document->model();
+        QStringList stations;
+        for (const core::Station &s : model.stations)
+            stations << QString::fromStdString(s.name);
+        tab->setPlaces(stations, model.damper ? model.damperStation() : -1);
+    };
+    places();
+    connect(m_document, &CampaignDocument::modelChanged, this, places);
+    connect(m_document, &CampaignDocument::campaignOpened, this, [this, tab, places] {
+        tab->setPreferredOrders(m_document->campaign().analysis.orders);
+        places();
+    });
+    connect(m_document, &CampaignDocument::resultChanged, tab, &ComparisonTab::refresh);
 }
 
 void MainWindow::createStatusBar()
@@ -243,6 +273,7 @@ void MainWindow::connectTasks()
         for (const QString &w : views->warnings)
             m_log->append(LogDock::Level::Warning, w);
         m_properties->setRunWarnings(m_pendingRun, views->warnings);
+        m_shownRun = m_pendingRun;
         m_plots->setRunViews(views);
         emit runShown(m_pendingRun);
     });

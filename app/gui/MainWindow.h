@@ -127,6 +127,8 @@ private:
     void createSettingsMenu();
     void createStatusBar();
     void connectDocument();
+    /// The "Measured vs computed" tab's source (the shown run, the document's model) and places.
+    void connectComparison();
     void connectTasks();
     bool openOrImport(const QString &path, bool forceImport);
     void updateRecentMenu();
@@ -163,6 +165,7 @@ private:
     CampbellOverlay m_overlay;
     core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;
+    int m_shownRun = -1;                        ///< the row the per-run views show
     std::unique_ptr<DocumentSession> m_session; ///< lock, autosave, recovery, saving
 };
 

@@ -1,5 +1,6 @@
 #include "PlotArea.h"
 
+#include "ComparisonTab.h"
 #include "SpeedCursor.h"
 
 #include <torsion/core/campaign/FluidFit.h>
@@ -7,6 +8,7 @@
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/DynamicCharacteristicsView.h>
 #include <torsion/widgets/FitResidualView.h>
+#include <torsion/widgets/MeasuredComputedView.h>
 #include <torsion/widgets/OrderMapView.h>
 #include <torsion/widgets/OrderSpectrumView.h>
 #include <torsion/widgets/OrderTrackView.h>
@@ -126,9 +128,18 @@ PlotArea::PlotArea(QWidget *parent) : QTabWidget(parent)
          addFigureTab(m_campbell, QStringLiteral("campbell"), tr("Campbell diagram"),
                       cutBar(m_campbell, QStringLiteral("campbellCut")))});
 
+    m_comparison = new ComparisonTab;
+    addTab(m_comparison, tr("Measured vs computed"));
+    m_runFigures.push_back({QStringLiteral("measured_computed"), tr("Measured vs computed"),
+                            m_comparison->view(), m_comparison});
+    connect(m_comparison->view(), &MeasuredComputedView::pointerTextChanged, this,
+            &PlotArea::pointerTextChanged);
+
     m_speedCursor = new SpeedCursor(this);
     m_speedCursor->setWaveform(m_waveform);
-    for (PlotView *v : std::initializer_list<PlotView *>{m_tracks, m_orderMap, m_campbell})
+    for (PlotView *v : std::initializer_list<PlotView *>{
+             m_tracks, m_orderMap, m_campbell, m_comparison->view()->responsePlot(),
+             m_comparison->view()->residualPlot(), m_comparison->view()->loadPlot()})
         m_speedCursor->addSpeedView(v);
 
     for (QWidget *w :
@@ -412,6 +423,7 @@ void PlotArea::setRunViews(std::shared_ptr<const RunViews> views)
     m_orderMap->setTitle(tr("Order map, casing: %1").arg(m_runViews->orderMap.runName));
     m_campbell->setData(m_runViews->campbell);
     m_campbell->setTitle(tr("Campbell diagram, casing: %1").arg(m_runViews->campbell.runName));
+    m_comparison->setRunViews(m_runViews);
     emit runViewsShown(m_runViews->waveform.runName);
 }
 
@@ -535,6 +547,7 @@ void PlotArea::setDisplayUnits(const widgets::DisplayUnits &units)
             view->setDisplayUnits(units);
     for (const CampaignTab &t : m_campaignTabs)
         (t.curves ? static_cast<PlotView *>(t.curves) : t.points)->setDisplayUnits(units);
+    m_comparison->view()->setDisplayUnits(units);
     updateRunTitles();
     m_speedCursor->refresh();
 }

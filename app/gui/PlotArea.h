@@ -28,6 +28,7 @@ class WaveformView;
 
 namespace torsion::app {
 
+class ComparisonTab;
 class SpeedCursor;
 
 /// The central tabbed plot area: the per-run views (waveform, spectrum, tracks, order map,
@@ -86,6 +87,8 @@ public:
     [[nodiscard]] widgets::OrderMapView *orderMapView() const { return m_orderMap; }
     [[nodiscard]] widgets::OrderMapView *campbellView() const { return m_campbell; }
     [[nodiscard]] SpeedCursor *speedCursor() const { return m_speedCursor; }
+    /// The "Measured vs computed" tab (the window sets its source and places).
+    [[nodiscard]] ComparisonTab *comparisonTab() const { return m_comparison; }
 
     /// What a double-click on the order map / Campbell diagram cuts.
     enum class Cut { Order, Speed };
@@ -155,6 +158,7 @@ private:
     bool m_tracksShowCut = false; ///< the tracks view shows a cut, not the run's tracks
     int m_tracksChoiceBeforeCut = 0;
     SpeedCursor *m_speedCursor = nullptr;
+    ComparisonTab *m_comparison = nullptr;
 };
 
 } // namespace torsion::app

@@ -332,4 +332,23 @@ QString PlotView::formatPosition(const QPointF &pos) const
         .arg(pos.y(), 0, 'g', 6);
 }
 
+XAxisLink::XAxisLink(std::vector<PlotView *> plots, QObject *parent)
+    : QObject(parent), m_plots(std::move(plots))
+{
+    for (PlotView *from : m_plots)
+        connect(from->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+                [this, from] {
+                    if (m_busy)
+                        return;
+                    m_busy = true;
+                    const QwtScaleDiv &div = from->axisScaleDiv(QwtAxis::XBottom);
+                    for (PlotView *to : m_plots)
+                        if (to != from) {
+                            to->setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
+                            to->replot();
+                        }
+                    m_busy = false;
+                });
+}
+
 } // namespace torsion::widgets

@@ -97,8 +97,7 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
     m_ringCurve = makeWaveCurve(tr("Ring"), style::ringColour(), m_ringPlot);
     for (PlotView *p : {m_casingPlot, m_ringPlot})
         connect(p, &PlotView::pointerTextChanged, this, &WaveformView::pointerTextChanged);
-    linkXAxis(m_casingPlot, m_ringPlot);
-    linkXAxis(m_ringPlot, m_casingPlot);
+    m_link = new XAxisLink({m_casingPlot, m_ringPlot}, this);
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setSyncCursorEnabled(true);
         connect(p, &PlotView::syncCursorPicked, this, [this](double x) {
@@ -115,20 +114,6 @@ WaveformView::~WaveformView()
     for (QwtPlotCurve *c : {m_casingCurve, m_ringCurve})
         if (!c->plot())
             delete c; // detached while overlaid
-}
-
-void WaveformView::linkXAxis(PlotView *from, PlotView *to)
-{
-    connect(from->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
-            [this, from, to] {
-                if (m_syncing)
-                    return;
-                m_syncing = true;
-                const QwtScaleDiv &div = from->axisScaleDiv(QwtAxis::XBottom);
-                to->setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
-                to->replot();
-                m_syncing = false;
-            });
 }
 
 void WaveformView::setData(const WaveformData &data)
@@ -214,14 +199,14 @@ void WaveformView::rebuild()
             curve->setData(series);
         }
     }
-    m_syncing = true;
+    m_link->setSuspended(true);
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setAxisAutoScale(QwtAxis::XBottom, true);
         p->setAxisAutoScale(QwtAxis::YLeft, true);
         p->replot();
         p->resetZoomBase();
     }
-    m_syncing = false;
+    m_link->setSuspended(false);
     drawTimeCursor();
 }
 
@@ -283,10 +268,10 @@ std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
     copy->m_overlay = m_overlay;
     copy->setData(m_data);
     copy->setXAxis(m_xAxis);
-    copy->m_syncing = true;
+    copy->m_link->setSuspended(true);
     copy->m_casingPlot->copyViewStateFrom(*m_casingPlot);
     copy->m_ringPlot->copyViewStateFrom(*m_ringPlot);
-    copy->m_syncing = false;
+    copy->m_link->setSuspended(false);
     return copy;
 }
 

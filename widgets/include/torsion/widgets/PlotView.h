@@ -131,4 +131,19 @@ private:
     std::optional<QPointF> m_pressAt; ///< canvas pixel of a plain left press
 };
 
+/// Keeps the x-axes of stacked plots in step: zooming or panning one sets the same x range on the
+/// others. While suspended (a view rescaling all its plots itself) nothing is passed on.
+class XAxisLink final : public QObject
+{
+    Q_OBJECT
+
+public:
+    XAxisLink(std::vector<PlotView *> plots, QObject *parent);
+    void setSuspended(bool suspended) { m_busy = suspended; }
+
+private:
+    std::vector<PlotView *> m_plots;
+    bool m_busy = false;
+};
+
 } // namespace torsion::widgets

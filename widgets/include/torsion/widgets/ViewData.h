@@ -215,6 +215,32 @@ struct ShaftLoadData
     QString note; ///< what the curves are (orders, station) or why there are none
 };
 
+/// One run's measured order track against the computed response at one place of the shaft line
+/// (core measuredVsComputed), with the residual and the shaft loads at that order.
+struct MeasuredComputedData
+{
+    QString runName;
+    double order = 0.0;
+    QString place;                    ///< the station's name, or "inertia ring"
+    QString measuredChannel;          ///< empty: the place is not measured (computed only)
+    QString computedFrom;             ///< what the model's damper is (law or k, c), for the footer
+    std::vector<double> speed_rpm;    ///< the run's blocks of the order, ascending
+    std::vector<double> measured_rad; ///< empty when not measured
+    std::vector<double> measuredStdErr_rad; ///< 1-sigma (NaN = unknown)
+    std::vector<double> computed_rad;       ///< at the blocks' speeds
+    std::vector<double> computedStdErr_rad;
+    std::vector<double> residual_rad; ///< measured - computed (empty when not measured)
+    std::vector<double> residualStdErr_rad;
+    double residualRms_rad = 0.0;
+    double residualRmsRelative = 0.0;
+    /// The computed curve over the blocks' speed range: line and 1-, 2-sigma bands.
+    std::vector<double> curveSpeed_rpm;
+    std::vector<double> curve_rad;
+    std::vector<double> curveStdErr_rad;
+    ShaftLoadData loads; ///< every shaft at the order over curveSpeed_rpm
+    QString note;        ///< why nothing is shown ("" when there is data)
+};
+
 /// The damper designs of a design search (core DesignSearch.h) as the Design tab shows them:
 /// objective against ring mass, in display units.
 struct DesignPlotData

@@ -12,6 +12,7 @@ class QwtPlotCurve;
 namespace torsion::widgets {
 
 class PlotView;
+class XAxisLink;
 
 /// Casing and ring torsional displacement of one run, in two stacked plots whose x-axes are
 /// linked (zooming or panning one moves the other). Draws tens of millions of samples smoothly:
@@ -75,7 +76,6 @@ signals:
 private:
     void rebuild();
     void rebuildOverlay(bool angle);
-    void linkXAxis(PlotView *from, PlotView *to);
     void drawTimeCursor();
     [[nodiscard]] bool onCrankAngle() const;
 
@@ -88,7 +88,7 @@ private:
     PlotView *m_ringPlot = nullptr;
     QwtPlotCurve *m_casingCurve = nullptr;
     QwtPlotCurve *m_ringCurve = nullptr;
-    bool m_syncing = false;
+    XAxisLink *m_link = nullptr;
     std::vector<double> m_cursorTimes;
     QString m_cursorLabel;
 };
