@@ -651,6 +651,41 @@ JA = {
     "%1 runs overlaid": "%1 ランを重ね描き",
     "%1 runs overlaid in %2 ms (drawing on the GUI thread: %3 ms)": "%1 ランを %2 ms で重ね描きしました（GUI スレッドでの描画: %3 ms）",
     "Overlay: %1": "重ね描き: %1",
+    # measured vs computed
+    "at:": "位置:",
+    "The station of the shaft-line model (or the inertia ring) whose computed amplitude is shown; the run is measured at the damper casing (casing channel) and the ring (ring channel)":
+        "計算振幅を表示する軸系モデルのステーション（または慣性リング）。ランはダンパケーシング（casing チャネル）とリング（ring チャネル）で計測されています",
+    "Shaft loads:": "軸負荷:",
+    "not shown": "表示しない",
+    "Vibratory torque": "振動トルク",
+    "Nominal shear stress": "公称せん断応力",
+    "%1 (measured: casing)": "%1（計測: ケーシング）",
+    "inertia ring (measured: ring)": "慣性リング（計測: リング）",
+    "Choose a run in the browser: its tracked orders are compared here.": "ブラウザでランを選んでください。そのトラックの次数をここで比較します。",
+    "Measured vs computed": "計測と計算の比較",
+    "%1, order %2 at %3": "%1、%2 次、%3",
+    "markers: measured (%1) ±1σ; line: computed with %2, bands ±1σ and ±2σ": "記号: 計測（%1）±1σ、線: %2 による計算、帯: ±1σ と ±2σ",
+    "not measured at %1: computed with %2 only, bands ±1σ and ±2σ": "%1 は計測されていません: %2 による計算のみ、帯: ±1σ と ±2σ",
+    "computed ±%1σ": "計算 ±%1σ",
+    "computed": "計算",
+    "measured ±1σ": "計測 ±1σ",
+    "measured": "計測",
+    "Residual [%1]": "残差 [%1]",
+    "Residual: RMS %1 %2 (%3 %)": "残差: RMS %1 %2（%3 %）",
+    "Bars: ±1σ of measured and computed together; the percentage is the RMS residual relative to the RMS measured amplitude":
+        "エラーバー: 計測と計算を合わせた ±1σ。百分率は計測振幅の RMS に対する残差の RMS です",
+    "residual ±1σ": "残差 ±1σ",
+    "residual": "残差",
+    "Choose a run in the browser.": "ブラウザでランを選んでください。",
+    "Analyse the campaign (Analysis > Analyse campaign) first: the computed curve uses this run's identified k, c.":
+        "先にキャンペーンを解析してください（解析 > キャンペーンを解析）。計算曲線はこのランで同定した k、c を使います。",
+    "This run has no well-conditioned k, c near a natural frequency and its fluid has no law: there is no damper to compute with.":
+        "このランには固有振動数付近の良条件の k、c がなく、流体則もありません。計算に使うダンパがありません。",
+    "The shaft-line model has no engine data or no damper: nothing to compute.": "軸系モデルにエンジンデータまたはダンパがありません。計算できません。",
+    "inertia ring": "慣性リング",
+    "the fluid law of %1": "%1 の流体則",
+    "k = %1 N m/rad, c = %2 N m s/rad": "k = %1 N m/rad、c = %2 N m s/rad",
+    "order %1 alone, with this run's damper": "%1 次のみ、このランのダンパで計算",
 }
 
 

@@ -434,6 +434,49 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::ComparisonTab</name>
+    <message>
+        <source>Order:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station of the shaft-line model (or the inertia ring) whose computed amplitude is shown; the run is measured at the damper casing (casing channel) and the ring (ring channel)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shaft loads:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vibratory torque</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nominal shear stress</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (measured: casing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>inertia ring (measured: ring)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a run in the browser: its tracked orders are compared here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::CoreAdapters</name>
     <message>
         <source>order %1 peak (model)</source>
@@ -1676,6 +1719,10 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>%1 at %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Measured vs computed</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -2112,6 +2159,69 @@ fit RMS %3 %</source>
     </message>
 </context>
 <context>
+    <name>torsion::widgets::MeasuredComputedView</name>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured vs computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, order %2 at %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>markers: measured (%1) ±1σ; line: computed with %2, bands ±1σ and ±2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not measured at %1: computed with %2 only, bands ±1σ and ±2σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed ±%1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured ±1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Residual: RMS %1 %2 (%3 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bars: ±1σ of measured and computed together; the percentage is the RMS residual relative to the RMS measured amplitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>residual ±1σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>torsion::widgets::ModelView</name>
     <message>
         <source>Mode shapes</source>
@@ -2447,6 +2557,41 @@ B/A = %1</source>
     </message>
     <message>
         <source>φ ring [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>widgets</name>
+    <message>
+        <source>Choose a run in the browser.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analyse the campaign (Analysis &gt; Analyse campaign) first: the computed curve uses this run&apos;s identified k, c.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This run has no well-conditioned k, c near a natural frequency and its fluid has no law: there is no damper to compute with.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The shaft-line model has no engine data or no damper: nothing to compute.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>inertia ring</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the fluid law of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>k = %1 N m/rad, c = %2 N m s/rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order %1 alone, with this run&apos;s damper</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -434,6 +434,49 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::ComparisonTab</name>
+    <message>
+        <source>Order:</source>
+        <translation>次数:</translation>
+    </message>
+    <message>
+        <source>at:</source>
+        <translation>位置:</translation>
+    </message>
+    <message>
+        <source>The station of the shaft-line model (or the inertia ring) whose computed amplitude is shown; the run is measured at the damper casing (casing channel) and the ring (ring channel)</source>
+        <translation>計算振幅を表示する軸系モデルのステーション（または慣性リング）。ランはダンパケーシング（casing チャネル）とリング（ring チャネル）で計測されています</translation>
+    </message>
+    <message>
+        <source>Shaft loads:</source>
+        <translation>軸負荷:</translation>
+    </message>
+    <message>
+        <source>not shown</source>
+        <translation>表示しない</translation>
+    </message>
+    <message>
+        <source>Vibratory torque</source>
+        <translation>振動トルク</translation>
+    </message>
+    <message>
+        <source>Nominal shear stress</source>
+        <translation>公称せん断応力</translation>
+    </message>
+    <message>
+        <source>%1 (measured: casing)</source>
+        <translation>%1（計測: ケーシング）</translation>
+    </message>
+    <message>
+        <source>inertia ring (measured: ring)</source>
+        <translation>慣性リング（計測: リング）</translation>
+    </message>
+    <message>
+        <source>Choose a run in the browser: its tracked orders are compared here.</source>
+        <translation>ブラウザでランを選んでください。そのトラックの次数をここで比較します。</translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::CoreAdapters</name>
     <message>
         <source>order %1 peak (model)</source>
@@ -1680,6 +1723,10 @@ Loading them can take long and use much memory. Load anyway?</source>
         <source>%1 at %2</source>
         <translation>%1（%2）</translation>
     </message>
+    <message>
+        <source>Measured vs computed</source>
+        <translation>計測と計算の比較</translation>
+    </message>
 </context>
 <context>
     <name>torsion::app::PropertiesDock</name>
@@ -2118,6 +2165,69 @@ c = %2 N m s/rad
     </message>
 </context>
 <context>
+    <name>torsion::widgets::MeasuredComputedView</name>
+    <message>
+        <source>Engine speed [%1]</source>
+        <translation>エンジン回転速度 [%1]</translation>
+    </message>
+    <message>
+        <source>Amplitude [%1]</source>
+        <translation>振幅 [%1]</translation>
+    </message>
+    <message>
+        <source>Measured vs computed</source>
+        <translation>計測と計算の比較</translation>
+    </message>
+    <message>
+        <source>%1, order %2 at %3</source>
+        <translation>%1、%2 次、%3</translation>
+    </message>
+    <message>
+        <source>markers: measured (%1) ±1σ; line: computed with %2, bands ±1σ and ±2σ</source>
+        <translation>記号: 計測（%1）±1σ、線: %2 による計算、帯: ±1σ と ±2σ</translation>
+    </message>
+    <message>
+        <source>not measured at %1: computed with %2 only, bands ±1σ and ±2σ</source>
+        <translation>%1 は計測されていません: %2 による計算のみ、帯: ±1σ と ±2σ</translation>
+    </message>
+    <message>
+        <source>computed ±%1σ</source>
+        <translation>計算 ±%1σ</translation>
+    </message>
+    <message>
+        <source>computed</source>
+        <translation>計算</translation>
+    </message>
+    <message>
+        <source>measured ±1σ</source>
+        <translation>計測 ±1σ</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>計測</translation>
+    </message>
+    <message>
+        <source>Residual [%1]</source>
+        <translation>残差 [%1]</translation>
+    </message>
+    <message>
+        <source>Residual: RMS %1 %2 (%3 %)</source>
+        <translation>残差: RMS %1 %2（%3 %）</translation>
+    </message>
+    <message>
+        <source>Bars: ±1σ of measured and computed together; the percentage is the RMS residual relative to the RMS measured amplitude</source>
+        <translation>エラーバー: 計測と計算を合わせた ±1σ。百分率は計測振幅の RMS に対する残差の RMS です</translation>
+    </message>
+    <message>
+        <source>residual ±1σ</source>
+        <translation>残差 ±1σ</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>残差</translation>
+    </message>
+</context>
+<context>
     <name>torsion::widgets::ModelView</name>
     <message>
         <source>Mode shapes</source>
@@ -2461,6 +2571,41 @@ B/A = %1</translation>
     <message>
         <source>φ ring [%1]</source>
         <translation>φ リング [%1]</translation>
+    </message>
+</context>
+<context>
+    <name>widgets</name>
+    <message>
+        <source>Choose a run in the browser.</source>
+        <translation>ブラウザでランを選んでください。</translation>
+    </message>
+    <message>
+        <source>Analyse the campaign (Analysis &gt; Analyse campaign) first: the computed curve uses this run&apos;s identified k, c.</source>
+        <translation>先にキャンペーンを解析してください（解析 &gt; キャンペーンを解析）。計算曲線はこのランで同定した k、c を使います。</translation>
+    </message>
+    <message>
+        <source>This run has no well-conditioned k, c near a natural frequency and its fluid has no law: there is no damper to compute with.</source>
+        <translation>このランには固有振動数付近の良条件の k、c がなく、流体則もありません。計算に使うダンパがありません。</translation>
+    </message>
+    <message>
+        <source>The shaft-line model has no engine data or no damper: nothing to compute.</source>
+        <translation>軸系モデルにエンジンデータまたはダンパがありません。計算できません。</translation>
+    </message>
+    <message>
+        <source>inertia ring</source>
+        <translation>慣性リング</translation>
+    </message>
+    <message>
+        <source>the fluid law of %1</source>
+        <translation>%1 の流体則</translation>
+    </message>
+    <message>
+        <source>k = %1 N m/rad, c = %2 N m s/rad</source>
+        <translation>k = %1 N m/rad、c = %2 N m s/rad</translation>
+    </message>
+    <message>
+        <source>order %1 alone, with this run&apos;s damper</source>
+        <translation>%1 次のみ、このランのダンパで計算</translation>
     </message>
 </context>
 </TS>

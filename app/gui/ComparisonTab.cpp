@@ -1,8 +1,11 @@
 #include "ComparisonTab.h"
 
+#include "CampaignDocument.h"
+
 #include <torsion/widgets/MeasuredComputedView.h>
 
 #include <QComboBox>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -54,6 +57,7 @@ ComparisonTab::ComparisonTab(QWidget *parent) : QWidget(parent)
     l->addWidget(new QLabel(tr("Shaft loads:")));
     m_load = new QComboBox;
     m_load->setObjectName(QStringLiteral("comparisonLoad"));
+    m_load->addItem(tr("not shown"), -1);
     m_load->addItem(tr("Vibratory torque"), int(widgets::ShaftLoadView::Quantity::Torque));
     m_load->addItem(tr("Nominal shear stress"), int(widgets::ShaftLoadView::Quantity::ShearStress));
     l->addWidget(m_load);
@@ -66,28 +70,37 @@ ComparisonTab::ComparisonTab(QWidget *parent) : QWidget(parent)
     connect(m_order, &QComboBox::currentIndexChanged, this, &ComparisonTab::refresh);
     connect(m_place, &QComboBox::currentIndexChanged, this, &ComparisonTab::refresh);
     connect(m_load, &QComboBox::currentIndexChanged, this, [this] {
-        m_view->setLoadQuantity(
-            static_cast<widgets::ShaftLoadView::Quantity>(m_load->currentData().toInt()));
+        const int quantity = m_load->currentData().toInt();
+        m_view->setLoadsVisible(quantity >= 0);
+        if (quantity >= 0)
+            m_view->setLoadQuantity(static_cast<widgets::ShaftLoadView::Quantity>(quantity));
     });
 }
 
 ComparisonTab::~ComparisonTab() = default;
 
-void ComparisonTab::setSource(Source source)
+void ComparisonTab::setDocument(const CampaignDocument *document, std::function<int()> shownRow)
 {
-    m_source = std::move(source);
-    refresh();
+    m_document = document;
+    m_shownRow = std::move(shownRow);
+    documentChanged();
 }
 
-void ComparisonTab::setPlaces(const QStringList &stations, int casing)
+void ComparisonTab::documentChanged()
 {
+    if (!m_document)
+        return;
+    m_preferred = m_document->campaign().analysis.orders;
+    const core::CrankshaftModel &model = m_document->model();
+    const int casing = model.damper ? model.damperStation() : -1;
     const QVariant chosen = m_place->currentData();
     {
         const QSignalBlocker block(m_place);
         m_place->clear();
-        for (int i = 0; i < stations.size(); ++i)
-            m_place->addItem(
-                i == casing ? tr("%1 (measured: casing)").arg(stations[i]) : stations[i], i);
+        for (int i = 0; i < int(model.stations.size()); ++i) {
+            const QString name = QString::fromStdString(model.stations[std::size_t(i)].name);
+            m_place->addItem(i == casing ? tr("%1 (measured: casing)").arg(name) : name, i);
+        }
         if (casing >= 0)
             m_place->addItem(tr("inertia ring (measured: ring)"), kRing);
         const int keep = chosen.isValid() ? m_place->findData(chosen) : -1;
@@ -98,6 +111,7 @@ void ComparisonTab::setPlaces(const QStringList &stations, int casing)
 
 void ComparisonTab::setRunViews(const std::shared_ptr<const RunViews> &views)
 {
+    m_views = views;
     const QVariant chosen = m_order->currentData();
     {
         const QSignalBlocker block(m_order);
@@ -127,7 +141,7 @@ core::MeasuredVsComputedRequest ComparisonTab::request() const
 
 void ComparisonTab::refresh()
 {
-    if (!m_source)
+    if (!m_document)
         return;
     if (m_order->count() == 0) {
         widgets::MeasuredComputedData d;
@@ -135,7 +149,13 @@ void ComparisonTab::refresh()
         m_view->setData(d);
         return;
     }
-    m_view->setData(m_source(request()));
+    const int row = m_shownRow ? m_shownRow() : -1;
+    const bool shown = row >= 0 && row < m_document->runCount();
+    const QString model = core::resolveModelPath(m_document->path(), m_document->campaign());
+    m_view->setData(measuredComputedData(
+        m_document->campaign(), m_document->model(),
+        model == QLatin1String("default") ? QString() : QFileInfo(model).absolutePath(),
+        shown ? m_document->runResult(row) : nullptr, m_views.get(), request()));
 }
 
 } // namespace torsion::app

@@ -20,36 +20,35 @@ class MeasuredComputedView;
 
 namespace torsion::app {
 
+class CampaignDocument;
+
 /// The "Measured vs computed" tab of the plot area: choosers for the order (the orders tracked in
-/// the current run; at first the one the casing responds most at), the place (every station of
-/// the shaft-line model, the damper casing first chosen, and the inertia ring) and the shaft-load
-/// quantity, over a MeasuredComputedView. What it shows comes from a source the window sets (it
-/// calls core through measuredComputedData); the tab only asks again when a choice, the run, the
-/// model or the analysis changes.
+/// the current run; at first the campaign's first analysis order, else the one the casing
+/// responds most at), the place (every station of
+/// the shaft-line model, the damper casing first chosen, and the inertia ring) and the shaft loads
+/// (not shown, torque or stress), over a MeasuredComputedView. What it shows is core's
+/// (measuredComputedData); it is made again when a choice, the run, the model or the analysis
+/// changes.
 class ComparisonTab final : public QWidget
 {
     Q_OBJECT
 
 public:
-    using Source =
-        std::function<widgets::MeasuredComputedData(const core::MeasuredVsComputedRequest &)>;
-
     explicit ComparisonTab(QWidget *parent = nullptr);
     ~ComparisonTab() override;
 
-    /// Where the data come from; asks it at once.
-    void setSource(Source source);
-    /// The places: the model's station names (`casing` = the damper casing's index, -1 without
-    /// damper) and, with a damper, the inertia ring. Keeps the chosen place when it is still
-    /// there. Asks again.
-    void setPlaces(const QStringList &stations, int casing);
-    /// Orders chosen first for a new run when it has them (the campaign's analysis orders, the
-    /// first one it has), before the order the casing responds most at.
-    void setPreferredOrders(std::vector<double> orders) { m_preferred = std::move(orders); }
+    /// Compares with `document`: its campaign (fluid laws, analysis orders), its shaft-line model
+    /// and its analysis result of the row `shownRow` returns (the run of setRunViews). Calls
+    /// documentChanged().
+    void setDocument(const CampaignDocument *document, std::function<int()> shownRow);
+    /// The document's campaign, model or result changed: the places (every station of the model,
+    /// then the inertia ring; the chosen one kept when it is still there) and the orders chosen
+    /// first for a new run (the campaign's analysis orders) follow, and the view is made again.
+    void documentChanged();
     /// The run whose tracks are compared: fills the order chooser (keeping the chosen order when
     /// the run has it). Asks again.
     void setRunViews(const std::shared_ptr<const RunViews> &views);
-    /// Asks the source again with the current choices (the analysis or the model changed).
+    /// Makes the view again with the current choices.
     void refresh();
 
     [[nodiscard]] widgets::MeasuredComputedView *view() const { return m_view; }
@@ -60,7 +59,9 @@ public:
 private:
     [[nodiscard]] core::MeasuredVsComputedRequest request() const;
 
-    Source m_source;
+    const CampaignDocument *m_document = nullptr;
+    std::function<int()> m_shownRow;
+    std::shared_ptr<const RunViews> m_views;
     std::vector<double> m_preferred;
     QComboBox *m_order = nullptr;
     QComboBox *m_place = nullptr;

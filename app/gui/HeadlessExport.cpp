@@ -1,6 +1,7 @@
 #include "HeadlessExport.h"
 
 #include "CampaignDocument.h"
+#include "ComparisonTab.h"
 #include "CoreAdapters.h"
 #include "PlotArea.h"
 #include "RunCache.h"
@@ -66,6 +67,7 @@ OffscreenViews::OffscreenViews(const CampaignDocument &document, int row,
         }
         const core::RunAnalysisSettings s =
             core::runAnalysisSettings(document.campaign().analysis, &document.run(r));
+        area.comparisonTab()->setDocument(&document, [r] { return r; });
         area.setRunViews(std::make_shared<const RunViews>(
             runViews(analysed, QFileInfo(document.runPath(r)).completeBaseName(), s.casingChannel,
                      s.ringChannel, overlay)));

@@ -125,29 +125,10 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
 void MainWindow::connectComparison()
 {
     ComparisonTab *tab = m_plots->comparisonTab();
-    tab->setSource([this](const core::MeasuredVsComputedRequest &request) {
-        const std::shared_ptr<const RunViews> views = m_plots->runViews();
-        const bool shown = m_shownRun >= 0 && m_shownRun < m_document->runCount();
-        const QString model = core::resolveModelPath(m_document->path(), m_document->campaign());
-        return measuredComputedData(
-            m_document->campaign(), m_document->model(),
-            model == QLatin1String("default") ? QString() : QFileInfo(model).absolutePath(),
-            shown ? m_document->runResult(m_shownRun) : nullptr, views.get(), request);
-    });
-    const auto places = [this, tab] {
-        const core::CrankshaftModel &model = m_document->model();
-        QStringList stations;
-        for (const core::Station &s : model.stations)
-            stations << QString::fromStdString(s.name);
-        tab->setPlaces(stations, model.damper ? model.damperStation() : -1);
-    };
-    places();
-    connect(m_document, &CampaignDocument::modelChanged, this, places);
-    connect(m_document, &CampaignDocument::campaignOpened, this, [this, tab, places] {
-        tab->setPreferredOrders(m_document->campaign().analysis.orders);
-        places();
-    });
-    connect(m_document, &CampaignDocument::resultChanged, tab, &ComparisonTab::refresh);
+    tab->setDocument(m_document, [this] { return m_shownRun; });
+    for (auto signal : {&CampaignDocument::modelChanged, &CampaignDocument::campaignOpened,
+                        &CampaignDocument::resultChanged})
+        connect(m_document, signal, tab, &ComparisonTab::documentChanged);
 }
 
 void MainWindow::createStatusBar()

@@ -127,7 +127,7 @@ private:
     void createSettingsMenu();
     void createStatusBar();
     void connectDocument();
-    /// The "Measured vs computed" tab's source (the shown run, the document's model) and places.
+    /// The "Measured vs computed" tab follows the document and the shown run.
     void connectComparison();
     void connectTasks();
     bool openOrImport(const QString &path, bool forceImport);

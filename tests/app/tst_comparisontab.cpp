@@ -141,8 +141,13 @@ private slots:
 
         // Shaft loads at the order: one curve per shaft of the model, torque or stress.
         QCOMPARE(view->data().loads.shafts.size(), window.document()->model().shafts.size());
+        QVERIFY(!view->loadPlot()->isVisible());
         tab->loadChooser()->setCurrentIndex(1);
+        QVERIFY(view->loadPlot()->isVisible());
+        QVERIFY(view->loadPlot()->axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("N m")));
+        tab->loadChooser()->setCurrentIndex(2);
         QVERIFY(view->loadPlot()->axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("MPa")));
+        QCOMPARE(view->figurePlots().size(), 2); // the flywheel: amplitude and loads
 
         // Another order of the run.
         tab->orderChooser()->setCurrentIndex(tab->orderChooser()->findData(6.0));

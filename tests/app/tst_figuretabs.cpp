@@ -91,11 +91,13 @@ private slots:
         // One tab per figure after the per-run views, named and titled by its spec.
         const std::vector<app::PlotArea::FigureEntry> entries = window.plotArea()->figures();
         // ... and the fluid-law residuals last (the small campaign's fluid is fitted).
-        QCOMPARE(entries.size(), size_t(5) + result->figures.size() + 1);
+        // (six per-run views: waveform, spectrum, tracks, order map, Campbell, measured vs
+        // computed)
+        QCOMPARE(entries.size(), size_t(6) + result->figures.size() + 1);
         QCOMPARE(entries.back().name, QStringLiteral("fluid_law_residuals"));
         for (size_t i = 0; i < result->figures.size(); ++i) {
             const core::FigureSpec &spec = result->figures[i].spec;
-            const app::PlotArea::FigureEntry &e = entries[5 + i];
+            const app::PlotArea::FigureEntry &e = entries[6 + i];
             QCOMPARE(e.name, qs(spec.id));
             QCOMPARE(e.title, qs(spec.title));
             const bool curves = spec.quantity == core::FigureQuantity::CasingAmplitudeVsSpeed;

@@ -53,16 +53,20 @@ private slots:
         // The per-run views, then one figure per FigureSpec of the campaign (named by its id),
         // the residuals of the fitted fluid laws, then the model (modes and FRF, shaft torque vs
         // speed).
-        QStringList figures{QStringLiteral("waveform"), QStringLiteral("order_spectrum"),
+        QStringList figures{QStringLiteral("waveform"),     QStringLiteral("order_spectrum"),
                             QStringLiteral("order_tracks"), QStringLiteral("order_map"),
-                            QStringLiteral("campbell")};
+                            QStringLiteral("campbell"),     QStringLiteral("measured_computed")};
         for (const core::FigureSpec &spec : core::loadCampaign(m_campaign).figures)
             figures.push_back(QString::fromStdString(spec.id));
         figures.push_back(QStringLiteral("fluid_law_residuals"));
         figures.push_back(QStringLiteral("model_modes_frf"));
         figures.push_back(QStringLiteral("model_shaft_torque"));
-        QCOMPARE(figures.size(), 14);
+        QCOMPARE(figures.size(), 15);
         QCOMPARE(files.size(), figures.size() * 4);
+        // The measured vs computed figure of the shown run, not an empty frame: its data.
+        QFile comparison(QDir(request.outputDir).filePath(QStringLiteral("measured_computed.csv")));
+        QVERIFY(comparison.open(QIODevice::ReadOnly));
+        QVERIFY(comparison.readAll().count('\n') > 10);
         const QDir out(request.outputDir);
         for (const QString &name : figures) {
             const QString png = out.filePath(name + QStringLiteral(".png"));

@@ -117,8 +117,11 @@ private slots:
                                        test::closeTo(measured)));
         // The dashed zero line between two markers.
         QVERIFY(test::colourAtData(residual, r, 2100.0, 0.0, 4, test::closeTo(Qt::black, 60)));
-        QCOMPARE(view.figurePlots().size(), 3);
+        QCOMPARE(view.figurePlots().size(), 2);
 
+        QVERIFY(!view.loadPlot()->isVisible());
+        view.setLoadsVisible(true);
+        QCOMPARE(view.figurePlots().size(), 3);
         PlotView &loads = *view.loadPlot();
         const QImage l = shown(view, loads);
         // A 1.5 px antialiased line: its pixels are the colour blended with white.
@@ -136,7 +139,7 @@ private slots:
         view.setData(sample(false));
         shown(view, *view.responsePlot());
         QVERIFY(!view.residualPlot()->isVisible());
-        QCOMPARE(view.figurePlots().size(), 2);
+        QCOMPARE(view.figurePlots().size(), 1);
         QVERIFY(!curveNamed(*view.responsePlot(), QStringLiteral("measured")));
         QVERIFY(curveNamed(*view.responsePlot(), QStringLiteral("computed")));
         QVERIFY(view.responsePlot()->footer().text().contains(QStringLiteral("not measured")));
@@ -152,6 +155,7 @@ private slots:
         view.setDisplayUnits(DisplayUnits{DisplayUnits::Angle::Degree, DisplayUnits::Speed::Hertz,
                                           DisplayUnits::Frequency::Hertz});
         view.setData(d);
+        view.setLoadsVisible(true);
         PlotView &response = *view.responsePlot();
         QVERIFY(response.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("[deg]")));
         QVERIFY(response.axisTitle(QwtAxis::XBottom).text().contains(QStringLiteral("[Hz]")));

@@ -97,30 +97,9 @@ std::vector<const AmplitudeCurve *> AmplitudeCurveView::visibleCurves() const
 
 void AmplitudeCurveView::addBands(const AmplitudeCurve &c, const QColor &colour)
 {
-    // 2 sigma lighter under 1 sigma, both under the lines; points without a sigma are left out.
-    const double xs = displayUnits().speedScale(), ys = displayUnits().angleScale();
-    for (const double k : {2.0, 1.0}) {
-        QVector<QwtIntervalSample> band;
-        for (std::size_t j = 0; j < c.computedSpeed_rpm.size() && j < c.computedStdErr_rad.size() &&
-                                j < c.computedAmplitude_rad.size();
-             ++j)
-            if (std::isfinite(c.computedStdErr_rad[j]))
-                band.push_back(
-                    {c.computedSpeed_rpm[j] * xs,
-                     ys * std::max(c.computedAmplitude_rad[j] - k * c.computedStdErr_rad[j], 0.0),
-                     ys * (c.computedAmplitude_rad[j] + k * c.computedStdErr_rad[j])});
-        if (band.isEmpty())
-            continue;
-        auto *tube = new QwtPlotIntervalCurve(tr("%1 computed ±%2σ").arg(c.ring).arg(k));
-        QColor fill = colour;
-        fill.setAlphaF(k == 1.0 ? 0.30 : 0.15);
-        tube->setBrush(fill);
-        tube->setPen(QPen(Qt::NoPen));
-        tube->setItemAttribute(QwtPlotItem::Legend, false);
-        tube->setZ(1.0);
-        tube->setSamples(band);
-        tube->attach(this);
-    }
+    attachSigmaBands(*this, c.computedSpeed_rpm, c.computedAmplitude_rad, c.computedStdErr_rad,
+                     displayUnits().speedScale(), displayUnits().angleScale(), colour,
+                     tr("%1 computed ±%2σ").arg(c.ring, QStringLiteral("%1")), false);
 }
 
 void AmplitudeCurveView::rebuild()

@@ -73,19 +73,13 @@ MeasuredComputedView::MeasuredComputedView(QWidget *parent) : QWidget(parent)
     m_response = new PlotView(split);
     m_residual = new PlotView(split);
     m_loads = new ShaftLoadView(split);
-    // Below Qwt's own minimum (titles, footer, legend): the tab must fit the window's height.
-    for (QWidget *w : {static_cast<QWidget *>(m_response), static_cast<QWidget *>(m_residual),
-                       static_cast<QWidget *>(m_loads)})
-        w->setMinimumHeight(140);
+    m_loads->setVisible(m_loadsVisible);
     split->setSizes({400, 260, 340}); // proportions: the splitter scales them to its height
     layout->addWidget(split);
     for (PlotView *p : {m_response, m_residual, static_cast<PlotView *>(m_loads)}) {
         p->setSyncCursorEnabled(true); // x is engine speed
         connect(p, &PlotView::pointerTextChanged, this, &MeasuredComputedView::pointerTextChanged);
     }
-    // The footer says what markers, line and bands are: no legend takes their height.
-    m_response->insertLegend(nullptr);
-    m_residual->insertLegend(nullptr);
     // The lower plots are short: their y-axis titles in a smaller, regular font so that they fit
     // beside the canvas (the title text changes later keep this font).
     for (PlotView *p : {m_residual, static_cast<PlotView *>(m_loads)}) {
@@ -115,6 +109,12 @@ void MeasuredComputedView::setLoadQuantity(ShaftLoadView::Quantity quantity)
     m_loads->setQuantity(quantity);
 }
 
+void MeasuredComputedView::setLoadsVisible(bool visible)
+{
+    m_loadsVisible = visible;
+    m_loads->setVisible(visible);
+}
+
 void MeasuredComputedView::setDisplayUnits(const DisplayUnits &units)
 {
     m_units = units;
@@ -127,6 +127,7 @@ void MeasuredComputedView::setDisplayUnits(const DisplayUnits &units)
 
 void MeasuredComputedView::rebuild()
 {
+
     m_link->setSuspended(true);
     drawResponse();
     drawResidual();
@@ -163,27 +164,8 @@ void MeasuredComputedView::drawResponse()
                                   .arg(m_data.place, m_data.computedFrom));
     const style::SeriesStyle measuredLook = style::seriesStyle(0);
     const style::SeriesStyle computedLook = style::seriesStyle(1);
-    for (const double k : {2.0, 1.0}) {
-        QVector<QwtIntervalSample> band;
-        for (std::size_t j = 0; j < m_data.curveSpeed_rpm.size() && j < m_data.curve_rad.size() &&
-                                j < m_data.curveStdErr_rad.size();
-             ++j)
-            if (std::isfinite(m_data.curveStdErr_rad[j]))
-                band.push_back(
-                    {m_data.curveSpeed_rpm[j] * xs,
-                     ys * std::max(m_data.curve_rad[j] - k * m_data.curveStdErr_rad[j], 0.0),
-                     ys * (m_data.curve_rad[j] + k * m_data.curveStdErr_rad[j])});
-        if (band.isEmpty())
-            continue;
-        auto *tube = new QwtPlotIntervalCurve(tr("computed ±%1σ").arg(k));
-        QColor fill = computedLook.colour;
-        fill.setAlphaF(k == 1.0 ? 0.30 : 0.15);
-        tube->setBrush(fill);
-        tube->setPen(QPen(Qt::NoPen));
-        tube->setZ(1.0);
-        tube->setSamples(band);
-        tube->attach(&plot);
-    }
+    attachSigmaBands(plot, m_data.curveSpeed_rpm, m_data.curve_rad, m_data.curveStdErr_rad, xs, ys,
+                     computedLook.colour, tr("computed ±%1σ"), true);
     auto *computed = new QwtPlotCurve(tr("computed"));
     computed->setPen(QPen(computedLook.colour, 1.5, computedLook.line));
     computed->setRenderHint(QwtPlotItem::RenderAntialiased, true);
@@ -235,9 +217,12 @@ void MeasuredComputedView::drawResidual()
 
 QList<QwtPlot *> MeasuredComputedView::figurePlots()
 {
-    if (m_data.measuredChannel.isEmpty())
-        return {m_response, m_loads};
-    return {m_response, m_residual, m_loads};
+    QList<QwtPlot *> plots{m_response};
+    if (!m_data.measuredChannel.isEmpty())
+        plots.push_back(m_residual);
+    if (m_loadsVisible)
+        plots.push_back(m_loads);
+    return plots;
 }
 
 std::unique_ptr<QWidget> MeasuredComputedView::createPrintCopy() const
@@ -245,6 +230,7 @@ std::unique_ptr<QWidget> MeasuredComputedView::createPrintCopy() const
     auto copy = std::make_unique<MeasuredComputedView>();
     copy->setDisplayUnits(m_units);
     copy->setLoadQuantity(m_loads->quantity());
+    copy->setLoadsVisible(m_loadsVisible);
     copy->setData(m_data);
     copy->m_link->setSuspended(true);
     copy->m_response->copyViewStateFrom(*m_response);

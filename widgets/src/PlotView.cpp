@@ -4,6 +4,7 @@
 #include <QwtPickerMachine>
 #include <QwtPlotCanvas>
 #include <QwtPlotGrid>
+#include <QwtPlotIntervalCurve>
 #include <QwtPlotMagnifier>
 #include <QwtPlotMarker>
 #include <QwtPlotPanner>
@@ -18,6 +19,7 @@
 #include <QMouseEvent>
 #include <QPen>
 
+#include <algorithm>
 #include <cmath>
 
 namespace torsion::widgets {
@@ -332,6 +334,30 @@ QString PlotView::formatPosition(const QPointF &pos) const
         .arg(pos.y(), 0, 'g', 6);
 }
 
+void attachSigmaBands(QwtPlot &plot, const std::vector<double> &x, const std::vector<double> &y,
+                      const std::vector<double> &sigma, double xs, double ys, const QColor &colour,
+                      const QString &title, bool inLegend)
+{
+    for (const double k : {2.0, 1.0}) {
+        QVector<QwtIntervalSample> band;
+        for (std::size_t j = 0; j < x.size() && j < y.size() && j < sigma.size(); ++j)
+            if (std::isfinite(sigma[j]))
+                band.push_back({x[j] * xs, ys * std::max(y[j] - k * sigma[j], 0.0),
+                                ys * (y[j] + k * sigma[j])});
+        if (band.isEmpty())
+            continue;
+        auto *tube = new QwtPlotIntervalCurve(title.arg(k));
+        QColor fill = colour;
+        fill.setAlphaF(k == 1.0 ? 0.30 : 0.15);
+        tube->setBrush(fill);
+        tube->setPen(QPen(Qt::NoPen));
+        tube->setItemAttribute(QwtPlotItem::Legend, inLegend);
+        tube->setZ(1.0);
+        tube->setSamples(band);
+        tube->attach(&plot);
+    }
+}
+
 XAxisLink::XAxisLink(std::vector<PlotView *> plots, QObject *parent)
     : QObject(parent), m_plots(std::move(plots))
 {
@@ -342,11 +368,16 @@ XAxisLink::XAxisLink(std::vector<PlotView *> plots, QObject *parent)
                         return;
                     m_busy = true;
                     const QwtScaleDiv &div = from->axisScaleDiv(QwtAxis::XBottom);
-                    for (PlotView *to : m_plots)
-                        if (to != from) {
-                            to->setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
-                            to->replot();
-                        }
+                    for (PlotView *to : m_plots) {
+                        // Only a real change: every replot announces its scale again, and
+                        // setting an equal range would replot (and announce) back, for ever.
+                        const QwtScaleDiv &has = to->axisScaleDiv(QwtAxis::XBottom);
+                        if (to == from || (has.lowerBound() == div.lowerBound() &&
+                                           has.upperBound() == div.upperBound()))
+                            continue;
+                        to->setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
+                        to->replot();
+                    }
                     m_busy = false;
                 });
 }

@@ -23,6 +23,14 @@ QJsonValue jsonNumber(double value)
     return std::isfinite(value) ? QJsonValue(value) : QJsonValue(QJsonValue::Null);
 }
 
+QJsonArray jsonNumbers(const std::vector<double> &values)
+{
+    QJsonArray out;
+    for (double v : values)
+        out.append(jsonNumber(v));
+    return out;
+}
+
 QJsonArray jsonStrings(const std::vector<std::string> &strings)
 {
     QJsonArray a;

@@ -132,14 +132,6 @@ FigurePoint representativePoint(const CampaignRunResult &r, bool stiffness)
     return p;
 }
 
-QJsonArray numbers(const std::vector<double> &v)
-{
-    QJsonArray a;
-    for (double x : v)
-        a.append(jsonNumber(x));
-    return a;
-}
-
 QString qs(const std::string &s)
 {
     return QString::fromStdString(s);
@@ -153,10 +145,10 @@ QJsonArray curvesToJson(const std::vector<AmplitudeCurve> &curves)
             QJsonObject{{"ring", qs(c.ring)},
                         {"fluid", qs(c.fluid)},
                         {"order", c.order},
-                        {"speed_rpm", numbers(c.speed_rpm)},
-                        {"measured_amplitude_rad", numbers(c.measured_rad)},
-                        {"computed_amplitude_rad", numbers(c.computed_rad)},
-                        {"computed_amplitude_uncertainty_rad", numbers(c.computedStdErr_rad)}});
+                        {"speed_rpm", jsonNumbers(c.speed_rpm)},
+                        {"measured_amplitude_rad", jsonNumbers(c.measured_rad)},
+                        {"computed_amplitude_rad", jsonNumbers(c.computed_rad)},
+                        {"computed_amplitude_uncertainty_rad", jsonNumbers(c.computedStdErr_rad)}});
     return a;
 }
 

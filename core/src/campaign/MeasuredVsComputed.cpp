@@ -114,14 +114,6 @@ std::vector<double> curveSpeeds(double lo, double hi, int points)
     return speeds;
 }
 
-QJsonArray numbers(const std::vector<double> &values)
-{
-    QJsonArray out;
-    for (double v : values)
-        out.append(jsonNumber(v));
-    return out;
-}
-
 } // namespace
 
 std::optional<RunDamperModel> runDamperModel(const Campaign &campaign, const CampaignRunResult &r)
@@ -296,41 +288,41 @@ MeasuredVsComputed measuredVsComputed(const CrankshaftModel &model,
 
 QJsonObject measuredVsComputedToJson(const MeasuredVsComputed &c)
 {
-    QJsonObject blocks{{"speed_rpm", numbers(c.speed_rpm)},
-                       {"computed_amplitude_rad", numbers(c.computed_rad)},
-                       {"computed_amplitude_uncertainty_rad", numbers(c.computedStdErr_rad)}};
+    QJsonObject blocks{{"speed_rpm", jsonNumbers(c.speed_rpm)},
+                       {"computed_amplitude_rad", jsonNumbers(c.computed_rad)},
+                       {"computed_amplitude_uncertainty_rad", jsonNumbers(c.computedStdErr_rad)}};
     if (!c.measuredChannel.empty()) {
-        blocks.insert("measured_amplitude_rad", numbers(c.measured_rad));
-        blocks.insert("measured_amplitude_uncertainty_rad", numbers(c.measuredStdErr_rad));
-        blocks.insert("residual_rad", numbers(c.residual_rad));
-        blocks.insert("residual_uncertainty_rad", numbers(c.residualStdErr_rad));
+        blocks.insert("measured_amplitude_rad", jsonNumbers(c.measured_rad));
+        blocks.insert("measured_amplitude_uncertainty_rad", jsonNumbers(c.measuredStdErr_rad));
+        blocks.insert("residual_rad", jsonNumbers(c.residual_rad));
+        blocks.insert("residual_uncertainty_rad", jsonNumbers(c.residualStdErr_rad));
     }
     QJsonArray shafts;
     for (const ShaftOrderLoad &s : c.shafts) {
         QJsonObject o{{"name", QString::fromStdString(s.name)},
-                      {"torque_Nm", numbers(s.torque_Nm)},
-                      {"torque_uncertainty_Nm", numbers(s.torqueStdErr_Nm)}};
+                      {"torque_Nm", jsonNumbers(s.torque_Nm)},
+                      {"torque_uncertainty_Nm", jsonNumbers(s.torqueStdErr_Nm)}};
         if (s.diameter_m > 0.0) {
             o.insert("diameter_m", s.diameter_m);
-            o.insert("shear_stress_Pa", numbers(s.shearStress_Pa));
-            o.insert("shear_stress_uncertainty_Pa", numbers(s.shearStressStdErr_Pa));
+            o.insert("shear_stress_Pa", jsonNumbers(s.shearStress_Pa));
+            o.insert("shear_stress_uncertainty_Pa", jsonNumbers(s.shearStressStdErr_Pa));
         }
         shafts.append(o);
     }
-    return QJsonObject{
-        {"order", c.order},
-        {"station", c.station},
-        {"place", QString::fromStdString(c.place)},
-        {"measured_channel", QString::fromStdString(c.measuredChannel)},
-        {"computed_from", c.fromFluidLaw ? "fluid_law" : "representative_k_c"},
-        {"ring_inertia_kg_m2", c.ringInertia_kg_m2},
-        {"residual_rms_rad", jsonNumber(c.residualRms_rad)},
-        {"residual_rms_relative", jsonNumber(c.residualRmsRelative)},
-        {"blocks", blocks},
-        {"curve", QJsonObject{{"speed_rpm", numbers(c.curveSpeed_rpm)},
-                              {"computed_amplitude_rad", numbers(c.curve_rad)},
-                              {"computed_amplitude_uncertainty_rad", numbers(c.curveStdErr_rad)}}},
-        {"shafts", shafts}};
+    return QJsonObject{{"order", c.order},
+                       {"station", c.station},
+                       {"place", QString::fromStdString(c.place)},
+                       {"measured_channel", QString::fromStdString(c.measuredChannel)},
+                       {"computed_from", c.fromFluidLaw ? "fluid_law" : "representative_k_c"},
+                       {"ring_inertia_kg_m2", c.ringInertia_kg_m2},
+                       {"residual_rms_rad", jsonNumber(c.residualRms_rad)},
+                       {"residual_rms_relative", jsonNumber(c.residualRmsRelative)},
+                       {"blocks", blocks},
+                       {"curve", QJsonObject{{"speed_rpm", jsonNumbers(c.curveSpeed_rpm)},
+                                             {"computed_amplitude_rad", jsonNumbers(c.curve_rad)},
+                                             {"computed_amplitude_uncertainty_rad",
+                                              jsonNumbers(c.curveStdErr_rad)}}},
+                       {"shafts", shafts}};
 }
 
 } // namespace torsion::core

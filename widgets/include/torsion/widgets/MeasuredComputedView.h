@@ -15,10 +15,10 @@ class XAxisLink;
 /// Measured against computed for one run, order and place of the shaft line, in three stacked
 /// plots over engine speed whose x-axes are linked: the amplitude (measured markers with 1-sigma
 /// bars, the computed line with its 1- and 2-sigma bands), the residual measured - computed
-/// (markers with the combined 1-sigma, a zero line; hidden when the place is not measured) and
-/// every shaft's vibratory torque or shear stress at the order (a ShaftLoadView). Shows what
-/// setData was given (core computes it). Each plot has the synchronised cursor enabled (its x is
-/// engine speed): the application registers them with its speed cursor.
+/// (markers with the combined 1-sigma, a zero line; hidden when the place is not measured) and,
+/// on demand, every shaft's vibratory torque or shear stress at the order (a ShaftLoadView). Shows
+/// what setData was given (core computes it). Each plot has the synchronised cursor enabled (its x
+/// is engine speed): the application registers them with its speed cursor.
 class MeasuredComputedView final : public QWidget, public Figure
 {
     Q_OBJECT
@@ -31,6 +31,10 @@ public:
     [[nodiscard]] const MeasuredComputedData &data() const { return m_data; }
 
     void setLoadQuantity(ShaftLoadView::Quantity quantity);
+    /// Shows the shaft-load plot (hidden at first: three stacked plots do not fit a laptop's
+    /// height).
+    void setLoadsVisible(bool visible);
+    [[nodiscard]] bool loadsVisible() const { return m_loadsVisible; }
     void setDisplayUnits(const DisplayUnits &units);
     [[nodiscard]] const DisplayUnits &displayUnits() const { return m_units; }
 
@@ -38,7 +42,8 @@ public:
     [[nodiscard]] PlotView *residualPlot() const { return m_residual; }
     [[nodiscard]] ShaftLoadView *loadPlot() const { return m_loads; }
 
-    /// The visible plots, top to bottom (the residual only when the place is measured).
+    /// The visible plots, top to bottom (the residual only when the place is measured, the
+    /// loads only when shown).
     [[nodiscard]] QList<QwtPlot *> figurePlots() override;
     [[nodiscard]] std::unique_ptr<QWidget> createPrintCopy() const override;
     /// One row per block: speed, measured, its sigma, computed, its sigma, residual, its sigma
@@ -59,6 +64,7 @@ private:
     PlotView *m_residual = nullptr;
     ShaftLoadView *m_loads = nullptr;
     XAxisLink *m_link = nullptr;
+    bool m_loadsVisible = false;
 };
 
 } // namespace torsion::widgets

@@ -131,6 +131,13 @@ private:
     std::optional<QPointF> m_pressAt; ///< canvas pixel of a plain left press
 };
 
+/// The 2- and 1-sigma bands y +- k sigma around a computed line on `plot` (2 sigma lighter, under
+/// 1 sigma, both under the lines; the lower edge clipped at 0, for amplitudes), in the display
+/// scales xs, ys, titled `title` with %1 = k; points without a finite sigma are left out.
+void attachSigmaBands(QwtPlot &plot, const std::vector<double> &x, const std::vector<double> &y,
+                      const std::vector<double> &sigma, double xs, double ys, const QColor &colour,
+                      const QString &title, bool inLegend);
+
 /// Keeps the x-axes of stacked plots in step: zooming or panning one sets the same x range on the
 /// others. While suspended (a view rescaling all its plots itself) nothing is passed on.
 class XAxisLink final : public QObject

@@ -19,6 +19,9 @@ namespace torsion::core {
 /// A number, or null when it is NaN or infinite.
 [[nodiscard]] QJsonValue jsonNumber(double value);
 
+/// Numbers as a JSON array, each through jsonNumber (null where not finite).
+[[nodiscard]] QJsonArray jsonNumbers(const std::vector<double> &values);
+
 /// Strings as a JSON array (warnings).
 [[nodiscard]] QJsonArray jsonStrings(const std::vector<std::string> &strings);
 
