@@ -229,19 +229,4 @@ RunTracks trackRun(const Run &run, const RunAnalysisSettings &settings,
     return std::move(analyseRun(run, settings, outputs, control).tracks);
 }
 
-RunTrackIdentification identifyTracks(const Run &run, const RunAnalysisSettings &settings,
-                                      const AnalysisControl &control)
-{
-    RunOutputs outputs;
-    outputs.harmonics = false;
-    outputs.requireIdentification = true;
-    RunResult r = analyseRun(run, settings, outputs, control);
-    RunTrackIdentification id;
-    id.ringInertia = *r.ringInertia;
-    id.warnings = r.tracks.warnings;
-    id.tracks = std::move(r.tracks);
-    id.orders = std::move(r.identified);
-    return id;
-}
-
 } // namespace torsion::core

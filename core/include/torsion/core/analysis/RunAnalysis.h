@@ -2,8 +2,8 @@
 // RunAnalysis: the one core call, analyseRun(), that turns a loaded Run into everything it yields
 // (harmonics per order, damper identification per order and per speed block, run-up order tracks,
 // the waveform and the order-map / Campbell grids of the views). The GUI, torsionbench-cli and the
-// campaign analysis all call it; it holds no state. analyseHarmonics(), identifyRun(), trackRun()
-// and identifyTracks() are thin wrappers that ask it for one part.
+// campaign analysis all call it; it holds no state. analyseHarmonics(), identifyRun() and
+// trackRun() are thin wrappers that ask it for one part.
 //
 // Chain (DOMAIN.md sections 2-3): per channel, pulses / speed / displacement -> angle track on a
 // common reference (signal area) -> angle-domain resampling over whole engine cycles -> FFTW
@@ -206,14 +206,6 @@ struct IdentifiedTrack
     std::vector<DamperPoint> points; ///< per block, increasing time
 };
 
-struct RunTrackIdentification
-{
-    ResolvedRingInertia ringInertia;
-    RunTracks tracks;
-    std::vector<IdentifiedTrack> orders; ///< in the order of the requested orders
-    std::vector<std::string> warnings;
-};
-
 /// Harmonic analysis of a steady run: every channel that yields an angle track (pulses,
 /// displacement, speed), on a common reference, over the largest whole number of engine cycles.
 /// Throws InputError (missing pulses_per_rev_<channel>, too short, run-up, ...) or
@@ -230,12 +222,6 @@ struct RunTrackIdentification
 /// settings.overlap and settings.window). Pure and thread-safe.
 [[nodiscard]] RunTracks trackRun(const Run &run, const RunAnalysisSettings &settings,
                                  const AnalysisControl &control = {});
-
-/// Identification per block and order of a run-up (casing and ring tracks on the common
-/// reference; uncertainties from each block's noise floor). Pure and thread-safe.
-[[nodiscard]] RunTrackIdentification identifyTracks(const Run &run,
-                                                    const RunAnalysisSettings &settings,
-                                                    const AnalysisControl &control = {});
 
 /// What analyseRun() computes. Whatever is asked, each channel is decoded once and resampled
 /// once; the parts below share that.
