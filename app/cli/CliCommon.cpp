@@ -230,12 +230,4 @@ int dofIndex(const core::CrankshaftModel &m, const QString &name, const char *op
                          .toStdString());
 }
 
-std::vector<double> defaultOrders()
-{
-    std::vector<double> o;
-    for (int k = 1; k <= 24; ++k)
-        o.push_back(0.5 * k);
-    return o;
-}
-
 } // namespace torsion::cli

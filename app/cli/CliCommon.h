@@ -122,7 +122,4 @@ private:
 [[nodiscard]] int dofIndex(const core::CrankshaftModel &m, const QString &name, const char *option,
                            bool allowRing);
 
-/// The half orders 0.5, 1.0, ..., 12.0 of a four-stroke engine (predict, design).
-[[nodiscard]] std::vector<double> defaultOrders();
-
 } // namespace torsion::cli

@@ -2,6 +2,7 @@
 #include "CliCommon.h"
 #include "PredictUncertainty.h"
 
+#include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/crankshaft/Campbell.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
 #include <torsion/core/crankshaft/ForcedResponse.h>
@@ -423,7 +424,7 @@ int runPredict(const QStringList &args)
     const std::vector<double> orders =
         a.has(QStringLiteral("--orders"))
             ? parseNumberList(a.value(QStringLiteral("--orders")), QStringLiteral("--orders"))
-            : defaultOrders();
+            : core::defaultOrders();
     for (double o : orders)
         if (!(o > 0.0))
             throw UsageError("--orders: orders must be > 0");
@@ -497,7 +498,7 @@ int runExcitation(const QStringList &args)
     const double speed = a.value(QStringLiteral("--speed"), QStringLiteral("2000")).toDouble();
     const core::EngineExcitation ex(model, modelDir(path));
     const core::EngineData &e = *model.engine;
-    std::vector<double> orders = defaultOrders(), gas, inertia, total, factor;
+    std::vector<double> orders = core::defaultOrders(), gas, inertia, total, factor;
     for (double n : orders) {
         gas.push_back(std::abs(ex.gasTorque(n, speed)));
         inertia.push_back(std::abs(ex.inertiaTorque(n, speed)));

@@ -3,6 +3,7 @@
 
 #include "CliCommon.h"
 
+#include <torsion/core/analysis/RunAnalysis.h>
 #include <torsion/core/campaign/FluidLawFile.h>
 #include <torsion/core/crankshaft/DesignSearch.h>
 #include <torsion/core/crankshaft/EngineExcitation.h>
@@ -132,7 +133,7 @@ core::DesignRequest designRequest(const Arguments &a, const core::CrankshaftMode
         r.orders =
             a.has(QStringLiteral("--orders"))
                 ? parseNumberList(a.value(QStringLiteral("--orders")), QStringLiteral("--orders"))
-                : defaultOrders();
+                : core::defaultOrders();
         r.speeds_rpm =
             parseRange(a.value(QStringLiteral("--speeds"), QStringLiteral("1000:3000:10")),
                        QStringLiteral("--speeds"));
