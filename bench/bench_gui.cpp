@@ -1,12 +1,15 @@
 // GUI speed targets (issue 6): start to first plot of the demo campaign (< 2 s), redraw of a
 // 10-million-point waveform (< 100 ms), switching runs (< 200 ms; BM_SwitchRuns before the
-// campaign analysis finished, BM_SwitchAnalysedRuns after it). Offscreen platform, Fusion
-// style, fixed window size; the demo is generated once beforehand (not timed).
+// campaign analysis finished, BM_SwitchAnalysedRuns after it), overlaying the 33 demo runs
+// (<= 100 ms of GUI-thread time, BM_OverlayDemoRuns). Offscreen platform, Fusion style, fixed
+// window size; the demo is generated once beforehand (not timed).
 //
 // Run: ./build/release/bench/bench_gui --benchmark_repetitions=5
 //          --benchmark_report_aggregates_only=true
+#include "CampaignDocument.h"
 #include "MainWindow.h"
 #include "PlotArea.h"
+#include "RunViewsLoader.h"
 #include "Settings.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
@@ -26,6 +29,8 @@
 
 #include <cmath>
 #include <memory>
+#include <stop_token>
+#include <vector>
 
 namespace {
 
@@ -187,6 +192,65 @@ void BM_SwitchAnalysedRuns(benchmark::State &state)
     }
 }
 BENCHMARK(BM_SwitchAnalysedRuns)->Unit(benchmark::kMillisecond)->Iterations(8);
+
+/// Delivers what a change of the views left for the event loop: deferred deletes (legend
+/// entries), layout requests and the repaint of what is shown.
+void drainEvents()
+{
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    QApplication::processEvents();
+}
+
+/// The GUI-thread part of overlaying every run of the analysed demo campaign (33) in the window
+/// with the Order tracks tab in front: PlotArea::setOverlayRuns (waveform, spectrum and track
+/// overlays with their legends) and what it leaves for the event loop (layout, deletes, the
+/// repaint of the tab shown). The runs' views are mapped beforehand, as the overlay task does
+/// on its worker (not timed); each iteration starts from the current run alone. The CPU column
+/// is the GUI thread's own time; counters: set_ms (setOverlayRuns), events_ms (the rest).
+void BM_OverlayDemoRuns(benchmark::State &state)
+{
+    const QString campaign = demoCampaign();
+    QTemporaryDir dir;
+    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
+    torsion::app::MainWindow window(settings);
+    window.resize(1500, 950);
+    window.show();
+    window.openFile(campaign);
+    if (!waitFor(&window, &torsion::app::MainWindow::analysisFinished)) {
+        state.SkipWithError("the campaign analysis did not finish");
+        return;
+    }
+    torsion::app::CampaignDocument *document = window.document();
+    std::vector<std::shared_ptr<const torsion::app::RunViews>> views;
+    for (int row = 0; row < document->runCount(); ++row)
+        views.push_back(std::make_shared<const torsion::app::RunViews>(
+            torsion::app::loadRunViews(torsion::app::runViewsRequest(*document, row),
+                                       *document->runCache(), {}, std::stop_token())));
+    torsion::app::PlotArea *area = window.plotArea();
+    for (const auto &figure : area->figures())
+        if (figure.name == QLatin1String("order_tracks"))
+            area->setCurrentWidget(figure.tab);
+    drainEvents();
+    double set_ms = 0.0, events_ms = 0.0;
+    QElapsedTimer clock;
+    for (auto _ : state) {
+        state.PauseTiming();
+        area->setOverlayRuns({});
+        drainEvents();
+        state.ResumeTiming();
+        clock.start();
+        area->setOverlayRuns(views);
+        const qint64 set_ns = clock.nsecsElapsed();
+        drainEvents();
+        set_ms += double(set_ns) * 1e-6;
+        events_ms += double(clock.nsecsElapsed() - set_ns) * 1e-6;
+    }
+    state.counters["runs"] = double(views.size());
+    state.counters["set_ms"] = set_ms / double(state.iterations());
+    state.counters["events_ms"] = events_ms / double(state.iterations());
+    window.cancelAnalysis();
+}
+BENCHMARK(BM_OverlayDemoRuns)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 } // namespace
 

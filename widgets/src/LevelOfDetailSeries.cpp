@@ -185,8 +185,18 @@ void LevelOfDetailSeries::expose(size_t i0, size_t i1,
 
 void LevelOfDetailSeries::setRectOfInterest(const QRectF &rect)
 {
+    // Only noted: QwtPlot::updateAxes() hands every series the new scales at each replot, and
+    // the paint that follows chooses the samples again through prepareForPaint() anyway.
+    m_rectOfInterest = rect;
+    m_viewStale = true;
+}
+
+void LevelOfDetailSeries::exposeRectOfInterest() const
+{
+    m_viewStale = false;
     if (m_levels.empty())
         return;
+    const QRectF &rect = m_rectOfInterest;
     const auto [i0, i1] = visibleRange(rect.left(), rect.right());
     const double x0 = (*m_x)[i0], x1 = (*m_x)[i1];
     const double width = (x1 - x0) / double(m_bucketsWithoutMap);
@@ -200,6 +210,7 @@ void LevelOfDetailSeries::setRectOfInterest(const QRectF &rect)
 void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF &canvasRect,
                                           int bucketsPerUnit) const
 {
+    m_viewStale = false;
     if (m_levels.empty())
         return;
     // The canvas reaches beyond the scale interval (axis border distances), and its edge columns
@@ -227,11 +238,17 @@ void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF 
 
 size_t LevelOfDetailSeries::size() const
 {
-    return m_levels.empty() ? m_size : m_view.size();
+    if (m_levels.empty())
+        return m_size;
+    if (m_viewStale)
+        exposeRectOfInterest();
+    return m_view.size();
 }
 
 QPointF LevelOfDetailSeries::sample(size_t i) const
 {
+    if (m_viewStale && !m_levels.empty())
+        exposeRectOfInterest();
     const size_t j = m_levels.empty() ? i : m_view[i];
     return {(*m_x)[j], (*m_y)[j] * m_yScale};
 }

@@ -26,7 +26,9 @@ namespace torsion::widgets {
 ///
 /// LevelOfDetailCurve hands the series the scale map of each paint. Outside a paint (and for
 /// other curve classes) the series answers QwtSeriesData::setRectOfInterest with a fixed number
-/// of equal x buckets. Records whose x is not sorted expose every sample.
+/// of equal x buckets, chosen when size() or sample() next asks (a replot hands every series
+/// its rectangle; choosing then would be wasted on the paint's own choice). Records whose x is
+/// not sorted expose every sample.
 class LevelOfDetailSeries final : public QwtSeriesData<QPointF>
 {
 public:
@@ -70,6 +72,8 @@ private:
     /// lowest, highest and last sample.
     void expose(size_t i0, size_t i1, const std::function<long long(double)> &key) const;
     [[nodiscard]] std::pair<size_t, size_t> rangeMinMax(size_t first, size_t last) const;
+    /// Exposes the samples of the last rectangle of interest (equal x buckets).
+    void exposeRectOfInterest() const;
 
     std::shared_ptr<const std::vector<double>> m_x;
     std::shared_ptr<const std::vector<double>> m_y;
@@ -79,6 +83,8 @@ private:
     double m_yScale = 1.0;
     std::vector<Level> m_levels;
     mutable std::vector<std::uint32_t> m_view; ///< exposed sample indices, ascending
+    QRectF m_rectOfInterest;
+    mutable bool m_viewStale = false; ///< m_view is not yet that of m_rectOfInterest
 };
 
 /// A QwtPlotCurve that gives its LevelOfDetailSeries the scale map of every paint (screen, image
