@@ -2,6 +2,8 @@
 
 #include "CampaignDocument.h"
 
+#include <torsion/widgets/WaveformView.h>
+
 #include <QFileInfo>
 
 namespace torsion::app {
@@ -31,6 +33,8 @@ RunViews loadRunViews(const RunViewsRequest &request, RunCache &cache,
     }
     RunViews views = runViews(result, request.name, request.settings.casingChannel,
                               request.settings.ringChannel, overlay);
+    // The waveform's pyramids here too: the GUI thread then only attaches the curves.
+    widgets::WaveformView::buildLevelOfDetail(views.waveform);
     for (auto w = loaded.warnings.rbegin(); w != loaded.warnings.rend(); ++w)
         views.warnings.prepend(QString::fromStdString(*w));
     return views;

@@ -32,8 +32,9 @@ struct RunViewsRequest
 [[nodiscard]] RunViewsRequest runViewsRequest(const CampaignDocument &document, int row);
 
 /// The per-run views of `request`: the run read through `cache` (once), analysed by core when
-/// the request holds no result (kept in the cache), mapped by runViews with `overlay`; the
-/// reader's warnings first. Worker thread; throws what RunCache::load and core::analyseRun
+/// the request holds no result (kept in the cache), mapped by runViews with `overlay`, the
+/// waveform's level of detail built (WaveformView::buildLevelOfDetail); the reader's warnings
+/// first. Worker thread; throws what RunCache::load and core::analyseRun
 /// throw, core::AnalysisCancelled on `stop`.
 [[nodiscard]] RunViews loadRunViews(const RunViewsRequest &request, RunCache &cache,
                                     const CampbellOverlay &overlay, std::stop_token stop);

@@ -2,7 +2,9 @@
 // (casing and ring of each), pairwise distinct in colour, marker and line style together, from
 // the colour-blind-safe palette; a legend entry's check box hides its series (not drawn on
 // screen nor in the export, no legend entry in the export); hidden stays hidden in print copies
-// and rebuilds; an empty overlay brings back the single run; the waveform's markers are sparse.
+// and rebuilds; an empty overlay brings back the single run; the waveform's markers are sparse;
+// the waveform draws with the level of detail built with the data (shared by the overlay, the
+// single run and print copies, not built again on the GUI thread).
 #include "LegendTestSupport.h"
 #include "PlotTestSupport.h"
 #include "TestCompare.h"
@@ -367,6 +369,45 @@ private slots:
         const QList<QwtPlotCurve *> single = legendCurves(track);
         QCOMPARE(single.size(), 3); // orders 3, 4.5, 6 of run 4
         QCOMPARE(single.front()->title().text(), QStringLiteral("Order 3"));
+    }
+
+    void waveformSharesTheLevelOfDetailBuiltWithTheData()
+    {
+        std::vector<WaveformData> runs;
+        for (int r = 0; r < 3; ++r) {
+            runs.push_back(waveform(r));
+            WaveformView::buildLevelOfDetail(runs.back()); // where the data are made (a worker)
+            QVERIFY(runs.back().casingPyramid && !runs.back().casingPyramid->isEmpty());
+            QCOMPARE(runs.back().casingPyramid->y(), runs.back().casing_rad);
+        }
+        const auto pyramidOf = [](const QwtPlotCurve *curve) {
+            const auto *series = dynamic_cast<const LevelOfDetailSeries *>(curve->data());
+            return series ? series->pyramid() : nullptr;
+        };
+        WaveformView wave;
+        wave.setData(runs[1]);
+        QCOMPARE(pyramidOf(wave.casingCurve()), runs[1].casingPyramid);
+        QCOMPARE(pyramidOf(wave.ringCurve()), runs[1].ringPyramid);
+        wave.setOverlay(runs);
+        for (int r = 0; r < 3; ++r) {
+            QCOMPARE(pyramidOf(curveTitled(*wave.casingPlot(), runName(r))),
+                     runs[size_t(r)].casingPyramid);
+            QCOMPARE(pyramidOf(curveTitled(*wave.ringPlot(), runName(r))),
+                     runs[size_t(r)].ringPyramid);
+        }
+        // The crank-angle axis draws the same samples against another x: same pyramid.
+        wave.setXAxis(WaveformView::XAxis::CrankAngle);
+        QCOMPARE(pyramidOf(curveTitled(*wave.casingPlot(), runName(2))), runs[2].casingPyramid);
+        std::unique_ptr<QWidget> copy = wave.createPrintCopy();
+        const auto *printed = static_cast<WaveformView *>(copy.get());
+        QCOMPARE(pyramidOf(curveTitled(*printed->ringPlot(), runName(0))), runs[0].ringPyramid);
+        // Data without one: the view builds its own, the same extremes.
+        WaveformView plain;
+        plain.setData(waveform(1));
+        const QwtPlotCurve *own = plain.casingCurve();
+        QVERIFY(pyramidOf(own) && pyramidOf(own) != runs[1].casingPyramid);
+        TORSION_COMPARE_NEAR(own->boundingRect().bottom(),
+                             wave.casingCurve()->boundingRect().bottom(), 0.0, 0.0);
     }
 
     void waveformMarkersAreSparse()

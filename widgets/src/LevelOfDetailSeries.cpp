@@ -21,61 +21,30 @@ constexpr size_t coarsestBuckets = 64;
 
 } // namespace
 
-LevelOfDetailSeries::LevelOfDetailSeries(std::shared_ptr<const std::vector<double>> x,
-                                         std::shared_ptr<const std::vector<double>> y,
-                                         size_t bucketsWithoutMap)
-    : m_x(std::move(x)), m_y(std::move(y)),
-      m_bucketsWithoutMap(std::max<size_t>(1, bucketsWithoutMap))
+LevelOfDetailPyramid::LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y)
+    : m_y(std::move(y))
 {
-    m_size = (m_x && m_y) ? std::min(m_x->size(), m_y->size()) : 0;
-    if (m_size == 0)
+    const size_t n = m_y ? m_y->size() : 0;
+    if (n < 2 * finestBucket || n > size_t(std::numeric_limits<std::uint32_t>::max()))
         return;
-    const double *xs = m_x->data();
-    const double *ys = m_y->data();
-    const bool sorted = std::is_sorted(xs, xs + m_size);
-    if (sorted && m_size >= 2 * finestBucket &&
-        m_size <= size_t(std::numeric_limits<std::uint32_t>::max())) {
-        buildPyramid(); // its top level holds the lowest and highest sample
-        const Level &top = m_levels.back();
-        const auto lo = *std::min_element(top.lo.begin(), top.lo.end(),
-                                          [ys](auto a, auto b) { return ys[a] < ys[b]; });
-        const auto hi = *std::max_element(top.hi.begin(), top.hi.end(),
-                                          [ys](auto a, auto b) { return ys[a] < ys[b]; });
-        m_bounds = QRectF(QPointF(xs[0], ys[lo]), QPointF(xs[m_size - 1], ys[hi]));
-    } else {
-        double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
-        double ymin = xmin, ymax = -xmin;
-        for (size_t i = 0; i < m_size; ++i) {
-            xmin = std::min(xmin, xs[i]);
-            xmax = std::max(xmax, xs[i]);
-            ymin = std::min(ymin, ys[i]);
-            ymax = std::max(ymax, ys[i]);
-        }
-        m_bounds = QRectF(QPointF(xmin, ymin), QPointF(xmax, ymax));
-    }
-    setRectOfInterest(m_bounds);
-}
-
-void LevelOfDetailSeries::buildPyramid()
-{
-    const double *y = m_y->data();
+    const double *v = m_y->data();
     Level first;
     first.bucket = finestBucket;
-    const size_t count0 = (m_size + finestBucket - 1) / finestBucket;
+    const size_t count0 = (n + finestBucket - 1) / finestBucket;
     first.lo.resize(count0);
     first.hi.resize(count0);
     for (size_t b = 0; b < count0; ++b) {
         const size_t begin = b * finestBucket;
-        const size_t end = std::min(m_size, begin + finestBucket);
+        const size_t end = std::min(n, begin + finestBucket);
         // Values in registers, indices by conditional moves: no reload per sample.
-        double loValue = y[begin], hiValue = y[begin];
+        double loValue = v[begin], hiValue = v[begin];
         std::uint32_t lo = std::uint32_t(begin), hi = lo;
         for (size_t i = begin + 1; i < end; ++i) {
-            const double v = y[i];
-            lo = v < loValue ? std::uint32_t(i) : lo;
-            loValue = v < loValue ? v : loValue;
-            hi = v > hiValue ? std::uint32_t(i) : hi;
-            hiValue = v > hiValue ? v : hiValue;
+            const double value = v[i];
+            lo = value < loValue ? std::uint32_t(i) : lo;
+            loValue = value < loValue ? value : loValue;
+            hi = value > hiValue ? std::uint32_t(i) : hi;
+            hiValue = value > hiValue ? value : hiValue;
         }
         first.lo[b] = lo;
         first.hi[b] = hi;
@@ -92,9 +61,9 @@ void LevelOfDetailSeries::buildPyramid()
             std::uint32_t lo = fine.lo[2 * b], hi = fine.hi[2 * b];
             if (2 * b + 1 < fine.lo.size()) {
                 // Ties keep the earlier sample, as a scan over the samples would.
-                if (y[fine.lo[2 * b + 1]] < y[lo])
+                if (v[fine.lo[2 * b + 1]] < v[lo])
                     lo = fine.lo[2 * b + 1];
-                if (y[fine.hi[2 * b + 1]] > y[hi])
+                if (v[fine.hi[2 * b + 1]] > v[hi])
                     hi = fine.hi[2 * b + 1];
             }
             coarse.lo[b] = lo;
@@ -104,19 +73,7 @@ void LevelOfDetailSeries::buildPyramid()
     }
 }
 
-std::pair<size_t, size_t> LevelOfDetailSeries::visibleRange(double x0, double x1) const
-{
-    const double *x = m_x->data();
-    if (x1 < x0)
-        std::swap(x0, x1);
-    if (!(x1 > x0)) // empty or NaN range (before the first layout): everything
-        return {0, m_size - 1};
-    const auto begin = size_t(std::lower_bound(x, x + m_size, x0) - x);
-    const auto end = size_t(std::upper_bound(x, x + m_size, x1) - x);
-    return {begin > 0 ? begin - 1 : 0, std::min(m_size - 1, end)};
-}
-
-std::pair<size_t, size_t> LevelOfDetailSeries::rangeMinMax(size_t first, size_t last) const
+std::pair<size_t, size_t> LevelOfDetailPyramid::rangeMinMax(size_t first, size_t last) const
 {
     const double *y = m_y->data();
     size_t lo = first, hi = first;
@@ -155,6 +112,57 @@ std::pair<size_t, size_t> LevelOfDetailSeries::rangeMinMax(size_t first, size_t 
     return {lo, hi};
 }
 
+LevelOfDetailSeries::LevelOfDetailSeries(std::shared_ptr<const std::vector<double>> x,
+                                         std::shared_ptr<const std::vector<double>> y,
+                                         size_t bucketsWithoutMap,
+                                         std::shared_ptr<const LevelOfDetailPyramid> pyramid)
+    : m_x(std::move(x)), m_y(std::move(y)),
+      m_bucketsWithoutMap(std::max<size_t>(1, bucketsWithoutMap))
+{
+    if (pyramid && pyramid->y() != m_y)
+        pyramid.reset(); // another record's
+    init(std::move(pyramid));
+}
+
+void LevelOfDetailSeries::init(std::shared_ptr<const LevelOfDetailPyramid> pyramid)
+{
+    m_size = (m_x && m_y) ? std::min(m_x->size(), m_y->size()) : 0;
+    if (m_size == 0)
+        return;
+    const double *xs = m_x->data();
+    const double *ys = m_y->data();
+    if (m_size >= 2 * finestBucket && m_size <= size_t(std::numeric_limits<std::uint32_t>::max()) &&
+        std::is_sorted(xs, xs + m_size)) {
+        m_pyramid =
+            pyramid ? std::move(pyramid) : std::make_shared<const LevelOfDetailPyramid>(m_y);
+        const auto [lo, hi] = m_pyramid->rangeMinMax(0, m_size - 1);
+        m_bounds = QRectF(QPointF(xs[0], ys[lo]), QPointF(xs[m_size - 1], ys[hi]));
+    } else {
+        double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+        double ymin = xmin, ymax = -xmin;
+        for (size_t i = 0; i < m_size; ++i) {
+            xmin = std::min(xmin, xs[i]);
+            xmax = std::max(xmax, xs[i]);
+            ymin = std::min(ymin, ys[i]);
+            ymax = std::max(ymax, ys[i]);
+        }
+        m_bounds = QRectF(QPointF(xmin, ymin), QPointF(xmax, ymax));
+    }
+    setRectOfInterest(m_bounds);
+}
+
+std::pair<size_t, size_t> LevelOfDetailSeries::visibleRange(double x0, double x1) const
+{
+    const double *x = m_x->data();
+    if (x1 < x0)
+        std::swap(x0, x1);
+    if (!(x1 > x0)) // empty or NaN range (before the first layout): everything
+        return {0, m_size - 1};
+    const auto begin = size_t(std::lower_bound(x, x + m_size, x0) - x);
+    const auto end = size_t(std::upper_bound(x, x + m_size, x1) - x);
+    return {begin > 0 ? begin - 1 : 0, std::min(m_size - 1, end)};
+}
+
 void LevelOfDetailSeries::expose(size_t i0, size_t i1,
                                  const std::function<long long(double)> &key) const
 {
@@ -173,7 +181,7 @@ void LevelOfDetailSeries::expose(size_t i0, size_t i1,
                 b = mid;
         }
         const size_t last = a - 1;
-        const auto [lo, hi] = rangeMinMax(i, last);
+        const auto [lo, hi] = m_pyramid->rangeMinMax(i, last);
         std::array<size_t, 4> keep{i, lo, hi, last};
         std::sort(keep.begin(), keep.end());
         for (size_t n = 0; n < keep.size(); ++n)
@@ -194,7 +202,7 @@ void LevelOfDetailSeries::setRectOfInterest(const QRectF &rect)
 void LevelOfDetailSeries::exposeRectOfInterest() const
 {
     m_viewStale = false;
-    if (m_levels.empty())
+    if (!m_pyramid)
         return;
     const QRectF &rect = m_rectOfInterest;
     const auto [i0, i1] = visibleRange(rect.left(), rect.right());
@@ -211,7 +219,7 @@ void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF 
                                           int bucketsPerUnit) const
 {
     m_viewStale = false;
-    if (m_levels.empty())
+    if (!m_pyramid)
         return;
     // The canvas reaches beyond the scale interval (axis border distances), and its edge columns
     // hold the samples up to half a unit further out.
@@ -238,7 +246,7 @@ void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF 
 
 size_t LevelOfDetailSeries::size() const
 {
-    if (m_levels.empty())
+    if (!m_pyramid)
         return m_size;
     if (m_viewStale)
         exposeRectOfInterest();
@@ -247,9 +255,9 @@ size_t LevelOfDetailSeries::size() const
 
 QPointF LevelOfDetailSeries::sample(size_t i) const
 {
-    if (m_viewStale && !m_levels.empty())
+    if (m_viewStale && m_pyramid)
         exposeRectOfInterest();
-    const size_t j = m_levels.empty() ? i : m_view[i];
+    const size_t j = m_pyramid ? m_view[i] : i;
     return {(*m_x)[j], (*m_y)[j] * m_yScale};
 }
 

@@ -152,7 +152,7 @@ void OrderSpectrumView::rebuild()
             maxOrder = std::max(maxOrder, o);
     setAxisScale(QwtAxis::XBottom, 0.0, std::ceil(maxOrder) + 0.5);
     setAxisAutoScale(QwtAxis::YLeft, true);
-    replot();
+    updateAxes(); // the autoscaled range, without a replot of its own
     // Amplitudes start at zero: the sticks stand on the axis.
     const QwtScaleDiv &yDiv = axisScaleDiv(QwtAxis::YLeft);
     setAxisScale(QwtAxis::YLeft, 0.0, std::max(yDiv.upperBound(), 1e-12));

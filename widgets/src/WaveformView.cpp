@@ -48,6 +48,17 @@ double lookUp(const std::vector<double> &xs, const std::vector<double> &ys, doub
     return ys[hi - 1] + f * (ys[hi] - ys[hi - 1]);
 }
 
+/// The series of `y` against `x`, sharing `pyramid` when it was built from `y`.
+LevelOfDetailSeries *seriesOf(const SharedVector &x, const SharedVector &y,
+                              const std::shared_ptr<const LevelOfDetailPyramid> &pyramid,
+                              double yScale)
+{
+    auto *series =
+        new LevelOfDetailSeries(x, y, LevelOfDetailSeries::defaultBucketsWithoutMap, pyramid);
+    series->setYScale(yScale);
+    return series;
+}
+
 /// Pixels between two markers of an overlaid record; runs start their markers at different
 /// offsets so that markers of neighbouring runs do not sit on each other.
 constexpr int markersPerRecord = 24;
@@ -131,6 +142,12 @@ void WaveformView::linkXAxis(PlotView *from, PlotView *to)
             });
 }
 
+void WaveformView::buildLevelOfDetail(WaveformData &data)
+{
+    data.casingPyramid = std::make_shared<const LevelOfDetailPyramid>(data.casing_rad);
+    data.ringPyramid = std::make_shared<const LevelOfDetailPyramid>(data.ring_rad);
+}
+
 void WaveformView::setData(const WaveformData &data)
 {
     m_data = data;
@@ -207,22 +224,21 @@ void WaveformView::rebuild()
             p->insertLegend(nullptr);
         m_casingCurve->attach(m_casingPlot);
         m_ringCurve->attach(m_ringPlot);
-        for (auto [curve, y] : {std::pair{m_casingCurve, m_data.casing_rad},
-                                std::pair{m_ringCurve, m_data.ring_rad}}) {
-            auto *series = new LevelOfDetailSeries(x, y);
-            series->setYScale(m_units.angleScale());
-            curve->setData(series);
-        }
+        m_casingCurve->setData(
+            seriesOf(x, m_data.casing_rad, m_data.casingPyramid, m_units.angleScale()));
+        m_ringCurve->setData(
+            seriesOf(x, m_data.ring_rad, m_data.ringPyramid, m_units.angleScale()));
     }
+    // One replot per plot: the time cursor's (it places its lines, then replots).
     m_syncing = true;
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setAxisAutoScale(QwtAxis::XBottom, true);
         p->setAxisAutoScale(QwtAxis::YLeft, true);
-        p->replot();
-        p->resetZoomBase();
     }
-    m_syncing = false;
     drawTimeCursor();
+    for (PlotView *p : {m_casingPlot, m_ringPlot})
+        p->resetZoomBase();
+    m_syncing = false;
 }
 
 void WaveformView::rebuildOverlay(bool angle)
@@ -256,9 +272,8 @@ void WaveformView::rebuildOverlay(bool angle)
             curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
             curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
             const SharedVector &y = channel == 0 ? run.casing_rad : run.ring_rad;
-            auto *series = new LevelOfDetailSeries(x, y);
-            series->setYScale(m_units.angleScale());
-            curve->setData(series);
+            curve->setData(seriesOf(x, y, channel == 0 ? run.casingPyramid : run.ringPyramid,
+                                    m_units.angleScale()));
             PlotView *plot = channel == 0 ? m_casingPlot : m_ringPlot;
             curve->attach(plot);
             makeMarkers(run.runName, x, y, m_units.angleScale(), *curve->symbol(),

@@ -12,6 +12,36 @@ class QwtScaleMap;
 
 namespace torsion::widgets {
 
+/// The min/max pyramid of a record's y values: per level (32, 64, 128 ... samples a bucket) the
+/// index of each bucket's lowest and highest sample, up to a level of at most 64 buckets; it
+/// answers "lowest and highest sample of index range [a, b]" in O(log n). Built once per record
+/// in O(n), on any thread (a worker builds it with the data, so that the GUI thread only
+/// attaches), and shared by every LevelOfDetailSeries that draws the record, against any x.
+/// Immutable once built.
+class LevelOfDetailPyramid
+{
+public:
+    /// The pyramid of `y`; none (isEmpty()) for null, fewer than 64 or more than 2^32 samples.
+    explicit LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y);
+
+    [[nodiscard]] const std::shared_ptr<const std::vector<double>> &y() const { return m_y; }
+    [[nodiscard]] bool isEmpty() const { return m_levels.empty(); }
+    /// Indices of the lowest and highest of the samples [first, last] (ties: the earlier one);
+    /// last < y()->size(), not isEmpty().
+    [[nodiscard]] std::pair<size_t, size_t> rangeMinMax(size_t first, size_t last) const;
+
+private:
+    struct Level
+    {
+        size_t bucket = 0;             ///< samples per bucket
+        std::vector<std::uint32_t> lo; ///< per bucket: index of the lowest sample
+        std::vector<std::uint32_t> hi; ///< per bucket: index of the highest sample
+    };
+
+    std::shared_ptr<const std::vector<double>> m_y;
+    std::vector<Level> m_levels;
+};
+
 /// A long record (x sorted ascending, e.g. time or crank angle) that exposes to Qwt only the
 /// samples that can change the picture: the visible index range and, within it, per device
 /// pixel column the first, the lowest, the highest and the last sample, in their original order.
@@ -32,9 +62,15 @@ namespace torsion::widgets {
 class LevelOfDetailSeries final : public QwtSeriesData<QPointF>
 {
 public:
+    static constexpr size_t defaultBucketsWithoutMap = 4096;
+
+    /// `y` against `x`. `pyramid`, when it is y's (LevelOfDetailPyramid::y() == y), is shared:
+    /// then no pass over the samples is made but the check that x is sorted; otherwise the
+    /// series builds its own.
     LevelOfDetailSeries(std::shared_ptr<const std::vector<double>> x,
                         std::shared_ptr<const std::vector<double>> y,
-                        size_t bucketsWithoutMap = 4096);
+                        size_t bucketsWithoutMap = defaultBucketsWithoutMap,
+                        std::shared_ptr<const LevelOfDetailPyramid> pyramid = nullptr);
 
     [[nodiscard]] size_t size() const override;
     [[nodiscard]] QPointF sample(size_t i) const override;
@@ -55,23 +91,21 @@ public:
 
     [[nodiscard]] size_t sourceSize() const { return m_size; }
     /// False when x is not sorted: then every sample is exposed.
-    [[nodiscard]] bool hasLevelOfDetail() const { return !m_levels.empty(); }
+    [[nodiscard]] bool hasLevelOfDetail() const { return m_pyramid != nullptr; }
+    /// The pyramid the series draws with (shared with other series of the record), or null.
+    [[nodiscard]] const std::shared_ptr<const LevelOfDetailPyramid> &pyramid() const
+    {
+        return m_pyramid;
+    }
 
 private:
-    struct Level
-    {
-        size_t bucket = 0;             ///< samples per bucket
-        std::vector<std::uint32_t> lo; ///< per bucket: index of the lowest sample
-        std::vector<std::uint32_t> hi; ///< per bucket: index of the highest sample
-    };
-
-    void buildPyramid();
+    /// Size, bounds and pyramid (`pyramid`, else a new one when x is sorted).
+    void init(std::shared_ptr<const LevelOfDetailPyramid> pyramid);
     /// Index range of the samples in [x0, x1], one more either side (lines leaving the canvas).
     [[nodiscard]] std::pair<size_t, size_t> visibleRange(double x0, double x1) const;
     /// Groups [i0, i1] by `key` (non-decreasing in the index) and exposes per group the first,
     /// lowest, highest and last sample.
     void expose(size_t i0, size_t i1, const std::function<long long(double)> &key) const;
-    [[nodiscard]] std::pair<size_t, size_t> rangeMinMax(size_t first, size_t last) const;
     /// Exposes the samples of the last rectangle of interest (equal x buckets).
     void exposeRectOfInterest() const;
 
@@ -81,8 +115,8 @@ private:
     size_t m_bucketsWithoutMap = 4096;
     QRectF m_bounds; ///< of the unscaled samples
     double m_yScale = 1.0;
-    std::vector<Level> m_levels;
-    mutable std::vector<std::uint32_t> m_view; ///< exposed sample indices, ascending
+    std::shared_ptr<const LevelOfDetailPyramid> m_pyramid; ///< null: every sample is exposed
+    mutable std::vector<std::uint32_t> m_view;             ///< exposed sample indices, ascending
     QRectF m_rectOfInterest;
     mutable bool m_viewStale = false; ///< m_view is not yet that of m_rectOfInterest
 };

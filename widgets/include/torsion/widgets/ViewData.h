@@ -15,6 +15,8 @@ namespace torsion::widgets {
 /// An immutable vector shared between the document, the live view and print copies.
 using SharedVector = std::shared_ptr<const std::vector<double>>;
 
+class LevelOfDetailPyramid; // LevelOfDetailSeries.h
+
 /// Torsional displacement of casing and ring of one run (DOMAIN.md section 2, step 3). All
 /// vectors have the same length and hold finite values only (Qwt slows down badly on NaN).
 struct WaveformData
@@ -27,6 +29,11 @@ struct WaveformData
     /// True when each channel is shown about its mean over one engine cycle (removeCycleMean:
     /// engine orders unchanged, order 0 and slow drift removed); the axis titles say so.
     bool cycleMeanRemoved = false;
+    /// Min/max pyramids of casing_rad and ring_rad (WaveformView::buildLevelOfDetail, on the
+    /// thread that makes the data), shared by every view that draws the run; null: a view
+    /// builds its own on the GUI thread.
+    std::shared_ptr<const LevelOfDetailPyramid> casingPyramid = nullptr;
+    std::shared_ptr<const LevelOfDetailPyramid> ringPyramid = nullptr;
 };
 
 /// Amplitude (and phase) per engine order of both channels at one mean speed.

@@ -33,6 +33,10 @@ public:
     explicit WaveformView(QWidget *parent = nullptr);
     ~WaveformView() override;
 
+    /// Builds the min/max pyramids of `data` that the view draws it with (O(n); any thread:
+    /// call it where the data are made, so that setData() and setOverlay() only attach).
+    static void buildLevelOfDetail(WaveformData &data);
+
     /// Shows `data` (shared, not copied). Vectors must have equal length and finite values.
     void setData(const WaveformData &data);
     [[nodiscard]] const WaveformData &data() const { return m_data; }
