@@ -57,6 +57,22 @@ template <class Sender, class Signal> bool waitFor(Sender *sender, Signal signal
     return fired;
 }
 
+/// A window on its own settings file, shown at a fixed size, the demo campaign opening in it
+/// (its first run and the campaign analysis follow asynchronously).
+struct DemoWindow
+{
+    QTemporaryDir dir;
+    torsion::app::Settings settings{dir.filePath(QStringLiteral("bench.ini"))};
+    torsion::app::MainWindow window{settings};
+
+    DemoWindow()
+    {
+        window.resize(1500, 950);
+        window.show();
+        window.openFile(demoCampaign());
+    }
+};
+
 /// Window creation, opening the demo campaign and the first run drawn (the campaign analysis
 /// started on opening keeps running in the background and is cancelled afterwards).
 void BM_StartToFirstPlot(benchmark::State &state)
@@ -148,13 +164,8 @@ BENCHMARK(BM_Redraw10MWaveform)->Arg(10'000'000)->Unit(benchmark::kMillisecond);
 /// Selecting another run: load + per-run analysis (core) + all per-run views redrawn.
 void BM_SwitchRuns(benchmark::State &state)
 {
-    const QString campaign = demoCampaign();
-    QTemporaryDir dir;
-    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
-    torsion::app::MainWindow window(settings);
-    window.resize(1500, 950);
-    window.show();
-    window.openFile(campaign);
+    DemoWindow demo;
+    torsion::app::MainWindow &window = demo.window;
     waitFor(&window, &torsion::app::MainWindow::runShown);
     window.cancelAnalysis();
     int row = 0;
@@ -173,13 +184,8 @@ BENCHMARK(BM_SwitchRuns)->Unit(benchmark::kMillisecond)->Iterations(8);
 /// analysis, only the mapping and the redraw.
 void BM_SwitchAnalysedRuns(benchmark::State &state)
 {
-    const QString campaign = demoCampaign();
-    QTemporaryDir dir;
-    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
-    torsion::app::MainWindow window(settings);
-    window.resize(1500, 950);
-    window.show();
-    window.openFile(campaign);
+    DemoWindow demo;
+    torsion::app::MainWindow &window = demo.window;
     if (!waitFor(&window, &torsion::app::MainWindow::analysisFinished))
         state.SkipWithError("the campaign analysis did not finish");
     int row = 0;
@@ -209,13 +215,8 @@ void drainEvents()
 /// is the GUI thread's own time; counters: set_ms (setOverlayRuns), events_ms (the rest).
 void BM_OverlayDemoRuns(benchmark::State &state)
 {
-    const QString campaign = demoCampaign();
-    QTemporaryDir dir;
-    torsion::app::Settings settings(dir.filePath(QStringLiteral("bench.ini")));
-    torsion::app::MainWindow window(settings);
-    window.resize(1500, 950);
-    window.show();
-    window.openFile(campaign);
+    DemoWindow demo;
+    torsion::app::MainWindow &window = demo.window;
     if (!waitFor(&window, &torsion::app::MainWindow::analysisFinished)) {
         state.SkipWithError("the campaign analysis did not finish");
         return;
@@ -256,7 +257,8 @@ BENCHMARK(BM_OverlayDemoRuns)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 int main(int argc, char **argv)
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) // e.g. xcb on an X server to compare
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("TorsionBench"));
     QApplication::setOrganizationName(QStringLiteral("TorsionBench"));
