@@ -18,6 +18,8 @@ set(TORSION_APP_SOURCES
     gui/CoreAdapters.h
     gui/DesignPanel.cpp
     gui/DesignPanel.h
+    gui/DisplayUnitChoices.cpp
+    gui/DisplayUnitChoices.h
     gui/CampaignReport.cpp
     gui/CampaignReport.h
     gui/HeadlessExport.cpp
@@ -55,6 +57,8 @@ set(TORSION_APP_SOURCES
     gui/SourceChannelModel.h
     gui/Translations.cpp
     gui/Translations.h
+    gui/UnitsMenu.cpp
+    gui/UnitsMenu.h
     gui/UserPrompt.cpp
     gui/UserPrompt.h
 )

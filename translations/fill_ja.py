@@ -638,6 +638,11 @@ JA = {
     "Angles in:": "角度の単位:",
     "Speeds in:": "回転速度の単位:",
     "Frequencies in:": "周波数の単位:",
+    # View > Units
+    "&Units": "単位(&U)",
+    "Angles": "角度",
+    "Speeds": "回転速度",
+    "Frequencies": "周波数",
     "Display units of the exported figures: angle,speed,frequency, e.g. deg,Hz,cpm (rad|mrad|deg, r/min|Hz, Hz|cpm).":
         "出力する図の表示単位: 角度,回転速度,周波数（例: deg,Hz,cpm。rad|mrad|deg、r/min|Hz、Hz|cpm）。",
     # run overlays

@@ -616,6 +616,73 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::DisplayUnitChoices</name>
+    <message>
+        <source>Angles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angles in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mrad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speeds in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of engine speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>r/min</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hz (rev/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequencies</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frequencies in:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cycles/min (cpm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::DocumentSession</name>
     <message>
         <source>Loading %1 cancelled</source>
@@ -1792,58 +1859,6 @@ fit RMS %3 %</source>
         <source>Band around f₁:</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>rad</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>mrad</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>deg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>r/min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Hz (rev/s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unit of engine speed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>cycles/min (cpm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Angles in:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Speeds in:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Frequencies in:</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>torsion::app::SourceChannelModel</name>
@@ -1909,6 +1924,13 @@ fit RMS %3 %</source>
     </message>
     <message>
         <source>Quantity (guess)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::UnitsMenu</name>
+    <message>
+        <source>&amp;Units</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

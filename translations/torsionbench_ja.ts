@@ -616,6 +616,73 @@
     </message>
 </context>
 <context>
+    <name>torsion::app::DisplayUnitChoices</name>
+    <message>
+        <source>Angles</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <source>Angles in:</source>
+        <translation>角度の単位:</translation>
+    </message>
+    <message>
+        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
+        <translation>ねじれ角・振幅の単位（位相とクランク角は度のまま）</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>mrad</source>
+        <translation>mrad</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+    <message>
+        <source>Speeds</source>
+        <translation>回転速度</translation>
+    </message>
+    <message>
+        <source>Speeds in:</source>
+        <translation>回転速度の単位:</translation>
+    </message>
+    <message>
+        <source>Unit of engine speed</source>
+        <translation>エンジン回転速度の単位</translation>
+    </message>
+    <message>
+        <source>r/min</source>
+        <translation>r/min</translation>
+    </message>
+    <message>
+        <source>Hz (rev/s)</source>
+        <translation>Hz（rev/s）</translation>
+    </message>
+    <message>
+        <source>Frequencies</source>
+        <translation>周波数</translation>
+    </message>
+    <message>
+        <source>Frequencies in:</source>
+        <translation>周波数の単位:</translation>
+    </message>
+    <message>
+        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
+        <translation>周波数の単位（固有振動数、スペクトル、k(f)）</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <source>cycles/min (cpm)</source>
+        <translation>cycles/min（cpm）</translation>
+    </message>
+</context>
+<context>
     <name>torsion::app::DocumentSession</name>
     <message>
         <source>Loading %1 cancelled</source>
@@ -1798,58 +1865,6 @@ c = %2 N m s/rad
         <source>Band around f₁:</source>
         <translation>f₁ 周辺の帯域:</translation>
     </message>
-    <message>
-        <source>rad</source>
-        <translation>rad</translation>
-    </message>
-    <message>
-        <source>mrad</source>
-        <translation>mrad</translation>
-    </message>
-    <message>
-        <source>deg</source>
-        <translation>deg</translation>
-    </message>
-    <message>
-        <source>Unit of torsional displacements and amplitudes (phases and crank angles stay in degrees)</source>
-        <translation>ねじれ角・振幅の単位（位相とクランク角は度のまま）</translation>
-    </message>
-    <message>
-        <source>r/min</source>
-        <translation>r/min</translation>
-    </message>
-    <message>
-        <source>Hz (rev/s)</source>
-        <translation>Hz（rev/s）</translation>
-    </message>
-    <message>
-        <source>Unit of engine speed</source>
-        <translation>エンジン回転速度の単位</translation>
-    </message>
-    <message>
-        <source>Hz</source>
-        <translation>Hz</translation>
-    </message>
-    <message>
-        <source>cycles/min (cpm)</source>
-        <translation>cycles/min（cpm）</translation>
-    </message>
-    <message>
-        <source>Unit of frequencies (natural frequencies, spectra, k(f))</source>
-        <translation>周波数の単位（固有振動数、スペクトル、k(f)）</translation>
-    </message>
-    <message>
-        <source>Angles in:</source>
-        <translation>角度の単位:</translation>
-    </message>
-    <message>
-        <source>Speeds in:</source>
-        <translation>回転速度の単位:</translation>
-    </message>
-    <message>
-        <source>Frequencies in:</source>
-        <translation>周波数の単位:</translation>
-    </message>
 </context>
 <context>
     <name>torsion::app::SourceChannelModel</name>
@@ -1916,6 +1931,13 @@ c = %2 N m s/rad
     <message>
         <source>Quantity (guess)</source>
         <translation>物理量（推定）</translation>
+    </message>
+</context>
+<context>
+    <name>torsion::app::UnitsMenu</name>
+    <message>
+        <source>&amp;Units</source>
+        <translation>単位(&amp;U)</translation>
     </message>
 </context>
 <context>

@@ -14,6 +14,7 @@
 #include "RunViewsLoader.h"
 #include "Settings.h"
 #include "SettingsDock.h"
+#include "UnitsMenu.h"
 
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/core/campaign/FluidFit.h>
@@ -97,17 +98,20 @@ MainWindow::MainWindow(Settings &settings, QWidget *parent)
         m_settings.setLogColourScale(log);
         m_plots->setLogColourScale(log);
     });
+    // Display units are chosen in the settings dock or in View > Units; both follow.
     const auto showUnits = [this](const widgets::DisplayUnits &units) {
+        m_settingsDock->setDisplayUnits(units);
+        m_unitsMenu->setDisplayUnits(units);
         m_plots->setDisplayUnits(units);
         m_modelDock->setDisplayUnits(units);
     };
-    m_settingsDock->setDisplayUnits(m_settings.displayUnits());
     showUnits(m_settings.displayUnits());
-    connect(m_settingsDock, &SettingsDock::displayUnitsChanged, this,
-            [this, showUnits](const widgets::DisplayUnits &units) {
-                m_settings.setDisplayUnits(units);
-                showUnits(units);
-            });
+    const auto chooseUnits = [this, showUnits](const widgets::DisplayUnits &units) {
+        m_settings.setDisplayUnits(units);
+        showUnits(units);
+    };
+    connect(m_settingsDock, &SettingsDock::displayUnitsChanged, this, chooseUnits);
+    connect(m_unitsMenu, &UnitsMenu::displayUnitsChosen, this, chooseUnits);
     connect(m_settingsDock, &SettingsDock::analyseRequested, this, &MainWindow::analyseCampaign);
 
     connectDocument();
@@ -345,6 +349,9 @@ void MainWindow::createMenus()
           static_cast<QDockWidget *>(m_settingsDock), static_cast<QDockWidget *>(m_modelDock),
           static_cast<QDockWidget *>(m_log)})
         view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    m_unitsMenu = new UnitsMenu(view);
+    view->addMenu(m_unitsMenu);
 
     createSettingsMenu();
 

@@ -33,6 +33,7 @@ class PlotArea;
 class PropertiesDock;
 class Settings;
 class SettingsDock;
+class UnitsMenu;
 
 /// The workbench window. It only composes: the document, the docks (browser, properties,
 /// settings, model, log), the plot area and four background tasks (demo generation, campaign
@@ -160,6 +161,7 @@ private:
     QLabel *m_pointer;
     QMenu *m_recentMenu = nullptr;
     QAction *m_useFluidLaws = nullptr;
+    UnitsMenu *m_unitsMenu = nullptr; ///< View > Units
     CampbellOverlay m_overlay;
     core::DemoOptions m_demoOptions;
     int m_pendingRun = -1;

@@ -30,27 +30,6 @@ SettingsDock::SettingsDock(QWidget *parent) : QDockWidget(tr("Analysis settings"
     m_band->setSuffix(tr(" Hz"));
     m_band->setSpecialValueText(tr("all points"));
     m_log = new QCheckBox(tr("Logarithmic colour scale"));
-    // Display units: the item data are the unit labels (DisplayUnits' settings spelling).
-    const auto chooser = [this](const QString &name, const QStringList &labels,
-                                const QStringList &units) {
-        auto *box = new QComboBox;
-        box->setObjectName(name);
-        for (qsizetype i = 0; i < labels.size(); ++i)
-            box->addItem(labels[i], units[i]);
-        connect(box, &QComboBox::activated, this,
-                [this] { emit displayUnitsChanged(displayUnits()); });
-        return box;
-    };
-    m_angleUnit = chooser(QStringLiteral("angleUnit"), {tr("rad"), tr("mrad"), tr("deg")},
-                          {QStringLiteral("rad"), QStringLiteral("mrad"), QStringLiteral("deg")});
-    m_angleUnit->setToolTip(tr("Unit of torsional displacements and amplitudes (phases and crank "
-                               "angles stay in degrees)"));
-    m_speedUnit = chooser(QStringLiteral("speedUnit"), {tr("r/min"), tr("Hz (rev/s)")},
-                          {QStringLiteral("r/min"), QStringLiteral("Hz")});
-    m_speedUnit->setToolTip(tr("Unit of engine speed"));
-    m_frequencyUnit = chooser(QStringLiteral("frequencyUnit"), {tr("Hz"), tr("cycles/min (cpm)")},
-                              {QStringLiteral("Hz"), QStringLiteral("cpm")});
-    m_frequencyUnit->setToolTip(tr("Unit of frequencies (natural frequencies, spectra, k(f))"));
     m_analyse = new QPushButton(tr("Analyse campaign"));
     m_analyse->setObjectName(QStringLiteral("analyseButton"));
     form->addRow(tr("Orders:"), m_orders);
@@ -58,9 +37,18 @@ SettingsDock::SettingsDock(QWidget *parent) : QDockWidget(tr("Analysis settings"
     form->addRow(tr("Block overlap:"), m_overlap);
     form->addRow(tr("Band around f₁:"), m_band);
     form->addRow(QString(), m_log);
-    form->addRow(tr("Angles in:"), m_angleUnit);
-    form->addRow(tr("Speeds in:"), m_speedUnit);
-    form->addRow(tr("Frequencies in:"), m_frequencyUnit);
+    // Display units: the item data are the unit labels (DisplayUnits' settings spelling).
+    for (const UnitQuantity &q : DisplayUnitChoices::quantities()) {
+        auto *box = new QComboBox;
+        box->setObjectName(q.name);
+        box->setToolTip(q.toolTip);
+        for (const UnitChoice &c : q.choices)
+            box->addItem(c.label, c.unit);
+        connect(box, &QComboBox::activated, this,
+                [this] { emit displayUnitsChanged(displayUnits()); });
+        form->addRow(q.rowLabel, box);
+        m_unitChoosers.push_back({q, box});
+    }
     form->addRow(QString(), m_analyse);
     setWidget(w);
     connect(m_analyse, &QPushButton::clicked, this, &SettingsDock::analyseRequested);
@@ -106,16 +94,16 @@ void SettingsDock::setLogColourScale(bool log)
 
 void SettingsDock::setDisplayUnits(const widgets::DisplayUnits &units)
 {
-    m_angleUnit->setCurrentIndex(m_angleUnit->findData(units.angleUnit()));
-    m_speedUnit->setCurrentIndex(m_speedUnit->findData(units.speedUnit()));
-    m_frequencyUnit->setCurrentIndex(m_frequencyUnit->findData(units.frequencyUnit()));
+    for (const auto &[quantity, box] : m_unitChoosers)
+        box->setCurrentIndex(box->findData(quantity.unitOf(units)));
 }
 
 widgets::DisplayUnits SettingsDock::displayUnits() const
 {
-    return widgets::DisplayUnits::fromUnits(m_angleUnit->currentData().toString(),
-                                            m_speedUnit->currentData().toString(),
-                                            m_frequencyUnit->currentData().toString());
+    widgets::DisplayUnits units;
+    for (const auto &[quantity, box] : m_unitChoosers)
+        units = quantity.with(units, box->currentData().toString());
+    return units;
 }
 
 void SettingsDock::setAnalysisRunning(bool running)

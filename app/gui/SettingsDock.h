@@ -1,9 +1,14 @@
 #pragma once
 
+#include "DisplayUnitChoices.h"
+
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/widgets/DisplayUnits.h>
 
 #include <QDockWidget>
+
+#include <utility>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -42,7 +47,8 @@ private:
     QLineEdit *m_orders;
     QDoubleSpinBox *m_block, *m_overlap, *m_band;
     QCheckBox *m_log;
-    QComboBox *m_angleUnit, *m_speedUnit, *m_frequencyUnit;
+    /// Per display-unit quantity its chooser (DisplayUnitChoices' order).
+    std::vector<std::pair<UnitQuantity, QComboBox *>> m_unitChoosers;
     QPushButton *m_analyse;
 };
 

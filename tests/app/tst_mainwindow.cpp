@@ -1,7 +1,8 @@
 // MainWindow: first start opens the demo campaign, selecting a run updates the views, the
 // campaign analysis fills Figs. 3-8 and can be cancelled, files open from the recent list; the
 // first start is maximised and later starts restore the window as it was closed; display units
-// chosen in the settings dock redraw the open views and come back on the next start.
+// chosen in the settings dock redraw the open views and come back on the next start; View > Units
+// and the dock's choosers follow each other.
 #include "AppTestSupport.h"
 
 #include "BrowserDock.h"
@@ -10,12 +11,15 @@
 #include "PlotArea.h"
 #include "RunCache.h"
 #include "Settings.h"
+#include "UnitsMenu.h"
 
 #include <torsion/core/campaign/FigureSpec.h>
 #include <torsion/widgets/AmplitudeCurveView.h>
 #include <torsion/widgets/WaveformView.h>
 
+#include <QAction>
 #include <QComboBox>
+#include <QMenuBar>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -158,6 +162,85 @@ private slots:
                  QStringLiteral("Engine speed [Hz]"));
         QCOMPARE(window.findChild<QComboBox *>(QStringLiteral("angleUnit"))->currentData(),
                  QVariant(QStringLiteral("deg")));
+    }
+
+    void unitsMenuAndSettingsDockFollowEachOther()
+    {
+        app::Settings settings(m_dir.filePath(QStringLiteral("units-menu.ini")));
+        app::MainWindow window(settings);
+        const auto titleOf = [&window](const QString &name, QwtAxisId axis) {
+            for (const app::PlotArea::FigureEntry &e : window.plotArea()->figures())
+                if (e.name == name)
+                    return e.figure->figurePlots().front()->axisTitle(axis).text();
+            return QString();
+        };
+        auto *menu = window.findChild<app::UnitsMenu *>(QStringLiteral("unitsMenu"));
+        QVERIFY(menu);
+        // View > Units, one section per quantity, exclusive checkable choices.
+        bool inView = false;
+        for (const QAction *top : window.menuBar()->actions())
+            if (top->menu() && top->menu()->actions().contains(menu->menuAction()))
+                inView = top->text() == QStringLiteral("&View");
+        QVERIFY(inView);
+        const auto action = [menu](const char *quantity, const char *unit) {
+            return menu->unitAction(QLatin1String(quantity), QLatin1String(unit));
+        };
+        for (const auto &[quantity, unit] :
+             {std::pair{"angleUnit", "rad"}, std::pair{"angleUnit", "mrad"},
+              std::pair{"angleUnit", "deg"}, std::pair{"speedUnit", "r/min"},
+              std::pair{"speedUnit", "Hz"}, std::pair{"frequencyUnit", "Hz"},
+              std::pair{"frequencyUnit", "cpm"}}) {
+            QVERIFY2(action(quantity, unit), unit);
+            QVERIFY(action(quantity, unit)->isCheckable());
+        }
+        QVERIFY(action("angleUnit", "rad")->isChecked()); // SI at first
+        QVERIFY(action("speedUnit", "r/min")->isChecked());
+        QVERIFY(action("frequencyUnit", "Hz")->isChecked());
+        auto *angleBox = window.findChild<QComboBox *>(QStringLiteral("angleUnit"));
+        auto *speedBox = window.findChild<QComboBox *>(QStringLiteral("speedUnit"));
+        auto *frequencyBox = window.findChild<QComboBox *>(QStringLiteral("frequencyUnit"));
+        QVERIFY(angleBox && speedBox && frequencyBox);
+
+        // The menu: the views redraw, the dock's chooser follows, the settings keep it.
+        action("angleUnit", "mrad")->trigger();
+        QVERIFY(action("angleUnit", "mrad")->isChecked());
+        QVERIFY(!action("angleUnit", "rad")->isChecked());
+        QCOMPARE(titleOf(QStringLiteral("waveform"), QwtAxis::YLeft),
+                 QStringLiteral("φ casing [mrad]"));
+        QCOMPARE(angleBox->currentData(), QVariant(QStringLiteral("mrad")));
+        QCOMPARE(settings.displayUnits().angle, widgets::DisplayUnits::Angle::Milliradian);
+        action("speedUnit", "Hz")->trigger();
+        QCOMPARE(titleOf(QStringLiteral("order_tracks"), QwtAxis::XBottom),
+                 QStringLiteral("Engine speed [Hz]"));
+        QCOMPARE(speedBox->currentData(), QVariant(QStringLiteral("Hz")));
+        QCOMPARE(titleOf(QStringLiteral("waveform"), QwtAxis::YLeft),
+                 QStringLiteral("φ casing [mrad]")); // the angle stays
+
+        // The dock: the menu's check follows.
+        frequencyBox->setCurrentIndex(frequencyBox->findData(QStringLiteral("cpm")));
+        emit frequencyBox->activated(frequencyBox->currentIndex());
+        QVERIFY(action("frequencyUnit", "cpm")->isChecked());
+        QVERIFY(!action("frequencyUnit", "Hz")->isChecked());
+        angleBox->setCurrentIndex(angleBox->findData(QStringLiteral("deg")));
+        emit angleBox->activated(angleBox->currentIndex());
+        QVERIFY(action("angleUnit", "deg")->isChecked());
+        QVERIFY(!action("angleUnit", "mrad")->isChecked());
+        QVERIFY(action("speedUnit", "Hz")->isChecked());
+        QCOMPARE(titleOf(QStringLiteral("waveform"), QwtAxis::YLeft),
+                 QStringLiteral("φ casing [deg]"));
+        QCOMPARE(settings.displayUnits(),
+                 (widgets::DisplayUnits{widgets::DisplayUnits::Angle::Degree,
+                                        widgets::DisplayUnits::Speed::Hertz,
+                                        widgets::DisplayUnits::Frequency::CyclesPerMinute}));
+
+        // A new window starts with the menu checked as the settings say.
+        app::MainWindow again(settings);
+        auto *againMenu = again.findChild<app::UnitsMenu *>(QStringLiteral("unitsMenu"));
+        QVERIFY(againMenu);
+        QVERIFY(
+            againMenu->unitAction(QStringLiteral("angleUnit"), QStringLiteral("deg"))->isChecked());
+        QVERIFY(againMenu->unitAction(QStringLiteral("frequencyUnit"), QStringLiteral("cpm"))
+                    ->isChecked());
     }
 
     void analysedRunsAreDrawnFromTheirResultWithoutANewRead()
