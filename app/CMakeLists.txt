@@ -20,6 +20,8 @@ set(TORSION_APP_SOURCES
     gui/CoreAdapters.h
     gui/DesignPanel.cpp
     gui/DesignPanel.h
+    gui/DisplayUnitChoices.cpp
+    gui/DisplayUnitChoices.h
     gui/CampaignReport.cpp
     gui/CampaignReport.h
     gui/HeadlessExport.cpp
@@ -57,6 +59,8 @@ set(TORSION_APP_SOURCES
     gui/SourceChannelModel.h
     gui/Translations.cpp
     gui/Translations.h
+    gui/UnitsMenu.cpp
+    gui/UnitsMenu.h
     gui/UserPrompt.cpp
     gui/UserPrompt.h
 )
