@@ -93,6 +93,7 @@ target_link_libraries(torsion_core PRIVATE ZLIB::ZLIB)
 target_sources(torsion_core PRIVATE
     include/torsion/core/signal/AngleTrack.h
     include/torsion/core/signal/PulseDecoder.h
+    include/torsion/core/signal/PulseRepairPass.h
     include/torsion/core/signal/SyntheticPulses.h
     include/torsion/core/signal/TorsionalDisplacement.h
     include/torsion/core/signal/AngleResampler.h
@@ -101,6 +102,8 @@ target_sources(torsion_core PRIVATE
     src/signal/SignalDetail.h
     src/signal/AngleTrack.cpp
     src/signal/PulseDecoder.cpp
+    src/signal/PulseRepair.h
+    src/signal/PulseRepair.cpp
     src/signal/SyntheticPulses.cpp
     src/signal/TorsionalDisplacement.cpp
     src/signal/AngleResampler.cpp

@@ -56,6 +56,7 @@ torsion_add_test(tst_cyclemean SOURCES core/tst_cyclemean.cpp LIBS torsion::core
 torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
+torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
 

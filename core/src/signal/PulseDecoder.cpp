@@ -1,5 +1,7 @@
 #include <torsion/core/signal/PulseDecoder.h>
+#include <torsion/core/signal/PulseRepairPass.h>
 
+#include "PulseRepair.h"
 #include "SignalDetail.h"
 
 #include <torsion/core/Error.h>
@@ -11,6 +13,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace torsion::core {
@@ -19,137 +22,12 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+using detail::edgeWhere;
+using detail::JointEstimate;
+
 std::string fmt(double v)
 {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-}
-
-std::string where(std::size_t edge, double t)
-{
-    return "edge " + std::to_string(edge) + " (t = " + fmt(t) + " s)";
-}
-
-// The ratios q of the intervals to their local expectation: written once, so never zero-filled.
-struct Ratios
-{
-    std::unique_ptr<double[]> data;
-    std::size_t size = 0;
-    std::size_t capacity = 0;
-
-    void resize(std::size_t n)
-    {
-        if (n > capacity) {
-            data = std::make_unique_for_overwrite<double[]>(n);
-            capacity = n;
-        }
-        size = n;
-    }
-    [[nodiscard]] std::span<const double> view() const { return {data.get(), size}; }
-};
-
-// Ratio of every interval to its local expectation. Fast path: mean of the two intervals either
-// side; where that is not clearly normal, or next to an odd interval, the median of the three
-// either side (robust to one or two anomalies in the neighbourhood).
-// Intervals are formed on the fly from the edge times (no interval array: fewer pages to touch
-// on a 10^6-edge record). The fast path is one branch-free loop the compiler vectorises; the
-// rare intervals that need the median are found by a scan afterwards (same values).
-void localRatios(std::span<const double> edges, double threshold, Ratios &out)
-{
-    const std::size_t n = edges.size() - 1;
-    auto d = [&](std::size_t i) { return edges[i + 1] - edges[i]; };
-    out.resize(n);
-    double *const q = out.data.get();
-    auto median = [&](std::size_t i) {
-        std::array<double, 6> v{};
-        std::size_t m = 0;
-        for (std::size_t k = 1; k <= 3; ++k) {
-            if (i >= k)
-                v[m++] = d(i - k);
-            if (i + k < n)
-                v[m++] = d(i + k);
-        }
-        for (std::size_t a = 1; a < m; ++a) // insertion sort of at most 6 values
-            for (std::size_t b = a; b > 0 && v[b - 1] > v[b]; --b)
-                std::swap(v[b - 1], v[b]);
-        return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
-    };
-    const double *const t = edges.data();
-    for (std::size_t i = 2; i + 2 < n; ++i) {
-        const double e = 0.25 * ((t[i - 1] - t[i - 2]) + (t[i] - t[i - 1]) + (t[i + 2] - t[i + 1]) +
-                                 (t[i + 3] - t[i + 2]));
-        q[i] = (t[i + 1] - t[i]) / e;
-    }
-    // The record's first and last two intervals have no neighbours on one side.
-    for (std::size_t i = 0; i < std::min<std::size_t>(2, n); ++i)
-        q[i] = d(i) / median(i);
-    for (std::size_t i = std::max<std::size_t>(2, n - std::min<std::size_t>(2, n)); i < n; ++i)
-        q[i] = d(i) / median(i);
-    for (std::size_t i = 2; i + 2 < n; ++i)
-        if (std::abs(q[i] - 1.0) > 0.5 * threshold)
-            q[i] = d(i) / median(i);
-    // Next to an odd interval the fast path may have been fooled: redo with the median.
-    for (std::size_t i = 0; i < n; ++i) {
-        if (std::abs(q[i] - 1.0) <= threshold)
-            continue;
-        const std::size_t lo = i >= 3 ? i - 3 : 0, hi = std::min(n - 1, i + 3);
-        for (std::size_t k = lo; k <= hi; ++k)
-            if (k != i && std::abs(q[k] - 1.0) <= threshold)
-                q[k] = d(k) / median(k);
-    }
-}
-
-struct JointEstimate
-{
-    bool detected = false;
-    std::size_t residue = 0; ///< interval index mod N of the joint
-    double ratio = 1.0;      ///< q of the joint interval
-};
-
-// Residue class (mod N) whose median ratio deviates most from 1, over up to `maxRevs`
-// revolutions spread across the record; a joint when it stands out of the other residues.
-JointEstimate findJoint(std::span<const double> q, std::size_t firstInterval, std::size_t intervals,
-                        int N, std::size_t maxRevs)
-{
-    JointEstimate j;
-    const auto nStripes = static_cast<std::size_t>(N);
-    const std::size_t revs = intervals / nStripes;
-    if (revs < 2)
-        return j;
-    const std::size_t use = std::min(revs, maxRevs);
-    // The chosen revolutions read one after the other (whole cache lines), each residue's
-    // values gathered into a row of its own; the median of a row does not depend on the order.
-    std::vector<double> rows(nStripes * use);
-    for (std::size_t k = 0; k < use; ++k) {
-        const std::size_t rev = use == revs ? k : k * revs / use;
-        const double *revolution = q.data() + firstInterval + rev * nStripes;
-        for (std::size_t r = 0; r < nStripes; ++r)
-            rows[r * use + k] = revolution[r];
-    }
-    std::vector<double> med(nStripes);
-    for (std::size_t r = 0; r < nStripes; ++r) {
-        const auto row = rows.begin() + static_cast<std::ptrdiff_t>(r * use);
-        std::nth_element(row, row + static_cast<std::ptrdiff_t>(use / 2),
-                         row + static_cast<std::ptrdiff_t>(use));
-        med[r] = row[static_cast<std::ptrdiff_t>(use / 2)];
-    }
-    std::size_t best = 0;
-    for (std::size_t r = 1; r < med.size(); ++r)
-        if (std::abs(med[r] - 1.0) > std::abs(med[best] - 1.0))
-            best = r;
-    std::vector<double> dev;
-    for (std::size_t r = 0; r < med.size(); ++r)
-        if (r != best)
-            dev.push_back(std::abs(med[r] - 1.0));
-    std::nth_element(dev.begin(), dev.begin() + static_cast<std::ptrdiff_t>(dev.size() / 2),
-                     dev.end());
-    const double typical = dev[dev.size() / 2];
-    const double jump = std::abs(med[best] - 1.0);
-    j.detected = jump > 0.03 && jump > 8.0 * typical;
-    j.residue = (best + firstInterval) % static_cast<std::size_t>(N);
-    j.ratio = med[best];
-    return j;
+    return detail::formatNumber(v);
 }
 
 // Stripe order below which width patterns are left alone (vibration band), see the header.
@@ -258,145 +136,10 @@ SpectralGeometry spectralGeometry(const std::vector<double> &t, std::size_t j0, 
     return out;
 }
 
-void validateDecoderInput(std::span<const double> edges_s, const PulseDecoderOptions &o)
-{
-    const int N = o.stripesPerRevolution;
-    if (N < 4)
-        throw InputError(InputLocation{{}, 0, 0, "pulses_per_rev"},
-                         "expected at least 4 stripes per revolution, found " + std::to_string(N));
-    if (!(o.oddIntervalThreshold > 0.05 && o.oddIntervalThreshold < 0.45))
-        throw InputError(InputLocation{{}, 0, 0, "oddIntervalThreshold"},
-                         "expected a threshold between 0.05 and 0.45");
-    if (o.protectedOrder < 0 || (o.protectedOrder > 0 && 2 * o.protectedOrder + 4 > N))
-        throw InputError(InputLocation{{}, 0, 0, "protectedOrder"},
-                         "expected 0 (automatic) or 0 < protectedOrder <= stripes / 2 - 2");
-    if (o.geometry && o.geometry->width_rad.size() != static_cast<std::size_t>(N))
-        throw InputError(InputLocation{{}, 0, 0, "geometry"},
-                         "the given stripe geometry has " +
-                             std::to_string(o.geometry->width_rad.size()) + " stripes, expected " +
-                             std::to_string(N));
-    detail::requireIncreasing(edges_s, "edges_s");
-    const std::size_t nStripes = static_cast<std::size_t>(N);
-    if (edges_s.size() < 3 * nStripes + 1)
-        throw InputError(InputLocation{{}, 0, 0, "edges_s"},
-                         std::to_string(edges_s.size()) +
-                             " edges are fewer than 3 revolutions of " + std::to_string(N) +
-                             " stripes");
-}
-
-// Step 3 of decodePulses: walks the raw intervals with their ratios q to the local expectation
-// and returns the repaired edge times (missing edges inserted, extra edges dropped); counts and
-// warnings go into `result`. `jointBig` / `qj`: the joint is itself an odd interval of ratio qj.
-std::vector<double> repairEdges(std::span<const double> edges_s, std::span<const double> q,
-                                const PulseDecoderOptions &o, bool jointBig, double qj,
-                                PulseDecodeResult &result)
-{
-    const double thr = o.oddIntervalThreshold;
-    const std::size_t nStripes = static_cast<std::size_t>(o.stripesPerRevolution);
-    const std::size_t nRaw = edges_s.size() - 1; // raw intervals
-    auto d = [&](std::size_t i) { return edges_s[i + 1] - edges_s[i]; };
-    std::vector<SignalWarning> &warnings = result.track.warnings;
-    std::vector<double> t;
-    t.reserve(edges_s.size() + 16);
-    t.push_back(edges_s[0]);
-    std::size_t repairs = 0;
-    const std::size_t maxRepairs =
-        static_cast<std::size_t>(o.maxRepairFraction * static_cast<double>(edges_s.size())) + 2;
-    auto countRepair = [&](std::size_t edge) {
-        if (++repairs > maxRepairs)
-            throw ComputationError(
-                "pulse train: more than " + std::to_string(maxRepairs) +
-                " edges need repair (the last at " + where(edge, edges_s[edge]) +
-                "); this is not a tape signal with a few glitches: check the sensor, the "
-                "trigger level and pulses_per_rev");
-    };
-    auto isOdd = [&](std::size_t i) { return std::abs(q[i] - 1.0) > thr; };
-    auto jointLike = [&](double r) { return jointBig && std::abs(r - qj) < 0.5 * thr; };
-    // Raw index of the next joint-like odd interval after i (or npos).
-    auto nextJointRaw = [&](std::size_t i) {
-        for (std::size_t k = i + 1; k < q.size() && k < i + 2 * nStripes + 2; ++k)
-            if (isOdd(k) && jointLike(q[k]))
-                return k;
-        return std::string::npos;
-    };
-    for (std::size_t i = 0; i < nRaw; ++i) {
-        // Normal intervals (and the joint) keep their edges: copied a run at a time.
-        std::size_t runEnd = i;
-        while (runEnd < nRaw && (!isOdd(runEnd) || jointLike(q[runEnd])))
-            ++runEnd;
-        if (runEnd > i) {
-            t.insert(t.end(), edges_s.begin() + static_cast<std::ptrdiff_t>(i + 1),
-                     edges_s.begin() + static_cast<std::ptrdiff_t>(runEnd + 1));
-            i = runEnd - 1;
-            continue;
-        }
-        const double r = q[i];
-        const double m = std::round(r);
-        if (m >= 2.0 && m <= 4.0 && std::abs(r - m) < thr) {
-            // (m - 1) missing edges of normal stripes: equal splits.
-            const auto missing = static_cast<int>(m) - 1;
-            for (int k = 1; k <= missing; ++k)
-                t.push_back(edges_s[i] + d(i) * k / m);
-            t.push_back(edges_s[i + 1]);
-            for (int k = 0; k < missing; ++k)
-                countRepair(i + 1);
-            result.missingEdgesInserted += missing;
-            warnings.push_back(SignalWarning{
-                static_cast<std::int64_t>(i + 1), edges_s[i],
-                "pulse train: " + std::to_string(missing) + " missing edge(s) inserted after " +
-                    where(i, edges_s[i]) + " (interval " + fmt(r) + " x the local one)"});
-            continue;
-        }
-        if (jointBig && std::abs(r - (1.0 + qj)) < thr) {
-            // A missing edge next to the joint: which part comes first follows from the next
-            // joint's distance (N - 1 raw intervals if the joint is the first part, N if second).
-            const std::size_t nj = nextJointRaw(i);
-            double frac;
-            if (nj != std::string::npos && nj - i == nStripes - 1)
-                frac = qj / (1.0 + qj);
-            else if (nj != std::string::npos && nj - i == nStripes)
-                frac = 1.0 / (1.0 + qj);
-            else
-                throw ComputationError("pulse train: interval after " + where(i, edges_s[i]) +
-                                       " looks like the butt joint merged with a neighbour, but "
-                                       "the next joint is not where the tape says it must be");
-            t.push_back(edges_s[i] + frac * d(i));
-            t.push_back(edges_s[i + 1]);
-            countRepair(i + 1);
-            ++result.missingEdgesInserted;
-            warnings.push_back(
-                SignalWarning{static_cast<std::int64_t>(i + 1), edges_s[i],
-                              "pulse train: missing edge next to the butt joint inserted after " +
-                                  where(i, edges_s[i])});
-            continue;
-        }
-        if (i + 1 < nRaw && isOdd(i + 1)) {
-            const double sum = r + q[i + 1];
-            if (std::abs(sum - 1.0) < thr || jointLike(sum)) {
-                // Spurious edge i + 1 splitting one stripe: drop it.
-                t.push_back(edges_s[i + 2]);
-                countRepair(i + 1);
-                ++result.extraEdgesRemoved;
-                warnings.push_back(SignalWarning{
-                    static_cast<std::int64_t>(i + 1), edges_s[i + 1],
-                    "pulse train: extra edge removed at " + where(i + 1, edges_s[i + 1]) +
-                        " (it split one stripe into " + fmt(r) + " + " + fmt(q[i + 1]) + ")"});
-                ++i;
-                continue;
-            }
-        }
-        throw ComputationError("pulse train: the interval after " + where(i, edges_s[i]) + " is " +
-                               fmt(r) +
-                               " x the local interval and cannot be explained by the butt joint, "
-                               "a missing edge or an extra edge");
-    }
-    return t;
-}
-
-// Step 4 of decodePulses: the joint (stripe 0) on the repaired train `t`; `q` is the ratio
-// buffer, refilled here. Returns the joint estimate; fills result.jointFound and
-// jointRelativeWidth, or warns that there is no joint.
-JointEstimate locateJoint(const std::vector<double> &t, Ratios &ratios,
+// Step 4 of decodePulses: the joint (stripe 0) on the repaired train `t` with the ratios `q` of
+// its intervals. Returns the joint estimate; fills result.jointFound and jointRelativeWidth, or
+// warns that there is no joint.
+JointEstimate locateJoint(const std::vector<double> &t, std::span<const double> q,
                           const PulseDecoderOptions &o, bool jointBig, double qj,
                           PulseDecodeResult &result)
 {
@@ -404,11 +147,7 @@ JointEstimate locateJoint(const std::vector<double> &t, Ratios &ratios,
     const std::size_t nStripes = static_cast<std::size_t>(N);
     const double thr = o.oddIntervalThreshold;
     const std::size_t nInt = t.size() - 1;
-    // Unrepaired, the train is the raw one and its ratios are those already at hand.
-    if (result.missingEdgesInserted > 0 || result.extraEdgesRemoved > 0)
-        localRatios(t, thr, ratios); // reuses the buffer
-    const std::span<const double> q = ratios.view();
-    const JointEstimate joint = findJoint(q, 0, nInt, N, 256);
+    const JointEstimate joint = detail::findJoint(q, 0, nInt, N, 256);
     if (joint.detected) {
         const std::size_t j0 = joint.residue;
         result.jointFound = true;
@@ -419,7 +158,7 @@ JointEstimate locateJoint(const std::vector<double> &t, Ratios &ratios,
                 if (!(std::abs(q[i] - qj) < thr))
                     throw ComputationError(
                         "pulse train: the butt joint is missing from its place at " +
-                        where(i, t[i]) +
+                        edgeWhere(i, t[i]) +
                         " (repaired numbering); the edge count between joints is wrong");
         }
     } else {
@@ -534,31 +273,31 @@ double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
 
 PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
 {
-    validateDecoderInput(edges_s, o);
     const int N = o.stripesPerRevolution;
     const std::size_t nStripes = static_cast<std::size_t>(N);
-    const double thr = o.oddIntervalThreshold;
-
     PulseDecodeResult result;
 
-    // --- 1. ratios to the local expectation on the raw train ---------------------------------
-    const std::size_t nRaw = edges_s.size() - 1; // raw intervals
-    Ratios q;
-    localRatios(edges_s, thr, q);
-
-    // --- 2. the joint's relative width (robust: residue medians over the first revolutions) ---
-    const JointEstimate rawJoint =
-        findJoint(q.view(), 0, std::min<std::size_t>(nRaw, 64 * nStripes), N, 64);
-    const bool jointBig = rawJoint.detected && std::abs(rawJoint.ratio - 1.0) > thr;
-    const double qj = rawJoint.ratio;
-
-    // --- 3. repair walk ---------------------------------------------------------------------
-    std::vector<double> t = repairEdges(edges_s, q.view(), o, jointBig, qj, result);
-    if (t.size() < 3 * nStripes + 1)
-        throw ComputationError("pulse train: fewer than 3 revolutions left after repairs");
+    // --- 1.-3. ratios to the local expectation, the joint's width, repair walk ----------------
+    // (validates the input; the same pass a streamed record goes through)
+    std::optional<PulseRepairPass> pass(std::in_place, edges_s, o);
+    const PulseRepairSummary &repairs = pass->summary();
+    result.missingEdgesInserted = repairs.missingEdgesInserted;
+    result.extraEdgesRemoved = repairs.extraEdgesRemoved;
+    result.track.warnings = repairs.warnings;
+    const bool jointBig = repairs.jointBig;
+    const double qj = repairs.jointRatio;
+    std::vector<double> t = std::move(pass->repaired());
 
     // --- 4. the joint (stripe 0) on the repaired train --------------------------------------
     const std::size_t nInt = t.size() - 1;
+    // Unrepaired, the train is the raw one and its ratios are those already at hand.
+    std::optional<detail::LocalRatioStream> repairedRatios;
+    if (result.missingEdgesInserted > 0 || result.extraEdgesRemoved > 0) {
+        pass.reset(); // its ratios are those of the raw train: their memory is reused
+        repairedRatios.emplace(t, o.oddIntervalThreshold);
+    }
+    const std::span<const double> q =
+        repairedRatios ? repairedRatios->ratios(0, nInt) : pass->rawRatios();
     const JointEstimate joint = locateJoint(t, q, o, jointBig, qj, result);
     const std::size_t j0 = joint.detected ? joint.residue : 0;
     result.revolutions = static_cast<int>((nInt - j0) / nStripes);
@@ -566,7 +305,8 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     // --- 5. stripe geometry -------------------------------------------------------------------
     const std::vector<double> g = relativeStripeWidths(t, j0, joint, o, result);
     const std::vector<double> startAngle = storeGeometry(g, t[0], N, result);
-    q = {}; // no longer needed: the angles below can take its memory
+    pass.reset(); // the ratios are no longer needed: the angles below can take their memory
+    repairedRatios.reset();
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);

@@ -18,23 +18,29 @@ namespace torsion::core::detail {
     return InputError(InputLocation{{}, 0, 0, field + "[" + std::to_string(index) + "]"}, message);
 }
 
-/// Throws InputError unless t is finite and strictly increasing.
-inline void requireIncreasing(std::span<const double> t, const char *field)
+/// Throws InputError unless t is finite and strictly increasing. A piece of a longer record:
+/// `offset` is the index of t[0] in the record (the index errors name) and t[0] must exceed
+/// `previous`, the value before it (-inf: none).
+inline void requireIncreasing(std::span<const double> t, const char *field, std::size_t offset = 0,
+                              double previous = -std::numeric_limits<double>::infinity())
 {
     // One branch-free pass (vectorised) decides; the offending index is looked for only when
     // there is one. A NaN fails every comparison; an infinity is caught by the finite bound.
-    bool ok = t.empty() || std::abs(t[0]) <= std::numeric_limits<double>::max();
+    bool ok =
+        t.empty() || (std::abs(t[0]) <= std::numeric_limits<double>::max() && t[0] > previous);
     for (std::size_t i = 1; i < t.size(); ++i)
         ok &= (t[i] > t[i - 1]) & (std::abs(t[i]) <= std::numeric_limits<double>::max());
     if (ok)
         return;
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (!std::isfinite(t[i]))
-            throw badInput(field, i, "expected a finite number, found " + std::to_string(t[i]));
-        if (i > 0 && !(t[i] > t[i - 1]))
-            throw badInput(field, i,
+            throw badInput(field, offset + i,
+                           "expected a finite number, found " + std::to_string(t[i]));
+        const double before = i > 0 ? t[i - 1] : previous;
+        if ((i > 0 || std::isfinite(previous)) && !(t[i] > before))
+            throw badInput(field, offset + i,
                            "expected strictly increasing values, found " + std::to_string(t[i]) +
-                               " after " + std::to_string(t[i - 1]));
+                               " after " + std::to_string(before));
     }
 }
 
