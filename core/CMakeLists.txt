@@ -94,6 +94,7 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/signal/AngleTrack.h
     include/torsion/core/signal/PulseDecoder.h
     include/torsion/core/signal/PulseRepairPass.h
+    include/torsion/core/signal/PulseGeometryPass.h
     include/torsion/core/signal/SyntheticPulses.h
     include/torsion/core/signal/TorsionalDisplacement.h
     include/torsion/core/signal/AngleResampler.h
@@ -104,6 +105,7 @@ target_sources(torsion_core PRIVATE
     src/signal/PulseDecoder.cpp
     src/signal/PulseRepair.h
     src/signal/PulseRepair.cpp
+    src/signal/PulseGeometry.cpp
     src/signal/SyntheticPulses.cpp
     src/signal/TorsionalDisplacement.cpp
     src/signal/AngleResampler.cpp

@@ -4,6 +4,7 @@
 
 #include <torsion/core/Error.h>
 #include <torsion/core/signal/PulseDecoder.h>
+#include <torsion/core/signal/PulseGeometryPass.h>
 #include <torsion/core/signal/PulseRepairPass.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
@@ -94,6 +95,21 @@ bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+bool sameBits(double a, double b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+void compareWarnings(const std::vector<SignalWarning> &a, const std::vector<SignalWarning> &b)
+{
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        QCOMPARE(a[k].index, b[k].index);
+        QVERIFY(sameBits(a[k].time_s, b[k].time_s));
+        QCOMPARE(a[k].message, b[k].message);
+    }
+}
+
 /// What a ComputationError or InputError says, "" when `f` throws none.
 template <typename F> std::string errorOf(F &&f)
 {
@@ -162,14 +178,95 @@ private slots:
                 QCOMPARE(s.extraEdgesRemoved, w.extraEdgesRemoved);
                 QCOMPARE(s.jointBig, w.jointBig);
                 QVERIFY(std::memcmp(&s.jointRatio, &w.jointRatio, sizeof(double)) == 0);
-                QCOMPARE(s.warnings.size(), w.warnings.size());
-                for (std::size_t k = 0; k < s.warnings.size(); ++k) {
-                    QCOMPARE(s.warnings[k].index, w.warnings[k].index);
-                    QCOMPARE(s.warnings[k].time_s, w.warnings[k].time_s);
-                    QCOMPARE(s.warnings[k].message, w.warnings[k].message);
-                }
+                compareWarnings(s.warnings, w.warnings);
             }
         }
+    }
+
+    void streamedGeometryEqualsWhole_data()
+    {
+        QTest::addColumn<int>("stripes");
+        QTest::addColumn<double>("joint");
+        QTest::addColumn<int>("glitches");
+        QTest::addColumn<int>("correction");
+        const int local = int(StripeCorrection::Local);
+        QTest::newRow("360, local") << 360 << 0.3 << int(None) << local;
+        QTest::newRow("360, local, repaired") << 360 << 0.3 << int(Dropped | Extra) << local;
+        QTest::newRow("360, no joint") << 360 << 0.0 << int(None) << local;
+        QTest::newRow("360, per revolution")
+            << 360 << 0.3 << int(Dropped) << int(StripeCorrection::PerRevolution);
+        QTest::newRow("360, none") << 360 << 0.3 << int(None) << int(StripeCorrection::None);
+        QTest::newRow("60, local, everything")
+            << 60 << -0.4 << int(Dropped | Extra | DroppedTwice | NextToJoint) << local;
+        QTest::newRow("60, given geometry") << 60 << 0.3 << int(Extra) << -1;
+    }
+    void streamedGeometryEqualsWhole()
+    {
+        QFETCH(int, stripes);
+        QFETCH(double, joint);
+        QFETCH(int, glitches);
+        QFETCH(int, correction);
+        const std::vector<double> edges = trainWith(stripes, joint, glitches);
+        PulseDecoderOptions o;
+        o.stripesPerRevolution = stripes;
+        if (correction >= 0) {
+            o.correction = static_cast<StripeCorrection>(correction);
+        } else {
+            StripeGeometry given;
+            given.width_rad.assign(std::size_t(stripes), 2.0 * std::numbers::pi / stripes);
+            given.width_rad[0] *= 1.3;
+            o.geometry = given;
+        }
+        const PulseDecodeResult whole = decodePulses(edges, o);
+        PulseRepairPass repair(edges, o);
+        const std::vector<double> &train = repair.repaired();
+        for (const std::size_t piece : {std::size_t(1), std::size_t(641), train.size()}) {
+            PulseGeometryPass pass(o, repair.summary());
+            for (std::size_t at = 0; at < train.size(); at += piece)
+                pass.push(
+                    std::span<const double>(train).subspan(at, std::min(piece, train.size() - at)));
+            pass.finish();
+            QVERIFY(pass.complete());
+            const PulseDecodeResult r = pass.result();
+            QVERIFY(r.track.time_s.empty());
+            QVERIFY(sameBits(r.geometry.width_rad, whole.geometry.width_rad));
+            QCOMPARE(r.jointFound, whole.jointFound);
+            QVERIFY(sameBits(r.jointRelativeWidth, whole.jointRelativeWidth));
+            QCOMPARE(r.revolutions, whole.revolutions);
+            QVERIFY(sameBits(r.stripeWidthStd, whole.stripeWidthStd));
+            QCOMPARE(r.missingEdgesInserted, whole.missingEdgesInserted);
+            QCOMPARE(r.extraEdgesRemoved, whole.extraEdgesRemoved);
+            QVERIFY(sameBits(r.track.tapeStdErrOrder1_rad, whole.track.tapeStdErrOrder1_rad));
+            QCOMPARE(r.track.tapeStripesPerRevolution, whole.track.tapeStripesPerRevolution);
+            compareWarnings(r.track.warnings, whole.track.warnings);
+        }
+    }
+
+    void geometryPassSaysWhenItsJointGuessFailed()
+    {
+        // The joint is told by the first 64 revolutions; a pass told another one finds the
+        // record's own and says that it is not complete; told the right one, it is.
+        const std::vector<double> edges = trainWith(60, 0.3, None, 8.0);
+        PulseDecoderOptions o;
+        o.stripesPerRevolution = 60;
+        const PulseDecodeResult whole = decodePulses(edges, o);
+        PulseRepairPass repair(edges, o);
+        PulseGeometryPass guessed(o, repair.summary());
+        guessed.push(repair.repaired());
+        guessed.finish();
+        QVERIFY(guessed.complete());
+        const std::size_t j0 = guessed.jointInterval();
+        PulseGeometryPass wrong(o, repair.summary(), (j0 + 7) % 60);
+        wrong.push(repair.repaired());
+        wrong.finish();
+        QCOMPARE(wrong.jointInterval(), j0);
+        QVERIFY(wrong.complete() == false);
+        QVERIFY_THROWS_EXCEPTION(ComputationError, (void)wrong.result());
+        PulseGeometryPass told(o, repair.summary(), j0);
+        told.push(repair.repaired());
+        told.finish();
+        QVERIFY(told.complete());
+        QVERIFY(sameBits(told.result().geometry.width_rad, whole.geometry.width_rad));
     }
 
     void unrepairableIsTheSameError()

@@ -201,21 +201,27 @@ void LocalRatioStream::release(std::size_t index)
 JointEstimate findJoint(std::span<const double> q, std::size_t firstInterval, std::size_t intervals,
                         int N, std::size_t maxRevs)
 {
-    JointEstimate j;
     const auto nStripes = static_cast<std::size_t>(N);
     const std::size_t revs = intervals / nStripes;
     if (revs < 2)
-        return j;
+        return {};
     const std::size_t use = std::min(revs, maxRevs);
     // The chosen revolutions read one after the other (whole cache lines), each residue's
     // values gathered into a row of its own; the median of a row does not depend on the order.
     std::vector<double> rows(nStripes * use);
     for (std::size_t k = 0; k < use; ++k) {
-        const std::size_t rev = use == revs ? k : k * revs / use;
-        const double *revolution = q.data() + firstInterval + rev * nStripes;
+        const double *revolution =
+            q.data() + firstInterval + sampledRevolution(k, revs, use) * nStripes;
         for (std::size_t r = 0; r < nStripes; ++r)
             rows[r * use + k] = revolution[r];
     }
+    return jointFromRows(rows, nStripes, use, firstInterval);
+}
+
+JointEstimate jointFromRows(std::vector<double> &rows, std::size_t nStripes, std::size_t use,
+                            std::size_t firstInterval)
+{
+    JointEstimate j;
     std::vector<double> med(nStripes);
     for (std::size_t r = 0; r < nStripes; ++r) {
         const auto row = rows.begin() + static_cast<std::ptrdiff_t>(r * use);
@@ -236,7 +242,7 @@ JointEstimate findJoint(std::span<const double> q, std::size_t firstInterval, st
     const double typical = dev[dev.size() / 2];
     const double jump = std::abs(med[best] - 1.0);
     j.detected = jump > 0.03 && jump > 8.0 * typical;
-    j.residue = (best + firstInterval) % static_cast<std::size_t>(N);
+    j.residue = (best + firstInterval) % nStripes;
     j.ratio = med[best];
     return j;
 }

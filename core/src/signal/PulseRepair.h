@@ -7,6 +7,8 @@
 // Every ratio depends on the edges a few intervals either side only, and the repair walk looks
 // at most 2 N + 2 intervals ahead: a stream keeps a window of the record, never all of it.
 
+#include <torsion/core/signal/PulseDecoder.h>
+
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -87,6 +89,17 @@ struct JointEstimate
 [[nodiscard]] JointEstimate findJoint(std::span<const double> q, std::size_t firstInterval,
                                       std::size_t intervals, int N, std::size_t maxRevs);
 
+/// The revolution findJoint() reads as the k-th of `use` spread over `revs`.
+[[nodiscard]] inline std::size_t sampledRevolution(std::size_t k, std::size_t revs, std::size_t use)
+{
+    return use == revs ? k : k * revs / use;
+}
+
+/// findJoint()'s decision from the gathered ratios: rows[r * use + k] is the ratio of residue r in
+/// the k-th revolution read (reordered here).
+[[nodiscard]] JointEstimate jointFromRows(std::vector<double> &rows, std::size_t nStripes,
+                                          std::size_t use, std::size_t firstInterval);
+
 /// One repair: the raw edge it is reported at and that edge's time.
 struct RepairSite
 {
@@ -100,5 +113,43 @@ struct RepairSite
 
 /// The message of a record that needs more than `maxRepairs` repairs, `site` the first too many.
 [[nodiscard]] std::string tooManyRepairsMessage(std::size_t maxRepairs, const RepairSite &site);
+
+/// Steps 4-5 of PulseDecoder.h on the repaired train: the joint over revolutions spread across
+/// the record and its schedule, then the stripe widths from per-stripe sums over the
+/// revolutions. Fed the whole train (decodePulses) or pieces of it in order (PulseGeometryPass);
+/// both add the same terms in the same order.
+class GeometryEstimator
+{
+public:
+    /// `repairedEdges`: the train's length (the joint is looked for in revolutions spread over
+    /// it); `jointBig`, `qj`: the joint found by the repair pass.
+    GeometryEstimator(const PulseDecoderOptions &o, bool jointBig, double qj,
+                      std::size_t repairedEdges);
+    ~GeometryEstimator();
+
+    /// The whole train `t` and the ratios `q` of its intervals.
+    void addWhole(std::span<const double> t, std::span<const double> q);
+    /// A piece of the train (the ratios are computed here). The stripe sums start from the joint
+    /// that the first 64 revolutions show, unless `jointInterval` was set.
+    void push(std::span<const double> t);
+    void finish();
+    /// The stripe sums of a stream are to start at this interval (a second pass that knows it).
+    void setJointInterval(std::size_t j0);
+
+    /// After finish(): whether the stream held what was assumed: the announced length and the
+    /// joint of the first revolutions. When not, a second pass with the length and
+    /// jointInterval() now known gives the result.
+    [[nodiscard]] bool complete() const;
+    [[nodiscard]] std::size_t edgeCount() const;
+    /// The first interval of the joint found over the whole train (0 without a joint).
+    [[nodiscard]] std::size_t jointInterval() const;
+    /// Joint, revolutions, geometry, stripe scatter, tape fields and warnings into `result`;
+    /// returns the start angle of every stripe. Throws what decodePulses() throws for them.
+    [[nodiscard]] std::vector<double> conclude(PulseDecodeResult &result, double firstEdge_s);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
 
 } // namespace torsion::core::detail
