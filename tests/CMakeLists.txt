@@ -34,6 +34,7 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
+torsion_add_test(tst_pulsecsvreader SOURCES core/tst_pulsecsvreader.cpp LIBS torsion::core)
 torsion_add_test(tst_jsontext SOURCES core/tst_jsontext.cpp LIBS torsion::core)
 torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core torsion::matio)

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <thread>
 
@@ -124,7 +125,7 @@ private:
         for (const char *p : found) {
             if (!p)
                 continue;
-            const auto line = 1 + std::count(begin, p, '\n');
+            const auto line = m_textFirstLine + std::count(begin, p, '\n');
             const char *lineStart = p;
             while (lineStart > begin && lineStart[-1] != '\n')
                 --lineStart;
@@ -501,8 +502,7 @@ private:
 
     /// Slow path of a pulse row: reads the channel name cell up to its comma, finds the
     /// channel or adds a new one. Returns the position of the comma.
-    const char *newChannelRow(const char *p, const char *end, std::size_t rows,
-                              std::vector<LastEdge> &last, std::size_t &index)
+    const char *newChannelRow(const char *p, const char *end, std::size_t rows, std::size_t &index)
     {
         const char *q = p;
         while (q < end && *q != ',' && *q != '\n' && *q != '\r')
@@ -525,7 +525,7 @@ private:
         // casing and ring share the rows; further channels (tacho) grow on demand.
         if (m_run.pulses.size() <= 2)
             m_run.pulses.back().edges_s.reserve(rows / 2 + 1);
-        last.push_back({-std::numeric_limits<double>::infinity(), 0});
+        m_last.push_back({-std::numeric_limits<double>::infinity(), 0});
         index = m_run.pulses.size() - 1;
         return q;
     }
@@ -585,6 +585,7 @@ private:
             std::rethrow_exception(failures[0]);
         if (!joinPulseChunks(parts, failures)) {
             m_run.pulses.clear();
+            m_last.clear();
             readPulseRowsOneThread(); // reports the problem with its line
             return;
         }
@@ -625,7 +626,6 @@ private:
 
     void readPulseRowsOneThread(bool requireRows = true)
     {
-        std::vector<LastEdge> last;
         const std::size_t rows = m_rowsHint > 0 ? m_rowsHint : estimateRows();
         std::size_t currentIndex = 0;
         while (startRow()) {
@@ -646,11 +646,11 @@ private:
                 }
             }
             if (!q)
-                q = newChannelRow(p, end, rows, last, currentIndex);
+                q = newChannelRow(p, end, rows, currentIndex);
             PulseChannel *current = &m_run.pulses[currentIndex];
             m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
             const double t = parseCell(2);
-            LastEdge &l = last[currentIndex];
+            LastEdge &l = m_last[currentIndex];
             if (!(t > l.time)) {
                 if (t == l.time)
                     fail(2, "edge_s",
@@ -679,7 +679,41 @@ private:
     std::int64_t m_headerLine = 0;
     std::vector<std::string> m_header;
     Run m_run;
-    std::size_t m_rowsHint = 0; ///< rows to reserve for; 0 = estimated from the text
+    std::vector<LastEdge> m_last;     ///< per pulse channel: its last edge and line
+    std::int64_t m_textFirstLine = 1; ///< line number of m_text's first line
+    std::size_t m_rowsHint = 0;       ///< rows to reserve for; 0 = estimated from the text
+
+public:
+    // A pulse file read block by block (PulseCsvReader): the same parser goes on from block to
+    // block with its line count, header, channels and their last edges.
+
+    /// The first block (whole lines): encoding, metadata and header; false when the header is
+    /// not the pulse layout. Its pulse rows are then read by nextBlock(-).
+    bool beginPulseBlocks()
+    {
+        checkEncoding();
+        m_run.metadata.setSourceFile(m_source);
+        readPreamble();
+        if (m_header.empty())
+            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        return m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s";
+    }
+    /// Reads the pulse rows of `block` (whole lines; the first block again after
+    /// beginPulseBlocks(), empty to read on from where that stopped).
+    void readPulseBlock(std::optional<std::string_view> block)
+    {
+        if (block) {
+            m_text = *block;
+            m_pos = 0;
+            m_textFirstLine = m_line + 1;
+            checkLineEnds();
+        }
+        for (PulseChannel &c : m_run.pulses)
+            c.edges_s.clear();
+        readPulseRowsOneThread(false);
+    }
+    [[nodiscard]] Run &run() { return m_run; }
+    [[nodiscard]] std::int64_t headerLine() const { return m_headerLine; }
 };
 
 void appendMetadata(std::string &out, const RunMetadata &meta)
@@ -729,6 +763,137 @@ Run readRunCsv(const QString &path)
     const QByteArray bytes = file.readAll();
     return parseRunCsv(std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
                        source);
+}
+
+struct PulseCsvReader::Impl
+{
+    std::string source;
+    QFile file;
+    std::size_t blockBytes = 0;
+    std::string buffer; ///< text read and not parsed yet (starts at a line)
+    bool atEnd = false;
+    bool started = false;
+    std::optional<CsvParser> parser;
+    std::vector<std::size_t> counts; ///< edges per channel so far
+
+    std::size_t firstBlock = 0; ///< whole lines of the first block (metadata and header in it)
+
+    /// Reads until the buffer holds a block of whole lines (more when one line is longer) or
+    /// the file ended; returns the length of its whole lines (all of it at the end of the file).
+    std::size_t fill()
+    {
+        while (true) {
+            if (atEnd)
+                return buffer.size();
+            const std::size_t nl = buffer.rfind('\n');
+            if (nl != std::string::npos && buffer.size() >= blockBytes)
+                return nl + 1;
+            const std::size_t old = buffer.size();
+            buffer.resize(old + blockBytes);
+            const qint64 got = file.read(buffer.data() + old, static_cast<qint64>(blockBytes));
+            if (got < 0)
+                throw InputError({source, 0, 0, {}},
+                                 "cannot read run file: " + file.errorString().toStdString());
+            buffer.resize(old + static_cast<std::size_t>(got));
+            atEnd = got == 0;
+        }
+    }
+};
+
+PulseCsvReader::PulseCsvReader(const QString &path, std::size_t blockBytes)
+    : m(std::make_unique<Impl>())
+{
+    m->source = path.toStdString();
+    m->blockBytes = std::max<std::size_t>(blockBytes, 4096);
+    m->file.setFileName(path);
+    if (!m->file.open(QIODevice::ReadOnly | QIODevice::Unbuffered))
+        throw InputError({m->source, 0, 0, {}},
+                         "cannot open run file: " + m->file.errorString().toStdString());
+    if (m->file.size() == 0)
+        throw InputError({m->source, 0, 0, {}}, "empty file (expected a run CSV v1 file)");
+    m->firstBlock = m->fill();
+    m->parser.emplace(std::string_view(m->buffer.data(), m->firstBlock), m->source);
+    if (!m->parser->beginPulseBlocks())
+        throw InputError({m->source, m->parser->headerLine(), 0, {}},
+                         "not a pulse file: expected the header 'channel,edge_s'");
+}
+
+PulseCsvReader::~PulseCsvReader() = default;
+
+const RunMetadata &PulseCsvReader::metadata() const
+{
+    return m->parser->run().metadata;
+}
+
+std::uint64_t PulseCsvReader::fileSize() const
+{
+    return static_cast<std::uint64_t>(m->file.size());
+}
+
+std::vector<std::string> PulseCsvReader::channels() const
+{
+    std::vector<std::string> names;
+    for (const PulseChannel &c : m->parser->run().pulses)
+        names.push_back(c.name);
+    return names;
+}
+
+bool PulseCsvReader::next(std::vector<std::vector<double>> &edges)
+{
+    Impl &d = *m;
+    std::vector<PulseChannel> &pulses = d.parser->run().pulses;
+    if (!d.started) {
+        // The first block: its rows after the header, in the text the header was read from.
+        d.started = true;
+        d.parser->readPulseBlock(std::nullopt);
+        d.buffer.erase(0, d.firstBlock);
+    } else {
+        const std::size_t whole = d.fill();
+        if (whole == 0) {
+            if (pulses.empty())
+                throw InputError({d.source, d.parser->headerLine(), 0, {}},
+                                 "header only: no data rows after the header");
+            for (std::size_t k = 0; k < pulses.size(); ++k)
+                if (d.counts[k] < 2)
+                    throw InputError({d.source, 0, 0, pulses[k].name},
+                                     "expected at least 2 pulse edges");
+            return false;
+        }
+        d.parser->readPulseBlock(std::string_view(d.buffer.data(), whole));
+        d.buffer.erase(0, whole);
+    }
+    edges.resize(pulses.size());
+    d.counts.resize(pulses.size(), 0);
+    for (std::size_t k = 0; k < pulses.size(); ++k) {
+        edges[k].swap(pulses[k].edges_s);
+        pulses[k].edges_s.clear();
+        d.counts[k] += edges[k].size();
+    }
+    return true;
+}
+
+bool PulseCsvReader::isPulseCsv(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray head = file.read(1 << 16);
+    std::string_view text(head.constData(), static_cast<std::size_t>(head.size()));
+    if (text.starts_with("\xEF\xBB\xBF"))
+        text.remove_prefix(3);
+    while (!text.empty()) {
+        const std::size_t nl = text.find('\n');
+        const std::string_view line = trimmed(text.substr(0, nl));
+        if (!line.empty() && line.front() != '#') {
+            const std::size_t comma = line.find(',');
+            return comma != std::string_view::npos && trimmed(line.substr(0, comma)) == "channel" &&
+                   trimmed(line.substr(comma + 1)) == "edge_s";
+        }
+        if (nl == std::string_view::npos)
+            break;
+        text.remove_prefix(nl + 1);
+    }
+    return false;
 }
 
 std::string formatRunCsv(const Run &run)

@@ -16,8 +16,12 @@
 
 #include <QString>
 
+#include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace torsion::core {
 
@@ -38,5 +42,40 @@ namespace torsion::core {
 /// Writes formatRunCsv(run) atomically (QSaveFile: either the whole new file or the old one).
 /// Throws InputError naming the path on any I/O failure. Thread-safe for distinct paths.
 void writeRunCsv(const Run &run, const QString &path);
+
+/// A run CSV v1 file in the pulse layout read block by block, for analyses that stream a long
+/// record through (PulseRepairPass): it holds one block of text and the edges in it, never the
+/// file (read with read(2), not mapped: no file pages stay in the process). The same parser and
+/// the same checks and messages (file, line, column) as readRunCsv(); a problem is reported when
+/// its block is read, so of several problems the first in the file is (readRunCsv() reports a
+/// carriage return without a line feed before any other). Thread-safety: one object per thread.
+class PulseCsvReader
+{
+public:
+    /// Opens `path` and reads its metadata and header. Throws InputError as readRunCsv() does,
+    /// and when the file is not in the pulse layout (isPulseCsv() tells without throwing).
+    explicit PulseCsvReader(const QString &path, std::size_t blockBytes = std::size_t(4) << 20);
+    ~PulseCsvReader();
+    PulseCsvReader(const PulseCsvReader &) = delete;
+    PulseCsvReader &operator=(const PulseCsvReader &) = delete;
+
+    /// The file's metadata (its source file set).
+    [[nodiscard]] const RunMetadata &metadata() const;
+    [[nodiscard]] std::uint64_t fileSize() const;
+    /// Pulse channels in the order of their first row so far.
+    [[nodiscard]] std::vector<std::string> channels() const;
+    /// Reads the next block: `edges[k]` gets the edge times [s] of channel k of channels() in it
+    /// (resized to the channels, cleared first). False at the end of the file, after the checks
+    /// readRunCsv() makes of the whole (data rows, at least 2 edges per channel).
+    bool next(std::vector<std::vector<double>> &edges);
+
+    /// Whether `path` is a run CSV file whose header is the pulse layout `channel,edge_s` (read
+    /// from its first lines; false for another layout or an unreadable file).
+    [[nodiscard]] static bool isPulseCsv(const QString &path);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
 
 } // namespace torsion::core

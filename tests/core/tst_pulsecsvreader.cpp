@@ -1,0 +1,228 @@
+// A pulse run CSV read block by block (PulseCsvReader) against readRunCsv: the same edges, the
+// same errors with file and line; and the decoder's first two passes fed from the blocks give
+// what decodePulses gives on the whole record.
+
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunCsv.h>
+#include <torsion/core/signal/PulseDecoder.h>
+#include <torsion/core/signal/PulseGeometryPass.h>
+#include <torsion/core/signal/PulseRepairPass.h>
+#include <torsion/core/signal/SyntheticPulses.h>
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace torsion::core;
+
+namespace {
+
+RotationFunction runUp(double duration_s)
+{
+    const double w0 = rpmToRadPerSecond(1000.0);
+    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
+    RotationFunction f;
+    f.angle_rad = [=](double t) { return w0 * t + 0.5 * a * t * t; };
+    f.speed_rad_s = [=](double t) { return w0 + a * t; };
+    return f;
+}
+
+/// A few seconds of a casing and a ring tape (120 stripes), one casing edge dropped.
+Run syntheticRun()
+{
+    SyntheticTapeOptions o;
+    o.stripesPerRevolution = 120;
+    o.buttJointError = 0.3;
+    o.stripeWidthStd = 0.003;
+    o.timingJitter_s = 5e-9;
+    Run run;
+    run.metadata.set("pulses_per_rev_casing", "120", 0);
+    run.metadata.set("pulses_per_rev_ring", "120", 0);
+    std::vector<double> casing = synthesizePulses(runUp(3.0), 0.0, 3.0, o).edges_s;
+    casing.erase(casing.begin() + 4321);
+    o.seed = 2;
+    run.pulses.push_back({"casing", casing});
+    run.pulses.push_back({"ring", synthesizePulses(runUp(3.0), 1e-5, 3.0, o).edges_s});
+    return run;
+}
+
+void writeText(const QString &path, const std::string &text)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QCOMPARE(f.write(text.data(), static_cast<qint64>(text.size())), qint64(text.size()));
+}
+
+/// Every edge of every channel read through the reader.
+std::vector<std::vector<double>> readAll(PulseCsvReader &reader)
+{
+    std::vector<std::vector<double>> all, block;
+    while (reader.next(block)) {
+        all.resize(block.size());
+        for (std::size_t k = 0; k < block.size(); ++k)
+            all[k].insert(all[k].end(), block[k].begin(), block[k].end());
+    }
+    return all;
+}
+
+std::string errorOf(const std::function<void()> &f)
+{
+    try {
+        f();
+    } catch (const std::exception &e) {
+        return e.what();
+    }
+    return {};
+}
+
+bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+} // namespace
+
+class TestPulseCsvReader : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_path = m_dir.filePath("run.csv");
+        writeRunCsv(syntheticRun(), m_path);
+    }
+
+    void blocksGiveTheFileEdges_data()
+    {
+        QTest::addColumn<int>("blockBytes");
+        QTest::newRow("4 KiB") << 4096;
+        QTest::newRow("64 KiB") << 65536;
+        QTest::newRow("default") << 0;
+    }
+    void blocksGiveTheFileEdges()
+    {
+        QFETCH(int, blockBytes);
+        const Run whole = readRunCsv(m_path);
+        QVERIFY(PulseCsvReader::isPulseCsv(m_path));
+        PulseCsvReader reader = blockBytes > 0
+                                    ? PulseCsvReader(m_path, static_cast<std::size_t>(blockBytes))
+                                    : PulseCsvReader(m_path);
+        QCOMPARE(reader.metadata().entries().size(), whole.metadata.entries().size());
+        QCOMPARE(reader.metadata().sourceFile(), whole.sourceFile());
+        const std::vector<std::vector<double>> edges = readAll(reader);
+        QCOMPARE(reader.channels(), (std::vector<std::string>{"casing", "ring"}));
+        QCOMPARE(edges.size(), whole.pulses.size());
+        for (std::size_t k = 0; k < edges.size(); ++k)
+            QVERIFY(sameBits(edges[k], whole.pulses[k].edges_s));
+    }
+
+    void badLinesAreReportedAsReadRunCsvDoes_data()
+    {
+        QTest::addColumn<QString>("replace");
+        QTest::addColumn<QString>("with");
+        QTest::newRow("decimal comma") << "ring,1.5"
+                                       << "ring,1,5";
+        QTest::newRow("not a number") << "casing,2."
+                                      << "casing,x2.";
+        QTest::newRow("time going back") << "ring,2."
+                                         << "ring,0.5\nring,2.";
+        QTest::newRow("lone carriage return") << "casing,2.5"
+                                              << "casing,2.5\rcasing,2.6";
+        QTest::newRow("too few edges") << "channel,edge_s\n"
+                                       << "channel,edge_s\ntacho,0.1\n";
+    }
+    void badLinesAreReportedAsReadRunCsvDoes()
+    {
+        QFETCH(QString, replace);
+        QFETCH(QString, with);
+        QFile f(m_path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        std::string text = f.readAll().toStdString();
+        const std::size_t at = text.find(replace.toStdString(), text.size() / 3);
+        const std::size_t head = text.find(replace.toStdString());
+        const std::size_t where = replace.startsWith("channel") ? head : at;
+        QVERIFY(where != std::string::npos);
+        text.replace(where, static_cast<std::size_t>(replace.size()), with.toStdString());
+        const QString bad = m_dir.filePath("bad.csv");
+        writeText(bad, text);
+        const std::string expected = errorOf([&] { (void)readRunCsv(bad); });
+        QVERIFY(!expected.empty());
+        const std::string streamed = errorOf([&] {
+            PulseCsvReader reader(bad, 4096);
+            (void)readAll(reader);
+        });
+        QCOMPARE(streamed, expected);
+        QVERIFY2(expected.find("bad.csv") != std::string::npos, expected.c_str());
+    }
+
+    void notAPulseFile()
+    {
+        const QString sampled = m_dir.filePath("sampled.csv");
+        writeText(sampled, "time_s,casing_rad\n0,0\n1,0\n");
+        QVERIFY(!PulseCsvReader::isPulseCsv(sampled));
+        QVERIFY_THROWS_EXCEPTION(InputError, PulseCsvReader reader(sampled));
+        QVERIFY(!PulseCsvReader::isPulseCsv(m_dir.filePath("missing.csv")));
+    }
+
+    void decodingPassesFromBlocksEqualDecodePulses()
+    {
+        // Pass 1 (repairs) and pass 2 (joint, geometry) over the file read twice in blocks.
+        const Run whole = readRunCsv(m_path);
+        for (std::size_t k = 0; k < whole.pulses.size(); ++k) {
+            PulseDecoderOptions o;
+            o.stripesPerRevolution = 120;
+            const PulseDecodeResult expected = decodePulses(whole.pulses[k].edges_s, o);
+            PulseRepairPass repair(o, 0);
+            {
+                PulseCsvReader reader(m_path, 8192);
+                std::vector<std::vector<double>> block;
+                while (reader.next(block))
+                    if (k < block.size()) {
+                        repair.push(block[k]);
+                        repair.repaired().clear();
+                    }
+            }
+            repair.finish();
+            PulseRepairPass again(o, repair.summary().rawEdges);
+            PulseGeometryPass geometry(o, repair.summary());
+            std::vector<double> train;
+            {
+                PulseCsvReader reader(m_path, 8192);
+                std::vector<std::vector<double>> block;
+                while (reader.next(block)) {
+                    if (k >= block.size())
+                        continue;
+                    again.push(block[k]);
+                    geometry.push(again.repaired());
+                    train.insert(train.end(), again.repaired().begin(), again.repaired().end());
+                    again.repaired().clear();
+                }
+            }
+            again.finish();
+            geometry.push(again.repaired());
+            train.insert(train.end(), again.repaired().begin(), again.repaired().end());
+            geometry.finish();
+            QVERIFY(geometry.complete());
+            QVERIFY(sameBits(train, expected.track.time_s));
+            const PulseDecodeResult r = geometry.result();
+            QCOMPARE(r.missingEdgesInserted, k == 0 ? 1 : 0);
+            QVERIFY(sameBits(r.geometry.width_rad, expected.geometry.width_rad));
+            QCOMPARE(r.revolutions, expected.revolutions);
+            QCOMPARE(r.track.warnings.size(), expected.track.warnings.size());
+        }
+    }
+
+private:
+    QTemporaryDir m_dir;
+    QString m_path;
+};
+
+QTEST_GUILESS_MAIN(TestPulseCsvReader)
+#include "tst_pulsecsvreader.moc"
