@@ -100,6 +100,7 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/signal/AngleResampler.h
     include/torsion/core/signal/RealFft.h
     include/torsion/core/signal/OrderAnalysis.h
+    include/torsion/core/signal/OrderTrackStream.h
     src/signal/SignalDetail.h
     src/signal/AngleTrack.cpp
     src/signal/PulseDecoder.cpp
@@ -111,6 +112,8 @@ target_sources(torsion_core PRIVATE
     src/signal/AngleResampler.cpp
     src/signal/RealFft.cpp
     src/signal/OrderAnalysis.cpp
+    src/signal/OrderTrackDetail.h
+    src/signal/OrderTrackStream.cpp
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------

@@ -59,6 +59,7 @@ torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsi
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
 torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
+torsion_add_test(tst_ordertrackstream SOURCES core/tst_ordertrackstream.cpp LIBS torsion::core)
 torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -25,7 +26,7 @@ int chooseSamplesPerCycle(double maxOrder, double cycleAngle_rad)
     return static_cast<int>(std::max(16u, n));
 }
 
-namespace {
+namespace detail {
 
 int resolveSamplesPerCycle(const ResampleOptions &options)
 {
@@ -52,17 +53,49 @@ int resolveSamplesPerCycle(const ResampleOptions &options)
 
 // A track sampled (or striped) N times per revolution carries orders below N / 2 only: asking
 // for more would alias silently.
-void requireDensity(const AngleTrack &track, double maxOrder, const char *what)
+void requireDensity(std::size_t samples, double frontAngle_rad, double backAngle_rad,
+                    double maxOrder, const char *what)
 {
-    const double revs =
-        (track.angle_rad.back() - track.angle_rad.front()) / (2.0 * std::numbers::pi);
-    const double perRev = static_cast<double>(track.size() - 1) / revs;
+    const double revs = (backAngle_rad - frontAngle_rad) / (2.0 * std::numbers::pi);
+    const double perRev = static_cast<double>(samples - 1) / revs;
     if (!(maxOrder < 0.5 * perRev))
         throw InputError(InputLocation{{}, 0, 0, "maxOrder"},
                          std::string(what) + " has about " + std::to_string(perRev) +
                              " samples (stripes) per revolution: the highest usable order is " +
                              std::to_string(0.5 * perRev) + ", below the requested " +
                              std::to_string(maxOrder));
+}
+
+ComputationError noCommonCycle(double tFront, double tBack)
+{
+    return ComputationError("angle resampling: the channels have no whole engine cycle in "
+                            "common (from t = " +
+                            std::to_string(tFront) + " s to " + std::to_string(tBack) + " s)");
+}
+
+std::optional<SignalWarning> truncationNote(double tStart, double tEnd, double trackFront_s,
+                                            double trackBack_s, std::size_t cycles)
+{
+    const double unused = (tStart - trackFront_s) + (trackBack_s - tEnd);
+    if (!(unused > 1e-9 * (tEnd - tStart)))
+        return std::nullopt;
+    return SignalWarning{-1, tStart,
+                         "only whole engine cycles are analysed: " + std::to_string(cycles) +
+                             " cycles from t = " + std::to_string(tStart) + " s to " +
+                             std::to_string(tEnd) + " s; " + std::to_string(unused) +
+                             " s of partial cycles at the ends of the record are not used"};
+}
+
+} // namespace detail
+
+namespace {
+
+using detail::resolveSamplesPerCycle;
+
+void requireDensity(const AngleTrack &track, double maxOrder, const char *what)
+{
+    detail::requireDensity(track.size(), track.angle_rad.front(), track.angle_rad.back(), maxOrder,
+                           what);
 }
 
 // Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`.
@@ -108,26 +141,17 @@ std::pair<std::size_t, std::size_t> cyclesInside(const MeanRotation &ref, double
         --kEnd;
     // kEnd is one past the last usable boundary: cycles are [kBegin, kEnd - 1).
     if (kEnd <= kBegin + 1)
-        throw ComputationError("angle resampling: the channels have no whole engine cycle in "
-                               "common (from t = " +
-                               std::to_string(tFront) + " s to " + std::to_string(tBack) + " s)");
+        throw detail::noCommonCycle(tFront, tBack);
     return {kBegin, kEnd - 1};
 }
 
 void noteTruncation(const AngleTrack &track, const MeanRotation &ref, std::size_t kEnd,
                     AngleDomainSignal &out)
 {
-    const double tStart = out.time_s.front();
-    const double tEnd = ref.boundaryTimes_s()[kEnd];
-    const double unused = (tStart - track.time_s.front()) + (track.time_s.back() - tEnd);
-    if (unused > 1e-9 * (tEnd - tStart)) {
-        out.warnings.push_back(SignalWarning{
-            -1, tStart,
-            "only whole engine cycles are analysed: " + std::to_string(out.cycleCount()) +
-                " cycles from t = " + std::to_string(tStart) + " s to " + std::to_string(tEnd) +
-                " s; " + std::to_string(unused) +
-                " s of partial cycles at the ends of the record are not used"});
-    }
+    if (auto note =
+            detail::truncationNote(out.time_s.front(), ref.boundaryTimes_s()[kEnd],
+                                   track.time_s.front(), track.time_s.back(), out.cycleCount()))
+        out.warnings.push_back(std::move(*note));
 }
 
 } // namespace
@@ -155,7 +179,7 @@ AngleDomainSignal resampleToAngle(const AngleTrack &track, const MeanRotation &r
 
 AngleDomainSignal resampleToAngle(const AngleTrack &track, const ResampleOptions &options)
 {
-    resolveSamplesPerCycle(options); // validate before the heavier work
+    (void)resolveSamplesPerCycle(options); // validate before the heavier work
     const MeanRotation reference(track, options.cycleAngle_rad);
     return resampleToAngle(track, reference, options);
 }

@@ -3,11 +3,14 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/signal/RealFft.h>
 
+#include "OrderTrackDetail.h"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -308,11 +311,13 @@ SteadyResult steadyChannel(const AngleDomainSignal &s, const std::vector<double>
 struct BlockPlan
 {
     std::size_t blockCycles = 0;
+    std::size_t hop = 0;
     std::vector<TrackBlock> blocks;
 };
 
-BlockPlan planBlocks(const AngleDomainSignal &s, const TrackOptions &options,
-                     std::vector<SignalWarning> &warnings)
+// Block length and hop in cycles (options checked; a rounded length is a warning).
+BlockPlan blockLayout(const AngleDomainSignal &s, const TrackOptions &options,
+                      std::vector<SignalWarning> &warnings)
 {
     if (!std::isfinite(options.overlap) || options.overlap < 0.0 || !(options.overlap < 1.0))
         throw InputError(InputLocation{{}, 0, 0, "overlap"},
@@ -330,75 +335,141 @@ BlockPlan planBlocks(const AngleDomainSignal &s, const TrackOptions &options,
             "block length rounded to whole engine cycles: " + std::to_string(blockCycles) +
                 " cycles = " + std::to_string(static_cast<double>(blockCycles) * revsPerCycle) +
                 " revolutions"});
-    const auto hop = static_cast<std::size_t>(
+    BlockPlan plan;
+    plan.blockCycles = blockCycles;
+    plan.hop = static_cast<std::size_t>(
         std::max(1.0, std::round(static_cast<double>(blockCycles) * (1.0 - options.overlap))));
-    const std::size_t cycles = s.cycleCount();
+    return plan;
+}
+
+void requireOneBlock(std::size_t cycles, std::size_t blockCycles)
+{
     if (cycles < blockCycles)
         throw ComputationError("order tracking: the signal has " + std::to_string(cycles) +
                                " whole cycles, fewer than one block of " +
                                std::to_string(blockCycles));
-    BlockPlan plan;
-    plan.blockCycles = blockCycles;
+}
+
+// The block of `length` samples from `firstSample`: its start, end and middle sample times.
+TrackBlock makeBlock(std::size_t firstSample, std::size_t length, double start_s, double end_s,
+                     double centre_s, double cycleAngle_rad, std::size_t blockCycles)
+{
+    TrackBlock b;
+    b.firstSample = firstSample;
+    b.samples = length;
+    b.startTime_s = start_s;
+    b.endTime_s = end_s;
+    b.centreTime_s = centre_s;
+    b.meanSpeed_rad_s =
+        cycleAngle_rad * static_cast<double>(blockCycles) / (b.endTime_s - b.startTime_s);
+    b.speed_rpm = radPerSecondToRpm(b.meanSpeed_rad_s);
+    return b;
+}
+
+BlockPlan planBlocks(const AngleDomainSignal &s, const TrackOptions &options,
+                     std::vector<SignalWarning> &warnings)
+{
+    BlockPlan plan = blockLayout(s, options, warnings);
+    const std::size_t cycles = s.cycleCount();
+    requireOneBlock(cycles, plan.blockCycles);
     const std::size_t perCycle = static_cast<std::size_t>(s.samplesPerCycle);
-    const std::size_t length = blockCycles * perCycle;
-    for (std::size_t c = 0; c + blockCycles <= cycles; c += hop) {
-        TrackBlock b;
-        b.firstSample = c * perCycle;
-        b.samples = length;
-        b.startTime_s = s.time_s[b.firstSample];
-        b.endTime_s = endTimeOfSample(s, b.firstSample + length);
-        b.centreTime_s = s.time_s[b.firstSample + length / 2];
-        b.meanSpeed_rad_s =
-            s.cycleAngle_rad * static_cast<double>(blockCycles) / (b.endTime_s - b.startTime_s);
-        b.speed_rpm = radPerSecondToRpm(b.meanSpeed_rad_s);
-        plan.blocks.push_back(b);
+    const std::size_t length = plan.blockCycles * perCycle;
+    for (std::size_t c = 0; c + plan.blockCycles <= cycles; c += plan.hop) {
+        const std::size_t first = c * perCycle;
+        plan.blocks.push_back(
+            makeBlock(first, length, s.time_s[first], endTimeOfSample(s, first + length),
+                      s.time_s[first + length / 2], s.cycleAngle_rad, plan.blockCycles));
     }
     return plan;
 }
+
+// One channel's order tracks block by block (and its map): the analyser of the block length,
+// the estimates and map rows of each block appended.
+class ChannelTracker
+{
+public:
+    ChannelTracker(const AngleDomainSignal &s, std::size_t blockCycles,
+                   const std::vector<double> &orders, const TrackOptions &options,
+                   std::vector<OrderEstimate> &values, OrderMap *map,
+                   std::vector<SignalWarning> &warnings)
+        : m_signal(s), m_orders(orders), m_values(values), m_map(map),
+          m_analyser(s, blockCycles, orders, options.window, options.noiseHalfBand_orders,
+                     map ? (options.mapMaxOrder > 0.0
+                                ? options.mapMaxOrder
+                                : *std::max_element(orders.begin(), orders.end()))
+                         : 0.0)
+    {
+        if (m_analyser.lacksNoiseBins())
+            warnNoNoise(warnings, blockCycles);
+        values.clear();
+        if (map) {
+            map->orders.resize(m_analyser.mapBins());
+            for (std::size_t b = 0; b < m_analyser.mapBins(); ++b)
+                map->orders[b] = static_cast<double>(b) / m_analyser.binsPerOrder();
+            map->speed_rpm.clear();
+            map->time_s.clear();
+            map->amplitude_rad.clear();
+            map->phase_rad.clear();
+        }
+    }
+    void reserve(std::size_t blocks)
+    {
+        m_values.reserve(blocks * m_orders.size());
+        if (m_map) {
+            m_map->amplitude_rad.reserve(blocks * m_analyser.mapBins());
+            m_map->phase_rad.reserve(blocks * m_analyser.mapBins());
+        }
+    }
+    /// `block` of the signal, whose samples [block.firstSample, ...) are displacement[first..].
+    void add(const TrackBlock &block, std::span<const double> displacement, std::size_t first)
+    {
+        m_analyser.transform(displacement, first);
+        const double a0 = m_signal.startAngle_rad +
+                          static_cast<double>(block.firstSample) * m_signal.angleStep_rad();
+        for (std::size_t k = 0; k < m_orders.size(); ++k)
+            m_values.push_back(
+                OrderEstimate{m_orders[k], m_analyser.phasor(k, m_orders[k], a0),
+                              withTape(m_analyser.noiseStdErr(k), m_orders[k], m_signal)});
+        if (m_map) {
+            m_map->speed_rpm.push_back(block.speed_rpm);
+            m_map->time_s.push_back(block.centreTime_s);
+            for (std::size_t b = 0; b < m_analyser.mapBins(); ++b) {
+                m_map->amplitude_rad.push_back(m_analyser.binAmplitude(b));
+                m_map->phase_rad.push_back(m_analyser.binPhase(b, a0));
+            }
+        }
+    }
+
+private:
+    const AngleDomainSignal &m_signal;
+    const std::vector<double> &m_orders;
+    std::vector<OrderEstimate> &m_values;
+    OrderMap *m_map;
+    BlockAnalyser m_analyser;
+};
 
 void trackChannel(const AngleDomainSignal &s, const BlockPlan &plan,
                   const std::vector<double> &orders, const TrackOptions &options,
                   std::vector<OrderEstimate> &values, OrderMap *map,
                   std::vector<SignalWarning> &warnings)
 {
-    double mapMax = 0.0;
-    if (map) {
-        mapMax = options.mapMaxOrder > 0.0 ? options.mapMaxOrder
-                                           : *std::max_element(orders.begin(), orders.end());
+    ChannelTracker tracker(s, plan.blockCycles, orders, options, values, map, warnings);
+    tracker.reserve(plan.blocks.size());
+    for (const TrackBlock &block : plan.blocks)
+        tracker.add(block, s.displacement_rad, block.firstSample);
+}
+
+// The casing's warnings, then the ring's with "ring: " in front.
+std::vector<SignalWarning> twoChannelWarnings(const std::vector<SignalWarning> &casing,
+                                              const std::vector<SignalWarning> &ring)
+{
+    std::vector<SignalWarning> out = casing;
+    for (const SignalWarning &w : ring) {
+        SignalWarning copy = w;
+        copy.message = "ring: " + copy.message;
+        out.push_back(copy);
     }
-    BlockAnalyser analyser(s, plan.blockCycles, orders, options.window,
-                           options.noiseHalfBand_orders, mapMax);
-    if (analyser.lacksNoiseBins())
-        warnNoNoise(warnings, plan.blockCycles);
-    values.clear();
-    values.reserve(plan.blocks.size() * orders.size());
-    if (map) {
-        map->orders.resize(analyser.mapBins());
-        for (std::size_t b = 0; b < analyser.mapBins(); ++b)
-            map->orders[b] = static_cast<double>(b) / analyser.binsPerOrder();
-        map->speed_rpm.clear();
-        map->time_s.clear();
-        map->amplitude_rad.clear();
-        map->amplitude_rad.reserve(plan.blocks.size() * analyser.mapBins());
-        map->phase_rad.clear();
-        map->phase_rad.reserve(plan.blocks.size() * analyser.mapBins());
-    }
-    for (const TrackBlock &block : plan.blocks) {
-        analyser.transform(s.displacement_rad, block.firstSample);
-        const double a0 =
-            s.startAngle_rad + static_cast<double>(block.firstSample) * s.angleStep_rad();
-        for (std::size_t k = 0; k < orders.size(); ++k)
-            values.push_back(OrderEstimate{orders[k], analyser.phasor(k, orders[k], a0),
-                                           withTape(analyser.noiseStdErr(k), orders[k], s)});
-        if (map) {
-            map->speed_rpm.push_back(block.speed_rpm);
-            map->time_s.push_back(block.centreTime_s);
-            for (std::size_t b = 0; b < analyser.mapBins(); ++b) {
-                map->amplitude_rad.push_back(analyser.binAmplitude(b));
-                map->phase_rad.push_back(analyser.binPhase(b, a0));
-            }
-        }
-    }
+    return out;
 }
 
 void requireSameInstants(const TwoChannelAngleSignal &s)
@@ -473,12 +544,7 @@ TwoChannelOrderTracks trackOrdersTwoChannel(const TwoChannelAngleSignal &signal,
 {
     requireSameInstants(signal);
     TwoChannelOrderTracks out;
-    out.warnings = signal.casing.warnings;
-    for (const SignalWarning &w : signal.ring.warnings) {
-        SignalWarning copy = w;
-        copy.message = "ring: " + copy.message;
-        out.warnings.push_back(copy);
-    }
+    out.warnings = twoChannelWarnings(signal.casing.warnings, signal.ring.warnings);
     out.orders = resolveOrders(options.orders, 12.0, signal.casing);
     if (out.orders.empty())
         throw InputError(InputLocation{{}, 0, 0, "orders"}, "no order to track");
@@ -509,5 +575,80 @@ TwoChannelOrderTracks trackOrdersTwoChannel(const TwoChannelAngleSignal &signal,
     out.blocks = std::move(plan.blocks);
     return out;
 }
+
+namespace detail {
+
+struct TwoChannelBlocks::Impl
+{
+    Impl(const AngleDomainSignal &c, const AngleDomainSignal &r, const TrackOptions &o)
+        : casing(c), ring(r), options(o), orders(resolveOrders(o.orders, 12.0, c))
+    {
+        if (orders.empty())
+            throw InputError(InputLocation{{}, 0, 0, "orders"}, "no order to track");
+        plan = blockLayout(casing, options, warnings);
+        std::vector<SignalWarning> ringWarnings; // the casing's again (same layout)
+        casingTracker.emplace(casing, plan.blockCycles, orders, options, out.casing,
+                              options.computeMap ? &out.casingMap : nullptr, warnings);
+        ringTracker.emplace(ring, plan.blockCycles, orders, options, out.ring,
+                            options.computeMap ? &out.ringMap : nullptr, ringWarnings);
+    }
+
+    AngleDomainSignal casing;
+    AngleDomainSignal ring;
+    TrackOptions options;
+    std::vector<double> orders;
+    std::vector<SignalWarning> warnings; ///< of the block layout and the casing's tracker
+    BlockPlan plan;
+    TwoChannelOrderTracks out;
+    std::optional<ChannelTracker> casingTracker;
+    std::optional<ChannelTracker> ringTracker;
+};
+
+TwoChannelBlocks::TwoChannelBlocks(const AngleDomainSignal &casing, const AngleDomainSignal &ring,
+                                   const TrackOptions &options)
+    : m(std::make_unique<Impl>(casing, ring, options))
+{}
+
+TwoChannelBlocks::~TwoChannelBlocks() = default;
+
+std::size_t TwoChannelBlocks::blockCycles() const
+{
+    return m->plan.blockCycles;
+}
+
+std::size_t TwoChannelBlocks::hop() const
+{
+    return m->plan.hop;
+}
+
+void TwoChannelBlocks::add(std::size_t firstSample, double start_s, double end_s, double centre_s,
+                           std::span<const double> casing, std::span<const double> ring,
+                           std::size_t offset)
+{
+    const std::size_t length =
+        m->plan.blockCycles * static_cast<std::size_t>(m->casing.samplesPerCycle);
+    const TrackBlock block = makeBlock(firstSample, length, start_s, end_s, centre_s,
+                                       m->casing.cycleAngle_rad, m->plan.blockCycles);
+    m->casingTracker->add(block, casing, offset);
+    m->ringTracker->add(block, ring, offset);
+    m->plan.blocks.push_back(block);
+}
+
+TwoChannelOrderTracks TwoChannelBlocks::finish(std::size_t cycles,
+                                               const std::vector<SignalWarning> &casingWarnings,
+                                               const std::vector<SignalWarning> &ringWarnings)
+{
+    requireOneBlock(cycles, m->plan.blockCycles);
+    TwoChannelOrderTracks out = std::move(m->out);
+    out.warnings = twoChannelWarnings(casingWarnings, ringWarnings);
+    out.warnings.insert(out.warnings.end(), m->warnings.begin(), m->warnings.end());
+    out.orders = m->orders;
+    out.blocks = std::move(m->plan.blocks);
+    m->casingTracker.reset();
+    m->ringTracker.reset();
+    return out;
+}
+
+} // namespace detail
 
 } // namespace torsion::core

@@ -2,13 +2,16 @@
 // Internal helpers of the signal area (not installed, not public API).
 
 #include <torsion/core/Error.h>
+#include <torsion/core/signal/AngleResampler.h>
 #include <torsion/core/signal/AngleTrack.h>
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace torsion::core::detail {
 
@@ -114,5 +117,33 @@ inline void requireValidTrack(const AngleTrack &track)
     const double l3 = (x0 * x1 * x2) / (d03 * d13 * d23);
     return yr + (l0 * y0 + l1 * y1 + l2 * y2 + l3 * y3);
 }
+
+/// Time at which an angle track (t, y) reaches angle a: the interval by bisection, then Newton on
+/// the four-point Lagrange interpolant. A window of a record gives the record's value when it
+/// holds the interval and two samples either side of it (or reaches the record's ends).
+[[nodiscard]] double timeOfAngle(std::span<const double> t, std::span<const double> y, double a);
+/// dt/dtheta at knot k of `count` cycle-boundary knots T spaced h apart (MeanRotation): needs
+/// T[k - 2] .. T[k + 2] as far as they exist, and the first and last five knots at the ends.
+[[nodiscard]] double knotSlope(const std::vector<double> &T, std::size_t k, std::size_t count,
+                               double h);
+/// ComputationError unless the slope at a knot is positive.
+void requireSlope(double slope, double knot_s);
+/// MeanRotation::timeAt on knots T and slopes (as far as filled) of `count` knots.
+[[nodiscard]] double hermiteTime(std::span<const double> T, std::span<const double> slope,
+                                 std::size_t count, double firstBoundary, double cycleAngle,
+                                 double meanAngle_rad);
+
+/// The resampler's samples per cycle (ResampleOptions rule; InputError for a bad choice).
+[[nodiscard]] int resolveSamplesPerCycle(const ResampleOptions &options);
+/// InputError unless a track of `samples` over [front, back] angle carries orders up to
+/// maxOrder (below half its samples per revolution).
+void requireDensity(std::size_t samples, double frontAngle_rad, double backAngle_rad,
+                    double maxOrder, const char *what);
+/// The resampler's error for tracks without a whole cycle in common.
+[[nodiscard]] ComputationError noCommonCycle(double tFront, double tBack);
+/// The resampler's note on partial cycles at the ends of a track, when there are any.
+[[nodiscard]] std::optional<SignalWarning> truncationNote(double tStart, double tEnd,
+                                                          double trackFront_s, double trackBack_s,
+                                                          std::size_t cycles);
 
 } // namespace torsion::core::detail

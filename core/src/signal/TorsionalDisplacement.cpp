@@ -17,29 +17,24 @@ double interpolateAngle(const AngleTrack &track, double time_s, std::size_t &hin
     return detail::lagrange4(t, y, hint, time_s);
 }
 
-namespace {
+namespace detail {
 
-// Time at which the track reaches angle a (the track is strictly increasing in both): locate
-// the edge interval by bisection on the angles, then Newton on the Lagrange interpolant.
-double timeOfAngle(const AngleTrack &track, double a)
+// Locate the edge interval by bisection on the angles, then Newton on the Lagrange interpolant.
+double timeOfAngle(std::span<const double> t, std::span<const double> y, double a)
 {
-    const std::span<const double> t(track.time_s), y(track.angle_rad);
-    const std::size_t i = detail::locate(y, a, 0);
+    const std::size_t i = locate(y, a, 0);
     // Initial guess linear, then secant/Newton on the four-point interpolant; bracketed.
     double lo = t[i], hi = t[i + 1];
     double x = t[i] + (a - y[i]) / (y[i + 1] - y[i]) * (t[i + 1] - t[i]);
     x = std::clamp(x, lo, hi);
-    std::size_t hint = i;
     for (int it = 0; it < 30; ++it) {
-        const double f = detail::lagrange4(t, y, i, x) - a;
+        const double f = lagrange4(t, y, i, x) - a;
         if (f > 0.0)
             hi = x;
         else
             lo = x;
         const double eps = 1e-7 * (t[i + 1] - t[i]);
-        const double fp =
-            (detail::lagrange4(t, y, i, x + eps) - detail::lagrange4(t, y, i, x - eps)) /
-            (2.0 * eps);
+        const double fp = (lagrange4(t, y, i, x + eps) - lagrange4(t, y, i, x - eps)) / (2.0 * eps);
         double next = fp > 0.0 ? x - f / fp : 0.5 * (lo + hi);
         if (!(next > lo && next < hi))
             next = 0.5 * (lo + hi);
@@ -49,11 +44,66 @@ double timeOfAngle(const AngleTrack &track, double a)
         }
         x = next;
     }
-    (void)hint;
     return x;
 }
 
-} // namespace
+// dt/dtheta at the knots: five-point centred differences (fourth order) inside, three-point
+// one-sided / centred near the ends. The knots are equally spaced in angle.
+double knotSlope(const std::vector<double> &T, std::size_t k, std::size_t count, double h)
+{
+    if (count == 2)
+        return (T[1] - T[0]) / h;
+    if (count >= 5 && k < 2) {
+        // Fourth-order one-sided five-point formulas at the first two knots...
+        return k == 0 ? (-25.0 * T[0] + 48.0 * T[1] - 36.0 * T[2] + 16.0 * T[3] - 3.0 * T[4]) /
+                            (12.0 * h)
+                      : (-3.0 * T[0] - 10.0 * T[1] + 18.0 * T[2] - 6.0 * T[3] + T[4]) / (12.0 * h);
+    }
+    if (count >= 5 && k + 2 >= count) {
+        // ... and their mirror images at the last two.
+        const std::size_t e = count - 1;
+        return k == e
+                   ? (25.0 * T[e] - 48.0 * T[e - 1] + 36.0 * T[e - 2] - 16.0 * T[e - 3] +
+                      3.0 * T[e - 4]) /
+                         (12.0 * h)
+                   : (3.0 * T[e] + 10.0 * T[e - 1] - 18.0 * T[e - 2] + 6.0 * T[e - 3] - T[e - 4]) /
+                         (12.0 * h);
+    }
+    if (k >= 2 && k + 2 < count)
+        return (T[k - 2] - 8.0 * T[k - 1] + 8.0 * T[k + 1] - T[k + 2]) / (12.0 * h);
+    if (k == 0)
+        return (-3.0 * T[0] + 4.0 * T[1] - T[2]) / (2.0 * h);
+    if (k == count - 1)
+        return (3.0 * T[k] - 4.0 * T[k - 1] + T[k - 2]) / (2.0 * h);
+    return (T[k + 1] - T[k - 1]) / (2.0 * h);
+}
+
+void requireSlope(double slope, double knot_s)
+{
+    if (!(slope > 0.0))
+        throw ComputationError(
+            "mean rotation: the speed is not positive near t = " + std::to_string(knot_s) + " s");
+}
+
+double hermiteTime(std::span<const double> T, std::span<const double> slope, std::size_t count,
+                   double firstBoundary, double cycleAngle, double meanAngle_rad)
+{
+    const double u = (meanAngle_rad - firstBoundary) / cycleAngle;
+    const double last = static_cast<double>(count - 1);
+    if (!(u >= -1e-9 && u <= last + 1e-9))
+        throw InputError(InputLocation{{}, 0, 0, "meanAngle_rad"},
+                         "mean angle " + std::to_string(meanAngle_rad) +
+                             " rad lies outside the whole cycles of the record");
+    auto k = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, last - 1.0));
+    const double s = u - static_cast<double>(k);
+    const double h = cycleAngle;
+    const double s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+                 h11 = s3 - s2;
+    return h00 * T[k] + h10 * h * slope[k] + h01 * T[k + 1] + h11 * h * slope[k + 1];
+}
+
+} // namespace detail
 
 MeanRotation::MeanRotation(const AngleTrack &track, double cycleAngle_rad)
     : m_cycleAngle(cycleAngle_rad)
@@ -76,63 +126,19 @@ MeanRotation::MeanRotation(const AngleTrack &track, double cycleAngle_rad)
     for (std::size_t k = 0; k < count; ++k) {
         const double a =
             std::clamp(m_firstBoundary + static_cast<double>(k) * cycleAngle_rad, a0, a1);
-        m_knots_s[k] = timeOfAngle(track, a);
+        m_knots_s[k] = detail::timeOfAngle(track.time_s, track.angle_rad, a);
     }
-    // dt/dtheta at the knots: five-point centred differences (fourth order) inside, three-point
-    // one-sided / centred near the ends. The knots are equally spaced in angle.
     m_slope.resize(count);
-    const double h = cycleAngle_rad;
-    const std::vector<double> &T = m_knots_s;
     for (std::size_t k = 0; k < count; ++k) {
-        if (count == 2) {
-            m_slope[k] = (T[1] - T[0]) / h;
-        } else if (count >= 5 && k < 2) {
-            // Fourth-order one-sided five-point formulas at the first two knots...
-            m_slope[k] =
-                k == 0 ? (-25.0 * T[0] + 48.0 * T[1] - 36.0 * T[2] + 16.0 * T[3] - 3.0 * T[4]) /
-                             (12.0 * h)
-                       : (-3.0 * T[0] - 10.0 * T[1] + 18.0 * T[2] - 6.0 * T[3] + T[4]) / (12.0 * h);
-        } else if (count >= 5 && k + 2 >= count) {
-            // ... and their mirror images at the last two.
-            const std::size_t e = count - 1;
-            m_slope[k] =
-                k == e
-                    ? (25.0 * T[e] - 48.0 * T[e - 1] + 36.0 * T[e - 2] - 16.0 * T[e - 3] +
-                       3.0 * T[e - 4]) /
-                          (12.0 * h)
-                    : (3.0 * T[e] + 10.0 * T[e - 1] - 18.0 * T[e - 2] + 6.0 * T[e - 3] - T[e - 4]) /
-                          (12.0 * h);
-        } else if (k >= 2 && k + 2 < count) {
-            m_slope[k] = (T[k - 2] - 8.0 * T[k - 1] + 8.0 * T[k + 1] - T[k + 2]) / (12.0 * h);
-        } else if (k == 0) {
-            m_slope[k] = (-3.0 * T[0] + 4.0 * T[1] - T[2]) / (2.0 * h);
-        } else if (k == count - 1) {
-            m_slope[k] = (3.0 * T[k] - 4.0 * T[k - 1] + T[k - 2]) / (2.0 * h);
-        } else {
-            m_slope[k] = (T[k + 1] - T[k - 1]) / (2.0 * h);
-        }
-        if (!(m_slope[k] > 0.0))
-            throw ComputationError(
-                "mean rotation: the speed is not positive near t = " + std::to_string(T[k]) + " s");
+        m_slope[k] = detail::knotSlope(m_knots_s, k, count, cycleAngle_rad);
+        detail::requireSlope(m_slope[k], m_knots_s[k]);
     }
 }
 
 double MeanRotation::timeAt(double meanAngle_rad) const
 {
-    const double u = (meanAngle_rad - m_firstBoundary) / m_cycleAngle;
-    const double last = static_cast<double>(m_knots_s.size() - 1);
-    if (!(u >= -1e-9 && u <= last + 1e-9))
-        throw InputError(InputLocation{{}, 0, 0, "meanAngle_rad"},
-                         "mean angle " + std::to_string(meanAngle_rad) +
-                             " rad lies outside the whole cycles of the record");
-    auto k = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, last - 1.0));
-    const double s = u - static_cast<double>(k);
-    const double h = m_cycleAngle;
-    const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
-                 h11 = s3 - s2;
-    return h00 * m_knots_s[k] + h10 * h * m_slope[k] + h01 * m_knots_s[k + 1] +
-           h11 * h * m_slope[k + 1];
+    return detail::hermiteTime(m_knots_s, m_slope, m_knots_s.size(), m_firstBoundary, m_cycleAngle,
+                               meanAngle_rad);
 }
 
 double MeanRotation::angleAt(double time_s) const

@@ -1,0 +1,57 @@
+#pragma once
+// Casing and ring angle tracks pushed in pieces (e.g. decoded while a file is read block by
+// block), resampled on the casing's mean rotation and cut into order-track blocks as they arrive:
+// what resampleTwoChannel() followed by trackOrdersTwoChannel() computes on the whole tracks,
+// with the same arithmetic in the same order, so the results are the same bit for bit. It keeps a
+// few engine cycles of each track, the cycle-boundary knots and the per-block results, never the
+// tracks or the resampled signal.
+// Thread-safety: one object per thread.
+
+#include <torsion/core/signal/AngleResampler.h>
+#include <torsion/core/signal/AngleTrack.h>
+#include <torsion/core/signal/OrderAnalysis.h>
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace torsion::core {
+
+/// What a pass before the samples knows of a whole angle track (AngleTrack without samples).
+struct TrackSummary
+{
+    std::size_t samples = 0;
+    double frontTime_s = 0.0;
+    double backTime_s = 0.0;
+    double frontAngle_rad = 0.0;
+    double backAngle_rad = 0.0;
+    std::vector<SignalWarning> warnings;
+    double tapeStdErrOrder1_rad = 0.0;
+    int tapeStripesPerRevolution = 0;
+};
+
+class TwoChannelTrackStream
+{
+public:
+    /// Throws what resampleTwoChannel() throws for the options and the tracks' shape.
+    TwoChannelTrackStream(const TrackSummary &casing, const TrackSummary &ring,
+                          const ResampleOptions &resample, const TrackOptions &tracks);
+    ~TwoChannelTrackStream();
+    TwoChannelTrackStream(const TwoChannelTrackStream &) = delete;
+    TwoChannelTrackStream &operator=(const TwoChannelTrackStream &) = delete;
+
+    /// The next samples of each track (time [s] strictly increasing, angle [rad]); the two
+    /// tracks may arrive in any interleaving.
+    void pushCasing(std::span<const double> time_s, std::span<const double> angle_rad);
+    void pushRing(std::span<const double> time_s, std::span<const double> angle_rad);
+    /// After every sample of both tracks: the tracks trackOrdersTwoChannel() gives. Throws what
+    /// resampleTwoChannel() and trackOrdersTwoChannel() throw.
+    [[nodiscard]] TwoChannelOrderTracks finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m;
+};
+
+} // namespace torsion::core

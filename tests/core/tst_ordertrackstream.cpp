@@ -1,0 +1,218 @@
+// Two angle tracks pushed in pieces (TwoChannelTrackStream) against resampleTwoChannel() +
+// trackOrdersTwoChannel() on the whole tracks: the same blocks, order estimates, order maps and
+// warnings bit for bit, whatever the pieces and their interleaving.
+
+#include <torsion/core/Error.h>
+#include <torsion/core/signal/AngleResampler.h>
+#include <torsion/core/signal/OrderAnalysis.h>
+#include <torsion/core/signal/OrderTrackStream.h>
+#include <torsion/core/signal/PulseDecoder.h>
+#include <torsion/core/signal/SyntheticPulses.h>
+
+#include <QTest>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace torsion::core;
+
+namespace {
+
+RotationFunction runUp(double duration_s, double amplitude, double phase)
+{
+    const double w0 = rpmToRadPerSecond(1000.0);
+    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
+    RotationFunction f;
+    f.angle_rad = [=](double t) {
+        const double base = w0 * t + 0.5 * a * t * t;
+        return base + amplitude * std::sin(6.0 * base + phase);
+    };
+    f.speed_rad_s = [=](double t) {
+        const double base = w0 * t + 0.5 * a * t * t;
+        return (w0 + a * t) * (1.0 + 6.0 * amplitude * std::cos(6.0 * base + phase));
+    };
+    return f;
+}
+
+AngleTrack decoded(double amplitude, double phase, double t0, std::uint64_t seed)
+{
+    SyntheticTapeOptions o;
+    o.stripesPerRevolution = 120;
+    o.buttJointError = 0.3;
+    o.stripeWidthStd = 0.003;
+    o.timingJitter_s = 5e-9;
+    o.seed = seed;
+    PulseDecoderOptions po;
+    po.stripesPerRevolution = 120;
+    return decodePulses(synthesizePulses(runUp(4.0, amplitude, phase), t0, 4.0, o).edges_s, po)
+        .track;
+}
+
+TrackSummary summaryOf(const AngleTrack &t)
+{
+    TrackSummary s;
+    s.samples = t.size();
+    s.frontTime_s = t.time_s.front();
+    s.backTime_s = t.time_s.back();
+    s.frontAngle_rad = t.angle_rad.front();
+    s.backAngle_rad = t.angle_rad.back();
+    s.warnings = t.warnings;
+    s.tapeStdErrOrder1_rad = t.tapeStdErrOrder1_rad;
+    s.tapeStripesPerRevolution = t.tapeStripesPerRevolution;
+    return s;
+}
+
+bool same(double a, double b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool same(const std::vector<double> &a, const std::vector<double> &b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void compareEstimates(const std::vector<OrderEstimate> &a, const std::vector<OrderEstimate> &b)
+{
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        QVERIFY(same(a[k].order, b[k].order));
+        QVERIFY(same(a[k].phasor_rad.real(), b[k].phasor_rad.real()));
+        QVERIFY(same(a[k].phasor_rad.imag(), b[k].phasor_rad.imag()));
+        QVERIFY(same(a[k].componentStdErr_rad, b[k].componentStdErr_rad));
+    }
+}
+
+void compareMaps(const OrderMap &a, const OrderMap &b)
+{
+    QVERIFY(same(a.orders, b.orders));
+    QVERIFY(same(a.speed_rpm, b.speed_rpm));
+    QVERIFY(same(a.time_s, b.time_s));
+    QVERIFY(same(a.amplitude_rad, b.amplitude_rad));
+    QVERIFY(same(a.phase_rad, b.phase_rad));
+}
+
+} // namespace
+
+class TestOrderTrackStream : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        try {
+            m_casing = decoded(1e-3, 0.0, 0.0, 1);
+            m_ring = decoded(1.1e-3, -0.1, 0.003, 2); // starts later: partial cycles at the start
+        } catch (const std::exception &e) {
+            QFAIL(e.what());
+        }
+    }
+
+    void streamedEqualsWhole_data()
+    {
+        QTest::addColumn<int>("casingPiece");
+        QTest::addColumn<int>("ringPiece");
+        QTest::addColumn<bool>("map");
+        QTest::newRow("1 / 1") << 1 << 1 << true;
+        QTest::newRow("5 / 3") << 5 << 3 << true;
+        QTest::newRow("1000 / 77") << 1000 << 77 << true;
+        QTest::newRow("casing whole first") << 0 << 1 << false;
+        QTest::newRow("ring whole first") << 1 << 0 << true;
+    }
+    void streamedEqualsWhole()
+    {
+        QFETCH(int, casingPiece);
+        QFETCH(int, ringPiece);
+        QFETCH(bool, map);
+        ResampleOptions ro;
+        ro.maxOrder = 12.0;
+        TrackOptions to;
+        to.computeMap = map;
+        const TwoChannelOrderTracks whole =
+            trackOrdersTwoChannel(resampleTwoChannel(m_casing, m_ring, ro), to);
+        TwoChannelTrackStream stream(summaryOf(m_casing), summaryOf(m_ring), ro, to);
+        // Pieces of the given sizes, interleaved; 0: that track whole after the other.
+        std::size_t c = 0, r = 0;
+        const std::size_t nc = m_casing.size(), nr = m_ring.size();
+        auto pushCasing = [&](std::size_t n) {
+            n = std::min(n, nc - c);
+            stream.pushCasing(std::span<const double>(m_casing.time_s).subspan(c, n),
+                              std::span<const double>(m_casing.angle_rad).subspan(c, n));
+            c += n;
+        };
+        auto pushRing = [&](std::size_t n) {
+            n = std::min(n, nr - r);
+            stream.pushRing(std::span<const double>(m_ring.time_s).subspan(r, n),
+                            std::span<const double>(m_ring.angle_rad).subspan(r, n));
+            r += n;
+        };
+        if (casingPiece == 0)
+            pushCasing(nc);
+        if (ringPiece == 0)
+            pushRing(nr);
+        while (c < nc || r < nr) {
+            if (casingPiece > 0)
+                pushCasing(std::size_t(casingPiece));
+            if (ringPiece > 0)
+                pushRing(std::size_t(ringPiece));
+        }
+        const TwoChannelOrderTracks s = stream.finish();
+        QVERIFY(same(s.orders, whole.orders));
+        QCOMPARE(s.blocks.size(), whole.blocks.size());
+        QVERIFY(s.blocks.size() > 20);
+        for (std::size_t b = 0; b < s.blocks.size(); ++b) {
+            QCOMPARE(s.blocks[b].firstSample, whole.blocks[b].firstSample);
+            QCOMPARE(s.blocks[b].samples, whole.blocks[b].samples);
+            QVERIFY(same(s.blocks[b].startTime_s, whole.blocks[b].startTime_s));
+            QVERIFY(same(s.blocks[b].endTime_s, whole.blocks[b].endTime_s));
+            QVERIFY(same(s.blocks[b].centreTime_s, whole.blocks[b].centreTime_s));
+            QVERIFY(same(s.blocks[b].meanSpeed_rad_s, whole.blocks[b].meanSpeed_rad_s));
+        }
+        compareEstimates(s.casing, whole.casing);
+        compareEstimates(s.ring, whole.ring);
+        compareMaps(s.casingMap, whole.casingMap);
+        compareMaps(s.ringMap, whole.ringMap);
+        QCOMPARE(s.warnings.size(), whole.warnings.size());
+        for (std::size_t k = 0; k < s.warnings.size(); ++k)
+            QCOMPARE(s.warnings[k].message, whole.warnings[k].message);
+    }
+
+    void errorsOfTheWholeTracks()
+    {
+        // Too short for one block of 40 revolutions: trackOrdersTwoChannel's error.
+        ResampleOptions ro;
+        ro.maxOrder = 12.0;
+        TrackOptions to;
+        to.blockRevolutions = 400.0;
+        std::string expected;
+        try {
+            (void)trackOrdersTwoChannel(resampleTwoChannel(m_casing, m_ring, ro), to);
+        } catch (const ComputationError &e) {
+            expected = e.what();
+        }
+        QVERIFY(!expected.empty());
+        TwoChannelTrackStream stream(summaryOf(m_casing), summaryOf(m_ring), ro, to);
+        stream.pushCasing(m_casing.time_s, m_casing.angle_rad);
+        stream.pushRing(m_ring.time_s, m_ring.angle_rad);
+        try {
+            (void)stream.finish();
+            QFAIL("expected ComputationError");
+        } catch (const ComputationError &e) {
+            QCOMPARE(std::string(e.what()), expected);
+        }
+        // Orders above what the tape carries: the same InputError on construction.
+        ro.maxOrder = 70.0;
+        QVERIFY_THROWS_EXCEPTION(InputError, (void)resampleTwoChannel(m_casing, m_ring, ro));
+        QVERIFY_THROWS_EXCEPTION(
+            InputError, TwoChannelTrackStream(summaryOf(m_casing), summaryOf(m_ring), ro, to));
+    }
+
+private:
+    AngleTrack m_casing;
+    AngleTrack m_ring;
+};
+
+QTEST_GUILESS_MAIN(TestOrderTrackStream)
+#include "tst_ordertrackstream.moc"
