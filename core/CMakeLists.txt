@@ -42,11 +42,13 @@ target_sources(torsion_core PRIVATE
 target_sources(torsion_core PRIVATE
     include/torsion/core/analysis/AnalysisJson.h
     include/torsion/core/analysis/RunAnalysis.h
+    include/torsion/core/analysis/RunFileAnalysis.h
     include/torsion/core/analysis/RunCuts.h
     src/analysis/AnalysisDetail.h
     src/analysis/AnalysisJson.cpp
     src/analysis/DamperPoints.cpp
     src/analysis/RunAnalysis.cpp
+    src/analysis/RunFileAnalysis.cpp
     src/analysis/RunCuts.cpp
     src/analysis/RunChannels.cpp
     src/analysis/RunInputs.cpp

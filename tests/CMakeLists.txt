@@ -61,6 +61,7 @@ torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp LIBS t
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
 torsion_add_test(tst_ordertrackstream SOURCES core/tst_ordertrackstream.cpp LIBS torsion::core)
 torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
+torsion_add_test(tst_runfileanalysis SOURCES core/tst_runfileanalysis.cpp LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
 foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit

@@ -6,6 +6,7 @@
 
 #include <torsion/core/analysis/AnalysisJson.h>
 #include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/analysis/RunFileAnalysis.h>
 #include <torsion/core/io/ImportProfile.h>
 
 #include <QJsonArray>
@@ -252,12 +253,17 @@ int runTrack(const QStringList &args)
     if (o.settings.overrides.ringInertia_kg_m2 && !o.identify)
         throw UsageError("--ring-inertia is used by the identification: add --identify");
     o.settings.computeOrderMap = false;
-    const core::Run run = loadRunOf(o);
     core::RunOutputs outputs;
     outputs.harmonics = false;
     outputs.identification = o.identify;
     outputs.requireIdentification = o.identify;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
+    // A pulse file is streamed (bounded memory, the same numbers); anything else is loaded.
+    std::optional<core::RunResult> streamed;
+    if (!o.profile)
+        streamed = core::analyseRunFile(o.path, o.settings, outputs, allCores());
+    const core::RunResult r = streamed
+                                  ? std::move(*streamed)
+                                  : core::analyseRun(loadRunOf(o), o.settings, outputs, allCores());
     if (o.json) {
         QJsonObject extra{{QStringLiteral("file"), o.path}};
         if (o.identify) {

@@ -162,4 +162,31 @@ struct IdentificationInput
                                      const ResampledRun *resampled,
                                      const ResampleOptions &analysisOptions);
 
+/// The resampling, harmonic and track options of a run analysis.
+[[nodiscard]] ResampleOptions resampleOptions(const RunAnalysisSettings &settings,
+                                              double cycleAngle_rad,
+                                              const std::vector<double> &orders);
+[[nodiscard]] HarmonicOptions harmonicOptions(const RunAnalysisSettings &settings,
+                                              const std::vector<double> &orders);
+[[nodiscard]] TrackOptions trackOptions(const RunAnalysisSettings &settings,
+                                        const RunOutputs &outputs,
+                                        const std::vector<double> &orders);
+
+/// The ring inertia and options of the identification, or nullopt (with `why`) when the run
+/// cannot be identified and the caller did not require it.
+[[nodiscard]] std::optional<IdentificationInput>
+identificationInput(const Run &run, const RunAnalysisSettings &settings, bool required,
+                    std::optional<ResolvedRingInertia> &inertia, std::string &why);
+
+/// After result.tracks: their warnings, identification per block, the peak block and the
+/// casing's grids.
+void finishTracks(RunResult &result, const RunAnalysisSettings &settings, const RunOutputs &outputs,
+                  const std::optional<TwoChannelOrderTracks> &pair,
+                  const std::optional<IdentificationInput> &id);
+
+/// The casing's and the ring's tracks from their two-channel estimates (appended to `result`,
+/// with the estimates' warnings); `pair` receives the estimates.
+void addPairTracks(RunTracks &result, const std::string &casing, const std::string &ring,
+                   TwoChannelOrderTracks two, std::optional<TwoChannelOrderTracks> &pair);
+
 } // namespace torsion::core::detail

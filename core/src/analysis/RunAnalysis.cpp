@@ -10,12 +10,7 @@ namespace torsion::core {
 
 using detail::StageProgress;
 
-namespace {
-
-// Progress: decoding, resampling, harmonics, tracks, the rest (fractions of the whole call).
-constexpr double kDecoded = 0.4;
-constexpr double kResampled = 0.5;
-constexpr double kTracked = 0.95;
+namespace detail {
 
 ResampleOptions resampleOptions(const RunAnalysisSettings &settings, double cycleAngle_rad,
                                 const std::vector<double> &orders)
@@ -52,9 +47,7 @@ TrackOptions trackOptions(const RunAnalysisSettings &settings, const RunOutputs 
     return t;
 }
 
-/// The ring inertia and options of the identification, or nullopt (with `why`) when the run
-/// cannot be identified and the caller did not require it.
-std::optional<detail::IdentificationInput>
+std::optional<IdentificationInput>
 identificationInput(const Run &run, const RunAnalysisSettings &settings, bool required,
                     std::optional<ResolvedRingInertia> &inertia, std::string &why)
 {
@@ -72,12 +65,14 @@ identificationInput(const Run &run, const RunAnalysisSettings &settings, bool re
         why = std::string("no identification: ") + e.what();
         return std::nullopt;
     }
-    detail::IdentificationInput in;
+    IdentificationInput in;
     in.ringInertia_kg_m2 = inertia->inertia_kg_m2;
     in.tapes = run.pulseChannel(settings.casingChannel) || run.pulseChannel(settings.ringChannel);
     in.options = settings.identification;
     return in;
 }
+
+namespace {
 
 const OrderMap *casingMap(const RunTracks &tracks, const std::string &casingChannel)
 {
@@ -87,6 +82,33 @@ const OrderMap *casingMap(const RunTracks &tracks, const std::string &casingChan
     return nullptr;
 }
 
+} // namespace
+
+void finishTracks(RunResult &result, const RunAnalysisSettings &settings, const RunOutputs &outputs,
+                  const std::optional<TwoChannelOrderTracks> &pair,
+                  const std::optional<IdentificationInput> &id)
+{
+    mergeWarnings(result.warnings, result.tracks.warnings);
+    if (id && outputs.tracks && pair)
+        result.identified = trackPointsOf(*pair, *id);
+    result.peakBlock = peakBlockOf(result.tracks, settings.casingChannel);
+    if (const OrderMap *map = casingMap(result.tracks, settings.casingChannel)) {
+        if (outputs.orderMap)
+            result.orderMap = orderGrid(*map);
+        if (outputs.campbell)
+            result.campbell = campbellGrid(*map);
+    }
+}
+
+} // namespace detail
+
+namespace {
+
+// Progress: decoding, resampling, harmonics, tracks, the rest (fractions of the whole call).
+constexpr double kDecoded = 0.4;
+constexpr double kResampled = 0.5;
+constexpr double kTracked = 0.95;
+
 /// Tracks, their identification, the peak block and the casing's grids.
 void addTracks(RunResult &result, const Run &run, const RunAnalysisSettings &settings,
                const RunOutputs &outputs, const detail::DecodedRun &decoded,
@@ -95,19 +117,10 @@ void addTracks(RunResult &result, const Run &run, const RunAnalysisSettings &set
                const StageProgress &progress)
 {
     std::optional<TwoChannelOrderTracks> pair;
-    TrackOptions options = trackOptions(settings, outputs, orders);
+    TrackOptions options = detail::trackOptions(settings, outputs, orders);
     options.parallel = control.threads != 1;
     result.tracks = detail::tracksOf(run, decoded, resampled, options, control, progress, pair);
-    detail::mergeWarnings(result.warnings, result.tracks.warnings);
-    if (id && outputs.tracks && pair)
-        result.identified = detail::trackPointsOf(*pair, *id);
-    result.peakBlock = detail::peakBlockOf(result.tracks, settings.casingChannel);
-    if (const OrderMap *map = casingMap(result.tracks, settings.casingChannel)) {
-        if (outputs.orderMap)
-            result.orderMap = orderGrid(*map);
-        if (outputs.campbell)
-            result.campbell = campbellGrid(*map);
-    }
+    detail::finishTracks(result, settings, outputs, pair, id);
 }
 
 } // namespace
@@ -133,8 +146,8 @@ RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const 
     std::string noIdentification;
     std::optional<detail::IdentificationInput> id;
     if (outputs.identification && (outputs.harmonics || outputs.tracks))
-        id = identificationInput(run, settings, outputs.requireIdentification, result.ringInertia,
-                                 noIdentification);
+        id = detail::identificationInput(run, settings, outputs.requireIdentification,
+                                         result.ringInertia, noIdentification);
 
     const detail::DecodedRun decoded =
         detail::decodeRun(run, settings, control, StageProgress(control, 0.0, kDecoded));
@@ -154,7 +167,7 @@ RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const 
         }
     }
 
-    const ResampleOptions ro = resampleOptions(settings, cycle, orders);
+    const ResampleOptions ro = detail::resampleOptions(settings, cycle, orders);
     std::optional<detail::ResampledRun> resampled;
     if (steady || wantTracks)
         resampled = detail::resampleRun(run, decoded, reference, ro, control);
@@ -164,7 +177,7 @@ RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const 
     if (steady) {
         detail::checkStop(control);
         result.harmonics = detail::harmonicsOf(run, decoded, *resampled,
-                                               harmonicOptions(settings, orders), control);
+                                               detail::harmonicOptions(settings, orders), control);
         result.steady = true;
         detail::mergeWarnings(result.warnings, result.harmonics->warnings);
         if (id)

@@ -95,6 +95,17 @@ RunHarmonics harmonicsOf(const Run &run, const DecodedRun &decoded, const Resamp
     return result;
 }
 
+void addPairTracks(RunTracks &result, const std::string &casing, const std::string &ring,
+                   TwoChannelOrderTracks two, std::optional<TwoChannelOrderTracks> &pair)
+{
+    result.channels.push_back(
+        toChannelTracks(casing, two.orders, two.blocks, two.casing, std::move(two.casingMap)));
+    result.channels.push_back(
+        toChannelTracks(ring, two.orders, two.blocks, two.ring, std::move(two.ringMap)));
+    appendWarnings(result.warnings, casing, two.warnings, {casing, ring});
+    pair = std::move(two);
+}
+
 RunTracks tracksOf(const Run &run, const DecodedRun &decoded, const ResampledRun &resampled,
                    const TrackOptions &options, const AnalysisControl &control,
                    const StageProgress &progress, std::optional<TwoChannelOrderTracks> &pair)
@@ -107,15 +118,10 @@ RunTracks tracksOf(const Run &run, const DecodedRun &decoded, const ResampledRun
     if (resampled.pair) {
         const std::string &casing = decoded.casing->name;
         const std::string &ring = decoded.ring->name;
-        TwoChannelOrderTracks two = inChannel(run, casing + "+" + ring, [&] {
-            return trackOrdersTwoChannel(*resampled.pair, options);
-        });
-        result.channels.push_back(
-            toChannelTracks(casing, two.orders, two.blocks, two.casing, std::move(two.casingMap)));
-        result.channels.push_back(
-            toChannelTracks(ring, two.orders, two.blocks, two.ring, std::move(two.ringMap)));
-        appendWarnings(result.warnings, casing, two.warnings, {casing, ring});
-        pair = std::move(two);
+        addPairTracks(result, casing, ring,
+                      inChannel(run, casing + "+" + ring,
+                                [&] { return trackOrdersTwoChannel(*resampled.pair, options); }),
+                      pair);
         done += 2.0;
         progress.at(done / channels);
     }

@@ -237,14 +237,9 @@ TwoChannelTrackStream::TwoChannelTrackStream(const TrackSummary &casing, const T
                            "the ring track");
     // The casing's mean rotation (MeanRotation's checks).
     d.cycle = resample.cycleAngle_rad;
+    requireWholeCycles(casing, d.cycle);
     const double kFirst = std::ceil(casing.frontAngle_rad / d.cycle - 1e-12);
     const double kLast = std::floor(casing.backAngle_rad / d.cycle + 1e-12);
-    if (kLast - kFirst < 2.0)
-        throw ComputationError(
-            "mean rotation: the record covers " +
-            std::to_string((casing.backAngle_rad - casing.frontAngle_rad) / d.cycle) +
-            " engine cycles from t = " + std::to_string(casing.frontTime_s) + " s to " +
-            std::to_string(casing.backTime_s) + " s; at least 2 whole cycles are needed");
     d.firstBoundary = kFirst * d.cycle;
     d.count = static_cast<std::size_t>(kLast - kFirst) + 1;
     d.step = d.cycle / d.perCycle;
@@ -255,6 +250,12 @@ TwoChannelTrackStream::TwoChannelTrackStream(const TrackSummary &casing, const T
 }
 
 TwoChannelTrackStream::~TwoChannelTrackStream() = default;
+
+void TwoChannelTrackStream::requireWholeCycles(const TrackSummary &reference, double cycleAngle_rad)
+{
+    detail::requireWholeCycles(reference.frontAngle_rad, reference.backAngle_rad,
+                               reference.frontTime_s, reference.backTime_s, cycleAngle_rad);
+}
 
 void TwoChannelTrackStream::pushCasing(std::span<const double> time_s,
                                        std::span<const double> angle_rad)

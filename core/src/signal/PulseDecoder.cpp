@@ -1,4 +1,5 @@
 #include <torsion/core/signal/PulseDecoder.h>
+#include <torsion/core/signal/PulseGeometryPass.h>
 #include <torsion/core/signal/PulseRepairPass.h>
 
 #include "PulseRepair.h"
@@ -18,12 +19,6 @@
 
 namespace torsion::core {
 
-namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-} // namespace
-
 double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
 {
     const auto n = static_cast<double>(geometry.width_rad.size());
@@ -34,8 +29,6 @@ double PulseDecodeResult::tapeGeometryStdErr_rad(double order) const
 
 PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecoderOptions &o)
 {
-    const int N = o.stripesPerRevolution;
-    const std::size_t nStripes = static_cast<std::size_t>(N);
     PulseDecodeResult result;
 
     // --- 1.-3. ratios to the local expectation, the joint's width, repair walk ----------------
@@ -62,25 +55,17 @@ PulseDecodeResult decodePulses(std::span<const double> edges_s, const PulseDecod
     detail::GeometryEstimator geometry(o, jointBig, qj, t.size());
     geometry.addWhole(t, q);
     const std::size_t j0 = geometry.jointInterval();
-    const std::vector<double> startAngle = geometry.conclude(result, t[0]);
+    (void)geometry.conclude(result, t[0]);
     pass.reset(); // the ratios are no longer needed: the angles below can take their memory
     repairedRatios.reset();
 
     // --- 6. angle at every edge -------------------------------------------------------------
     result.track.time_s = std::move(t);
-    // Revolution of edge e: floor((e - j0) / N) + 1 when edges precede the first joint, so that
-    // the first edge's angle lies in [0, 2 pi). Stripe and revolution counted, not divided.
-    const std::size_t shift = j0 % nStripes == 0 ? 0 : nStripes - j0 % nStripes;
     std::vector<double> &angle = result.track.angle_rad;
     angle.reserve(result.track.time_s.size());
-    std::size_t rev = shift / nStripes, stripe = shift % nStripes;
-    for (std::size_t e = 0; e < result.track.time_s.size(); ++e) {
-        angle.push_back(kTwoPi * static_cast<double>(rev) + startAngle[stripe]);
-        if (++stripe == nStripes) {
-            stripe = 0;
-            ++rev;
-        }
-    }
+    StripeAngles angles(result.geometry, j0);
+    for (std::size_t e = 0; e < result.track.time_s.size(); ++e)
+        angle.push_back(angles.next());
     return result;
 }
 

@@ -19,6 +19,8 @@ namespace torsion::core {
 
 namespace detail {
 
+constexpr double kTwoPiAngle = 2.0 * std::numbers::pi;
+
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -495,6 +497,39 @@ PulseDecodeResult PulseGeometryPass::result() const
     result.track.warnings = m_repairs.warnings;
     (void)m_estimator->conclude(result, m_firstEdge);
     return result;
+}
+
+StripeAngles::StripeAngles(const StripeGeometry &geometry, std::size_t jointInterval)
+{
+    const std::size_t n = geometry.width_rad.size();
+    m_start.resize(n);
+    double acc = 0.0;
+    for (std::size_t s = 0; s < n; ++s) {
+        m_start[s] = acc;
+        acc += geometry.width_rad[s];
+    }
+    // Revolution of edge e: floor((e - j0) / N) + 1 when edges precede the first joint, so that
+    // the first edge's angle lies in [0, 2 pi). Stripe and revolution counted, not divided.
+    m_shift = jointInterval % n == 0 ? 0 : n - jointInterval % n;
+    m_rev = m_shift / n;
+    m_stripe = m_shift % n;
+}
+
+double StripeAngles::next()
+{
+    const double a = detail::kTwoPiAngle * static_cast<double>(m_rev) + m_start[m_stripe];
+    if (++m_stripe == m_start.size()) {
+        m_stripe = 0;
+        ++m_rev;
+    }
+    return a;
+}
+
+double StripeAngles::at(std::size_t edge) const
+{
+    const std::size_t n = m_start.size();
+    return detail::kTwoPiAngle * static_cast<double>((m_shift + edge) / n) +
+           m_start[(m_shift + edge) % n];
 }
 
 } // namespace torsion::core

@@ -133,6 +133,9 @@ void requireSlope(double slope, double knot_s);
                                  std::size_t count, double firstBoundary, double cycleAngle,
                                  double meanAngle_rad);
 
+/// MeanRotation's ComputationError unless a track from angle a0 to a1 (times t0, t1) covers 2
+/// whole cycles.
+void requireWholeCycles(double a0, double a1, double t0, double t1, double cycleAngle_rad);
 /// The resampler's samples per cycle (ResampleOptions rule; InputError for a bad choice).
 [[nodiscard]] int resolveSamplesPerCycle(const ResampleOptions &options);
 /// InputError unless a track of `samples` over [front, back] angle carries orders up to

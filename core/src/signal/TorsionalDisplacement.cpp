@@ -78,6 +78,17 @@ double knotSlope(const std::vector<double> &T, std::size_t k, std::size_t count,
     return (T[k + 1] - T[k - 1]) / (2.0 * h);
 }
 
+void requireWholeCycles(double a0, double a1, double t0, double t1, double cycleAngle_rad)
+{
+    const double kFirst = std::ceil(a0 / cycleAngle_rad - 1e-12);
+    const double kLast = std::floor(a1 / cycleAngle_rad + 1e-12);
+    if (kLast - kFirst < 2.0)
+        throw ComputationError("mean rotation: the record covers " +
+                               std::to_string((a1 - a0) / cycleAngle_rad) +
+                               " engine cycles from t = " + std::to_string(t0) + " s to " +
+                               std::to_string(t1) + " s; at least 2 whole cycles are needed");
+}
+
 void requireSlope(double slope, double knot_s)
 {
     if (!(slope > 0.0))
@@ -113,13 +124,9 @@ MeanRotation::MeanRotation(const AngleTrack &track, double cycleAngle_rad)
                          "expected a positive cycle angle (4 pi for a 4-stroke engine)");
     detail::requireValidTrack(track);
     const double a0 = track.angle_rad.front(), a1 = track.angle_rad.back();
+    detail::requireWholeCycles(a0, a1, track.time_s.front(), track.time_s.back(), cycleAngle_rad);
     const double kFirst = std::ceil(a0 / cycleAngle_rad - 1e-12);
     const double kLast = std::floor(a1 / cycleAngle_rad + 1e-12);
-    if (kLast - kFirst < 2.0)
-        throw ComputationError(
-            "mean rotation: the record covers " + std::to_string((a1 - a0) / cycleAngle_rad) +
-            " engine cycles from t = " + std::to_string(track.time_s.front()) + " s to " +
-            std::to_string(track.time_s.back()) + " s; at least 2 whole cycles are needed");
     m_firstBoundary = kFirst * cycleAngle_rad;
     const auto count = static_cast<std::size_t>(kLast - kFirst) + 1;
     m_knots_s.resize(count);

@@ -41,6 +41,10 @@ public:
     TwoChannelTrackStream(const TwoChannelTrackStream &) = delete;
     TwoChannelTrackStream &operator=(const TwoChannelTrackStream &) = delete;
 
+    /// MeanRotation's check of a reference track: ComputationError unless it covers 2 whole
+    /// cycles (a run analysis makes it of its reference before anything else).
+    static void requireWholeCycles(const TrackSummary &reference, double cycleAngle_rad);
+
     /// The next samples of each track (time [s] strictly increasing, angle [rad]); the two
     /// tracks may arrive in any interleaving.
     void pushCasing(std::span<const double> time_s, std::span<const double> angle_rad);

@@ -61,4 +61,23 @@ private:
     std::unique_ptr<detail::GeometryEstimator> m_estimator;
 };
 
+/// The angle [rad] of every edge of a decoded train (PulseDecoder.h step 6): stripe start
+/// angles from the geometry's widths, counted from the joint's first interval; the first edge's
+/// angle lies in [0, 2 pi). What decodePulses() assigns, edge by edge.
+class StripeAngles
+{
+public:
+    StripeAngles(const StripeGeometry &geometry, std::size_t jointInterval);
+    /// The next edge's angle (the first call gives edge 0's).
+    [[nodiscard]] double next();
+    /// Edge e's angle.
+    [[nodiscard]] double at(std::size_t edge) const;
+
+private:
+    std::vector<double> m_start;
+    std::size_t m_shift = 0;
+    std::size_t m_rev = 0;
+    std::size_t m_stripe = 0;
+};
+
 } // namespace torsion::core

@@ -1,0 +1,241 @@
+// The order tracks of a run CSV pulse file streamed in three passes (analyseRunFile) against
+// analyseRun(readRunCsv(file)): the same tracks, maps, identification, grids and warnings bit for
+// bit, and the same errors; files it does not stream are left to analyseRun.
+
+#include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/analysis/RunFileAnalysis.h>
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunCsv.h>
+#include <torsion/core/signal/SyntheticPulses.h>
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace torsion::core;
+
+namespace {
+
+RotationFunction runUp(double duration_s, double amplitude, double phase)
+{
+    const double w0 = rpmToRadPerSecond(1000.0);
+    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
+    RotationFunction f;
+    f.angle_rad = [=](double t) {
+        const double base = w0 * t + 0.5 * a * t * t;
+        return base + amplitude * std::sin(6.0 * base + phase);
+    };
+    f.speed_rad_s = [=](double t) {
+        const double base = w0 * t + 0.5 * a * t * t;
+        return (w0 + a * t) * (1.0 + 6.0 * amplitude * std::cos(6.0 * base + phase));
+    };
+    return f;
+}
+
+/// Six seconds of a 1000 -> 3000 r/min run-up, casing and ring at 360 stripes, a dropped casing
+/// edge and a tacho.
+Run syntheticRun()
+{
+    SyntheticTapeOptions o;
+    o.stripesPerRevolution = 360;
+    o.buttJointError = 0.3;
+    o.stripeWidthStd = 0.002;
+    o.timingJitter_s = 5e-9;
+    Run run;
+    run.metadata.set("pulses_per_rev_casing", "360", 0);
+    run.metadata.set("pulses_per_rev_ring", "360", 0);
+    run.metadata.set("ring_inertia_kg_m2", "0.03", 0);
+    std::vector<double> casing = synthesizePulses(runUp(6.0, 1e-3, 0.0), 0.0, 6.0, o).edges_s;
+    casing.erase(casing.begin() + 50001);
+    o.seed = 2;
+    o.buttJointError = -0.2;
+    run.pulses.push_back({"casing", casing});
+    run.pulses.push_back(
+        {"ring", synthesizePulses(runUp(6.0, 1.1e-3, -0.1), 0.002, 6.0, o).edges_s});
+    SyntheticTapeOptions tacho;
+    tacho.stripesPerRevolution = 4;
+    run.pulses.push_back(
+        {"tacho", synthesizePulses(runUp(6.0, 0.0, 0.0), 0.0, 6.0, tacho).edges_s});
+    return run;
+}
+
+bool same(double a, double b)
+{
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool same(const std::vector<double> &a, const std::vector<double> &b)
+{
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void compare(const RunResult &s, const RunResult &w)
+{
+    QCOMPARE(s.file, w.file);
+    QCOMPARE(s.warnings, w.warnings);
+    QCOMPARE(s.tracks.warnings, w.tracks.warnings);
+    QCOMPARE(s.tracks.channels.size(), w.tracks.channels.size());
+    for (std::size_t c = 0; c < s.tracks.channels.size(); ++c) {
+        const ChannelTracks &a = s.tracks.channels[c], &b = w.tracks.channels[c];
+        QCOMPARE(a.channel, b.channel);
+        QCOMPARE(a.tracks.size(), b.tracks.size());
+        for (std::size_t k = 0; k < a.tracks.size(); ++k) {
+            QVERIFY(same(a.tracks[k].order, b.tracks[k].order));
+            QVERIFY(same(a.tracks[k].speed_rpm, b.tracks[k].speed_rpm));
+            QVERIFY(same(a.tracks[k].amplitude_rad, b.tracks[k].amplitude_rad));
+            QVERIFY(same(a.tracks[k].phase_rad, b.tracks[k].phase_rad));
+            QVERIFY(same(a.tracks[k].amplitudeStdErr_rad, b.tracks[k].amplitudeStdErr_rad));
+        }
+        QVERIFY(same(a.map.orders, b.map.orders));
+        QVERIFY(same(a.map.amplitude_rad, b.map.amplitude_rad));
+        QVERIFY(same(a.map.phase_rad, b.map.phase_rad));
+        QVERIFY(same(a.map.speed_rpm, b.map.speed_rpm));
+    }
+    QCOMPARE(s.identified.size(), w.identified.size());
+    for (std::size_t k = 0; k < s.identified.size(); ++k) {
+        QCOMPARE(s.identified[k].points.size(), w.identified[k].points.size());
+        for (std::size_t b = 0; b < s.identified[k].points.size(); ++b) {
+            const DamperPoint &p = s.identified[k].points[b], &q = w.identified[k].points[b];
+            QVERIFY(same(p.stiffness_Nm_per_rad, q.stiffness_Nm_per_rad));
+            QVERIFY(same(p.damping_Nms_per_rad, q.damping_Nms_per_rad));
+            QVERIFY(same(p.stiffnessStdErr_Nm_per_rad, q.stiffnessStdErr_Nm_per_rad));
+            QCOMPARE(p.illConditioned, q.illConditioned);
+            QCOMPARE(p.conditioningNote, q.conditioningNote);
+        }
+    }
+    QCOMPARE(s.ringInertia.has_value(), w.ringInertia.has_value());
+    QCOMPARE(s.peakBlock, w.peakBlock);
+    QVERIFY(same(s.orderMap.amplitude_rad, w.orderMap.amplitude_rad));
+    QVERIFY(same(s.campbell.amplitude_rad, w.campbell.amplitude_rad));
+}
+
+std::string errorOf(const std::function<void()> &f)
+{
+    try {
+        f();
+    } catch (const std::exception &e) {
+        return e.what();
+    }
+    return {};
+}
+
+} // namespace
+
+class TestRunFileAnalysis : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_path = m_dir.filePath("runup.csv");
+        writeRunCsv(syntheticRun(), m_path);
+    }
+
+    void streamedEqualsLoaded_data()
+    {
+        QTest::addColumn<bool>("identify");
+        QTest::addColumn<bool>("maps");
+        QTest::newRow("tracks") << false << false;
+        QTest::newRow("tracks, identification, order map and Campbell") << true << true;
+    }
+    void streamedEqualsLoaded()
+    {
+        QFETCH(bool, identify);
+        QFETCH(bool, maps);
+        RunAnalysisSettings settings;
+        settings.computeOrderMap = maps;
+        RunOutputs outputs;
+        outputs.harmonics = false;
+        outputs.identification = identify;
+        outputs.requireIdentification = identify;
+        outputs.orderMap = maps;
+        outputs.campbell = maps;
+        const RunResult loaded = analyseRun(readRunCsv(m_path), settings, outputs);
+        const std::optional<RunResult> streamed = analyseRunFile(m_path, settings, outputs);
+        QVERIFY(streamed.has_value());
+        QVERIFY(loaded.tracks.channels.at(0).tracks.at(0).speed_rpm.size() > 20);
+        compare(*streamed, loaded);
+        bool repaired = false;
+        for (const std::string &w : streamed->warnings)
+            repaired = repaired || w.find("missing edge") != std::string::npos;
+        QVERIFY(repaired);
+    }
+
+    void sameErrors_data()
+    {
+        QTest::addColumn<QString>("replace");
+        QTest::addColumn<QString>("with");
+        QTest::newRow("bad line") << "ring,3."
+                                  << "ring,3.x";
+        QTest::newRow("no stripes of the ring") << "# pulses_per_rev_ring: 360\n"
+                                                << "";
+        QTest::newRow("unrepairable casing") << "casing,4."
+                                             << "";
+    }
+    void sameErrors()
+    {
+        QFETCH(QString, replace);
+        QFETCH(QString, with);
+        QFile f(m_path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        std::string text = f.readAll().toStdString();
+        const std::size_t at = text.find(replace.toStdString());
+        QVERIFY(at != std::string::npos);
+        if (replace.startsWith("casing") && with.isEmpty()) {
+            // Moves that edge by 60 % of its interval: 1.6 + 0.4 stripes, which no repair
+            // explains.
+            const std::size_t end = text.find('\n', at);
+            const double x = std::stod(text.substr(at + 7, end - at - 7));
+            const std::size_t next = text.find("casing,", end);
+            const double y = std::stod(text.substr(next + 7, text.find('\n', next) - next - 7));
+            text.replace(at + 7, end - at - 7, std::to_string(x + 0.6 * (y - x)));
+        } else {
+            text.replace(at, static_cast<std::size_t>(replace.size()), with.toStdString());
+        }
+        const QString bad = m_dir.filePath("bad.csv");
+        {
+            QFile out(bad);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(text.data(), static_cast<qint64>(text.size()));
+        }
+        RunAnalysisSettings settings;
+        RunOutputs outputs;
+        outputs.harmonics = false;
+        const std::string expected =
+            errorOf([&] { (void)analyseRun(readRunCsv(bad), settings, outputs); });
+        QVERIFY(!expected.empty());
+        QCOMPARE(errorOf([&] { (void)analyseRunFile(bad, settings, outputs); }), expected);
+    }
+
+    void notStreamed()
+    {
+        RunAnalysisSettings settings;
+        RunOutputs outputs; // harmonics asked
+        QVERIFY(!analyseRunFile(m_path, settings, outputs).has_value());
+        outputs.harmonics = false;
+        settings.ringChannel = "damper"; // not in the file
+        QVERIFY(!analyseRunFile(m_path, settings, outputs).has_value());
+        const QString sampled = m_dir.filePath("sampled.csv");
+        QFile f(sampled);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("time_s,casing_rad\n0,0\n1,0\n");
+        f.close();
+        settings.ringChannel = "ring";
+        QVERIFY(!analyseRunFile(sampled, settings, outputs).has_value());
+    }
+
+private:
+    QTemporaryDir m_dir;
+    QString m_path;
+};
+
+QTEST_GUILESS_MAIN(TestRunFileAnalysis)
+#include "tst_runfileanalysis.moc"
