@@ -6,8 +6,11 @@
 // Write the run-up file for other measurements (e.g. /usr/bin/time -v of the CLI):
 //      ./build/release/bench/bench_runcsv --write-run-up=FILE [--duration=SECONDS]
 // (--duration stretches the same 1000 -> 3000 r/min ramp over SECONDS: 3600 gives the hour-long
-// recording of 2 x 43 M edges, about 1.7 GB.)
+// recording of 2 x 43 M edges, about 2.1 GB.) The 60 s / 10 min / 60 min figures of
+// `torsionbench-cli track`, which streams such a file: scripts/bench-track-stream writes the
+// three files, times the CLI (wall time, peak RSS) and deletes them.
 #include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/analysis/RunFileAnalysis.h>
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
@@ -25,6 +28,7 @@
 #include <cstdio>
 #include <exception>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -138,6 +142,30 @@ void BM_TrackRunUpFromFile(benchmark::State &state)
     state.counters["blocks"] = static_cast<double>(blocks);
 }
 BENCHMARK(BM_TrackRunUpFromFile)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The same results streamed from the file in bounded memory (analyseRunFile: three passes over
+/// the file read in blocks), as `torsionbench-cli track` now does for a pulse file.
+void BM_TrackRunUpStreamed(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    RunAnalysisSettings settings;
+    settings.computeOrderMap = false;
+    RunOutputs outputs;
+    outputs.harmonics = false;
+    outputs.identification = false;
+    std::size_t blocks = 0;
+    for (auto _ : state) {
+        const std::optional<RunResult> r = analyseRunFile(path, settings, outputs);
+        if (!r) {
+            state.SkipWithError("the run-up file is not streamed");
+            return;
+        }
+        blocks = r->tracks.channels.front().tracks.front().speed_rpm.size();
+        benchmark::DoNotOptimize(r->tracks.channels.data());
+    }
+    state.counters["blocks"] = static_cast<double>(blocks);
+}
+BENCHMARK(BM_TrackRunUpStreamed)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The whole `torsionbench-cli track FILE --json` process, from its start to the JSON written
 /// (to a file), as a user runs it: process start, Qt, reading, analysis on both cores, output.

@@ -14,8 +14,12 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 namespace torsion::core {
 
@@ -36,36 +40,107 @@ struct Channel
     std::size_t index = 0; ///< in the reader's channels
 };
 
+/// The blocks of a pulse file read on a second thread, at most two ahead of their use: the
+/// parsing of the next block overlaps the work on this one. Errors of the file come out of next()
+/// in file order, after the blocks before them.
+class BlockQueue
+{
+public:
+    explicit BlockQueue(const QString &path) : m_reader(path)
+    {
+        m_thread = std::jthread([this](std::stop_token stop) { produce(stop); });
+    }
+    ~BlockQueue()
+    {
+        m_thread.request_stop();
+        {
+            const std::lock_guard lock(m_mutex); // the producer is waiting or sees the stop
+        }
+        m_ready.notify_all();
+    }
+    BlockQueue(const BlockQueue &) = delete;
+    BlockQueue &operator=(const BlockQueue &) = delete;
+
+    [[nodiscard]] const RunMetadata &metadata() const { return m_reader.metadata(); }
+    /// The next block's edges per channel and the channels so far; false at the end.
+    bool next(std::vector<std::vector<double>> &edges, std::vector<std::string> &names)
+    {
+        std::unique_lock lock(m_mutex);
+        m_ready.wait(lock, [&] { return !m_queue.empty(); });
+        Item item = std::move(m_queue.front());
+        m_queue.pop_front();
+        m_ready.notify_all();
+        lock.unlock();
+        if (item.failure)
+            std::rethrow_exception(item.failure);
+        names = std::move(item.names);
+        edges = std::move(item.edges);
+        return !item.end;
+    }
+
+private:
+    struct Item
+    {
+        std::vector<std::vector<double>> edges;
+        std::vector<std::string> names;
+        bool end = false;
+        std::exception_ptr failure;
+    };
+
+    void produce(std::stop_token stop)
+    {
+        while (!stop.stop_requested()) {
+            Item item;
+            try {
+                item.end = !m_reader.next(item.edges);
+                item.names = m_reader.channels();
+            } catch (...) {
+                item.failure = std::current_exception();
+            }
+            const bool last = item.end || item.failure;
+            std::unique_lock lock(m_mutex);
+            m_ready.wait(lock, [&] { return m_queue.size() < 2 || stop.stop_requested(); });
+            m_queue.push_back(std::move(item));
+            m_ready.notify_all();
+            if (last)
+                return;
+        }
+    }
+
+    PulseCsvReader m_reader;
+    std::mutex m_mutex;
+    std::condition_variable m_ready;
+    std::deque<Item> m_queue;
+    std::jthread m_thread; ///< last: stopped and joined before the rest goes
+};
+
 /// Reads the file once, giving each block's edges of the two channels to `take(channel, edges)`.
 /// False when the file has a channel that is neither of them nor a tacho (not streamed).
 template <typename Take>
 bool readBlocks(const QString &path, std::vector<Channel> &channels, Run *skeleton, Take &&take)
 {
-    PulseCsvReader reader(path);
-    if (skeleton) {
-        skeleton->metadata = reader.metadata();
-    }
+    BlockQueue blocks(path);
+    if (skeleton)
+        skeleton->metadata = blocks.metadata();
     std::vector<std::vector<double>> block;
+    std::vector<std::string> names;
     std::size_t known = 0;
-    while (reader.next(block)) {
-        if (block.size() != known) {
-            const std::vector<std::string> names = reader.channels();
-            for (std::size_t k = known; k < names.size(); ++k) {
-                auto it = std::find_if(channels.begin(), channels.end(),
-                                       [&](const Channel &c) { return c.name == names[k]; });
-                if (it != channels.end())
-                    it->index = k;
-                else if (names[k] != "tacho")
-                    return false;
-            }
-            known = names.size();
+    while (blocks.next(block, names)) {
+        for (std::size_t k = known; k < names.size(); ++k) {
+            auto it = std::find_if(channels.begin(), channels.end(),
+                                   [&](const Channel &c) { return c.name == names[k]; });
+            if (it != channels.end())
+                it->index = k;
+            else if (names[k] != "tacho")
+                return false;
         }
+        known = names.size();
         for (Channel &c : channels)
             if (c.index < block.size())
                 take(c, std::span<const double>(block[c.index]));
     }
     if (skeleton)
-        for (const std::string &name : reader.channels())
+        for (const std::string &name : names)
             skeleton->pulses.push_back({name, {}});
     return true;
 }
