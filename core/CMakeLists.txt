@@ -22,6 +22,8 @@ target_sources(torsion_core PRIVATE
     src/io/NumberText.h
     src/io/Run.cpp
     src/io/RunCsv.cpp
+    src/io/RunCsvParser.h
+    src/io/PulseCsvReader.cpp
     src/io/RunFile.cpp
     src/io/MatSupport.h
     src/io/MatSupport.cpp

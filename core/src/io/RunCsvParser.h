@@ -1,0 +1,718 @@
+#pragma once
+// The run CSV v1 parser (io area, not installed): one class over a buffer of the file's text,
+// used by readRunCsv() on the whole (mapped) file and by PulseCsvReader block by block.
+
+#include <torsion/core/Error.h>
+#include <torsion/core/io/Run.h>
+
+#include "NumberText.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+namespace torsion::core::detail::runcsv {
+
+using detail::trimmed;
+
+inline constexpr std::string_view kVersionKey = "torsionbench-run";
+
+inline std::string quoted(std::string_view s)
+{
+    constexpr std::size_t maxShown = 40;
+    std::string out(1, '\'');
+    out.append(s.substr(0, maxShown));
+    out.append(s.size() > maxShown ? "...'" : "'");
+    return out;
+}
+
+/// Pulse rows and the line-end check of a file larger than twice this are split into ranges of
+/// at least this size, one per core.
+inline constexpr std::size_t kChunkBytes = 8u << 20;
+
+inline bool isBlank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/// Streaming parser over one in-memory buffer. Keeps a line counter for messages and never
+/// allocates per cell: numbers go straight from the buffer through std::from_chars into the
+/// destination vectors.
+class CsvParser
+{
+public:
+    CsvParser(std::string_view text, const std::string &source) : m_text(text), m_source(source) {}
+
+    Run parse()
+    {
+        checkEncoding();
+        m_run.metadata.setSourceFile(m_source);
+        readPreamble();
+        if (m_header.empty())
+            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        if (m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s")
+            readPulseRows();
+        else
+            readSampledRows();
+        m_run.validate();
+        return std::move(m_run);
+    }
+
+private:
+    [[noreturn]] void fail(std::int64_t column, std::string field, const std::string &msg) const
+    {
+        throw InputError({m_source, m_line, column, std::move(field)}, msg);
+    }
+
+    void checkEncoding()
+    {
+        const auto *b = reinterpret_cast<const unsigned char *>(m_text.data());
+        const std::size_t n = m_text.size();
+        if (n >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+            throw InputError({m_source, 1, 0, {}},
+                             "UTF-16/UTF-32 encoded file (byte-order mark found); run CSV must "
+                             "be UTF-8 or ASCII");
+        if (n >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF)
+            m_pos = 3;
+        // UTF-16 without a byte-order mark has a NUL in every other byte of ASCII text.
+        const std::size_t probe = std::min<std::size_t>(n, 64);
+        if (std::memchr(m_text.data(), '\0', probe) != nullptr)
+            throw InputError({m_source, 1, 0, {}},
+                             "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
+                             "run CSV must be UTF-8 or ASCII text");
+        checkLineEnds();
+    }
+
+    /// A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
+    /// line) would otherwise be read as part of a cell or a metadata value. A large file is
+    /// scanned in ranges on several threads; the first lone CR in the file is reported.
+    void checkLineEnds() const
+    {
+        const char *const begin = m_text.data();
+        const char *const end = begin + m_text.size();
+        const std::size_t bytes = m_text.size() - m_pos;
+        const std::size_t ranges = std::clamp<std::size_t>(
+            bytes / kChunkBytes, 1, std::max(1u, std::thread::hardware_concurrency()));
+        std::vector<const char *> found(ranges, nullptr);
+        const auto scan = [&](std::size_t r) {
+            const char *from = begin + m_pos + bytes * r / ranges;
+            const char *to = begin + m_pos + bytes * (r + 1) / ranges;
+            for (const char *p = from; p < to; ++p) {
+                p = static_cast<const char *>(
+                    std::memchr(p, '\r', static_cast<std::size_t>(to - p)));
+                if (!p)
+                    return;
+                if (p + 1 < end && p[1] != '\n') { // a final CR is harmless
+                    found[r] = p;
+                    return;
+                }
+            }
+        };
+        {
+            std::vector<std::jthread> threads;
+            for (std::size_t r = 1; r < ranges; ++r)
+                threads.emplace_back(scan, r);
+            scan(0);
+        }
+        for (const char *p : found) {
+            if (!p)
+                continue;
+            const auto line = m_textFirstLine + std::count(begin, p, '\n');
+            const char *lineStart = p;
+            while (lineStart > begin && lineStart[-1] != '\n')
+                --lineStart;
+            throw InputError({m_source, line, static_cast<std::int64_t>(p - lineStart) + 1, {}},
+                             "carriage return (CR) without a line feed: expected LF or CRLF line "
+                             "ends (a file with classic Mac CR line ends must be converted)");
+        }
+    }
+
+    /// Metadata and column names are UTF-8; a Latin-1 / Windows-1252 byte would become a
+    /// replacement character or garbage downstream.
+    void requireUtf8(std::string_view text, std::string field) const
+    {
+        const auto *b = reinterpret_cast<const unsigned char *>(text.data());
+        const std::size_t n = text.size();
+        for (std::size_t i = 0; i < n;) {
+            const unsigned char c = b[i];
+            if (c == 0)
+                fail(0, std::move(field), "NUL byte in a text line: expected UTF-8 text");
+            std::size_t len = 0;
+            if (c < 0x80)
+                len = 1;
+            else if (c >= 0xC2 && c <= 0xDF)
+                len = 2;
+            else if (c >= 0xE0 && c <= 0xEF)
+                len = 3;
+            else if (c >= 0xF0 && c <= 0xF4)
+                len = 4;
+            bool ok = len > 0 && i + len <= n;
+            for (std::size_t k = 1; ok && k < len; ++k)
+                ok = (b[i + k] & 0xC0) == 0x80;
+            // Overlong 3/4-byte forms, UTF-16 surrogates and code points above U+10FFFF.
+            if (ok && len == 3)
+                ok = !(c == 0xE0 && b[i + 1] < 0xA0) && !(c == 0xED && b[i + 1] >= 0xA0);
+            if (ok && len == 4)
+                ok = !(c == 0xF0 && b[i + 1] < 0x90) && !(c == 0xF4 && b[i + 1] >= 0x90);
+            if (!ok)
+                fail(0, std::move(field),
+                     "invalid UTF-8 byte 0x" + hexByte(c) +
+                         " (the file looks Latin-1/Windows-1252 encoded): run CSV must be UTF-8; "
+                         "re-save the file as UTF-8");
+            i += len;
+        }
+    }
+
+    static std::string hexByte(unsigned char c)
+    {
+        static constexpr char digits[] = "0123456789ABCDEF";
+        return {digits[c >> 4], digits[c & 0xF]};
+    }
+
+    /// Next line without its terminator ('\n' or "\r\n"); false at the end of the buffer.
+    bool nextLine(std::string_view &line)
+    {
+        if (m_pos >= m_text.size())
+            return false;
+        const char *start = m_text.data() + m_pos;
+        const std::size_t remaining = m_text.size() - m_pos;
+        const void *nl = std::memchr(start, '\n', remaining);
+        const std::size_t len =
+            nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - start) : remaining;
+        m_pos += len + (nl ? 1 : 0);
+        line = std::string_view(start, len);
+        if (!line.empty() && line.back() == '\r')
+            line.remove_suffix(1);
+        ++m_line;
+        return true;
+    }
+
+    void readPreamble()
+    {
+        std::string_view line;
+        while (nextLine(line)) {
+            const std::string_view t = trimmed(line);
+            if (t.empty())
+                continue;
+            if (t.front() == '#') {
+                readMetadataLine(t.substr(1));
+                continue;
+            }
+            requireUtf8(t, {});
+            splitHeader(t);
+            m_headerLine = m_line;
+            return;
+        }
+    }
+
+    void readMetadataLine(std::string_view body)
+    {
+        const std::size_t colon = body.find(':');
+        if (colon == std::string_view::npos)
+            return; // a free comment line
+        const std::string_view key = trimmed(body.substr(0, colon));
+        const std::string_view value = trimmed(body.substr(colon + 1));
+        if (key == kVersionKey) {
+            if (value != "1")
+                fail(0, std::string(kVersionKey),
+                     "unsupported run CSV version " + quoted(value) + " (this reader knows 1)");
+            return;
+        }
+        if (key.empty())
+            fail(0, {}, "metadata line without a key (expected '# key: value')");
+        requireUtf8(key, {});
+        requireUtf8(value, std::string(key));
+        m_run.metadata.set(key, value, m_line);
+    }
+
+    void splitHeader(std::string_view t)
+    {
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t comma = t.find(',', start);
+            const std::string_view name =
+                trimmed(t.substr(start, comma == std::string_view::npos ? t.npos : comma - start));
+            m_header.emplace_back(name);
+            if (comma == std::string_view::npos)
+                break;
+            start = comma + 1;
+        }
+    }
+
+    /// Parses one number starting at m_pos and leaves m_pos on the character after it and any
+    /// trailing blanks. Errors name the cell.
+    double parseCell(std::int64_t column)
+    {
+        const char *const end = m_text.data() + m_text.size();
+        const char *p = m_text.data() + m_pos;
+        while (p < end && isBlank(*p))
+            ++p;
+        const char *numStart = p;
+        if (p < end && *p == '+')
+            ++p;
+        double v = 0.0;
+        const auto [ptr, ec] = std::from_chars(p, end, v, std::chars_format::general);
+        const char *q = ptr;
+        while (q < end && isBlank(*q))
+            ++q;
+        const bool atDelimiter = q == end || *q == ',' || *q == '\n' || *q == '\r';
+        if (ec != std::errc() || !atDelimiter || ptr == p)
+            cellError(column, numStart, ec == std::errc::result_out_of_range && atDelimiter);
+        // from_chars accepts nan/inf spellings: refuse them instead of storing a non-number.
+        const char lead = (*p == '-' && p + 1 < end) ? p[1] : *p;
+        if (lead == 'n' || lead == 'N' || lead == 'i' || lead == 'I')
+            fail(column, m_header[static_cast<std::size_t>(column - 1)],
+                 "expected a finite number, found " + quoted(cellText(numStart)));
+        m_pos = static_cast<std::size_t>(q - m_text.data());
+        return v;
+    }
+
+    std::string_view cellText(const char *start) const
+    {
+        const char *end = m_text.data() + m_text.size();
+        const char *q = start;
+        while (q < end && *q != ',' && *q != '\n' && *q != '\r')
+            ++q;
+        return trimmed(std::string_view(start, static_cast<std::size_t>(q - start)));
+    }
+
+    [[noreturn]] void cellError(std::int64_t column, const char *start, bool outOfRange) const
+    {
+        const std::string_view cell = cellText(start);
+        const std::string field = m_header[static_cast<std::size_t>(column - 1)];
+        if (outOfRange)
+            fail(column, field,
+                 "number out of range for a double (magnitude above 1.8e308, or non-zero "
+                 "below 4.9e-324): " +
+                     quoted(cell));
+        if (cell.empty())
+            fail(column, field, "expected a number, found an empty cell");
+        fail(column, field, "expected a number ('.' decimal point), found " + quoted(cell));
+    }
+
+    /// After the last cell of a row: consume the line terminator, or report a ragged row.
+    void endRow(std::size_t columns)
+    {
+        const char *const end = m_text.data() + m_text.size();
+        const char *p = m_text.data() + m_pos;
+        if (p < end && *p == '\r')
+            ++p;
+        if (p < end && *p != '\n') {
+            fail(static_cast<std::int64_t>(columns + 1), {},
+                 "expected " + std::to_string(columns) + " columns as in the header (line " +
+                     std::to_string(m_headerLine) +
+                     "), found more (a decimal comma? numbers need a '.' decimal point)");
+        }
+        m_pos = static_cast<std::size_t>(p - m_text.data()) + (p < end ? 1 : 0);
+    }
+
+    /// A data row whose first cell is a spreadsheet error value ("#N/A,0.75") starts with '#'
+    /// but is not a comment: skipping it would silently drop a sample.
+    void rejectSpreadsheetError(const char *q, const char *end) const
+    {
+        static constexpr std::string_view errors[] = {"#N/A",  "#NA",    "#VALUE!", "#DIV/0!",
+                                                      "#REF!", "#NAME?", "#NUM!",   "#NULL!"};
+        const char *cellEnd = q;
+        while (cellEnd < end && *cellEnd != ',' && *cellEnd != '\n' && *cellEnd != '\r')
+            ++cellEnd;
+        if (cellEnd == end || *cellEnd != ',')
+            return; // no second cell: a comment line
+        const std::string_view cell =
+            trimmed(std::string_view(q, static_cast<std::size_t>(cellEnd - q)));
+        for (const std::string_view e : errors)
+            if (cell == e)
+                fail(1, m_header.empty() ? std::string() : m_header.front(),
+                     "expected a number, found the spreadsheet error value " + quoted(cell));
+    }
+
+    /// Skips blank and '#' lines before a data row; false at the end of the buffer.
+    bool startRow()
+    {
+        while (m_pos < m_text.size()) {
+            ++m_line;
+            const char *p = m_text.data() + m_pos;
+            const char *const end = m_text.data() + m_text.size();
+            const char *q = p;
+            while (q < end && isBlank(*q))
+                ++q;
+            if (q < end && *q == '#') {
+                rejectSpreadsheetError(q, end);
+                const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
+                m_pos =
+                    nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data()) + 1
+                       : m_text.size();
+                continue;
+            }
+            if (q < end && *q == '\r')
+                ++q;
+            if (q == end) {
+                m_pos = m_text.size();
+                return false;
+            }
+            if (*q == '\n') {
+                m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
+                continue;
+            }
+            return true;
+        }
+        return false;
+    }
+
+    /// Rows left, estimated from the mean length of the next (up to) 1000 lines plus 10 %: a
+    /// full counting pass would cost as much as a fifth of the parse.
+    std::size_t estimateRows() const
+    {
+        const char *p = m_text.data() + m_pos;
+        const char *const end = m_text.data() + m_text.size();
+        std::size_t lines = 0;
+        const char *q = p;
+        while (lines < 1000 && q < end) {
+            const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
+            if (!nl)
+                break;
+            q = static_cast<const char *>(nl) + 1;
+            ++lines;
+        }
+        if (q >= end || lines == 0)
+            return lines + 1;
+        const double perLine = static_cast<double>(q - p) / static_cast<double>(lines);
+        return static_cast<std::size_t>(1.1 * static_cast<double>(end - p) / perLine) + 16;
+    }
+
+    void readSampledRows()
+    {
+        const std::size_t columns = m_header.size();
+        std::vector<std::vector<double> *> targets(columns, nullptr);
+        std::size_t timeColumn = columns;
+        m_run.sampled.reserve(columns);
+        for (std::size_t c = 0; c < columns; ++c) {
+            const std::string &name = m_header[c];
+            const auto column = static_cast<std::int64_t>(c + 1);
+            if (name.empty())
+                fail(column, {}, "empty column name in the header");
+            if (std::count(m_header.begin(), m_header.begin() + static_cast<std::ptrdiff_t>(c),
+                           name) > 0)
+                fail(column, name, "duplicated column name");
+            if (name == "time_s") {
+                timeColumn = c;
+                continue;
+            }
+            SampledChannel channel;
+            if (!splitChannelColumn(name, channel))
+                fail(column, name,
+                     "unknown column: expected time_s or <channel>_<unit> with unit rad "
+                     "(displacement), rad_s (speed) or rpm, separated by ','; a pulse file has "
+                     "the header 'channel,edge_s'");
+            for (const SampledChannel &other : m_run.sampled)
+                if (other.name == channel.name)
+                    fail(column, name, "channel '" + channel.name + "' appears twice");
+            m_run.sampled.push_back(std::move(channel));
+        }
+        if (timeColumn == columns)
+            fail(0, "time_s",
+                 "missing time_s column in the header (expected time_s,<channel>_<unit>,... "
+                 "separated by ','" +
+                     std::string(columns == 1 && m_header[0].find(';') != std::string::npos
+                                     ? "; this header uses ';'"
+                                     : "") +
+                     ")");
+        if (m_run.sampled.empty())
+            fail(0, {}, "no channel columns besides time_s");
+        for (std::size_t c = 0, k = 0; c < columns; ++c)
+            targets[c] = c == timeColumn ? &m_run.time_s : &m_run.sampled[k++].values;
+
+        const std::size_t rows = estimateRows();
+        for (auto *t : targets)
+            t->reserve(rows);
+
+        double lastTime = -std::numeric_limits<double>::infinity();
+        std::int64_t lastTimeLine = 0;
+        while (startRow()) {
+            for (std::size_t c = 0; c < columns; ++c) {
+                if (c > 0) {
+                    const char ch = m_pos < m_text.size() ? m_text[m_pos] : '\n';
+                    if (ch != ',')
+                        fail(static_cast<std::int64_t>(c + 1), m_header[c],
+                             "expected " + std::to_string(columns) +
+                                 " columns as in the header (line " + std::to_string(m_headerLine) +
+                                 "), found " + std::to_string(c));
+                    ++m_pos;
+                }
+                const double v = parseCell(static_cast<std::int64_t>(c + 1));
+                if (c == timeColumn) {
+                    if (!(v > lastTime)) {
+                        const auto col = static_cast<std::int64_t>(c + 1);
+                        if (v == lastTime)
+                            fail(col, "time_s",
+                                 "duplicated time stamp " + detail::formatDouble(v) +
+                                     " (also on line " + std::to_string(lastTimeLine) +
+                                     "): expected strictly increasing time");
+                        fail(col, "time_s",
+                             "time stamp " + detail::formatDouble(v) + " is before " +
+                                 detail::formatDouble(lastTime) + " on line " +
+                                 std::to_string(lastTimeLine) +
+                                 ": expected strictly increasing time");
+                    }
+                    lastTime = v;
+                    lastTimeLine = m_line;
+                }
+                targets[c]->push_back(v);
+            }
+            endRow(columns);
+        }
+        if (m_run.time_s.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+        if (m_run.time_s.size() < 2)
+            throw InputError({m_source, m_line, 0, "time_s"},
+                             "only one data row: expected at least 2 samples");
+    }
+
+    static bool splitChannelColumn(const std::string &name, SampledChannel &channel)
+    {
+        static constexpr std::pair<std::string_view, SampledQuantity> units[] = {
+            {"_rad_s", SampledQuantity::Speed_rad_s},
+            {"_rpm", SampledQuantity::Speed_rpm},
+            {"_rad", SampledQuantity::Displacement_rad},
+        };
+        for (const auto &[suffix, quantity] : units) {
+            if (name.size() > suffix.size() &&
+                std::string_view(name).substr(name.size() - suffix.size()) == suffix) {
+                channel.name = name.substr(0, name.size() - suffix.size());
+                channel.quantity = quantity;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    struct LastEdge
+    {
+        double time;
+        std::int64_t line;
+    };
+
+    /// Slow path of a pulse row: reads the channel name cell up to its comma, finds the
+    /// channel or adds a new one. Returns the position of the comma.
+    const char *newChannelRow(const char *p, const char *end, std::size_t rows, std::size_t &index)
+    {
+        const char *q = p;
+        while (q < end && *q != ',' && *q != '\n' && *q != '\r')
+            ++q;
+        const std::string_view name = trimmed(std::string_view(p, static_cast<std::size_t>(q - p)));
+        if (q == end || *q != ',')
+            fail(2, "edge_s", "expected 2 columns (channel,edge_s), found 1");
+        if (name.empty())
+            fail(1, "channel", "expected a channel name, found an empty cell");
+        for (std::size_t k = 0; k < m_run.pulses.size(); ++k) {
+            if (m_run.pulses[k].name == name) { // known name with blanks around it
+                index = k;
+                return q;
+            }
+        }
+        double dummy = 0.0;
+        if (detail::parseDouble(name, dummy) == detail::NumberStatus::Ok)
+            fail(1, "channel", "expected a channel name, found the number " + quoted(name));
+        m_run.pulses.push_back({std::string(name), {}});
+        // casing and ring share the rows; further channels (tacho) grow on demand.
+        if (m_run.pulses.size() <= 2)
+            m_run.pulses.back().edges_s.reserve(rows / 2 + 1);
+        m_last.push_back({-std::numeric_limits<double>::infinity(), 0});
+        index = m_run.pulses.size() - 1;
+        return q;
+    }
+
+    /// Pulse rows of a large file are parsed in chunks on several threads (about 8 MB each, at
+    /// most one per core), split at line ends. Any problem a chunk finds after the first (whose
+    /// line numbers it cannot know), or edge times that do not increase across a chunk seam,
+    /// sends the file through the one-thread parse, which reports it with its line exactly.
+    void readPulseRows()
+    {
+        const std::size_t data = m_text.size() - m_pos;
+        const std::size_t chunks = std::min<std::size_t>(
+            {data / kChunkBytes, std::max(1u, std::thread::hardware_concurrency()), 8});
+        if (chunks < 2) {
+            readPulseRowsOneThread();
+            return;
+        }
+        std::vector<std::size_t> bounds{m_pos};
+        for (std::size_t c = 1; c < chunks; ++c) {
+            const std::size_t target = m_pos + data * c / chunks;
+            const std::size_t at = m_text.find('\n', target); // the chunk starts after it
+            if (at != std::string_view::npos && at + 1 > bounds.back() && at + 1 < m_text.size())
+                bounds.push_back(at + 1);
+        }
+        bounds.push_back(m_text.size());
+        std::vector<CsvParser> parts;
+        parts.reserve(bounds.size() - 1);
+        for (std::size_t c = 0; c + 1 < bounds.size(); ++c) {
+            parts.emplace_back(m_text.substr(0, bounds[c + 1]), m_source);
+            CsvParser &part = parts.back();
+            part.m_pos = bounds[c];
+            part.m_line = c == 0 ? m_line : 0;
+            part.m_header = m_header;
+            part.m_headerLine = m_headerLine;
+        }
+        // The first chunk's channels hold the whole file's edges in the end: reserved for all
+        // (address space only until written), the others' are appended without reallocating.
+        parts[0].m_rowsHint = estimateRows();
+        std::vector<std::exception_ptr> failures(parts.size());
+        {
+            std::vector<std::jthread> threads;
+            for (std::size_t c = 1; c < parts.size(); ++c)
+                threads.emplace_back([&, c] {
+                    try {
+                        parts[c].readPulseRowsOneThread(false);
+                    } catch (...) {
+                        failures[c] = std::current_exception();
+                    }
+                });
+            try {
+                parts[0].readPulseRowsOneThread(false);
+            } catch (...) {
+                failures[0] = std::current_exception();
+            }
+        }
+        if (failures[0])
+            std::rethrow_exception(failures[0]);
+        if (!joinPulseChunks(parts, failures)) {
+            m_run.pulses.clear();
+            m_last.clear();
+            readPulseRowsOneThread(); // reports the problem with its line
+            return;
+        }
+        if (m_run.pulses.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+    }
+
+    /// Appends the chunks' channels in file order (a channel first seen in a later chunk comes
+    /// after the earlier ones); false when a chunk failed or a channel's times do not increase
+    /// across a seam.
+    bool joinPulseChunks(std::vector<CsvParser> &parts,
+                         const std::vector<std::exception_ptr> &failures)
+    {
+        for (const std::exception_ptr &f : failures)
+            if (f)
+                return false;
+        std::vector<PulseChannel> &out = m_run.pulses;
+        out = std::move(parts[0].m_run.pulses);
+        for (std::size_t c = 1; c < parts.size(); ++c) {
+            for (PulseChannel &channel : parts[c].m_run.pulses) {
+                auto it = std::find_if(out.begin(), out.end(), [&](const PulseChannel &o) {
+                    return o.name == channel.name;
+                });
+                if (it == out.end()) {
+                    out.push_back(std::move(channel));
+                    continue;
+                }
+                if (!it->edges_s.empty() && !channel.edges_s.empty() &&
+                    !(channel.edges_s.front() > it->edges_s.back()))
+                    return false;
+                it->edges_s.insert(it->edges_s.end(), channel.edges_s.begin(),
+                                   channel.edges_s.end());
+            }
+        }
+        return true;
+    }
+
+    void readPulseRowsOneThread(bool requireRows = true)
+    {
+        const std::size_t rows = m_rowsHint > 0 ? m_rowsHint : estimateRows();
+        std::size_t currentIndex = 0;
+        while (startRow()) {
+            const char *const end = m_text.data() + m_text.size();
+            const char *p = m_text.data() + m_pos;
+            // Fast path: the row starts with a known channel name and a comma (rows of the
+            // channels usually alternate, so try them all; there are only a few).
+            const char *q = nullptr;
+            const std::size_t channels = m_run.pulses.size();
+            for (std::size_t j = 0, k = currentIndex; j < channels && !q; ++j, ++k) {
+                if (k >= channels)
+                    k = 0;
+                const std::string &known = m_run.pulses[k].name;
+                if (static_cast<std::size_t>(end - p) > known.size() && p[known.size()] == ',' &&
+                    p[0] == known[0] && std::memcmp(p, known.data(), known.size()) == 0) {
+                    q = p + known.size();
+                    currentIndex = k;
+                }
+            }
+            if (!q)
+                q = newChannelRow(p, end, rows, currentIndex);
+            PulseChannel *current = &m_run.pulses[currentIndex];
+            m_pos = static_cast<std::size_t>(q - m_text.data()) + 1;
+            const double t = parseCell(2);
+            LastEdge &l = m_last[currentIndex];
+            if (!(t > l.time)) {
+                if (t == l.time)
+                    fail(2, "edge_s",
+                         "duplicated edge time " + detail::formatDouble(t) + " of channel '" +
+                             current->name + "' (also on line " + std::to_string(l.line) +
+                             "): expected strictly increasing edge times per channel");
+                fail(2, "edge_s",
+                     "edge time " + detail::formatDouble(t) + " of channel '" + current->name +
+                         "' is before " + detail::formatDouble(l.time) + " on line " +
+                         std::to_string(l.line) +
+                         ": expected strictly increasing edge times per channel");
+            }
+            l = {t, m_line};
+            current->edges_s.push_back(t);
+            endRow(2);
+        }
+        if (requireRows && m_run.pulses.empty())
+            throw InputError({m_source, m_headerLine, 0, {}},
+                             "header only: no data rows after the header");
+    }
+
+    std::string_view m_text;
+    const std::string &m_source;
+    std::size_t m_pos = 0;
+    std::int64_t m_line = 0;
+    std::int64_t m_headerLine = 0;
+    std::vector<std::string> m_header;
+    Run m_run;
+    std::vector<LastEdge> m_last;     ///< per pulse channel: its last edge and line
+    std::int64_t m_textFirstLine = 1; ///< line number of m_text's first line
+    std::size_t m_rowsHint = 0;       ///< rows to reserve for; 0 = estimated from the text
+
+public:
+    // A pulse file read block by block (PulseCsvReader): the same parser goes on from block to
+    // block with its line count, header, channels and their last edges.
+
+    /// The first block (whole lines): encoding, metadata and header; false when the header is
+    /// not the pulse layout. Its pulse rows are then read by nextBlock(-).
+    bool beginPulseBlocks()
+    {
+        checkEncoding();
+        m_run.metadata.setSourceFile(m_source);
+        readPreamble();
+        if (m_header.empty())
+            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        return m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s";
+    }
+    /// Reads the pulse rows of `block` (whole lines; the first block again after
+    /// beginPulseBlocks(), empty to read on from where that stopped).
+    void readPulseBlock(std::optional<std::string_view> block)
+    {
+        if (block) {
+            m_text = *block;
+            m_pos = 0;
+            m_textFirstLine = m_line + 1;
+            checkLineEnds();
+        }
+        for (PulseChannel &c : m_run.pulses)
+            c.edges_s.clear();
+        readPulseRowsOneThread(false);
+    }
+    [[nodiscard]] Run &run() { return m_run; }
+    [[nodiscard]] std::int64_t headerLine() const { return m_headerLine; }
+};
+
+} // namespace torsion::core::detail::runcsv
