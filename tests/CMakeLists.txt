@@ -34,7 +34,7 @@ torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
 
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
-torsion_add_test(tst_pulsecsvreader SOURCES core/tst_pulsecsvreader.cpp LIBS torsion::core)
+torsion_add_test(tst_pulsecsvreader SOURCES core/tst_pulsecsvreader.cpp core/StreamTestSupport.h LIBS torsion::core)
 torsion_add_test(tst_jsontext SOURCES core/tst_jsontext.cpp LIBS torsion::core)
 torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cpp LIBS torsion::core)
 torsion_add_test(tst_runmat SOURCES core/tst_runmat.cpp LIBS torsion::core torsion::matio)
@@ -57,11 +57,11 @@ torsion_add_test(tst_cyclemean SOURCES core/tst_cyclemean.cpp LIBS torsion::core
 torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
-torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp LIBS torsion::core)
+torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp core/StreamTestSupport.h LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)
-torsion_add_test(tst_ordertrackstream SOURCES core/tst_ordertrackstream.cpp LIBS torsion::core)
+torsion_add_test(tst_ordertrackstream SOURCES core/tst_ordertrackstream.cpp core/StreamTestSupport.h LIBS torsion::core)
 torsion_add_test(tst_runcuts SOURCES core/tst_runcuts.cpp LIBS torsion::core)
-torsion_add_test(tst_runfileanalysis SOURCES core/tst_runfileanalysis.cpp LIBS torsion::core)
+torsion_add_test(tst_runfileanalysis SOURCES core/tst_runfileanalysis.cpp core/StreamTestSupport.h LIBS torsion::core)
 
 # --- damper -----------------------------------------------------------------------------------
 foreach(_t IN ITEMS tst_damperidentification tst_dampergeometry tst_maxwellfluid tst_maxwellfit

@@ -9,6 +9,8 @@
 #include <torsion/core/signal/PulseDecoder.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "StreamTestSupport.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -19,21 +21,8 @@ using namespace torsion::core;
 
 namespace {
 
-RotationFunction runUp(double duration_s, double amplitude, double phase)
-{
-    const double w0 = rpmToRadPerSecond(1000.0);
-    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
-    RotationFunction f;
-    f.angle_rad = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return base + amplitude * std::sin(6.0 * base + phase);
-    };
-    f.speed_rad_s = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return (w0 + a * t) * (1.0 + 6.0 * amplitude * std::cos(6.0 * base + phase));
-    };
-    return f;
-}
+using torsion::test::runUp;
+using torsion::test::sameBits;
 
 AngleTrack decoded(double amplitude, double phase, double t0, std::uint64_t seed)
 {
@@ -63,34 +52,24 @@ TrackSummary summaryOf(const AngleTrack &t)
     return s;
 }
 
-bool same(double a, double b)
-{
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-bool same(const std::vector<double> &a, const std::vector<double> &b)
-{
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
 void compareEstimates(const std::vector<OrderEstimate> &a, const std::vector<OrderEstimate> &b)
 {
     QCOMPARE(a.size(), b.size());
     for (std::size_t k = 0; k < a.size(); ++k) {
-        QVERIFY(same(a[k].order, b[k].order));
-        QVERIFY(same(a[k].phasor_rad.real(), b[k].phasor_rad.real()));
-        QVERIFY(same(a[k].phasor_rad.imag(), b[k].phasor_rad.imag()));
-        QVERIFY(same(a[k].componentStdErr_rad, b[k].componentStdErr_rad));
+        QVERIFY(sameBits(a[k].order, b[k].order));
+        QVERIFY(sameBits(a[k].phasor_rad.real(), b[k].phasor_rad.real()));
+        QVERIFY(sameBits(a[k].phasor_rad.imag(), b[k].phasor_rad.imag()));
+        QVERIFY(sameBits(a[k].componentStdErr_rad, b[k].componentStdErr_rad));
     }
 }
 
 void compareMaps(const OrderMap &a, const OrderMap &b)
 {
-    QVERIFY(same(a.orders, b.orders));
-    QVERIFY(same(a.speed_rpm, b.speed_rpm));
-    QVERIFY(same(a.time_s, b.time_s));
-    QVERIFY(same(a.amplitude_rad, b.amplitude_rad));
-    QVERIFY(same(a.phase_rad, b.phase_rad));
+    QVERIFY(sameBits(a.orders, b.orders));
+    QVERIFY(sameBits(a.speed_rpm, b.speed_rpm));
+    QVERIFY(sameBits(a.time_s, b.time_s));
+    QVERIFY(sameBits(a.amplitude_rad, b.amplitude_rad));
+    QVERIFY(sameBits(a.phase_rad, b.phase_rad));
 }
 
 } // namespace
@@ -159,16 +138,16 @@ private slots:
                 pushRing(std::size_t(ringPiece));
         }
         const TwoChannelOrderTracks s = stream.finish();
-        QVERIFY(same(s.orders, whole.orders));
+        QVERIFY(sameBits(s.orders, whole.orders));
         QCOMPARE(s.blocks.size(), whole.blocks.size());
         QVERIFY(s.blocks.size() > 20);
         for (std::size_t b = 0; b < s.blocks.size(); ++b) {
             QCOMPARE(s.blocks[b].firstSample, whole.blocks[b].firstSample);
             QCOMPARE(s.blocks[b].samples, whole.blocks[b].samples);
-            QVERIFY(same(s.blocks[b].startTime_s, whole.blocks[b].startTime_s));
-            QVERIFY(same(s.blocks[b].endTime_s, whole.blocks[b].endTime_s));
-            QVERIFY(same(s.blocks[b].centreTime_s, whole.blocks[b].centreTime_s));
-            QVERIFY(same(s.blocks[b].meanSpeed_rad_s, whole.blocks[b].meanSpeed_rad_s));
+            QVERIFY(sameBits(s.blocks[b].startTime_s, whole.blocks[b].startTime_s));
+            QVERIFY(sameBits(s.blocks[b].endTime_s, whole.blocks[b].endTime_s));
+            QVERIFY(sameBits(s.blocks[b].centreTime_s, whole.blocks[b].centreTime_s));
+            QVERIFY(sameBits(s.blocks[b].meanSpeed_rad_s, whole.blocks[b].meanSpeed_rad_s));
         }
         compareEstimates(s.casing, whole.casing);
         compareEstimates(s.ring, whole.ring);

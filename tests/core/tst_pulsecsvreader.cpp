@@ -9,6 +9,8 @@
 #include <torsion/core/signal/PulseRepairPass.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "StreamTestSupport.h"
+
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -22,15 +24,9 @@ using namespace torsion::core;
 
 namespace {
 
-RotationFunction runUp(double duration_s)
-{
-    const double w0 = rpmToRadPerSecond(1000.0);
-    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
-    RotationFunction f;
-    f.angle_rad = [=](double t) { return w0 * t + 0.5 * a * t * t; };
-    f.speed_rad_s = [=](double t) { return w0 + a * t; };
-    return f;
-}
+using torsion::test::errorOf;
+using torsion::test::runUp;
+using torsion::test::sameBits;
 
 /// A few seconds of a casing and a ring tape (120 stripes), one casing edge dropped.
 Run syntheticRun()
@@ -68,21 +64,6 @@ std::vector<std::vector<double>> readAll(PulseCsvReader &reader)
             all[k].insert(all[k].end(), block[k].begin(), block[k].end());
     }
     return all;
-}
-
-std::string errorOf(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const std::exception &e) {
-        return e.what();
-    }
-    return {};
-}
-
-bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
-{
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 } // namespace

@@ -8,6 +8,8 @@
 #include <torsion/core/signal/PulseRepairPass.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "StreamTestSupport.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -20,22 +22,9 @@ using namespace torsion::core;
 
 namespace {
 
-// A run-up 1000 -> 3000 r/min over `duration_s` with a small order-6 vibration.
-RotationFunction runUp(double duration_s)
-{
-    const double w0 = rpmToRadPerSecond(1000.0);
-    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
-    RotationFunction f;
-    f.angle_rad = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return base + 1e-3 * std::sin(6.0 * base);
-    };
-    f.speed_rad_s = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return (w0 + a * t) * (1.0 + 6e-3 * std::cos(6.0 * base));
-    };
-    return f;
-}
+using torsion::test::errorOf;
+using torsion::test::runUp;
+using torsion::test::sameBits;
 
 enum Glitch { None = 0, Dropped = 1, Extra = 2, DroppedTwice = 4, NextToJoint = 8 };
 
@@ -90,16 +79,6 @@ PulseRepairSummary streamed(const std::vector<double> &edges, const PulseDecoder
     return pass.summary();
 }
 
-bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
-{
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-bool sameBits(double a, double b)
-{
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
 void compareWarnings(const std::vector<SignalWarning> &a, const std::vector<SignalWarning> &b)
 {
     QCOMPARE(a.size(), b.size());
@@ -108,17 +87,6 @@ void compareWarnings(const std::vector<SignalWarning> &a, const std::vector<Sign
         QVERIFY(sameBits(a[k].time_s, b[k].time_s));
         QCOMPARE(a[k].message, b[k].message);
     }
-}
-
-/// What a ComputationError or InputError says, "" when `f` throws none.
-template <typename F> std::string errorOf(F &&f)
-{
-    try {
-        f();
-    } catch (const std::exception &e) {
-        return e.what();
-    }
-    return {};
 }
 
 } // namespace

@@ -8,6 +8,8 @@
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "StreamTestSupport.h"
+
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -22,21 +24,9 @@ using namespace torsion::core;
 
 namespace {
 
-RotationFunction runUp(double duration_s, double amplitude, double phase)
-{
-    const double w0 = rpmToRadPerSecond(1000.0);
-    const double a = (rpmToRadPerSecond(3000.0) - w0) / duration_s;
-    RotationFunction f;
-    f.angle_rad = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return base + amplitude * std::sin(6.0 * base + phase);
-    };
-    f.speed_rad_s = [=](double t) {
-        const double base = w0 * t + 0.5 * a * t * t;
-        return (w0 + a * t) * (1.0 + 6.0 * amplitude * std::cos(6.0 * base + phase));
-    };
-    return f;
-}
+using torsion::test::errorOf;
+using torsion::test::runUp;
+using torsion::test::sameBits;
 
 /// Six seconds of a 1000 -> 3000 r/min run-up, casing and ring at 360 stripes, a dropped casing
 /// edge and a tacho.
@@ -65,16 +55,6 @@ Run syntheticRun()
     return run;
 }
 
-bool same(double a, double b)
-{
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-bool same(const std::vector<double> &a, const std::vector<double> &b)
-{
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
 void compare(const RunResult &s, const RunResult &w)
 {
     QCOMPARE(s.file, w.file);
@@ -86,43 +66,33 @@ void compare(const RunResult &s, const RunResult &w)
         QCOMPARE(a.channel, b.channel);
         QCOMPARE(a.tracks.size(), b.tracks.size());
         for (std::size_t k = 0; k < a.tracks.size(); ++k) {
-            QVERIFY(same(a.tracks[k].order, b.tracks[k].order));
-            QVERIFY(same(a.tracks[k].speed_rpm, b.tracks[k].speed_rpm));
-            QVERIFY(same(a.tracks[k].amplitude_rad, b.tracks[k].amplitude_rad));
-            QVERIFY(same(a.tracks[k].phase_rad, b.tracks[k].phase_rad));
-            QVERIFY(same(a.tracks[k].amplitudeStdErr_rad, b.tracks[k].amplitudeStdErr_rad));
+            QVERIFY(sameBits(a.tracks[k].order, b.tracks[k].order));
+            QVERIFY(sameBits(a.tracks[k].speed_rpm, b.tracks[k].speed_rpm));
+            QVERIFY(sameBits(a.tracks[k].amplitude_rad, b.tracks[k].amplitude_rad));
+            QVERIFY(sameBits(a.tracks[k].phase_rad, b.tracks[k].phase_rad));
+            QVERIFY(sameBits(a.tracks[k].amplitudeStdErr_rad, b.tracks[k].amplitudeStdErr_rad));
         }
-        QVERIFY(same(a.map.orders, b.map.orders));
-        QVERIFY(same(a.map.amplitude_rad, b.map.amplitude_rad));
-        QVERIFY(same(a.map.phase_rad, b.map.phase_rad));
-        QVERIFY(same(a.map.speed_rpm, b.map.speed_rpm));
+        QVERIFY(sameBits(a.map.orders, b.map.orders));
+        QVERIFY(sameBits(a.map.amplitude_rad, b.map.amplitude_rad));
+        QVERIFY(sameBits(a.map.phase_rad, b.map.phase_rad));
+        QVERIFY(sameBits(a.map.speed_rpm, b.map.speed_rpm));
     }
     QCOMPARE(s.identified.size(), w.identified.size());
     for (std::size_t k = 0; k < s.identified.size(); ++k) {
         QCOMPARE(s.identified[k].points.size(), w.identified[k].points.size());
         for (std::size_t b = 0; b < s.identified[k].points.size(); ++b) {
             const DamperPoint &p = s.identified[k].points[b], &q = w.identified[k].points[b];
-            QVERIFY(same(p.stiffness_Nm_per_rad, q.stiffness_Nm_per_rad));
-            QVERIFY(same(p.damping_Nms_per_rad, q.damping_Nms_per_rad));
-            QVERIFY(same(p.stiffnessStdErr_Nm_per_rad, q.stiffnessStdErr_Nm_per_rad));
+            QVERIFY(sameBits(p.stiffness_Nm_per_rad, q.stiffness_Nm_per_rad));
+            QVERIFY(sameBits(p.damping_Nms_per_rad, q.damping_Nms_per_rad));
+            QVERIFY(sameBits(p.stiffnessStdErr_Nm_per_rad, q.stiffnessStdErr_Nm_per_rad));
             QCOMPARE(p.illConditioned, q.illConditioned);
             QCOMPARE(p.conditioningNote, q.conditioningNote);
         }
     }
     QCOMPARE(s.ringInertia.has_value(), w.ringInertia.has_value());
     QCOMPARE(s.peakBlock, w.peakBlock);
-    QVERIFY(same(s.orderMap.amplitude_rad, w.orderMap.amplitude_rad));
-    QVERIFY(same(s.campbell.amplitude_rad, w.campbell.amplitude_rad));
-}
-
-std::string errorOf(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const std::exception &e) {
-        return e.what();
-    }
-    return {};
+    QVERIFY(sameBits(s.orderMap.amplitude_rad, w.orderMap.amplitude_rad));
+    QVERIFY(sameBits(s.campbell.amplitude_rad, w.campbell.amplitude_rad));
 }
 
 } // namespace
