@@ -4,6 +4,9 @@
 
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include <QFile>
+#include <QString>
+
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -52,6 +55,21 @@ inline std::string errorOf(const std::function<void()> &f)
         return e.what();
     }
     return {};
+}
+
+/// A file's whole text ("" when it cannot be read).
+inline std::string readText(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll().toStdString() : std::string();
+}
+
+/// Writes `text` to `path`; false when it cannot.
+[[nodiscard]] inline bool writeText(const QString &path, const std::string &text)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) &&
+           f.write(text.data(), static_cast<qint64>(text.size())) == qint64(text.size());
 }
 
 } // namespace torsion::test

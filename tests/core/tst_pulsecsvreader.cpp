@@ -25,8 +25,10 @@ using namespace torsion::core;
 namespace {
 
 using torsion::test::errorOf;
+using torsion::test::readText;
 using torsion::test::runUp;
 using torsion::test::sameBits;
+using torsion::test::writeText;
 
 /// A few seconds of a casing and a ring tape (120 stripes), one casing edge dropped.
 Run syntheticRun()
@@ -45,13 +47,6 @@ Run syntheticRun()
     run.pulses.push_back({"casing", casing});
     run.pulses.push_back({"ring", synthesizePulses(runUp(3.0), 1e-5, 3.0, o).edges_s});
     return run;
-}
-
-void writeText(const QString &path, const std::string &text)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    QCOMPARE(f.write(text.data(), static_cast<qint64>(text.size())), qint64(text.size()));
 }
 
 /// Every edge of every channel read through the reader.
@@ -123,16 +118,14 @@ private slots:
     {
         QFETCH(QString, replace);
         QFETCH(QString, with);
-        QFile f(m_path);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        std::string text = f.readAll().toStdString();
+        std::string text = readText(m_path);
         const std::size_t at = text.find(replace.toStdString(), text.size() / 3);
         const std::size_t head = text.find(replace.toStdString());
         const std::size_t where = replace.startsWith("channel") ? head : at;
         QVERIFY(where != std::string::npos);
         text.replace(where, static_cast<std::size_t>(replace.size()), with.toStdString());
         const QString bad = m_dir.filePath("bad.csv");
-        writeText(bad, text);
+        QVERIFY(writeText(bad, text));
         const std::string expected = errorOf([&] { (void)readRunCsv(bad); });
         QVERIFY(!expected.empty());
         const std::string streamed = errorOf([&] {
@@ -146,7 +139,7 @@ private slots:
     void notAPulseFile()
     {
         const QString sampled = m_dir.filePath("sampled.csv");
-        writeText(sampled, "time_s,casing_rad\n0,0\n1,0\n");
+        QVERIFY(writeText(sampled, "time_s,casing_rad\n0,0\n1,0\n"));
         QVERIFY(!PulseCsvReader::isPulseCsv(sampled));
         QVERIFY_THROWS_EXCEPTION(InputError, PulseCsvReader reader(sampled));
         QVERIFY(!PulseCsvReader::isPulseCsv(m_dir.filePath("missing.csv")));

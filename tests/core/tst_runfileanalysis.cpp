@@ -25,8 +25,10 @@ using namespace torsion::core;
 namespace {
 
 using torsion::test::errorOf;
+using torsion::test::readText;
 using torsion::test::runUp;
 using torsion::test::sameBits;
+using torsion::test::writeText;
 
 /// Six seconds of a 1000 -> 3000 r/min run-up, casing and ring at 360 stripes, a dropped casing
 /// edge and a tacho.
@@ -154,9 +156,7 @@ private slots:
     {
         QFETCH(QString, replace);
         QFETCH(QString, with);
-        QFile f(m_path);
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        std::string text = f.readAll().toStdString();
+        std::string text = readText(m_path);
         const std::size_t at = text.find(replace.toStdString());
         QVERIFY(at != std::string::npos);
         if (replace.startsWith("casing") && with.isEmpty()) {
@@ -171,11 +171,7 @@ private slots:
             text.replace(at, static_cast<std::size_t>(replace.size()), with.toStdString());
         }
         const QString bad = m_dir.filePath("bad.csv");
-        {
-            QFile out(bad);
-            QVERIFY(out.open(QIODevice::WriteOnly));
-            out.write(text.data(), static_cast<qint64>(text.size()));
-        }
+        QVERIFY(writeText(bad, text));
         RunAnalysisSettings settings;
         RunOutputs outputs;
         outputs.harmonics = false;
@@ -194,10 +190,7 @@ private slots:
         settings.ringChannel = "damper"; // not in the file
         QVERIFY(!analyseRunFile(m_path, settings, outputs).has_value());
         const QString sampled = m_dir.filePath("sampled.csv");
-        QFile f(sampled);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("time_s,casing_rad\n0,0\n1,0\n");
-        f.close();
+        QVERIFY(writeText(sampled, "time_s,casing_rad\n0,0\n1,0\n"));
         settings.ringChannel = "ring";
         QVERIFY(!analyseRunFile(sampled, settings, outputs).has_value());
     }
