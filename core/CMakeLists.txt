@@ -22,6 +22,8 @@ target_sources(torsion_core PRIVATE
     src/io/NumberText.h
     src/io/Run.cpp
     src/io/RunCsv.cpp
+    src/io/RunCsvParser.h
+    src/io/PulseCsvReader.cpp
     src/io/RunFile.cpp
     src/io/MatSupport.h
     src/io/MatSupport.cpp
@@ -42,11 +44,13 @@ target_sources(torsion_core PRIVATE
 target_sources(torsion_core PRIVATE
     include/torsion/core/analysis/AnalysisJson.h
     include/torsion/core/analysis/RunAnalysis.h
+    include/torsion/core/analysis/RunFileAnalysis.h
     include/torsion/core/analysis/RunCuts.h
     src/analysis/AnalysisDetail.h
     src/analysis/AnalysisJson.cpp
     src/analysis/DamperPoints.cpp
     src/analysis/RunAnalysis.cpp
+    src/analysis/RunFileAnalysis.cpp
     src/analysis/RunCuts.cpp
     src/analysis/RunChannels.cpp
     src/analysis/RunInputs.cpp
@@ -93,19 +97,27 @@ target_link_libraries(torsion_core PRIVATE ZLIB::ZLIB)
 target_sources(torsion_core PRIVATE
     include/torsion/core/signal/AngleTrack.h
     include/torsion/core/signal/PulseDecoder.h
+    include/torsion/core/signal/PulseRepairPass.h
+    include/torsion/core/signal/PulseGeometryPass.h
     include/torsion/core/signal/SyntheticPulses.h
     include/torsion/core/signal/TorsionalDisplacement.h
     include/torsion/core/signal/AngleResampler.h
     include/torsion/core/signal/RealFft.h
     include/torsion/core/signal/OrderAnalysis.h
+    include/torsion/core/signal/OrderTrackStream.h
     src/signal/SignalDetail.h
     src/signal/AngleTrack.cpp
     src/signal/PulseDecoder.cpp
+    src/signal/PulseRepair.h
+    src/signal/PulseRepair.cpp
+    src/signal/PulseGeometry.cpp
     src/signal/SyntheticPulses.cpp
     src/signal/TorsionalDisplacement.cpp
     src/signal/AngleResampler.cpp
     src/signal/RealFft.cpp
     src/signal/OrderAnalysis.cpp
+    src/signal/OrderTrackDetail.h
+    src/signal/OrderTrackStream.cpp
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------
