@@ -9,6 +9,7 @@
 #include <torsion/core/analysis/RunFileAnalysis.h>
 #include <torsion/core/io/ImportProfile.h>
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QJsonValue>
@@ -52,6 +53,7 @@ struct RunOptions
     RunAnalysisSettings settings;
     bool json = false;
     bool identify = false;
+    bool stream = false; ///< track --stream
 };
 
 RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValueOptions = {},
@@ -66,6 +68,7 @@ RunOptions parseRunOptions(const QStringList &args, const QStringList &extraValu
     o.path = a.positional(0, "RUN");
     o.json = a.flag(QStringLiteral("--json"));
     o.identify = a.flag(QStringLiteral("--identify"));
+    o.stream = a.flag(QStringLiteral("--stream"));
     if (a.has(QStringLiteral("--profile")))
         o.profile = core::loadImportProfile(a.value(QStringLiteral("--profile")));
     if (a.has(QStringLiteral("--orders"))) {
@@ -248,8 +251,8 @@ void printTrackTable(const core::RunTracks &t)
 
 int runTrack(const QStringList &args)
 {
-    RunOptions o =
-        parseRunOptions(args, {QStringLiteral("--ring-inertia")}, {QStringLiteral("--identify")});
+    RunOptions o = parseRunOptions(args, {QStringLiteral("--ring-inertia")},
+                                   {QStringLiteral("--identify"), QStringLiteral("--stream")});
     if (o.settings.overrides.ringInertia_kg_m2 && !o.identify)
         throw UsageError("--ring-inertia is used by the identification: add --identify");
     o.settings.computeOrderMap = false;
@@ -257,9 +260,12 @@ int runTrack(const QStringList &args)
     outputs.harmonics = false;
     outputs.identification = o.identify;
     outputs.requireIdentification = o.identify;
-    // A pulse file is streamed (bounded memory, the same numbers); anything else is loaded.
+    // A large pulse file is streamed (bounded memory, the same numbers, but three passes over
+    // the text: about twice the CPU); a smaller one is loaded whole, which is faster and holds
+    // about 1.5 times the file. --stream streams any pulse file it can.
     std::optional<core::RunResult> streamed;
-    if (!o.profile)
+    constexpr qint64 kStreamFrom_bytes = 256LL << 20;
+    if (!o.profile && (o.stream || QFileInfo(o.path).size() >= kStreamFrom_bytes))
         streamed = core::analyseRunFile(o.path, o.settings, outputs, allCores());
     const core::RunResult r = streamed
                                   ? std::move(*streamed)
@@ -302,7 +308,8 @@ TORSION_CLI_COMMAND("identify",
                     &runIdentify);
 TORSION_CLI_COMMAND("track",
                     "track RUN [--profile P] [--orders LIST] [--identify [--ring-inertia KG_M2]] "
-                    "[--json]  (--identify: k, c per order and block)",
+                    "[--stream] [--json]  (--identify: k, c per order and block; a pulse file of "
+                    "256 MB or more, or any with --stream, is read as a stream in bounded memory)",
                     &runTrack);
 
 } // namespace torsion::cli

@@ -275,6 +275,11 @@ void TestCliRun::trackJson()
     QVERIFY(speed.last().toDouble() > speed.first().toDouble() + 300.0); // it is a run-up
     for (const QJsonValue &a : amplitude)
         TORSION_COMPARE_NEAR(a.toDouble(), std::abs(kOrder6), 0.0, 0.03);
+    // Read as a stream (what a file of 256 MB or more gets): the same text to the byte.
+    const Result streamed = runCli(
+        {QStringLiteral("track"), m_runUp, QStringLiteral("--json"), QStringLiteral("--stream")});
+    QVERIFY2(streamed.exitCode == 0, streamed.err.constData());
+    QCOMPARE(streamed.out, r.out);
 }
 
 void TestCliRun::tables()
