@@ -24,11 +24,10 @@ class CampaignDocument;
 
 /// The "Measured vs computed" tab of the plot area: choosers for the order (the orders tracked in
 /// the current run; at first the campaign's first analysis order, else the one the casing
-/// responds most at), the place (every station of
-/// the shaft-line model, the damper casing first chosen, and the inertia ring) and the shaft loads
-/// (not shown, torque or stress), over a MeasuredComputedView. What it shows is core's
-/// (measuredComputedData); it is made again when a choice, the run, the model or the analysis
-/// changes.
+/// responds most at), the place (every station of the shaft-line model, the damper casing first
+/// chosen, and the inertia ring) and the shaft loads (not shown, torque or stress), over a
+/// MeasuredComputedView. What it shows is core's (measuredComputedData); it is made again when a
+/// choice, the run, the model or the analysis changes.
 class ComparisonTab final : public QWidget
 {
     Q_OBJECT
@@ -46,7 +45,7 @@ public:
     /// first for a new run (the campaign's analysis orders) follow, and the view is made again.
     void documentChanged();
     /// The run whose tracks are compared: fills the order chooser (keeping the chosen order when
-    /// the run has it). Asks again.
+    /// the run has it) and makes the view again.
     void setRunViews(const std::shared_ptr<const RunViews> &views);
     /// Makes the view again with the current choices.
     void refresh();

@@ -43,7 +43,9 @@ inline bool sameBits(double a, double b)
 
 inline bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
 {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    // Empty vectors may hold null data(), which memcmp must not be given.
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 /// What `f` throws (what()), "" when it throws nothing.
