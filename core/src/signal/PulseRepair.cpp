@@ -415,13 +415,13 @@ void PulseRepairPass::Impl::walkOdd(std::size_t i)
     const double ti = ratios.edge(i), ti1 = ratios.edge(i + 1);
     const double di = ti1 - ti;
     const double r = ratios.q(i);
-    const double m = std::round(r);
+    const double spans = std::round(r); // normal intervals it spans
     next = i + 1;
-    if (m >= 2.0 && m <= 4.0 && std::abs(r - m) < thr) {
-        // (m - 1) missing edges of normal stripes: equal splits.
-        const auto missing = static_cast<int>(m) - 1;
+    if (spans >= 2.0 && spans <= 4.0 && std::abs(r - spans) < thr) {
+        // (spans - 1) missing edges of normal stripes: equal splits.
+        const auto missing = static_cast<int>(spans) - 1;
         for (int k = 1; k <= missing; ++k)
-            emit(ti + di * k / m);
+            emit(ti + di * k / spans);
         emit(ti1);
         for (int k = 0; k < missing; ++k)
             countRepair(i + 1);

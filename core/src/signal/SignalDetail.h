@@ -32,7 +32,7 @@ inline void requireIncreasing(std::span<const double> t, const char *field, std:
     bool ok =
         t.empty() || (std::abs(t[0]) <= std::numeric_limits<double>::max() && t[0] > previous);
     for (std::size_t i = 1; i < t.size(); ++i)
-        ok &= (t[i] > t[i - 1]) & (std::abs(t[i]) <= std::numeric_limits<double>::max());
+        ok &= int(t[i] > t[i - 1]) & int(std::abs(t[i]) <= std::numeric_limits<double>::max());
     if (ok)
         return;
     for (std::size_t i = 0; i < t.size(); ++i) {
