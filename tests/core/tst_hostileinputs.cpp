@@ -93,11 +93,33 @@ void checkRun(const Run &run, const QJsonObject &spec)
                  it.value().toString());
 }
 
+/// The pulse channels of `path` read block by block by PulseCsvReader, as a streamed analysis
+/// reads them: blocks of 64 bytes, so that every line of the corpus' small files meets a seam.
+Run streamedPulses(const QString &path)
+{
+    PulseCsvReader reader(path, 64);
+    Run run;
+    run.metadata = reader.metadata();
+    std::vector<std::vector<double>> edges;
+    while (reader.next(edges)) {
+        const std::vector<std::string> names = reader.channels();
+        run.pulses.resize(names.size());
+        for (std::size_t k = 0; k < names.size(); ++k) {
+            run.pulses[k].name = names[k];
+            run.pulses[k].edges_s.insert(run.pulses[k].edges_s.end(), edges[k].begin(),
+                                         edges[k].end());
+        }
+    }
+    return run;
+}
+
 /// Reads `path` with the reader the manifest names and checks what an accepted file must hold.
 void readAndCheck(const QString &reader, const QString &path, const QJsonObject &spec)
 {
     if (reader == "run_csv") {
         checkRun(readRunCsv(path), spec);
+    } else if (reader == "pulse_stream") {
+        checkRun(streamedPulses(path), spec);
     } else if (reader == "run_mat") {
         checkRun(readRunMat(path), spec);
     } else if (reader == "campaign") {
@@ -178,8 +200,17 @@ void TestHostileInputs::readsAsDocumented_data()
     QTest::addColumn<QString>("file");
     QTest::addColumn<QJsonObject>("spec");
     const QJsonObject files = manifest();
-    for (auto it = files.begin(); it != files.end(); ++it)
+    for (auto it = files.begin(); it != files.end(); ++it) {
         QTest::newRow(qPrintable(it.key())) << it.key() << it.value().toObject();
+        // A run CSV file in the pulse layout also goes through the streaming reader, which must
+        // give the same repair or the same documented error.
+        QJsonObject spec = it.value().toObject();
+        if (spec.value("reader").toString() == QLatin1String("run_csv") &&
+            PulseCsvReader::isPulseCsv(badDir() + "/" + it.key())) {
+            spec.insert("reader", QStringLiteral("pulse_stream"));
+            QTest::newRow(qPrintable(it.key() + QStringLiteral(" (stream)"))) << it.key() << spec;
+        }
+    }
 }
 
 void TestHostileInputs::readsAsDocumented()

@@ -1,0 +1,78 @@
+// Fuzzes the streaming run CSV pulse reader (PulseCsvReader: a file read block by block, as a
+// streamed track reads it) against the whole-file reader (readRunCsv).
+// Oracles: only InputError may escape either; a pulse-layout file is accepted by both or by
+// neither; an accepted file gives the same channels with bit-identical edge times. The first
+// byte chooses the block size (16 to 271 bytes), so that lines, numbers and metadata values are
+// cut at every place a block can end.
+
+#include "FuzzSupport.h"
+
+#include <torsion/core/Error.h>
+#include <torsion/core/io/RunCsv.h>
+
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace torsion;
+
+/// Edge times per channel name; nullopt when the reader refused the file (InputError).
+std::optional<std::map<std::string, std::vector<double>>> streamed(const QString &path,
+                                                                   std::size_t block)
+{
+    try {
+        core::PulseCsvReader reader(path, block);
+        std::map<std::string, std::vector<double>> out;
+        std::vector<std::vector<double>> edges;
+        while (reader.next(edges)) {
+            const std::vector<std::string> names = reader.channels();
+            for (std::size_t k = 0; k < names.size() && k < edges.size(); ++k)
+                out[names[k]].insert(out[names[k]].end(), edges[k].begin(), edges[k].end());
+        }
+        return out;
+    } catch (const core::InputError &) {
+        return std::nullopt;
+    }
+}
+
+bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
+{
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
+{
+    if (size < 1)
+        return 0;
+    const std::size_t block = 16 + data[0];
+    const QString path = fuzz::writeScratchFile(data + 1, size - 1, ".csv");
+    if (!core::PulseCsvReader::isPulseCsv(path))
+        return 0;
+    std::optional<core::Run> whole;
+    try {
+        whole = core::readRunCsv(path);
+    } catch (const core::InputError &) {
+    }
+    const auto stream = streamed(path, block);
+    if (whole.has_value() != stream.has_value())
+        fuzz::fuzzFail(whole ? "the streaming reader refuses a file readRunCsv accepts"
+                             : "the streaming reader accepts a file readRunCsv refuses");
+    if (!whole)
+        return 0;
+    if (whole->pulses.size() != stream->size())
+        fuzz::fuzzFail("the readers give different channel counts");
+    for (const core::PulseChannel &c : whole->pulses) {
+        const auto it = stream->find(c.name);
+        if (it == stream->end())
+            fuzz::fuzzFail("channel '" + c.name + "' missing from the stream");
+        if (!sameBits(c.edges_s, it->second))
+            fuzz::fuzzFail("channel '" + c.name + "': the edges differ between the readers");
+    }
+    return 0;
+}
