@@ -143,8 +143,44 @@ void BM_TrackRunUpFromFile(benchmark::State &state)
 }
 BENCHMARK(BM_TrackRunUpFromFile)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// The same results streamed from the file in bounded memory (analyseRunFile: three passes over
-/// the file read in blocks), as `torsionbench-cli track` now does for a pulse file.
+/// The rows per channel of the run-up counted without parsing (PulseCsvReader::countRows, the
+/// streamed analysis' look at the record's length). Arg: threads.
+void BM_CountPulseRows(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    for (auto _ : state) {
+        const std::vector<std::uint64_t> rows =
+            PulseCsvReader::countRows(path, {"casing", "ring"}, static_cast<int>(state.range(0)));
+        benchmark::DoNotOptimize(rows.data());
+    }
+    state.SetBytesProcessed(QFileInfo(path).size() * state.iterations());
+}
+BENCHMARK(BM_CountPulseRows)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The run-up's edges read block by block (PulseCsvReader, 4 MB blocks), parsed in turn (Arg 1)
+/// or on two workers (Arg 2).
+void BM_ReadPulseBlocks(benchmark::State &state)
+{
+    const QString path = files().runUp;
+    std::size_t edges = 0;
+    for (auto _ : state) {
+        PulseCsvReader reader(path, std::size_t(4) << 20, static_cast<int>(state.range(0)));
+        std::vector<std::vector<double>> block;
+        edges = 0;
+        while (reader.next(block))
+            for (const std::vector<double> &c : block)
+                edges += c.size();
+        benchmark::DoNotOptimize(edges);
+    }
+    state.counters["edges"] = static_cast<double>(edges);
+    state.SetBytesProcessed(QFileInfo(path).size() * state.iterations());
+}
+BENCHMARK(BM_ReadPulseBlocks)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The same results streamed from the file in bounded memory (analyseRunFile: a count of the
+/// rows, then two passes over the file read in blocks), as `torsionbench-cli track` does for a
+/// large pulse file. Arg: the analysis' threads (1: the calling thread; 0: every core, as the
+/// CLI).
 void BM_TrackRunUpStreamed(benchmark::State &state)
 {
     const QString path = files().runUp;
@@ -153,9 +189,11 @@ void BM_TrackRunUpStreamed(benchmark::State &state)
     RunOutputs outputs;
     outputs.harmonics = false;
     outputs.identification = false;
+    AnalysisControl control;
+    control.threads = static_cast<int>(state.range(0));
     std::size_t blocks = 0;
     for (auto _ : state) {
-        const std::optional<RunResult> r = analyseRunFile(path, settings, outputs);
+        const std::optional<RunResult> r = analyseRunFile(path, settings, outputs, control);
         if (!r) {
             state.SkipWithError("the run-up file is not streamed");
             return;
@@ -165,7 +203,7 @@ void BM_TrackRunUpStreamed(benchmark::State &state)
     }
     state.counters["blocks"] = static_cast<double>(blocks);
 }
-BENCHMARK(BM_TrackRunUpStreamed)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackRunUpStreamed)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The whole `torsionbench-cli track FILE --json` process, from its start to the JSON written
 /// (to a file), as a user runs it: process start, Qt, reading, analysis on both cores, output.

@@ -21,10 +21,10 @@ using namespace torsion;
 
 /// Edge times per channel name; nullopt when the reader refused the file (InputError).
 std::optional<std::map<std::string, std::vector<double>>> streamed(const QString &path,
-                                                                   std::size_t block)
+                                                                   std::size_t block, int threads)
 {
     try {
-        core::PulseCsvReader reader(path, block);
+        core::PulseCsvReader reader(path, block, threads);
         std::map<std::string, std::vector<double>> out;
         std::vector<std::vector<double>> edges;
         while (reader.next(edges)) {
@@ -50,7 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     if (size < 1)
         return 0;
-    const std::size_t block = 16 + data[0];
+    // The first byte: the block size (1-128 bytes, so that lines meet seams) and whether the
+    // blocks are parsed on two workers (carried on from block to block) or in turn.
+    const std::size_t block = 1 + (data[0] >> 1);
+    const int threads = 1 + (data[0] & 1);
     const QString path = fuzz::writeScratchFile(data + 1, size - 1, ".csv");
     if (!core::PulseCsvReader::isPulseCsv(path))
         return 0;
@@ -59,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         whole = core::readRunCsv(path);
     } catch (const core::InputError &) {
     }
-    const auto stream = streamed(path, block);
+    const auto stream = streamed(path, block, threads);
     if (whole.has_value() != stream.has_value())
         fuzz::fuzzFail(whole ? "the streaming reader refuses a file readRunCsv accepts"
                              : "the streaming reader accepts a file readRunCsv refuses");

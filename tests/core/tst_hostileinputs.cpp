@@ -94,10 +94,11 @@ void checkRun(const Run &run, const QJsonObject &spec)
 }
 
 /// The pulse channels of `path` read block by block by PulseCsvReader, as a streamed analysis
-/// reads them: blocks of 64 bytes, so that every line of the corpus' small files meets a seam.
-Run streamedPulses(const QString &path)
+/// reads them: blocks of 64 bytes, so that every line of the corpus' small files meets a seam,
+/// parsed on `threads` workers.
+Run streamedPulses(const QString &path, int threads)
 {
-    PulseCsvReader reader(path, 64);
+    PulseCsvReader reader(path, 64, threads);
     Run run;
     run.metadata = reader.metadata();
     std::vector<std::vector<double>> edges;
@@ -119,7 +120,9 @@ void readAndCheck(const QString &reader, const QString &path, const QJsonObject 
     if (reader == "run_csv") {
         checkRun(readRunCsv(path), spec);
     } else if (reader == "pulse_stream") {
-        checkRun(streamedPulses(path), spec);
+        checkRun(streamedPulses(path, 1), spec);
+    } else if (reader == "pulse_stream_threads") {
+        checkRun(streamedPulses(path, 2), spec);
     } else if (reader == "run_mat") {
         checkRun(readRunMat(path), spec);
     } else if (reader == "campaign") {
@@ -209,6 +212,9 @@ void TestHostileInputs::readsAsDocumented_data()
             PulseCsvReader::isPulseCsv(badDir() + "/" + it.key())) {
             spec.insert("reader", QStringLiteral("pulse_stream"));
             QTest::newRow(qPrintable(it.key() + QStringLiteral(" (stream)"))) << it.key() << spec;
+            spec.insert("reader", QStringLiteral("pulse_stream_threads"));
+            QTest::newRow(qPrintable(it.key() + QStringLiteral(" (stream, 2 threads)")))
+                << it.key() << spec;
         }
     }
 }

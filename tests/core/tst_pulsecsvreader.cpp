@@ -78,18 +78,26 @@ private slots:
     void blocksGiveTheFileEdges_data()
     {
         QTest::addColumn<int>("blockBytes");
-        QTest::newRow("4 KiB") << 4096;
-        QTest::newRow("64 KiB") << 65536;
-        QTest::newRow("default") << 0;
+        QTest::addColumn<int>("threads");
+        QTest::newRow("4 KiB") << 4096 << 1;
+        QTest::newRow("64 KiB") << 65536 << 1;
+        QTest::newRow("default") << 0 << 1;
+        // Parsed ahead on workers: blocks far smaller than a line's worth of a run (seams in
+        // every few rows), blocks of many rows, more workers than cores.
+        QTest::newRow("40 B, 2 threads") << 40 << 2;
+        QTest::newRow("4 KiB, 2 threads") << 4096 << 2;
+        QTest::newRow("4 KiB, 5 threads") << 4096 << 5;
+        QTest::newRow("default, 2 threads") << 0 << 2;
     }
     void blocksGiveTheFileEdges()
     {
         QFETCH(int, blockBytes);
+        QFETCH(int, threads);
         const Run whole = readRunCsv(m_path);
         QVERIFY(PulseCsvReader::isPulseCsv(m_path));
-        PulseCsvReader reader = blockBytes > 0
-                                    ? PulseCsvReader(m_path, static_cast<std::size_t>(blockBytes))
-                                    : PulseCsvReader(m_path);
+        PulseCsvReader reader =
+            blockBytes > 0 ? PulseCsvReader(m_path, static_cast<std::size_t>(blockBytes), threads)
+                           : PulseCsvReader(m_path, std::size_t(4) << 20, threads);
         QCOMPARE(reader.metadata().entries().size(), whole.metadata.entries().size());
         QCOMPARE(reader.metadata().sourceFile(), whole.sourceFile());
         const std::vector<std::vector<double>> edges = readAll(reader);
@@ -113,11 +121,62 @@ private slots:
                                               << "casing,2.5\rcasing,2.6";
         QTest::newRow("too few edges") << "channel,edge_s\n"
                                        << "channel,edge_s\ntacho,0.1\n";
+        QTest::newRow("duplicated time") << "casing,2."
+                                         << "casing,2\ncasing,2\ncasing,2.";
     }
     void badLinesAreReportedAsReadRunCsvDoes()
     {
         QFETCH(QString, replace);
         QFETCH(QString, with);
+        // 40-byte blocks on two workers: nearly every row is the first of its block, so a time
+        // going back or a duplicate is found when a block is carried on from the one before.
+        for (const auto &[blockBytes, threads] : {std::pair{4096, 1}, {4096, 2}, {40, 2}}) {
+            reportsAsReadRunCsv(replace, with, static_cast<std::size_t>(blockBytes), threads);
+            if (QTest::currentTestFailed())
+                return;
+        }
+    }
+
+    void rowCountsAreTheEdges_data()
+    {
+        QTest::addColumn<int>("blockBytes");
+        QTest::addColumn<int>("threads");
+        QTest::newRow("default") << 0 << 1;
+        QTest::newRow("7 B, 1 thread") << 7 << 1;
+        QTest::newRow("7 B, 3 threads") << 7 << 3;
+        QTest::newRow("4 KiB, 2 threads") << 4096 << 2;
+        QTest::newRow("100 KiB, 2 threads") << 100 * 1024 << 2;
+    }
+    void rowCountsAreTheEdges()
+    {
+        QFETCH(int, blockBytes);
+        QFETCH(int, threads);
+        const Run whole = readRunCsv(m_path);
+        const std::vector<std::uint64_t> counts = PulseCsvReader::countRows(
+            m_path, {"ring", "casing", "tacho"}, threads,
+            blockBytes > 0 ? static_cast<std::size_t>(blockBytes) : std::size_t(4) << 20);
+        QCOMPARE(counts.size(), std::size_t(3));
+        QCOMPARE(counts[0], whole.pulseChannel("ring")->edges_s.size());
+        QCOMPARE(counts[1], whole.pulseChannel("casing")->edges_s.size());
+        QCOMPARE(counts[2], std::uint64_t(0));
+        // A comment line, a blank line and a row that only starts like a channel are not rows.
+        const QString other = m_dir.filePath("counted.csv");
+        QVERIFY(writeText(other, "# pulses_per_rev_casing: 1\nchannel,edge_s\ncasing,1\n"
+                                 "# casing,2\n\ncasings,3\ncasing,4"));
+        QCOMPARE(PulseCsvReader::countRows(other, {"casing"}, threads,
+                                           static_cast<std::size_t>(std::max(blockBytes, 1))),
+                 (std::vector<std::uint64_t>{2}));
+        QVERIFY_THROWS_EXCEPTION(
+            InputError, (void)PulseCsvReader::countRows(m_dir.filePath("missing.csv"), {"casing"}));
+    }
+
+private:
+    /// The file with `replace` (its first occurrence past a third of the file) replaced by
+    /// `with`, read through the reader in blocks of `blockBytes` on `threads`: the same message
+    /// as readRunCsv().
+    void reportsAsReadRunCsv(const QString &replace, const QString &with, std::size_t blockBytes,
+                             int threads)
+    {
         std::string text = readText(m_path);
         const std::size_t at = text.find(replace.toStdString(), text.size() / 3);
         const std::size_t head = text.find(replace.toStdString());
@@ -129,13 +188,14 @@ private slots:
         const std::string expected = errorOf([&] { (void)readRunCsv(bad); });
         QVERIFY(!expected.empty());
         const std::string streamed = errorOf([&] {
-            PulseCsvReader reader(bad, 4096);
+            PulseCsvReader reader(bad, blockBytes, threads);
             (void)readAll(reader);
         });
         QCOMPARE(streamed, expected);
         QVERIFY2(expected.find("bad.csv") != std::string::npos, expected.c_str());
     }
 
+private slots:
     void notAPulseFile()
     {
         const QString sampled = m_dir.filePath("sampled.csv");

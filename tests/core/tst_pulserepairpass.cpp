@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,23 @@ void compareWarnings(const std::vector<SignalWarning> &a, const std::vector<Sign
         QVERIFY(sameBits(a[k].time_s, b[k].time_s));
         QCOMPARE(a[k].message, b[k].message);
     }
+}
+
+/// Options of the geometry cases: a StripeCorrection, or (correction < 0) a given geometry
+/// whose stripe 0 is 30 % wider.
+PulseDecoderOptions geometryOptions(int stripes, int correction)
+{
+    PulseDecoderOptions o;
+    o.stripesPerRevolution = stripes;
+    if (correction >= 0) {
+        o.correction = static_cast<StripeCorrection>(correction);
+    } else {
+        StripeGeometry given;
+        given.width_rad.assign(std::size_t(stripes), 2.0 * std::numbers::pi / stripes);
+        given.width_rad[0] *= 1.3;
+        o.geometry = given;
+    }
+    return o;
 }
 
 } // namespace
@@ -175,16 +193,7 @@ private slots:
         QFETCH(int, glitches);
         QFETCH(int, correction);
         const std::vector<double> edges = trainWith(stripes, joint, glitches);
-        PulseDecoderOptions o;
-        o.stripesPerRevolution = stripes;
-        if (correction >= 0) {
-            o.correction = static_cast<StripeCorrection>(correction);
-        } else {
-            StripeGeometry given;
-            given.width_rad.assign(std::size_t(stripes), 2.0 * std::numbers::pi / stripes);
-            given.width_rad[0] *= 1.3;
-            o.geometry = given;
-        }
+        const PulseDecoderOptions o = geometryOptions(stripes, correction);
         const PulseDecodeResult whole = decodePulses(edges, o);
         PulseRepairPass repair(edges, o);
         const std::vector<double> &train = repair.repaired();
@@ -206,6 +215,62 @@ private slots:
             QCOMPARE(r.extraEdgesRemoved, whole.extraEdgesRemoved);
             QVERIFY(sameBits(r.track.tapeStdErrOrder1_rad, whole.track.tapeStdErrOrder1_rad));
             QCOMPARE(r.track.tapeStripesPerRevolution, whole.track.tapeStripesPerRevolution);
+            compareWarnings(r.track.warnings, whole.track.warnings);
+        }
+    }
+
+    void geometryBesideTheRepairPass_data() { streamedGeometryEqualsWhole_data(); }
+    void geometryBesideTheRepairPass()
+    {
+        // One read for both passes: the geometry starts on the repair pass's first output with
+        // a guess of the repaired length (a count of a file's rows gives the raw one). It holds,
+        // bit for bit, when the guess is the repaired length (nothing repaired, or as many
+        // edges inserted as removed); settle() says when it is not, and the result is then
+        // refused.
+        QFETCH(int, stripes);
+        QFETCH(double, joint);
+        QFETCH(int, glitches);
+        QFETCH(int, correction);
+        const std::vector<double> edges = trainWith(stripes, joint, glitches);
+        const PulseDecoderOptions o = geometryOptions(stripes, correction);
+        const PulseDecodeResult whole = decodePulses(edges, o);
+        const std::size_t repairedLength = edges.size() + std::size_t(whole.missingEdgesInserted) -
+                                           std::size_t(whole.extraEdgesRemoved);
+        for (const std::size_t count : {edges.size(), edges.size() + 1}) {
+            PulseRepairPass repair(o, 0, edges.size());
+            std::optional<PulseGeometryPass> geometry;
+            const auto forward = [&] {
+                std::vector<double> &out = repair.repaired();
+                if (!geometry && !out.empty()) {
+                    PulseRepairSummary guess = repair.summary();
+                    guess.repairedEdges = count;
+                    geometry.emplace(o, guess);
+                }
+                if (geometry)
+                    geometry->push(out);
+                out.clear();
+            };
+            for (std::size_t at = 0; at < edges.size(); at += 997) {
+                repair.push(std::span<const double>(edges).subspan(
+                    at, std::min<std::size_t>(997, edges.size() - at)));
+                forward();
+            }
+            repair.finish();
+            forward();
+            QVERIFY(geometry.has_value());
+            geometry->finish();
+            geometry->settle(repair.summary());
+            const bool holds = count == repairedLength;
+            QCOMPARE(geometry->complete(), holds);
+            if (!holds) {
+                QVERIFY_THROWS_EXCEPTION(ComputationError, (void)geometry->result());
+                continue;
+            }
+            const PulseDecodeResult r = geometry->result();
+            QVERIFY(sameBits(r.geometry.width_rad, whole.geometry.width_rad));
+            QCOMPARE(r.jointFound, whole.jointFound);
+            QCOMPARE(r.revolutions, whole.revolutions);
+            QVERIFY(sameBits(r.stripeWidthStd, whole.stripeWidthStd));
             compareWarnings(r.track.warnings, whole.track.warnings);
         }
     }

@@ -115,13 +115,17 @@ private slots:
     {
         QTest::addColumn<bool>("identify");
         QTest::addColumn<bool>("maps");
-        QTest::newRow("tracks") << false << false;
-        QTest::newRow("tracks, identification, order map and Campbell") << true << true;
+        QTest::addColumn<int>("threads");
+        QTest::newRow("tracks") << false << false << 1;
+        QTest::newRow("tracks, identification, order map and Campbell") << true << true << 1;
+        // The file parsed on the reader's workers (and the analysis on every core).
+        QTest::newRow("tracks, every core") << false << false << 0;
     }
     void streamedEqualsLoaded()
     {
         QFETCH(bool, identify);
         QFETCH(bool, maps);
+        QFETCH(int, threads);
         RunAnalysisSettings settings;
         settings.computeOrderMap = maps;
         RunOutputs outputs;
@@ -131,7 +135,10 @@ private slots:
         outputs.orderMap = maps;
         outputs.campbell = maps;
         const RunResult loaded = analyseRun(readRunCsv(m_path), settings, outputs);
-        const std::optional<RunResult> streamed = analyseRunFile(m_path, settings, outputs);
+        AnalysisControl control;
+        control.threads = threads;
+        const std::optional<RunResult> streamed =
+            analyseRunFile(m_path, settings, outputs, control);
         QVERIFY(streamed.has_value());
         QVERIFY(loaded.tracks.channels.at(0).tracks.at(0).speed_rpm.size() > 20);
         compare(*streamed, loaded);

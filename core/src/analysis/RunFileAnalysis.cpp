@@ -1,7 +1,8 @@
-// analyseRunFile: analyseRun()'s order tracks of a run CSV pulse file read block by block in three
-// passes (RunFileAnalysis.h). The run it works on is a skeleton (metadata and channel names, no
-// edges) so that the analysis area's own functions (orders, cycle, fluid, identification input,
-// error context, tracks, identification per block, grids) run as in analyseRun().
+// analyseRunFile: analyseRun()'s order tracks of a run CSV pulse file read block by block, in
+// two passes after a count of its rows (RunFileAnalysis.h). The run it works on is a skeleton
+// (metadata and channel names, no edges) so that the analysis area's own functions (orders, cycle,
+// fluid, identification input, error context, tracks, identification per block, grids) run as in
+// analyseRun().
 #include <torsion/core/analysis/RunFileAnalysis.h>
 
 #include "analysis/AnalysisDetail.h"
@@ -14,11 +15,8 @@
 #include <QFileInfo>
 
 #include <algorithm>
-#include <condition_variable>
-#include <deque>
 #include <exception>
 #include <limits>
-#include <mutex>
 #include <thread>
 
 namespace torsion::core {
@@ -37,95 +35,38 @@ struct Channel
     PulseDecodeResult decoded; ///< without the track
     double firstEdge = 0.0;
     double lastEdge = 0.0;
+    bool started = false;  ///< firstEdge is set
+    bool pending = false;  ///< its geometry is in the pass being read
+    std::size_t slot = 0;  ///< 0 casing, 1 ring
     std::size_t index = 0; ///< in the reader's channels
 };
 
-/// The blocks of a pulse file read on a second thread, at most two ahead of their use: the
-/// parsing of the next block overlaps the work on this one. Errors of the file come out of next()
-/// in file order, after the blocks before them.
-class BlockQueue
+/// Threads the reader may use (AnalysisControl::threads, 0 = every core).
+int readerThreads(const AnalysisControl &control)
 {
-public:
-    explicit BlockQueue(const QString &path) : m_reader(path)
-    {
-        m_thread = std::jthread([this](std::stop_token stop) { produce(stop); });
-    }
-    ~BlockQueue()
-    {
-        m_thread.request_stop();
-        {
-            const std::lock_guard lock(m_mutex); // the producer is waiting or sees the stop
-        }
-        m_ready.notify_all();
-    }
-    BlockQueue(const BlockQueue &) = delete;
-    BlockQueue &operator=(const BlockQueue &) = delete;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return control.threads > 0 ? std::min(control.threads, cores) : cores;
+}
 
-    [[nodiscard]] const RunMetadata &metadata() const { return m_reader.metadata(); }
-    /// The next block's edges per channel and the channels so far; false at the end.
-    bool next(std::vector<std::vector<double>> &edges, std::vector<std::string> &names)
-    {
-        std::unique_lock lock(m_mutex);
-        m_ready.wait(lock, [&] { return !m_queue.empty(); });
-        Item item = std::move(m_queue.front());
-        m_queue.pop_front();
-        m_ready.notify_all();
-        lock.unlock();
-        if (item.failure)
-            std::rethrow_exception(item.failure);
-        names = std::move(item.names);
-        edges = std::move(item.edges);
-        return !item.end;
-    }
+/// Text per block read: a few hundred thousand edges, small against the 300 MB an hour-long
+/// record may take, large enough that the workers rarely wait for each other.
+constexpr std::size_t kBlockBytes = std::size_t(4) << 20;
 
-private:
-    struct Item
-    {
-        std::vector<std::vector<double>> edges;
-        std::vector<std::string> names;
-        bool end = false;
-        std::exception_ptr failure;
-    };
-
-    void produce(std::stop_token stop)
-    {
-        while (!stop.stop_requested()) {
-            Item item;
-            try {
-                item.end = !m_reader.next(item.edges);
-                item.names = m_reader.channels();
-            } catch (...) {
-                item.failure = std::current_exception();
-            }
-            const bool last = item.end || item.failure;
-            std::unique_lock lock(m_mutex);
-            m_ready.wait(lock, [&] { return m_queue.size() < 2 || stop.stop_requested(); });
-            m_queue.push_back(std::move(item));
-            m_ready.notify_all();
-            if (last)
-                return;
-        }
-    }
-
-    PulseCsvReader m_reader;
-    std::mutex m_mutex;
-    std::condition_variable m_ready;
-    std::deque<Item> m_queue;
-    std::jthread m_thread; ///< last: stopped and joined before the rest goes
-};
-
-/// Reads the file once, giving each block's edges of the two channels to `take(channel, edges)`.
-/// False when the file has a channel that is neither of them nor a tacho (not streamed).
+/// Reads the file once (parsed on `threads`), giving each block's edges of the two channels to
+/// `take(channel, edges)`. False when the file has a channel that is neither of them nor a tacho
+/// (not streamed).
 template <typename Take>
-bool readBlocks(const QString &path, std::vector<Channel> &channels, Run *skeleton, Take &&take)
+bool readBlocks(const QString &path, int threads, std::vector<Channel> &channels, Run *skeleton,
+                Take &&take)
 {
-    BlockQueue blocks(path);
+    PulseCsvReader reader(path, kBlockBytes, threads);
     if (skeleton)
-        skeleton->metadata = blocks.metadata();
+        skeleton->metadata = reader.metadata();
     std::vector<std::vector<double>> block;
     std::vector<std::string> names;
     std::size_t known = 0;
-    while (blocks.next(block, names)) {
+    while (reader.next(block)) {
+        names = reader.channels();
         for (std::size_t k = known; k < names.size(); ++k) {
             auto it = std::find_if(channels.begin(), channels.end(),
                                    [&](const Channel &c) { return c.name == names[k]; });
@@ -165,52 +106,61 @@ void rethrowFirst(const std::vector<Channel> &channels)
             std::rethrow_exception(c.failure);
 }
 
-/// Pass 2, until every channel's geometry pass holds (a second round when a joint was not
-/// where its first revolutions put it).
-void findGeometry(const QString &path, const Run &run, std::vector<Channel> &channels)
+/// Repaired edges of channel c out of its repair pass into its geometry pass (the first and
+/// last kept for the track's summary).
+void toGeometry(Channel &c)
+{
+    std::vector<double> &out = c.repair->repaired();
+    if (!out.empty()) {
+        if (!c.started)
+            c.firstEdge = out.front();
+        c.started = true;
+        c.lastEdge = out.back();
+    }
+    c.geometry->push(out);
+    out.clear();
+}
+
+/// After pass 1: the geometry of every channel whose pass beside the repairs did not hold (the
+/// row count was not the repaired length, or the joint was not where its first revolutions
+/// put it), in further passes (a second round when the joint was not where the first
+/// revolutions put it); then each channel's decoding but the angles.
+void findGeometry(const QString &path, const Run &run, std::vector<Channel> &channels, int threads)
 {
     while (true) {
+        bool again = false;
         for (Channel &c : channels) {
+            c.pending = !c.geometry || !c.geometry->complete();
+            if (!c.pending)
+                continue;
+            again = true;
             const PulseRepairSummary first = c.repair->summary();
             c.geometry.emplace(c.options, first, c.jointInterval);
             c.repair.emplace(c.options, first.rawEdges);
-            c.firstEdge = 0.0;
+            c.started = false;
         }
-        bool started[2] = {false, false};
-        (void)readBlocks(path, channels, nullptr, [&](Channel &c, std::span<const double> e) {
-            guarded(run, c, [&] {
-                c.repair->push(e);
-                std::vector<double> &out = c.repair->repaired();
-                if (!out.empty()) {
-                    const std::size_t k = static_cast<std::size_t>(&c - channels.data());
-                    if (!started[k])
-                        c.firstEdge = out.front();
-                    started[k] = true;
-                    c.lastEdge = out.back();
-                }
-                c.geometry->push(out);
-                out.clear();
-            });
-        });
-        bool complete = true;
+        if (!again)
+            break;
+        (void)readBlocks(path, threads, channels, nullptr,
+                         [&](Channel &c, std::span<const double> e) {
+                             if (c.pending)
+                                 guarded(run, c, [&] {
+                                     c.repair->push(e);
+                                     toGeometry(c);
+                                 });
+                         });
         for (Channel &c : channels) {
+            if (!c.pending)
+                continue;
             guarded(run, c, [&] {
                 c.repair->finish();
-                std::vector<double> &out = c.repair->repaired();
-                if (!out.empty())
-                    c.lastEdge = out.back();
-                c.geometry->push(out);
-                out.clear();
+                toGeometry(c);
                 c.geometry->finish();
             });
-            if (!c.failure && !c.geometry->complete()) {
+            if (!c.failure && !c.geometry->complete())
                 c.jointInterval = c.geometry->jointInterval();
-                complete = false;
-            }
         }
         rethrowFirst(channels);
-        if (complete)
-            break;
     }
     for (Channel &c : channels)
         guarded(run, c, [&] { c.decoded = c.geometry->result(); });
@@ -233,38 +183,53 @@ TrackSummary summaryOf(const Channel &c)
 }
 
 /// Pass 3: the angles of the repaired edges into the track stream; its tracks.
-TwoChannelOrderTracks trackPass(const QString &path, const Run &run, std::vector<Channel> &channels,
-                                TwoChannelTrackStream &stream)
+TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run,
+                                std::vector<Channel> &channels, TwoChannelTrackStream &stream)
 {
+    // A channel with nothing repaired is its own repaired train (every interval kept its edges):
+    // its edges go on as read, without the repair pass again.
     std::vector<StripeAngles> angles;
+    std::vector<bool> asRead;
     for (Channel &c : channels) {
         angles.emplace_back(c.decoded.geometry, c.geometry->jointInterval());
-        const std::size_t raw = c.repair->summary().rawEdges;
+        const PulseRepairSummary &s = c.repair->summary();
+        asRead.push_back(s.missingEdgesInserted == 0 && s.extraEdgesRemoved == 0 &&
+                         s.repairedEdges == s.rawEdges);
+        const std::size_t raw = s.rawEdges;
         c.repair.emplace(c.options, raw);
     }
     std::vector<double> angle;
-    const auto push = [&](Channel &c) {
-        const std::size_t k = static_cast<std::size_t>(&c - channels.data());
-        std::vector<double> &out = c.repair->repaired();
-        angle.resize(out.size());
+    const auto push = [&](Channel &c, std::span<const double> edges) {
+        const std::size_t k = c.slot;
+        angle.resize(edges.size());
         for (double &a : angle)
             a = angles[k].next();
         // A knot's slope is the casing's mean rotation (analyseRun's reference, its context).
         detail::inChannel(run, channels[0].name, [&] {
             if (k == 0)
-                stream.pushCasing(out, angle);
+                stream.pushCasing(edges, angle);
             else
-                stream.pushRing(out, angle);
+                stream.pushRing(edges, angle);
         });
+    };
+    const auto pushRepaired = [&](Channel &c) {
+        std::vector<double> &out = c.repair->repaired();
+        push(c, out);
         out.clear();
     };
-    (void)readBlocks(path, channels, nullptr, [&](Channel &c, std::span<const double> e) {
-        c.repair->push(e);
-        push(c);
+    (void)readBlocks(path, threads, channels, nullptr, [&](Channel &c, std::span<const double> e) {
+        if (asRead[c.slot]) {
+            push(c, e);
+        } else {
+            c.repair->push(e);
+            pushRepaired(c);
+        }
     });
     for (Channel &c : channels) {
+        if (asRead[c.slot])
+            continue;
         c.repair->finish();
-        push(c);
+        pushRepaired(c);
     }
     return detail::inChannel(run, channels[0].name + "+" + channels[1].name,
                              [&] { return stream.finish(); });
@@ -283,17 +248,25 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     std::vector<Channel> channels(2);
     channels[0].name = settings.casingChannel;
     channels[1].name = settings.ringChannel;
-    for (Channel &c : channels)
-        c.index = std::numeric_limits<std::size_t>::max();
+    for (std::size_t k = 0; k < channels.size(); ++k) {
+        channels[k].slot = k;
+        channels[k].index = std::numeric_limits<std::size_t>::max();
+    }
 
-    // --- pass 1: the file's rows; each channel's repairs -----------------------------------------
+    // --- pass 1: the file's rows; each channel's repairs and, beside them, its geometry -------
     // A pulse row has at least 4 bytes ("c,1\n"): a bound of the edges, which bounds the repairs
-    // the first pass keeps before it knows the record's length.
+    // the first pass keeps before it knows the record's length. The geometry needs the repaired
+    // length from the start: the rows counted (without reading a number) are a guess that holds
+    // unless an edge is repaired (then pass 2 redoes it), so that a clean record is decoded in one
+    // read of the file.
+    const int threads = readerThreads(control);
     const auto edgesAtMost = static_cast<std::size_t>(QFileInfo(path).size() / 4) + 1;
+    const std::vector<std::uint64_t> rows =
+        PulseCsvReader::countRows(path, {channels[0].name, channels[1].name}, threads);
     Run run;
     bool prepared = false;
     const bool streamable =
-        readBlocks(path, channels, &run, [&](Channel &c, std::span<const double> e) {
+        readBlocks(path, threads, channels, &run, [&](Channel &c, std::span<const double> e) {
             if (!prepared) {
                 // The decoder's options need the metadata: read with the first block.
                 for (Channel &ch : channels)
@@ -307,7 +280,14 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
             }
             guarded(run, c, [&] {
                 c.repair->push(e);
-                c.repair->repaired().clear();
+                if (!c.geometry && !c.repair->repaired().empty()) {
+                    // The repair pass knows the joint's width before its first repaired edge.
+                    PulseRepairSummary guess = c.repair->summary();
+                    guess.repairedEdges = static_cast<std::size_t>(rows[c.slot]);
+                    c.geometry.emplace(c.options, guess);
+                }
+                if (c.geometry)
+                    toGeometry(c);
             });
         });
     if (!streamable || !run.pulseChannel(channels[0].name) || !run.pulseChannel(channels[1].name))
@@ -330,9 +310,16 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     // --- decoding: the end of pass 1, pass 2
     // ---------------------------------------------------------
     for (Channel &c : channels)
-        guarded(run, c, [&] { c.repair->finish(); });
+        guarded(run, c, [&] {
+            c.repair->finish();
+            if (c.geometry) {
+                toGeometry(c);
+                c.geometry->finish();
+                c.geometry->settle(c.repair->summary());
+            }
+        });
     rethrowFirst(channels);
-    findGeometry(path, run, channels);
+    findGeometry(path, run, channels, threads);
     detail::checkStop(control);
     std::vector<std::string> decodedWarnings;
     for (const Channel &c : channels)
@@ -350,7 +337,7 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     std::optional<TwoChannelTrackStream> stream;
     detail::inChannel(run, channels[0].name + "+" + channels[1].name,
                       [&] { stream.emplace(casing, ring, ro, to); });
-    TwoChannelOrderTracks two = trackPass(path, run, channels, *stream);
+    TwoChannelOrderTracks two = trackPass(path, threads, run, channels, *stream);
 
     std::optional<TwoChannelOrderTracks> pair;
     result.tracks.warnings = decodedWarnings;

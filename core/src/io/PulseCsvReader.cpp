@@ -7,11 +7,24 @@
 #include "RunCsvParser.h"
 
 #include <QFile>
+#include <QFileInfo>
 
 #include <algorithm>
+#include <bit>
+#include <condition_variable>
+#include <cstring>
+#include <exception>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace torsion::core {
 
@@ -20,51 +33,220 @@ using detail::runcsv::CsvParser;
 
 struct PulseCsvReader::Impl
 {
+    /// A block parsed on a worker: its text, its own parser (CsvParser::pulseBlockPart) or the
+    /// parse's failure. Not moved once made: the parser views the text.
+    struct Part
+    {
+        std::string text;
+        std::optional<CsvParser> parser;
+        std::exception_ptr failure;
+        bool end = false; ///< the end of the file (or a read error in `failure`)
+    };
+
+    ~Impl()
+    {
+        {
+            const std::lock_guard lock(mutex);
+            stopping = true;
+        }
+        ready.notify_all();
+        workers.clear(); // joined before the rest goes
+    }
+
     std::string source;
     QFile file;
     std::size_t blockBytes = 0;
     std::string buffer; ///< text read and not parsed yet (starts at a line)
     bool atEnd = false;
     bool started = false;
-    std::optional<CsvParser> parser;
+    std::optional<CsvParser> parser; ///< the file's parser, carried past every block
     std::vector<std::size_t> counts; ///< edges per channel so far
 
     std::size_t firstBlock = 0; ///< whole lines of the first block (metadata and header in it)
 
-    /// Reads until the buffer holds a block of whole lines (more when one line is longer) or
-    /// the file ended; returns the length of its whole lines (all of it at the end of the file).
-    std::size_t fill()
+    // Blocks parsed on `threads` workers, delivered in file order by next(). The file, the
+    // buffer and the fields below are the mutex's; a worker reads its block under it (in file
+    // order) and parses it outside.
+    int threads = 1;
+    std::optional<CsvParser> blankPart; ///< copied by each worker (read only once made)
+    std::mutex mutex;
+    std::condition_variable ready;
+    std::map<std::uint64_t, std::unique_ptr<Part>> parsed;
+    std::vector<std::string> spare; ///< texts of delivered blocks, their memory reused
+    std::uint64_t nextBlock = 0;    ///< the next block a worker takes
+    std::uint64_t delivered = 0;    ///< blocks next() gave out
+    bool readDone = false;          ///< a worker took the end of the file (or a read error)
+    bool stopping = false;
+    std::string lastText; ///< a block the file's parser read itself (it views the text)
+    std::vector<std::size_t> index;
+    std::vector<std::jthread> workers; ///< last: joined first
+
+    /// Appends what the next read(2) gives: up to `least` bytes in the buffer and 64 KiB more
+    /// (so that a block's last line is mostly read with it and little is left over for the next
+    /// block to move, and small blocks do not cost a system call each); sets atEnd when nothing
+    /// came.
+    void readMore(std::size_t least)
+    {
+        const std::size_t ask =
+            (least > buffer.size() ? least - buffer.size() : 0) + (std::size_t(64) << 10);
+        const std::size_t old = buffer.size();
+        buffer.resize(old + ask);
+        const qint64 got = file.read(buffer.data() + old, static_cast<qint64>(ask));
+        if (got < 0)
+            throw InputError({source, 0, 0, {}},
+                             "cannot read run file: " + file.errorString().toStdString());
+        buffer.resize(old + static_cast<std::size_t>(got));
+        atEnd = got == 0;
+    }
+
+    /// Reads until the buffer holds a block: its whole lines up to the first line end at or
+    /// past `least` bytes (more when a line is longer), or the rest of the file; its length.
+    std::size_t fill(std::size_t least)
     {
         while (true) {
+            if (buffer.size() >= least) {
+                const std::size_t nl = buffer.find('\n', least - 1);
+                if (nl != std::string::npos)
+                    return nl + 1;
+            }
             if (atEnd)
                 return buffer.size();
-            const std::size_t nl = buffer.rfind('\n');
-            if (nl != std::string::npos && buffer.size() >= blockBytes)
-                return nl + 1;
-            const std::size_t old = buffer.size();
-            buffer.resize(old + blockBytes);
-            const qint64 got = file.read(buffer.data() + old, static_cast<qint64>(blockBytes));
-            if (got < 0)
-                throw InputError({source, 0, 0, {}},
-                                 "cannot read run file: " + file.errorString().toStdString());
-            buffer.resize(old + static_cast<std::size_t>(got));
-            atEnd = got == 0;
+            readMore(least);
         }
+    }
+
+    /// Reads to the end of the header line (the first line after a byte-order mark that is
+    /// neither blank nor a comment, as the parser's preamble finds it); returns that end, or
+    /// the buffer's length when the file has no such line.
+    std::size_t readToHeader()
+    {
+        std::size_t at = 0;
+        while (true) {
+            if (at == 0 && buffer.size() < 3 && !atEnd) {
+                readMore(0); // the byte-order mark is whole before it is looked for
+                continue;
+            }
+            if (at == 0 && std::string_view(buffer).starts_with("\xEF\xBB\xBF"))
+                at = 3;
+            const std::size_t nl = buffer.find('\n', at);
+            if (nl == std::string::npos) {
+                if (atEnd)
+                    return buffer.size();
+                readMore(0);
+                continue;
+            }
+            const std::string_view line = trimmed(std::string_view(buffer).substr(at, nl - at));
+            if (!line.empty() && line.front() != '#')
+                return nl + 1;
+            at = nl + 1;
+        }
+    }
+
+    /// The next block of whole lines out of the buffer into `text` (whose memory is reused);
+    /// empty at the end of the file.
+    void takeBlock(std::string &text)
+    {
+        const std::size_t whole = fill(blockBytes);
+        text.assign(buffer, whole, std::string::npos); // the rest, a part of a line
+        buffer.swap(text);
+        text.resize(whole);
+    }
+
+    /// A worker: takes the next block while fewer than two per worker wait for next(), parses it.
+    void work()
+    {
+        while (true) {
+            auto part = std::make_unique<Part>();
+            std::uint64_t block = 0;
+            {
+                std::unique_lock lock(mutex);
+                ready.wait(lock, [&] {
+                    return stopping || readDone ||
+                           nextBlock < delivered + 2 * static_cast<std::uint64_t>(threads);
+                });
+                if (stopping || readDone)
+                    return;
+                block = nextBlock++;
+                if (!spare.empty()) {
+                    part->text = std::move(spare.back());
+                    spare.pop_back();
+                }
+                try {
+                    takeBlock(part->text);
+                    part->end = part->text.empty();
+                } catch (...) {
+                    part->failure = std::current_exception();
+                    part->end = true;
+                }
+                readDone = part->end;
+            }
+            if (!part->end) {
+                try {
+                    part->parser.emplace(*blankPart);
+                    part->parser->readPulseBlock(part->text);
+                } catch (...) {
+                    part->failure = std::current_exception();
+                }
+            }
+            {
+                const std::lock_guard lock(mutex);
+                parsed.emplace(block, std::move(part));
+            }
+            ready.notify_all();
+        }
+    }
+
+    /// The next block in file order from the workers; the file's parser goes on past it (or,
+    /// when the block's own parse failed or its edges do not go on from the block before, reads
+    /// it itself, which reports the first problem with its line). Its edges per channel into the
+    /// file parser's channels; false at the end of the file.
+    bool nextParsed()
+    {
+        std::unique_ptr<Part> part;
+        {
+            std::unique_lock lock(mutex);
+            ready.wait(lock, [&] { return parsed.contains(delivered); });
+            part = std::move(parsed.extract(delivered).mapped());
+            ++delivered;
+        }
+        ready.notify_all();
+        if (part->end) {
+            if (part->failure)
+                std::rethrow_exception(part->failure);
+            return false;
+        }
+        std::vector<PulseChannel> &pulses = parser->run().pulses;
+        if (!part->failure && parser->acceptPulseBlock(*part->parser, index)) {
+            for (PulseChannel &c : pulses)
+                c.edges_s.clear();
+            std::vector<PulseChannel> &own = part->parser->run().pulses;
+            for (std::size_t k = 0; k < own.size(); ++k)
+                pulses[index[k]].edges_s.swap(own[k].edges_s);
+            const std::lock_guard lock(mutex);
+            spare.push_back(std::move(part->text));
+        } else {
+            lastText = std::move(part->text);
+            parser->readPulseBlock(std::string_view(lastText));
+        }
+        return true;
     }
 };
 
-PulseCsvReader::PulseCsvReader(const QString &path, std::size_t blockBytes)
+PulseCsvReader::PulseCsvReader(const QString &path, std::size_t blockBytes, int threads)
     : m(std::make_unique<Impl>())
 {
     m->source = path.toStdString();
-    m->blockBytes = std::max<std::size_t>(blockBytes, 4096);
+    m->blockBytes = std::max<std::size_t>(blockBytes, 1);
+    m->threads = std::max(1, threads);
     m->file.setFileName(path);
     if (!m->file.open(QIODevice::ReadOnly | QIODevice::Unbuffered))
         throw InputError({m->source, 0, 0, {}},
                          "cannot open run file: " + m->file.errorString().toStdString());
     if (m->file.size() == 0)
         throw InputError({m->source, 0, 0, {}}, "empty file (expected a run CSV v1 file)");
-    m->firstBlock = m->fill();
+    // The first block holds the metadata and the header (and at least the bytes the parser
+    // looks at for another encoding).
+    m->firstBlock = m->fill(std::max({m->blockBytes, std::size_t(64), m->readToHeader()}));
     m->parser.emplace(std::string_view(m->buffer.data(), m->firstBlock), m->source);
     if (!m->parser->beginPulseBlocks())
         throw InputError({m->source, m->parser->headerLine(), 0, {}},
@@ -95,25 +277,36 @@ bool PulseCsvReader::next(std::vector<std::vector<double>> &edges)
 {
     Impl &d = *m;
     std::vector<PulseChannel> &pulses = d.parser->run().pulses;
+    bool more = true;
     if (!d.started) {
         // The first block: its rows after the header, in the text the header was read from.
         d.started = true;
         d.parser->readPulseBlock(std::nullopt);
         d.buffer.erase(0, d.firstBlock);
-    } else {
-        const std::size_t whole = d.fill();
-        if (whole == 0) {
-            if (pulses.empty())
-                throw InputError({d.source, d.parser->headerLine(), 0, {}},
-                                 "header only: no data rows after the header");
-            for (std::size_t k = 0; k < pulses.size(); ++k)
-                if (d.counts[k] < 2)
-                    throw InputError({d.source, 0, 0, pulses[k].name},
-                                     "expected at least 2 pulse edges");
-            return false;
+        if (d.threads > 1) {
+            d.blankPart.emplace(d.parser->pulseBlockPart());
+            for (int t = 0; t < d.threads; ++t)
+                d.workers.emplace_back([&d] { d.work(); });
         }
-        d.parser->readPulseBlock(std::string_view(d.buffer.data(), whole));
-        d.buffer.erase(0, whole);
+    } else if (d.threads > 1) {
+        more = d.nextParsed();
+    } else {
+        const std::size_t whole = d.fill(d.blockBytes);
+        more = whole > 0;
+        if (more) {
+            d.parser->readPulseBlock(std::string_view(d.buffer.data(), whole));
+            d.buffer.erase(0, whole);
+        }
+    }
+    if (!more) {
+        if (pulses.empty())
+            throw InputError({d.source, d.parser->headerLine(), 0, {}},
+                             "header only: no data rows after the header");
+        for (std::size_t k = 0; k < pulses.size(); ++k)
+            if (d.counts[k] < 2)
+                throw InputError({d.source, 0, 0, pulses[k].name},
+                                 "expected at least 2 pulse edges");
+        return false;
     }
     edges.resize(pulses.size());
     d.counts.resize(pulses.size(), 0);
@@ -147,6 +340,148 @@ bool PulseCsvReader::isPulseCsv(const QString &path)
         text.remove_prefix(nl + 1);
     }
     return false;
+}
+
+namespace {
+
+/// A channel's "name," compared with the start of a line: names of up to 7 bytes as one masked
+/// 8-byte word (the comparison of every row), longer ones byte by byte.
+struct RowPrefix
+{
+    std::string text;
+    std::uint64_t word = 0;
+    std::uint64_t mask = 0;
+
+    explicit RowPrefix(std::string t) : text(std::move(t))
+    {
+        if (text.size() > 8)
+            return;
+        std::memcpy(&word, text.data(), text.size());
+        std::memset(&mask, 0xFF, text.size());
+    }
+    /// Whether the bytes at p (at least 8 readable, `left` of them the file's) start with it.
+    [[nodiscard]] bool starts(const char *p, std::size_t left) const
+    {
+        if (mask != 0) {
+            std::uint64_t at = 0;
+            std::memcpy(&at, p, sizeof at);
+            return (at & mask) == word; // bytes past the file are 0, which no name byte is
+        }
+        return left >= text.size() && std::memcmp(p, text.data(), text.size()) == 0;
+    }
+};
+
+/// countRows() over the lines that start in bytes [from, to) of `path`: read in blocks with the
+/// longest prefix's length read beyond each, so that a line starting in the block is compared
+/// whole.
+void countRange(const QString &path, const std::vector<RowPrefix> &prefixes, qint64 from, qint64 to,
+                qint64 blockBytes, std::vector<std::uint64_t> &counts)
+{
+    QFile file(path);
+    const auto cannot = [&] {
+        throw InputError({path.toStdString(), 0, 0, {}},
+                         "cannot read run file: " + file.errorString().toStdString());
+    };
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Unbuffered))
+        cannot();
+    std::size_t longest = 8;
+    for (const RowPrefix &p : prefixes)
+        longest = std::max(longest, p.text.size());
+    // Not a std::string: resizing would zero it for every block.
+    const std::size_t capacity =
+        static_cast<std::size_t>(std::min(blockBytes, to - from)) + longest;
+    const auto buffer = std::make_unique_for_overwrite<char[]>(capacity + 8);
+    // A line starts at s when s is 0 or byte s - 1 is a line feed.
+    bool lineStarts = from == 0;
+    if (from > 0) {
+        char before = 0;
+        if (!file.seek(from - 1) || file.read(&before, 1) != 1)
+            cannot();
+        lineStarts = before == '\n';
+    }
+    for (qint64 block = from; block < to; block += blockBytes) {
+        const auto inBlock = static_cast<std::size_t>(std::min(blockBytes, to - block));
+        if (!file.seek(block))
+            cannot();
+        const qint64 read = file.read(buffer.get(), static_cast<qint64>(inBlock + longest));
+        if (read < 0)
+            cannot();
+        const auto got = static_cast<std::size_t>(read);
+        std::memset(buffer.get() + got, 0, 8);
+        const char *const text = buffer.get();
+        const std::size_t scan = std::min(inBlock, got);
+        const auto count = [&](std::size_t at) {
+            for (std::size_t k = 0; k < prefixes.size(); ++k)
+                if (prefixes[k].starts(text + at, got - at)) {
+                    ++counts[k];
+                    return;
+                }
+        };
+        if (lineStarts && scan > 0)
+            count(0);
+        // The line feeds 16 bytes at a time (one compare and a bit mask: the scan costs far
+        // less than the rows), then a line start after each.
+        std::size_t base = 0;
+#if defined(__SSE2__)
+        const __m128i feed = _mm_set1_epi8('\n');
+        for (; base + 16 <= scan; base += 16) {
+            const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i *>(text + base));
+            for (auto hits = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, feed)));
+                 hits != 0; hits &= hits - 1) {
+                const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(hits));
+                if (i + 1 < scan)
+                    count(i + 1);
+            }
+        }
+#endif
+        for (std::size_t i = base; i < scan; ++i)
+            if (text[i] == '\n' && i + 1 < scan)
+                count(i + 1);
+        // A line start at the block's end is the next block's first byte.
+        lineStarts = scan > 0 && text[scan - 1] == '\n';
+    }
+}
+
+} // namespace
+
+std::vector<std::uint64_t> PulseCsvReader::countRows(const QString &path,
+                                                     const std::vector<std::string> &channels,
+                                                     int threads, std::size_t blockBytes)
+{
+    const auto block = static_cast<qint64>(std::max<std::size_t>(blockBytes, 1));
+    std::vector<RowPrefix> prefixes;
+    for (const std::string &c : channels)
+        prefixes.emplace_back(c + ",");
+    const qint64 size = QFileInfo(path).size();
+    // A range per thread, at least a block each.
+    const qint64 parts = std::clamp<qint64>(size / block, 1, std::max(1, threads));
+    std::vector<std::vector<std::uint64_t>> counts(static_cast<std::size_t>(parts),
+                                                   std::vector<std::uint64_t>(channels.size(), 0));
+    std::vector<std::exception_ptr> failures(counts.size());
+    {
+        std::vector<std::jthread> workers;
+        for (qint64 p = 0; p < parts; ++p) {
+            const auto run = [&, p] {
+                try {
+                    countRange(path, prefixes, size * p / parts, size * (p + 1) / parts, block,
+                               counts[static_cast<std::size_t>(p)]);
+                } catch (...) {
+                    failures[static_cast<std::size_t>(p)] = std::current_exception();
+                }
+            };
+            if (p + 1 < parts)
+                workers.emplace_back(run);
+            else
+                run();
+        }
+    }
+    for (const std::exception_ptr &f : failures)
+        if (f)
+            std::rethrow_exception(f);
+    for (std::size_t p = 1; p < counts.size(); ++p)
+        for (std::size_t k = 0; k < channels.size(); ++k)
+            counts[0][k] += counts[p][k];
+    return counts[0];
 }
 
 } // namespace torsion::core

@@ -42,6 +42,16 @@ inline bool isBlank(char c)
     return c == ' ' || c == '\t';
 }
 
+/// Whether the bytes at p start with `name`: a loop inlined into the row loop (a channel name is
+/// a few bytes, compared on every row, where a call to memcmp costs more than the comparison).
+inline bool sameBytes(const char *p, const std::string &name)
+{
+    for (std::size_t i = 0; i < name.size(); ++i)
+        if (p[i] != name[i])
+            return false;
+    return true;
+}
+
 /// Streaming parser over one in-memory buffer. Keeps a line counter for messages and never
 /// allocates per cell: numbers go straight from the buffer through std::from_chars into the
 /// destination vectors.
@@ -639,7 +649,7 @@ private:
                     k = 0;
                 const std::string &known = m_run.pulses[k].name;
                 if (static_cast<std::size_t>(end - p) > known.size() && p[known.size()] == ',' &&
-                    p[0] == known[0] && std::memcmp(p, known.data(), known.size()) == 0) {
+                    sameBytes(p, known)) {
                     q = p + known.size();
                     currentIndex = k;
                 }
@@ -713,6 +723,47 @@ public:
     }
     [[nodiscard]] Run &run() { return m_run; }
     [[nodiscard]] std::int64_t headerLine() const { return m_headerLine; }
+
+    // Blocks read on other threads: a part parses one block on its own, then the parser that
+    // read the blocks before goes on past it as if it had read it.
+
+    /// A parser of the pulse rows of a block on its own (readPulseBlock() with the block):
+    /// this one's header, no channels yet, lines counted from the block's first.
+    [[nodiscard]] CsvParser pulseBlockPart() const
+    {
+        CsvParser part({}, m_source);
+        part.m_header = m_header;
+        part.m_headerLine = m_headerLine;
+        return part;
+    }
+    /// Goes on past the block `part` (pulseBlockPart()) read: its lines, its channels (those
+    /// not known yet after the others, in the block's order) and their last edges; `index[k]`
+    /// gets the channel of the part's channel k. False, and nothing changed, when a channel's
+    /// first edge in the block is not after its last one before: readPulseBlock() of the block
+    /// then reports it with its line.
+    [[nodiscard]] bool acceptPulseBlock(const CsvParser &part, std::vector<std::size_t> &index)
+    {
+        const std::vector<PulseChannel> &channels = part.m_run.pulses;
+        index.assign(channels.size(), std::numeric_limits<std::size_t>::max());
+        for (std::size_t k = 0; k < channels.size(); ++k) {
+            for (std::size_t j = 0; j < m_run.pulses.size(); ++j)
+                if (m_run.pulses[j].name == channels[k].name)
+                    index[k] = j;
+            if (index[k] < m_last.size() && !channels[k].edges_s.empty() &&
+                !(channels[k].edges_s.front() > m_last[index[k]].time))
+                return false;
+        }
+        for (std::size_t k = 0; k < channels.size(); ++k) {
+            if (index[k] >= m_run.pulses.size()) {
+                index[k] = m_run.pulses.size();
+                m_run.pulses.push_back({channels[k].name, {}});
+                m_last.push_back({});
+            }
+            m_last[index[k]] = {part.m_last[k].time, m_line + part.m_last[k].line};
+        }
+        m_line += part.m_line;
+        return true;
+    }
 };
 
 } // namespace torsion::core::detail::runcsv

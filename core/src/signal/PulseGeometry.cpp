@@ -9,7 +9,9 @@
 #include <torsion/core/Error.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -476,9 +478,19 @@ void PulseGeometryPass::finish()
     m_estimator->finish();
 }
 
+void PulseGeometryPass::settle(const PulseRepairSummary &repairs)
+{
+    // Bit for bit: the estimator was made with the guess's width and length.
+    m_guessHeld = m_guessHeld && repairs.repairedEdges == m_repairs.repairedEdges &&
+                  repairs.jointBig == m_repairs.jointBig &&
+                  std::bit_cast<std::uint64_t>(repairs.jointRatio) ==
+                      std::bit_cast<std::uint64_t>(m_repairs.jointRatio);
+    m_repairs = repairs;
+}
+
 bool PulseGeometryPass::complete() const
 {
-    return m_estimator->complete();
+    return m_guessHeld && m_estimator->complete();
 }
 
 std::size_t PulseGeometryPass::jointInterval() const

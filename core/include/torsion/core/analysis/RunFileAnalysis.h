@@ -3,10 +3,15 @@
 // bounded memory (one block of the file, a few engine cycles of each channel and the per-block
 // results), with the numbers analyseRun(readRunCsv(path), ...) gives, bit for bit.
 //
-// The file is read block by block three times: pass 1 repairs each channel's pulse train
-// (PulseRepairPass), pass 2 finds its butt joint and stripe geometry (PulseGeometryPass; once more
-// in the rare case the joint is not where the first revolutions put it), pass 3 turns the edges
-// into angles and resamples both channels into order-track blocks (TwoChannelTrackStream).
+// The file is read block by block, its rows first counted per channel without reading a
+// number (PulseCsvReader::countRows, the record's length the geometry needs from its start).
+// Pass 1 repairs each channel's pulse train (PulseRepairPass) and, beside it, finds its butt
+// joint and stripe geometry (PulseGeometryPass) on the counted length; a channel whose repaired
+// length is not the count (edges inserted or removed), or whose joint is not where its first
+// revolutions put it, has its geometry found again in one more pass (rarely two). The last pass
+// turns the edges into angles and resamples both channels into order-track blocks
+// (TwoChannelTrackStream); a channel with nothing repaired goes in as read. With
+// AnalysisControl::threads other than 1 the blocks are parsed on the reader's workers.
 // Errors are those of the whole-run path, in its order (the file's first, then the
 // identification's, the decoder's, the resampler's, the tracker's).
 
@@ -22,7 +27,8 @@ namespace torsion::core {
 /// their identification, order map and Campbell grids; no harmonics, no waveform) of a file whose
 /// pulse channels are the casing and the ring (and maybe a `tacho`, which is not analysed).
 /// nullopt when it cannot (another layout, other channels, harmonics or a waveform asked): the
-/// caller loads the run and calls analyseRun(). Thread-safe; uses the calling thread.
+/// caller loads the run and calls analyseRun(). Thread-safe; uses the calling thread and, with
+/// `control.threads` other than 1, that many (0: one per core) to parse the file.
 [[nodiscard]] std::optional<RunResult> analyseRunFile(const QString &path,
                                                       const RunAnalysisSettings &settings,
                                                       const RunOutputs &outputs = {},

@@ -44,8 +44,9 @@ namespace torsion::core {
 void writeRunCsv(const Run &run, const QString &path);
 
 /// A run CSV v1 file in the pulse layout read block by block, for analyses that stream a long
-/// record through (PulseRepairPass): it holds one block of text and the edges in it, never the
-/// file (read with read(2), not mapped: no file pages stay in the process). The same parser and
+/// record through (PulseRepairPass): it holds one block of text and the edges in it (a few per
+/// thread when parsed on several), never the file (read with read(2), not mapped: no file pages
+/// stay in the process). The same parser and
 /// the same checks and messages (file, line, column) as readRunCsv(); a problem is reported when
 /// its block is read, so of several problems the first in the file is (readRunCsv() reports a
 /// carriage return without a line feed before any other). Thread-safety: one object per thread.
@@ -54,7 +55,11 @@ class PulseCsvReader
 public:
     /// Opens `path` and reads its metadata and header. Throws InputError as readRunCsv() does,
     /// and when the file is not in the pulse layout (isPulseCsv() tells without throwing).
-    explicit PulseCsvReader(const QString &path, std::size_t blockBytes = std::size_t(4) << 20);
+    /// `threads` > 1: the blocks after the first are read ahead and parsed on that many threads
+    /// of the reader's own (at most two blocks each ahead of next()); the edges, checks and
+    /// messages are the same.
+    explicit PulseCsvReader(const QString &path, std::size_t blockBytes = std::size_t(4) << 20,
+                            int threads = 1);
     ~PulseCsvReader();
     PulseCsvReader(const PulseCsvReader &) = delete;
     PulseCsvReader &operator=(const PulseCsvReader &) = delete;
@@ -72,6 +77,16 @@ public:
     /// Whether `path` is a run CSV file whose header is the pulse layout `channel,edge_s` (read
     /// from its first lines; false for another layout or an unreadable file).
     [[nodiscard]] static bool isPulseCsv(const QString &path);
+
+    /// The number of lines of `path` that start with each of `channels` and a comma: on a valid
+    /// pulse file the rows (edges) of each channel, found without parsing a number (several
+    /// times faster than reading the file), for a pass that needs a record's length before it
+    /// reads it. A hint only: nothing is checked, and a row written another way (a blank before
+    /// the name) is not counted. Reads in blocks of `blockBytes`, one range of at least a block
+    /// per thread, on up to `threads` threads. Throws InputError when the file cannot be read.
+    [[nodiscard]] static std::vector<std::uint64_t>
+    countRows(const QString &path, const std::vector<std::string> &channels, int threads = 1,
+              std::size_t blockBytes = std::size_t(4) << 20);
 
 private:
     struct Impl;

@@ -10,6 +10,11 @@
 // the joint its first 64 revolutions show and says at the end whether that held (complete());
 // it does unless the joint is unclear at the start. When not, a further pass with
 // jointInterval() set gives the result.
+//
+// The pass may also run beside the repair pass that feeds it (one read of a file for both): it
+// is then made with a guessed summary (the joint's width, which the repair pass knows before its
+// first repaired edge, and the record's length as a count of the file's rows says) and settle()
+// gives it the repair pass's final summary; complete() says whether the guess held.
 // Thread-safety: one object per thread.
 
 #include <torsion/core/signal/PulseDecoder.h>
@@ -42,9 +47,14 @@ public:
     /// The repaired edges [s], in order, in pieces of any size.
     void push(std::span<const double> repaired_s);
     void finish();
+    /// The repair pass's final summary, for a pass made with a guessed one (see the header):
+    /// its counts and warnings go into result(); a length or a joint width other than the
+    /// guess makes the pass incomplete.
+    void settle(const PulseRepairSummary &repairs);
 
     /// After finish(): false when the sums started at another joint than the record's (then
-    /// pass again with jointInterval()), or the record had another length than `repairs` said.
+    /// pass again with jointInterval()), or the record had another length than `repairs` said,
+    /// or settle() gave another length or joint width than the guess.
     [[nodiscard]] bool complete() const;
     /// The joint's first interval (repaired numbering) found over the whole record, 0 without.
     [[nodiscard]] std::size_t jointInterval() const;
@@ -57,6 +67,7 @@ public:
 private:
     PulseDecoderOptions m_options;
     PulseRepairSummary m_repairs;
+    bool m_guessHeld = true; ///< settle() found what the pass was made with
     double m_firstEdge = 0.0;
     std::unique_ptr<detail::GeometryEstimator> m_estimator;
 };
