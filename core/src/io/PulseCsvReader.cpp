@@ -31,13 +31,36 @@ namespace torsion::core {
 using detail::trimmed;
 using detail::runcsv::CsvParser;
 
+/// Text read from the file: the first `used` bytes of `bytes`, which only grows (a string resized
+/// down and up again would zero what it grows by, the size of a block, at every block).
+struct FileText
+{
+    std::string bytes;
+    std::size_t used = 0;
+
+    [[nodiscard]] std::string_view view() const { return {bytes.data(), used}; }
+    /// Room for `more` bytes after the used ones.
+    char *room(std::size_t more)
+    {
+        if (bytes.size() < used + more)
+            bytes.resize(used + more);
+        return bytes.data() + used;
+    }
+    /// Drops the first n bytes (the rest, a part of a line, moves to the front).
+    void drop(std::size_t n)
+    {
+        std::memmove(bytes.data(), bytes.data() + n, used - n);
+        used -= n;
+    }
+};
+
 struct PulseCsvReader::Impl
 {
     /// A block parsed on a worker: its text, its own parser (CsvParser::pulseBlockPart) or the
     /// parse's failure. Not moved once made: the parser views the text.
     struct Part
     {
-        std::string text;
+        FileText text;
         std::optional<CsvParser> parser;
         std::exception_ptr failure;
         bool end = false; ///< the end of the file (or a read error in `failure`)
@@ -56,7 +79,7 @@ struct PulseCsvReader::Impl
     std::string source;
     QFile file;
     std::size_t blockBytes = 0;
-    std::string buffer; ///< text read and not parsed yet (starts at a line)
+    FileText buffer; ///< text read and not parsed yet (starts at a line)
     bool atEnd = false;
     bool started = false;
     std::optional<CsvParser> parser; ///< the file's parser, carried past every block
@@ -72,12 +95,12 @@ struct PulseCsvReader::Impl
     std::mutex mutex;
     std::condition_variable ready;
     std::map<std::uint64_t, std::unique_ptr<Part>> parsed;
-    std::vector<std::string> spare; ///< texts of delivered blocks, their memory reused
-    std::uint64_t nextBlock = 0;    ///< the next block a worker takes
-    std::uint64_t delivered = 0;    ///< blocks next() gave out
-    bool readDone = false;          ///< a worker took the end of the file (or a read error)
+    std::vector<FileText> spare; ///< texts of delivered blocks, their memory reused
+    std::uint64_t nextBlock = 0; ///< the next block a worker takes
+    std::uint64_t delivered = 0; ///< blocks next() gave out
+    bool readDone = false;       ///< a worker took the end of the file (or a read error)
     bool stopping = false;
-    std::string lastText; ///< a block the file's parser read itself (it views the text)
+    FileText lastText; ///< a block the file's parser read itself (it views the text)
     std::vector<std::size_t> index;
     std::vector<std::jthread> workers; ///< last: joined first
 
@@ -88,14 +111,12 @@ struct PulseCsvReader::Impl
     void readMore(std::size_t least)
     {
         const std::size_t ask =
-            (least > buffer.size() ? least - buffer.size() : 0) + (std::size_t(64) << 10);
-        const std::size_t old = buffer.size();
-        buffer.resize(old + ask);
-        const qint64 got = file.read(buffer.data() + old, static_cast<qint64>(ask));
+            (least > buffer.used ? least - buffer.used : 0) + (std::size_t(64) << 10);
+        const qint64 got = file.read(buffer.room(ask), static_cast<qint64>(ask));
         if (got < 0)
             throw InputError({source, 0, 0, {}},
                              "cannot read run file: " + file.errorString().toStdString());
-        buffer.resize(old + static_cast<std::size_t>(got));
+        buffer.used += static_cast<std::size_t>(got);
         atEnd = got == 0;
     }
 
@@ -104,13 +125,13 @@ struct PulseCsvReader::Impl
     std::size_t fill(std::size_t least)
     {
         while (true) {
-            if (buffer.size() >= least) {
-                const std::size_t nl = buffer.find('\n', least - 1);
+            if (buffer.used >= least) {
+                const std::size_t nl = buffer.view().find('\n', least - 1);
                 if (nl != std::string::npos)
                     return nl + 1;
             }
             if (atEnd)
-                return buffer.size();
+                return buffer.used;
             readMore(least);
         }
     }
@@ -122,20 +143,21 @@ struct PulseCsvReader::Impl
     {
         std::size_t at = 0;
         while (true) {
-            if (at == 0 && buffer.size() < 3 && !atEnd) {
+            if (at == 0 && buffer.used < 3 && !atEnd) {
                 readMore(0); // the byte-order mark is whole before it is looked for
                 continue;
             }
-            if (at == 0 && std::string_view(buffer).starts_with("\xEF\xBB\xBF"))
+            const std::string_view text = buffer.view();
+            if (at == 0 && text.starts_with("\xEF\xBB\xBF"))
                 at = 3;
-            const std::size_t nl = buffer.find('\n', at);
+            const std::size_t nl = text.find('\n', at);
             if (nl == std::string::npos) {
                 if (atEnd)
-                    return buffer.size();
+                    return buffer.used;
                 readMore(0);
                 continue;
             }
-            const std::string_view line = trimmed(std::string_view(buffer).substr(at, nl - at));
+            const std::string_view line = trimmed(text.substr(at, nl - at));
             if (!line.empty() && line.front() != '#')
                 return nl + 1;
             at = nl + 1;
@@ -144,12 +166,15 @@ struct PulseCsvReader::Impl
 
     /// The next block of whole lines out of the buffer into `text` (whose memory is reused);
     /// empty at the end of the file.
-    void takeBlock(std::string &text)
+    void takeBlock(FileText &text)
     {
         const std::size_t whole = fill(blockBytes);
-        text.assign(buffer, whole, std::string::npos); // the rest, a part of a line
-        buffer.swap(text);
-        text.resize(whole);
+        const std::size_t rest = buffer.used - whole; // a part of a line
+        text.used = 0;
+        std::memcpy(text.room(rest), buffer.bytes.data() + whole, rest);
+        text.used = rest;
+        std::swap(buffer, text);
+        text.used = whole;
     }
 
     /// A worker: takes the next block while fewer than two per worker wait for next(), parses it.
@@ -173,7 +198,7 @@ struct PulseCsvReader::Impl
                 }
                 try {
                     takeBlock(part->text);
-                    part->end = part->text.empty();
+                    part->end = part->text.used == 0;
                 } catch (...) {
                     part->failure = std::current_exception();
                     part->end = true;
@@ -183,7 +208,7 @@ struct PulseCsvReader::Impl
             if (!part->end) {
                 try {
                     part->parser.emplace(*blankPart);
-                    part->parser->readPulseBlock(part->text);
+                    part->parser->readPulseBlock(part->text.view());
                 } catch (...) {
                     part->failure = std::current_exception();
                 }
@@ -226,7 +251,7 @@ struct PulseCsvReader::Impl
             spare.push_back(std::move(part->text));
         } else {
             lastText = std::move(part->text);
-            parser->readPulseBlock(std::string_view(lastText));
+            parser->readPulseBlock(lastText.view());
         }
         return true;
     }
@@ -247,7 +272,7 @@ PulseCsvReader::PulseCsvReader(const QString &path, std::size_t blockBytes, int 
     // The first block holds the metadata and the header (and at least the bytes the parser
     // looks at for another encoding).
     m->firstBlock = m->fill(std::max({m->blockBytes, std::size_t(64), m->readToHeader()}));
-    m->parser.emplace(std::string_view(m->buffer.data(), m->firstBlock), m->source);
+    m->parser.emplace(m->buffer.view().substr(0, m->firstBlock), m->source);
     if (!m->parser->beginPulseBlocks())
         throw InputError({m->source, m->parser->headerLine(), 0, {}},
                          "not a pulse file: expected the header 'channel,edge_s'");
@@ -282,7 +307,7 @@ bool PulseCsvReader::next(std::vector<std::vector<double>> &edges)
         // The first block: its rows after the header, in the text the header was read from.
         d.started = true;
         d.parser->readPulseBlock(std::nullopt);
-        d.buffer.erase(0, d.firstBlock);
+        d.buffer.drop(d.firstBlock);
         if (d.threads > 1) {
             d.blankPart.emplace(d.parser->pulseBlockPart());
             for (int t = 0; t < d.threads; ++t)
@@ -294,8 +319,8 @@ bool PulseCsvReader::next(std::vector<std::vector<double>> &edges)
         const std::size_t whole = d.fill(d.blockBytes);
         more = whole > 0;
         if (more) {
-            d.parser->readPulseBlock(std::string_view(d.buffer.data(), whole));
-            d.buffer.erase(0, whole);
+            d.parser->readPulseBlock(d.buffer.view().substr(0, whole));
+            d.buffer.drop(whole);
         }
     }
     if (!more) {
