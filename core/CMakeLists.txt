@@ -105,6 +105,8 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/signal/RealFft.h
     include/torsion/core/signal/OrderAnalysis.h
     include/torsion/core/signal/OrderTrackStream.h
+    include/torsion/core/signal/ResampleStream.h
+    include/torsion/core/signal/CycleMeanStream.h
     src/signal/SignalDetail.h
     src/signal/AngleTrack.cpp
     src/signal/PulseDecoder.cpp
@@ -118,6 +120,8 @@ target_sources(torsion_core PRIVATE
     src/signal/OrderAnalysis.cpp
     src/signal/OrderTrackDetail.h
     src/signal/OrderTrackStream.cpp
+    src/signal/ResampleStream.cpp
+    src/signal/CycleMeanStream.cpp
 )
 
 # --- damper: identification (Eqs. 5-6) with uncertainty, geometry, fluid (Maxwell) models --------

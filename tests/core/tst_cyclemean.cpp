@@ -1,15 +1,20 @@
 // removeCycleMean: every harmonic of the engine cycle passes unchanged (a whole cycle of it sums
 // to zero), a constant and a slow drift go; checked against the components the signal is built
-// from and against the closed form of a moving average of a parabola.
+// from and against the closed form of a moving average of a parabola. CycleMeanStream: a record
+// in pieces gives removeCycleMean's bits, and both the window means summed afresh.
 #include "TestCompare.h"
 
 #include <torsion/core/Error.h>
 #include <torsion/core/signal/AngleResampler.h>
+#include <torsion/core/signal/CycleMeanStream.h>
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <span>
 #include <vector>
 
 using torsion::core::removeCycleMean;
@@ -63,6 +68,53 @@ private slots:
             TORSION_COMPARE_NEAR(out[j], residual, 1e-12, 1e-9);
         // The drift itself (up to 0.025) is gone: only that residual remains.
         QVERIFY(std::abs(out[n / 2]) < 1e-6);
+    }
+
+    void piecesGiveTheSameBits_data()
+    {
+        QTest::addColumn<int>("perCycle");
+        QTest::addColumn<int>("length");
+        QTest::newRow("512 per cycle, 30.3 cycles") << 512 << 15530;
+        QTest::newRow("odd window 63, 100 cycles") << 63 << 6300;
+        QTest::newRow("exactly one cycle") << 64 << 64;
+        QTest::newRow("one cycle and one") << 64 << 65;
+        QTest::newRow("less than a cycle") << 64 << 40;
+        QTest::newRow("window 1") << 1 << 100;
+    }
+    void piecesGiveTheSameBits()
+    {
+        QFETCH(int, perCycle);
+        QFETCH(int, length);
+        // A drifting record with a tape origin far from zero; pieces of 1 to 700 values.
+        std::vector<double> values(static_cast<size_t>(length));
+        for (size_t j = 0; j < values.size(); ++j)
+            values[j] = 1.7 + 1e-6 * double(j) + 1e-3 * std::sin(0.01 * double(j) * double(j));
+        const std::vector<double> whole = removeCycleMean(values, perCycle);
+        torsion::core::CycleMeanStream stream(perCycle);
+        std::vector<double> out;
+        size_t at = 0;
+        for (size_t piece = 1; at < values.size(); piece = (piece * 37 + 11) % 700 + 1) {
+            const size_t n = std::min(piece, values.size() - at);
+            stream.push(std::span<const double>(values).subspan(at, n), out);
+            QVERIFY(out.size() <= at + n);
+            at += n;
+        }
+        stream.finish(out);
+        QCOMPARE(out.size(), whole.size());
+        QVERIFY(std::memcmp(out.data(), whole.data(), out.size() * sizeof(double)) == 0);
+        // And the moving cycle mean itself (a second method: each window summed afresh).
+        const size_t w = size_t(perCycle), n = values.size();
+        for (size_t j = 0; j < n; j += 13) {
+            size_t start = 0, count = n;
+            if (n > w) {
+                start = std::min(j > w / 2 ? j - w / 2 : 0, n - w);
+                count = w;
+            }
+            double sum = 0.0;
+            for (size_t i = start; i < start + count; ++i)
+                sum += values[i];
+            TORSION_COMPARE_NEAR(out[j], values[j] - sum / double(count), 1e-12, 0.0);
+        }
     }
 
     void shortAndInvalidInputs()

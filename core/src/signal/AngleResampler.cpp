@@ -221,39 +221,4 @@ TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTr
     return out;
 }
 
-std::vector<double> removeCycleMean(std::span<const double> values, int samplesPerCycle)
-{
-    if (samplesPerCycle < 1)
-        throw InputError({"", 0, 0, "samplesPerCycle"},
-                         "samples per cycle must be at least 1, got " +
-                             std::to_string(samplesPerCycle));
-    const std::size_t n = values.size();
-    std::vector<double> out(values.begin(), values.end());
-    if (n == 0)
-        return out;
-    double mean = 0.0;
-    for (double v : values)
-        mean += v;
-    mean /= static_cast<double>(n);
-    const auto window = static_cast<std::size_t>(samplesPerCycle);
-    if (n <= window) {
-        for (double &v : out)
-            v -= mean;
-        return out;
-    }
-    // Window sums as differences of prefix sums, taken about the overall mean so that the
-    // prefix stays small (error of a window mean about eps * max|prefix| / window).
-    std::vector<double> prefix(n + 1, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-        prefix[i + 1] = prefix[i] + (values[i] - mean);
-    const std::size_t half = window / 2;
-    const std::size_t lastStart = n - window;
-    for (std::size_t j = 0; j < n; ++j) {
-        const std::size_t start = std::min(j > half ? j - half : 0, lastStart);
-        out[j] = values[j] - mean -
-                 (prefix[start + window] - prefix[start]) / static_cast<double>(window);
-    }
-    return out;
-}
-
 } // namespace torsion::core

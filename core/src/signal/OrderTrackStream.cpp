@@ -1,7 +1,6 @@
-// Two angle tracks pushed in pieces -> the casing's mean rotation knot by knot -> the common
-// sample instants -> both displacements -> order-track blocks (OrderTrackStream.h). Every number
-// comes from the functions the whole-track path uses (timeOfAngle, knotSlope, hermiteTime,
-// locate, lagrange4, TwoChannelBlocks) on windows that hold what they read.
+// Two angle tracks pushed in pieces -> their resampling on the casing's mean rotation
+// (TwoChannelResampleStream) -> order-track blocks (OrderTrackStream.h) with TwoChannelBlocks, the
+// whole-track path's own block arithmetic.
 #include <torsion/core/signal/OrderTrackStream.h>
 
 #include "OrderTrackDetail.h"
@@ -9,245 +8,78 @@
 
 #include <torsion/core/Error.h>
 
-#include <algorithm>
-#include <cmath>
 #include <exception>
 #include <optional>
 #include <string>
 
 namespace torsion::core {
 
-namespace {
-
-// A window of one track: samples [base, base + t.size()) of `total`.
-struct TrackWindow
-{
-    std::vector<double> t;
-    std::vector<double> y;
-    std::size_t base = 0;
-    std::size_t total = 0;
-    std::size_t hint = 0; ///< interval of the last interpolation (record index)
-
-    [[nodiscard]] bool ended() const { return base + t.size() == total; }
-    [[nodiscard]] std::span<const double> times() const { return t; }
-    [[nodiscard]] std::span<const double> angles() const { return y; }
-    void push(std::span<const double> time_s, std::span<const double> angle_rad)
-    {
-        if (time_s.size() != angle_rad.size() || base + t.size() + time_s.size() > total)
-            throw InputError(InputLocation{{}, 0, 0, "angle_rad"},
-                             "angle track stream: more samples than announced, or times and "
-                             "angles of different lengths");
-        t.insert(t.end(), time_s.begin(), time_s.end());
-        y.insert(y.end(), angle_rad.begin(), angle_rad.end());
-    }
-    /// Interpolation at x needs the interval, two samples after it and four in all (or the
-    /// record's end).
-    [[nodiscard]] bool holds(std::span<const double> v, double x) const
-    {
-        return ended() || (v.size() >= 4 && v[v.size() - 2] > x);
-    }
-    void drop(std::size_t keepFrom)
-    {
-        if (keepFrom <= base + (1u << 14) || keepFrom - base < t.size() / 2)
-            return;
-        const auto n = static_cast<std::ptrdiff_t>(keepFrom - base);
-        t.erase(t.begin(), t.begin() + n);
-        y.erase(y.begin(), y.begin() + n);
-        base = keepFrom;
-    }
-};
-
-} // namespace
-
 struct TwoChannelTrackStream::Impl
 {
-    TrackSummary casingSummary, ringSummary;
-    ResampleOptions resample;
+    Impl(const TrackSummary &casing, const TrackSummary &ring, const ResampleOptions &resample,
+         const TrackOptions &tracks)
+        : samples(casing, ring, resample), trackOptions(tracks)
+    {}
+
+    TwoChannelResampleStream samples;
     TrackOptions trackOptions;
-    int perCycle = 0;
-    double cycle = 0.0;
-    double step = 0.0;
-    TrackWindow casing, ring;
-    // The casing's mean rotation: knots T_k at the cycle boundaries, their slopes.
-    double firstBoundary = 0.0;
-    std::size_t count = 0;
-    std::vector<double> knots, slopes;
-    std::size_t knotBracket = 0; ///< casing interval of the last knot
-    double tFront = 0.0, tBack = 0.0;
-    std::optional<std::size_t> kBegin, kEndLoop; ///< usable knots [kBegin, kEndLoop)
-    // The resampled signal: samples j = 0, 1, ... from boundary kBegin; a window of them.
-    double startAngle = 0.0;
-    std::size_t nextSample = 0;
-    std::size_t sampleBase = 0;
-    std::vector<double> sampleTime, casingPhi, ringPhi;
-    double firstInstant = 0.0;
     // The blocks.
     std::optional<detail::TwoChannelBlocks> blocks;
     std::exception_ptr optionsError;
     std::size_t nextBlock = 0;
 
-    void advance(bool atEnd);
-    void addKnots();
-    void addSamples();
     void addBlocks(bool atEnd);
     [[nodiscard]] AngleDomainSignal shape(const TrackSummary &s) const
     {
         AngleDomainSignal a;
-        a.cycleAngle_rad = cycle;
-        a.samplesPerCycle = perCycle;
-        a.startAngle_rad = startAngle;
+        a.cycleAngle_rad = samples.cycleAngle_rad();
+        a.samplesPerCycle = samples.samplesPerCycle();
+        a.startAngle_rad = samples.startAngle_rad();
         a.tapeStdErrOrder1_rad = s.tapeStdErrOrder1_rad;
         a.tapeStripesPerRevolution = s.tapeStripesPerRevolution;
         return a;
     }
 };
 
-void TwoChannelTrackStream::Impl::addKnots()
-{
-    const double a0 = casingSummary.frontAngle_rad, a1 = casingSummary.backAngle_rad;
-    while (knots.size() < count) {
-        const double a =
-            std::clamp(firstBoundary + static_cast<double>(knots.size()) * cycle, a0, a1);
-        if (!casing.holds(casing.angles(), a))
-            break;
-        knotBracket = casing.base + detail::locate(casing.angles(), a, 0);
-        knots.push_back(detail::timeOfAngle(casing.times(), casing.angles(), a));
-        const std::size_t k = knots.size() - 1;
-        if (!kBegin && knots[k] >= tFront) {
-            kBegin = k;
-            startAngle = firstBoundary + static_cast<double>(k) * cycle;
-        }
-        if (kBegin && !kEndLoop && knots[k] > tBack)
-            kEndLoop = k;
-    }
-    // Slope k reads the knots k - 2 .. k + 2 (the first and last five at the ends).
-    while (slopes.size() < count &&
-           knots.size() >= std::min(count, std::max<std::size_t>(slopes.size() + 3, 5))) {
-        const std::size_t k = slopes.size();
-        slopes.push_back(detail::knotSlope(knots, k, count, cycle));
-        detail::requireSlope(slopes[k], knots[k]);
-    }
-}
-
-void TwoChannelTrackStream::Impl::addSamples()
-{
-    if (!kBegin)
-        return;
-    const std::size_t usable = kEndLoop ? *kEndLoop : knots.size();
-    const auto P = static_cast<std::size_t>(perCycle);
-    while (true) {
-        const std::size_t c = *kBegin + nextSample / P; // the sample's cycle
-        if (!(c + 1 < usable && c + 1 < slopes.size()))
-            break;
-        const double theta = startAngle + static_cast<double>(nextSample) * step;
-        const double tj = detail::hermiteTime(knots, slopes, count, firstBoundary, cycle, theta);
-        if (!casing.holds(casing.times(), tj) || !ring.holds(ring.times(), tj))
-            break;
-        double phi[2];
-        TrackWindow *tracks[2] = {&casing, &ring};
-        for (int k = 0; k < 2; ++k) {
-            TrackWindow &w = *tracks[k];
-            const std::size_t i = detail::locate(w.times(), tj, w.hint - w.base);
-            w.hint = w.base + i;
-            phi[k] = detail::lagrange4(w.times(), w.angles(), i, tj) -
-                     (startAngle + static_cast<double>(nextSample) * step);
-        }
-        if (nextSample == 0)
-            firstInstant = tj;
-        sampleTime.push_back(tj);
-        casingPhi.push_back(phi[0]);
-        ringPhi.push_back(phi[1]);
-        ++nextSample;
-    }
-    // Kept: the interval of the next interpolation and one sample before it; the casing also
-    // the bracket of its next knot.
-    const auto keep = [](std::size_t i) { return i >= 2 ? i - 2 : 0; };
-    casing.drop(keep(std::min(casing.hint, knotBracket)));
-    ring.drop(keep(ring.hint));
-}
-
 void TwoChannelTrackStream::Impl::addBlocks(bool atEnd)
 {
-    if (!blocks && !optionsError && kBegin) {
+    if (!blocks && !optionsError && samples.started()) {
         try {
-            blocks.emplace(shape(casingSummary), shape(ringSummary), trackOptions);
+            blocks.emplace(shape(samples.casing()), shape(samples.ring()), trackOptions);
         } catch (...) {
             optionsError = std::current_exception();
         }
     }
     if (!blocks)
         return;
-    const auto P = static_cast<std::size_t>(perCycle);
+    const auto P = static_cast<std::size_t>(samples.samplesPerCycle());
     const std::size_t length = blocks->blockCycles() * P;
+    const std::size_t made = samples.made();
     while (true) {
         const std::size_t first = nextBlock * blocks->hop() * P;
+        const std::size_t base = samples.windowBase();
+        const std::span<const double> time = samples.time_s();
         // The block's end is the next sample's instant, or the last boundary's at the end.
         double end = 0.0;
-        if (first + length < nextSample)
-            end = sampleTime[first + length - sampleBase];
-        else if (atEnd && first + length == nextSample)
-            end = knots[*kEndLoop - 1];
+        if (first + length < made)
+            end = time[first + length - base];
+        else if (atEnd && first + length == made)
+            end = samples.endTime_s();
         else
             break;
-        const std::size_t at = first - sampleBase;
-        blocks->add(first, sampleTime[at], end, sampleTime[at + length / 2], casingPhi, ringPhi,
-                    at);
+        const std::size_t at = first - base;
+        blocks->add(first, time[at], end, time[at + length / 2], samples.casing_rad(),
+                    samples.ring_rad(), at);
         ++nextBlock;
     }
-    const std::size_t keepFrom = nextBlock * blocks->hop() * P;
-    if (keepFrom > sampleBase + 4096 && keepFrom - sampleBase > sampleTime.size() / 2) {
-        const auto n = static_cast<std::ptrdiff_t>(keepFrom - sampleBase);
-        sampleTime.erase(sampleTime.begin(), sampleTime.begin() + n);
-        casingPhi.erase(casingPhi.begin(), casingPhi.begin() + n);
-        ringPhi.erase(ringPhi.begin(), ringPhi.begin() + n);
-        sampleBase = keepFrom;
-    }
-}
-
-void TwoChannelTrackStream::Impl::advance(bool atEnd)
-{
-    addKnots();
-    if (atEnd && kBegin && !kEndLoop)
-        kEndLoop = knots.size(); // every knot from kBegin is inside
-    addSamples();
-    addBlocks(atEnd);
+    samples.release(nextBlock * blocks->hop() * P);
 }
 
 TwoChannelTrackStream::TwoChannelTrackStream(const TrackSummary &casing, const TrackSummary &ring,
                                              const ResampleOptions &resample,
                                              const TrackOptions &tracks)
-    : m(std::make_unique<Impl>())
-{
-    Impl &d = *m;
-    d.casingSummary = casing;
-    d.ringSummary = ring;
-    d.resample = resample;
-    d.trackOptions = tracks;
-    // The checks of resampleTwoChannel(), in its order.
-    for (const TrackSummary *s : {&ring, &casing}) {
-        if (s->samples < 2)
-            throw InputError(InputLocation{{}, 0, 0, "time_s"},
-                             "angle track: at least 2 samples are needed");
-        if (s == &ring)
-            d.perCycle = detail::resolveSamplesPerCycle(resample);
-    }
-    detail::requireDensity(casing.samples, casing.frontAngle_rad, casing.backAngle_rad,
-                           resample.maxOrder, "the casing track");
-    detail::requireDensity(ring.samples, ring.frontAngle_rad, ring.backAngle_rad, resample.maxOrder,
-                           "the ring track");
-    // The casing's mean rotation (MeanRotation's checks).
-    d.cycle = resample.cycleAngle_rad;
-    requireWholeCycles(casing, d.cycle);
-    const double kFirst = std::ceil(casing.frontAngle_rad / d.cycle - 1e-12);
-    const double kLast = std::floor(casing.backAngle_rad / d.cycle + 1e-12);
-    d.firstBoundary = kFirst * d.cycle;
-    d.count = static_cast<std::size_t>(kLast - kFirst) + 1;
-    d.step = d.cycle / d.perCycle;
-    d.tFront = std::max(casing.frontTime_s, ring.frontTime_s);
-    d.tBack = std::min(casing.backTime_s, ring.backTime_s);
-    d.casing.total = casing.samples;
-    d.ring.total = ring.samples;
-}
+    : m(std::make_unique<Impl>(casing, ring, resample, tracks))
+{}
 
 TwoChannelTrackStream::~TwoChannelTrackStream() = default;
 
@@ -260,42 +92,46 @@ void TwoChannelTrackStream::requireWholeCycles(const TrackSummary &reference, do
 void TwoChannelTrackStream::pushCasing(std::span<const double> time_s,
                                        std::span<const double> angle_rad)
 {
-    m->casing.push(time_s, angle_rad);
-    m->advance(false);
+    m->samples.pushCasing(time_s, angle_rad);
+    m->addBlocks(false);
 }
 
 void TwoChannelTrackStream::pushRing(std::span<const double> time_s,
                                      std::span<const double> angle_rad)
 {
-    m->ring.push(time_s, angle_rad);
-    m->advance(false);
+    m->samples.pushRing(time_s, angle_rad);
+    m->addBlocks(false);
 }
 
 TwoChannelOrderTracks TwoChannelTrackStream::finish()
 {
     Impl &d = *m;
-    if (!d.casing.ended() || !d.ring.ended())
-        throw InputError(InputLocation{{}, 0, 0, "angle_rad"},
-                         "angle track stream: fewer samples than announced");
-    d.advance(true);
-    if (!d.kBegin)
-        d.kBegin = d.knots.size();
-    const std::size_t kBegin = *d.kBegin, kEndLoop = d.kEndLoop ? *d.kEndLoop : kBegin;
-    if (kEndLoop <= kBegin + 1)
-        throw detail::noCommonCycle(d.tFront, d.tBack);
+    d.samples.end();
+    d.addBlocks(true);
+    const std::size_t cycles = d.samples.wholeCycles();
     if (d.optionsError)
         std::rethrow_exception(d.optionsError);
-    const std::size_t cycles = kEndLoop - 1 - kBegin;
-    const double tEnd = d.knots[kEndLoop - 1];
-    std::vector<SignalWarning> casingWarnings = d.casingSummary.warnings;
-    std::vector<SignalWarning> ringWarnings = d.ringSummary.warnings;
-    if (auto note = detail::truncationNote(d.firstInstant, tEnd, d.casingSummary.frontTime_s,
-                                           d.casingSummary.backTime_s, cycles))
+    const double tEnd = d.samples.endTime_s();
+    const TrackSummary &casing = d.samples.casing(), &ring = d.samples.ring();
+    std::vector<SignalWarning> casingWarnings = casing.warnings;
+    std::vector<SignalWarning> ringWarnings = ring.warnings;
+    const double tStart = d.samples.firstInstant_s();
+    if (auto note =
+            detail::truncationNote(tStart, tEnd, casing.frontTime_s, casing.backTime_s, cycles))
         casingWarnings.push_back(std::move(*note));
-    if (auto note = detail::truncationNote(d.firstInstant, tEnd, d.ringSummary.frontTime_s,
-                                           d.ringSummary.backTime_s, cycles))
+    if (auto note = detail::truncationNote(tStart, tEnd, ring.frontTime_s, ring.backTime_s, cycles))
         ringWarnings.push_back(std::move(*note));
     return d.blocks->finish(cycles, casingWarnings, ringWarnings);
+}
+
+const TwoChannelResampleStream &TwoChannelTrackStream::resampling() const
+{
+    return m->samples;
+}
+
+void TwoChannelTrackStream::setSampleSink(TwoChannelResampleStream::Sink sink)
+{
+    m->samples.setSink(std::move(sink));
 }
 
 } // namespace torsion::core

@@ -92,7 +92,9 @@ struct TwoChannelAngleSignal
 /// over one cycle and passes unchanged; order 0 and drift much slower than one cycle are removed
 /// (a drift d leaves about -(N^2 / 24) d'' for a window of N samples). For showing waveforms;
 /// the order analysis removes the mean per block itself. With fewer samples than one cycle the
-/// plain mean is removed. samplesPerCycle < 1 is an InputError.
+/// plain mean is removed. samplesPerCycle < 1 is an InputError. The window sums are taken about
+/// the first value and made afresh every cycle (a running update in between), so a record can
+/// also be given in pieces: CycleMeanStream (CycleMeanStream.h) gives the same bits.
 [[nodiscard]] std::vector<double> removeCycleMean(std::span<const double> values,
                                                   int samplesPerCycle);
 

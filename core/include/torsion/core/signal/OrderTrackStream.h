@@ -1,15 +1,15 @@
 #pragma once
 // Casing and ring angle tracks pushed in pieces (e.g. decoded while a file is read block by
 // block), resampled on the casing's mean rotation and cut into order-track blocks as they arrive:
-// what resampleTwoChannel() followed by trackOrdersTwoChannel() computes on the whole tracks,
+// what resampleTwoChannel() followed by trackOrdersTwoChannel() computes on the whole tracks
+// (TwoChannelResampleStream, then the blocks),
 // with the same arithmetic in the same order, so the results are the same bit for bit. It keeps a
 // few engine cycles of each track, the cycle-boundary knots and the per-block results, never the
 // tracks or the resampled signal.
 // Thread-safety: one object per thread.
 
-#include <torsion/core/signal/AngleResampler.h>
-#include <torsion/core/signal/AngleTrack.h>
 #include <torsion/core/signal/OrderAnalysis.h>
+#include <torsion/core/signal/ResampleStream.h>
 
 #include <cstddef>
 #include <memory>
@@ -17,19 +17,6 @@
 #include <vector>
 
 namespace torsion::core {
-
-/// What a pass before the samples knows of a whole angle track (AngleTrack without samples).
-struct TrackSummary
-{
-    std::size_t samples = 0;
-    double frontTime_s = 0.0;
-    double backTime_s = 0.0;
-    double frontAngle_rad = 0.0;
-    double backAngle_rad = 0.0;
-    std::vector<SignalWarning> warnings;
-    double tapeStdErrOrder1_rad = 0.0;
-    int tapeStripesPerRevolution = 0;
-};
 
 class TwoChannelTrackStream
 {
@@ -52,6 +39,11 @@ public:
     /// After every sample of both tracks: the tracks trackOrdersTwoChannel() gives. Throws what
     /// resampleTwoChannel() and trackOrdersTwoChannel() throw.
     [[nodiscard]] TwoChannelOrderTracks finish();
+
+    /// The resampling under the tracks: its constants, and a sink that sees every resampled
+    /// sample once (a waveform at the analysis' density needs no resampling of its own).
+    [[nodiscard]] const TwoChannelResampleStream &resampling() const;
+    void setSampleSink(TwoChannelResampleStream::Sink sink);
 
 private:
     struct Impl;
