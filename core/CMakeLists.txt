@@ -51,6 +51,8 @@ target_sources(torsion_core PRIVATE
     src/analysis/DamperPoints.cpp
     src/analysis/RunAnalysis.cpp
     src/analysis/RunFileAnalysis.cpp
+    src/analysis/WaveformStream.h
+    src/analysis/WaveformStream.cpp
     src/analysis/RunCuts.cpp
     src/analysis/RunChannels.cpp
     src/analysis/RunInputs.cpp

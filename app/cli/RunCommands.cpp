@@ -260,13 +260,12 @@ int runTrack(const QStringList &args)
     outputs.harmonics = false;
     outputs.identification = o.identify;
     outputs.requireIdentification = o.identify;
-    // A large pulse file is streamed (bounded memory, the same numbers, but the text is parsed
-    // twice and its rows counted: about 1.6 times the CPU); a smaller one is loaded whole,
-    // which is faster and holds about 1.5 times the file. --stream streams any pulse file it
-    // can.
+    // A large pulse file (core::kStreamFrom_bytes) is streamed (bounded memory, the same
+    // numbers, but the text is parsed twice and its rows counted: about 1.6 times the CPU); a
+    // smaller one is loaded whole, which is faster and holds about 1.5 times the file. --stream
+    // streams any pulse file it can.
     std::optional<core::RunResult> streamed;
-    constexpr qint64 kStreamFrom_bytes = 256LL << 20;
-    if (!o.profile && (o.stream || QFileInfo(o.path).size() >= kStreamFrom_bytes))
+    if (!o.profile && (o.stream || QFileInfo(o.path).size() >= core::kStreamFrom_bytes))
         streamed = core::analyseRunFile(o.path, o.settings, outputs, allCores());
     const core::RunResult r = streamed
                                   ? std::move(*streamed)

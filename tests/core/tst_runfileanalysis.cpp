@@ -9,6 +9,7 @@
 #include <torsion/core/signal/SyntheticPulses.h>
 
 #include "StreamTestSupport.h"
+#include "TestCompare.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -17,6 +18,8 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <numbers>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -54,6 +57,27 @@ Run syntheticRun()
     tacho.stripesPerRevolution = 4;
     run.pulses.push_back(
         {"tacho", synthesizePulses(runUp(6.0, 0.0, 0.0), 0.0, 6.0, tacho).edges_s});
+    return run;
+}
+
+/// A run-up of `duration_s` seconds, casing and ring at 360 stripes (the ring starting 2 ms
+/// later), no tacho.
+Run runUpOf(double duration_s)
+{
+    SyntheticTapeOptions o;
+    o.stripesPerRevolution = 360;
+    o.buttJointError = 0.3;
+    o.stripeWidthStd = 0.002;
+    o.timingJitter_s = 5e-9;
+    Run run;
+    run.metadata.set("pulses_per_rev_casing", "360", 0);
+    run.metadata.set("pulses_per_rev_ring", "360", 0);
+    run.metadata.set("ring_inertia_kg_m2", "0.03", 0);
+    run.pulses.push_back(
+        {"casing", synthesizePulses(runUp(duration_s, 1e-3, 0.0), 0.0, duration_s, o).edges_s});
+    o.seed = 3;
+    run.pulses.push_back(
+        {"ring", synthesizePulses(runUp(duration_s, 1.1e-3, -0.1), 0.002, duration_s, o).edges_s});
     return run;
 }
 
@@ -146,6 +170,96 @@ private slots:
         for (const std::string &w : streamed->warnings)
             repaired = repaired || w.find("missing edge") != std::string::npos;
         QVERIFY(repaired);
+    }
+
+    void streamedWaveformEqualsLoaded_data()
+    {
+        QTest::addColumn<double>("duration_s");
+        QTest::addColumn<int>("samplesPerRevolution");
+        QTest::addColumn<int>("expectedPerCycle");
+        // The analysis' automatic density for order 12 is 256 a cycle, the waveform's 512
+        // (order 24): the waveform resamples on its own. At 256 a revolution the analysis has
+        // the waveform's density and the waveform takes its samples.
+        QTest::newRow("2.5 s, own resampling") << 2.5 << 0 << 512;
+        QTest::newRow("4 s, own resampling") << 4.0 << 0 << 512;
+        QTest::newRow("9 s, own resampling") << 9.0 << 0 << 512;
+        QTest::newRow("4 s, the analysis' samples") << 4.0 << 256 << 512;
+        QTest::newRow("9 s, the analysis' samples") << 9.0 << 256 << 512;
+        QTest::newRow("4 s, finer analysis") << 4.0 << 512 << 1024;
+    }
+    void streamedWaveformEqualsLoaded()
+    {
+        QFETCH(double, duration_s);
+        QFETCH(int, samplesPerRevolution);
+        QFETCH(int, expectedPerCycle);
+        const QString path = m_dir.filePath(QString("wave%1.csv").arg(duration_s));
+        if (!QFile::exists(path))
+            writeRunCsv(runUpOf(duration_s), path);
+        RunAnalysisSettings settings;
+        settings.samplesPerRevolution = samplesPerRevolution;
+        RunOutputs outputs; // what the GUI's run views ask
+        outputs.harmonics = false;
+        outputs.waveform = true;
+        outputs.orderMap = true;
+        outputs.campbell = true;
+        const RunResult loaded = analyseRun(readRunCsv(path), settings, outputs);
+        // The waveform as it grows: casing and ring by the same samples, appended only.
+        std::vector<double> casing, ring;
+        std::size_t calls = 0;
+        bool inStep = true;
+        AnalysisControl control;
+        control.waveformGrown = [&](const RunWaveform &w) {
+            ++calls;
+            inStep = inStep && w.casing_rad.size() == w.ring_rad.size() &&
+                     w.casing_rad.size() <= w.time_s.size() &&
+                     w.time_s.size() == w.crankAngle_rad.size();
+            casing.insert(casing.end(), w.casing_rad.begin() + std::ptrdiff_t(casing.size()),
+                          w.casing_rad.end());
+            ring.insert(ring.end(), w.ring_rad.begin() + std::ptrdiff_t(ring.size()),
+                        w.ring_rad.end());
+        };
+        const std::optional<RunResult> streamed = analyseRunFile(path, settings, outputs, control);
+        QVERIFY(streamed.has_value());
+        compare(*streamed, loaded);
+        const RunWaveform &s = streamed->waveform, &w = loaded.waveform;
+        // Whole cycles of the expected density, from a cycle boundary.
+        QVERIFY(w.time_s.size() >= std::size_t(2 * expectedPerCycle));
+        QCOMPARE(w.time_s.size() % std::size_t(expectedPerCycle), std::size_t(0));
+        TORSION_COMPARE_NEAR(w.crankAngle_rad[std::size_t(expectedPerCycle)] - w.crankAngle_rad[0],
+                             4.0 * std::numbers::pi, 1e-9, 0.0);
+        QVERIFY(sameBits(s.time_s, w.time_s));
+        QVERIFY(sameBits(s.crankAngle_rad, w.crankAngle_rad));
+        QVERIFY(sameBits(s.casing_rad, w.casing_rad));
+        QVERIFY(sameBits(s.ring_rad, w.ring_rad));
+        QCOMPARE(s.cycleMeanRemoved, w.cycleMeanRemoved);
+        QVERIFY(calls >= 2); // while the file was read, and at its end
+        QVERIFY(inStep);
+        QVERIFY(sameBits(casing, w.casing_rad));
+        QVERIFY(sameBits(ring, w.ring_rad));
+    }
+
+    void stopsWhileTheWaveformGrows()
+    {
+        // Thirty seconds: several blocks of the reader, the waveform grows after the first.
+        const QString path = m_dir.filePath("long.csv");
+        writeRunCsv(runUpOf(30.0), path);
+        std::stop_source stop;
+        AnalysisControl control;
+        control.stop = stop.get_token();
+        std::size_t calls = 0;
+        bool complete = false;
+        control.waveformGrown = [&](const RunWaveform &w) {
+            ++calls;
+            complete = w.casing_rad.size() == w.time_s.size();
+            stop.request_stop();
+        };
+        RunOutputs outputs;
+        outputs.harmonics = false;
+        outputs.waveform = true;
+        QVERIFY_THROWS_EXCEPTION(AnalysisCancelled,
+                                 (void)analyseRunFile(path, {}, outputs, control));
+        QCOMPARE(calls, std::size_t(1)); // it stopped at the next block
+        QVERIFY(!complete);
     }
 
     void sameErrors_data()

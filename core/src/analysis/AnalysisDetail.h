@@ -162,6 +162,11 @@ struct IdentificationInput
                                      const ResampledRun *resampled,
                                      const ResampleOptions &analysisOptions);
 
+/// The resampling of the waveform of an analysis resampled with `analysis`: the resampler's
+/// automatic density for order 24 (what the waveform view has always shown), or the analysis'
+/// own when that is finer.
+[[nodiscard]] ResampleOptions waveformOptions(const ResampleOptions &analysis);
+
 /// The resampling, harmonic and track options of a run analysis.
 [[nodiscard]] ResampleOptions resampleOptions(const RunAnalysisSettings &settings,
                                               double cycleAngle_rad,

@@ -6,6 +6,7 @@
 #include <torsion/core/analysis/RunFileAnalysis.h>
 
 #include "analysis/AnalysisDetail.h"
+#include "analysis/WaveformStream.h"
 
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/OrderTrackStream.h>
@@ -182,10 +183,16 @@ TrackSummary summaryOf(const Channel &c)
     return s;
 }
 
-/// Pass 3: the angles of the repaired edges into the track stream; its tracks.
+/// Pass 3: the angles of the repaired edges into the track stream (and the waveform's, when
+/// `waveform` is asked for); its tracks. Stops between blocks.
 TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run,
-                                std::vector<Channel> &channels, TwoChannelTrackStream &stream)
+                                std::vector<Channel> &channels, TwoChannelTrackStream &stream,
+                                RunWaveform *waveform, const ResampleOptions &resample,
+                                const AnalysisControl &control)
 {
+    std::optional<detail::WaveformStream> wave;
+    if (waveform)
+        wave.emplace(stream, resample, control.waveformGrown);
     // A channel with nothing repaired is its own repaired train (every interval kept its edges):
     // its edges go on as read, without the repair pass again.
     std::vector<StripeAngles> angles;
@@ -211,6 +218,10 @@ TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run
             else
                 stream.pushRing(edges, angle);
         });
+        if (wave && k == 0)
+            wave->pushCasing(edges, angle);
+        else if (wave)
+            wave->pushRing(edges, angle);
     };
     const auto pushRepaired = [&](Channel &c) {
         std::vector<double> &out = c.repair->repaired();
@@ -218,6 +229,7 @@ TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run
         out.clear();
     };
     (void)readBlocks(path, threads, channels, nullptr, [&](Channel &c, std::span<const double> e) {
+        detail::checkStop(control);
         if (asRead[c.slot]) {
             push(c, e);
         } else {
@@ -231,8 +243,14 @@ TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run
         c.repair->finish();
         pushRepaired(c);
     }
-    return detail::inChannel(run, channels[0].name + "+" + channels[1].name,
-                             [&] { return stream.finish(); });
+    const std::string pair = channels[0].name + "+" + channels[1].name;
+    TwoChannelOrderTracks tracks = detail::inChannel(run, pair, [&] { return stream.finish(); });
+    if (wave) {
+        // analyseRun() stops before the waveform too.
+        detail::checkStop(control);
+        *waveform = detail::inChannel(run, pair, [&] { return wave->finish(); });
+    }
+    return tracks;
 }
 
 } // namespace
@@ -241,9 +259,9 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
                                         const RunOutputs &outputs, const AnalysisControl &control)
 {
     const bool wantTracks = outputs.tracks || outputs.orderMap || outputs.campbell;
-    if (outputs.harmonics || outputs.waveform || !wantTracks ||
-        settings.casingChannel == settings.ringChannel || settings.casingChannel == "tacho" ||
-        settings.ringChannel == "tacho" || !PulseCsvReader::isPulseCsv(path))
+    if (outputs.harmonics || !wantTracks || settings.casingChannel == settings.ringChannel ||
+        settings.casingChannel == "tacho" || settings.ringChannel == "tacho" ||
+        !PulseCsvReader::isPulseCsv(path))
         return std::nullopt;
     std::vector<Channel> channels(2);
     channels[0].name = settings.casingChannel;
@@ -337,7 +355,9 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     std::optional<TwoChannelTrackStream> stream;
     detail::inChannel(run, channels[0].name + "+" + channels[1].name,
                       [&] { stream.emplace(casing, ring, ro, to); });
-    TwoChannelOrderTracks two = trackPass(path, threads, run, channels, *stream);
+    TwoChannelOrderTracks two =
+        trackPass(path, threads, run, channels, *stream,
+                  outputs.waveform ? &result.waveform : nullptr, ro, control);
 
     std::optional<TwoChannelOrderTracks> pair;
     result.tracks.warnings = decodedWarnings;

@@ -79,19 +79,23 @@ std::size_t peakBlockOf(const RunTracks &tracks, const std::string &casingChanne
     return best;
 }
 
+ResampleOptions waveformOptions(const ResampleOptions &analysis)
+{
+    ResampleOptions options = analysis;
+    const int analysisDensity =
+        analysis.samplesPerCycle > 0
+            ? analysis.samplesPerCycle
+            : chooseSamplesPerCycle(analysis.maxOrder, analysis.cycleAngle_rad);
+    options.samplesPerCycle =
+        std::max(analysisDensity,
+                 chooseSamplesPerCycle(ResampleOptions{}.maxOrder, analysis.cycleAngle_rad));
+    return options;
+}
+
 RunWaveform waveformOf(const Run &run, const DecodedRun &decoded, const ResampledRun *resampled,
                        const ResampleOptions &analysisOptions)
 {
-    // The waveform's density is the resampler's automatic one for order 24 (what the waveform
-    // view has always shown), or the analysis' own when that is finer.
-    ResampleOptions options = analysisOptions;
-    const int analysisDensity =
-        analysisOptions.samplesPerCycle > 0
-            ? analysisOptions.samplesPerCycle
-            : chooseSamplesPerCycle(analysisOptions.maxOrder, analysisOptions.cycleAngle_rad);
-    options.samplesPerCycle =
-        std::max(analysisDensity,
-                 chooseSamplesPerCycle(ResampleOptions{}.maxOrder, analysisOptions.cycleAngle_rad));
+    const ResampleOptions options = waveformOptions(analysisOptions);
     std::optional<TwoChannelAngleSignal> own;
     const TwoChannelAngleSignal *two = nullptr;
     if (resampled && resampled->pair &&

@@ -82,6 +82,8 @@ struct RunAnalysisSettings
 /// The orders analysed when RunAnalysisSettings::orders is empty: 0.5, 1.0, ..., 12.0.
 [[nodiscard]] std::vector<double> defaultOrders();
 
+struct RunWaveform;
+
 /// Progress and cancellation for long analyses (many runs in parallel from QtConcurrent).
 struct AnalysisControl
 {
@@ -94,6 +96,11 @@ struct AnalysisControl
     /// 1 = the calling thread only (campaigns, which analyse several runs at once); 0 = one per
     /// core. The results do not depend on it.
     int threads = 1;
+    /// analyseRunFile() with RunOutputs::waveform: called on the calling thread whenever the
+    /// waveform's casing_rad and ring_rad grew (by the same samples), with the waveform so far,
+    /// and once more when it is complete. Samples are only appended, never changed, so a view
+    /// can build its level of detail while the file is read. May be empty.
+    std::function<void(const RunWaveform &soFar)> waveformGrown;
 };
 
 /// Thrown when AnalysisControl::stop was requested.

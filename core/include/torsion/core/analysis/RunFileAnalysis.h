@@ -10,7 +10,8 @@
 // length is not the count (edges inserted or removed), or whose joint is not where its first
 // revolutions put it, has its geometry found again in one more pass (rarely two). The last pass
 // turns the edges into angles and resamples both channels into order-track blocks
-// (TwoChannelTrackStream); a channel with nothing repaired goes in as read. With
+// (TwoChannelTrackStream) and, when asked, the waveform (WaveformStream); a channel with nothing
+// repaired goes in as read. With
 // AnalysisControl::threads other than 1 the blocks are parsed on the reader's workers.
 // Errors are those of the whole-run path, in its order (the file's first, then the
 // identification's, the decoder's, the resampler's, the tracker's).
@@ -23,12 +24,20 @@
 
 namespace torsion::core {
 
+/// Pulse files of this size or more are streamed by analyseRunFile() rather than loaded whole
+/// (torsionbench-cli track, the GUI's per-run views): below it loading is faster (streaming costs
+/// about 1.6 times the CPU: the rows counted, the text parsed twice), above it the whole run
+/// would hold about 1.5 times the file in memory.
+inline constexpr long long kStreamFrom_bytes = 256LL << 20;
+
 /// The analysis of the run CSV pulse file `path` when it can be streamed: order tracks (with
-/// their identification, order map and Campbell grids; no harmonics, no waveform) of a file whose
+/// their identification, order map and Campbell grids) and the waveform (made in the last pass,
+/// handed out as it grows through AnalysisControl::waveformGrown; no harmonics) of a file whose
 /// pulse channels are the casing and the ring (and maybe a `tacho`, which is not analysed).
-/// nullopt when it cannot (another layout, other channels, harmonics or a waveform asked): the
-/// caller loads the run and calls analyseRun(). Thread-safe; uses the calling thread and, with
-/// `control.threads` other than 1, that many (0: one per core) to parse the file.
+/// nullopt when it cannot (another layout, other channels, harmonics asked): the caller loads
+/// the run and calls analyseRun(). Stops between blocks of the last pass (AnalysisCancelled).
+/// Thread-safe; uses the calling thread and, with `control.threads` other than 1, that many
+/// (0: one per core) to parse the file.
 [[nodiscard]] std::optional<RunResult> analyseRunFile(const QString &path,
                                                       const RunAnalysisSettings &settings,
                                                       const RunOutputs &outputs = {},
