@@ -1,6 +1,7 @@
 // LevelOfDetailSeries: what it exposes to Qwt is a subset of the real samples that keeps every
 // visible extreme, is bounded in size, and draws the same picture as all samples do (checked
-// against a curve fed every sample through a plain QwtPointArrayData).
+// against a curve fed every sample through a plain QwtPointArrayData). The pyramid a Builder makes
+// of a growing record answers as the constructor's and as a scan over the samples.
 #include "PlotTestSupport.h"
 
 #include <torsion/widgets/LevelOfDetailSeries.h>
@@ -224,6 +225,66 @@ private slots:
         QCOMPARE(s.size(), x->size());
         QCOMPARE(s.sample(1234), QPointF((*x)[1234], (*y)[1234]));
         QCOMPARE(s.boundingRect().left(), *std::min_element(x->begin(), x->end()));
+    }
+
+    void builderGivesTheConstructorsPyramid_data()
+    {
+        QTest::addColumn<int>("length");
+        QTest::addColumn<int>("levels"); // quantisation steps of the values: ties when small
+        QTest::newRow("63: no pyramid") << 63 << 0;
+        QTest::newRow("64") << 64 << 0;
+        QTest::newRow("2048: 64 buckets, one level") << 2048 << 0;
+        QTest::newRow("2049") << 2049 << 0;
+        QTest::newRow("4127") << 4127 << 0;
+        QTest::newRow("100003, ties") << 100003 << 5;
+        QTest::newRow("300000") << 300000 << 0;
+    }
+    void builderGivesTheConstructorsPyramid()
+    {
+        QFETCH(int, length);
+        QFETCH(int, levels);
+        // A tone in noise (hostileRecord's spikes need a longer record).
+        auto y = std::make_shared<std::vector<double>>(size_t(length));
+        std::mt19937_64 noise(11);
+        std::normal_distribution<double> normal(0.0, 0.2);
+        for (size_t i = 0; i < y->size(); ++i) {
+            const double v =
+                std::sin(2.0 * M_PI * 7.0 * double(i) / double(length)) + normal(noise);
+            (*y)[i] = levels > 0 ? std::round(v * levels) / levels : v;
+        }
+        const torsion::widgets::LevelOfDetailPyramid batch(y);
+        // The record grows in pieces of 1 to ~3000 samples; the builder sees it so far each time.
+        auto growing = std::make_shared<std::vector<double>>();
+        growing->reserve(y->size());
+        torsion::widgets::LevelOfDetailPyramid::Builder builder;
+        for (size_t piece = 1; growing->size() < y->size(); piece = (piece * 31 + 7) % 3001 + 1) {
+            const size_t n = std::min(piece, y->size() - growing->size());
+            growing->insert(growing->end(), y->begin() + std::ptrdiff_t(growing->size()),
+                            y->begin() + std::ptrdiff_t(growing->size() + n));
+            builder.extend(*growing);
+        }
+        const torsion::widgets::LevelOfDetailPyramid built = builder.finish(growing);
+        QCOMPARE(built.isEmpty(), batch.isEmpty());
+        QCOMPARE(built.isEmpty(), length < 64);
+        if (built.isEmpty())
+            return;
+        // The same answers for ranges of every size, and those of a scan over the samples.
+        std::mt19937_64 rng(5);
+        for (int k = 0; k < 3000; ++k) {
+            size_t a = size_t(rng() % size_t(length)), b = size_t(rng() % size_t(length));
+            if (k % 3 == 0)
+                b = std::min(size_t(length) - 1, a + size_t(rng() % 200));
+            if (a > b)
+                std::swap(a, b);
+            const auto got = built.rangeMinMax(a, b);
+            QCOMPARE(got, batch.rangeMinMax(a, b));
+            const auto lo = std::min_element(y->begin() + std::ptrdiff_t(a),
+                                             y->begin() + std::ptrdiff_t(b) + 1);
+            const auto hi = std::max_element(y->begin() + std::ptrdiff_t(a),
+                                             y->begin() + std::ptrdiff_t(b) + 1);
+            QCOMPARE(got.first, size_t(lo - y->begin()));
+            QCOMPARE(got.second, size_t(hi - y->begin()));
+        }
     }
 
     void emptyAndTinyRecords()

@@ -21,20 +21,25 @@ constexpr size_t coarsestBuckets = 64;
 
 } // namespace
 
-LevelOfDetailPyramid::LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y)
-    : m_y(std::move(y))
+void LevelOfDetailPyramid::Builder::extend(std::span<const double> y)
 {
-    const size_t n = m_y ? m_y->size() : 0;
-    if (n < 2 * finestBucket || n > size_t(std::numeric_limits<std::uint32_t>::max()))
-        return;
-    const double *v = m_y->data();
-    Level first;
-    first.bucket = finestBucket;
-    const size_t count0 = (n + finestBucket - 1) / finestBucket;
-    first.lo.resize(count0);
-    first.hi.resize(count0);
-    for (size_t b = 0; b < count0; ++b) {
-        const size_t begin = b * finestBucket;
+    add(y, false);
+}
+
+void LevelOfDetailPyramid::Builder::add(std::span<const double> y, bool atEnd)
+{
+    const size_t n = y.size();
+    if (n > size_t(std::numeric_limits<std::uint32_t>::max()))
+        return; // no pyramid (finish() says so)
+    if (m_levels.empty()) {
+        m_levels.emplace_back();
+        m_levels.front().bucket = finestBucket;
+    }
+    // The finest level's buckets; one the record has not filled yet waits for the end.
+    Level &first = m_levels.front();
+    const double *v = y.data();
+    for (size_t begin = first.lo.size() * finestBucket;
+         atEnd ? begin < n : begin + finestBucket <= n; begin += finestBucket) {
         const size_t end = std::min(n, begin + finestBucket);
         // Values in registers, indices by conditional moves: no reload per sample.
         double loValue = v[begin], hiValue = v[begin];
@@ -46,31 +51,60 @@ LevelOfDetailPyramid::LevelOfDetailPyramid(std::shared_ptr<const std::vector<dou
             hi = value > hiValue ? std::uint32_t(i) : hi;
             hiValue = value > hiValue ? value : hiValue;
         }
-        first.lo[b] = lo;
-        first.hi[b] = hi;
+        first.lo.push_back(lo);
+        first.hi.push_back(hi);
     }
-    m_levels.push_back(std::move(first));
-    while (m_levels.back().lo.size() > coarsestBuckets) {
-        const Level &fine = m_levels.back();
+    for (size_t l = 0; l < m_levels.size(); ++l)
+        addCoarse(y, l, atEnd);
+}
+
+void LevelOfDetailPyramid::Builder::addCoarse(std::span<const double> y, size_t l, bool atEnd)
+{
+    // A level gets a coarser one once it has more than the coarsest level's buckets (it only
+    // grows, so the whole record's has them too).
+    if (l + 1 == m_levels.size()) {
+        if (m_levels[l].lo.size() <= coarsestBuckets)
+            return;
         Level coarse;
-        coarse.bucket = 2 * fine.bucket;
-        const size_t count = (fine.lo.size() + 1) / 2;
-        coarse.lo.resize(count);
-        coarse.hi.resize(count);
-        for (size_t b = 0; b < count; ++b) {
-            std::uint32_t lo = fine.lo[2 * b], hi = fine.hi[2 * b];
-            if (2 * b + 1 < fine.lo.size()) {
-                // Ties keep the earlier sample, as a scan over the samples would.
-                if (v[fine.lo[2 * b + 1]] < v[lo])
-                    lo = fine.lo[2 * b + 1];
-                if (v[fine.hi[2 * b + 1]] > v[hi])
-                    hi = fine.hi[2 * b + 1];
-            }
-            coarse.lo[b] = lo;
-            coarse.hi[b] = hi;
-        }
+        coarse.bucket = 2 * m_levels[l].bucket;
         m_levels.push_back(std::move(coarse));
     }
+    const Level &fine = m_levels[l];
+    Level &coarse = m_levels[l + 1];
+    const size_t count = atEnd ? (fine.lo.size() + 1) / 2 : fine.lo.size() / 2;
+    for (size_t b = coarse.lo.size(); b < count; ++b) {
+        std::uint32_t lo = fine.lo[2 * b], hi = fine.hi[2 * b];
+        if (2 * b + 1 < fine.lo.size()) {
+            // Ties keep the earlier sample, as a scan over the samples would.
+            if (y[fine.lo[2 * b + 1]] < y[lo])
+                lo = fine.lo[2 * b + 1];
+            if (y[fine.hi[2 * b + 1]] > y[hi])
+                hi = fine.hi[2 * b + 1];
+        }
+        coarse.lo.push_back(lo);
+        coarse.hi.push_back(hi);
+    }
+}
+
+LevelOfDetailPyramid
+LevelOfDetailPyramid::Builder::finish(std::shared_ptr<const std::vector<double>> y)
+{
+    std::vector<Level> levels;
+    const size_t n = y ? y->size() : 0;
+    if (n >= 2 * finestBucket && n <= size_t(std::numeric_limits<std::uint32_t>::max())) {
+        add(*y, true); // the last, partial bucket of the finest level and each level's last
+        levels = std::move(m_levels);
+    }
+    *this = Builder();
+    return LevelOfDetailPyramid(std::move(y), std::move(levels));
+}
+
+LevelOfDetailPyramid::LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y)
+{
+    Builder builder;
+    if (y)
+        builder.extend(*y);
+    *this = builder.finish(std::move(y));
 }
 
 std::pair<size_t, size_t> LevelOfDetailPyramid::rangeMinMax(size_t first, size_t last) const

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 class QwtScaleMap;
@@ -17,10 +18,35 @@ namespace torsion::widgets {
 /// answers "lowest and highest sample of index range [a, b]" in O(log n). Built once per record
 /// in O(n), on any thread (a worker builds it with the data, so that the GUI thread only
 /// attaches), and shared by every LevelOfDetailSeries that draws the record, against any x.
-/// Immutable once built.
+/// Immutable once built. A record that grows (a waveform made while its file is read) is given
+/// to a Builder piece by piece instead: the pyramid is done when the record is, the same one.
 class LevelOfDetailPyramid
 {
+    struct Level;
+
 public:
+    /// Makes the pyramid of a record that grows at its end, from each piece as it comes: what
+    /// the constructor makes of the whole record, with no pass over it at the end.
+    class Builder
+    {
+    public:
+        /// Takes the samples of `y` past those it took before; `y` holds the whole record so
+        /// far (the samples taken before unchanged: it may read them again).
+        void extend(std::span<const double> y);
+        /// The pyramid of `y`, the whole record (the samples it has not taken yet are taken
+        /// now). The builder is left empty.
+        [[nodiscard]] LevelOfDetailPyramid finish(std::shared_ptr<const std::vector<double>> y);
+
+    private:
+        /// The finest level's new whole buckets (at the end also the partial last one), then
+        /// the coarser levels'.
+        void add(std::span<const double> y, bool atEnd);
+        /// Fills the buckets of level `l + 1` whose two halves (or, at the end, one) are there.
+        void addCoarse(std::span<const double> y, size_t l, bool atEnd);
+
+        std::vector<Level> m_levels;
+    };
+
     /// The pyramid of `y`; none (isEmpty()) for null, fewer than 64 or more than 2^32 samples.
     explicit LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y);
 
@@ -37,6 +63,10 @@ private:
         std::vector<std::uint32_t> lo; ///< per bucket: index of the lowest sample
         std::vector<std::uint32_t> hi; ///< per bucket: index of the highest sample
     };
+
+    LevelOfDetailPyramid(std::shared_ptr<const std::vector<double>> y, std::vector<Level> levels)
+        : m_y(std::move(y)), m_levels(std::move(levels))
+    {}
 
     std::shared_ptr<const std::vector<double>> m_y;
     std::vector<Level> m_levels;
