@@ -6,6 +6,9 @@
 //
 // Run: ./build/release/bench/bench_gui --benchmark_repetitions=5
 //          --benchmark_report_aggregates_only=true
+// or, for the memory and time of the GUI's load of one run (no benchmark; see
+// loadRunViewsRequested):
+//      /usr/bin/time -f "%e %U %S %M" ./build/release/bench/bench_gui --load-run-views=FILE
 #include "CampaignDocument.h"
 #include "MainWindow.h"
 #include "PlotArea.h"
@@ -28,8 +31,10 @@
 #include <QwtPlotCanvas>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stop_token>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -253,6 +258,41 @@ void BM_OverlayDemoRuns(benchmark::State &state)
 }
 BENCHMARK(BM_OverlayDemoRuns)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+/// --load-run-views=FILE: the per-run views of FILE opened alone, made once as the GUI's run
+/// task makes them (CampaignDocument::openRun, runViewsRequest, loadRunViews on the document's
+/// run cache), nothing else: for /usr/bin/time's peak RSS and wall time of the GUI's load of a
+/// long recording. A pulse file streams from core::kStreamFrom_bytes on, or from
+/// TORSIONBENCH_STREAM_FROM_BYTES (a huge value gives the whole-run path). False when not asked.
+bool loadRunViewsRequested(int argc, char **argv, int &status)
+{
+    QString path;
+    for (int i = 1; i < argc; ++i)
+        if (const std::string_view a(argv[i]); a.starts_with("--load-run-views="))
+            path = QString::fromUtf8(a.substr(17));
+    if (path.isEmpty())
+        return false;
+    try {
+        QElapsedTimer clock;
+        clock.start();
+        torsion::app::CampaignDocument document;
+        document.openRun(path);
+        const torsion::app::RunViewsRequest request = torsion::app::runViewsRequest(document, 0);
+        const torsion::app::RunViews views =
+            torsion::app::loadRunViews(request, *document.runCache(), {}, {});
+        std::printf("%s: %zu waveform samples, %zu order-map columns, %s (%d whole reads), "
+                    "%lld ms\n",
+                    qPrintable(path), views.waveform.time_s ? views.waveform.time_s->size() : 0,
+                    views.orderMap.speed_rpm.size(),
+                    document.runCache()->find(request.source) ? "loaded whole" : "streamed",
+                    document.runCache()->reads(), static_cast<long long>(clock.elapsed()));
+        status = 0;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "bench_gui: %s\n", e.what());
+        status = 2;
+    }
+    return true;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -263,6 +303,8 @@ int main(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("TorsionBench"));
     QApplication::setOrganizationName(QStringLiteral("TorsionBench"));
     QApplication::setStyle(QStringLiteral("Fusion"));
+    if (int status = 0; loadRunViewsRequested(argc, argv, status))
+        return status;
     demoCampaign(); // generate outside the timed region
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();

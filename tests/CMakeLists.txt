@@ -153,6 +153,8 @@ torsion_add_test(tst_figuretabs SOURCES app/tst_figuretabs.cpp app/AppTestSuppor
     LIBS torsion::app GUI TIMEOUT 300)
 torsion_add_test(tst_runcache SOURCES app/tst_runcache.cpp app/AppTestSupport.h
     LIBS torsion::app Qt6::Concurrent GUI)
+torsion_add_test(tst_runviewsloader SOURCES app/tst_runviewsloader.cpp app/AppTestSupport.h
+    LIBS torsion::app GUI)
 torsion_add_test(tst_settings SOURCES app/tst_settings.cpp LIBS torsion::app GUI)
 torsion_add_test(tst_importdialog SOURCES app/tst_importdialog.cpp app/AppTestSupport.h
     LIBS torsion::app GUI TIMEOUT 300)

@@ -112,13 +112,13 @@ void CampaignDocument::adopt(const QString &path, core::Campaign campaign,
 
 namespace {
 
-/// A run entry for `path` (absolute or relative, as given) with metadata from the run.
-core::CampaignRun entryOf(const std::string &path, const core::Run &run)
+/// A run entry for `path` (absolute or relative, as given) with the run's metadata.
+core::CampaignRun entryOf(const std::string &path, const core::RunMetadata &metadata)
 {
     core::CampaignRun r;
     r.path = path;
-    r.ring = run.metadata.ring().value_or(std::string());
-    r.fluid = run.metadata.fluid().value_or(std::string());
+    r.ring = metadata.ring().value_or(std::string());
+    r.fluid = metadata.fluid().value_or(std::string());
     if (const core::RingSpec *spec = core::DamperCatalogue::builtIn().findRing(r.ring))
         r.series = spec->series;
     return r;
@@ -142,11 +142,17 @@ void CampaignDocument::onRunRead(const std::string &key)
 {
     if (key != m_describeKey || runCount() != 1)
         return;
-    const std::shared_ptr<const core::Run> loaded = loadedRun(0);
-    if (!loaded)
+    // Read whole, or only its metadata when the views streamed it from its file.
+    std::shared_ptr<const core::RunMetadata> metadata;
+    try {
+        metadata = m_cache->metadata(runSource(0));
+    } catch (const std::exception &) {
+        return; // an unreadable profile file: nothing was read with it
+    }
+    if (!metadata)
         return;
     m_describeKey.clear();
-    const core::CampaignRun described = entryOf(m_campaign.runs.front().path, *loaded);
+    const core::CampaignRun described = entryOf(m_campaign.runs.front().path, *metadata);
     core::CampaignRun &entry = m_campaign.runs.front();
     entry.ring = described.ring;
     entry.fluid = described.fluid;
@@ -157,7 +163,7 @@ void CampaignDocument::onRunRead(const std::string &key)
 void CampaignDocument::openImportedRun(const QString &path, const core::ImportProfile &profile,
                                        std::shared_ptr<const core::Run> run)
 {
-    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), *run);
+    core::CampaignRun r = entryOf(QFileInfo(path).absoluteFilePath().toStdString(), run->metadata);
     r.profile = profile;
     adoptSingleRun(path, r);
     keepLoadedRun(r, std::move(run));
@@ -200,7 +206,7 @@ core::CampaignRun CampaignDocument::importedRunEntry(const QString &path,
     core::CampaignRun r =
         entryOf(m_path.isEmpty() ? absolute.toStdString()
                                  : pathFrom(QFileInfo(m_path).absoluteDir(), absolute),
-                run);
+                run.metadata);
     r.profile = profile;
     r.profile->sourceFile.clear(); // inline in the campaign now
     return r;

@@ -104,6 +104,29 @@ void RunCache::insert(const RunSource &source, std::shared_ptr<const core::Run> 
     m_runs[keyOf(source)] = LoadedRun{std::move(run), std::move(warnings)};
 }
 
+std::shared_ptr<const core::RunMetadata> RunCache::metadata(const RunSource &source) const
+{
+    const std::string key = keyOf(source);
+    const std::lock_guard lock(m_mutex);
+    if (const auto it = m_runs.find(key); it != m_runs.end())
+        return {it->second.run, &it->second.run->metadata};
+    const auto it = m_metadata.find(key);
+    return it == m_metadata.end() ? nullptr : it->second;
+}
+
+void RunCache::keepMetadata(const RunSource &source, core::RunMetadata metadata)
+{
+    const std::string key = keyOf(source);
+    std::function<void(const std::string &)> notify;
+    {
+        const std::lock_guard lock(m_mutex);
+        m_metadata[key] = std::make_shared<const core::RunMetadata>(std::move(metadata));
+        notify = m_onRead;
+    }
+    if (notify)
+        notify(key);
+}
+
 std::shared_ptr<const core::RunResult> RunCache::result(const RunSource &source) const
 {
     const std::lock_guard lock(m_mutex);
@@ -128,6 +151,7 @@ void RunCache::clear()
     const std::lock_guard lock(m_mutex);
     m_runs.clear();
     m_results.clear();
+    m_metadata.clear();
     ++m_generation;
 }
 

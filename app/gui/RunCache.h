@@ -71,6 +71,14 @@ public:
     void insert(const RunSource &source, std::shared_ptr<const core::Run> run,
                 std::vector<std::string> warnings = {});
 
+    /// The metadata of the run of `source`: that of the run in the cache, else what
+    /// keepMetadata() kept of it; null when neither has it.
+    [[nodiscard]] std::shared_ptr<const core::RunMetadata> metadata(const RunSource &source) const;
+    /// Keeps the metadata of the run of `source`, analysed from its file without being loaded
+    /// whole (a long pulse recording the views streamed); calls the read callback as a read
+    /// does.
+    void keepMetadata(const RunSource &source, core::RunMetadata metadata);
+
     /// The analysis of a run the views had analysed on their own (a run file opened alone, an
     /// excluded run), kept by keepResult(); null when none.
     [[nodiscard]] std::shared_ptr<const core::RunResult> result(const RunSource &source) const;
@@ -83,7 +91,8 @@ public:
     /// How many times a file was read (tests count loads through the cache).
     [[nodiscard]] int reads() const;
 
-    /// Called (on the reading thread) after a run was read and kept, with its key.
+    /// Called (on the reading thread) after a run was read and kept, or its metadata kept, with
+    /// its key.
     void setReadCallback(std::function<void(const std::string &key)> callback);
 
 private:
@@ -93,6 +102,7 @@ private:
     std::map<std::string, LoadedRun> m_runs;
     std::map<std::string, Pending> m_reading;
     std::map<std::string, std::shared_ptr<const core::RunResult>> m_results;
+    std::map<std::string, std::shared_ptr<const core::RunMetadata>> m_metadata; ///< streamed
     int m_reads = 0;
     int m_generation = 0; ///< bumped by clear(): reads started before are not kept
     std::function<void(const std::string &)> m_onRead;
