@@ -61,9 +61,9 @@ widgets::WaveformData waveformOf(const std::shared_ptr<const core::RunResult> &r
     d.time_s = widgets::SharedVector(result, &w.time_s);
     d.casing_rad = widgets::SharedVector(result, &w.casing_rad);
     d.ring_rad = widgets::SharedVector(result, &w.ring_rad);
-    auto deg = std::make_shared<std::vector<double>>(w.crankAngle_rad.size());
-    std::transform(w.crankAngle_rad.begin(), w.crankAngle_rad.end(), deg->begin(),
-                   [](double rad) { return rad * 180.0 / std::numbers::pi; });
+    auto deg = std::make_shared<std::vector<double>>(w.time_s.size());
+    for (std::size_t j = 0; j < deg->size(); ++j)
+        (*deg)[j] = w.crankAngle_rad(j) * 180.0 / std::numbers::pi;
     d.crankAngle_deg = std::move(deg);
     d.cycleMeanRemoved = w.cycleMeanRemoved;
     return d;

@@ -151,7 +151,6 @@ void TestAnalyseRun::waveformIsDisplacementAboutCycleMean()
     QVERIFY(w.time_s.size() > 1000);
     QCOMPARE(w.casing_rad.size(), w.time_s.size());
     QCOMPARE(w.ring_rad.size(), w.time_s.size());
-    QCOMPARE(w.crankAngle_rad.size(), w.time_s.size());
     const double om = truth.omega();
     const auto phi = [&](double t, bool ring) {
         double p = 0.0;
@@ -161,7 +160,7 @@ void TestAnalyseRun::waveformIsDisplacementAboutCycleMean()
         return p;
     };
     // The first sample lies on a cycle boundary (a multiple of 4 pi): T0 by bisection.
-    const double boundary = w.crankAngle_rad.front();
+    const double boundary = w.crankAngle_rad(0);
     TORSION_COMPARE_NEAR(std::remainder(boundary, 4.0 * kPi), 0.0, 1e-9, 0.0);
     double lo = (boundary - 0.1) / om, hi = (boundary + 0.1) / om;
     for (int i = 0; i < 200; ++i) {
@@ -172,8 +171,8 @@ void TestAnalyseRun::waveformIsDisplacementAboutCycleMean()
     const double step = 4.0 * kPi / 512.0; // automatic density for order 24: 512 per cycle
     for (std::size_t j = 0; j < w.time_s.size(); j += 7) {
         const double t = w.time_s[j];
-        TORSION_COMPARE_NEAR(w.crankAngle_rad[j], boundary + step * double(j), 1e-9, 0.0);
-        TORSION_COMPARE_NEAR(w.crankAngle_rad[j], boundary + om * (t - t0), 1e-6, 0.0);
+        TORSION_COMPARE_NEAR(w.crankAngle_rad(j), boundary + step * double(j), 1e-9, 0.0);
+        TORSION_COMPARE_NEAR(w.crankAngle_rad(j), boundary + om * (t - t0), 1e-6, 0.0);
         TORSION_COMPARE_NEAR(w.casing_rad[j], phi(t, false), 2e-6, 0.0);
         TORSION_COMPARE_NEAR(w.ring_rad[j], phi(t, true), 2e-6, 0.0);
     }

@@ -16,6 +16,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <numbers>
@@ -33,9 +34,8 @@ using torsion::test::runUp;
 using torsion::test::sameBits;
 using torsion::test::writeText;
 
-/// Six seconds of a 1000 -> 3000 r/min run-up, casing and ring at 360 stripes, a dropped casing
-/// edge and a tacho.
-Run syntheticRun()
+/// Casing and ring at 360 stripes: `casing` seed 1, joint 0.3; `ring` as given.
+Run runUpRun(double duration_s, std::uint64_t ringSeed, double ringJoint, bool dropEdge)
 {
     SyntheticTapeOptions o;
     o.stripesPerRevolution = 360;
@@ -46,13 +46,23 @@ Run syntheticRun()
     run.metadata.set("pulses_per_rev_casing", "360", 0);
     run.metadata.set("pulses_per_rev_ring", "360", 0);
     run.metadata.set("ring_inertia_kg_m2", "0.03", 0);
-    std::vector<double> casing = synthesizePulses(runUp(6.0, 1e-3, 0.0), 0.0, 6.0, o).edges_s;
-    casing.erase(casing.begin() + 50001);
-    o.seed = 2;
-    o.buttJointError = -0.2;
+    std::vector<double> casing =
+        synthesizePulses(runUp(duration_s, 1e-3, 0.0), 0.0, duration_s, o).edges_s;
+    if (dropEdge)
+        casing.erase(casing.begin() + 50001);
+    o.seed = ringSeed;
+    o.buttJointError = ringJoint;
     run.pulses.push_back({"casing", casing});
     run.pulses.push_back(
-        {"ring", synthesizePulses(runUp(6.0, 1.1e-3, -0.1), 0.002, 6.0, o).edges_s});
+        {"ring", synthesizePulses(runUp(duration_s, 1.1e-3, -0.1), 0.002, duration_s, o).edges_s});
+    return run;
+}
+
+/// Six seconds of a 1000 -> 3000 r/min run-up, casing and ring at 360 stripes, a dropped casing
+/// edge and a tacho.
+Run syntheticRun()
+{
+    Run run = runUpRun(6.0, 2, -0.2, true);
     SyntheticTapeOptions tacho;
     tacho.stripesPerRevolution = 4;
     run.pulses.push_back(
@@ -64,21 +74,7 @@ Run syntheticRun()
 /// later), no tacho.
 Run runUpOf(double duration_s)
 {
-    SyntheticTapeOptions o;
-    o.stripesPerRevolution = 360;
-    o.buttJointError = 0.3;
-    o.stripeWidthStd = 0.002;
-    o.timingJitter_s = 5e-9;
-    Run run;
-    run.metadata.set("pulses_per_rev_casing", "360", 0);
-    run.metadata.set("pulses_per_rev_ring", "360", 0);
-    run.metadata.set("ring_inertia_kg_m2", "0.03", 0);
-    run.pulses.push_back(
-        {"casing", synthesizePulses(runUp(duration_s, 1e-3, 0.0), 0.0, duration_s, o).edges_s});
-    o.seed = 3;
-    run.pulses.push_back(
-        {"ring", synthesizePulses(runUp(duration_s, 1.1e-3, -0.1), 0.002, duration_s, o).edges_s});
-    return run;
+    return runUpRun(duration_s, 3, 0.3, false);
 }
 
 void compare(const RunResult &s, const RunResult &w)
@@ -212,7 +208,7 @@ private slots:
             ++calls;
             inStep = inStep && w.casing_rad.size() == w.ring_rad.size() &&
                      w.casing_rad.size() <= w.time_s.size() &&
-                     w.time_s.size() == w.crankAngle_rad.size();
+                     w.time_s.size() <= w.casing_rad.size() + std::size_t(expectedPerCycle);
             casing.insert(casing.end(), w.casing_rad.begin() + std::ptrdiff_t(casing.size()),
                           w.casing_rad.end());
             ring.insert(ring.end(), w.ring_rad.begin() + std::ptrdiff_t(ring.size()),
@@ -225,10 +221,11 @@ private slots:
         // Whole cycles of the expected density, from a cycle boundary.
         QVERIFY(w.time_s.size() >= std::size_t(2 * expectedPerCycle));
         QCOMPARE(w.time_s.size() % std::size_t(expectedPerCycle), std::size_t(0));
-        TORSION_COMPARE_NEAR(w.crankAngle_rad[std::size_t(expectedPerCycle)] - w.crankAngle_rad[0],
+        TORSION_COMPARE_NEAR(w.crankAngle_rad(std::size_t(expectedPerCycle)) - w.crankAngle_rad(0),
                              4.0 * std::numbers::pi, 1e-9, 0.0);
         QVERIFY(sameBits(s.time_s, w.time_s));
-        QVERIFY(sameBits(s.crankAngle_rad, w.crankAngle_rad));
+        QVERIFY(sameBits(s.startAngle_rad, w.startAngle_rad));
+        QVERIFY(sameBits(s.angleStep_rad, w.angleStep_rad));
         QVERIFY(sameBits(s.casing_rad, w.casing_rad));
         QVERIFY(sameBits(s.ring_rad, w.ring_rad));
         QCOMPARE(s.cycleMeanRemoved, w.cycleMeanRemoved);

@@ -112,10 +112,8 @@ RunWaveform waveformOf(const Run &run, const DecodedRun &decoded, const Resample
     RunWaveform w;
     w.time_s.assign(two->casing.time_s.begin(),
                     two->casing.time_s.begin() + static_cast<std::ptrdiff_t>(n));
-    w.crankAngle_rad.resize(n);
-    const double step = two->casing.cycleAngle_rad / static_cast<double>(std::max(1, perCycle));
-    for (std::size_t j = 0; j < n; ++j)
-        w.crankAngle_rad[j] = two->casing.startAngle_rad + step * static_cast<double>(j);
+    w.startAngle_rad = two->casing.startAngle_rad;
+    w.angleStep_rad = two->casing.cycleAngle_rad / static_cast<double>(std::max(1, perCycle));
     w.casing_rad =
         removeCycleMean(std::span<const double>(two->casing.displacement_rad.data(), n), perCycle);
     w.ring_rad =

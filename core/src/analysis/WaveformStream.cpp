@@ -50,8 +50,8 @@ WaveformStream::WaveformStream(TwoChannelTrackStream &tracks, const ResampleOpti
         // The whole record at once: no vector is moved while it grows, none holds twice what
         // it needs (pages reserved and not written are not memory in use).
         const std::size_t most = m_from->maxSamples();
-        for (std::vector<double> *v : {&m_waveform.time_s, &m_waveform.crankAngle_rad,
-                                       &m_waveform.casing_rad, &m_waveform.ring_rad})
+        for (std::vector<double> *v :
+             {&m_waveform.time_s, &m_waveform.casing_rad, &m_waveform.ring_rad})
             v->reserve(most);
     });
 }
@@ -67,11 +67,12 @@ void WaveformStream::take(std::size_t first, std::span<const double> time_s,
                           const TwoChannelResampleStream &from)
 {
     RunWaveform &w = m_waveform;
+    if (first == 0) {
+        // waveformOf()'s angles: the start boundary plus j steps.
+        w.startAngle_rad = from.startAngle_rad();
+        w.angleStep_rad = from.cycleAngle_rad() / static_cast<double>(from.samplesPerCycle());
+    }
     w.time_s.insert(w.time_s.end(), time_s.begin(), time_s.end());
-    // waveformOf()'s angle of sample j: the start boundary plus j steps.
-    const double step = from.cycleAngle_rad() / static_cast<double>(from.samplesPerCycle());
-    for (std::size_t j = first; j < first + time_s.size(); ++j)
-        w.crankAngle_rad.push_back(from.startAngle_rad() + step * static_cast<double>(j));
     const std::size_t before = w.casing_rad.size();
     m_casingMean->push(casing, w.casing_rad);
     m_ringMean->push(ring, w.ring_rad);

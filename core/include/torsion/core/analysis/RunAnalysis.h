@@ -97,7 +97,8 @@ struct AnalysisControl
     /// core. The results do not depend on it.
     int threads = 1;
     /// analyseRunFile() with RunOutputs::waveform: called on the calling thread whenever the
-    /// waveform's casing_rad and ring_rad grew (by the same samples), with the waveform so far,
+    /// waveform's casing_rad and ring_rad grew (by the same samples; time_s may be ahead of
+    /// them by up to half a cycle), with the waveform so far,
     /// and once more when it is complete. Samples are only appended, never changed, so a view
     /// can build its level of detail while the file is read. May be empty.
     std::function<void(const RunWaveform &soFar)> waveformGrown;
@@ -264,10 +265,19 @@ struct RunOutputs
 struct RunWaveform
 {
     std::vector<double> time_s;
-    std::vector<double> crankAngle_rad; ///< mean rotation angle of each sample
     std::vector<double> casing_rad;
     std::vector<double> ring_rad;
     bool cycleMeanRemoved = true;
+    /// The samples are equally spaced in the mean rotation angle, from a cycle boundary: the
+    /// angle is these two numbers, not a third record as long as the others.
+    double startAngle_rad = 0.0;
+    double angleStep_rad = 0.0;
+
+    /// Mean rotation angle of sample j [rad].
+    [[nodiscard]] double crankAngle_rad(std::size_t j) const
+    {
+        return startAngle_rad + angleStep_rad * static_cast<double>(j);
+    }
 };
 
 /// An amplitude grid over speed for the order-map and Campbell views: column c is the speed
