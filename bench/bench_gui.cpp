@@ -31,7 +31,9 @@
 #include <QwtPlotCanvas>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stop_token>
 #include <string_view>
@@ -279,12 +281,22 @@ bool loadRunViewsRequested(int argc, char **argv, int &status)
         const torsion::app::RunViewsRequest request = torsion::app::runViewsRequest(document, 0);
         const torsion::app::RunViews views =
             torsion::app::loadRunViews(request, *document.runCache(), {}, {});
-        std::printf("%s: %zu waveform samples, %zu order-map columns, %s (%d whole reads), "
-                    "%lld ms\n",
-                    qPrintable(path), views.waveform.time_s ? views.waveform.time_s->size() : 0,
-                    views.orderMap.speed_rpm.size(),
+        const qint64 elapsed_ms = clock.elapsed();
+        // A digest of the drawn samples: the streamed and the whole-run load must agree.
+        std::uint64_t digest = 1469598103934665603ull; // FNV-1a
+        const torsion::widgets::WaveformData &w = views.waveform;
+        for (const auto &v : {w.time_s, w.crankAngle_deg, w.casing_rad, w.ring_rad})
+            for (const double x : v ? *v : std::vector<double>()) {
+                std::uint64_t bits = 0;
+                std::memcpy(&bits, &x, sizeof bits);
+                digest = (digest ^ bits) * 1099511628211ull;
+            }
+        std::printf("%s: %zu waveform samples (digest %016llx), %zu order-map columns, %s (%d "
+                    "whole reads), %lld ms\n",
+                    qPrintable(path), w.time_s ? w.time_s->size() : 0,
+                    static_cast<unsigned long long>(digest), views.orderMap.speed_rpm.size(),
                     document.runCache()->find(request.source) ? "loaded whole" : "streamed",
-                    document.runCache()->reads(), static_cast<long long>(clock.elapsed()));
+                    document.runCache()->reads(), static_cast<long long>(elapsed_ms));
         status = 0;
     } catch (const std::exception &e) {
         std::fprintf(stderr, "bench_gui: %s\n", e.what());
