@@ -51,6 +51,7 @@ analyseFromFile(const RunViewsRequest &request, RunCache &cache, std::stop_token
 {
     core::AnalysisControl control;
     control.stop = stop;
+    control.threads = 0; // one long analysis at a time: the file is parsed on every core
     control.waveformGrown = [&](const core::RunWaveform &w) {
         casingLevels.extend(w.casing_rad);
         ringLevels.extend(w.ring_rad);
