@@ -176,6 +176,8 @@ private slots:
         // The analysis' automatic density for order 12 is 256 a cycle, the waveform's 512
         // (order 24): the waveform resamples on its own. At 256 a revolution the analysis has
         // the waveform's density and the waveform takes its samples.
+        // Under the 64 revolutions the repair pass holds back: every edge comes at its end.
+        QTest::newRow("1.5 s, own resampling") << 1.5 << 0 << 512;
         QTest::newRow("2.5 s, own resampling") << 2.5 << 0 << 512;
         QTest::newRow("4 s, own resampling") << 4.0 << 0 << 512;
         QTest::newRow("9 s, own resampling") << 9.0 << 0 << 512;
