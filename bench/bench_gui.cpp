@@ -35,6 +35,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <span>
 #include <stop_token>
 #include <string_view>
 #include <vector>
@@ -285,8 +286,9 @@ bool loadRunViewsRequested(int argc, char **argv, int &status)
         // A digest of the drawn samples: the streamed and the whole-run load must agree.
         std::uint64_t digest = 1469598103934665603ull; // FNV-1a
         const torsion::widgets::WaveformData &w = views.waveform;
-        for (const auto &v : {w.time_s, w.crankAngle_deg, w.casing_rad, w.ring_rad})
-            for (const double x : v ? *v : std::vector<double>()) {
+        for (const torsion::widgets::SharedVector &v :
+             {w.time_s, w.crankAngle_deg, w.casing_rad, w.ring_rad})
+            for (const double x : v ? std::span<const double>(*v) : std::span<const double>()) {
                 std::uint64_t bits = 0;
                 std::memcpy(&bits, &x, sizeof bits);
                 digest = (digest ^ bits) * 1099511628211ull;
