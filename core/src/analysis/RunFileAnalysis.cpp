@@ -53,20 +53,21 @@ int readerThreads(const AnalysisControl &control)
 /// record may take, large enough that the workers rarely wait for each other.
 constexpr std::size_t kBlockBytes = std::size_t(4) << 20;
 
-/// Reads the file once (parsed on `threads`), giving each block's edges of the two channels to
-/// `take(channel, edges)`. False when the file has a channel that is neither of them nor a tacho
-/// (not streamed).
+/// Reads the file once (parsed on readerThreads()), giving each block's edges of the two channels
+/// to `take(channel, edges)`. False when the file has a channel that is neither of them nor a tacho
+/// (not streamed). Throws AnalysisCancelled between blocks on a stop request.
 template <typename Take>
-bool readBlocks(const QString &path, int threads, std::vector<Channel> &channels, Run *skeleton,
-                Take &&take)
+bool readBlocks(const QString &path, const AnalysisControl &control, std::vector<Channel> &channels,
+                Run *skeleton, Take &&take)
 {
-    PulseCsvReader reader(path, kBlockBytes, threads);
+    PulseCsvReader reader(path, kBlockBytes, readerThreads(control));
     if (skeleton)
         skeleton->metadata = reader.metadata();
     std::vector<std::vector<double>> block;
     std::vector<std::string> names;
     std::size_t known = 0;
     while (reader.next(block)) {
+        detail::checkStop(control);
         names = reader.channels();
         for (std::size_t k = known; k < names.size(); ++k) {
             auto it = std::find_if(channels.begin(), channels.end(),
@@ -126,7 +127,8 @@ void toGeometry(Channel &c)
 /// row count was not the repaired length, or the joint was not where its first revolutions
 /// put it), in further passes (a second round when the joint was not where the first
 /// revolutions put it); then each channel's decoding but the angles.
-void findGeometry(const QString &path, const Run &run, std::vector<Channel> &channels, int threads)
+void findGeometry(const QString &path, const AnalysisControl &control, const Run &run,
+                  std::vector<Channel> &channels)
 {
     while (true) {
         bool again = false;
@@ -142,7 +144,7 @@ void findGeometry(const QString &path, const Run &run, std::vector<Channel> &cha
         }
         if (!again)
             break;
-        (void)readBlocks(path, threads, channels, nullptr,
+        (void)readBlocks(path, control, channels, nullptr,
                          [&](Channel &c, std::span<const double> e) {
                              if (c.pending)
                                  guarded(run, c, [&] {
@@ -184,11 +186,10 @@ TrackSummary summaryOf(const Channel &c)
 }
 
 /// Pass 3: the angles of the repaired edges into the track stream (and the waveform's, when
-/// `waveform` is asked for); its tracks. Stops between blocks.
-TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run,
-                                std::vector<Channel> &channels, TwoChannelTrackStream &stream,
-                                RunWaveform *waveform, const ResampleOptions &resample,
-                                const AnalysisControl &control)
+/// `waveform` is asked for); its tracks.
+TwoChannelOrderTracks trackPass(const QString &path, const Run &run, std::vector<Channel> &channels,
+                                TwoChannelTrackStream &stream, RunWaveform *waveform,
+                                const ResampleOptions &resample, const AnalysisControl &control)
 {
     std::optional<detail::WaveformStream> wave;
     if (waveform)
@@ -228,8 +229,7 @@ TwoChannelOrderTracks trackPass(const QString &path, int threads, const Run &run
         push(c, out);
         out.clear();
     };
-    (void)readBlocks(path, threads, channels, nullptr, [&](Channel &c, std::span<const double> e) {
-        detail::checkStop(control);
+    (void)readBlocks(path, control, channels, nullptr, [&](Channel &c, std::span<const double> e) {
         if (asRead[c.slot]) {
             push(c, e);
         } else {
@@ -277,14 +277,13 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     // length from the start: the rows counted (without reading a number) are a guess that holds
     // unless an edge is repaired (then pass 2 redoes it), so that a clean record is decoded in one
     // read of the file.
-    const int threads = readerThreads(control);
     const auto edgesAtMost = static_cast<std::size_t>(QFileInfo(path).size() / 4) + 1;
-    const std::vector<std::uint64_t> rows =
-        PulseCsvReader::countRows(path, {channels[0].name, channels[1].name}, threads);
+    const std::vector<std::uint64_t> rows = PulseCsvReader::countRows(
+        path, {channels[0].name, channels[1].name}, readerThreads(control));
     Run run;
     bool prepared = false;
     const bool streamable =
-        readBlocks(path, threads, channels, &run, [&](Channel &c, std::span<const double> e) {
+        readBlocks(path, control, channels, &run, [&](Channel &c, std::span<const double> e) {
             if (!prepared) {
                 // The decoder's options need the metadata: read with the first block.
                 for (Channel &ch : channels)
@@ -337,7 +336,7 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
             }
         });
     rethrowFirst(channels);
-    findGeometry(path, run, channels, threads);
+    findGeometry(path, control, run, channels);
     detail::checkStop(control);
     std::vector<std::string> decodedWarnings;
     for (const Channel &c : channels)
@@ -355,9 +354,8 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     std::optional<TwoChannelTrackStream> stream;
     detail::inChannel(run, channels[0].name + "+" + channels[1].name,
                       [&] { stream.emplace(casing, ring, ro, to); });
-    TwoChannelOrderTracks two =
-        trackPass(path, threads, run, channels, *stream,
-                  outputs.waveform ? &result.waveform : nullptr, ro, control);
+    TwoChannelOrderTracks two = trackPass(
+        path, run, channels, *stream, outputs.waveform ? &result.waveform : nullptr, ro, control);
 
     std::optional<TwoChannelOrderTracks> pair;
     result.tracks.warnings = decodedWarnings;

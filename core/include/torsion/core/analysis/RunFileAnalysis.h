@@ -35,7 +35,7 @@ inline constexpr long long kStreamFrom_bytes = 256LL << 20;
 /// handed out as it grows through AnalysisControl::waveformGrown; no harmonics) of a file whose
 /// pulse channels are the casing and the ring (and maybe a `tacho`, which is not analysed).
 /// nullopt when it cannot (another layout, other channels, harmonics asked): the caller loads
-/// the run and calls analyseRun(). Stops between blocks of the last pass (AnalysisCancelled).
+/// the run and calls analyseRun(). Stops between blocks of every read (AnalysisCancelled).
 /// Thread-safe; uses the calling thread and, with `control.threads` other than 1, that many
 /// (0: one per core) to parse the file.
 [[nodiscard]] std::optional<RunResult> analyseRunFile(const QString &path,
