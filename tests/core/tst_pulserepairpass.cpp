@@ -90,6 +90,22 @@ void compareWarnings(const std::vector<SignalWarning> &a, const std::vector<Sign
     }
 }
 
+/// A geometry pass's result against decodePulses()' on the whole record: all but the track.
+void compareGeometry(const PulseDecodeResult &r, const PulseDecodeResult &whole)
+{
+    QVERIFY(r.track.time_s.empty());
+    QVERIFY(sameBits(r.geometry.width_rad, whole.geometry.width_rad));
+    QCOMPARE(r.jointFound, whole.jointFound);
+    QVERIFY(sameBits(r.jointRelativeWidth, whole.jointRelativeWidth));
+    QCOMPARE(r.revolutions, whole.revolutions);
+    QVERIFY(sameBits(r.stripeWidthStd, whole.stripeWidthStd));
+    QCOMPARE(r.missingEdgesInserted, whole.missingEdgesInserted);
+    QCOMPARE(r.extraEdgesRemoved, whole.extraEdgesRemoved);
+    QVERIFY(sameBits(r.track.tapeStdErrOrder1_rad, whole.track.tapeStdErrOrder1_rad));
+    QCOMPARE(r.track.tapeStripesPerRevolution, whole.track.tapeStripesPerRevolution);
+    compareWarnings(r.track.warnings, whole.track.warnings);
+}
+
 /// Options of the geometry cases: a StripeCorrection, or (correction < 0) a given geometry
 /// whose stripe 0 is 30 % wider.
 PulseDecoderOptions geometryOptions(int stripes, int correction)
@@ -205,17 +221,9 @@ private slots:
             pass.finish();
             QVERIFY(pass.complete());
             const PulseDecodeResult r = pass.result();
-            QVERIFY(r.track.time_s.empty());
-            QVERIFY(sameBits(r.geometry.width_rad, whole.geometry.width_rad));
-            QCOMPARE(r.jointFound, whole.jointFound);
-            QVERIFY(sameBits(r.jointRelativeWidth, whole.jointRelativeWidth));
-            QCOMPARE(r.revolutions, whole.revolutions);
-            QVERIFY(sameBits(r.stripeWidthStd, whole.stripeWidthStd));
-            QCOMPARE(r.missingEdgesInserted, whole.missingEdgesInserted);
-            QCOMPARE(r.extraEdgesRemoved, whole.extraEdgesRemoved);
-            QVERIFY(sameBits(r.track.tapeStdErrOrder1_rad, whole.track.tapeStdErrOrder1_rad));
-            QCOMPARE(r.track.tapeStripesPerRevolution, whole.track.tapeStripesPerRevolution);
-            compareWarnings(r.track.warnings, whole.track.warnings);
+            compareGeometry(r, whole);
+            if (QTest::currentTestFailed())
+                return;
         }
     }
 
@@ -266,12 +274,7 @@ private slots:
                 QVERIFY_THROWS_EXCEPTION(ComputationError, (void)geometry->result());
                 continue;
             }
-            const PulseDecodeResult r = geometry->result();
-            QVERIFY(sameBits(r.geometry.width_rad, whole.geometry.width_rad));
-            QCOMPARE(r.jointFound, whole.jointFound);
-            QCOMPARE(r.revolutions, whole.revolutions);
-            QVERIFY(sameBits(r.stripeWidthStd, whole.stripeWidthStd));
-            compareWarnings(r.track.warnings, whole.track.warnings);
+            compareGeometry(geometry->result(), whole);
         }
     }
 
