@@ -4,6 +4,7 @@
 #include <torsion/core/io/RunCsv.h>
 
 #include "NumberText.h"
+#include "ParallelFor.h"
 #include "RunCsvParser.h"
 
 #include <QFile>
@@ -482,27 +483,10 @@ std::vector<std::uint64_t> PulseCsvReader::countRows(const QString &path,
     const qint64 parts = std::clamp<qint64>(size / block, 1, std::max(1, threads));
     std::vector<std::vector<std::uint64_t>> counts(static_cast<std::size_t>(parts),
                                                    std::vector<std::uint64_t>(channels.size(), 0));
-    std::vector<std::exception_ptr> failures(counts.size());
-    {
-        std::vector<std::jthread> workers;
-        for (qint64 p = 0; p < parts; ++p) {
-            const auto run = [&, p] {
-                try {
-                    countRange(path, prefixes, size * p / parts, size * (p + 1) / parts, block,
-                               counts[static_cast<std::size_t>(p)]);
-                } catch (...) {
-                    failures[static_cast<std::size_t>(p)] = std::current_exception();
-                }
-            };
-            if (p + 1 < parts)
-                workers.emplace_back(run);
-            else
-                run();
-        }
-    }
-    for (const std::exception_ptr &f : failures)
-        if (f)
-            std::rethrow_exception(f);
+    detail::parallelFor(counts.size(), static_cast<int>(parts), [&](std::size_t p) {
+        const auto at = static_cast<qint64>(p);
+        countRange(path, prefixes, size * at / parts, size * (at + 1) / parts, block, counts[p]);
+    });
     for (std::size_t p = 1; p < counts.size(); ++p)
         for (std::size_t k = 0; k < channels.size(); ++k)
             counts[0][k] += counts[p][k];
