@@ -4,6 +4,7 @@
 #include <QJsonObject>
 #include <QVariant>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -37,18 +38,21 @@ void appendJsonNumber(std::string &out, double value)
     }
     // The shortest round-trip digits, then Qt's layout: the shorter of fixed notation (the
     // digits padded with zeros, never more digits than these) and d.ddde+XX; fixed on a tie.
+    // Built in place: this runs for every number of a run-up's tracks (about 10^5).
     const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific);
     const std::string_view sci(buf, static_cast<std::size_t>(r.ptr - buf));
     const bool negative = sci.front() == '-';
     const std::size_t e = sci.find('e');
-    std::string digits;
+    char digits[20]; // at most 17 significant digits
+    int n = 0;
     for (std::size_t k = negative ? 1 : 0; k < e; ++k)
         if (sci[k] != '.')
-            digits += sci[k];
+            digits[n++] = sci[k];
     int exponent = 0;
-    const char *expBegin = sci.data() + e + 1 + (sci[e + 1] == '+' ? 1 : 0);
-    std::from_chars(expBegin, sci.data() + sci.size(), exponent);
-    const auto n = static_cast<int>(digits.size());
+    for (std::size_t k = e + 2; k < sci.size(); ++k) // to_chars always signs the exponent
+        exponent = 10 * exponent + (sci[k] - '0');
+    if (sci[e + 1] == '-')
+        exponent = -exponent;
     std::size_t fixedLength;
     if (exponent < 0)
         fixedLength = static_cast<std::size_t>(2 - exponent - 1 + n);
@@ -61,20 +65,27 @@ void appendJsonNumber(std::string &out, double value)
         out.append(sci);
         return;
     }
+    // Fixed notation is at most as long as `sci` (< 40 characters) here.
+    char fixed[40];
+    char *p = fixed;
     if (negative)
-        out += '-';
+        *p++ = '-';
     if (exponent < 0) {
-        out += "0.";
-        out.append(static_cast<std::size_t>(-exponent - 1), '0');
-        out += digits;
+        *p++ = '0';
+        *p++ = '.';
+        for (int k = 0; k < -exponent - 1; ++k)
+            *p++ = '0';
+        p = std::copy(digits, digits + n, p);
     } else if (exponent + 1 >= n) {
-        out += digits;
-        out.append(static_cast<std::size_t>(exponent + 1 - n), '0');
+        p = std::copy(digits, digits + n, p);
+        for (int k = 0; k < exponent + 1 - n; ++k)
+            *p++ = '0';
     } else {
-        out.append(digits, 0, static_cast<std::size_t>(exponent + 1));
-        out += '.';
-        out.append(digits, static_cast<std::size_t>(exponent + 1));
+        p = std::copy(digits, digits + exponent + 1, p);
+        *p++ = '.';
+        p = std::copy(digits + exponent + 1, digits + n, p);
     }
+    out.append(fixed, p);
 }
 
 void appendJsonString(std::string &out, std::string_view utf8)
