@@ -169,12 +169,11 @@ void printDamperPoints(const std::vector<core::DamperPoint> &points, bool withSp
 int runOrders(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args);
-    const core::Run run = loadRunOf(o);
     core::RunOutputs outputs;
     outputs.requireSteady = true;
     outputs.tracks = false;
     outputs.identification = false;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
+    const core::RunResult r = core::analyseRun(loadRunOf(o), o.settings, outputs, allCores());
     const core::RunHarmonics &h = *r.harmonics;
     if (o.json) {
         QJsonObject json = core::harmonicsToJson(h);
@@ -201,12 +200,11 @@ int runOrders(const QStringList &args)
 int runIdentify(const QStringList &args)
 {
     const RunOptions o = parseRunOptions(args, {QStringLiteral("--ring-inertia")});
-    const core::Run run = loadRunOf(o);
     core::RunOutputs outputs;
     outputs.requireSteady = true;
     outputs.tracks = false;
     outputs.requireIdentification = true;
-    const core::RunResult r = core::analyseRun(run, o.settings, outputs, allCores());
+    const core::RunResult r = core::analyseRun(loadRunOf(o), o.settings, outputs, allCores());
     const core::ResolvedRingInertia &inertia = *r.ringInertia;
     if (o.json) {
         printJson(QJsonObject{

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ inline bool sameBits(double a, double b)
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-inline bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
+inline bool sameBits(std::span<const double> a, std::span<const double> b)
 {
     // Empty vectors may hold null data(), which memcmp must not be given.
     return a.size() == b.size() &&

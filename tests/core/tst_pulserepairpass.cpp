@@ -159,12 +159,27 @@ private slots:
         QCOMPARE(w.missingEdgesInserted + w.extraEdgesRemoved, repairs);
         QCOMPARE(w.warnings.size(), std::size_t(repairs) - (glitches & DroppedTwice ? 1 : 0));
         QCOMPARE(w.rawEdges, edges.size());
-        QCOMPARE(w.repairedEdges, whole.repaired().size());
+        QCOMPARE(w.repairedEdges, whole.repairedTrain().size());
+        // Nothing repaired: the record is its own repaired train, not copied.
+        QCOMPARE(whole.repaired().empty(), repairs == 0);
+        if (repairs == 0)
+            QCOMPARE(whole.repairedTrain().data(), edges.data());
         // The decoder's track is the repaired train.
         const PulseDecodeResult decoded = decodePulses(edges, o);
-        QVERIFY(sameBits(decoded.track.time_s, whole.repaired()));
+        QVERIFY(sameBits(decoded.track.time_s, whole.repairedTrain()));
         QCOMPARE(decoded.missingEdgesInserted, w.missingEdgesInserted);
         QCOMPARE(decoded.extraEdgesRemoved, w.extraEdgesRemoved);
+        // Handed over, the edges give the same track; unrepaired, they are its times (their
+        // very buffer, not a copy).
+        std::vector<double> handed = edges;
+        const double *const buffer = handed.data();
+        const PulseDecodeResult taken = decodePulses(std::move(handed), o);
+        QVERIFY(handed.empty()); // NOLINT(bugprone-use-after-move): the documented state
+        QVERIFY(sameBits(taken.track.time_s, decoded.track.time_s));
+        QVERIFY(sameBits(taken.track.angle_rad, decoded.track.angle_rad));
+        QVERIFY(sameBits(taken.geometry.width_rad, decoded.geometry.width_rad));
+        QCOMPARE(taken.track.warnings.size(), decoded.track.warnings.size());
+        QCOMPARE(taken.track.time_s.data() == buffer, repairs == 0);
 
         for (const std::size_t piece :
              {std::size_t(1), std::size_t(5), std::size_t(997), std::size_t(70000), edges.size()}) {
@@ -173,7 +188,7 @@ private slots:
                 const PulseRepairSummary s = streamed(edges, o, piece, lengthKnown, repaired);
                 const QByteArray what = QByteArray("pieces of ") + QByteArray::number(piece) +
                                         (lengthKnown ? ", length known" : ", length unknown");
-                QVERIFY2(sameBits(repaired, whole.repaired()), what.constData());
+                QVERIFY2(sameBits(repaired, whole.repairedTrain()), what.constData());
                 QCOMPARE(s.repairedEdges, repaired.size());
                 QCOMPARE(s.rawEdges, w.rawEdges);
                 QCOMPARE(s.missingEdgesInserted, w.missingEdgesInserted);
@@ -212,7 +227,7 @@ private slots:
         const PulseDecoderOptions o = geometryOptions(stripes, correction);
         const PulseDecodeResult whole = decodePulses(edges, o);
         PulseRepairPass repair(edges, o);
-        const std::vector<double> &train = repair.repaired();
+        const std::span<const double> train = repair.repairedTrain();
         for (const std::size_t piece : {std::size_t(1), std::size_t(641), train.size()}) {
             PulseGeometryPass pass(o, repair.summary());
             for (std::size_t at = 0; at < train.size(); at += piece)
@@ -288,18 +303,18 @@ private slots:
         const PulseDecodeResult whole = decodePulses(edges, o);
         PulseRepairPass repair(edges, o);
         PulseGeometryPass guessed(o, repair.summary());
-        guessed.push(repair.repaired());
+        guessed.push(repair.repairedTrain());
         guessed.finish();
         QVERIFY(guessed.complete());
         const std::size_t j0 = guessed.jointInterval();
         PulseGeometryPass wrong(o, repair.summary(), (j0 + 7) % 60);
-        wrong.push(repair.repaired());
+        wrong.push(repair.repairedTrain());
         wrong.finish();
         QCOMPARE(wrong.jointInterval(), j0);
         QVERIFY(wrong.complete() == false);
         QVERIFY_THROWS_EXCEPTION(ComputationError, (void)wrong.result());
         PulseGeometryPass told(o, repair.summary(), j0);
-        told.push(repair.repaired());
+        told.push(repair.repairedTrain());
         told.finish();
         QVERIFY(told.complete());
         QVERIFY(sameBits(told.result().geometry.width_rad, whole.geometry.width_rad));

@@ -168,6 +168,46 @@ private slots:
         QVERIFY(repaired);
     }
 
+    void handedRunEqualsKept_data()
+    {
+        QTest::addColumn<bool>("repaired");
+        QTest::newRow("a dropped casing edge, a tacho") << true;
+        QTest::newRow("nothing repaired") << false;
+    }
+    void handedRunEqualsKept()
+    {
+        // analyseRun(Run &&) lets the decoder take the edges (the CLI's way): the same result,
+        // bit for bit, as the run kept; the run keeps its metadata and names, not its edges.
+        QFETCH(bool, repaired);
+        const Run run = repaired ? syntheticRun() : runUpOf(4.0);
+        RunAnalysisSettings settings;
+        settings.computeOrderMap = true;
+        RunOutputs outputs;
+        outputs.harmonics = false;
+        outputs.identification = true;
+        outputs.orderMap = true;
+        outputs.campbell = true;
+        outputs.waveform = true;
+        const RunResult kept = analyseRun(run, settings, outputs);
+        Run handed = run;
+        AnalysisControl control;
+        control.threads = 0;
+        const RunResult taken = analyseRun(std::move(handed), settings, outputs, control);
+        compare(taken, kept);
+        QVERIFY(sameBits(taken.waveform.casing_rad, kept.waveform.casing_rad));
+        QVERIFY(sameBits(taken.waveform.ring_rad, kept.waveform.ring_rad));
+        QVERIFY(sameBits(taken.waveform.time_s, kept.waveform.time_s));
+        bool missing = false;
+        for (const std::string &w : kept.warnings)
+            missing = missing || w.find("missing edge") != std::string::npos;
+        QCOMPARE(missing, repaired);
+        // NOLINTNEXTLINE(bugprone-use-after-move): the documented state of a handed run
+        QCOMPARE(handed.channelNames(), run.channelNames());
+        for (const PulseChannel &c : handed.pulses)
+            QVERIFY(c.edges_s.empty());
+        QCOMPARE(handed.metadata.entries().size(), run.metadata.entries().size());
+    }
+
     void streamedWaveformEqualsLoaded_data()
     {
         QTest::addColumn<double>("duration_s");

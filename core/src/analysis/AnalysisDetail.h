@@ -89,8 +89,11 @@ struct DecodedRun
     [[nodiscard]] bool hasPair() const { return casing && ring; }
 };
 
+/// `takenEdges`, when given: the run's pulse edges taken from it (in run.pulses' order; the
+/// run's own are empty), each handed to the decoder, which keeps them as its track's times.
 [[nodiscard]] DecodedRun decodeRun(const Run &run, const RunAnalysisSettings &settings,
-                                   const AnalysisControl &control, const StageProgress &progress);
+                                   const AnalysisControl &control, const StageProgress &progress,
+                                   std::vector<std::vector<double>> *takenEdges = nullptr);
 
 /// The decoded channels in the angle domain on the common reference, resampled once: casing and
 /// ring together (two-point method) when the run has both, every other channel on its own.

@@ -133,8 +133,11 @@ std::vector<double> defaultOrders()
     return orders;
 }
 
-RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const RunOutputs &outputs,
-                     const AnalysisControl &control)
+namespace {
+
+/// analyseRun(); `takenEdges` as detail::decodeRun() takes them.
+RunResult analyse(const Run &run, const RunAnalysisSettings &settings, const RunOutputs &outputs,
+                  const AnalysisControl &control, std::vector<std::vector<double>> *takenEdges)
 {
     RunResult result;
     result.file = run.sourceFile();
@@ -149,8 +152,8 @@ RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const 
         id = detail::identificationInput(run, settings, outputs.requireIdentification,
                                          result.ringInertia, noIdentification);
 
-    const detail::DecodedRun decoded =
-        detail::decodeRun(run, settings, control, StageProgress(control, 0.0, kDecoded));
+    const detail::DecodedRun decoded = detail::decodeRun(
+        run, settings, control, StageProgress(control, 0.0, kDecoded), takenEdges);
     result.warnings = decoded.warnings;
     detail::checkStop(control);
     const MeanRotation reference = detail::inChannel(run, decoded.reference->name, [&] {
@@ -204,6 +207,25 @@ RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const 
         result.warnings.push_back(noIdentification);
     stages.at(1.0);
     return result;
+}
+
+} // namespace
+
+RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings, const RunOutputs &outputs,
+                     const AnalysisControl &control)
+{
+    return analyse(run, settings, outputs, control, nullptr);
+}
+
+RunResult analyseRun(Run &&run, const RunAnalysisSettings &settings, const RunOutputs &outputs,
+                     const AnalysisControl &control)
+{
+    // Only the decoder reads the edges: it takes them, and the rest reads the run's metadata.
+    std::vector<std::vector<double>> edges;
+    edges.reserve(run.pulses.size());
+    for (PulseChannel &c : run.pulses)
+        edges.push_back(std::move(c.edges_s));
+    return analyse(run, settings, outputs, control, &edges);
 }
 
 RunHarmonics analyseHarmonics(const Run &run, const RunAnalysisSettings &settings,

@@ -71,9 +71,11 @@ void mergeWarnings(std::vector<std::string> &out, const std::vector<std::string>
 
 namespace {
 
-/// Rotation angle history of one channel, whatever the sensor recorded.
+/// Rotation angle history of one channel, whatever the sensor recorded. `taken`: the pulse
+/// channels' edges taken from the run (decodeRun()), or null.
 ChannelAngle angleTrackOf(const Run &run, const std::string &name,
-                          const RunAnalysisSettings &settings)
+                          const RunAnalysisSettings &settings,
+                          std::vector<std::vector<double>> *taken)
 {
     return inChannel(run, name, [&] {
         ChannelAngle c{name, {}};
@@ -84,7 +86,13 @@ ChannelAngle angleTrackOf(const Run &run, const std::string &name,
             options.correction = settings.stripeCorrection;
             // The decoder's track carries the tape's integer-order uncertainty on to the
             // harmonic analysis (signal area), so the standard errors include it.
-            c.track = decodePulses(p->edges_s, options).track;
+            if (taken)
+                c.track = decodePulses(
+                              std::move((*taken)[static_cast<std::size_t>(p - run.pulses.data())]),
+                              options)
+                              .track;
+            else
+                c.track = decodePulses(p->edges_s, options).track;
             return c;
         }
         const SampledChannel *s = run.sampledChannel(name);
@@ -116,7 +124,8 @@ const ChannelAngle *findChannel(const std::vector<ChannelAngle> &channels, const
 } // namespace
 
 DecodedRun decodeRun(const Run &run, const RunAnalysisSettings &settings,
-                     const AnalysisControl &control, const StageProgress &progress)
+                     const AnalysisControl &control, const StageProgress &progress,
+                     std::vector<std::vector<double>> *takenEdges)
 {
     DecodedRun out;
     std::vector<std::string> names;
@@ -138,7 +147,7 @@ DecodedRun decodeRun(const Run &run, const RunAnalysisSettings &settings,
         names.size(), control.threads,
         [&](std::size_t i) {
             try {
-                angles[i] = angleTrackOf(run, names[i], settings);
+                angles[i] = angleTrackOf(run, names[i], settings, takenEdges);
             } catch (...) {
                 failures[i] = std::current_exception();
             }

@@ -303,16 +303,31 @@ struct PulseRepairPass::Impl
         : o(options), nStripes(static_cast<std::size_t>(options.stripesPerRevolution)),
           thr(options.oddIntervalThreshold), ratios(edges, options.oddIntervalThreshold),
           expectedEdges(edges.size()), budgetKnown(true),
-          maxRepairs(repairBudget(options, edges.size())), edgeCount(edges.size()), whole(true)
-    {
-        out.reserve(edges.size() + 16);
-    }
+          maxRepairs(repairBudget(options, edges.size())), edgeCount(edges.size()), whole(true),
+          verbatim(true)
+    {}
 
     void walk();
     void walkOdd(std::size_t i);
     void countRepair(std::size_t edge);
+    /// Raw edges kept as they are: copied, unless the whole record is still its own repaired
+    /// train (then only counted).
+    void keep(std::span<const double> raw)
+    {
+        if (!verbatim)
+            out.insert(out.end(), raw.begin(), raw.end());
+        summary.repairedEdges += raw.size();
+    }
+    /// An edge of a repair (or a raw edge after one): the repaired train is a train of its own
+    /// from here on, so the whole record's edges kept so far are copied into it first.
     void emit(double t)
     {
+        if (verbatim) {
+            out.reserve(edgeCount + 16);
+            const std::span<const double> before = ratios.edges(0, summary.repairedEdges);
+            out.assign(before.begin(), before.end());
+            verbatim = false;
+        }
         out.push_back(t);
         ++summary.repairedEdges;
     }
@@ -337,6 +352,9 @@ struct PulseRepairPass::Impl
     std::size_t maxRepairsAtMost = std::numeric_limits<std::size_t>::max();
     std::size_t edgeCount = 0;
     bool whole = false; ///< the whole record at hand
+    /// The whole record at hand, nothing repaired so far: `out` stays empty, the repaired train
+    /// is the record's first summary.repairedEdges edges.
+    bool verbatim = false;
     double lastEdge = -std::numeric_limits<double>::infinity();
     std::size_t repairs = 0;
     std::vector<RepairSite> sites; ///< every repair while the budget is not known
@@ -384,7 +402,7 @@ void PulseRepairPass::Impl::walk()
         qj = raw.ratio;
         summary.jointBig = jointBig;
         summary.jointRatio = qj;
-        emit(ratios.edge(0));
+        keep(ratios.edges(0, 1));
     }
     const std::size_t lookahead = 2 * nStripes + 2;
     while (next < avail && !stopped) {
@@ -396,9 +414,7 @@ void PulseRepairPass::Impl::walk()
         while (runEnd < avail && (!isOdd(runEnd) || jointLike(ratios.q(runEnd))))
             ++runEnd;
         if (runEnd > i) {
-            const std::span<const double> run = ratios.edges(i + 1, runEnd - i);
-            out.insert(out.end(), run.begin(), run.end());
-            summary.repairedEdges += run.size();
+            keep(ratios.edges(i + 1, runEnd - i));
             next = runEnd;
             continue;
         }
@@ -555,6 +571,13 @@ void PulseRepairPass::finish()
 std::vector<double> &PulseRepairPass::repaired()
 {
     return m->out;
+}
+
+std::span<const double> PulseRepairPass::repairedTrain() const
+{
+    if (!m->whole)
+        return {};
+    return m->verbatim ? m->ratios.edges(0, m->edgeCount) : std::span<const double>(m->out);
 }
 
 const PulseRepairSummary &PulseRepairPass::summary() const

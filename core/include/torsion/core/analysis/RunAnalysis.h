@@ -332,6 +332,12 @@ struct RunResult
 [[nodiscard]] RunResult analyseRun(const Run &run, const RunAnalysisSettings &settings,
                                    const RunOutputs &outputs = {},
                                    const AnalysisControl &control = {});
+/// The same for a run the caller no longer needs: the decoder takes its pulse edges instead of
+/// copying them, so a pulse run's edges are held once (the CLI's one-run commands). The same
+/// results; the run is left with its metadata and channel names and no edges.
+[[nodiscard]] RunResult analyseRun(Run &&run, const RunAnalysisSettings &settings,
+                                   const RunOutputs &outputs = {},
+                                   const AnalysisControl &control = {});
 
 /// The order map of one channel on the views' grid (y = order).
 [[nodiscard]] AmplitudeGrid orderGrid(const OrderMap &map);

@@ -118,5 +118,11 @@ struct PulseDecodeResult
 /// in result.track.warnings.
 [[nodiscard]] PulseDecodeResult decodePulses(std::span<const double> edges_s,
                                              const PulseDecoderOptions &options);
+/// The same, taking the edges: when nothing is repaired they become result.track.time_s
+/// without a copy, and a repaired channel frees them as soon as its repaired train exists (a
+/// long channel's times are so held once, not twice). `edges_s` is left empty on success and
+/// may be anything on an error.
+[[nodiscard]] PulseDecodeResult decodePulses(std::vector<double> &&edges_s,
+                                             const PulseDecoderOptions &options);
 
 } // namespace torsion::core

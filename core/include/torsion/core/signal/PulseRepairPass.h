@@ -63,9 +63,13 @@ public:
     void finish();
 
     /// Repaired edge times [s] produced so far, in order, that the caller has not cleared: a
-    /// stream takes them and clears the vector as it goes; after the whole record at hand it
-    /// holds the whole repaired train.
+    /// stream takes them and clears the vector as it goes. After the whole record at hand it
+    /// holds the whole repaired train, or nothing when nothing was repaired: that record is its
+    /// own repaired train and is not copied (repairedTrain()).
     [[nodiscard]] std::vector<double> &repaired();
+    /// The whole record at hand: its repaired train (the record itself when nothing was
+    /// repaired). Empty for a record pushed in pieces.
+    [[nodiscard]] std::span<const double> repairedTrain() const;
     [[nodiscard]] const PulseRepairSummary &summary() const;
     /// The whole record at hand: the ratios of its raw intervals to their local expectation
     /// (decodePulses() looks for the joint in them when nothing was repaired). Empty for a
