@@ -15,6 +15,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
+#include <string>
+#include <utility>
 #include <vector>
 
 using namespace torsion::core;
@@ -186,6 +189,53 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(InputError, (void)resampleTwoChannel(m_casing, m_ring, ro));
         QVERIFY_THROWS_EXCEPTION(
             InputError, TwoChannelTrackStream(summaryOf(m_casing), summaryOf(m_ring), ro, to));
+    }
+
+    void resampledOnTheCasingRotationEqualsOwn()
+    {
+        // The casing's mean rotation at hand, the ring checked and interpolated on a second
+        // thread: the same signal, bit for bit, and the same first error.
+        ResampleOptions ro;
+        ro.maxOrder = 12.0;
+        const TwoChannelAngleSignal own = resampleTwoChannel(m_casing, m_ring, ro);
+        const MeanRotation rotation(m_casing, ro.cycleAngle_rad);
+        for (const bool parallel : {false, true}) {
+            ro.parallel = parallel;
+            for (const bool given : {false, true}) {
+                const TwoChannelAngleSignal s =
+                    given ? resampleTwoChannel(m_casing, m_ring, rotation, ro)
+                          : resampleTwoChannel(m_casing, m_ring, ro);
+                for (const auto &[a, b] :
+                     {std::pair{&s.casing, &own.casing}, std::pair{&s.ring, &own.ring}}) {
+                    QVERIFY(sameBits(a->time_s, b->time_s));
+                    QVERIFY(sameBits(a->displacement_rad, b->displacement_rad));
+                    QVERIFY(sameBits(a->startAngle_rad, b->startAngle_rad));
+                    QVERIFY(sameBits(a->endTime_s, b->endTime_s));
+                    QCOMPARE(a->samplesPerCycle, b->samplesPerCycle);
+                    QCOMPARE(a->warnings.size(), b->warnings.size());
+                }
+            }
+            // Both tracks bad: the ring's error comes first, as it always did.
+            AngleTrack badCasing = m_casing, badRing = m_ring;
+            badCasing.time_s[10] = badCasing.time_s[9];
+            badRing.angle_rad[20] = badRing.angle_rad[19];
+            const auto messageOf = [&](const AngleTrack &c, const AngleTrack &r) {
+                try {
+                    (void)resampleTwoChannel(c, r, rotation, ro);
+                } catch (const InputError &e) {
+                    return std::string(e.what());
+                }
+                return std::string("no error");
+            };
+            const std::string both = messageOf(badCasing, badRing);
+            QVERIFY2(both.find("angle_rad[20]") != std::string::npos, both.c_str());
+            const std::string casingOnly = messageOf(badCasing, m_ring);
+            QVERIFY2(casingOnly.find("time_s[10]") != std::string::npos, casingOnly.c_str());
+        }
+        // A reference of another cycle angle is refused.
+        ro.cycleAngle_rad = 2.0 * std::numbers::pi;
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 (void)resampleTwoChannel(m_casing, m_ring, rotation, ro));
     }
 
 private:

@@ -189,7 +189,9 @@ ResampledRun resampleRun(const Run &run, const DecodedRun &decoded, const MeanRo
         ResampleOptions twoChannel = options;
         twoChannel.parallel = control.threads != 1;
         out.pair = inChannel(run, decoded.casing->name + "+" + decoded.ring->name, [&] {
-            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, twoChannel);
+            // The reference is the casing's mean rotation when the run has a pair.
+            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, reference,
+                                      twoChannel);
         });
     }
     for (const ChannelAngle &c : decoded.channels) {

@@ -6,6 +6,7 @@
 
 #include <bit>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -98,9 +99,10 @@ void requireDensity(const AngleTrack &track, double maxOrder, const char *what)
                            what);
 }
 
-// Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`.
+// Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`; `parallel`: the second
+// half on a second thread (every instant is computed on its own: the same values).
 void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd, int perCycle,
-                  AngleDomainSignal &out)
+                  AngleDomainSignal &out, bool parallel = false)
 {
     const double step = ref.cycleAngle_rad() / perCycle;
     const std::size_t n = (kEnd - kBegin) * static_cast<std::size_t>(perCycle);
@@ -108,8 +110,16 @@ void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd,
     const double a0 = ref.firstBoundary_rad() + static_cast<double>(kBegin) * ref.cycleAngle_rad();
     out.startAngle_rad = a0;
     out.endTime_s = ref.boundaryTimes_s()[kEnd];
-    for (std::size_t j = 0; j < n; ++j)
-        out.time_s[j] = ref.timeAt(a0 + static_cast<double>(j) * step);
+    const auto fill = [&](std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j)
+            out.time_s[j] = ref.timeAt(a0 + static_cast<double>(j) * step);
+    };
+    if (!parallel) {
+        fill(0, n);
+        return;
+    }
+    const std::jthread second(fill, n / 2, n);
+    fill(0, n / 2);
 }
 
 void fillDisplacement(const AngleTrack &track, AngleDomainSignal &out)
@@ -184,15 +194,51 @@ AngleDomainSignal resampleToAngle(const AngleTrack &track, const ResampleOptions
     return resampleToAngle(track, reference, options);
 }
 
-TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTrack &ring,
-                                         const ResampleOptions &options)
+namespace {
+
+/// resampleTwoChannel() on `given` (null: the casing's own mean rotation).
+TwoChannelAngleSignal twoChannel(const AngleTrack &casing, const AngleTrack &ring,
+                                 const MeanRotation *given, const ResampleOptions &options)
 {
-    detail::requireValidTrack(ring);
-    const int perCycle = resolveSamplesPerCycle(options);
-    detail::requireValidTrack(casing);
-    requireDensity(casing, options.maxOrder, "the casing track");
+    // The checks, in this order of their errors: the ring's track, the options, the casing's
+    // track and density, the ring's density. Parallel, the ring's track (two passes over its
+    // edges) is checked on a second thread meanwhile.
+    std::exception_ptr ringError, casingError;
+    int perCycle = 0;
+    {
+        const auto checkRing = [&] {
+            try {
+                detail::requireValidTrack(ring);
+            } catch (...) {
+                ringError = std::current_exception();
+            }
+        };
+        std::optional<std::jthread> second;
+        if (options.parallel)
+            second.emplace(checkRing);
+        else
+            checkRing();
+        try {
+            if (!ringError) {
+                perCycle = resolveSamplesPerCycle(options);
+                if (given && std::abs(options.cycleAngle_rad - given->cycleAngle_rad()) >
+                                 1e-12 * given->cycleAngle_rad())
+                    throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
+                                     "the options' cycle angle differs from the reference's");
+                detail::requireValidTrack(casing);
+                requireDensity(casing, options.maxOrder, "the casing track");
+            }
+        } catch (...) {
+            casingError = std::current_exception();
+        }
+    }
+    if (ringError)
+        std::rethrow_exception(ringError);
+    if (casingError)
+        std::rethrow_exception(casingError);
     requireDensity(ring, options.maxOrder, "the ring track");
-    const MeanRotation reference(casing, options.cycleAngle_rad);
+    std::optional<MeanRotation> own;
+    const MeanRotation &reference = given ? *given : own.emplace(casing, options.cycleAngle_rad);
     const double tFront = std::max(casing.time_s.front(), ring.time_s.front());
     const double tBack = std::min(casing.time_s.back(), ring.time_s.back());
     const auto [kBegin, kEnd] = cyclesInside(reference, tFront, tBack);
@@ -200,18 +246,21 @@ TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTr
     TwoChannelAngleSignal out;
     out.casing.cycleAngle_rad = reference.cycleAngle_rad();
     out.casing.samplesPerCycle = perCycle;
-    fillInstants(reference, kBegin, kEnd, perCycle, out.casing);
+    fillInstants(reference, kBegin, kEnd, perCycle, out.casing, options.parallel);
     out.ring.cycleAngle_rad = out.casing.cycleAngle_rad;
     out.ring.samplesPerCycle = perCycle;
     out.ring.startAngle_rad = out.casing.startAngle_rad;
-    out.ring.time_s = out.casing.time_s;
     out.ring.endTime_s = out.casing.endTime_s;
+    const auto ringSide = [&] {
+        out.ring.time_s = out.casing.time_s;
+        fillDisplacement(ring, out.ring);
+    };
     if (options.parallel) {
-        std::jthread second([&] { fillDisplacement(ring, out.ring); });
+        const std::jthread second(ringSide);
         fillDisplacement(casing, out.casing);
     } else {
         fillDisplacement(casing, out.casing);
-        fillDisplacement(ring, out.ring);
+        ringSide();
     }
     noteTruncation(casing, reference, kEnd, out.casing);
     noteTruncation(ring, reference, kEnd, out.ring);
@@ -219,6 +268,21 @@ TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTr
                                casing.warnings.end());
     out.ring.warnings.insert(out.ring.warnings.begin(), ring.warnings.begin(), ring.warnings.end());
     return out;
+}
+
+} // namespace
+
+TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTrack &ring,
+                                         const ResampleOptions &options)
+{
+    return twoChannel(casing, ring, nullptr, options);
+}
+
+TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing, const AngleTrack &ring,
+                                         const MeanRotation &reference,
+                                         const ResampleOptions &options)
+{
+    return twoChannel(casing, ring, &reference, options);
 }
 
 } // namespace torsion::core

@@ -31,7 +31,8 @@ struct ResampleOptions
     /// be a power of two with Nyquist above maxOrder.
     int samplesPerCycle = 0;
     double maxOrder = 24.0; ///< highest order the caller will ask for (per revolution)
-    /// resampleTwoChannel: interpolate the ring on a second thread (results identical).
+    /// resampleTwoChannel: check and interpolate the ring on a second thread, and share the
+    /// instants between two (results identical).
     bool parallel = false;
 };
 
@@ -83,6 +84,13 @@ struct TwoChannelAngleSignal
 /// both results' time_s.
 [[nodiscard]] TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing,
                                                        const AngleTrack &ring,
+                                                       const ResampleOptions &options = {});
+/// The same on a given reference mean rotation (its cycle angle must be the options'):
+/// MeanRotation(casing, options.cycleAngle_rad), already at hand, gives exactly the result
+/// above without building it again.
+[[nodiscard]] TwoChannelAngleSignal resampleTwoChannel(const AngleTrack &casing,
+                                                       const AngleTrack &ring,
+                                                       const MeanRotation &reference,
                                                        const ResampleOptions &options = {});
 
 /// An angle-domain signal minus its mean over one engine cycle: a moving average of exactly
