@@ -1,6 +1,7 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/io/Run.h>
 
+#include "FiniteIncreasing.h"
 #include "NumberText.h"
 
 #include <algorithm>
@@ -236,6 +237,8 @@ void Run::validate() const
     for (const PulseChannel &c : pulses) {
         if (c.edges_s.size() < 2)
             throw InputError({file, 0, 0, c.name}, "expected at least 2 pulse edges");
+        if (detail::finiteAndIncreasing(c.edges_s))
+            continue;
         for (std::size_t i = 0; i < c.edges_s.size(); ++i) {
             if (!std::isfinite(c.edges_s[i]))
                 throw InputError({file, 0, 0, c.name},

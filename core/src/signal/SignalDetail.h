@@ -5,6 +5,8 @@
 #include <torsion/core/signal/AngleResampler.h>
 #include <torsion/core/signal/AngleTrack.h>
 
+#include "FiniteIncreasing.h"
+
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -27,13 +29,7 @@ namespace torsion::core::detail {
 inline void requireIncreasing(std::span<const double> t, const char *field, std::size_t offset = 0,
                               double previous = -std::numeric_limits<double>::infinity())
 {
-    // One branch-free pass (vectorised) decides; the offending index is looked for only when
-    // there is one. A NaN fails every comparison; an infinity is caught by the finite bound.
-    bool ok =
-        t.empty() || (std::abs(t[0]) <= std::numeric_limits<double>::max() && t[0] > previous);
-    for (std::size_t i = 1; i < t.size(); ++i)
-        ok &= int(t[i] > t[i - 1]) & int(std::abs(t[i]) <= std::numeric_limits<double>::max());
-    if (ok)
+    if (finiteAndIncreasing(t, previous))
         return;
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (!std::isfinite(t[i]))
