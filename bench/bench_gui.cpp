@@ -286,8 +286,13 @@ bool loadRunViewsRequested(int argc, char **argv, int &status)
         // A digest of the drawn samples: the streamed and the whole-run load must agree.
         std::uint64_t digest = 1469598103934665603ull; // FNV-1a
         const torsion::widgets::WaveformData &w = views.waveform;
-        for (const torsion::widgets::SharedVector &v :
-             {w.time_s, w.crankAngle_deg, w.casing_rad, w.ring_rad})
+        if (w.crankAngle_deg)
+            for (const double x : {w.crankAngle_deg->first, w.crankAngle_deg->step}) {
+                std::uint64_t bits = 0;
+                std::memcpy(&bits, &x, sizeof bits);
+                digest = (digest ^ bits) * 1099511628211ull;
+            }
+        for (const torsion::widgets::SharedVector &v : {w.time_s, w.casing_rad, w.ring_rad})
             for (const double x : v ? std::span<const double>(*v) : std::span<const double>()) {
                 std::uint64_t bits = 0;
                 std::memcpy(&bits, &x, sizeof bits);

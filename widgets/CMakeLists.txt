@@ -11,6 +11,7 @@ target_sources(torsion_widgets PRIVATE
     include/torsion/widgets/FigureExporter.h
     include/torsion/widgets/FitResidualView.h
     include/torsion/widgets/GridRasterData.h
+    include/torsion/widgets/EvenlySpaced.h
     include/torsion/widgets/LevelOfDetailSeries.h
     include/torsion/widgets/MeasuredComputedView.h
     include/torsion/widgets/ModelView.h

@@ -61,10 +61,10 @@ widgets::WaveformData waveformOf(const std::shared_ptr<const core::RunResult> &r
     d.time_s = widgets::SharedVector(result, &w.time_s);
     d.casing_rad = widgets::SharedVector(result, &w.casing_rad);
     d.ring_rad = widgets::SharedVector(result, &w.ring_rad);
-    auto deg = std::make_shared<std::vector<double>>(w.time_s.size());
-    for (std::size_t j = 0; j < deg->size(); ++j)
-        (*deg)[j] = w.crankAngle_rad(j) * 180.0 / std::numbers::pi;
-    d.crankAngle_deg = std::move(deg);
+    // Evenly spaced (RunWaveform::crankAngle_rad): an hour-long run's axis is not stored.
+    constexpr double degPerRad = 180.0 / std::numbers::pi;
+    d.crankAngle_deg =
+        widgets::EvenlySpaced{w.startAngle_rad * degPerRad, w.angleStep_rad * degPerRad};
     d.cycleMeanRemoved = w.cycleMeanRemoved;
     return d;
 }

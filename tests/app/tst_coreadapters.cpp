@@ -154,8 +154,7 @@ private slots:
         QCOMPARE(v.waveform.time_s->size(), v.waveform.casing_rad->size());
         QCOMPARE(v.waveform.time_s->size(), v.waveform.ring_rad->size());
         QVERIFY(v.waveform.cycleMeanRemoved);
-        const std::vector<double> &angle = *v.waveform.crankAngle_deg;
-        const auto perCycle = size_t(std::lround(720.0 / (angle[1] - angle[0])));
+        const auto perCycle = size_t(std::lround(720.0 / v.waveform.crankAngle_deg->step));
         for (const auto &channel : {v.waveform.casing_rad, v.waveform.ring_rad}) {
             const std::vector<double> &y = *channel;
             double squares = 0.0;

@@ -298,8 +298,8 @@ private slots:
         const auto i =
             size_t(std::lower_bound(w.time_s->begin(), w.time_s->end(), t) - w.time_s->begin());
         QCOMPARE(wave->casingPlot()->syncCursor().size(), size_t(1));
-        TORSION_COMPARE_NEAR(wave->casingPlot()->syncCursor().front(), (*w.crankAngle_deg)[i],
-                             std::abs((*w.crankAngle_deg)[i] - (*w.crankAngle_deg)[i - 1]), 0.0);
+        TORSION_COMPARE_NEAR(wave->casingPlot()->syncCursor().front(), w.crankAngle_deg->at(i),
+                             std::abs(w.crankAngle_deg->step), 0.0);
 
         // Esc in any view removes it everywhere.
         QTest::keyClick(area.orderMapView()->canvas(), Qt::Key_Escape);

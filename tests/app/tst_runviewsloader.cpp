@@ -116,7 +116,8 @@ private slots:
 
         QVERIFY(w.waveform.time_s && w.waveform.time_s->size() > 10000);
         QVERIFY(sameBits(s.waveform.time_s, w.waveform.time_s));
-        QVERIFY(sameBits(s.waveform.crankAngle_deg, w.waveform.crankAngle_deg));
+        QVERIFY(s.waveform.crankAngle_deg && w.waveform.crankAngle_deg);
+        QVERIFY(*s.waveform.crankAngle_deg == *w.waveform.crankAngle_deg);
         QVERIFY(sameBits(s.waveform.casing_rad, w.waveform.casing_rad));
         QVERIFY(sameBits(s.waveform.ring_rad, w.waveform.ring_rad));
         QCOMPARE(s.waveform.cycleMeanRemoved, w.waveform.cycleMeanRemoved);

@@ -186,7 +186,7 @@ private slots:
             ring->push_back(0.009 * std::cos(2.0 * pi * 37.0 * t->back()) + 0.001);
         }
         WaveformView view;
-        view.setData({QStringLiteral("run"), t, nullptr, casing, ring, false});
+        view.setData({QStringLiteral("run"), t, std::nullopt, casing, ring, false});
         view.setDisplayUnits({Angle::Degree, {}, {}});
         QCOMPARE(yTitle(*view.casingPlot()), QStringLiteral("φ casing [deg]"));
         QCOMPARE(yTitle(*view.ringPlot()), QStringLiteral("φ ring [deg]"));

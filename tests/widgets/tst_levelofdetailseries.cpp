@@ -16,7 +16,9 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <utility>
 
+using torsion::widgets::EvenlySpaced;
 using torsion::widgets::LevelOfDetailCurve;
 using torsion::widgets::LevelOfDetailSeries;
 
@@ -297,6 +299,50 @@ private slots:
         tiny.setRectOfInterest(QRectF(0.5, -2.0, 0.2, 8.0));
         QCOMPARE(tiny.size(), size_t(3));
         QCOMPARE(tiny.sample(1), QPointF(1.0, -1.0));
+    }
+
+    void evenlySpacedXEqualsStoredX()
+    {
+        // x as first + i * step, not stored: the same bounds, and the same samples exposed for
+        // equal buckets and for paint maps, as with those x values stored.
+        const auto y = hostileRecord(200'000, 5).second;
+        const EvenlySpaced even{-12.5, 0.036};
+        auto x = std::make_shared<std::vector<double>>(y->size());
+        for (size_t i = 0; i < x->size(); ++i)
+            (*x)[i] = even.at(i);
+        LevelOfDetailSeries stored(x, y, 1000), spaced(even, y, 1000);
+        QVERIFY(spaced.hasLevelOfDetail());
+        QCOMPARE(spaced.sourceSize(), y->size());
+        QCOMPARE(spaced.boundingRect(), stored.boundingRect());
+        const auto sameExposed = [&] {
+            QCOMPARE(spaced.size(), stored.size());
+            for (size_t i = 0; i < stored.size(); ++i)
+                QCOMPARE(spaced.sample(i), stored.sample(i));
+        };
+        for (const auto &[x0, x1] :
+             {std::pair{-100.0, 8000.0}, std::pair{1000.0, 1000.5}, std::pair{3000.0, 3100.0}}) {
+            for (LevelOfDetailSeries *s : {&stored, &spaced})
+                s->setRectOfInterest(QRectF(QPointF(x0, -5.0), QPointF(x1, 5.0)));
+            sameExposed();
+            if (QTest::currentTestFailed())
+                return;
+            QwtScaleMap map;
+            map.setScaleInterval(x0, x1);
+            map.setPaintInterval(0.0, 800.0);
+            const QRectF canvas(0.0, 0.0, 800.0, 400.0);
+            for (const int bucketsPerUnit : {0, 2}) {
+                for (LevelOfDetailSeries *s : {&stored, &spaced})
+                    s->prepareForPaint(map, canvas, bucketsPerUnit);
+                sameExposed();
+                if (QTest::currentTestFailed())
+                    return;
+            }
+        }
+        // A falling axis is drawn sample by sample, as unsorted stored x are.
+        LevelOfDetailSeries falling(EvenlySpaced{0.0, -1.0}, y);
+        QVERIFY(!falling.hasLevelOfDetail());
+        QCOMPARE(falling.size(), y->size());
+        QCOMPARE(falling.sample(10).x(), -10.0);
     }
 };
 

@@ -35,20 +35,18 @@ double ringAt(double t)
 WaveformData makeData(size_t n)
 {
     auto t = std::make_shared<std::vector<double>>(n);
-    auto angle = std::make_shared<std::vector<double>>(n);
     auto casing = std::make_shared<std::vector<double>>(n);
     auto ring = std::make_shared<std::vector<double>>(n);
     for (size_t i = 0; i < n; ++i) {
         const double ti = double(i) / double(n - 1); // 0 .. 1 s
         (*t)[i] = ti;
-        (*angle)[i] = 360.0 * 20.0 * ti; // 1200 r/min
         (*casing)[i] = casingAt(ti);
         (*ring)[i] = ringAt(ti);
     }
     WaveformData d;
     d.runName = QStringLiteral("synthetic");
     d.time_s = t;
-    d.crankAngle_deg = angle;
+    d.crankAngle_deg = EvenlySpaced{0.0, 7200.0 / double(n - 1)}; // 20 rev/s, 1200 r/min
     d.casing_rad = casing;
     d.ring_rad = ring;
     return d;

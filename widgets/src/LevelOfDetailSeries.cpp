@@ -158,25 +158,41 @@ LevelOfDetailSeries::LevelOfDetailSeries(std::shared_ptr<const std::vector<doubl
     init(std::move(pyramid));
 }
 
+LevelOfDetailSeries::LevelOfDetailSeries(EvenlySpaced x,
+                                         std::shared_ptr<const std::vector<double>> y,
+                                         size_t bucketsWithoutMap,
+                                         std::shared_ptr<const LevelOfDetailPyramid> pyramid)
+    : m_even(x), m_y(std::move(y)), m_bucketsWithoutMap(std::max<size_t>(1, bucketsWithoutMap))
+{
+    if (pyramid && pyramid->y() != m_y)
+        pyramid.reset();
+    init(std::move(pyramid));
+}
+
 void LevelOfDetailSeries::init(std::shared_ptr<const LevelOfDetailPyramid> pyramid)
 {
-    m_size = (m_x && m_y) ? std::min(m_x->size(), m_y->size()) : 0;
+    if (!m_y)
+        m_size = 0;
+    else
+        m_size = m_x ? std::min(m_x->size(), m_y->size()) : m_y->size();
     if (m_size == 0)
         return;
-    const double *xs = m_x->data();
     const double *ys = m_y->data();
+    const bool sorted = m_x ? std::is_sorted(m_x->data(), m_x->data() + m_size)
+                            : std::isfinite(m_even.first) && m_even.step >= 0.0 &&
+                                  std::isfinite(m_even.at(m_size - 1));
     if (m_size >= 2 * finestBucket && m_size <= size_t(std::numeric_limits<std::uint32_t>::max()) &&
-        std::is_sorted(xs, xs + m_size)) {
+        sorted) {
         m_pyramid =
             pyramid ? std::move(pyramid) : std::make_shared<const LevelOfDetailPyramid>(m_y);
         const auto [lo, hi] = m_pyramid->rangeMinMax(0, m_size - 1);
-        m_bounds = QRectF(QPointF(xs[0], ys[lo]), QPointF(xs[m_size - 1], ys[hi]));
+        m_bounds = QRectF(QPointF(xAt(0), ys[lo]), QPointF(xAt(m_size - 1), ys[hi]));
     } else {
         double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
         double ymin = xmin, ymax = -xmin;
         for (size_t i = 0; i < m_size; ++i) {
-            xmin = std::min(xmin, xs[i]);
-            xmax = std::max(xmax, xs[i]);
+            xmin = std::min(xmin, xAt(i));
+            xmax = std::max(xmax, xAt(i));
             ymin = std::min(ymin, ys[i]);
             ymax = std::max(ymax, ys[i]);
         }
@@ -187,13 +203,24 @@ void LevelOfDetailSeries::init(std::shared_ptr<const LevelOfDetailPyramid> pyram
 
 std::pair<size_t, size_t> LevelOfDetailSeries::visibleRange(double x0, double x1) const
 {
-    const double *x = m_x->data();
     if (x1 < x0)
         std::swap(x0, x1);
     if (!(x1 > x0)) // empty or NaN range (before the first layout): everything
         return {0, m_size - 1};
-    const auto begin = size_t(std::lower_bound(x, x + m_size, x0) - x);
-    const auto end = size_t(std::upper_bound(x, x + m_size, x1) - x);
+    // The first index for which `below` is false (it is true, then false, along sorted x).
+    const auto firstNot = [this](const auto &below) {
+        size_t lo = 0, hi = m_size;
+        while (lo < hi) {
+            const size_t mid = lo + (hi - lo) / 2;
+            if (below(xAt(mid)))
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        return lo;
+    };
+    const size_t begin = firstNot([x0](double x) { return x < x0; });  // lower bound of x0
+    const size_t end = firstNot([x1](double x) { return !(x1 < x); }); // upper bound of x1
     return {begin > 0 ? begin - 1 : 0, std::min(m_size - 1, end)};
 }
 
@@ -201,15 +228,14 @@ void LevelOfDetailSeries::expose(size_t i0, size_t i1,
                                  const std::function<long long(double)> &key) const
 {
     m_view.clear();
-    const double *x = m_x->data();
     size_t i = i0;
     while (i <= i1) {
-        const long long k = key(x[i]);
+        const long long k = key(xAt(i));
         // End of the group: the first index whose key is larger (keys do not decrease).
         size_t a = i + 1, b = i1 + 1;
         while (a < b) {
             const size_t mid = a + (b - a) / 2;
-            if (key(x[mid]) <= k)
+            if (key(xAt(mid)) <= k)
                 a = mid + 1;
             else
                 b = mid;
@@ -240,7 +266,7 @@ void LevelOfDetailSeries::exposeRectOfInterest() const
         return;
     const QRectF &rect = m_rectOfInterest;
     const auto [i0, i1] = visibleRange(rect.left(), rect.right());
-    const double x0 = (*m_x)[i0], x1 = (*m_x)[i1];
+    const double x0 = xAt(i0), x1 = xAt(i1);
     const double width = (x1 - x0) / double(m_bucketsWithoutMap);
     if (!(width > 0.0)) {
         expose(i0, i1, [](double) { return 0LL; });
@@ -262,7 +288,7 @@ void LevelOfDetailSeries::prepareForPaint(const QwtScaleMap &xMap, const QRectF 
     const auto [i0, i1] = visibleRange(xMap.invTransform(p0), xMap.invTransform(p1));
     // Device positions far outside the canvas (the neighbours beyond a deep zoom) are clamped:
     // they are single samples either way, and the clamp keeps the keys monotonic.
-    const bool increasing = xMap.transform((*m_x)[i1]) >= xMap.transform((*m_x)[i0]);
+    const bool increasing = xMap.transform(xAt(i1)) >= xMap.transform(xAt(i0));
     const double sign = increasing ? 1.0 : -1.0;
     if (bucketsPerUnit <= 0) {
         // The very rounding QwtPointMapper applies (qRound of QwtScaleMap::transform).
@@ -292,7 +318,7 @@ QPointF LevelOfDetailSeries::sample(size_t i) const
     if (m_viewStale && m_pyramid)
         exposeRectOfInterest();
     const size_t j = m_pyramid ? m_view[i] : i;
-    return {(*m_x)[j], (*m_y)[j] * m_yScale};
+    return {xAt(j), (*m_y)[j] * m_yScale};
 }
 
 QRectF LevelOfDetailSeries::boundingRect() const

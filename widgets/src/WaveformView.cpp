@@ -32,29 +32,37 @@ QwtPlotCurve *makeWaveCurve(const QString &title, const QColor &colour, PlotView
     return curve;
 }
 
-/// y at x by linear interpolation in the ascending samples xs (the ends beyond them).
-double lookUp(const std::vector<double> &xs, const std::vector<double> &ys, double x)
+/// y at x by linear interpolation in the n ascending samples xAt(i) (the ends beyond them).
+template <class X, class Y> double lookUp(size_t n, const X &xAt, const Y &yAt, double x)
 {
-    const size_t n = std::min(xs.size(), ys.size());
     if (n == 0)
         return x;
-    const auto hi =
-        size_t(std::upper_bound(xs.begin(), xs.begin() + std::ptrdiff_t(n), x) - xs.begin());
+    size_t hi = 0, end = n; // the first sample above x
+    while (hi < end) {
+        const size_t mid = hi + (end - hi) / 2;
+        if (xAt(mid) <= x)
+            hi = mid + 1;
+        else
+            end = mid;
+    }
     if (hi == 0)
-        return ys.front();
+        return yAt(0);
     if (hi == n)
-        return ys[n - 1];
-    const double f = (x - xs[hi - 1]) / (xs[hi] - xs[hi - 1]);
-    return ys[hi - 1] + f * (ys[hi] - ys[hi - 1]);
+        return yAt(n - 1);
+    const double f = (x - xAt(hi - 1)) / (xAt(hi) - xAt(hi - 1));
+    return yAt(hi - 1) + f * (yAt(hi) - yAt(hi - 1));
 }
 
-/// The series of `y` against `x`, sharing `pyramid` when it was built from `y`.
-LevelOfDetailSeries *seriesOf(const SharedVector &x, const SharedVector &y,
+/// The series of `y` against the run's time or (`angle`) its crank angle, sharing `pyramid`
+/// when it was built from `y`.
+LevelOfDetailSeries *seriesOf(const WaveformData &run, bool angle, const SharedVector &y,
                               const std::shared_ptr<const LevelOfDetailPyramid> &pyramid,
                               double yScale)
 {
-    auto *series =
-        new LevelOfDetailSeries(x, y, LevelOfDetailSeries::defaultBucketsWithoutMap, pyramid);
+    constexpr size_t buckets = LevelOfDetailSeries::defaultBucketsWithoutMap;
+    auto *series = angle && run.crankAngle_deg
+                       ? new LevelOfDetailSeries(*run.crankAngle_deg, y, buckets, pyramid)
+                       : new LevelOfDetailSeries(run.time_s, y, buckets, pyramid);
     series->setYScale(yScale);
     return series;
 }
@@ -66,16 +74,21 @@ constexpr int markersPerRecord = 24;
 /// Markers of an overlaid record: `markersPerRecord` of its samples, evenly spaced in index and
 /// shifted by a fraction of a spacing per run (`phase` in [0, 1)) so that runs' markers do not
 /// sit on each other. Drawn above every record's line (a dense record hides the lines below).
-QwtPlotCurve *makeMarkers(const QString &title, const SharedVector &x, const SharedVector &y,
-                          double yScale, const QwtSymbol &symbol, double phase)
+QwtPlotCurve *makeMarkers(const WaveformData &run, bool angle, const SharedVector &y, double yScale,
+                          const QwtSymbol &symbol, double phase)
 {
     QVector<double> mx, my;
-    const size_t n = x && y ? std::min(x->size(), y->size()) : 0;
+    const bool onAngle = angle && run.crankAngle_deg;
+    size_t n = 0;
+    if (y)
+        n = onAngle ? y->size() : run.time_s ? std::min(run.time_s->size(), y->size()) : 0;
     for (int k = 0; k < markersPerRecord && n > 0; ++k) {
-        const auto i = static_cast<size_t>((k + phase) * double(n) / markersPerRecord);
-        mx.push_back((*x)[std::min(i, n - 1)]);
-        my.push_back((*y)[std::min(i, n - 1)] * yScale);
+        const size_t i =
+            std::min(static_cast<size_t>((k + phase) * double(n) / markersPerRecord), n - 1);
+        mx.push_back(onAngle ? run.crankAngle_deg->at(i) : (*run.time_s)[i]);
+        my.push_back((*y)[i] * yScale);
     }
+    const QString &title = run.runName;
     auto *markers = new QwtPlotCurve(title); // same title: hidden with its record (SeriesLegend)
     markers->setStyle(QwtPlotCurve::NoCurve);
     markers->setSymbol(new QwtSymbol(symbol.style(), symbol.brush(), symbol.pen(), symbol.size()));
@@ -112,8 +125,7 @@ WaveformView::WaveformView(QWidget *parent) : QWidget(parent)
     for (PlotView *p : {m_casingPlot, m_ringPlot}) {
         p->setSyncCursorEnabled(true);
         connect(p, &PlotView::syncCursorPicked, this, [this](double x) {
-            emit timeCursorPicked(onCrankAngle() ? lookUp(*m_data.crankAngle_deg, *m_data.time_s, x)
-                                                 : x);
+            emit timeCursorPicked(onCrankAngle() ? timeAtCrankAngle(x) : x);
         });
         connect(p, &PlotView::cursorsCleared, this, &WaveformView::cursorsCleared);
     }
@@ -168,6 +180,22 @@ bool WaveformView::onCrankAngle() const
     return m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg && m_data.time_s;
 }
 
+double WaveformView::timeAtCrankAngle(double angle_deg) const
+{
+    const std::vector<double> &t = *m_data.time_s;
+    const EvenlySpaced &a = *m_data.crankAngle_deg;
+    return lookUp(
+        t.size(), [&a](size_t i) { return a.at(i); }, [&t](size_t i) { return t[i]; }, angle_deg);
+}
+
+double WaveformView::crankAngleAtTime(double time_s) const
+{
+    const std::vector<double> &t = *m_data.time_s;
+    const EvenlySpaced &a = *m_data.crankAngle_deg;
+    return lookUp(
+        t.size(), [&t](size_t i) { return t[i]; }, [&a](size_t i) { return a.at(i); }, time_s);
+}
+
 void WaveformView::showTimeCursor(const std::vector<double> &times_s, const QString &label)
 {
     m_cursorTimes = times_s;
@@ -180,15 +208,14 @@ void WaveformView::drawTimeCursor()
     std::vector<double> x = m_cursorTimes;
     if (onCrankAngle())
         for (double &v : x)
-            v = lookUp(*m_data.time_s, *m_data.crankAngle_deg, v);
+            v = crankAngleAtTime(v);
     for (PlotView *p : {m_casingPlot, m_ringPlot})
         p->showSyncCursor(x, m_cursorLabel);
 }
 
 void WaveformView::rebuild()
 {
-    const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg;
-    const SharedVector x = angle ? m_data.crankAngle_deg : m_data.time_s;
+    const bool angle = m_xAxis == XAxis::CrankAngle && m_data.crankAngle_deg.has_value();
     const QString xTitle = angle ? tr("Crank angle [deg]") : tr("Time [s]");
     const QString unit = m_units.angleUnit();
     m_casingPlot->setAxisTitles(xTitle, tr("φ casing [%1]").arg(unit));
@@ -210,9 +237,9 @@ void WaveformView::rebuild()
         m_casingCurve->attach(m_casingPlot);
         m_ringCurve->attach(m_ringPlot);
         m_casingCurve->setData(
-            seriesOf(x, m_data.casing_rad, m_data.casingPyramid, m_units.angleScale()));
+            seriesOf(m_data, angle, m_data.casing_rad, m_data.casingPyramid, m_units.angleScale()));
         m_ringCurve->setData(
-            seriesOf(x, m_data.ring_rad, m_data.ringPyramid, m_units.angleScale()));
+            seriesOf(m_data, angle, m_data.ring_rad, m_data.ringPyramid, m_units.angleScale()));
     }
     // One replot per plot: the time cursor's (it places its lines, then replots).
     m_link->setSuspended(true);
@@ -242,7 +269,6 @@ void WaveformView::rebuildOverlay(bool angle)
     }
     for (size_t r = 0; r < m_overlay.size(); ++r) {
         const WaveformData &run = m_overlay[r];
-        const SharedVector x = angle && run.crankAngle_deg ? run.crankAngle_deg : run.time_s;
         const int i = static_cast<int>(r);
         for (int channel = 0; channel < 2; ++channel) {
             const style::SeriesStyle look = style::seriesStyle(2 * i + channel);
@@ -257,11 +283,12 @@ void WaveformView::rebuildOverlay(bool angle)
             curve->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
             curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
             const SharedVector &y = channel == 0 ? run.casing_rad : run.ring_rad;
-            curve->setData(seriesOf(x, y, channel == 0 ? run.casingPyramid : run.ringPyramid,
+            curve->setData(seriesOf(run, angle, y,
+                                    channel == 0 ? run.casingPyramid : run.ringPyramid,
                                     m_units.angleScale()));
             PlotView *plot = channel == 0 ? m_casingPlot : m_ringPlot;
             curve->attach(plot);
-            makeMarkers(run.runName, x, y, m_units.angleScale(), *curve->symbol(),
+            makeMarkers(run, angle, y, m_units.angleScale(), *curve->symbol(),
                         std::fmod(i * 0.37, 1.0))
                 ->attach(plot);
         }
@@ -293,7 +320,7 @@ std::unique_ptr<QWidget> WaveformView::createPrintCopy() const
 QString WaveformView::dataCsv() const
 {
     QString out;
-    const bool hasAngle = m_data.crankAngle_deg != nullptr;
+    const bool hasAngle = m_data.crankAngle_deg.has_value();
     out += (hasAngle ? QStringLiteral("time [s],crank angle [deg],casing [%1],ring [%1]\n")
                      : QStringLiteral("time [s],casing [%1],ring [%1]\n"))
                .arg(m_units.angleUnit());
@@ -304,8 +331,8 @@ QString WaveformView::dataCsv() const
     out.reserve(static_cast<qsizetype>(n * 48));
     for (size_t i = 0; i < n; ++i) {
         out += QString::number((*m_data.time_s)[i], 'g', 10) + QLatin1Char(',');
-        if (hasAngle && i < m_data.crankAngle_deg->size())
-            out += QString::number((*m_data.crankAngle_deg)[i], 'g', 8) + QLatin1Char(',');
+        if (hasAngle)
+            out += QString::number(m_data.crankAngle_deg->at(i), 'g', 8) + QLatin1Char(',');
         out += QString::number(m_units.angleFrom_rad((*m_data.casing_rad)[i]), 'g', 8) +
                QLatin1Char(',') +
                QString::number(m_units.angleFrom_rad((*m_data.ring_rad)[i]), 'g', 8) +

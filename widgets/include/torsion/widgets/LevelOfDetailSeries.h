@@ -1,5 +1,7 @@
 #pragma once
 
+#include <torsion/widgets/EvenlySpaced.h>
+
 #include <QwtPlotCurve>
 #include <QwtSeriesData>
 
@@ -101,6 +103,10 @@ public:
                         std::shared_ptr<const std::vector<double>> y,
                         size_t bucketsWithoutMap = defaultBucketsWithoutMap,
                         std::shared_ptr<const LevelOfDetailPyramid> pyramid = nullptr);
+    /// `y` against evenly spaced x (x of sample i is x.at(i)): no x is stored.
+    LevelOfDetailSeries(EvenlySpaced x, std::shared_ptr<const std::vector<double>> y,
+                        size_t bucketsWithoutMap = defaultBucketsWithoutMap,
+                        std::shared_ptr<const LevelOfDetailPyramid> pyramid = nullptr);
 
     [[nodiscard]] size_t size() const override;
     [[nodiscard]] QPointF sample(size_t i) const override;
@@ -131,6 +137,8 @@ public:
 private:
     /// Size, bounds and pyramid (`pyramid`, else a new one when x is sorted).
     void init(std::shared_ptr<const LevelOfDetailPyramid> pyramid);
+    /// x of sample i (stored or evenly spaced).
+    [[nodiscard]] double xAt(size_t i) const { return m_x ? (*m_x)[i] : m_even.at(i); }
     /// Index range of the samples in [x0, x1], one more either side (lines leaving the canvas).
     [[nodiscard]] std::pair<size_t, size_t> visibleRange(double x0, double x1) const;
     /// Groups [i0, i1] by `key` (non-decreasing in the index) and exposes per group the first,
@@ -139,7 +147,8 @@ private:
     /// Exposes the samples of the last rectangle of interest (equal x buckets).
     void exposeRectOfInterest() const;
 
-    std::shared_ptr<const std::vector<double>> m_x;
+    std::shared_ptr<const std::vector<double>> m_x; ///< null: x is m_even
+    EvenlySpaced m_even;
     std::shared_ptr<const std::vector<double>> m_y;
     size_t m_size = 0;
     size_t m_bucketsWithoutMap = 4096;

@@ -2,6 +2,8 @@
 // View-side data: what each view draws, as plain vectors with units in the names. Core results
 // map onto these one to one (app/gui/CoreAdapters does it); the views never compute physics.
 
+#include <torsion/widgets/EvenlySpaced.h>
+
 #include <QString>
 #include <QStringList>
 
@@ -22,10 +24,12 @@ class LevelOfDetailPyramid; // LevelOfDetailSeries.h
 struct WaveformData
 {
     QString runName;
-    SharedVector time_s;         ///< sample times [s]
-    SharedVector crankAngle_deg; ///< crank angle of each sample [deg]; may be null
-    SharedVector casing_rad;     ///< casing torsional displacement [rad]
-    SharedVector ring_rad;       ///< inertia-ring torsional displacement [rad]
+    SharedVector time_s; ///< sample times [s]
+    /// Crank angle of sample j [deg], crankAngle_deg->at(j): the samples are evenly spaced in
+    /// the mean rotation, so the axis is not stored. Absent when unknown.
+    std::optional<EvenlySpaced> crankAngle_deg;
+    SharedVector casing_rad; ///< casing torsional displacement [rad]
+    SharedVector ring_rad;   ///< inertia-ring torsional displacement [rad]
     /// True when each channel is shown about its mean over one engine cycle (removeCycleMean:
     /// engine orders unchanged, order 0 and slow drift removed); the axis titles say so.
     bool cycleMeanRemoved = false;

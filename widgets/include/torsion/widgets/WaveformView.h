@@ -82,6 +82,10 @@ private:
     void rebuildOverlay(bool angle);
     void drawTimeCursor();
     [[nodiscard]] bool onCrankAngle() const;
+    /// The time of a crank angle and back, by linear interpolation between samples (the ends
+    /// beyond them); onCrankAngle() only.
+    [[nodiscard]] double timeAtCrankAngle(double angle_deg) const;
+    [[nodiscard]] double crankAngleAtTime(double time_s) const;
 
     WaveformData m_data;
     std::vector<WaveformData> m_overlay;
