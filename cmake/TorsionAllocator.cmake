@@ -16,5 +16,6 @@ if(TORSION_JEMALLOC AND NOT TORSION_SANITIZE AND NOT TORSION_BUILD_FUZZ)
         "${PROJECT_SOURCE_DIR}/app/allocator/MallocConfig.cpp"
         "${PROJECT_SOURCE_DIR}/app/allocator/LargeArrays.cpp")
     target_link_libraries(torsion_allocator INTERFACE PkgConfig::JEMALLOC)
+    target_compile_definitions(torsion_allocator INTERFACE TORSION_ALLOCATOR_LINKED)
     message(STATUS "TorsionBench: executables use jemalloc ${JEMALLOC_VERSION}")
 endif()

@@ -31,6 +31,7 @@ target_include_directories(torsion_testsupport INTERFACE "${CMAKE_CURRENT_SOURCE
 
 torsion_add_test(tst_buildinfo SOURCES core/tst_buildinfo.cpp LIBS torsion::core)
 torsion_add_test(tst_error SOURCES core/tst_error.cpp LIBS torsion::core)
+torsion_add_test(tst_allocator SOURCES app/tst_allocator.cpp LIBS torsion::allocator)
 
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
