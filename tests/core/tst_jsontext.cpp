@@ -65,6 +65,7 @@ private slots:
     void documentsAsQtLaysThemOut();
     void streamedMemberSortedIn();
     void tracksAsTheirDocument();
+    void partsInPlaceAsTheDocument();
     void misuseIsRefused();
 };
 
@@ -212,6 +213,54 @@ void TestJsonText::tracksAsTheirDocument()
     expected.insert("channels", channels);
     expected.insert("warnings", QJsonArray{"first warning", "second \"quoted\""});
     QCOMPARE(written([&](JsonTextWriter &w) { writeTracksJson(w, t, extra); }),
+             QJsonDocument(expected).toJson(QJsonDocument::Indented));
+}
+
+void TestJsonText::partsInPlaceAsTheDocument()
+{
+    // Values written by parts' writers (another thread's, say) at the depth where they go, then
+    // put in place: the document's text, empty containers and the root included.
+    const QJsonObject expected{
+        {"a", QJsonObject{{"b", QJsonArray{1.5, QJsonObject{{"c", 2}}, QJsonArray{}}},
+                          {"e", QJsonObject{}}}},
+        {"z", "s"}};
+    QCOMPARE(written([](JsonTextWriter &w) {
+                 w.beginObject();
+                 w.key("a");
+                 w.beginObject();
+                 std::string b, e;
+                 {
+                     JsonTextWriter part(b, w.depth());
+                     part.beginArray();
+                     part.number(1.5);
+                     part.beginObject();
+                     part.key("c");
+                     part.number(2.0);
+                     part.endObject();
+                     part.beginArray();
+                     part.endArray();
+                     part.endArray();
+                     QVERIFY_THROWS_EXCEPTION(std::logic_error, part.finish());
+                     JsonTextWriter empty(e, w.depth());
+                     empty.beginObject();
+                     empty.endObject();
+                 }
+                 w.key("b");
+                 w.rawValue(b);
+                 w.key("e");
+                 w.rawValue(e);
+                 w.endObject();
+                 w.key("z");
+                 w.string("s");
+                 w.endObject();
+             }),
+             QJsonDocument(expected).toJson(QJsonDocument::Indented));
+    QCOMPARE(written([&](JsonTextWriter &w) {
+                 std::string root;
+                 JsonTextWriter part(root, 0);
+                 part.value(expected);
+                 w.rawValue(root);
+             }),
              QJsonDocument(expected).toJson(QJsonDocument::Indented));
 }
 
