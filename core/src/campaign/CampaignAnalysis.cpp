@@ -120,23 +120,28 @@ void keepCampaignOrders(RunAnalysisSettings &s, const std::vector<double> &order
 void analyseRunOnce(const Campaign &campaign, const QString &campaignPath, const QString &path,
                     const CampaignAnalysisControl &control, CampaignRunResult &r)
 {
-    std::shared_ptr<const Run> data;
+    // A loader's run may be shared (the GUI's cache); a run read here is handed to the
+    // analysis, which then holds its edges once.
+    std::shared_ptr<const Run> shared;
+    std::optional<Run> own;
     if (control.loadRun) {
-        data = control.loadRun(r.run, path);
-        if (!data)
+        shared = control.loadRun(r.run, path);
+        if (!shared)
             throw InputError(InputLocation{r.resolvedPath, 0, 0, {}}, "the run could not be read");
     } else {
         ImportedRun imported = loadCampaignRun(campaignPath, r.run);
         r.warnings = std::move(imported.warnings);
-        data = std::make_shared<const Run>(std::move(imported.run));
+        own = std::move(imported.run);
     }
     AnalysisControl runControl;
     runControl.stop = control.stop;
     RunAnalysisSettings settings = runAnalysisSettings(campaign.analysis, &r.run);
     if (!wantsDetail(control.viewOutputs))
         keepCampaignOrders(settings, campaign.analysis.orders);
-    auto result = std::make_shared<RunResult>(
-        analyseRun(*data, settings, campaignOutputs(control.viewOutputs), runControl));
+    const RunOutputs outputs = campaignOutputs(control.viewOutputs);
+    auto result =
+        std::make_shared<RunResult>(own ? analyseRun(std::move(*own), settings, outputs, runControl)
+                                        : analyseRun(*shared, settings, outputs, runControl));
     r.warnings.insert(r.warnings.end(), result->warnings.begin(), result->warnings.end());
     r.kinematicViscosity_m2_s = result->fluid.kinematicViscosity_m2_s;
     r.density_kg_m3 = result->fluid.density_kg_m3;
