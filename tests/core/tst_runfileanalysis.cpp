@@ -77,6 +77,18 @@ Run runUpOf(double duration_s)
     return runUpRun(duration_s, 3, 0.3, false);
 }
 
+/// What `track` asks (no harmonics), with the identification and the maps or without.
+RunOutputs tracksWith(bool identify, bool maps)
+{
+    RunOutputs outputs;
+    outputs.harmonics = false;
+    outputs.identification = identify;
+    outputs.requireIdentification = identify;
+    outputs.orderMap = maps;
+    outputs.campbell = maps;
+    return outputs;
+}
+
 void compare(const RunResult &s, const RunResult &w)
 {
     QCOMPARE(s.file, w.file);
@@ -148,12 +160,7 @@ private slots:
         QFETCH(int, threads);
         RunAnalysisSettings settings;
         settings.computeOrderMap = maps;
-        RunOutputs outputs;
-        outputs.harmonics = false;
-        outputs.identification = identify;
-        outputs.requireIdentification = identify;
-        outputs.orderMap = maps;
-        outputs.campbell = maps;
+        const RunOutputs outputs = tracksWith(identify, maps);
         const RunResult loaded = analyseRun(readRunCsv(m_path), settings, outputs);
         AnalysisControl control;
         control.threads = threads;
@@ -182,11 +189,7 @@ private slots:
         const Run run = repaired ? syntheticRun() : runUpOf(4.0);
         RunAnalysisSettings settings;
         settings.computeOrderMap = true;
-        RunOutputs outputs;
-        outputs.harmonics = false;
-        outputs.identification = true;
-        outputs.orderMap = true;
-        outputs.campbell = true;
+        RunOutputs outputs = tracksWith(true, true);
         outputs.waveform = true;
         const RunResult kept = analyseRun(run, settings, outputs);
         Run handed = run;
