@@ -65,7 +65,6 @@ private slots:
     void documentsAsQtLaysThemOut();
     void streamedMemberSortedIn();
     void tracksAsTheirDocument();
-    void partsInPlaceAsTheDocument();
     void misuseIsRefused();
 };
 
@@ -195,6 +194,17 @@ void TestJsonText::tracksAsTheirDocument()
     ring.tracks.push_back({2.0, {}, {}, {}, {}});
     ChannelTracks casing{"casing", {}, {}};
     casing.tracks.push_back({4.5, {2000.0}, {std::nan("")}, {1.0}, {3e-7}});
+    // Long tracks: the writer flushes its buffer many times within one array.
+    for (const double order : {6.0, 7.5, 9.0}) {
+        OrderTrack k{order, {}, {}, {}, {}};
+        for (int b = 0; b < 30000; ++b) {
+            k.speed_rpm.push_back(1000.0 + b / 15.0);
+            k.amplitude_rad.push_back(1e-4 / (1.0 + b % 97));
+            k.phase_rad.push_back(std::remainder(0.001 * b * order, 6.283185307179586));
+            k.amplitudeStdErr_rad.push_back(1e-7 * (1 + b % 13));
+        }
+        casing.tracks.push_back(std::move(k));
+    }
     t.channels = {ring, casing};
 
     QJsonObject channels;
@@ -213,54 +223,6 @@ void TestJsonText::tracksAsTheirDocument()
     expected.insert("channels", channels);
     expected.insert("warnings", QJsonArray{"first warning", "second \"quoted\""});
     QCOMPARE(written([&](JsonTextWriter &w) { writeTracksJson(w, t, extra); }),
-             QJsonDocument(expected).toJson(QJsonDocument::Indented));
-}
-
-void TestJsonText::partsInPlaceAsTheDocument()
-{
-    // Values written by parts' writers (another thread's, say) at the depth where they go, then
-    // put in place: the document's text, empty containers and the root included.
-    const QJsonObject expected{
-        {"a", QJsonObject{{"b", QJsonArray{1.5, QJsonObject{{"c", 2}}, QJsonArray{}}},
-                          {"e", QJsonObject{}}}},
-        {"z", "s"}};
-    QCOMPARE(written([](JsonTextWriter &w) {
-                 w.beginObject();
-                 w.key("a");
-                 w.beginObject();
-                 std::string b, e;
-                 {
-                     JsonTextWriter part(b, w.depth());
-                     part.beginArray();
-                     part.number(1.5);
-                     part.beginObject();
-                     part.key("c");
-                     part.number(2.0);
-                     part.endObject();
-                     part.beginArray();
-                     part.endArray();
-                     part.endArray();
-                     QVERIFY_THROWS_EXCEPTION(std::logic_error, part.finish());
-                     JsonTextWriter empty(e, w.depth());
-                     empty.beginObject();
-                     empty.endObject();
-                 }
-                 w.key("b");
-                 w.rawValue(b);
-                 w.key("e");
-                 w.rawValue(e);
-                 w.endObject();
-                 w.key("z");
-                 w.string("s");
-                 w.endObject();
-             }),
-             QJsonDocument(expected).toJson(QJsonDocument::Indented));
-    QCOMPARE(written([&](JsonTextWriter &w) {
-                 std::string root;
-                 JsonTextWriter part(root, 0);
-                 part.value(expected);
-                 w.rawValue(root);
-             }),
              QJsonDocument(expected).toJson(QJsonDocument::Indented));
 }
 

@@ -1,8 +1,6 @@
 #include <torsion/core/analysis/AnalysisJson.h>
 #include <torsion/core/Error.h>
 
-#include "ParallelFor.h"
-
 #include <QString>
 
 #include <algorithm>
@@ -177,32 +175,24 @@ void writeTracksJson(JsonTextWriter &out, const RunTracks &t, QJsonObject extra)
     });
     out.objectWith(extra, "channels", [&] {
         out.beginObject();
-        // Each channel's tracks (about 10^5 numbers for a long run-up) are laid out on a core
-        // of their own, then written in order: the same text.
-        std::vector<std::string> parts(channels.size());
-        const std::size_t depth = out.depth();
-        detail::parallelFor(channels.size(), 0, [&](std::size_t i) {
-            JsonTextWriter part(parts[i], depth);
-            part.beginArray();
-            for (const OrderTrack &track : channels[i]->tracks) {
-                part.beginObject();
-                part.key("amplitude_rad");
-                part.numbers(track.amplitude_rad);
-                part.key("amplitude_stderr_rad");
-                part.numbers(track.amplitudeStdErr_rad);
-                part.key("order");
-                part.number(track.order);
-                part.key("phase_rad");
-                part.numbers(track.phase_rad);
-                part.key("speed_rpm");
-                part.numbers(track.speed_rpm);
-                part.endObject();
+        for (const ChannelTracks *c : channels) {
+            out.key(c->channel);
+            out.beginArray();
+            for (const OrderTrack &track : c->tracks) {
+                out.beginObject();
+                out.key("amplitude_rad");
+                out.numbers(track.amplitude_rad);
+                out.key("amplitude_stderr_rad");
+                out.numbers(track.amplitudeStdErr_rad);
+                out.key("order");
+                out.number(track.order);
+                out.key("phase_rad");
+                out.numbers(track.phase_rad);
+                out.key("speed_rpm");
+                out.numbers(track.speed_rpm);
+                out.endObject();
             }
-            part.endArray();
-        });
-        for (std::size_t i = 0; i < channels.size(); ++i) {
-            out.key(channels[i]->channel);
-            out.rawValue(parts[i]);
+            out.endArray();
         }
         out.endObject();
     });

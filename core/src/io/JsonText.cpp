@@ -129,14 +129,10 @@ void appendJsonString(std::string &out, std::string_view utf8)
     out += '"';
 }
 
-JsonTextWriter::JsonTextWriter(std::FILE *out) : m_out(out), m_buffer(m_own)
+JsonTextWriter::JsonTextWriter(std::FILE *out) : m_out(out)
 {
     m_buffer.reserve(kFlushBytes + 4096);
 }
-
-JsonTextWriter::JsonTextWriter(std::string &out, std::size_t depth)
-    : m_out(nullptr), m_buffer(out), m_levels(depth, Level{true, false}), m_afterKey(depth > 0)
-{}
 
 JsonTextWriter::~JsonTextWriter() = default;
 
@@ -227,13 +223,6 @@ void JsonTextWriter::string(std::string_view utf8)
     flushIfFull();
 }
 
-void JsonTextWriter::rawValue(std::string_view json)
-{
-    beforeValue();
-    m_buffer.append(json);
-    flushIfFull();
-}
-
 void JsonTextWriter::value(const QJsonValue &v)
 {
     switch (v.type()) {
@@ -308,7 +297,7 @@ void JsonTextWriter::objectWith(const QJsonObject &members, std::string_view str
 
 void JsonTextWriter::flushIfFull()
 {
-    if (!m_out || m_buffer.size() < kFlushBytes)
+    if (m_buffer.size() < kFlushBytes)
         return;
     if (std::fwrite(m_buffer.data(), 1, m_buffer.size(), m_out) != m_buffer.size())
         throw std::runtime_error("cannot write the JSON output");
@@ -317,8 +306,6 @@ void JsonTextWriter::flushIfFull()
 
 void JsonTextWriter::finish()
 {
-    if (!m_out)
-        throw std::logic_error("JsonTextWriter: a part is not a document to finish");
     if (!m_levels.empty() || m_afterKey)
         throw std::logic_error("JsonTextWriter: finish inside an open object or array");
     m_buffer += '\n';

@@ -31,10 +31,6 @@ class JsonTextWriter
 public:
     /// Writes to `out` (not owned) in blocks of about 64 KiB.
     explicit JsonTextWriter(std::FILE *out);
-    /// Writes one value into `out` in the layout it has `depth` levels deep in a document (as a
-    /// member's value, after its key): a part of a large document made on another thread, put
-    /// in place with rawValue() by the document's writer at that depth.
-    JsonTextWriter(std::string &out, std::size_t depth);
     JsonTextWriter(const JsonTextWriter &) = delete;
     JsonTextWriter &operator=(const JsonTextWriter &) = delete;
     ~JsonTextWriter();
@@ -49,10 +45,6 @@ public:
     /// An array of numbers.
     void numbers(std::span<const double> values);
     void string(std::string_view utf8);
-    /// A value written by a part's writer (the constructor above) at this writer's depth().
-    void rawValue(std::string_view json);
-    /// Open objects and arrays.
-    [[nodiscard]] std::size_t depth() const { return m_levels.size(); }
     /// Any Qt JSON value (objects with their keys in QJsonObject's order).
     void value(const QJsonValue &value);
     /// The object `members` with one more member, `streamedKey`, whose value `streamValue`
@@ -73,9 +65,8 @@ private:
     void close(char bracket);
     void flushIfFull();
 
-    std::FILE *m_out; ///< null: a part, written into m_buffer only
-    std::string m_own;
-    std::string &m_buffer; ///< m_own, or a part's string
+    std::FILE *m_out;
+    std::string m_buffer;
     std::vector<Level> m_levels;
     bool m_afterKey = false;
 };
