@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -168,6 +169,12 @@ private slots:
                  (std::vector<std::uint64_t>{2}));
         QVERIFY_THROWS_EXCEPTION(
             InputError, (void)PulseCsvReader::countRows(m_dir.filePath("missing.csv"), {"casing"}));
+        // A stop request ends the count between blocks (here before the first).
+        std::stop_source stop;
+        stop.request_stop();
+        QCOMPARE(
+            PulseCsvReader::countRows(m_path, {"ring", "casing"}, threads, 4096, stop.get_token()),
+            (std::vector<std::uint64_t>{0, 0}));
     }
 
 private:

@@ -278,8 +278,10 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     // unless an edge is repaired (then pass 2 redoes it), so that a clean record is decoded in one
     // read of the file.
     const auto edgesAtMost = static_cast<std::size_t>(QFileInfo(path).size() / 4) + 1;
-    const std::vector<std::uint64_t> rows = PulseCsvReader::countRows(
-        path, {channels[0].name, channels[1].name}, readerThreads(control));
+    const std::vector<std::uint64_t> rows =
+        PulseCsvReader::countRows(path, {channels[0].name, channels[1].name},
+                                  readerThreads(control), std::size_t(4) << 20, control.stop);
+    detail::checkStop(control); // the count ends early on a stop
     Run run;
     bool prepared = false;
     const bool streamable =

@@ -401,7 +401,7 @@ struct RowPrefix
 /// longest prefix's length read beyond each, so that a line starting in the block is compared
 /// whole.
 void countRange(const QString &path, const std::vector<RowPrefix> &prefixes, qint64 from, qint64 to,
-                qint64 blockBytes, std::vector<std::uint64_t> &counts)
+                qint64 blockBytes, std::vector<std::uint64_t> &counts, const std::stop_token &stop)
 {
     QFile file(path);
     const auto cannot = [&] {
@@ -425,7 +425,7 @@ void countRange(const QString &path, const std::vector<RowPrefix> &prefixes, qin
             cannot();
         lineStarts = before == '\n';
     }
-    for (qint64 block = from; block < to; block += blockBytes) {
+    for (qint64 block = from; block < to && !stop.stop_requested(); block += blockBytes) {
         const auto inBlock = static_cast<std::size_t>(std::min(blockBytes, to - block));
         if (!file.seek(block))
             cannot();
@@ -472,7 +472,8 @@ void countRange(const QString &path, const std::vector<RowPrefix> &prefixes, qin
 
 std::vector<std::uint64_t> PulseCsvReader::countRows(const QString &path,
                                                      const std::vector<std::string> &channels,
-                                                     int threads, std::size_t blockBytes)
+                                                     int threads, std::size_t blockBytes,
+                                                     const std::stop_token &stop)
 {
     const auto block = static_cast<qint64>(std::max<std::size_t>(blockBytes, 1));
     std::vector<RowPrefix> prefixes;
@@ -485,7 +486,8 @@ std::vector<std::uint64_t> PulseCsvReader::countRows(const QString &path,
                                                    std::vector<std::uint64_t>(channels.size(), 0));
     detail::parallelFor(counts.size(), static_cast<int>(parts), [&](std::size_t p) {
         const auto at = static_cast<qint64>(p);
-        countRange(path, prefixes, size * at / parts, size * (at + 1) / parts, block, counts[p]);
+        countRange(path, prefixes, size * at / parts, size * (at + 1) / parts, block, counts[p],
+                   stop);
     });
     for (std::size_t p = 1; p < counts.size(); ++p)
         for (std::size_t k = 0; k < channels.size(); ++k)

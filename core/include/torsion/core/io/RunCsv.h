@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -84,9 +85,11 @@ public:
     /// reads it. A hint only: nothing is checked, and a row written another way (a blank before
     /// the name) is not counted. Reads in blocks of `blockBytes`, one range of at least a block
     /// per thread, on up to `threads` threads. Throws InputError when the file cannot be read.
+    /// A stop request ends it between blocks, with the rows counted so far (the caller that
+    /// asked for the stop does not use them).
     [[nodiscard]] static std::vector<std::uint64_t>
     countRows(const QString &path, const std::vector<std::string> &channels, int threads = 1,
-              std::size_t blockBytes = std::size_t(4) << 20);
+              std::size_t blockBytes = std::size_t(4) << 20, const std::stop_token &stop = {});
 
 private:
     struct Impl;
