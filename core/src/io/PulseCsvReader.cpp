@@ -286,11 +286,6 @@ const RunMetadata &PulseCsvReader::metadata() const
     return m->parser->run().metadata;
 }
 
-std::uint64_t PulseCsvReader::fileSize() const
-{
-    return static_cast<std::uint64_t>(m->file.size());
-}
-
 std::vector<std::string> PulseCsvReader::channels() const
 {
     std::vector<std::string> names;

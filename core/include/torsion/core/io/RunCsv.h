@@ -67,7 +67,6 @@ public:
 
     /// The file's metadata (its source file set).
     [[nodiscard]] const RunMetadata &metadata() const;
-    [[nodiscard]] std::uint64_t fileSize() const;
     /// Pulse channels in the order of their first row so far.
     [[nodiscard]] std::vector<std::string> channels() const;
     /// Reads the next block: `edges[k]` gets the edge times [s] of channel k of channels() in it
