@@ -1,6 +1,7 @@
 // End to end on a reduced synthetic campaign: generator -> run CSV -> campaign analysis, checked
 // against the generator truth (never against the analysis' own earlier output).
 
+#include <torsion/core/analysis/RunFileAnalysis.h>
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/CampaignAnalysis.h>
 #include <torsion/core/campaign/DemoCampaign.h>
@@ -541,6 +542,33 @@ private slots:
         QVERIFY(r.runs[0].detail);
         QVERIFY(!r.runs[0].detail->orderMap.empty());
         QCOMPARE(r.runs[0].detail->identified.size(), defaultOrders().size());
+    }
+
+    void longRecordingsStreamedGiveTheSameResult()
+    {
+        // A pulse run file of streamFrom_bytes or more is analysed from the file in bounded
+        // memory (analyseRunFile); with 0 every run of the demo is: the same campaign result,
+        // number for number, as the runs loaded whole. (analyseRunFile takes these files: the
+        // stream path is the one taken.)
+        Campaign c = m_campaign;
+        c.runs.resize(3);
+        const QString first = resolveRunPath(m_path, c.runs[0]);
+        RunOutputs outputs;
+        outputs.harmonics = false;
+        outputs.identification = true;
+        QVERIFY(analyseRunFile(first, runAnalysisSettings(c.analysis, &c.runs[0]), outputs)
+                    .has_value());
+        for (const bool views : {false, true}) {
+            CampaignAnalysisControl whole;
+            whole.viewOutputs.orderMap = views;
+            CampaignAnalysisControl streamed = whole;
+            streamed.streamFrom_bytes = 0;
+            QJsonObject a = campaignResultToJson(analyseCampaign(c, m_path, whole));
+            QJsonObject b = campaignResultToJson(analyseCampaign(c, m_path, streamed));
+            a.remove("elapsed_s");
+            b.remove("elapsed_s");
+            QCOMPARE(b, a);
+        }
     }
 
     void missingRunIsReportedNotFatal()

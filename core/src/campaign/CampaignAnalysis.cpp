@@ -120,28 +120,30 @@ void keepCampaignOrders(RunAnalysisSettings &s, const std::vector<double> &order
 void analyseRunOnce(const Campaign &campaign, const QString &campaignPath, const QString &path,
                     const CampaignAnalysisControl &control, CampaignRunResult &r)
 {
-    // A loader's run may be shared (the GUI's cache); a run read here is handed to the
-    // analysis, which then holds its edges once.
-    std::shared_ptr<const Run> shared;
-    std::optional<Run> own;
-    if (control.loadRun) {
-        shared = control.loadRun(r.run, path);
-        if (!shared)
-            throw InputError(InputLocation{r.resolvedPath, 0, 0, {}}, "the run could not be read");
-    } else {
-        ImportedRun imported = loadCampaignRun(campaignPath, r.run);
-        r.warnings = std::move(imported.warnings);
-        own = std::move(imported.run);
-    }
     AnalysisControl runControl;
     runControl.stop = control.stop;
     RunAnalysisSettings settings = runAnalysisSettings(campaign.analysis, &r.run);
     if (!wantsDetail(control.viewOutputs))
         keepCampaignOrders(settings, campaign.analysis.orders);
     const RunOutputs outputs = campaignOutputs(control.viewOutputs);
-    auto result =
-        std::make_shared<RunResult>(own ? analyseRun(std::move(*own), settings, outputs, runControl)
-                                        : analyseRun(*shared, settings, outputs, runControl));
+    // A long pulse recording is analysed from its file, in bounded memory (nullopt: another
+    // layout, or outputs the stream does not give).
+    std::optional<RunResult> result;
+    if (!control.loadRun && !r.run.profile && r.run.profilePath.empty() &&
+        QFileInfo(path).size() >= control.streamFrom_bytes)
+        result = analyseRunFile(path, settings, outputs, runControl);
+    if (!result && control.loadRun) {
+        // A loader's run may be shared (the GUI's cache).
+        const std::shared_ptr<const Run> shared = control.loadRun(r.run, path);
+        if (!shared)
+            throw InputError(InputLocation{r.resolvedPath, 0, 0, {}}, "the run could not be read");
+        result = analyseRun(*shared, settings, outputs, runControl);
+    } else if (!result) {
+        // Read here: handed to the analysis, which then holds its edges once.
+        ImportedRun imported = loadCampaignRun(campaignPath, r.run);
+        r.warnings = std::move(imported.warnings);
+        result = analyseRun(std::move(imported.run), settings, outputs, runControl);
+    }
     r.warnings.insert(r.warnings.end(), result->warnings.begin(), result->warnings.end());
     r.kinematicViscosity_m2_s = result->fluid.kinematicViscosity_m2_s;
     r.density_kg_m3 = result->fluid.density_kg_m3;
@@ -171,7 +173,7 @@ void analyseRunOnce(const Campaign &campaign, const QString &campaignPath, const
         }
     }
     if (wantsDetail(control.viewOutputs))
-        r.detail = std::move(result);
+        r.detail = std::make_shared<const RunResult>(std::move(*result));
 }
 
 /// Marks the points near each order's natural frequency and forms the representative k, c.

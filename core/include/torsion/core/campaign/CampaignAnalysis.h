@@ -4,6 +4,7 @@
 // quality and, for synthetic campaigns, the recovery check against the generator truth.
 
 #include <torsion/core/analysis/RunAnalysis.h>
+#include <torsion/core/analysis/RunFileAnalysis.h>
 #include <torsion/core/campaign/Campaign.h>
 #include <torsion/core/campaign/DemoCampaign.h>
 #include <torsion/core/campaign/FigureSpec.h>
@@ -209,6 +210,10 @@ struct CampaignAnalysisControl
     /// Also fit one fluid law per fluid (fitFluidLaws, default settings; a few ms) into
     /// CampaignResult::fluidFit and draw it in the k, c figures.
     bool fitFluidLaws = false;
+    /// A run CSV pulse file of this size or more, read without `loadRun` or an import profile,
+    /// is analysed straight from the file in bounded memory (analyseRunFile: the same numbers)
+    /// when the outputs allow it (no harmonics); 0: every such file.
+    long long streamFrom_bytes = kStreamFrom_bytes;
 };
 
 /// The one mapping of campaign settings to run settings: block, overlap and window of
