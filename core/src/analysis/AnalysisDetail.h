@@ -160,10 +160,12 @@ struct IdentificationInput
 [[nodiscard]] std::size_t peakBlockOf(const RunTracks &tracks, const std::string &casingChannel);
 
 /// Casing and ring on the casing's mean rotation, each about its mean over one engine cycle.
-/// Reuses the analysis' resampled pair when it has the waveform's density.
+/// Reuses the analysis' resampled pair when it has the waveform's density, else resamples on
+/// `casingRotation` (the casing's mean rotation at the analysis' cycle angle, at hand).
 [[nodiscard]] RunWaveform waveformOf(const Run &run, const DecodedRun &decoded,
                                      const ResampledRun *resampled,
-                                     const ResampleOptions &analysisOptions);
+                                     const ResampleOptions &analysisOptions,
+                                     const MeanRotation &casingRotation);
 
 /// The resampling of the waveform of an analysis resampled with `analysis`: the resampler's
 /// automatic density for order 24 (what the waveform view has always shown), or the analysis'

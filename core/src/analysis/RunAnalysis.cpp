@@ -197,7 +197,7 @@ RunResult analyse(const Run &run, const RunAnalysisSettings &settings, const Run
         detail::checkStop(control);
         if (decoded.hasPair())
             result.waveform =
-                detail::waveformOf(run, decoded, resampled ? &*resampled : nullptr, ro);
+                detail::waveformOf(run, decoded, resampled ? &*resampled : nullptr, ro, reference);
         else
             result.warnings.push_back("no waveform: the run needs both the '" +
                                       settings.casingChannel + "' and the '" +

@@ -93,7 +93,7 @@ ResampleOptions waveformOptions(const ResampleOptions &analysis)
 }
 
 RunWaveform waveformOf(const Run &run, const DecodedRun &decoded, const ResampledRun *resampled,
-                       const ResampleOptions &analysisOptions)
+                       const ResampleOptions &analysisOptions, const MeanRotation &casingRotation)
 {
     const ResampleOptions options = waveformOptions(analysisOptions);
     std::optional<TwoChannelAngleSignal> own;
@@ -103,7 +103,8 @@ RunWaveform waveformOf(const Run &run, const DecodedRun &decoded, const Resample
         two = &*resampled->pair;
     } else {
         own = inChannel(run, decoded.casing->name + "+" + decoded.ring->name, [&] {
-            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, options);
+            return resampleTwoChannel(decoded.casing->track, decoded.ring->track, casingRotation,
+                                      options);
         });
         two = &*own;
     }
