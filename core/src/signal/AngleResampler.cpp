@@ -99,6 +99,15 @@ void requireDensity(const AngleTrack &track, double maxOrder, const char *what)
                            what);
 }
 
+// A signal resampled on a given reference has the reference's cycle.
+void requireReferenceCycle(const ResampleOptions &options, const MeanRotation &reference)
+{
+    if (std::abs(options.cycleAngle_rad - reference.cycleAngle_rad()) >
+        1e-12 * reference.cycleAngle_rad())
+        throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
+                         "the options' cycle angle differs from the reference's");
+}
+
 // Fills time_s (reference instants over cycles [kBegin, kEnd)) of `out`; `parallel`: the second
 // half on a second thread (every instant is computed on its own: the same values).
 void fillInstants(const MeanRotation &ref, std::size_t kBegin, std::size_t kEnd, int perCycle,
@@ -171,10 +180,7 @@ AngleDomainSignal resampleToAngle(const AngleTrack &track, const MeanRotation &r
 {
     detail::requireValidTrack(track);
     const int perCycle = resolveSamplesPerCycle(options);
-    if (std::abs(options.cycleAngle_rad - reference.cycleAngle_rad()) >
-        1e-12 * reference.cycleAngle_rad())
-        throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
-                         "the options' cycle angle differs from the reference's");
+    requireReferenceCycle(options, reference);
     requireDensity(track, options.maxOrder, "the angle track");
     AngleDomainSignal out;
     out.cycleAngle_rad = reference.cycleAngle_rad();
@@ -221,10 +227,8 @@ TwoChannelAngleSignal twoChannel(const AngleTrack &casing, const AngleTrack &rin
         try {
             if (!ringError) {
                 perCycle = resolveSamplesPerCycle(options);
-                if (given && std::abs(options.cycleAngle_rad - given->cycleAngle_rad()) >
-                                 1e-12 * given->cycleAngle_rad())
-                    throw InputError(InputLocation{{}, 0, 0, "cycleAngle_rad"},
-                                     "the options' cycle angle differs from the reference's");
+                if (given)
+                    requireReferenceCycle(options, *given);
                 detail::requireValidTrack(casing);
                 requireDensity(casing, options.maxOrder, "the casing track");
             }
