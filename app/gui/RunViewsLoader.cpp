@@ -33,10 +33,10 @@ RunViewsRequest runViewsRequest(const CampaignDocument &document, int row)
 namespace {
 
 /// Whether the views analyse the run straight from its file: a run CSV pulse file (no import
-/// profile) of the request's size or more.
+/// profile, given or named by its file) of the request's size or more.
 bool streamsFromFile(const RunViewsRequest &request)
 {
-    return !request.source.profile &&
+    return !request.source.profile && request.source.profilePath.isEmpty() &&
            QFileInfo(request.source.path).size() >= request.streamFrom_bytes &&
            core::PulseCsvReader::isPulseCsv(request.source.path);
 }
