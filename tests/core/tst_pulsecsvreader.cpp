@@ -120,6 +120,11 @@ private slots:
                                          << "ring,0.5\nring,2.";
         QTest::newRow("lone carriage return") << "casing,2.5"
                                               << "casing,2.5\rcasing,2.6";
+        QTest::newRow("lone carriage return in a comment row") << "casing,2.5"
+                                                               << "# a note\rcasing,2.5";
+        QTest::newRow("lone carriage return after a bad number")
+            << "casing,2.5"
+            << "casing,x2.5\ncasing,2.6\n# many rows on\ncasing,2.7\rcasing,2.8";
         QTest::newRow("too few edges") << "channel,edge_s\n"
                                        << "channel,edge_s\ntacho,0.1\n";
         QTest::newRow("duplicated time") << "casing,2."

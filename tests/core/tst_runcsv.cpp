@@ -66,6 +66,8 @@ private slots:
     void largeFile();
     void pulseRowsInChunks();
     void pulseRowsInChunksErrors();
+    void loneCarriageReturnAnywhere();
+    void loneCarriageReturnAfterAnEarlierError();
 };
 
 void TestRunCsv::sampledLayout_data()
@@ -521,6 +523,91 @@ void TestRunCsv::pulseRowsInChunksErrors()
     e = QString::fromStdString(errorOf(f.build(middle, "0"), "chunks.csv"));
     QVERIFY2(e.startsWith(QStringLiteral("chunks.csv:%1:2").arg(lineOf(middle))), qPrintable(e));
     QVERIFY2(e.contains(QStringLiteral("on line %1").arg(lineOf(middle - 2))), qPrintable(e));
+}
+
+namespace {
+
+/// Where the first CR not followed by LF is in `text` (a CR as the last byte is harmless), as
+/// "line:column", or empty when there is none: the truth the reader's report is checked against.
+std::string firstLoneCrAt(const std::string &text)
+{
+    std::size_t line = 1, lineStart = 0;
+    for (std::size_t i = 0; i + 1 < text.size(); ++i) {
+        if (text[i] == '\r' && text[i + 1] != '\n')
+            return std::to_string(line) + ":" + std::to_string(i - lineStart + 1);
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    }
+    return {};
+}
+
+} // namespace
+
+void TestRunCsv::loneCarriageReturnAnywhere()
+{
+    // A CR put at every place of a pulse file (metadata, header, rows, comment rows, a blank
+    // line) and of a sampled file, or put over every byte: where it is not followed by LF, the
+    // error is the CR's, at its line and column, whatever else of its line the CR broke.
+    const std::string pulses = "# torsionbench-run: 1\n# pulses_per_rev_casing: 2\n"
+                               "# pulses_per_rev_ring: 2\nchannel,edge_s\ncasing,0.001\n"
+                               "ring, 0.0015\n# a comment row\n\ncasing,0.002\nring,0.0025\n";
+    int loneCrs = 0;
+    for (const std::string &text : {pulses, kSampled + "# note\n0.003,1,2,3\n"}) {
+        QVERIFY(errorOf(text) == "no error");
+        for (std::size_t i = 0; i <= text.size(); ++i) {
+            for (const bool over : {false, true}) {
+                if (over && i == text.size())
+                    continue;
+                std::string bad = text;
+                if (over)
+                    bad[i] = '\r';
+                else
+                    bad.insert(i, 1, '\r');
+                const std::string at = firstLoneCrAt(bad);
+                const std::string e = errorOf(bad);
+                if (at.empty()) {
+                    QVERIFY2(e.find("carriage return") == std::string::npos, e.c_str());
+                    continue;
+                }
+                ++loneCrs;
+                QVERIFY2(e.rfind("run.csv:" + at + ": ", 0) == 0, (at + " / " + e).c_str());
+                QVERIFY2(e.find("carriage return (CR) without a line feed") != std::string::npos,
+                         e.c_str());
+            }
+        }
+    }
+    QVERIFY(loneCrs > 500);
+}
+
+void TestRunCsv::loneCarriageReturnAfterAnEarlierError()
+{
+    // A large file parsed in chunks, with a bad number and a lone CR ("cas\ring,...") far
+    // apart: whichever comes first in the file is reported, with the file's own line number, as
+    // a reader that sees the file block by block reports it.
+    const ChunkedPulses f;
+    const std::size_t early = 10, late = 3 * ChunkedPulses::rows / 4 + 10;
+    const auto lineOf = [](std::size_t row) { return ChunkedPulses::headerLines + row + 1; };
+    const auto withCrIn = [](std::string text, std::size_t row) {
+        std::size_t at = 0;
+        for (std::size_t line = 0; line < ChunkedPulses::headerLines + row; ++line)
+            at = text.find('\n', at) + 1;
+        text.insert(at + 3, 1, '\r');
+        return text;
+    };
+    std::string text = withCrIn(f.build(early, "1.2.3"), late);
+    QCOMPARE(firstLoneCrAt(text), std::to_string(lineOf(late)) + ":4");
+    std::string e = errorOf(text, "chunks.csv");
+    QVERIFY2(e.rfind("chunks.csv:" + std::to_string(lineOf(early)) + ":2 (edge_s): ", 0) == 0,
+             e.c_str());
+    QVERIFY2(e.find("expected a number") != std::string::npos, e.c_str());
+
+    text = withCrIn(f.build(late, "1.2.3"), early);
+    QCOMPARE(firstLoneCrAt(text), std::to_string(lineOf(early)) + ":4");
+    e = errorOf(text, "chunks.csv");
+    QVERIFY2(e.rfind("chunks.csv:" + firstLoneCrAt(text) + ": ", 0) == 0, e.c_str());
+    QVERIFY2(e.find("carriage return") != std::string::npos, e.c_str());
 }
 
 QTEST_GUILESS_MAIN(TestRunCsv)

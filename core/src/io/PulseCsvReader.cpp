@@ -232,7 +232,9 @@ struct PulseCsvReader::Impl
         {
             std::unique_lock lock(mutex);
             ready.wait(lock, [&] { return parsed.contains(delivered); });
-            part = std::move(parsed.extract(delivered).mapped());
+            const auto it = parsed.find(delivered);
+            part = std::move(it->second);
+            parsed.erase(it);
             ++delivered;
         }
         ready.notify_all();

@@ -64,14 +64,16 @@ public:
     {
         checkEncoding();
         m_run.metadata.setSourceFile(m_source);
-        readPreamble();
-        if (m_header.empty())
-            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
-        if (m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s")
-            readPulseRows();
-        else
-            readSampledRows();
-        m_run.validate();
+        reportingLoneCr([&] {
+            readPreamble();
+            if (m_header.empty())
+                fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+            if (m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s")
+                readPulseRows();
+            else
+                readSampledRows();
+            m_run.validate();
+        });
         return std::move(m_run);
     }
 
@@ -97,33 +99,44 @@ private:
             throw InputError({m_source, 1, 0, {}},
                              "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
                              "run CSV must be UTF-8 or ASCII text");
-        checkLineEnds();
     }
 
-    /// A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
-    /// line) would otherwise be read as part of a cell or a metadata value. A large file is
-    /// scanned in ranges on several threads; the first lone CR in the file is reported.
-    void checkLineEnds() const
+    // A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
+    // line) would otherwise be read as part of a cell or a metadata value. It is reported as the
+    // problem of its line, before any other problem of that line, and the file's problems are
+    // reported in file order (so a reader that sees the file block by block reports the same).
+    // The rows are not scanned for it ahead of the parse (a pass over the whole file, 5-10 % of
+    // a large file's read): the row parsers never step over a lone CR (a name or a number ends
+    // at a CR, and a row's end wants LF after it), so one in a row is always a parse error of
+    // its line, and reportingLoneCr() reports the CR instead of it. The lines read without the
+    // row parsers (the preamble, comment rows) are scanned as they are read.
+
+    /// The first CR in [from, to) that is followed by a byte other than LF; a CR at the end of
+    /// the text is harmless.
+    [[nodiscard]] const char *firstLoneCr(const char *from, const char *to) const
+    {
+        const char *const end = m_text.data() + m_text.size();
+        for (const char *p = from; p < to; ++p) {
+            p = static_cast<const char *>(std::memchr(p, '\r', static_cast<std::size_t>(to - p)));
+            if (!p)
+                return nullptr;
+            if (p + 1 < end && p[1] != '\n')
+                return p;
+        }
+        return nullptr;
+    }
+
+    /// The first lone CR of the whole text; a large text is scanned in ranges on several
+    /// threads.
+    [[nodiscard]] const char *firstLoneCrOfText() const
     {
         const char *const begin = m_text.data();
-        const char *const end = begin + m_text.size();
-        const std::size_t bytes = m_text.size() - m_pos;
+        const std::size_t bytes = m_text.size();
         const std::size_t ranges = std::clamp<std::size_t>(
             bytes / kChunkBytes, 1, std::max(1u, std::thread::hardware_concurrency()));
         std::vector<const char *> found(ranges, nullptr);
         const auto scan = [&](std::size_t r) {
-            const char *from = begin + m_pos + bytes * r / ranges;
-            const char *to = begin + m_pos + bytes * (r + 1) / ranges;
-            for (const char *p = from; p < to; ++p) {
-                p = static_cast<const char *>(
-                    std::memchr(p, '\r', static_cast<std::size_t>(to - p)));
-                if (!p)
-                    return;
-                if (p + 1 < end && p[1] != '\n') { // a final CR is harmless
-                    found[r] = p;
-                    return;
-                }
-            }
+            found[r] = firstLoneCr(begin + bytes * r / ranges, begin + bytes * (r + 1) / ranges);
         };
         {
             std::vector<std::jthread> threads;
@@ -131,17 +144,47 @@ private:
                 threads.emplace_back(scan, r);
             scan(0);
         }
-        for (const char *p : found) {
-            if (!p)
-                continue;
-            const auto line = m_textFirstLine + std::count(begin, p, '\n');
-            const char *lineStart = p;
-            while (lineStart > begin && lineStart[-1] != '\n')
-                --lineStart;
-            throw InputError({m_source, line, static_cast<std::int64_t>(p - lineStart) + 1, {}},
-                             "carriage return (CR) without a line feed: expected LF or CRLF line "
-                             "ends (a file with classic Mac CR line ends must be converted)");
+        for (const char *p : found)
+            if (p)
+                return p;
+        return nullptr;
+    }
+
+    [[nodiscard]] std::int64_t lineOf(const char *p) const
+    {
+        return m_textFirstLine + std::count(m_text.data(), p, '\n');
+    }
+
+    [[noreturn]] void loneCrError(const char *p) const
+    {
+        const char *lineStart = p;
+        while (lineStart > m_text.data() && lineStart[-1] != '\n')
+            --lineStart;
+        throw InputError({m_source, lineOf(p), static_cast<std::int64_t>(p - lineStart) + 1, {}},
+                         "carriage return (CR) without a line feed: expected LF or CRLF line "
+                         "ends (a file with classic Mac CR line ends must be converted)");
+    }
+
+    /// Runs `read` (a parse of this text, which may only have checked the lines it skipped for
+    /// a lone CR); when it throws, a lone CR on or before the line of its error (anywhere, for
+    /// an error of no line) is reported instead.
+    template <class Read> void reportingLoneCr(Read &&read)
+    {
+        try {
+            read();
+        } catch (const InputError &e) {
+            const char *p = firstLoneCrOfText();
+            if (p && (e.location().line <= 0 || lineOf(p) <= e.location().line))
+                loneCrError(p);
+            throw;
         }
+    }
+
+    /// For lines the row parsers do not read (the lines before are known to have no lone CR).
+    void requireNoLoneCr(const char *from, const char *to) const
+    {
+        if (const char *p = firstLoneCr(from, to))
+            loneCrError(p);
     }
 
     /// Metadata and column names are UTF-8; a Latin-1 / Windows-1252 byte would become a
@@ -218,6 +261,7 @@ private:
             requireUtf8(t, {});
             splitHeader(t);
             m_headerLine = m_line;
+            requireNoLoneCr(m_text.data(), m_text.data() + m_pos);
             return;
         }
     }
@@ -354,10 +398,10 @@ private:
                 ++q;
             if (q < end && *q == '#') {
                 rejectSpreadsheetError(q, end);
-                const void *nl = std::memchr(q, '\n', static_cast<std::size_t>(end - q));
-                m_pos =
-                    nl ? static_cast<std::size_t>(static_cast<const char *>(nl) - m_text.data()) + 1
-                       : m_text.size();
+                const auto *nl = static_cast<const char *>(
+                    std::memchr(q, '\n', static_cast<std::size_t>(end - q)));
+                requireNoLoneCr(q, nl ? nl : end);
+                m_pos = nl ? static_cast<std::size_t>(nl - m_text.data()) + 1 : m_text.size();
                 continue;
             }
             if (q < end && *q == '\r')
@@ -702,9 +746,11 @@ public:
     {
         checkEncoding();
         m_run.metadata.setSourceFile(m_source);
-        readPreamble();
-        if (m_header.empty())
-            fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        reportingLoneCr([&] {
+            readPreamble();
+            if (m_header.empty())
+                fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
+        });
         return m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s";
     }
     /// Reads the pulse rows of `block` (whole lines; the first block again after
@@ -715,11 +761,10 @@ public:
             m_text = *block;
             m_pos = 0;
             m_textFirstLine = m_line + 1;
-            checkLineEnds();
         }
         for (PulseChannel &c : m_run.pulses)
             c.edges_s.clear();
-        readPulseRowsOneThread(false);
+        reportingLoneCr([&] { readPulseRowsOneThread(false); });
     }
     [[nodiscard]] Run &run() { return m_run; }
     [[nodiscard]] std::int64_t headerLine() const { return m_headerLine; }
