@@ -9,6 +9,8 @@ target_sources(torsion_core PRIVATE
     include/torsion/core/Error.h
     src/BuildInfo.cpp
     src/Error.cpp
+    src/FiniteIncreasing.h
+    src/FiniteIncreasing.cpp
 )
 
 # --- io: run model, run CSV v1 / MAT importers, ring and fluid catalogue ---------------------------
@@ -119,6 +121,7 @@ target_sources(torsion_core PRIVATE
     src/signal/TorsionalDisplacement.cpp
     src/signal/AngleResampler.cpp
     src/signal/RealFft.cpp
+    src/signal/ExactFmod.h
     src/signal/OrderAnalysis.cpp
     src/signal/OrderTrackDetail.h
     src/signal/OrderTrackStream.cpp

@@ -57,6 +57,8 @@ torsion_add_test(tst_angletrack SOURCES core/tst_angletrack.cpp LIBS torsion::co
 torsion_add_test(tst_cyclemean SOURCES core/tst_cyclemean.cpp LIBS torsion::core)
 torsion_add_test(tst_realfft SOURCES core/tst_realfft.cpp LIBS torsion::core)
 torsion_add_test(tst_orderanalysis SOURCES core/tst_orderanalysis.cpp LIBS torsion::core)
+torsion_add_test(tst_numerickernels SOURCES core/tst_numerickernels.cpp LIBS torsion::core)
+target_include_directories(tst_numerickernels PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 torsion_add_test(tst_pulsedecoder SOURCES core/tst_pulsedecoder.cpp LIBS torsion::core)
 torsion_add_test(tst_pulserepairpass SOURCES core/tst_pulserepairpass.cpp core/StreamTestSupport.h LIBS torsion::core)
 torsion_add_test(tst_ordertracks SOURCES core/tst_ordertracks.cpp LIBS torsion::core)

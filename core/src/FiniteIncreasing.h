@@ -8,18 +8,11 @@
 
 namespace torsion::core::detail {
 
-/// One branch-free pass (vectorised): t finite and strictly increasing, t[0] above `previous`
-/// (-inf: none). A NaN fails every comparison; an infinity is caught by the finite bound. Callers
-/// look for the offending index only when this is false.
-[[nodiscard]] inline bool
-finiteAndIncreasing(std::span<const double> t,
-                    double previous = -std::numeric_limits<double>::infinity())
-{
-    constexpr double kMax = std::numeric_limits<double>::max();
-    bool ok = t.empty() || (std::abs(t[0]) <= kMax && t[0] > previous);
-    for (std::size_t i = 1; i < t.size(); ++i)
-        ok &= int(t[i] > t[i - 1]) & int(std::abs(t[i]) <= kMax);
-    return ok;
-}
+/// Whether t is finite and strictly increasing and t[0] is above `previous` (-inf: none). A NaN
+/// fails every comparison; an infinity is caught by the finite bound. One pass without
+/// branches, vectorised where the processor allows; callers look for the offending index only
+/// when this is false.
+[[nodiscard]] bool finiteAndIncreasing(std::span<const double> t,
+                                       double previous = -std::numeric_limits<double>::infinity());
 
 } // namespace torsion::core::detail

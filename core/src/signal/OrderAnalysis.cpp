@@ -3,6 +3,7 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/signal/RealFft.h>
 
+#include "ExactFmod.h"
 #include "OrderTrackDetail.h"
 
 #include <algorithm>
@@ -134,7 +135,7 @@ public:
     [[nodiscard]] std::complex<double> phasor(std::size_t k, double order,
                                               double startAngle_rad) const
     {
-        const double rot = -std::fmod(order * startAngle_rad, 2.0 * std::numbers::pi);
+        const double rot = -detail::exactFmod(order * startAngle_rad, 2.0 * std::numbers::pi);
         return m_gain * m_spectrum[m_bins[k]] * std::polar(1.0, rot);
     }
 
@@ -157,7 +158,7 @@ public:
     [[nodiscard]] double binPhase(std::size_t b, double startAngle_rad) const
     {
         const double order = static_cast<double>(b) / m_binsPerOrder;
-        const double rot = -std::fmod(order * startAngle_rad, 2.0 * std::numbers::pi);
+        const double rot = -detail::exactFmod(order * startAngle_rad, 2.0 * std::numbers::pi);
         return std::arg(m_spectrum[b] * std::polar(1.0, rot));
     }
 
