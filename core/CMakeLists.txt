@@ -24,6 +24,7 @@ target_sources(torsion_core PRIVATE
     src/io/NumberText.h
     src/io/Run.cpp
     src/io/RunCsv.cpp
+    src/io/LineEnds.h
     src/io/RunCsvParser.h
     src/io/PulseCsvReader.cpp
     src/io/RunFile.cpp

@@ -5,6 +5,7 @@
 #include <torsion/core/Error.h>
 #include <torsion/core/io/Run.h>
 
+#include "LineEnds.h"
 #include "NumberText.h"
 
 #include <algorithm>
@@ -101,66 +102,17 @@ private:
                              "run CSV must be UTF-8 or ASCII text");
     }
 
-    // A carriage return not followed by a line feed (classic Mac OS line ends, or a CR inside a
-    // line) would otherwise be read as part of a cell or a metadata value. It is reported as the
-    // problem of its line, before any other problem of that line, and the file's problems are
-    // reported in file order (so a reader that sees the file block by block reports the same).
-    // The rows are not scanned for it ahead of the parse (a pass over the whole file, 5-10 % of
-    // a large file's read): the row parsers never step over a lone CR (a name or a number ends
-    // at a CR, and a row's end wants LF after it), so one in a row is always a parse error of
-    // its line, and reportingLoneCr() reports the CR instead of it. The lines read without the
-    // row parsers (the preamble, comment rows) are scanned as they are read.
-
-    /// The first CR in [from, to) that is followed by a byte other than LF; a CR at the end of
-    /// the text is harmless.
-    [[nodiscard]] const char *firstLoneCr(const char *from, const char *to) const
-    {
-        const char *const end = m_text.data() + m_text.size();
-        for (const char *p = from; p < to; ++p) {
-            p = static_cast<const char *>(std::memchr(p, '\r', static_cast<std::size_t>(to - p)));
-            if (!p)
-                return nullptr;
-            if (p + 1 < end && p[1] != '\n')
-                return p;
-        }
-        return nullptr;
-    }
-
-    /// The first lone CR of the whole text; a large text is scanned in ranges on several
-    /// threads.
-    [[nodiscard]] const char *firstLoneCrOfText() const
-    {
-        const char *const begin = m_text.data();
-        const std::size_t bytes = m_text.size();
-        const std::size_t ranges = std::clamp<std::size_t>(
-            bytes / kChunkBytes, 1, std::max(1u, std::thread::hardware_concurrency()));
-        std::vector<const char *> found(ranges, nullptr);
-        const auto scan = [&](std::size_t r) {
-            found[r] = firstLoneCr(begin + bytes * r / ranges, begin + bytes * (r + 1) / ranges);
-        };
-        {
-            std::vector<std::jthread> threads;
-            for (std::size_t r = 1; r < ranges; ++r)
-                threads.emplace_back(scan, r);
-            scan(0);
-        }
-        for (const char *p : found)
-            if (p)
-                return p;
-        return nullptr;
-    }
-
-    [[nodiscard]] std::int64_t lineOf(const char *p) const
-    {
-        return m_textFirstLine + std::count(m_text.data(), p, '\n');
-    }
+    // A lone CR (LineEnds.h) is reported as the problem of its line, before any other problem
+    // of that line, and a file's problems in file order (as a reader of blocks sees them). The
+    // rows are not scanned for it ahead of the parse: the row parsers never step over a lone CR
+    // (a name or a number ends at a CR, a row's end wants LF after it), so one in a row is
+    // always a parse error of its line, and reportingLoneCr() reports the CR instead. The lines
+    // read without the row parsers (the preamble, comment rows) are scanned as they are read.
 
     [[noreturn]] void loneCrError(const char *p) const
     {
-        const char *lineStart = p;
-        while (lineStart > m_text.data() && lineStart[-1] != '\n')
-            --lineStart;
-        throw InputError({m_source, lineOf(p), static_cast<std::int64_t>(p - lineStart) + 1, {}},
+        const LoneCr at = locateLoneCr(m_text, p, m_textFirstLine);
+        throw InputError({m_source, at.line, at.column, {}},
                          "carriage return (CR) without a line feed: expected LF or CRLF line "
                          "ends (a file with classic Mac CR line ends must be converted)");
     }
@@ -173,8 +125,9 @@ private:
         try {
             read();
         } catch (const InputError &e) {
-            const char *p = firstLoneCrOfText();
-            if (p && (e.location().line <= 0 || lineOf(p) <= e.location().line))
+            const char *p = firstLoneCr(m_text, kChunkBytes);
+            if (p && (e.location().line <= 0 ||
+                      locateLoneCr(m_text, p, m_textFirstLine).line <= e.location().line))
                 loneCrError(p);
             throw;
         }
@@ -183,7 +136,7 @@ private:
     /// For lines the row parsers do not read (the lines before are known to have no lone CR).
     void requireNoLoneCr(const char *from, const char *to) const
     {
-        if (const char *p = firstLoneCr(from, to))
+        if (const char *p = firstLoneCr(m_text, from, to))
             loneCrError(p);
     }
 
