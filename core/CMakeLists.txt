@@ -26,6 +26,8 @@ target_sources(torsion_core PRIVATE
     src/io/RunCsv.cpp
     src/io/LineEnds.h
     src/io/RunCsvParser.h
+    src/io/PulseCsvChunks.h
+    src/io/PulseCsvChunks.cpp
     src/io/PulseCsvReader.cpp
     src/io/RunFile.cpp
     src/io/MatSupport.h

@@ -4,6 +4,7 @@
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/io/RunFile.h>
 
+#include "io/PulseCsvChunks.h"
 #include "TestCompare.h"
 
 #include <QFile>
@@ -66,6 +67,8 @@ private slots:
     void largeFile();
     void pulseRowsInChunks();
     void pulseRowsInChunksErrors();
+    void fileReadInPiecesEqualsTextParse_data();
+    void fileReadInPiecesEqualsTextParse();
     void loneCarriageReturnAnywhere();
     void loneCarriageReturnAfterAnEarlierError();
 };
@@ -608,6 +611,125 @@ void TestRunCsv::loneCarriageReturnAfterAnEarlierError()
     e = errorOf(text, "chunks.csv");
     QVERIFY2(e.rfind("chunks.csv:" + firstLoneCrAt(text) + ": ", 0) == 0, e.c_str());
     QVERIFY2(e.find("carriage return") != std::string::npos, e.c_str());
+}
+
+void TestRunCsv::fileReadInPiecesEqualsTextParse_data()
+{
+    // readRunCsv reads a pulse file of 1 MiB or more in chunks through small buffers (no
+    // mapping); every layout detail and every problem must come out as the parse of the text.
+    QTest::addColumn<int>("variant");
+    QTest::newRow("24 MB, three channels") << 0;
+    QTest::newRow("CRLF, comment rows, blank lines, no final line end") << 1;
+    QTest::newRow("a 5 MB comment row (longer than a piece)") << 2;
+    QTest::newRow("300 KB of metadata (longer than the head)") << 3;
+    QTest::newRow("bad number three quarters in") << 4;
+    QTest::newRow("time going back across the middle") << 5;
+    QTest::newRow("lone CR far in") << 6;
+    QTest::newRow("sampled layout, 2 MB") << 7;
+    QTest::newRow("1 MiB exactly, header only") << 8;
+}
+
+void TestRunCsv::fileReadInPiecesEqualsTextParse()
+{
+    QFETCH(int, variant);
+    const ChunkedPulses f;
+    const std::size_t middle = ChunkedPulses::rows / 2, late = 3 * ChunkedPulses::rows / 4 + 10;
+    std::string text;
+    switch (variant) {
+    case 0:
+        text = f.build();
+        break;
+    case 1: {
+        const std::string lf = f.build();
+        for (std::size_t i = 0, line = 0; i < lf.size(); ++i) {
+            if (lf[i] != '\n') {
+                text += lf[i];
+                continue;
+            }
+            text += "\r\n";
+            if (++line % 1000 == 0)
+                text +=
+                    line % 2000 == 0 ? "# a comment, row " + std::to_string(line) + "\r\n" : "\n";
+        }
+        text.resize(text.size() - 2); // no line end after the last row
+        break;
+    }
+    case 2:
+        text = f.build();
+        text.insert(text.find('\n', text.size() / 3) + 1, "# " + std::string(5u << 20, 'x') + "\n");
+        break;
+    case 3:
+        text = "# description: " + std::string(300u << 10, 'd') + "\n" + f.build();
+        break;
+    case 4:
+        text = f.build(late, "1.2.3");
+        break;
+    case 5:
+        text = f.build(middle, "0");
+        break;
+    case 6:
+        text = f.build();
+        text.insert(text.find('\n', 3 * text.size() / 4) + 4, 1, '\r');
+        break;
+    case 7:
+        text = "time_s,casing_rad\n";
+        for (int i = 0; text.size() < (2u << 20); ++i)
+            text += std::to_string(i) + "e-4," + std::to_string(i % 97) + "e-3\n";
+        break;
+    case 8:
+        text = "# pulses_per_rev_casing: 360\n# pad: ";
+        text += std::string((1u << 20) - text.size() - 16, 'p') + "\nchannel,edge_s\n";
+        QCOMPARE(text.size(), std::size_t(1) << 20);
+        break;
+    }
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pieces.csv"));
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    QCOMPARE(out.write(text.data(), static_cast<qint64>(text.size())),
+             static_cast<qint64>(text.size()));
+    out.close();
+    QVERIFY(text.size() >= (1u << 20));
+
+    const std::string source = path.toStdString();
+    std::string expectedError, gotError;
+    Run expected, got;
+    try {
+        expected = parseRunCsv(text, source);
+    } catch (const InputError &e) {
+        expectedError = e.what();
+    }
+    try {
+        got = readRunCsv(path);
+    } catch (const InputError &e) {
+        gotError = e.what();
+    }
+    QCOMPARE(gotError, expectedError);
+    QCOMPARE(variant >= 4 && variant != 7, !expectedError.empty());
+    // The pieces' reader itself: a run for a good pulse file, none (the parse of the whole file
+    // then reports) for a problem or another layout.
+    QVERIFY(out.open(QIODevice::ReadOnly));
+    const bool read = detail::readPulseCsvInChunks(out.handle(), text.size(), source).has_value();
+    out.close();
+    QCOMPARE(read, variant <= 2);
+    if (!expectedError.empty())
+        return;
+    QCOMPARE(got.channelNames(), expected.channelNames());
+    QCOMPARE(got.metadata.entries().size(), expected.metadata.entries().size());
+    for (std::size_t k = 0; k < expected.metadata.entries().size(); ++k) {
+        QCOMPARE(got.metadata.entries()[k].key, expected.metadata.entries()[k].key);
+        QCOMPARE(got.metadata.entries()[k].value, expected.metadata.entries()[k].value);
+    }
+    QCOMPARE(got.sourceFile(), expected.sourceFile());
+    QVERIFY(got.time_s == expected.time_s);
+    QCOMPARE(got.sampled.size(), expected.sampled.size());
+    for (std::size_t k = 0; k < expected.sampled.size(); ++k)
+        QVERIFY(got.sampled[k].values == expected.sampled[k].values);
+    QCOMPARE(got.pulses.size(), expected.pulses.size());
+    for (std::size_t k = 0; k < expected.pulses.size(); ++k) {
+        QCOMPARE(got.pulses[k].name, expected.pulses[k].name);
+        QVERIFY(got.pulses[k].edges_s == expected.pulses[k].edges_s);
+    }
 }
 
 QTEST_GUILESS_MAIN(TestRunCsv)

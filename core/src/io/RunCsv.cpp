@@ -2,6 +2,7 @@
 #include <torsion/core/io/RunCsv.h>
 
 #include "NumberText.h"
+#include "PulseCsvChunks.h"
 #include "RunCsvParser.h"
 
 #include <QFile>
@@ -55,6 +56,10 @@ Run readRunCsv(const QString &path)
     const qint64 size = file.size();
     if (size == 0)
         throw InputError({source, 0, 0, {}}, "empty file (expected a run CSV v1 file)");
+    if (static_cast<std::size_t>(size) >= detail::kChunkedReadFrom_bytes)
+        if (std::optional<Run> run =
+                detail::readPulseCsvInChunks(file.handle(), static_cast<std::size_t>(size), source))
+            return std::move(*run);
     // Memory-mapping avoids copying a 10-million-row file; fall back to reading for devices
     // that cannot be mapped.
     if (uchar *mapped = file.map(0, size)) {

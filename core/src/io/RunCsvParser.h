@@ -721,6 +721,28 @@ public:
     }
     [[nodiscard]] Run &run() { return m_run; }
     [[nodiscard]] std::int64_t headerLine() const { return m_headerLine; }
+    /// Where the rows start after beginPulseBlocks(): the offset in the first block.
+    [[nodiscard]] std::size_t position() const { return m_pos; }
+
+    // A pulse file read in chunks, each chunk piece by piece through a buffer of its own
+    // (PulseCsvChunks): a part per chunk keeps its edges from piece to piece, and the parser
+    // that read the header joins the parts.
+
+    void setRowsHint(std::size_t rows) { m_rowsHint = rows; }
+    /// Appends the pulse rows of `piece` (whole lines) to those read before. Line numbers are
+    /// the chunk's own: a problem is for the whole-file parse to report.
+    void appendPulsePiece(std::string_view piece)
+    {
+        m_text = piece;
+        m_pos = 0;
+        readPulseRowsOneThread(false);
+    }
+    /// The parts' channels after this one's, in file order; false (this one's channels then
+    /// undefined) when a channel's times do not increase across a seam.
+    [[nodiscard]] bool joinParts(std::vector<CsvParser> &parts)
+    {
+        return joinPulseChunks(parts, std::vector<std::exception_ptr>(parts.size()));
+    }
 
     // Blocks read on other threads: a part parses one block on its own, then the parser that
     // read the blocks before goes on past it as if it had read it.
