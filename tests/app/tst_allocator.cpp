@@ -1,6 +1,7 @@
 // The executables' allocator (cmake/TorsionAllocator.cmake): a large array starts on a 2 MiB
-// boundary (app/allocator/LargeArrays.cpp), small ones are as malloc gives them, and the
-// allocating operators keep the standard's failure contract. Linked like the executables; in a
+// boundary (app/allocator/LargeArrays.cpp), small ones are as malloc gives them, an array freed
+// on another thread is reused (one arena, MallocConfig.cpp), and the allocating operators keep
+// the standard's failure contract. Linked like the executables; in a
 // sanitizer build the sanitizers keep their own allocator and only the contract is checked.
 #include <QTest>
 
@@ -8,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -49,6 +51,29 @@ private slots:
             aligned += onHugePageBoundary(small.back().get()) ? 1 : 0;
         }
         QVERIFY(aligned < 4);
+    }
+
+    void anArrayFreedOnAnotherThreadIsReused()
+    {
+#ifndef TORSION_ALLOCATOR_LINKED
+        QSKIP("the sanitizers' allocator (no TorsionAllocator in this build)");
+#endif
+        // An array made on a worker and freed on this thread (a parsed chunk joined here): the
+        // next array of that size made here gets its pages back (one arena for every thread)
+        // instead of fresh ones the kernel has to zero.
+        constexpr std::size_t bytes = std::size_t{6} << 20;
+        int reused = 0;
+        for (int k = 0; k < 4; ++k) {
+            char *made = nullptr;
+            std::thread([&] {
+                made = new char[bytes];
+                made[0] = made[bytes - 1] = 1;
+            }).join();
+            delete[] made;
+            const std::unique_ptr<char[]> again(new char[bytes]);
+            reused += again.get() == made ? 1 : 0;
+        }
+        QVERIFY2(reused >= 3, qPrintable(QString::number(reused)));
     }
 
     void failuresKeepTheStandardContract()
