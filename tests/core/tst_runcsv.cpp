@@ -65,8 +65,8 @@ private slots:
     void missingFile();
     void mutatedInputNeverCrashes();
     void largeFile();
-    void pulseRowsInChunks();
-    void pulseRowsInChunksErrors();
+    void largePulseText();
+    void largePulseTextErrors();
     void fileReadInPiecesEqualsTextParse_data();
     void fileReadInPiecesEqualsTextParse();
     void loneCarriageReturnAnywhere();
@@ -437,7 +437,7 @@ void TestRunCsv::largeFile()
 
 namespace {
 
-/// A pulse file of about 24 MB (parsed in chunks on a machine with two or more cores): casing and
+/// A pulse file of about 24 MB (read in chunks on a machine with two or more cores): casing and
 /// ring alternate, a third channel first appears three quarters in. Edge k of a channel is
 /// k * 1e-5 s plus an offset, written with 17 digits so that it reads back exactly.
 struct ChunkedPulses
@@ -483,7 +483,7 @@ struct ChunkedPulses
 
 } // namespace
 
-void TestRunCsv::pulseRowsInChunks()
+void TestRunCsv::largePulseText()
 {
     const ChunkedPulses f;
     const std::string text = f.build();
@@ -505,10 +505,11 @@ void TestRunCsv::pulseRowsInChunks()
     }
 }
 
-void TestRunCsv::pulseRowsInChunksErrors()
+void TestRunCsv::largePulseTextErrors()
 {
-    // Problems far into the file (in a later chunk) and a time that goes back across the middle
-    // (a chunk seam) are reported with the file's own line numbers.
+    // Problems far into a large file and a time that goes back across the middle (where a file
+    // read in chunks has a seam) are reported with the file's own line numbers; the file read
+    // reports them as this parse does (fileReadInPiecesEqualsTextParse).
     const ChunkedPulses f;
     const std::size_t late = 3 * ChunkedPulses::rows / 4 + 10; // a casing row
     QCOMPARE(ChunkedPulses::slot(late).first, 0);

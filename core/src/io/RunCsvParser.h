@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
-#include <exception>
 #include <limits>
 #include <optional>
 #include <string>
@@ -34,8 +33,8 @@ inline std::string quoted(std::string_view s)
     return out;
 }
 
-/// Pulse rows and the line-end check of a file larger than twice this are split into ranges of
-/// at least this size, one per core.
+/// A pulse file's rows (PulseCsvChunks) and the line-end scan of a text larger than twice this
+/// are split into ranges of at least this size, one per core.
 inline constexpr std::size_t kChunkBytes = 8u << 20;
 
 inline bool isBlank(char c)
@@ -70,7 +69,7 @@ public:
             if (m_header.empty())
                 fail(0, {}, "empty file (expected '# key: value' lines, a header row and data)");
             if (m_header.size() == 2 && m_header[0] == "channel" && m_header[1] == "edge_s")
-                readPulseRows();
+                readPulseRowsOneThread();
             else
                 readSampledRows();
             m_run.validate();
@@ -536,100 +535,6 @@ private:
         return q;
     }
 
-    /// Pulse rows of a large file are parsed in chunks on several threads (about 8 MB each, at
-    /// most one per core), split at line ends. Any problem a chunk finds after the first (whose
-    /// line numbers it cannot know), or edge times that do not increase across a chunk seam,
-    /// sends the file through the one-thread parse, which reports it with its line exactly.
-    void readPulseRows()
-    {
-        const std::size_t data = m_text.size() - m_pos;
-        const std::size_t chunks = std::min<std::size_t>(
-            {data / kChunkBytes, std::max(1u, std::thread::hardware_concurrency()), 8});
-        if (chunks < 2) {
-            readPulseRowsOneThread();
-            return;
-        }
-        std::vector<std::size_t> bounds{m_pos};
-        for (std::size_t c = 1; c < chunks; ++c) {
-            const std::size_t target = m_pos + data * c / chunks;
-            const std::size_t at = m_text.find('\n', target); // the chunk starts after it
-            if (at != std::string_view::npos && at + 1 > bounds.back() && at + 1 < m_text.size())
-                bounds.push_back(at + 1);
-        }
-        bounds.push_back(m_text.size());
-        std::vector<CsvParser> parts;
-        parts.reserve(bounds.size() - 1);
-        for (std::size_t c = 0; c + 1 < bounds.size(); ++c) {
-            parts.emplace_back(m_text.substr(0, bounds[c + 1]), m_source);
-            CsvParser &part = parts.back();
-            part.m_pos = bounds[c];
-            part.m_line = c == 0 ? m_line : 0;
-            part.m_header = m_header;
-            part.m_headerLine = m_headerLine;
-        }
-        // The first chunk's channels hold the whole file's edges in the end: reserved for all
-        // (address space only until written), the others' are appended without reallocating.
-        parts[0].m_rowsHint = estimateRows();
-        std::vector<std::exception_ptr> failures(parts.size());
-        {
-            std::vector<std::jthread> threads;
-            for (std::size_t c = 1; c < parts.size(); ++c)
-                threads.emplace_back([&, c] {
-                    try {
-                        parts[c].readPulseRowsOneThread(false);
-                    } catch (...) {
-                        failures[c] = std::current_exception();
-                    }
-                });
-            try {
-                parts[0].readPulseRowsOneThread(false);
-            } catch (...) {
-                failures[0] = std::current_exception();
-            }
-        }
-        if (failures[0])
-            std::rethrow_exception(failures[0]);
-        if (!joinPulseChunks(parts, failures)) {
-            m_run.pulses.clear();
-            m_last.clear();
-            readPulseRowsOneThread(); // reports the problem with its line
-            return;
-        }
-        if (m_run.pulses.empty())
-            throw InputError({m_source, m_headerLine, 0, {}},
-                             "header only: no data rows after the header");
-    }
-
-    /// Appends the chunks' channels in file order (a channel first seen in a later chunk comes
-    /// after the earlier ones); false when a chunk failed or a channel's times do not increase
-    /// across a seam.
-    bool joinPulseChunks(std::vector<CsvParser> &parts,
-                         const std::vector<std::exception_ptr> &failures)
-    {
-        for (const std::exception_ptr &f : failures)
-            if (f)
-                return false;
-        std::vector<PulseChannel> &out = m_run.pulses;
-        out = std::move(parts[0].m_run.pulses);
-        for (std::size_t c = 1; c < parts.size(); ++c) {
-            for (PulseChannel &channel : parts[c].m_run.pulses) {
-                auto it = std::find_if(out.begin(), out.end(), [&](const PulseChannel &o) {
-                    return o.name == channel.name;
-                });
-                if (it == out.end()) {
-                    out.push_back(std::move(channel));
-                    continue;
-                }
-                if (!it->edges_s.empty() && !channel.edges_s.empty() &&
-                    !(channel.edges_s.front() > it->edges_s.back()))
-                    return false;
-                it->edges_s.insert(it->edges_s.end(), channel.edges_s.begin(),
-                                   channel.edges_s.end());
-            }
-        }
-        return true;
-    }
-
     void readPulseRowsOneThread(bool requireRows = true)
     {
         const std::size_t rows = m_rowsHint > 0 ? m_rowsHint : estimateRows();
@@ -737,11 +642,51 @@ public:
         m_pos = 0;
         readPulseRowsOneThread(false);
     }
-    /// The parts' channels after this one's, in file order; false (this one's channels then
-    /// undefined) when a channel's times do not increase across a seam.
+    /// This parser gets the parts' channels in file order (a channel first seen in a later part
+    /// comes after the earlier ones); false (its channels then undefined) when a channel's times
+    /// do not increase across a seam.
     [[nodiscard]] bool joinParts(std::vector<CsvParser> &parts)
     {
-        return joinPulseChunks(parts, std::vector<std::exception_ptr>(parts.size()));
+        std::vector<PulseChannel> &out = m_run.pulses;
+        out = std::move(parts[0].m_run.pulses);
+        // The seams are checked first; then each channel's pieces are appended on a thread of
+        // its own (the copy is mostly the first touch of the room reserved, which the kernel
+        // zeroes).
+        std::vector<std::vector<const std::vector<double> *>> pieces(out.size());
+        std::vector<double> last(out.size(), -std::numeric_limits<double>::infinity());
+        for (std::size_t k = 0; k < out.size(); ++k)
+            if (!out[k].edges_s.empty())
+                last[k] = out[k].edges_s.back();
+        for (std::size_t c = 1; c < parts.size(); ++c) {
+            for (PulseChannel &channel : parts[c].m_run.pulses) {
+                const auto it = std::find_if(out.begin(), out.end(), [&](const PulseChannel &o) {
+                    return o.name == channel.name;
+                });
+                const auto k = static_cast<std::size_t>(it - out.begin());
+                if (it == out.end()) {
+                    out.push_back(std::move(channel));
+                    pieces.emplace_back();
+                    last.push_back(out.back().edges_s.back());
+                    continue;
+                }
+                if (channel.edges_s.empty())
+                    continue;
+                if (!(channel.edges_s.front() > last[k]))
+                    return false;
+                pieces[k].push_back(&channel.edges_s);
+                last[k] = channel.edges_s.back();
+            }
+        }
+        const auto append = [&](std::size_t k) {
+            for (const std::vector<double> *piece : pieces[k])
+                out[k].edges_s.insert(out[k].edges_s.end(), piece->begin(), piece->end());
+        };
+        std::vector<std::jthread> threads;
+        for (std::size_t k = 1; k < out.size(); ++k)
+            if (!pieces[k].empty())
+                threads.emplace_back(append, k);
+        append(0);
+        return true;
     }
 
     // Blocks read on other threads: a part parses one block on its own, then the parser that
