@@ -64,6 +64,7 @@ private slots:
     void stringsAsQtEscapesThem();
     void documentsAsQtLaysThemOut();
     void streamedMemberSortedIn();
+    void tracksAsTheirDocument_data();
     void tracksAsTheirDocument();
     void misuseIsRefused();
 };
@@ -184,9 +185,19 @@ void TestJsonText::streamedMemberSortedIn()
     }
 }
 
+void TestJsonText::tracksAsTheirDocument_data()
+{
+    // Up to kJsonLaidOutInParallelUpTo_numbers, the second channel is laid out on a thread of
+    // its own; above it, every channel is written as it is laid out.
+    QTest::addColumn<int>("blocks");
+    QTest::newRow("laid out in parallel") << 30000;
+    QTest::newRow("laid out in turn") << 45000;
+}
+
 void TestJsonText::tracksAsTheirDocument()
 {
-    // Two channels given out of key order, an empty track, a NaN amplitude.
+    QFETCH(int, blocks);
+    // Three channels given out of key order, an empty track, a NaN amplitude.
     RunTracks t;
     t.warnings = {"first warning", "second \"quoted\""};
     ChannelTracks ring{"ring", {}, {}};
@@ -197,7 +208,7 @@ void TestJsonText::tracksAsTheirDocument()
     // Long tracks: the writer flushes its buffer many times within one array.
     for (const double order : {6.0, 7.5, 9.0}) {
         OrderTrack k{order, {}, {}, {}, {}};
-        for (int b = 0; b < 30000; ++b) {
+        for (int b = 0; b < blocks; ++b) {
             k.speed_rpm.push_back(1000.0 + b / 15.0);
             k.amplitude_rad.push_back(1e-4 / (1.0 + b % 97));
             k.phase_rad.push_back(std::remainder(0.001 * b * order, 6.283185307179586));
@@ -205,7 +216,15 @@ void TestJsonText::tracksAsTheirDocument()
         }
         casing.tracks.push_back(std::move(k));
     }
-    t.channels = {ring, casing};
+    ChannelTracks tacho{"tacho", {}, {}};
+    tacho.tracks.push_back(
+        {1.0, {1500.0, 1501.0, 1502.0}, {0.5, 0.25, 0.125}, {0.0, 1.0, 2.0}, {1e-3, 1e-3, 1e-3}});
+    t.channels = {ring, tacho, casing};
+    std::size_t numbers = 0;
+    for (const ChannelTracks &c : t.channels)
+        for (const OrderTrack &k : c.tracks)
+            numbers += 4 * k.speed_rpm.size();
+    QCOMPARE(numbers <= kJsonLaidOutInParallelUpTo_numbers, blocks == 30000);
 
     QJsonObject channels;
     for (const ChannelTracks &c : t.channels) {

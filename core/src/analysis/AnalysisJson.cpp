@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <memory>
+#include <thread>
 
 namespace torsion::core {
 
@@ -164,35 +167,74 @@ QJsonObject harmonicsToJson(const RunHarmonics &h)
     };
 }
 
+namespace {
+
+/// One channel's array of tracks.
+void writeChannelTracks(JsonTextWriter &out, const ChannelTracks &c)
+{
+    out.beginArray();
+    for (const OrderTrack &track : c.tracks) {
+        out.beginObject();
+        out.key("amplitude_rad");
+        out.numbers(track.amplitude_rad);
+        out.key("amplitude_stderr_rad");
+        out.numbers(track.amplitudeStdErr_rad);
+        out.key("order");
+        out.number(track.order);
+        out.key("phase_rad");
+        out.numbers(track.phase_rad);
+        out.key("speed_rpm");
+        out.numbers(track.speed_rpm);
+        out.endObject();
+    }
+    out.endArray();
+}
+
+} // namespace
+
 void writeTracksJson(JsonTextWriter &out, const RunTracks &t, QJsonObject extra)
 {
     extra.insert(QStringLiteral("warnings"), jsonStrings(t.warnings));
     std::vector<const ChannelTracks *> channels;
-    for (const ChannelTracks &c : t.channels)
+    std::size_t numbers = 0;
+    for (const ChannelTracks &c : t.channels) {
         channels.push_back(&c);
+        for (const OrderTrack &track : c.tracks)
+            numbers += 4 * track.speed_rpm.size();
+    }
     std::sort(channels.begin(), channels.end(), [](const ChannelTracks *a, const ChannelTracks *b) {
         return qs(a->channel) < qs(b->channel); // QJsonObject's key order
     });
     out.objectWith(extra, "channels", [&] {
         out.beginObject();
-        for (const ChannelTracks *c : channels) {
-            out.key(c->channel);
-            out.beginArray();
-            for (const OrderTrack &track : c->tracks) {
-                out.beginObject();
-                out.key("amplitude_rad");
-                out.numbers(track.amplitude_rad);
-                out.key("amplitude_stderr_rad");
-                out.numbers(track.amplitudeStdErr_rad);
-                out.key("order");
-                out.number(track.order);
-                out.key("phase_rad");
-                out.numbers(track.phase_rad);
-                out.key("speed_rpm");
-                out.numbers(track.speed_rpm);
-                out.endObject();
+        // Most of the time goes into the shortest digits of each number: the channels after
+        // the first are laid out in memory on threads of their own meanwhile, unless their
+        // text would be long (a long run's tracks are written as they are laid out).
+        std::vector<std::unique_ptr<JsonTextWriter>> laidOut(channels.size());
+        std::vector<std::exception_ptr> failures(channels.size());
+        std::vector<std::jthread> threads;
+        if (numbers <= kJsonLaidOutInParallelUpTo_numbers)
+            for (std::size_t k = 1; k < channels.size(); ++k)
+                threads.emplace_back([&, k, depth = out.depth()] {
+                    try {
+                        auto w = std::make_unique<JsonTextWriter>(depth);
+                        writeChannelTracks(*w, *channels[k]);
+                        laidOut[k] = std::move(w);
+                    } catch (...) {
+                        failures[k] = std::current_exception();
+                    }
+                });
+        for (std::size_t k = 0; k < channels.size(); ++k) {
+            out.key(channels[k]->channel);
+            if (k == 0 || threads.empty()) {
+                writeChannelTracks(out, *channels[k]);
+                continue;
             }
-            out.endArray();
+            threads[k - 1].join();
+            if (failures[k])
+                std::rethrow_exception(failures[k]);
+            out.rawValue(laidOut[k]->text());
+            laidOut[k].reset();
         }
         out.endObject();
     });

@@ -134,6 +134,8 @@ JsonTextWriter::JsonTextWriter(std::FILE *out) : m_out(out)
     m_buffer.reserve(kFlushBytes + 4096);
 }
 
+JsonTextWriter::JsonTextWriter(std::size_t depth) : m_depth(depth) {}
+
 JsonTextWriter::~JsonTextWriter() = default;
 
 void JsonTextWriter::beforeValue()
@@ -149,7 +151,7 @@ void JsonTextWriter::beforeValue()
         throw std::logic_error("JsonTextWriter: a value inside an object needs a key");
     m_buffer += level.empty ? "" : ",\n";
     level.empty = false;
-    appendIndent(m_buffer, m_levels.size());
+    appendIndent(m_buffer, depth());
 }
 
 void JsonTextWriter::key(std::string_view utf8)
@@ -159,7 +161,7 @@ void JsonTextWriter::key(std::string_view utf8)
     Level &level = m_levels.back();
     m_buffer += level.empty ? "" : ",\n";
     level.empty = false;
-    appendIndent(m_buffer, m_levels.size());
+    appendIndent(m_buffer, depth());
     appendJsonString(m_buffer, utf8);
     m_buffer += ": ";
     m_afterKey = true;
@@ -186,7 +188,7 @@ void JsonTextWriter::close(char bracket)
     if (!m_levels.back().empty)
         m_buffer += '\n';
     m_levels.pop_back();
-    appendIndent(m_buffer, m_levels.size());
+    appendIndent(m_buffer, depth());
     m_buffer += bracket;
     flushIfFull();
 }
@@ -295,9 +297,16 @@ void JsonTextWriter::objectWith(const QJsonObject &members, std::string_view str
     endObject();
 }
 
+void JsonTextWriter::rawValue(std::string_view text)
+{
+    beforeValue();
+    m_buffer += text;
+    flushIfFull();
+}
+
 void JsonTextWriter::flushIfFull()
 {
-    if (m_buffer.size() < kFlushBytes)
+    if (!m_out || m_buffer.size() < kFlushBytes)
         return;
     if (std::fwrite(m_buffer.data(), 1, m_buffer.size(), m_out) != m_buffer.size())
         throw std::runtime_error("cannot write the JSON output");
@@ -306,6 +315,8 @@ void JsonTextWriter::flushIfFull()
 
 void JsonTextWriter::finish()
 {
+    if (!m_out)
+        throw std::logic_error("JsonTextWriter: finish of an in-memory value");
     if (!m_levels.empty() || m_afterKey)
         throw std::logic_error("JsonTextWriter: finish inside an open object or array");
     m_buffer += '\n';

@@ -50,10 +50,15 @@ namespace torsion::core {
 /// phase_rad, amplitude_stderr_rad, phase_stderr_rad}]}, warnings}.
 [[nodiscard]] QJsonObject harmonicsToJson(const RunHarmonics &harmonics);
 
+/// Tracks of up to this many numbers in all are laid out one channel per thread.
+inline constexpr std::size_t kJsonLaidOutInParallelUpTo_numbers = 500'000;
+
 /// Writes {channels: {<channel>: [{order, speed_rpm: [...], amplitude_rad: [...], phase_rad:
 /// [...], amplitude_stderr_rad: [...]}]}, warnings} with the members of `extra` added, as the
 /// QJsonObject of these members would print (keys sorted, JsonText.h), without building the
-/// arrays as JSON values first. The order maps are not written.
+/// arrays as JSON values first. The order maps are not written. Up to
+/// kJsonLaidOutInParallelUpTo_numbers, the channels after the first are laid out in memory on
+/// threads of their own (the same text); more are written as they are laid out.
 void writeTracksJson(JsonTextWriter &out, const RunTracks &tracks, QJsonObject extra = {});
 
 } // namespace torsion::core

@@ -31,6 +31,9 @@ class JsonTextWriter
 public:
     /// Writes to `out` (not owned) in blocks of about 64 KiB.
     explicit JsonTextWriter(std::FILE *out);
+    /// Keeps the text in memory (text()): one value laid out as it would be `depth` levels
+    /// deep in a document (depth() of the writer it goes to), for that writer's rawValue().
+    explicit JsonTextWriter(std::size_t depth);
     JsonTextWriter(const JsonTextWriter &) = delete;
     JsonTextWriter &operator=(const JsonTextWriter &) = delete;
     ~JsonTextWriter();
@@ -47,6 +50,12 @@ public:
     void string(std::string_view utf8);
     /// Any Qt JSON value (objects with their keys in QJsonObject's order).
     void value(const QJsonValue &value);
+    /// A value laid out by an in-memory writer of this one's depth(), as it is.
+    void rawValue(std::string_view text);
+    /// Levels of objects and arrays open (with the in-memory writer's own depth).
+    [[nodiscard]] std::size_t depth() const noexcept { return m_depth + m_levels.size(); }
+    /// The text of an in-memory writer.
+    [[nodiscard]] const std::string &text() const noexcept { return m_buffer; }
     /// The object `members` with one more member, `streamedKey`, whose value `streamValue`
     /// writes (one value, through this writer), placed where QJsonObject would sort it.
     void objectWith(const QJsonObject &members, std::string_view streamedKey,
@@ -65,7 +74,8 @@ private:
     void close(char bracket);
     void flushIfFull();
 
-    std::FILE *m_out;
+    std::FILE *m_out = nullptr; ///< null: in memory
+    std::size_t m_depth = 0;    ///< levels around the in-memory writer's value
     std::string m_buffer;
     std::vector<Level> m_levels;
     bool m_afterKey = false;
