@@ -42,7 +42,10 @@ void appendJsonNumber(std::string &out, double value)
     const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::scientific);
     const std::string_view sci(buf, static_cast<std::size_t>(r.ptr - buf));
     const bool negative = sci.front() == '-';
-    const std::size_t e = sci.find('e');
+    // d[.ddd]e+XX: the exponent has two or three digits (a loop, not a call to memchr).
+    std::size_t e = sci.size() - 3;
+    while (sci[e] != 'e')
+        --e;
     char digits[20]; // at most 17 significant digits
     int n = 0;
     for (std::size_t k = negative ? 1 : 0; k < e; ++k)
