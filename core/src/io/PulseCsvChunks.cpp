@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <string_view>
 #include <thread>
@@ -67,8 +68,8 @@ void readChunk(int fd, std::size_t from, std::size_t to, CsvParser &part)
     }
 }
 
-/// The offset after the first line end at or after `target`, or `size` when a line from there
-/// is longer than a window (the chunk then goes to the end of the file).
+/// The offset after the first line end at or after `target`, or `size` when there is none in
+/// the next 256 KiB (the chunk before then goes to the end of the file).
 std::size_t lineStartAfter(int fd, std::size_t target, std::size_t size)
 {
     char window[4096];
@@ -128,6 +129,7 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
             parts.back().setRowsHint(rowsIn(c == 0 ? data : bounds[c + 1] - bounds[c]));
         }
         std::vector<char> failed(parts.size(), 0);
+        std::vector<std::exception_ptr> errors(parts.size()); // other than the file's problems
         {
             const auto read = [&](std::size_t c) {
                 try {
@@ -136,6 +138,8 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
                     failed[c] = 1;
                 } catch (const ReadFailed &) {
                     failed[c] = 1;
+                } catch (...) {
+                    errors[c] = std::current_exception();
                 }
             };
             std::vector<std::jthread> threads;
@@ -143,6 +147,9 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
                 threads.emplace_back(read, c);
             read(0);
         }
+        for (const std::exception_ptr &e : errors)
+            if (e)
+                std::rethrow_exception(e);
         if (std::find(failed.begin(), failed.end(), 1) != failed.end() ||
             !header.joinParts(parts) || header.run().pulses.empty())
             return std::nullopt;
