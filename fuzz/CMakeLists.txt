@@ -17,6 +17,7 @@ endfunction()
 
 torsion_add_fuzzer(fuzz_run_csv SOURCES fuzz_run_csv.cpp)
 torsion_add_fuzzer(fuzz_pulse_csv SOURCES fuzz_pulse_csv.cpp)
+target_include_directories(fuzz_pulse_csv PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 torsion_add_fuzzer(fuzz_run_mat SOURCES fuzz_run_mat.cpp)
 torsion_add_fuzzer(fuzz_mat_catalogue SOURCES fuzz_mat_catalogue.cpp)
 torsion_add_fuzzer(fuzz_campaign_json SOURCES fuzz_campaign_json.cpp)

@@ -628,6 +628,7 @@ void TestRunCsv::fileReadInPiecesEqualsTextParse_data()
     QTest::newRow("lone CR far in") << 6;
     QTest::newRow("sampled layout, 2 MB") << 7;
     QTest::newRow("1 MiB exactly, header only") << 8;
+    QTest::newRow("header, then 2 MB of comment rows") << 9;
 }
 
 void TestRunCsv::fileReadInPiecesEqualsTextParse()
@@ -682,6 +683,11 @@ void TestRunCsv::fileReadInPiecesEqualsTextParse()
         text += std::string((1u << 20) - text.size() - 16, 'p') + "\nchannel,edge_s\n";
         QCOMPARE(text.size(), std::size_t(1) << 20);
         break;
+    case 9: // no chunk has a row (a crash of the join, found by fuzz_pulse_csv)
+        text = "# pulses_per_rev_casing: 360\nchannel,edge_s\n";
+        while (text.size() < (2u << 20))
+            text += "# a comment row that is not a pulse\n";
+        break;
     }
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("pieces.csv"));
@@ -711,8 +717,17 @@ void TestRunCsv::fileReadInPiecesEqualsTextParse()
     // then reports) for a problem or another layout.
     QVERIFY(out.open(QIODevice::ReadOnly));
     const bool read = detail::readPulseCsvInChunks(out.handle(), text.size(), source).has_value();
+    // Pieces of 4093 bytes and 1 MiB chunks: lines meet a piece's end all through the file.
+    const std::optional<Run> small = detail::readPulseCsvInChunks(out.handle(), text.size(), source,
+                                                                  {64u << 10, 4093, 1u << 20});
     out.close();
     QCOMPARE(read, variant <= 2);
+    QCOMPARE(small.has_value(), variant <= 2);
+    if (small) {
+        QCOMPARE(small->channelNames(), expected.channelNames());
+        for (std::size_t k = 0; k < expected.pulses.size(); ++k)
+            QVERIFY(small->pulses[k].edges_s == expected.pulses[k].edges_s);
+    }
     if (!expectedError.empty())
         return;
     QCOMPARE(got.channelNames(), expected.channelNames());

@@ -21,9 +21,6 @@ using runcsv::CsvParser;
 
 namespace {
 
-constexpr std::size_t kHeadBytes = std::size_t(256) << 10; ///< holds the metadata and header
-constexpr std::size_t kPieceBytes = std::size_t(2) << 20;  ///< a chunk's buffer: one huge page
-
 /// A read that did not give the bytes the file's size promised.
 struct ReadFailed
 {};
@@ -44,9 +41,9 @@ void readAt(int fd, char *to, std::size_t n, std::size_t offset)
 
 /// The rows of bytes [from, to) of the file into `part`, piece by piece: whole lines go to the
 /// parser, the part of a line at a piece's end moves to the buffer's front for the next read.
-void readChunk(int fd, std::size_t from, std::size_t to, CsvParser &part)
+void readChunk(int fd, std::size_t from, std::size_t to, std::size_t pieceBytes, CsvParser &part)
 {
-    std::size_t capacity = kPieceBytes, held = 0, at = from;
+    std::size_t capacity = std::max<std::size_t>(pieceBytes, 1), held = 0, at = from;
     std::unique_ptr<char[]> buffer(new char[capacity]);
     while (at < to) {
         const std::size_t n = std::min(capacity - held, to - at);
@@ -69,8 +66,8 @@ void readChunk(int fd, std::size_t from, std::size_t to, CsvParser &part)
 }
 
 /// The offset after the first line end at or after `target`, or `size` when there is none in
-/// the next 256 KiB (the chunk before then goes to the end of the file).
-std::size_t lineStartAfter(int fd, std::size_t target, std::size_t size)
+/// the next `within` bytes (the chunk before then goes to the end of the file).
+std::size_t lineStartAfter(int fd, std::size_t target, std::size_t size, std::size_t within)
 {
     char window[4096];
     for (std::size_t at = target; at < size; at += sizeof window) {
@@ -78,7 +75,7 @@ std::size_t lineStartAfter(int fd, std::size_t target, std::size_t size)
         readAt(fd, window, n, at);
         if (const void *nl = std::memchr(window, '\n', n))
             return at + static_cast<std::size_t>(static_cast<const char *>(nl) - window) + 1;
-        if (at - target > kHeadBytes)
+        if (at - target > within)
             break;
     }
     return size;
@@ -86,10 +83,11 @@ std::size_t lineStartAfter(int fd, std::size_t target, std::size_t size)
 
 } // namespace
 
-std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::string &source)
+std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::string &source,
+                                        const PulseChunkSizes &sizes)
 {
     try {
-        const std::size_t headBytes = std::min(size, kHeadBytes);
+        const std::size_t headBytes = std::min(size, sizes.head);
         const std::unique_ptr<char[]> head(new char[headBytes]);
         readAt(fd, head.get(), headBytes, 0);
         const std::string_view headText(head.get(), headBytes);
@@ -110,11 +108,11 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
 
         const std::size_t data = size - first;
         const std::size_t chunks = std::clamp<std::size_t>(
-            data / runcsv::kChunkBytes, 1,
+            data / std::max<std::size_t>(sizes.chunk, 1), 1,
             std::min<std::size_t>(8, std::max(1u, std::thread::hardware_concurrency())));
         std::vector<std::size_t> bounds{first};
         for (std::size_t c = 1; c < chunks; ++c) {
-            const std::size_t at = lineStartAfter(fd, first + data * c / chunks, size);
+            const std::size_t at = lineStartAfter(fd, first + data * c / chunks, size, sizes.head);
             if (at > bounds.back() && at < size)
                 bounds.push_back(at);
         }
@@ -133,7 +131,7 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
         {
             const auto read = [&](std::size_t c) {
                 try {
-                    readChunk(fd, bounds[c], bounds[c + 1], parts[c]);
+                    readChunk(fd, bounds[c], bounds[c + 1], sizes.piece, parts[c]);
                 } catch (const InputError &) {
                     failed[c] = 1;
                 } catch (const ReadFailed &) {

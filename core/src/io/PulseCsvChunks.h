@@ -19,7 +19,16 @@ inline constexpr std::size_t kChunkedReadFrom_bytes = std::size_t(1) << 20;
 /// machine, several times the copy) and is torn down afterwards. nullopt when the file is not
 /// in the pulse layout or any problem is met: the caller then parses the whole file, which
 /// reports the problem with its line.
+/// The sizes readPulseCsvInChunks() works with (smaller ones only to test and fuzz it).
+struct PulseChunkSizes
+{
+    std::size_t head = std::size_t(256) << 10; ///< the bytes that hold the metadata and header
+    std::size_t piece = std::size_t(2) << 20;  ///< a chunk's buffer: one huge page
+    std::size_t chunk = std::size_t(8) << 20;  ///< the least a chunk (and a core) is given
+};
+
 [[nodiscard]] std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size,
-                                                      const std::string &source);
+                                                      const std::string &source,
+                                                      const PulseChunkSizes &sizes = {});
 
 } // namespace torsion::core::detail

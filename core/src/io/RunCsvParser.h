@@ -685,7 +685,8 @@ public:
         for (std::size_t k = 1; k < out.size(); ++k)
             if (!pieces[k].empty())
                 threads.emplace_back(append, k);
-        append(0);
+        if (!out.empty())
+            append(0);
         return true;
     }
 
