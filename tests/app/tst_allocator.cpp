@@ -1,8 +1,8 @@
 // The executables' allocator (cmake/TorsionAllocator.cmake): a large array starts on a 2 MiB
 // boundary (app/allocator/LargeArrays.cpp), small ones are as malloc gives them, an array freed
 // on another thread is reused (one arena, MallocConfig.cpp), and the allocating operators keep
-// the standard's failure contract. Linked like the executables; in a
-// sanitizer build the sanitizers keep their own allocator and only the contract is checked.
+// the standard's failure contract. Linked like the executables; in a sanitizer build the
+// sanitizers keep their own allocator and only the contract is checked.
 #include <QTest>
 
 #include <cstdint>
