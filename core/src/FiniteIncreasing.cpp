@@ -1,5 +1,6 @@
 #include "FiniteIncreasing.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 

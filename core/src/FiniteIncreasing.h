@@ -2,7 +2,6 @@
 // The check that a record of times (edges, instants, angles) is usable: every value finite and
 // above the one before. Shared by the run's validation (io) and the signal functions.
 
-#include <cmath>
 #include <limits>
 #include <span>
 

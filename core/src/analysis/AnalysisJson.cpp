@@ -214,16 +214,16 @@ void writeTracksJson(JsonTextWriter &out, const RunTracks &t, QJsonObject extra)
         std::vector<std::exception_ptr> failures(channels.size());
         std::vector<std::jthread> threads;
         if (numbers <= kJsonLaidOutInParallelUpTo_numbers)
-            for (std::size_t k = 1; k < channels.size(); ++k)
-                threads.emplace_back([&, k, depth = out.depth()] {
+            for (std::size_t k = 1; k < channels.size(); ++k) {
+                laidOut[k] = std::make_unique<JsonTextWriter>(out.depth());
+                threads.emplace_back([&, k] {
                     try {
-                        auto w = std::make_unique<JsonTextWriter>(depth);
-                        writeChannelTracks(*w, *channels[k]);
-                        laidOut[k] = std::move(w);
+                        writeChannelTracks(*laidOut[k], *channels[k]);
                     } catch (...) {
                         failures[k] = std::current_exception();
                     }
                 });
+            }
         for (std::size_t k = 0; k < channels.size(); ++k) {
             out.key(channels[k]->channel);
             if (k == 0 || threads.empty()) {

@@ -22,9 +22,11 @@ inline constexpr std::size_t kChunkedReadFrom_bytes = std::size_t(1) << 20;
 /// The sizes readPulseCsvInChunks() works with (smaller ones only to test and fuzz it).
 struct PulseChunkSizes
 {
-    std::size_t head = std::size_t(256) << 10; ///< the bytes that hold the metadata and header
-    std::size_t piece = std::size_t(2) << 20;  ///< a chunk's buffer: one huge page
-    std::size_t chunk = std::size_t(8) << 20;  ///< the least a chunk (and a core) is given
+    /// The bytes that hold the metadata and header; also how far past a chunk's planned start
+    /// a line end is looked for.
+    std::size_t head = std::size_t(256) << 10;
+    std::size_t piece = std::size_t(2) << 20; ///< a chunk's buffer: one huge page
+    std::size_t chunk = std::size_t(8) << 20; ///< the least a chunk (and a core) is given
 };
 
 [[nodiscard]] std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size,

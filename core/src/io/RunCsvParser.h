@@ -33,8 +33,8 @@ inline std::string quoted(std::string_view s)
     return out;
 }
 
-/// A pulse file's rows (PulseCsvChunks) and the line-end scan of a text larger than twice this
-/// are split into ranges of at least this size, one per core.
+/// The lone-CR scan of a text larger than twice this is split into ranges of at least this size,
+/// one per core.
 inline constexpr std::size_t kChunkBytes = 8u << 20;
 
 inline bool isBlank(char c)
