@@ -25,6 +25,7 @@ target_sources(torsion_core PRIVATE
     src/io/Run.cpp
     src/io/RunCsv.cpp
     src/io/LineEnds.h
+    src/io/PulseRowScan.h
     src/io/RunCsvParser.h
     src/io/PulseCsvChunks.h
     src/io/PulseCsvChunks.cpp

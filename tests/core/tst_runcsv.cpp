@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <charconv>
 #include <clocale>
 #include <cmath>
 #include <cstdio>
@@ -71,6 +72,9 @@ private slots:
     void fileReadInPiecesEqualsTextParse();
     void loneCarriageReturnAnywhere();
     void loneCarriageReturnAfterAnEarlierError();
+    void rowScanHandsOverOtherRows_data();
+    void rowScanHandsOverOtherRows();
+    void rowScanKeepsLineNumbers();
 };
 
 void TestRunCsv::sampledLayout_data()
@@ -548,6 +552,100 @@ std::string firstLoneCrAt(const std::string &text)
 }
 
 } // namespace
+
+namespace {
+
+/// A pulse text of 400 alternating casing and ring rows (casing edge k at 0.001 (k + 1) s, the
+/// ring's 0.0004 s later), row r on line 5 + r, with `lines` put in place of row `at` (which
+/// is dropped when `replace`); the rows the plain-row scan reads (PulseRowScan.h) around the
+/// ones it hands to the careful parser.
+std::string scannedPulses(std::size_t at, const std::string &lines, bool replace = true)
+{
+    std::string text = "# torsionbench-run: 1\n# pulses_per_rev_casing: 360\n"
+                       "# pulses_per_rev_ring: 360\nchannel,edge_s\n";
+    for (std::size_t r = 0; r < 400; ++r) {
+        if (r == at) {
+            text += lines;
+            if (replace)
+                continue;
+        }
+        char buffer[32];
+        const double t = 0.001 * static_cast<double>(r / 2 + 1) + (r % 2 ? 0.0004 : 0.0);
+        text += r % 2 ? "ring," : "casing,";
+        text.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, t).ptr);
+        text += '\n';
+    }
+    return text;
+}
+
+} // namespace
+
+void TestRunCsv::rowScanHandsOverOtherRows_data()
+{
+    // Row 200, casing edge 100 (line 205), spelt every way the scan leaves to the careful
+    // parser: accepted with its value, or refused with the message of that line.
+    QTest::addColumn<QString>("row");
+    QTest::addColumn<double>("edge");     // casing edge 100 when read
+    QTest::addColumn<QString>("message"); // the error's start and a part of it, when refused
+    const QString none;
+    QTest::newRow("blank before") << "casing, 0.1015\n" << 0.1015 << none;
+    QTest::newRow("blank after") << "casing,0.1015 \n" << 0.1015 << none;
+    QTest::newRow("blank after name") << "casing ,0.1015\n" << 0.1015 << none;
+    QTest::newRow("plus") << "casing,+0.1015\n" << 0.1015 << none;
+    QTest::newRow("exponent") << "casing,1.015e-1\n" << 0.1015 << none;
+    QTest::newRow("CRLF") << "casing,0.1015\r\n" << 0.1015 << none;
+    QTest::newRow("inf") << "casing,inf\n" << 0.0 << "run.csv:205:2|finite number";
+    QTest::newRow("nan") << "casing,nan\n" << 0.0 << "run.csv:205:2|finite number";
+    QTest::newRow("out of range") << "casing,1e400\n" << 0.0 << "run.csv:205:2|out of range";
+    QTest::newRow("same as before") << "casing,0.1\n" << 0.0 << "run.csv:205:2|also on line 203";
+    QTest::newRow("before") << "casing,0.05\n" << 0.0 << "run.csv:205:2|on line 203";
+    QTest::newRow("empty cell") << "casing,\n" << 0.0 << "run.csv:205:2|empty cell";
+    QTest::newRow("third cell") << "casing,0.1015,1\n" << 0.0 << "run.csv:205:3|found more";
+    QTest::newRow("lone CR") << "casing,0.1015\rring,0.1\n" << 0.0 << "run.csv:205:14|line feed";
+    QTest::newRow("decimal comma") << "casing,1,5\n" << 0.0 << "run.csv:205:3|decimal comma";
+}
+
+void TestRunCsv::rowScanHandsOverOtherRows()
+{
+    QFETCH(QString, row);
+    QFETCH(double, edge);
+    QFETCH(QString, message);
+    const std::string text = scannedPulses(200, row.toStdString());
+    if (message.isEmpty()) {
+        const Run run = parseRunCsv(text, "run.csv");
+        QCOMPARE(run.pulses.size(), std::size_t(2));
+        QCOMPARE(run.pulses[0].edges_s.size(), std::size_t(200));
+        QCOMPARE(run.pulses[0].edges_s[100], edge);
+        QCOMPARE(run.pulses[0].edges_s[101], 0.102); // the scan reads on after it
+        QCOMPARE(run.pulses[1].edges_s[199], 0.2004);
+        return;
+    }
+    const QString e = QString::fromStdString(errorOf(text));
+    const QStringList parts = message.split('|');
+    QVERIFY2(e.startsWith(parts[0] + ":") || e.startsWith(parts[0] + " "), qPrintable(e));
+    QVERIFY2(e.contains(parts[1]), qPrintable(e));
+}
+
+void TestRunCsv::rowScanKeepsLineNumbers()
+{
+    // A comment, a blank line and the rows of a channel whose name is too long for the scan
+    // go through the careful parser before row 200: the lines the scan counts after them still
+    // name the right rows. Row 300 (casing edge 150, line 309 with the four lines in) repeats
+    // the casing edge of line 307.
+    const std::string extra = "# note\n\nencoder_b,0.5\nencoder_b,0.6\n";
+    std::string text = scannedPulses(200, extra, false);
+    const Run run = parseRunCsv(text, "run.csv");
+    QCOMPARE(run.channelNames(), (std::vector<std::string>{"casing", "ring", "encoder_b"}));
+    QCOMPARE(run.pulses[0].edges_s.size(), std::size_t(200));
+    QCOMPARE(run.pulses[2].edges_s, (std::vector<double>{0.5, 0.6}));
+    const std::string row300 = "casing,0.151\n";
+    const std::size_t at = text.find(row300);
+    QVERIFY(at != std::string::npos);
+    text.replace(at, row300.size(), "casing,0.15\n");
+    const QString e = QString::fromStdString(errorOf(text));
+    QVERIFY2(e.startsWith("run.csv:309:2"), qPrintable(e));
+    QVERIFY2(e.contains("also on line 307"), qPrintable(e));
+}
 
 void TestRunCsv::loneCarriageReturnAnywhere()
 {

@@ -7,6 +7,7 @@
 
 #include "LineEnds.h"
 #include "NumberText.h"
+#include "PulseRowScan.h"
 
 #include <algorithm>
 #include <charconv>
@@ -499,12 +500,6 @@ private:
         return false;
     }
 
-    struct LastEdge
-    {
-        double time;
-        std::int64_t line;
-    };
-
     /// Slow path of a pulse row: reads the channel name cell up to its comma, finds the
     /// channel or adds a new one. Returns the position of the comma.
     const char *newChannelRow(const char *p, const char *end, std::size_t rows, std::size_t &index)
@@ -539,7 +534,17 @@ private:
     {
         const std::size_t rows = m_rowsHint > 0 ? m_rowsHint : estimateRows();
         std::size_t currentIndex = 0;
-        while (startRow()) {
+        // The plain rows are read ahead (PulseRowScan.h), the others here; a text whose rows
+        // the scan keeps declining (long names, blanks in the cells) is left to this loop.
+        int declined = 0;
+        while (true) {
+            if (declined < 16) {
+                const std::size_t from = m_pos;
+                m_pos = readPlainPulseRows(m_text, m_pos, m_run.pulses, m_last, m_line);
+                declined = m_pos == from ? declined + 1 : 0;
+            }
+            if (!startRow())
+                break;
             const char *const end = m_text.data() + m_text.size();
             const char *p = m_text.data() + m_pos;
             // Fast path: the row starts with a known channel name and a comma (rows of the

@@ -1,0 +1,135 @@
+#pragma once
+// readPlainPulseRows(): the rows of a run CSV pulse file that are spelt the plain way, read
+// ahead of the careful row parser (CsvParser, RunCsvParser.h). A plain row is a known channel
+// whose name has 1 to 7 bytes, a comma, a finite number that fills the rest of the row, then LF
+// or CRLF; its edge comes after the channel's last one. The rows' ends come from a scan of 64
+// bytes at a time for line feeds, the channel from one masked compare of the row's first 8 bytes
+// with each name and its comma: a few branches per row, where the careful parser takes one per
+// byte of the name and of the row's end.
+//
+// Any other row (a comment, a blank line, a channel not seen yet, blanks or a '+' in a cell, a
+// number out of range or not finite or not a number, a lone CR, an edge at or before the last)
+// stops the scan at its start: the careful parser reads that row, reporting it when it is wrong,
+// and the scan goes on after it. A row the scan reads, the careful parser reads to the same edge
+// (both take std::from_chars' value) and line.
+
+#include <torsion/core/io/Run.h>
+
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace torsion::core::detail::runcsv {
+
+/// A pulse channel's last edge time and its line (for the message about the next one).
+struct LastEdge
+{
+    double time;
+    std::int64_t line;
+};
+
+/// The 8 bytes at p, the first in the lowest byte.
+inline std::uint64_t load8(const char *p) noexcept
+{
+    std::uint64_t v;
+    std::memcpy(&v, p, 8);
+    if constexpr (std::endian::native == std::endian::big)
+        v = __builtin_bswap64(v);
+    return v;
+}
+
+/// The line feeds among the 64 bytes at p: bit i for byte i.
+inline std::uint64_t lineFeeds64(const char *p) noexcept
+{
+#if defined(__SSE2__)
+    const __m128i lf = _mm_set1_epi8('\n');
+    std::uint64_t feeds = 0;
+    for (int k = 0; k < 4; ++k) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i *>(p + 16 * k));
+        const auto bits = static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, lf)));
+        feeds |= std::uint64_t(bits) << (16 * k);
+    }
+    return feeds;
+#else
+    std::uint64_t feeds = 0;
+    for (int i = 0; i < 64; ++i)
+        feeds |= std::uint64_t(p[i] == '\n') << i;
+    return feeds;
+#endif
+}
+
+/// Reads the plain rows of `text` from `pos` on into `channels` (their edges), `last` (one per
+/// channel) and `line` (the line of the last row read). Returns the position of the first row
+/// it did not read: one that is not plain, or one near the text's end, where the scan's reads
+/// (64 bytes of line feeds, then 8 at a row's start in them) would pass it.
+inline std::size_t readPlainPulseRows(std::string_view text, std::size_t pos,
+                                      std::vector<PulseChannel> &channels,
+                                      std::vector<LastEdge> &last, std::int64_t &line)
+{
+    // The first 8 bytes of a row of channel k, masked, are its name and the comma.
+    constexpr std::size_t kMost = 4;
+    std::uint64_t pattern[kMost] = {}, mask[kMost] = {};
+    std::size_t cellOffset[kMost] = {}, channel[kMost] = {};
+    std::size_t known = 0;
+    for (std::size_t c = 0; c < channels.size() && known < kMost; ++c) {
+        const std::string &name = channels[c].name;
+        if (name.empty() || name.size() > 7)
+            continue;
+        char bytes[8] = {};
+        std::memcpy(bytes, name.data(), name.size());
+        bytes[name.size()] = ',';
+        pattern[known] = load8(bytes);
+        mask[known] = ~std::uint64_t(0) >> (64 - 8 * (name.size() + 1));
+        cellOffset[known] = name.size() + 1;
+        channel[known] = c;
+        ++known;
+    }
+    if (known == 0)
+        return pos;
+    const char *const data = text.data();
+    const char *const end = data + text.size();
+    const char *row = data + pos;
+    const char *next = row; // the next 64 bytes to scan for line feeds
+    const char *window = row;
+    std::uint64_t feeds = 0;
+    constexpr std::ptrdiff_t kReach = 64 + 8;
+    while (true) {
+        while (feeds == 0) {
+            if (end - next < kReach)
+                return static_cast<std::size_t>(row - data);
+            window = next;
+            feeds = lineFeeds64(window);
+            next += 64;
+        }
+        const char *const lf = window + std::countr_zero(feeds);
+        feeds &= feeds - 1;
+        const char *const cellEnd = lf - (lf > row && lf[-1] == '\r');
+        const std::uint64_t head = load8(row);
+        std::size_t k = kMost;
+        for (std::size_t j = 0; j < known; ++j)
+            k = (head & mask[j]) == pattern[j] ? j : k;
+        if (k == kMost)
+            return static_cast<std::size_t>(row - data);
+        double t = 0.0;
+        const auto [ptr, ec] =
+            std::from_chars(row + cellOffset[k], cellEnd, t, std::chars_format::general);
+        const std::size_t c = channel[k];
+        // (from_chars reads "inf" and "nan" too: not finite, those rows are the careful one's.)
+        if (ec != std::errc() || ptr != cellEnd || !std::isfinite(t) || !(t > last[c].time))
+            return static_cast<std::size_t>(row - data);
+        ++line;
+        channels[c].edges_s.push_back(t);
+        last[c] = {t, line};
+        row = lf + 1;
+    }
+}
+
+} // namespace torsion::core::detail::runcsv
