@@ -75,6 +75,7 @@ private slots:
     void rowScanHandsOverOtherRows_data();
     void rowScanHandsOverOtherRows();
     void rowScanKeepsLineNumbers();
+    void chunksHeadShorterThanTheEncodingCheck();
 };
 
 void TestRunCsv::sampledLayout_data()
@@ -645,6 +646,27 @@ void TestRunCsv::rowScanKeepsLineNumbers()
     const QString e = QString::fromStdString(errorOf(text));
     QVERIFY2(e.startsWith("run.csv:309:2"), qPrintable(e));
     QVERIFY2(e.contains("also on line 307"), qPrintable(e));
+}
+
+void TestRunCsv::chunksHeadShorterThanTheEncodingCheck()
+{
+    // A NUL byte among the first 64 bytes, after the last whole line of a 32-byte head: the
+    // whole text's parse refuses the file, so the chunks' reader must leave it to that parse.
+    using namespace std::string_literals; // (a literal with a NUL in it)
+    const std::string text = "channel,edge_s\ncasing,0.5\n# a comment \0b\n"s +
+                             "casing,0.6\n# padding past the 64 bytes the check reads\n";
+    QVERIFY(text.find('\0') < 64 && text.find('\0') > 32);
+    QVERIFY(errorOf(text).find("NUL bytes") != std::string::npos);
+    QTemporaryDir dir;
+    QFile out(dir.filePath("nul.csv"));
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    QCOMPARE(out.write(text.data(), static_cast<qint64>(text.size())),
+             static_cast<qint64>(text.size()));
+    out.close();
+    QVERIFY(out.open(QIODevice::ReadOnly));
+    const std::optional<Run> run =
+        detail::readPulseCsvInChunks(out.handle(), text.size(), "nul.csv", {32, 4, 8});
+    QVERIFY(!run.has_value());
 }
 
 void TestRunCsv::loneCarriageReturnAnywhere()

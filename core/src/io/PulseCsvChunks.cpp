@@ -93,7 +93,9 @@ std::optional<Run> readPulseCsvInChunks(int fd, std::size_t size, const std::str
         const std::string_view headText(head.get(), headBytes);
         const std::size_t headWhole = headBytes == size ? size : headText.rfind('\n') + 1;
         CsvParser header(headText.substr(0, headWhole), source);
-        if (headWhole == 0 || !header.beginPulseBlocks())
+        // The head's whole lines hold what the whole text's encoding check looks at (only the
+        // fuzzer's heads are that short).
+        if (headWhole < std::min(size, runcsv::kEncodingProbeBytes) || !header.beginPulseBlocks())
             return std::nullopt;
 
         // Rows to reserve for, from the mean length of the rows in the head (plus 10 %).

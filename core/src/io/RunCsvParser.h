@@ -53,6 +53,9 @@ inline bool sameBytes(const char *p, const std::string &name)
     return true;
 }
 
+/// A NUL among a text's first this many bytes marks it as UTF-16/UTF-32 or binary.
+inline constexpr std::size_t kEncodingProbeBytes = 64;
+
 /// Streaming parser over one in-memory buffer. Keeps a line counter for messages and never
 /// allocates per cell: numbers go straight from the buffer through std::from_chars into the
 /// destination vectors.
@@ -95,7 +98,7 @@ private:
         if (n >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF)
             m_pos = 3;
         // UTF-16 without a byte-order mark has a NUL in every other byte of ASCII text.
-        const std::size_t probe = std::min<std::size_t>(n, 64);
+        const std::size_t probe = std::min(n, kEncodingProbeBytes);
         if (std::memchr(m_text.data(), '\0', probe) != nullptr)
             throw InputError({m_source, 1, 0, {}},
                              "NUL bytes found: the file looks UTF-16/UTF-32 encoded or binary; "
