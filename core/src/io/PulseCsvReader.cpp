@@ -23,10 +23,6 @@
 #include <string_view>
 #include <thread>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace torsion::core {
 
 using detail::trimmed;
@@ -367,32 +363,8 @@ bool PulseCsvReader::isPulseCsv(const QString &path)
 
 namespace {
 
-/// A channel's "name," compared with the start of a line: names of up to 7 bytes as one masked
-/// 8-byte word (the comparison of every row), longer ones byte by byte.
-struct RowPrefix
-{
-    std::string text;
-    std::uint64_t word = 0;
-    std::uint64_t mask = 0;
-
-    explicit RowPrefix(std::string t) : text(std::move(t))
-    {
-        if (text.size() > 8)
-            return;
-        std::memcpy(&word, text.data(), text.size());
-        std::memset(&mask, 0xFF, text.size());
-    }
-    /// Whether the bytes at p (at least 8 readable, `left` of them the file's) start with it.
-    [[nodiscard]] bool starts(const char *p, std::size_t left) const
-    {
-        if (mask != 0) {
-            std::uint64_t at = 0;
-            std::memcpy(&at, p, sizeof at);
-            return (at & mask) == word; // bytes past the file are 0, which no name byte is
-        }
-        return left >= text.size() && std::memcmp(p, text.data(), text.size()) == 0;
-    }
-};
+using detail::runcsv::lineFeeds64;
+using detail::runcsv::RowPrefix;
 
 /// countRows() over the lines that start in bytes [from, to) of `path`: read in blocks with the
 /// longest prefix's length read beyond each, so that a line starting in the block is compared
@@ -442,21 +414,15 @@ void countRange(const QString &path, const std::vector<RowPrefix> &prefixes, qin
         };
         if (lineStarts && scan > 0)
             count(0);
-        // The line feeds 16 bytes at a time (one compare and a bit mask: the scan costs far
+        // The line feeds 64 bytes at a time (one compare and a bit mask: the scan costs far
         // less than the rows), then a line start after each.
         std::size_t base = 0;
-#if defined(__SSE2__)
-        const __m128i feed = _mm_set1_epi8('\n');
-        for (; base + 16 <= scan; base += 16) {
-            const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i *>(text + base));
-            for (auto hits = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, feed)));
-                 hits != 0; hits &= hits - 1) {
+        for (; base + 64 <= scan; base += 64)
+            for (std::uint64_t hits = lineFeeds64(text + base); hits != 0; hits &= hits - 1) {
                 const std::size_t i = base + static_cast<std::size_t>(std::countr_zero(hits));
                 if (i + 1 < scan)
                     count(i + 1);
             }
-        }
-#endif
         for (std::size_t i = base; i < scan; ++i)
             if (text[i] == '\n' && i + 1 < scan)
                 count(i + 1);

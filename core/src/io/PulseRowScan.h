@@ -4,8 +4,9 @@
 // whose name has 1 to 7 bytes, a comma, a finite number that fills the rest of the row, then LF
 // or CRLF; its edge comes after the channel's last one. The rows' ends come from a scan of 64
 // bytes at a time for line feeds, the channel from one masked compare of the row's first 8 bytes
-// with each name and its comma: a few branches per row, where the careful parser takes one per
-// byte of the name and of the row's end.
+// with each name and its comma (RowPrefix): a few branches per row, where the careful parser
+// takes one per byte of the name and of the row's end. PulseCsvReader::countRows finds its rows
+// with the same two pieces.
 //
 // Any other row (a comment, a blank line, a channel not seen yet, blanks or a '+' in a cell, a
 // number out of range or not finite or not a number, a lone CR, an edge at or before the last)
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -36,15 +38,32 @@ struct LastEdge
     std::int64_t line;
 };
 
-/// The 8 bytes at p, the first in the lowest byte.
-inline std::uint64_t load8(const char *p) noexcept
+/// A channel's "name," compared with the start of a line: names of up to 7 bytes as one masked
+/// 8-byte word (the comparison of every row), longer ones byte by byte.
+struct RowPrefix
 {
-    std::uint64_t v;
-    std::memcpy(&v, p, 8);
-    if constexpr (std::endian::native == std::endian::big)
-        v = __builtin_bswap64(v);
-    return v;
-}
+    std::string text;
+    std::uint64_t word = 0;
+    std::uint64_t mask = 0;
+
+    explicit RowPrefix(std::string t) : text(std::move(t))
+    {
+        if (text.size() > 8)
+            return;
+        std::memcpy(&word, text.data(), text.size());
+        std::memset(&mask, 0xFF, text.size());
+    }
+    /// Whether the bytes at p (at least 8 readable, `left` of them the file's) start with it.
+    [[nodiscard]] bool starts(const char *p, std::size_t left) const
+    {
+        if (mask != 0) {
+            std::uint64_t at = 0;
+            std::memcpy(&at, p, sizeof at);
+            return (at & mask) == word; // bytes past the file are 0, which no name byte is
+        }
+        return left >= text.size() && std::memcmp(p, text.data(), text.size()) == 0;
+    }
+};
 
 /// The line feeds among the 64 bytes at p: bit i for byte i.
 inline std::uint64_t lineFeeds64(const char *p) noexcept
@@ -76,19 +95,16 @@ inline std::size_t readPlainPulseRows(std::string_view text, std::size_t pos,
 {
     // The first 8 bytes of a row of channel k, masked, are its name and the comma.
     constexpr std::size_t kMost = 4;
-    std::uint64_t pattern[kMost] = {}, mask[kMost] = {};
+    std::uint64_t word[kMost] = {}, mask[kMost] = {};
     std::size_t cellOffset[kMost] = {}, channel[kMost] = {};
     std::size_t known = 0;
     for (std::size_t c = 0; c < channels.size() && known < kMost; ++c) {
-        const std::string &name = channels[c].name;
-        if (name.empty() || name.size() > 7)
+        const RowPrefix prefix(channels[c].name + ",");
+        if (prefix.mask == 0 || channels[c].name.empty())
             continue;
-        char bytes[8] = {};
-        std::memcpy(bytes, name.data(), name.size());
-        bytes[name.size()] = ',';
-        pattern[known] = load8(bytes);
-        mask[known] = ~std::uint64_t(0) >> (64 - 8 * (name.size() + 1));
-        cellOffset[known] = name.size() + 1;
+        word[known] = prefix.word;
+        mask[known] = prefix.mask;
+        cellOffset[known] = prefix.text.size();
         channel[known] = c;
         ++known;
     }
@@ -112,10 +128,11 @@ inline std::size_t readPlainPulseRows(std::string_view text, std::size_t pos,
         const char *const lf = window + std::countr_zero(feeds);
         feeds &= feeds - 1;
         const char *const cellEnd = lf - (lf > row && lf[-1] == '\r');
-        const std::uint64_t head = load8(row);
+        std::uint64_t head = 0;
+        std::memcpy(&head, row, sizeof head);
         std::size_t k = kMost;
         for (std::size_t j = 0; j < known; ++j)
-            k = (head & mask[j]) == pattern[j] ? j : k;
+            k = (head & mask[j]) == word[j] ? j : k;
         if (k == kMost)
             return static_cast<std::size_t>(row - data);
         double t = 0.0;
