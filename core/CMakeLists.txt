@@ -26,6 +26,8 @@ target_sources(torsion_core PRIVATE
     src/io/RunCsv.cpp
     src/io/LineEnds.h
     src/io/PulseRowScan.h
+    src/io/EdgeScratch.h
+    src/io/EdgeScratch.cpp
     src/io/RunCsvParser.h
     src/io/PulseCsvChunks.h
     src/io/PulseCsvChunks.cpp

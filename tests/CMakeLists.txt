@@ -36,6 +36,10 @@ torsion_add_test(tst_allocator SOURCES app/tst_allocator.cpp LIBS torsion::alloc
 # --- io ---------------------------------------------------------------------------------------
 torsion_add_test(tst_runcsv SOURCES core/tst_runcsv.cpp LIBS torsion::core)
 target_include_directories(tst_runcsv PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+torsion_add_test(tst_edgescratch SOURCES core/tst_edgescratch.cpp core/StreamTestSupport.h
+    common/ScopedEnvironment.h
+    LIBS torsion::core)
+target_include_directories(tst_edgescratch PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 torsion_add_test(tst_pulsecsvreader SOURCES core/tst_pulsecsvreader.cpp core/StreamTestSupport.h LIBS torsion::core)
 torsion_add_test(tst_jsontext SOURCES core/tst_jsontext.cpp LIBS torsion::core)
 torsion_add_test(tst_delimitedtextreader SOURCES core/tst_delimitedtextreader.cpp LIBS torsion::core)

@@ -259,9 +259,9 @@ int runTrack(const QStringList &args)
     outputs.identification = o.identify;
     outputs.requireIdentification = o.identify;
     // A large pulse file (core::kStreamFrom_bytes) is streamed (bounded memory, the same
-    // numbers, but the text is parsed twice and its rows counted: about 1.6 times the CPU); a
-    // smaller one is loaded whole, which is faster and holds about 1.5 times the file. --stream
-    // streams any pulse file it can.
+    // numbers, but its rows are counted and its edges copied to a scratch file for the later
+    // passes: more CPU); a smaller one is loaded whole, which is faster and holds about 1.5
+    // times the file. --stream streams any pulse file it can.
     std::optional<core::RunResult> streamed;
     if (!o.profile && (o.stream || QFileInfo(o.path).size() >= core::kStreamFrom_bytes))
         streamed = core::analyseRunFile(o.path, o.settings, outputs, allCores());

@@ -8,6 +8,7 @@
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/SyntheticPulses.h>
 
+#include "ScopedEnvironment.h"
 #include "StreamTestSupport.h"
 #include "TestCompare.h"
 
@@ -148,22 +149,31 @@ private slots:
         QTest::addColumn<bool>("identify");
         QTest::addColumn<bool>("maps");
         QTest::addColumn<int>("threads");
-        QTest::newRow("tracks") << false << false << 1;
-        QTest::newRow("tracks, identification, order map and Campbell") << true << true << 1;
+        QTest::addColumn<bool>("scratch");
+        QTest::newRow("tracks") << false << false << 1 << true;
+        QTest::newRow("tracks, identification, order map and Campbell")
+            << true << true << 1 << true;
         // The file parsed on the reader's workers (and the analysis on every core).
-        QTest::newRow("tracks, every core") << false << false << 0;
+        QTest::newRow("tracks, every core") << false << false << 0 << true;
+        // No temporary file can be made ($TMPDIR a file): the later passes read the text again.
+        QTest::newRow("no scratch copy of the edges") << true << true << 1 << false;
+        QTest::newRow("no scratch copy, every core") << false << false << 0 << false;
     }
     void streamedEqualsLoaded()
     {
         QFETCH(bool, identify);
         QFETCH(bool, maps);
         QFETCH(int, threads);
+        QFETCH(bool, scratch);
         RunAnalysisSettings settings;
         settings.computeOrderMap = maps;
         const RunOutputs outputs = tracksWith(identify, maps);
         const RunResult loaded = analyseRun(readRunCsv(m_path), settings, outputs);
         AnalysisControl control;
         control.threads = threads;
+        std::optional<torsion::test::ScopedEnvironment> noTemporaryFiles;
+        if (!scratch)
+            noTemporaryFiles.emplace("TMPDIR", m_path.toLocal8Bit());
         const std::optional<RunResult> streamed =
             analyseRunFile(m_path, settings, outputs, control);
         QVERIFY(streamed.has_value());

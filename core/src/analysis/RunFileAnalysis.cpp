@@ -7,6 +7,7 @@
 
 #include "analysis/AnalysisDetail.h"
 #include "analysis/WaveformStream.h"
+#include "io/EdgeScratch.h"
 
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/signal/OrderTrackStream.h>
@@ -88,6 +89,24 @@ bool readBlocks(const QString &path, const AnalysisControl &control, std::vector
     return true;
 }
 
+/// A later pass: each block of the two channels as pass 1 read it, from the scratch copy of
+/// their edges when it holds them all, else from the file again.
+template <typename Take>
+void readAgain(const QString &path, const AnalysisControl &control, std::vector<Channel> &channels,
+               detail::EdgeScratch &scratch, Take &&take)
+{
+    if (!scratch.usable()) {
+        (void)readBlocks(path, control, channels, nullptr, take);
+        return;
+    }
+    std::uint32_t slot = 0;
+    std::vector<double> edges;
+    while (scratch.next(slot, edges)) {
+        detail::checkStop(control);
+        take(channels[slot], std::span<const double>(edges));
+    }
+}
+
 /// Runs f() with the run's context on errors; the first error of the channel is kept.
 template <typename F> void guarded(const Run &run, Channel &c, F &&f)
 {
@@ -128,7 +147,7 @@ void toGeometry(Channel &c)
 /// put it), in further passes (a second round when the joint was not where the first
 /// revolutions put it); then each channel's decoding but the angles.
 void findGeometry(const QString &path, const AnalysisControl &control, const Run &run,
-                  std::vector<Channel> &channels)
+                  std::vector<Channel> &channels, detail::EdgeScratch &scratch)
 {
     while (true) {
         bool again = false;
@@ -144,14 +163,13 @@ void findGeometry(const QString &path, const AnalysisControl &control, const Run
         }
         if (!again)
             break;
-        (void)readBlocks(path, control, channels, nullptr,
-                         [&](Channel &c, std::span<const double> e) {
-                             if (c.pending)
-                                 guarded(run, c, [&] {
-                                     c.repair->push(e);
-                                     toGeometry(c);
-                                 });
-                         });
+        readAgain(path, control, channels, scratch, [&](Channel &c, std::span<const double> e) {
+            if (c.pending)
+                guarded(run, c, [&] {
+                    c.repair->push(e);
+                    toGeometry(c);
+                });
+        });
         for (Channel &c : channels) {
             if (!c.pending)
                 continue;
@@ -189,7 +207,8 @@ TrackSummary summaryOf(const Channel &c)
 /// `waveform` is asked for); its tracks.
 TwoChannelOrderTracks trackPass(const QString &path, const Run &run, std::vector<Channel> &channels,
                                 TwoChannelTrackStream &stream, RunWaveform *waveform,
-                                const ResampleOptions &resample, const AnalysisControl &control)
+                                const ResampleOptions &resample, const AnalysisControl &control,
+                                detail::EdgeScratch &scratch)
 {
     std::optional<detail::WaveformStream> wave;
     if (waveform)
@@ -229,7 +248,7 @@ TwoChannelOrderTracks trackPass(const QString &path, const Run &run, std::vector
         push(c, out);
         out.clear();
     };
-    (void)readBlocks(path, control, channels, nullptr, [&](Channel &c, std::span<const double> e) {
+    readAgain(path, control, channels, scratch, [&](Channel &c, std::span<const double> e) {
         if (asRead[c.slot]) {
             push(c, e);
         } else {
@@ -284,8 +303,10 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     detail::checkStop(control); // the count ends early on a stop
     Run run;
     bool prepared = false;
+    detail::EdgeScratch scratch(static_cast<std::uint32_t>(channels.size()), rows[0] + rows[1]);
     const bool streamable =
         readBlocks(path, control, channels, &run, [&](Channel &c, std::span<const double> e) {
+            scratch.append(static_cast<std::uint32_t>(c.slot), e);
             if (!prepared) {
                 // The decoder's options need the metadata: read with the first block.
                 for (Channel &ch : channels)
@@ -312,6 +333,7 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     if (!streamable || !run.pulseChannel(channels[0].name) || !run.pulseChannel(channels[1].name))
         return std::nullopt;
     detail::checkStop(control);
+    scratch.finish();
 
     // --- what analyseRun() does before decoding
     // ----------------------------------------------------
@@ -338,7 +360,7 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
             }
         });
     rethrowFirst(channels);
-    findGeometry(path, control, run, channels);
+    findGeometry(path, control, run, channels, scratch);
     detail::checkStop(control);
     std::vector<std::string> decodedWarnings;
     for (const Channel &c : channels)
@@ -356,8 +378,9 @@ std::optional<RunResult> analyseRunFile(const QString &path, const RunAnalysisSe
     std::optional<TwoChannelTrackStream> stream;
     detail::inChannel(run, channels[0].name + "+" + channels[1].name,
                       [&] { stream.emplace(casing, ring, ro, to); });
-    TwoChannelOrderTracks two = trackPass(
-        path, run, channels, *stream, outputs.waveform ? &result.waveform : nullptr, ro, control);
+    TwoChannelOrderTracks two =
+        trackPass(path, run, channels, *stream, outputs.waveform ? &result.waveform : nullptr, ro,
+                  control, scratch);
 
     std::optional<TwoChannelOrderTracks> pair;
     result.tracks.warnings = decodedWarnings;

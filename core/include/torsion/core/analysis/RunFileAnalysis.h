@@ -13,6 +13,11 @@
 // (TwoChannelTrackStream) and, when asked, the waveform (WaveformStream); a channel with nothing
 // repaired goes in as read. With
 // AnalysisControl::threads other than 1 the blocks are parsed on the reader's workers.
+//
+// The text is parsed once: pass 1 keeps a copy of the two channels' edges in a temporary file
+// (io/EdgeScratch.h, in $TMPDIR: 4 bytes an edge, about a sixth of the file, gone with the
+// analysis), which the later passes read back. Where no such file can be made or written, they
+// read the text again; the results are the same either way.
 // Errors are those of the whole-run path, in its order (the file's first, then the
 // identification's, the decoder's, the resampler's, the tracker's).
 
@@ -26,8 +31,8 @@ namespace torsion::core {
 
 /// Pulse files of this size or more are streamed by analyseRunFile() rather than loaded whole
 /// (torsionbench-cli track, the GUI's per-run views): below it loading is faster (streaming costs
-/// about 1.6 times the CPU: the rows counted, the text parsed twice), above it the whole run
-/// would hold about 1.5 times the file in memory.
+/// about 1.3 times the CPU: the rows counted, the edges copied to a scratch file and read back),
+/// above it the whole run would hold about 1.5 times the file in memory.
 inline constexpr long long kStreamFrom_bytes = 256LL << 20;
 
 /// The analysis of the run CSV pulse file `path` when it can be streamed: order tracks (with
