@@ -89,6 +89,8 @@ target_sources(torsion_core PRIVATE
     src/io/readers/TdmsLayout.cpp
     src/io/readers/TdmsReader.cpp
     src/io/readers/AudioReader.cpp
+    src/io/readers/SndFile.h
+    src/io/readers/SndFile.cpp
     src/io/readers/Hdf5Support.h
     src/io/readers/Hdf5Support.cpp
     src/io/readers/Hdf5Catalogue.cpp
@@ -239,5 +241,9 @@ target_include_directories(torsion_core
     PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" src)
 target_link_libraries(torsion_core
     PUBLIC Qt6::Core Eigen3::Eigen
-    PRIVATE PkgConfig::FFTW3 torsion::matio PkgConfig::SNDFILE torsion::hdf5 torsion::options)
+    PRIVATE PkgConfig::FFTW3 torsion::matio torsion::hdf5 torsion::options)
+# libsndfile's header only: the library is loaded with the first audio file read
+# (src/io/readers/SndFile.h), not linked.
+target_include_directories(torsion_core SYSTEM PRIVATE
+    $<TARGET_PROPERTY:PkgConfig::SNDFILE,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(torsion_core PROPERTIES AUTOMOC OFF POSITION_INDEPENDENT_CODE ON)

@@ -104,6 +104,7 @@ class TestAudioReader : public QObject
     Q_OBJECT
 
 private slots:
+    void loadedWithTheFirstAudioFile();
     void registered();
     void readsEveryValue_data();
     void readsEveryValue();
@@ -115,6 +116,29 @@ private slots:
     void sniff();
     void registryDetectsAudio();
 };
+
+namespace {
+
+/// Whether libsndfile is mapped into this process.
+bool libsndfileMapped()
+{
+    QFile maps(QStringLiteral("/proc/self/maps"));
+    return maps.open(QIODevice::ReadOnly) && maps.readAll().contains("libsndfile");
+}
+
+} // namespace
+
+void TestAudioReader::loadedWithTheFirstAudioFile()
+{
+    // The library is loaded when an audio file is first read, not when the process starts
+    // (SndFile.h); the registry names the reader without it.
+    QVERIFY(!libsndfileMapped());
+    QVERIFY(ReaderRegistry::instance().hasKnownExtension("run7.wav"));
+    QVERIFY(!libsndfileMapped());
+    QCOMPARE(audio().listChannels(importFile("audio_pcm16_2ch.wav"), {}).channels.size(),
+             std::size_t(2));
+    QVERIFY(libsndfileMapped());
+}
 
 void TestAudioReader::registered()
 {

@@ -1,4 +1,5 @@
-// Audio files (WAV/BWF, RF64, W64, FLAC, AIFF, CAF) behind the registry, decoded by libsndfile.
+// Audio files (WAV/BWF, RF64, W64, FLAC, AIFF, CAF) behind the registry, decoded by libsndfile
+// (loaded with the first audio file read: SndFile.h).
 //
 // Channels: ids "ch1".."chN" in file order. libsndfile exposes no per-channel names, so the name
 // is the id; a speaker position from a WAVE_FORMAT_EXTENSIBLE / CAF channel layout, when the file
@@ -20,13 +21,13 @@
 // a power loss or a full card) is read up to the last complete frame with a catalogue warning
 // that says how many frames were declared and how many are present.
 
+#include "io/readers/SndFile.h"
+
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunReader.h>
 
 #include <QFile>
 #include <QFileInfo>
-
-#include <sndfile.h>
 
 #include <algorithm>
 #include <cctype>
@@ -35,6 +36,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -43,9 +45,11 @@ namespace torsion::core {
 
 namespace {
 
+namespace sndfile = detail::sndfile;
+
 struct SndFileCloser
 {
-    void operator()(SNDFILE *f) const noexcept { sf_close(f); }
+    void operator()(SNDFILE *f) const noexcept { sndfile::close(f); }
 };
 using SndFilePtr = std::unique_ptr<SNDFILE, SndFileCloser>;
 
@@ -59,7 +63,7 @@ std::string formatName(int format)
 {
     SF_FORMAT_INFO info{};
     info.format = format;
-    if (sf_command(nullptr, SFC_GET_FORMAT_INFO, &info, sizeof info) != 0 || !info.name)
+    if (sndfile::command(nullptr, SFC_GET_FORMAT_INFO, &info, sizeof info) != 0 || !info.name)
         return "0x" + QString::number(format, 16).toStdString();
     return info.name;
 }
@@ -287,12 +291,17 @@ AudioFile openAudio(const QString &path)
         if (!probe.open(QIODevice::ReadOnly))
             fail(path, "cannot open file: " + probe.errorString().toStdString());
     }
+    try {
+        sndfile::load();
+    } catch (const std::runtime_error &e) {
+        fail(path, e.what());
+    }
     AudioFile a;
     a.fileSize_bytes = fi.size();
-    SNDFILE *raw = sf_open(QFile::encodeName(path).constData(), SFM_READ, &a.info);
+    SNDFILE *raw = sndfile::open(QFile::encodeName(path).constData(), SFM_READ, &a.info);
     if (!raw)
         fail(path, std::string("not a readable audio file: libsndfile says \"") +
-                       sf_strerror(nullptr) + "\"");
+                       sndfile::strerror(nullptr) + "\"");
     a.handle.reset(raw);
     a.major = a.info.format & SF_FORMAT_TYPEMASK;
     a.subtype = a.info.format & SF_FORMAT_SUBMASK;
@@ -318,9 +327,9 @@ AudioFile openAudio(const QString &path)
                        " frames, more than a file of " + std::to_string(a.fileSize_bytes) +
                        " bytes can hold");
     if (!isFloat(a.subtype))
-        sf_command(a.handle.get(), SFC_SET_NORM_DOUBLE, nullptr, SF_TRUE);
+        sndfile::command(a.handle.get(), SFC_SET_NORM_DOUBLE, nullptr, SF_TRUE);
     else
-        sf_command(a.handle.get(), SFC_SET_NORM_DOUBLE, nullptr, SF_FALSE);
+        sndfile::command(a.handle.get(), SFC_SET_NORM_DOUBLE, nullptr, SF_FALSE);
 
     // libsndfile silently shortens a data chunk that runs past the end of the file (a recording
     // cut short): compare with what the header declares, for the PCM/float layouts recorders
@@ -378,7 +387,7 @@ ChannelCatalogue catalogueOf(const AudioFile &a, const QString &path)
         {SF_STR_ALBUM, "album"}, {SF_STR_LICENSE, "license"},   {SF_STR_TRACKNUMBER, "tracknumber"},
         {SF_STR_GENRE, "genre"}};
     for (const auto &[type, key] : kStrings)
-        if (const char *s = sf_get_string(f, type))
+        if (const char *s = sndfile::getString(f, type))
             setProperty(cat.metadata, key, s);
 
     const std::string major = formatName(a.major);
@@ -394,7 +403,7 @@ ChannelCatalogue catalogueOf(const AudioFile &a, const QString &path)
     cat.metadata.push_back({"value_scale", valueScale(a.subtype)});
 
     SF_BROADCAST_INFO bext{};
-    if (sf_command(f, SFC_GET_BROADCAST_INFO, &bext, sizeof bext) == SF_TRUE) {
+    if (sndfile::command(f, SFC_GET_BROADCAST_INFO, &bext, sizeof bext) == SF_TRUE) {
         setProperty(cat.metadata, "bwf_description",
                     fixedText(bext.description, sizeof bext.description));
         setProperty(cat.metadata, "bwf_originator",
@@ -411,8 +420,8 @@ ChannelCatalogue catalogueOf(const AudioFile &a, const QString &path)
     }
 
     std::vector<int> map(static_cast<std::size_t>(a.info.channels), 0);
-    const bool haveMap = sf_command(f, SFC_GET_CHANNEL_MAP_INFO, map.data(),
-                                    static_cast<int>(map.size() * sizeof(int))) == SF_TRUE;
+    const bool haveMap = sndfile::command(f, SFC_GET_CHANNEL_MAP_INFO, map.data(),
+                                          static_cast<int>(map.size() * sizeof(int))) == SF_TRUE;
 
     const double dt_s = 1.0 / static_cast<double>(a.info.samplerate);
     for (int c = 0; c < a.info.channels; ++c) {
@@ -537,7 +546,7 @@ public:
         std::int64_t done = 0;
         while (done < frames) {
             const sf_count_t want = std::min<sf_count_t>(kBlockFrames, frames - done);
-            const sf_count_t got = sf_readf_double(a.handle.get(), block.data(), want);
+            const sf_count_t got = sndfile::readfDouble(a.handle.get(), block.data(), want);
             if (got <= 0)
                 break;
             for (std::size_t k = 0; k < wanted.size(); ++k) {
@@ -555,13 +564,14 @@ public:
             done += got;
         }
         if (done != frames) {
-            const int err = sf_error(a.handle.get());
-            throw InputError({path.toStdString(), 0, 0, {}},
-                             "libsndfile decoded " + std::to_string(done) + " of the " +
-                                 std::to_string(frames) + " frames the header declares" +
-                                 (err != SF_ERR_NO_ERROR
-                                      ? std::string(": \"") + sf_strerror(a.handle.get()) + "\""
-                                      : std::string(" (the audio data end early)")));
+            const int err = sndfile::error(a.handle.get());
+            throw InputError(
+                {path.toStdString(), 0, 0, {}},
+                "libsndfile decoded " + std::to_string(done) + " of the " + std::to_string(frames) +
+                    " frames the header declares" +
+                    (err != SF_ERR_NO_ERROR
+                         ? std::string(": \"") + sndfile::strerror(a.handle.get()) + "\""
+                         : std::string(" (the audio data end early)")));
         }
         return out;
     }
