@@ -123,6 +123,7 @@ private slots:
         // One edge more or less than the payload holds.
         QVERIFY(!decodeEdges(words, t.size() + 1, out));
         QVERIFY(!decodeEdges(words, t.size() - 1, out));
+        QVERIFY(!decodeEdges(words, std::size_t(1) << 40, out)); // without making room for them
         // The first edge's escape cut after its first word.
         QCOMPARE(words[0], 0xFFFFFFFFu);
         QVERIFY(!decodeEdges(std::span(words).first(2), 1, out));

@@ -39,6 +39,8 @@ void encodeEdges(std::span<const double> edges, std::vector<std::uint32_t> &out)
 bool decodeEdges(std::span<const std::uint32_t> payload, std::size_t count,
                  std::vector<double> &out)
 {
+    if (count > payload.size()) // an edge takes a word at least
+        return false;
     out.resize(count);
     std::uint64_t last = 0, step = 0;
     std::size_t w = 0;
