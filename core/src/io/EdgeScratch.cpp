@@ -1,7 +1,9 @@
 #include "io/EdgeScratch.h"
 
 #include <QDir>
-#include <QStorageInfo>
+#include <QFile>
+
+#include <sys/statvfs.h>
 
 #include <bit>
 #include <stdexcept>
@@ -69,10 +71,13 @@ EdgeScratch::EdgeScratch(std::uint32_t channels, std::uint64_t expectedEdges) : 
     const QString dir = QDir::tempPath();
     if (dir.isEmpty())
         return;
-    // A word an edge; at least as much left free as the copy takes.
-    const QStorageInfo disk(dir);
+    // A word an edge; at least as much left free as the copy takes. statvfs(), not
+    // QStorageInfo, which finds no volume in a chroot (it looks the path up in the mount table);
+    // where the free space cannot be told the copy is tried, and a full disk makes it unusable.
+    struct statvfs disk; // filled by statvfs() when it returns 0
     const double need = 2.0 * 4.0 * static_cast<double>(expectedEdges);
-    if (!disk.isValid() || static_cast<double>(disk.bytesAvailable()) < need)
+    if (::statvfs(QFile::encodeName(dir).constData(), &disk) == 0 &&
+        static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize) < need)
         return;
     m_file.setFileTemplate(QDir(dir).filePath(QStringLiteral("torsionbench-edges-XXXXXX")));
     m_usable = m_file.open();
