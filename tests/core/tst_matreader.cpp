@@ -106,6 +106,7 @@ private slots:
     void unknownId();
     void readsOnlyRequested();
     void topLevelSampleRate();
+    void unusableSampling();
     void nativeDetection_data();
     void nativeDetection();
     void sniff_data();
@@ -456,6 +457,46 @@ void TestMatReader::topLevelSampleRate()
     const std::vector<ChannelData> d = matReader().read(path, {}, {});
     for (int i = 0; i < 25; ++i)
         TORSION_COMPARE_NEAR(d[1].values[std::size_t(i)], wave(61, i), 1e-15, 1e-14);
+}
+
+void TestMatReader::unusableSampling()
+{
+    // Sampling fields that state no usable interval leave the channel without a time base, with
+    // a warning naming the field's owner; a usable rate beside an unusable interval is taken.
+    const QString path = importDir() + "/mat_v5_unusable_sampling.mat";
+    const ChannelCatalogue cat = matReader().listChannels(path, {});
+    struct Expect
+    {
+        const char *id;
+        int c;
+        int n;
+        double dt;
+    };
+    for (const Expect &e : {Expect{"x1", 62, 12, kNone}, Expect{"s1", 63, 10, kNone},
+                            Expect{"s2", 64, 11, kNone}, Expect{"s3", 65, 13, 1.0 / 250.0}}) {
+        const SourceChannel *c = cat.find(e.id);
+        QVERIFY2(c, e.id);
+        QCOMPARE(c->samples, std::int64_t(e.n));
+        QCOMPARE(c->dt_s.has_value(), !std::isnan(e.dt));
+        if (c->dt_s)
+            TORSION_COMPARE_NEAR(*c->dt_s, e.dt, 0.0, 1e-15);
+        const std::vector<std::string> ids{e.id};
+        const std::vector<ChannelData> d = matReader().read(path, ids, {});
+        QCOMPARE(d.at(0).dt_s.has_value(), !std::isnan(e.dt));
+        QCOMPARE(d.at(0).values.size(), std::size_t(e.n));
+        for (int i = 0; i < e.n; ++i)
+            TORSION_COMPARE_NEAR(d[0].values[std::size_t(i)], wave(e.c, i), 1e-15, 1e-14);
+    }
+    const auto warned = [&cat](const QString &text) {
+        for (const std::string &w : cat.warnings)
+            if (QString::fromStdString(w).contains(text))
+                return true;
+        return false;
+    };
+    QVERIFY(warned("'fs': sample rate 5e-324 Hz gives no positive, finite sample interval"));
+    QVERIFY(warned("'s1': sample rate 5e-324 Hz"));
+    QVERIFY(warned("'s2': sample interval 0 s is not positive and finite"));
+    QVERIFY(!warned("'s3'"));
 }
 
 void TestMatReader::nativeDetection_data()

@@ -127,6 +127,19 @@ def write_v5():
                      {"fs": 1000.0, "x1": col(wave(60, 25)), "x2": col(wave(61, 25)),
                       "title": "plain vectors"},
                      format="5", do_compression=False, oned_as="column")
+    write_unusable_sampling()
+
+
+def write_unusable_sampling():
+    """Sampling fields that state no usable interval: a subnormal sample rate (positive, but
+    its reciprocal overflows), a zero interval and a negative rate, at the top level and in
+    channel structs. The fuzzer found the first one (fuzz/regressions/mat_catalogue/)."""
+    scipy.io.savemat(os.path.join(OUT, "mat_v5_unusable_sampling.mat"),
+                     {"fs": 5e-324, "x1": col(wave(62, 12)),
+                      "s1": {"data": col(wave(63, 10)), "fs": 5e-324},
+                      "s2": {"data": col(wave(64, 11)), "dt": 0.0, "sample_rate": -100.0},
+                      "s3": {"data": col(wave(65, 13)), "dt": 0.0, "fs": 250.0}},
+                     format="5", do_compression=False, oned_as="column")
 
 
 # --- v7.3 ------------------------------------------------------------------------------------

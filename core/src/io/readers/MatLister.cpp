@@ -55,6 +55,19 @@ constexpr std::array kScaleFields{"scale",  "Scale",        "factor",
 constexpr std::array kOffsetFields{"offset", "Offset"};
 constexpr std::array kMetaStructs{"meta", "Meta", "META", "info", "Info", "header", "Header"};
 
+/// The sample interval [s] a field states, given as an interval (`rate` false) or as a sample
+/// rate [Hz]: nullopt unless positive and finite (a positive rate below 1 / DBL_MAX, a
+/// subnormal one for instance, has no finite interval).
+std::optional<double> sampleInterval(double value, bool rate)
+{
+    if (!(value > 0.0))
+        return std::nullopt;
+    const double dt_s = rate ? 1.0 / value : value;
+    if (!std::isfinite(dt_s))
+        return std::nullopt;
+    return dt_s;
+}
+
 /// TorsionBench's own suffixes when the file states no unit.
 void unitFromSuffix(const std::string &name, SourceChannel &c)
 {
@@ -199,16 +212,30 @@ private:
         return out;
     }
 
-    /// Sampling stated by the fields of struct element `e`: nullopt dt when none.
-    void samplingOf(matvar_t *s, std::size_t e, Context &ctx)
+    /// Sampling stated by the fields of struct element `e` (at `where`, for the warning about a
+    /// field that states no usable interval): nullopt dt when none.
+    void samplingOf(matvar_t *s, std::size_t e, const std::string &where, Context &ctx)
     {
-        if (const auto dt = firstScalar(s, e, kDtFields); dt && *dt > 0.0) {
-            ctx.dt_s = *dt;
-        } else if (const auto fs = firstScalar(s, e, kRateFields); fs && *fs > 0.0) {
-            ctx.dt_s = 1.0 / *fs;
-        }
+        const auto dt = firstScalar(s, e, kDtFields);
+        const auto fs = firstScalar(s, e, kRateFields);
+        if (dt)
+            ctx.dt_s = sampleInterval(*dt, false);
+        if (!ctx.dt_s && fs)
+            ctx.dt_s = sampleInterval(*fs, true);
+        if (!ctx.dt_s && (dt || fs))
+            warnNoInterval(where, dt ? *dt : *fs, dt.has_value());
         if (const auto t0 = firstScalar(s, e, kStartFields))
             ctx.start_s = *t0;
+    }
+
+    void warnNoInterval(const std::string &where, double value, bool interval)
+    {
+        const std::string v = detail::formatDouble(value);
+        m_listing.catalogue.warnings.push_back(
+            "'" + where + "': " +
+            (interval ? "sample interval " + v + " s is not positive and finite"
+                      : "sample rate " + v + " Hz gives no positive, finite sample interval") +
+            "; no time base taken from it");
     }
 
     // --- classification ---------------------------------------------------------------------
@@ -262,15 +289,19 @@ private:
         for (const Item &m : members) {
             if (!m.var)
                 continue;
-            if (isOneOf(kDtFields, m.name) || isOneOf(kRateFields, m.name) ||
-                isOneOf(kStartFields, m.name)) {
+            const bool interval = isOneOf(kDtFields, m.name);
+            const bool rate = isOneOf(kRateFields, m.name);
+            if (interval || rate || isOneOf(kStartFields, m.name)) {
                 if (const auto x = scalarValue(m.var)) {
-                    if (isOneOf(kDtFields, m.name) && *x > 0.0)
-                        own.dt_s = *x;
-                    else if (isOneOf(kRateFields, m.name) && *x > 0.0 && !own.dt_s)
-                        own.dt_s = 1.0 / *x;
-                    else if (isOneOf(kStartFields, m.name))
+                    if (interval || rate) {
+                        const auto dt = sampleInterval(*x, rate);
+                        if (!dt)
+                            warnNoInterval(m.id, *x, interval);
+                        else if (interval || !own.dt_s)
+                            own.dt_s = dt;
+                    } else {
                         own.start_s = *x;
+                    }
                 }
             }
             if (isOneOf(kUnitFields, m.name))
@@ -467,7 +498,7 @@ private:
         // Sampling: own fields, then a Testlab abscissa, then an own time vector, then the
         // enclosing group's.
         Context ctx;
-        samplingOf(s.var, e, ctx);
+        samplingOf(s.var, e, path, ctx);
         matvar_t *xValues = field(s.var, e, "x_values");
         if (xValues && (xValues->class_type != MAT_C_STRUCT || countOf(*xValues) != 1))
             xValues = nullptr;
@@ -476,7 +507,7 @@ private:
             const auto xLabel = firstText(field(xValues, 0, "quantity"), 0, kLabelOnly);
             if (!xLabel || xLabel->empty() || *xLabel == "s") {
                 xIsTime = true;
-                samplingOf(xValues, 0, ctx);
+                samplingOf(xValues, 0, path + ".x_values", ctx);
             } else {
                 c.properties.push_back({"x_unit", *xLabel});
                 m_listing.catalogue.warnings.push_back(
