@@ -20,14 +20,14 @@ def axis(specific, label, unit):
     return "%10d%5d%5d%5d %-20s %-20s\n" % (specific, 0, 0, 0, label, unit)
 
 
-def header(name, ordinate_type, count, even, xmin, dx, unit="deg"):
+def header(name, ordinate_type, count, even, xmin, dx, unit="deg", xunit="s"):
     """Records 1-11 of a time response (function type 1)."""
     text = name + "\nNONE\n17-DEC-26 02:30:00\nNONE\nNONE\n"
     text += "%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n" % (
         1, 1, 0, 0, "NONE", 1, 4, "NONE", 0, 0)
     text += "%10d%10d%10d%13.5E%13.5E%13.5E\n" % (ordinate_type, count, 1 if even else 0,
                                                    xmin, dx, 0.0)
-    text += axis(17, "Time", "s") + axis(8, "Angle", unit)
+    text += axis(17, "Time", xunit) + axis(8, "Angle", unit)
     text += axis(0, "NONE", "NONE") + axis(0, "NONE", "NONE")
     return text
 
@@ -39,10 +39,15 @@ def e13_lines(values):
     return out
 
 
-def ascii58(name, values, declared=None, terminator=True):
+def ascii58(name, values, declared=None, terminator=True, xmin=0.0, dx=1e-3, xunit="s",
+            abscissa=None):
+    """abscissa: the x values of an uneven abscissa (pairs x, y in record 12), else even."""
     text = "    -1\n    58\n" + header(name, 2, len(values) if declared is None else declared,
-                                       True, 0.0, 1e-3)
-    text += e13_lines(values)
+                                       abscissa is None, xmin, dx, xunit=xunit)
+    if abscissa is None:
+        text += e13_lines(values)
+    else:
+        text += e13_lines([v for pair in zip(abscissa, values) for v in pair])
     if terminator:
         text += "    -1\n"
     return text.encode("ascii")
@@ -107,6 +112,13 @@ def main():
     write("uff58_ok_mixed.uff",
           dataset151() + dataset164() + ascii58("casing", eighths) +
           binary58("ring", [0.25, -0.5, 1.5], "d", order=2))
+    # Abscissas that a double cannot hold in seconds, or whose step vanishes there.
+    write("uff58_abscissa_overflow.uff",
+          ascii58("casing", eighths, xmin=1.0e307, dx=1.0, xunit="min"))
+    write("uff58_abscissa_step_vanishes.uff",
+          ascii58("casing", eighths, dx=1.0e-320, xunit="ns"))
+    write("uff58_uneven_abscissa_overflow.uff",
+          ascii58("casing", eighths[:3], abscissa=[0.0, 1.0, 1.0e307], xunit="min"))
 
 
 if __name__ == "__main__":

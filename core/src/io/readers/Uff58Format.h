@@ -197,6 +197,7 @@ struct Function
     std::int64_t responseNode = 0, responseDirection = 0, referenceNode = 0, referenceDirection = 0;
     Ordinate ordinate = Ordinate::RealSingle;
     std::int64_t count = 0;
+    std::int64_t record7Line = 0; ///< line of record 7 (data characteristics)
     bool even = true;
     double abscissaMin = 0.0, abscissaIncrement = 0.0, zValue = 0.0;
     std::array<Axis, 4> axes; ///< abscissa, ordinate numerator, ordinate denominator, z

@@ -23,7 +23,9 @@
 //    assumed. Even spacing with a time abscissa gives dt_s / start_s; uneven spacing gives
 //    ChannelData::abscissa_s (converted to s). Any other abscissa (Hz, deg, an unknown label)
 //    is not converted: the channel has its own abscissa (even spacing expanded to
-//    min + i * increment) in the file's abscissa unit, and the catalogue warns.
+//    min + i * increment) in the file's abscissa unit, and the catalogue warns. An abscissa a
+//    double cannot hold, in its unit or in seconds (1e307 min), or an even time step that
+//    vanishes in seconds (1e-320 ns), is an error naming record 7 or the value in record 12.
 //  - Complex ordinates (data types 5, 6: spectra, FRFs) are listed with their properties and a
 //    warning; reading one is an InputError (TorsionBench analyses real time histories).
 //  - 58b: byte ordering 1 = little endian, 2 = big endian, anything else is an error;
@@ -78,6 +80,31 @@ void describe(Function &f)
     f.unit = f.axes[1].unit;
     if (!f.axes[2].unit.empty())
         f.unit += "/" + f.axes[2].unit;
+}
+
+/// An even abscissa must stay within the double range from its first value to its last, in the
+/// file's unit and in seconds, and a time step must not vanish in seconds (1e-320 ns): else the
+/// catalogue would list an infinite start or step, or a zero one.
+void checkEvenAbscissa(const Source &src, const Function &f)
+{
+    if (!f.even || f.count == 0)
+        return;
+    const double factor = f.timeAbscissa ? f.abscissaFactor_s : 1.0;
+    const double last = f.abscissaMin + static_cast<double>(f.count - 1) * f.abscissaIncrement;
+    const bool inRange = std::isfinite(last) && std::isfinite(f.abscissaMin * factor) &&
+                         std::isfinite(last * factor);
+    const bool stepVanishes =
+        f.timeAbscissa && f.count > 1 && !(f.abscissaIncrement * factor > 0.0);
+    if (inRange && !stepVanishes)
+        return;
+    const std::string field = f.where() + " record 7";
+    const std::string unit = f.axes[0].unit.empty() ? std::string() : " " + f.axes[0].unit;
+    src.fail(f.record7Line, field,
+             field + ": the even abscissa from " + numberText(f.abscissaMin) + " by " +
+                 numberText(f.abscissaIncrement) + unit + " over " + std::to_string(f.count) +
+                 " values " +
+                 (inRange ? "has a step of 0 s when converted to seconds; expected a positive step"
+                          : "leaves the range of a double (in its unit or converted to seconds)"));
 }
 
 QuantityGuess guessOf(const std::string &unit)
@@ -164,6 +191,7 @@ Parsed parse(const Source &src, const std::string &readerName)
     std::map<std::string, int> names;
     for (Function &f : out.scan.functions) {
         describe(f);
+        checkEvenAbscissa(src, f);
         ++names[f.name];
     }
     ChannelCatalogue &cat = out.catalogue;

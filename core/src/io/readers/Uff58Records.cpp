@@ -171,6 +171,7 @@ std::vector<double> numbersOf(const Source &src, const Line &l, const std::strin
 void parseRecord7(const Source &src, const Line &l, Function &f)
 {
     const std::string field = f.where() + " record 7";
+    f.record7Line = l.number;
     const std::string expected =
         "ordinate data type, number of values, abscissa spacing, abscissa minimum, abscissa "
         "increment, z-axis value (Format(3I10,3E13.5))";

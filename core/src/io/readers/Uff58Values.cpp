@@ -193,9 +193,16 @@ void decodeAscii(const Source &src, const Function &f, std::int64_t samples, boo
         }
         if (found < wanted) {
             const auto k = static_cast<int>(found % static_cast<std::uint64_t>(per));
-            if (!f.even && k == 0)
+            if (!f.even && k == 0) {
+                if (!std::isfinite(v * xFactor))
+                    throw InputError(
+                        {src.path, line, static_cast<std::int64_t>(p - lineStart) + 1, field},
+                        field + ": abscissa value " +
+                            std::to_string(found / static_cast<std::uint64_t>(per) + 1) + " (" +
+                            numberText(v) + " " + f.axes[0].unit +
+                            ") is out of the double range in seconds");
                 out.abscissa_s.push_back(v * xFactor);
-            else
+            } else
                 out.values.push_back(v);
         } else if (found == declared) {
             excessLine = line;
