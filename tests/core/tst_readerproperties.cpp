@@ -3,20 +3,25 @@
 //    survives write -> read exactly, in run CSV v1 (both layouts) and MAT v5;
 //  - mutated run files (random byte flips, insertions, truncations of a valid file) are either
 //    read into a valid, finite run or refused with InputError: never another exception, never a
-//    NaN/Inf reaching the caller.
+//    NaN/Inf reaching the caller;
+//  - the mean a preview shows is finite and within the values' range for any finite values,
+//    also where their plain sum overflows, and agrees with a sum in extended precision.
 
 #include <torsion/core/Error.h>
 #include <torsion/core/io/RunCsv.h>
 #include <torsion/core/io/RunMat.h>
+#include <torsion/core/io/RunReader.h>
 
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace torsion::core;
 
@@ -175,6 +180,7 @@ private slots:
     void csvRoundTripIsExact();
     void matRoundTripIsExact();
     void mutatedCsvIsReadOrRefusedNeverNonFinite();
+    void previewMeanIsFiniteWhereTheSumOverflows();
 };
 
 void TestReaderProperties::csvRoundTripIsExact_data()
@@ -235,6 +241,45 @@ void TestReaderProperties::mutatedCsvIsReadOrRefusedNeverNonFinite()
     }
     qInfo("3000 mutated files: %d read, %d refused with InputError", accepted, refused);
     QVERIFY(refused > 0);
+}
+
+void TestReaderProperties::previewMeanIsFiniteWhereTheSumOverflows()
+{
+    constexpr double kMax = std::numeric_limits<double>::max();
+    // Means known in closed form.
+    QCOMPARE(previewMean(std::vector<double>{1.0, 2.0, 4.0}), 7.0 / 3.0);
+    QCOMPARE(previewMean(std::vector<double>{kMax, kMax}), kMax);
+    QCOMPARE(previewMean(std::vector<double>{kMax, kMax, kMax}), kMax);
+    QCOMPARE(previewMean(std::vector<double>{-kMax, -kMax, -kMax}), -kMax);
+    QCOMPARE(previewMean(std::vector<double>{1e308, 1e308, -1e308, 1e308}), 5e307);
+    // Random finite values from the whole range, against a sum in long double (whose exponent
+    // range holds any sum of doubles on x86-64 and AArch64).
+    static_assert(std::numeric_limits<long double>::max_exponent >
+                  std::numeric_limits<double>::max_exponent + 20);
+    std::mt19937_64 rng(20261224);
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::vector<double> v(1 + rng() % 300);
+        double largest = 0.0;
+        for (double &x : v) {
+            x = trial % 2 ? randomFinite(rng) : (rng() % 2 ? kMax : 0.9 * kMax);
+            largest = std::max(largest, std::abs(x));
+        }
+        long double sum = 0.0L;
+        for (const double x : v)
+            sum += x;
+        const auto truth = static_cast<double>(sum / static_cast<long double>(v.size()));
+        const double mean = previewMean(v);
+        QVERIFY2(std::isfinite(mean), qPrintable(QString::number(trial)));
+        QVERIFY(mean >= *std::min_element(v.begin(), v.end()));
+        QVERIFY(mean <= *std::max_element(v.begin(), v.end()));
+        const double tolerance =
+            4.0 * static_cast<double>(v.size()) * std::numeric_limits<double>::epsilon() * largest;
+        QVERIFY2(std::abs(mean - truth) <= tolerance,
+                 qPrintable(QStringLiteral("trial %1: %2 vs %3")
+                                .arg(trial)
+                                .arg(mean, 0, 'g', 17)
+                                .arg(truth, 0, 'g', 17)));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestReaderProperties)

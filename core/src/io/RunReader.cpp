@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace torsion::core {
 
@@ -86,6 +87,23 @@ Run RunReader::readNative(const QString &path) const
                      displayName() + " files need an import profile to become a run");
 }
 
+double previewMean(std::span<const double> values)
+{
+    const auto n = static_cast<double>(values.size());
+    double sum = 0.0;
+    for (const double x : values)
+        sum += x;
+    if (std::isfinite(sum))
+        return sum / n;
+    // Each term is at most the largest magnitude over n, so this sum cannot overflow; the
+    // rounding of n terms could still step past the values' range, hence the clamp.
+    sum = 0.0;
+    for (const double x : values)
+        sum += x / n;
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    return std::clamp(sum, *lo, *hi);
+}
+
 std::vector<ChannelPreview> RunReader::preview(const QString &path,
                                                const ChannelCatalogue &catalogue,
                                                const ReaderOptions &options, std::size_t firstCount,
@@ -107,10 +125,7 @@ std::vector<ChannelPreview> RunReader::preview(const QString &path,
             v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(firstCount, v.size())));
         if (!v.empty()) {
             out[i].last = v.back();
-            double sum = 0.0;
-            for (double x : v)
-                sum += x;
-            out[i].mean = sum / static_cast<double>(v.size());
+            out[i].mean = previewMean(v);
         }
     }
     return out;

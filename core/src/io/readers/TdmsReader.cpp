@@ -594,10 +594,7 @@ public:
                 p.last = values.values(o, l.id, total - 1, 1).front();
             if (total > 0 && bytesOf(o) <= fullReadLimit_bytes) {
                 const std::vector<double> all = values.values(o, l.id, 0, total);
-                double sum = 0.0;
-                for (double x : all)
-                    sum += x;
-                p.mean = sum / static_cast<double>(all.size());
+                p.mean = previewMean(all);
             }
             out.push_back(std::move(p));
         }

@@ -327,10 +327,7 @@ public:
                                                        std::min(firstCount, d.values.size())));
                 if (whole && !d.values.empty()) {
                     pv.last = d.values.back();
-                    double sum = 0.0;
-                    for (const double v : d.values)
-                        sum += v;
-                    pv.mean = sum / static_cast<double>(d.values.size());
+                    pv.mean = previewMean(d.values);
                 } else if (f.binary && f.count > 0) {
                     // Binary data seek: the last value directly.
                     const std::size_t yBytes = f.doublePrecision() ? 8 : 4;

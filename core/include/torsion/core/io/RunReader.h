@@ -34,6 +34,11 @@ struct ChannelPreview
     std::optional<double> mean; ///< nullopt when not computed (channel too large to read whole)
 };
 
+/// The mean a preview shows of `values` (not empty, all finite): their plain sum over their
+/// count, and where that sum overflows (values near the double range: 1e308 + 1e308) the sum of
+/// each value over the count; it lies within the values' range, so it is finite.
+[[nodiscard]] double previewMean(std::span<const double> values);
+
 /// How many leading bytes of a file sniff() gets (fewer when the file is shorter).
 inline constexpr std::size_t kSniffBytes = 4096;
 
