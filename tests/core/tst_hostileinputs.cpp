@@ -163,6 +163,10 @@ void readAndCheck(const QString &reader, const QString &path, const QJsonObject 
                 });
             QVERIFY2(found, qPrintable("no warning containing '" + w.toString() + "'"));
         }
+        const QJsonObject meta = spec.value("metadata").toObject();
+        for (auto it = meta.begin(); it != meta.end(); ++it)
+            QCOMPARE(QString::fromStdString(cat.property(it.key().toStdString()).value_or("?")),
+                     it.value().toString());
     } else if (reader == "profile") {
         (void)loadImportProfile(path);
     } else if (reader == "import") {

@@ -224,6 +224,17 @@ std::string classText(H5T_class_t cls)
 
 Value scalarDatasetValue(hid_t dataset, hid_t type, hid_t space)
 {
+    // A scalar is stored compact or contiguous: HDF5 allows chunks only for simple dataspaces,
+    // so a chunked scalar comes from a corrupt layout message, and libhdf5 1.10.8 spends minutes
+    // in H5Dread on one (H5D__chunk_io_init; a fuzzed 3.5 kB file).
+    Hid dcpl(H5Dget_create_plist(dataset), H5Pclose);
+    const H5D_layout_t layout = dcpl.valid() ? H5Pget_layout(dcpl.get()) : H5D_LAYOUT_ERROR;
+    if (layout != H5D_COMPACT && layout != H5D_CONTIGUOUS)
+        return {std::string("(unreadable: a single value stored ") +
+                    (layout == H5D_CHUNKED ? "in chunks" : "in no known layout") +
+                    ", a corrupt layout message)",
+                std::nullopt,
+                {}};
     return readValue(type, space, [dataset](hid_t memType, void *buf) {
         return H5Dread(dataset, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
     });
