@@ -202,8 +202,9 @@ void decodeAscii(const Source &src, const Function &f, std::int64_t samples, boo
                             numberText(v) + " " + f.axes[0].unit +
                             ") is out of the double range in seconds");
                 out.abscissa_s.push_back(v * xFactor);
-            } else
+            } else {
                 out.values.push_back(v);
+            }
         } else if (found == declared) {
             excessLine = line;
         }
