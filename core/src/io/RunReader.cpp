@@ -87,6 +87,16 @@ Run RunReader::readNative(const QString &path) const
                      displayName() + " files need an import profile to become a run");
 }
 
+std::optional<double> sampleIntervalFrom(double value, bool isRate)
+{
+    if (!(value > 0.0))
+        return std::nullopt;
+    const double dt_s = isRate ? 1.0 / value : value;
+    if (!std::isfinite(dt_s))
+        return std::nullopt;
+    return dt_s;
+}
+
 double previewMean(std::span<const double> values)
 {
     const auto n = static_cast<double>(values.size());

@@ -385,9 +385,7 @@ void intervalFromPreamble(const std::vector<SourceProperty> &metadata, Delimited
             }
             factor = u->factor;
         }
-        layout.dt_s = rate ? 1.0 / (v * factor) : v * factor;
-        if (!std::isfinite(*layout.dt_s) || !(*layout.dt_s > 0.0))
-            layout.dt_s.reset();
+        layout.dt_s = sampleIntervalFrom(v * factor, rate);
     }
 }
 

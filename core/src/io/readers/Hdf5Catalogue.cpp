@@ -193,11 +193,8 @@ Timing timingOf(Hdf5File &file, const std::vector<Attribute> &own, const std::st
             if (dt || rate) {
                 haveDt = true;
                 const Attribute *a = dt ? dt : rate;
-                if (a->value.number && *a->value.number > 0.0) {
-                    t.dt_s = dt ? *a->value.number : 1.0 / *a->value.number;
-                    if (!std::isfinite(*t.dt_s) || *t.dt_s <= 0.0)
-                        t.dt_s.reset();
-                }
+                if (a->value.number)
+                    t.dt_s = sampleIntervalFrom(*a->value.number, !dt);
                 if (!t.dt_s)
                     warnings.push_back(where(level) + ": attribute " + a->name + " = " +
                                        a->value.text + " is not a positive number; " + dataset +

@@ -55,19 +55,6 @@ constexpr std::array kScaleFields{"scale",  "Scale",        "factor",
 constexpr std::array kOffsetFields{"offset", "Offset"};
 constexpr std::array kMetaStructs{"meta", "Meta", "META", "info", "Info", "header", "Header"};
 
-/// The sample interval [s] a field states, given as an interval (`rate` false) or as a sample
-/// rate [Hz]: nullopt unless positive and finite (a positive rate below 1 / DBL_MAX, a
-/// subnormal one for instance, has no finite interval).
-std::optional<double> sampleInterval(double value, bool rate)
-{
-    if (!(value > 0.0))
-        return std::nullopt;
-    const double dt_s = rate ? 1.0 / value : value;
-    if (!std::isfinite(dt_s))
-        return std::nullopt;
-    return dt_s;
-}
-
 /// TorsionBench's own suffixes when the file states no unit.
 void unitFromSuffix(const std::string &name, SourceChannel &c)
 {
@@ -219,9 +206,9 @@ private:
         const auto dt = firstScalar(s, e, kDtFields);
         const auto fs = firstScalar(s, e, kRateFields);
         if (dt)
-            ctx.dt_s = sampleInterval(*dt, false);
+            ctx.dt_s = sampleIntervalFrom(*dt, false);
         if (!ctx.dt_s && fs)
-            ctx.dt_s = sampleInterval(*fs, true);
+            ctx.dt_s = sampleIntervalFrom(*fs, true);
         if (!ctx.dt_s && (dt || fs))
             warnNoInterval(where, dt ? *dt : *fs, dt.has_value());
         if (const auto t0 = firstScalar(s, e, kStartFields))
@@ -294,7 +281,7 @@ private:
             if (interval || rate || isOneOf(kStartFields, m.name)) {
                 if (const auto x = scalarValue(m.var)) {
                     if (interval || rate) {
-                        const auto dt = sampleInterval(*x, rate);
+                        const auto dt = sampleIntervalFrom(*x, rate);
                         if (!dt)
                             warnNoInterval(m.id, *x, interval);
                         else if (interval || !own.dt_s)

@@ -656,10 +656,11 @@ private:
     /// dt_s and start_s from wf_increment / wf_start_offset (when the x unit is seconds).
     static std::pair<std::optional<double>, double> waveform(const Object &o)
     {
-        const std::optional<double> dt = numberProperty(o, "wf_increment");
+        const std::optional<double> increment = numberProperty(o, "wf_increment");
+        const std::optional<double> dt =
+            increment ? sampleIntervalFrom(*increment, false) : std::nullopt;
         const std::string *xunit = o.property("wf_xunit_string");
-        if (!dt || !(*dt > 0.0) || !std::isfinite(*dt) ||
-            (xunit && !xunit->empty() && *xunit != "s"))
+        if (!dt || (xunit && !xunit->empty() && *xunit != "s"))
             return {std::nullopt, 0.0};
         const std::optional<double> start = numberProperty(o, "wf_start_offset");
         return {dt, start && std::isfinite(*start) ? *start : 0.0};

@@ -32,6 +32,12 @@ enum class QuantityGuess {
 /// Unknown: a time or voltage channel needs its name or layout to say more, which the reader knows.
 [[nodiscard]] QuantityGuess guessFromUnit(const std::string &unit);
 
+/// The sample interval [s] a file states as an interval (`isRate` false) or as a sample rate
+/// [Hz] (both already in SI): nullopt unless the interval is positive and finite (a positive
+/// rate below 1 / DBL_MAX, a subnormal one for instance, has no finite interval). The readers
+/// that take SourceChannel::dt_s from a dt or rate field (MAT, delimited, HDF5, TDMS) call it.
+[[nodiscard]] std::optional<double> sampleIntervalFrom(double value, bool isRate);
+
 /// One key/value pair of file or channel metadata (TDMS property, HDF5 attribute, UFF id line,
 /// CSV preamble line, MAT char field), value as text; numbers in shortest round-trip form.
 struct SourceProperty
